@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(Kiesel VERSION 0.1.0 DESCRIPTION "GPU-accelerated discrete element method" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KIESEL_BUILD_TESTS "Build the test suite" ON)
+option(KIESEL_BUILD_BENCH "Build the benchmarks" ON)
+set(KIESEL_CUDA "AUTO" CACHE STRING "Build the CUDA target: AUTO (if nvcc is found), ON or OFF")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CUDA_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+
+# CUDA: compiled wherever nvcc exists, so device code never rots.
+if(NOT KIESEL_CUDA STREQUAL "OFF")
+  if(NOT CMAKE_CUDA_COMPILER AND EXISTS /usr/local/cuda/bin/nvcc)
+    set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+  endif()
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 80 90)
+    endif()
+    enable_language(CUDA)
+    set(CMAKE_CUDA_STANDARD 20)
+    set(KIESEL_HAVE_CUDA ON)
+  elseif(KIESEL_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "KIESEL_CUDA=ON but no CUDA compiler was found")
+  endif()
+endif()
+message(STATUS "Kiesel: CUDA target ${KIESEL_HAVE_CUDA}")
+
+# Common warnings and floating-point policy: no contraction into FMA, so the
+# same source gives the same bits for any thread count and build.
+add_library(kiesel_options INTERFACE)
+target_compile_options(kiesel_options INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -ffp-contract=off>)
+target_include_directories(kiesel_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
+add_subdirectory(src/kiesel)
+add_subdirectory(apps/kiesel)
+
+if(KIESEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KIESEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

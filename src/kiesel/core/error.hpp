@@ -1,0 +1,40 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace kiesel {
+
+// Error in user input (scene file, STL, CSV, results file). Carries where it
+// happened so the CLI can print "file:line: field: why" and exit with code 2.
+class InputError : public std::runtime_error {
+public:
+    InputError(std::string file, int line, std::string field, const std::string& why)
+        : std::runtime_error(format(file, line, field, why)),
+          file_(std::move(file)), line_(line), field_(std::move(field)), why_(why) {}
+
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }  // 1-based, 0 when unknown
+    const std::string& field() const { return field_; }
+    const std::string& why() const { return why_; }
+
+private:
+    static std::string format(const std::string& file, int line, const std::string& field, const std::string& why) {
+        std::string s = file.empty() ? std::string("<input>") : file;
+        if (line > 0) s += ":" + std::to_string(line);
+        s += ": ";
+        if (!field.empty()) s += "'" + field + "': ";
+        return s + why;
+    }
+    std::string file_;
+    int line_;
+    std::string field_;
+    std::string why_;
+};
+
+// Error detected while simulating (numerical blow-up, impossible state).
+class SimulationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace kiesel

@@ -1,0 +1,106 @@
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kiesel/core/quat.hpp"
+#include "kiesel/core/vec3.hpp"
+#include "kiesel/geometry/triangle_mesh.hpp"
+
+namespace kiesel {
+
+// The in-memory scene: what a scene file describes, fully resolved (all
+// particles expanded, all meshes generated or loaded, all defaults applied).
+// SI units throughout.
+
+struct Material {
+    std::string name;
+    real density = 0;          // kg/m^3
+    real youngs_modulus = 0;   // Pa
+    real poisson_ratio = 0;    // -
+    // Further named properties (surface energy, thermal conductivity, ...)
+    // kept for models that need them.
+    std::map<std::string, real> properties;
+};
+
+struct Interaction {
+    real restitution = 0.5;       // -
+    real sliding_friction = 0.5;  // -
+    real rolling_friction = 0.0;  // - (dimensionless, torque = mu_r |Fn| R*)
+};
+
+// Pair interaction table over materials, symmetric, with a default for
+// pairs not listed.
+struct InteractionTable {
+    Interaction fallback;
+    std::map<std::pair<int, int>, Interaction> pairs;  // key (min, max) material index
+
+    const Interaction& get(int a, int b) const {
+        auto it = pairs.find({a < b ? a : b, a < b ? b : a});
+        return it == pairs.end() ? fallback : it->second;
+    }
+};
+
+struct ParticleInit {
+    real radius = 0;          // m
+    real contact_radius = 0;  // m (>= radius; == radius by default)
+    int material = 0;         // index into Scene::materials
+    Vec3 position;            // m
+    Vec3 velocity;            // m/s
+    Vec3 angular_velocity;    // rad/s
+    Quat orientation;         // unit quaternion
+};
+
+struct WallSpec {
+    std::string name;
+    int material = 0;
+    geometry::TriangleMesh mesh;
+    // Prescribed rigid motion (constant): translation velocity and rotation
+    // about rotation_center.
+    Vec3 velocity;          // m/s
+    Vec3 angular_velocity;  // rad/s
+    Vec3 rotation_center;   // m
+};
+
+struct Domain {
+    bool enabled = false;
+    Vec3 min, max;  // m
+};
+
+struct ModelSpec {
+    std::string name;
+    std::map<std::string, real> parameters;
+};
+
+struct ContactDetection {
+    bool auto_skin = true;
+    real skin_factor = 0.2;  // skin = factor * smallest contact radius (start value when auto)
+};
+
+struct Scene {
+    std::string source_file;  // path the scene was read from ("" if built in code)
+    std::string source_text;  // the scene file's text, stored in results
+    std::vector<Material> materials;
+    InteractionTable interactions;
+    std::vector<ParticleInit> particles;
+    std::vector<WallSpec> walls;
+    Vec3 gravity{0, 0, -9.81};  // m/s^2
+    Domain domain;
+    real time_step = 0;      // s
+    real end_time = 0;       // s
+    real save_interval = 0;  // s
+    ModelSpec particle_particle{"hertz_mindlin", {}};
+    ModelSpec particle_wall{"hertz_mindlin", {}};
+    ContactDetection detection;
+    std::uint64_t seed = 0;
+
+    int material_index(const std::string& name) const {
+        for (std::size_t i = 0; i < materials.size(); ++i)
+            if (materials[i].name == name) return static_cast<int>(i);
+        return -1;
+    }
+};
+
+}  // namespace kiesel

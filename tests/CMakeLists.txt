@@ -1,0 +1,23 @@
+# Two test executables keep link time low on 2-core machines:
+#  kiesel_tests      unit and io tests (seconds)
+#  kiesel_validation physics against ../shared/validation/REFERENCE_CASES.md
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp)
+add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES})
+target_link_libraries(kiesel_tests PRIVATE kiesel_io GTest::gtest_main)
+target_compile_definitions(kiesel_tests PRIVATE
+  KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KIESEL_CLI_PATH="$<TARGET_FILE:kiesel>")
+add_dependencies(kiesel_tests kiesel)
+gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+file(GLOB KIESEL_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
+if(KIESEL_VALIDATION_SOURCES)
+  add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
+  target_link_libraries(kiesel_validation PRIVATE kiesel_io GTest::gtest_main)
+  target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(kiesel_validation PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+endif()
