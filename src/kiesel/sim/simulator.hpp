@@ -1,0 +1,46 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "kiesel/core/frame.hpp"
+#include "kiesel/core/scene.hpp"
+
+namespace kiesel::sim {
+
+struct SimulatorOptions {
+    int threads = 0;  // OpenMP threads; 0 = OpenMP's default
+};
+
+// Counters describing the current state, for progress display and logs.
+struct StepStats {
+    std::uint64_t contacts_pp = 0;     // particle-particle contacts (overlapping pairs)
+    std::uint64_t contacts_pw = 0;     // particle-wall contacts
+    std::uint64_t active_particles = 0;
+    std::uint64_t lost_particles = 0;  // deactivated on leaving the domain
+    std::uint64_t verlet_rebuilds = 0;
+    double skin = 0;                   // m, current Verlet skin
+};
+
+// CPU (OpenMP) soft-sphere DEM simulator. Owns the particle state as
+// structure-of-arrays; the scene is copied at construction.
+class Simulator {
+public:
+    explicit Simulator(const Scene& scene, SimulatorOptions options = {});
+    ~Simulator();
+    Simulator(const Simulator&) = delete;
+    Simulator& operator=(const Simulator&) = delete;
+
+    void step();                  // one time step
+    void advance_to(double time); // steps while time() < time - dt/2
+    double time() const;          // s
+    std::uint64_t step_count() const;
+    double time_step() const;     // s
+    Frame frame() const;          // state now, velocities synchronised to time()
+    StepStats stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kiesel::sim
