@@ -1,5 +1,6 @@
 add_library(kiesel_io STATIC
   stl_reader.cpp
+  stl_writer.cpp
 )
 target_link_libraries(kiesel_io PUBLIC kiesel_sim kiesel_geometry yaml-cpp fmt::fmt)
 target_include_directories(kiesel_io PRIVATE ${HDF5_INCLUDE_DIRS})
