@@ -1,0 +1,25 @@
+#pragma once
+#include "kiesel/core/quat.hpp"
+
+namespace kiesel::integrate {
+
+// Leap-frog as MUSEN does it: velocities live at half steps. The first step
+// kicks by dt/2 (v(0) -> v(dt/2)), every later step by dt; positions then
+// drift with the new velocity: v += a dt, x += v dt.
+KIESEL_HDI void kick_drift(Vec3& x, Vec3& v, const Vec3& accel, real kick_dt, real dt) {
+    v += accel * kick_dt;
+    x += v * dt;
+}
+
+KIESEL_HDI void kick(Vec3& w, const Vec3& angular_accel, real kick_dt) { w += angular_accel * kick_dt; }
+
+// Orientation update q <- normalise(q + dt/2 (0, w) q): first order in w dt,
+// exact in direction; cheap enough for every particle and every step.
+KIESEL_HDI void rotate_orientation(Quat& q, const Vec3& w, real dt) {
+    if (w.x == 0 && w.y == 0 && w.z == 0) return;
+    const real h = 0.5 * dt;
+    const Quat dq = Quat{0, w.x * h, w.y * h, w.z * h} * q;
+    q = normalized(Quat{q.w + dq.w, q.x + dq.x, q.y + dq.y, q.z + dq.z});
+}
+
+}  // namespace kiesel::integrate

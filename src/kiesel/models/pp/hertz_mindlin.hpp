@@ -1,0 +1,93 @@
+#pragma once
+#include <cmath>
+
+#include "kiesel/models/contact_state.hpp"
+
+namespace kiesel::models {
+
+// Hertz-Mindlin (no-slip) contact with Tsuji-form viscous damping, as in
+// MUSEN and Chung & Ooi (2011):
+//   S_n = 2 E* sqrt(R* d),  F_n = (2/3) S_n d + 2 sqrt(5/6) beta v_n sqrt(S_n m*)
+//   S_t = 8 G* sqrt(R* d),  F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu_s |F_n|
+//   M_r = -mu_r |F_n| R* w_rel / |w_rel|                      (constant-torque rolling resistance)
+// with beta = ln e / sqrt(pi^2 + ln^2 e) (< 0), v_n, v_t the normal and
+// tangential parts of the contact-point relative velocity, and xi the
+// tangential displacement, kept as history, rotated into the current tangent
+// plane each step. The normal force is not clipped at zero while d > 0, which
+// is what makes the coefficient of restitution exactly e for every speed.
+struct HertzMindlin {
+    static constexpr const char* kName = "hertz_mindlin";
+
+    // Per material pair; see make_hertz_mindlin_params.
+    struct Params {
+        real e_star = 0;  // Pa, effective Young's modulus
+        real g_star = 0;  // Pa, effective shear modulus
+        real beta = 0;    // -, damping factor from the restitution coefficient (<= 0)
+        real mu_s = 0;    // -, sliding friction
+        real mu_r = 0;    // -, rolling friction
+    };
+
+    struct History {
+        Vec3 tangential;  // m, tangential spring displacement xi
+    };
+
+    KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
+        constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
+        const Vec3& n = c.normal;
+        const real sqrt_rd = sqrt(c.r_eff * c.overlap);
+        const real s_n = 2 * p.e_star * sqrt_rd;
+        const real s_t = 8 * p.g_star * sqrt_rd;
+
+        const real v_n = dot(c.rel_velocity, n);
+        const Vec3 v_t = c.rel_velocity - v_n * n;
+        const real f_n = (2.0 / 3.0) * s_n * c.overlap + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
+
+        // Rotate the old displacement into the current tangent plane, keeping
+        // its length, then add this step's tangential motion.
+        Vec3 xi = h.tangential;
+        const real xi_len2 = norm2(xi);
+        if (xi_len2 > 0) {
+            xi = xi - dot(xi, n) * n;
+            const real proj_len2 = norm2(xi);
+            if (proj_len2 > 0) xi = xi * sqrt(xi_len2 / proj_len2);
+        }
+        xi += v_t * dt;
+
+        Vec3 f_t = -s_t * xi;
+        const real f_t_max = p.mu_s * fabs(f_n);
+        const real f_t_len2 = norm2(f_t);
+        if (f_t_len2 > f_t_max * f_t_max) {
+            // Gross sliding: Coulomb force along the spring, spring shortened to match.
+            f_t = f_t * (f_t_max / sqrt(f_t_len2));
+            xi = s_t > 0 ? f_t * (-1.0 / s_t) : Vec3{};
+        } else {
+            f_t += (kDamp * p.beta * sqrt(s_t * c.m_eff)) * v_t;
+        }
+        h.tangential = xi;
+
+        ContactForce out;
+        out.normal_force = f_n;
+        out.force = f_n * n + f_t;
+        const real w_len = norm(c.rel_angular_velocity);
+        if (p.mu_r > 0 && w_len > 0)
+            out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * fabs(f_n) * c.r_eff / w_len);
+        return out;
+    }
+};
+
+// Effective moduli of two materials (E, nu each) and the pair's interaction
+// coefficients. For a wall the wall's own material is used, as MUSEN does.
+KIESEL_HDI HertzMindlin::Params make_hertz_mindlin_params(real e1, real nu1, real e2, real nu2, real restitution,
+                                                         real mu_s, real mu_r) {
+    HertzMindlin::Params p;
+    p.e_star = 1.0 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2);
+    const real g1 = e1 / (2 * (1 + nu1)), g2 = e2 / (2 * (1 + nu2));
+    p.g_star = 1.0 / ((2 - nu1) / g1 + (2 - nu2) / g2);
+    const real ln_e = log(restitution);
+    p.beta = ln_e / sqrt(M_PI * M_PI + ln_e * ln_e);
+    p.mu_s = mu_s;
+    p.mu_r = mu_r;
+    return p;
+}
+
+}  // namespace kiesel::models

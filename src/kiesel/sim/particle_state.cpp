@@ -1,0 +1,41 @@
+#include "kiesel/sim/particle_state.hpp"
+
+#include <cmath>
+
+namespace kiesel::sim {
+
+ParticleState make_particle_state(const Scene& scene) {
+    ParticleState s;
+    const std::size_t n = scene.particles.size();
+    s.position.resize(n);
+    s.velocity.resize(n);
+    s.angular_velocity.resize(n);
+    s.force.assign(n, Vec3{});
+    s.torque.assign(n, Vec3{});
+    s.orientation.resize(n);
+    s.radius.resize(n);
+    s.contact_radius.resize(n);
+    s.mass.resize(n);
+    s.inv_mass.resize(n);
+    s.inv_inertia.resize(n);
+    s.material.resize(n);
+    s.active.assign(n, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const ParticleInit& p = scene.particles[i];
+        s.position[i] = p.position;
+        s.velocity[i] = p.velocity;
+        s.angular_velocity[i] = p.angular_velocity;
+        s.orientation[i] = p.orientation;
+        s.radius[i] = p.radius;
+        s.contact_radius[i] = p.contact_radius > 0 ? p.contact_radius : p.radius;
+        s.material[i] = p.material;
+        const real rho = scene.materials.at(static_cast<std::size_t>(p.material)).density;
+        const real m = rho * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
+        s.mass[i] = m;
+        s.inv_mass[i] = 1 / m;
+        s.inv_inertia[i] = 1 / (0.4 * m * p.radius * p.radius);
+    }
+    return s;
+}
+
+}  // namespace kiesel::sim

@@ -1,0 +1,26 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "kiesel/core/quat.hpp"
+#include "kiesel/core/scene.hpp"
+
+namespace kiesel::sim {
+
+// Particle state as structure of arrays, indexed by particle id. Velocities
+// are leap-frog half-step velocities: v(t - dt/2) after a step to t.
+struct ParticleState {
+    std::vector<Vec3> position, velocity, angular_velocity, force, torque;
+    std::vector<Quat> orientation;
+    std::vector<real> radius, contact_radius, mass, inv_mass, inv_inertia;
+    std::vector<std::int32_t> material;
+    std::vector<std::uint8_t> active;
+
+    std::size_t size() const { return position.size(); }
+};
+
+// Expands the scene's particles; mass and inertia of solid spheres from the
+// physical radius and the material density.
+ParticleState make_particle_state(const Scene& scene);
+
+}  // namespace kiesel::sim

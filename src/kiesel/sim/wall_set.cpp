@@ -1,0 +1,58 @@
+#include "kiesel/sim/wall_set.hpp"
+
+#include <algorithm>
+
+namespace kiesel::sim {
+
+WallSet::WallSet(const std::vector<WallSpec>& walls) {
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+        const WallSpec& spec = walls[w];
+        Motion m;
+        m.velocity = spec.velocity;
+        m.angular_velocity = spec.angular_velocity;
+        m.centre = m.centre_now = spec.rotation_center;
+        m.material = spec.material;
+        m.first_vertex = static_cast<std::uint32_t>(initial_vertices_.size());
+        m.vertex_count = static_cast<std::uint32_t>(spec.mesh.vertices.size());
+        m.moving = norm2(m.velocity) > 0 || norm2(m.angular_velocity) > 0;
+        for (const Vec3& v : spec.mesh.vertices) {
+            initial_vertices_.push_back(v);
+            m.reach = std::max(m.reach, norm(v - m.centre));
+        }
+        for (const auto& t : spec.mesh.triangles) {
+            triangles_.push_back({t[0] + m.first_vertex, t[1] + m.first_vertex, t[2] + m.first_vertex});
+            triangle_wall_.push_back(static_cast<std::uint32_t>(w));
+        }
+        motion_.push_back(m);
+    }
+    vertices_ = initial_vertices_;
+    states_.assign(motion_.size(), WallState{});
+    move_to(0.0);
+}
+
+void WallSet::move_to(double time) {
+    for (std::size_t w = 0; w < motion_.size(); ++w) {
+        Motion& m = motion_[w];
+        WallState& s = states_[w];
+        s.velocity = m.velocity;
+        s.angular_velocity = m.angular_velocity;
+        if (!m.moving) continue;
+        s.offset = m.velocity * time;
+        s.rotation = from_rotation_vector(m.angular_velocity * time);
+        m.centre_now = m.centre + s.offset;
+        for (std::uint32_t k = m.first_vertex; k < m.first_vertex + m.vertex_count; ++k)
+            vertices_[k] = m.centre_now + rotate(s.rotation, initial_vertices_[k] - m.centre);
+    }
+}
+
+real WallSet::max_displacement(double t0, double t1) const {
+    real d = 0;
+    const real dt = static_cast<real>(t1 - t0);
+    for (const Motion& m : motion_)
+        if (m.moving) d = std::max(d, (norm(m.velocity) + norm(m.angular_velocity) * m.reach) * dt);
+    return d;
+}
+
+std::vector<WallState> WallSet::states() const { return states_; }
+
+}  // namespace kiesel::sim
