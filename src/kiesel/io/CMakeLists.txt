@@ -1,6 +1,8 @@
 add_library(kiesel_io STATIC
   stl_reader.cpp
   stl_writer.cpp
+  scene_reader.cpp
+  scene_checks.cpp
 )
 target_link_libraries(kiesel_io PUBLIC kiesel_sim kiesel_geometry yaml-cpp fmt::fmt)
 target_include_directories(kiesel_io PRIVATE ${HDF5_INCLUDE_DIRS})

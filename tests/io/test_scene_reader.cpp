@@ -1,0 +1,530 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/scene_checks.hpp"
+#include "kiesel/io/scene_reader.hpp"
+
+namespace kiesel::io {
+namespace {
+
+const std::string kScenes = std::string(KIESEL_TEST_DATA_DIR) + "/scenes";
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A valid head of 9 lines; the cases below append from line 10 or replace a line.
+const std::string kHead =
+    "simulation:\n"                // 1
+    "  time_step: 1.0e-6\n"        // 2
+    "  end_time: 0.02\n"           // 3
+    "  save_interval: 1.0e-3\n"    // 4
+    "materials:\n"                 // 5
+    "  - name: glass\n"            // 6
+    "    density: 2500\n"          // 7
+    "    youngs_modulus: 5.0e7\n"  // 8
+    "    poisson_ratio: 0.3\n";    // 9
+
+std::string head_with(const std::string& from, const std::string& to) {
+    std::string s = kHead;
+    const auto pos = s.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    if (pos != std::string::npos) s.replace(pos, from.size(), to);
+    return s;
+}
+
+TEST(SceneReader, FullSceneParsesIntoExpectedValues) {
+    const std::string path = kScenes + "/full.yaml";
+    const Scene s = read_scene(path);
+    EXPECT_EQ(s.source_file, path);
+    EXPECT_EQ(s.source_text, read_text(path));
+
+    EXPECT_DOUBLE_EQ(s.time_step, 1e-6);
+    EXPECT_DOUBLE_EQ(s.end_time, 0.02);
+    EXPECT_DOUBLE_EQ(s.save_interval, 1e-3);
+    EXPECT_EQ(s.seed, 12345u);
+    EXPECT_EQ(s.gravity, (Vec3{0, 0, -9.81}));
+
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].name, "glass");
+    EXPECT_DOUBLE_EQ(s.materials[0].density, 2500);
+    EXPECT_DOUBLE_EQ(s.materials[0].youngs_modulus, 5e7);
+    EXPECT_DOUBLE_EQ(s.materials[0].poisson_ratio, 0.3);
+    ASSERT_EQ(s.materials[0].properties.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.materials[0].properties.at("surface_energy"), 0.05);
+    EXPECT_EQ(s.materials[1].name, "steel");
+    EXPECT_DOUBLE_EQ(s.materials[1].youngs_modulus, 2e11);
+    EXPECT_TRUE(s.materials[1].properties.empty());
+
+    // Default given partly: the missing rolling_friction keeps the built-in 0.
+    const Interaction& fb = s.interactions.fallback;
+    EXPECT_DOUBLE_EQ(fb.restitution, 0.4);
+    EXPECT_DOUBLE_EQ(fb.sliding_friction, 0.45);
+    EXPECT_DOUBLE_EQ(fb.rolling_friction, 0.0);
+    // Pairs: unspecified keys take the default's values.
+    const Interaction& gs = s.interactions.get(1, 0);
+    EXPECT_DOUBLE_EQ(gs.restitution, 0.6);
+    EXPECT_DOUBLE_EQ(gs.sliding_friction, 0.45);
+    EXPECT_DOUBLE_EQ(gs.rolling_friction, 0.01);
+    const Interaction& ss = s.interactions.get(1, 1);
+    EXPECT_DOUBLE_EQ(ss.restitution, 0.4);
+    EXPECT_DOUBLE_EQ(ss.sliding_friction, 0.3);
+    EXPECT_DOUBLE_EQ(ss.rolling_friction, 0.0);
+    EXPECT_EQ(&s.interactions.get(0, 0), &s.interactions.fallback);
+
+    EXPECT_EQ(s.particle_particle.name, "hertz_mindlin");
+    EXPECT_EQ(s.particle_wall.name, "hertz_mindlin");
+    EXPECT_TRUE(s.detection.auto_skin);
+    EXPECT_DOUBLE_EQ(s.detection.skin_factor, 0.3);
+    EXPECT_TRUE(s.domain.enabled);
+    EXPECT_EQ(s.domain.min, (Vec3{-0.1, -0.1, -0.1}));
+    EXPECT_EQ(s.domain.max, (Vec3{0.1, 0.1, 0.2}));
+
+    // 2 list + 2 csv (header) + 2 csv (columns) + 3*2*2 lattice, in file order.
+    ASSERT_EQ(s.particles.size(), 18u);
+    const ParticleInit& l0 = s.particles[0];
+    EXPECT_EQ(l0.position, (Vec3{0, 0, 0.01}));
+    EXPECT_EQ(l0.velocity, (Vec3{0, 0, -1}));
+    EXPECT_EQ(l0.angular_velocity, (Vec3{1, 2, 3}));
+    EXPECT_DOUBLE_EQ(l0.orientation.w, 1.0);  // [2, 0, 0, 0] normalised
+    EXPECT_DOUBLE_EQ(l0.radius, 0.5e-3);
+    EXPECT_DOUBLE_EQ(l0.contact_radius, 0.6e-3);  // the block default
+    EXPECT_EQ(l0.material, 0);
+    const ParticleInit& l1 = s.particles[1];
+    EXPECT_DOUBLE_EQ(l1.radius, 1e-3);
+    EXPECT_DOUBLE_EQ(l1.contact_radius, 1.2e-3);
+    EXPECT_EQ(l1.material, 1);
+
+    const ParticleInit& c0 = s.particles[2];
+    EXPECT_EQ(c0.position, (Vec3{0.001, 0.002, 0.003}));
+    EXPECT_EQ(c0.velocity, (Vec3{0.1, 0.2, 0.3}));
+    EXPECT_DOUBLE_EQ(c0.radius, 0.7e-3);
+    EXPECT_DOUBLE_EQ(c0.contact_radius, 0.7e-3);
+    EXPECT_EQ(c0.material, 1);  // by name
+    const ParticleInit& c1 = s.particles[3];
+    EXPECT_EQ(c1.position, (Vec3{0.004, 0.005, 0.006}));  // whitespace-separated row
+    EXPECT_DOUBLE_EQ(c1.radius, 0.8e-3);
+    EXPECT_EQ(c1.material, 0);  // by index
+    const ParticleInit& n0 = s.particles[4];
+    EXPECT_EQ(n0.position, (Vec3{1e-3, 0, 0}));
+    EXPECT_EQ(s.particles[5].velocity, (Vec3{0, 0, -2}));  // CRLF line endings
+    EXPECT_DOUBLE_EQ(n0.radius, 0.25e-3);
+    EXPECT_EQ(n0.material, 1);
+
+    // Lattice: x fastest, then y, then z.
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i) {
+                const ParticleInit& p = s.particles[static_cast<std::size_t>(6 + i + 3 * j + 6 * k)];
+                EXPECT_DOUBLE_EQ(p.position.x, 0.6e-3 + i * 1.2e-3);
+                EXPECT_DOUBLE_EQ(p.position.y, 0.6e-3 + j * 1.3e-3);
+                EXPECT_DOUBLE_EQ(p.position.z, 0.6e-3 + k * 1.4e-3);
+                EXPECT_EQ(p.velocity, (Vec3{0, 0, -0.5}));
+                EXPECT_EQ(p.material, 1);
+                EXPECT_DOUBLE_EQ(p.contact_radius, 0.5e-3);
+            }
+
+    ASSERT_EQ(s.walls.size(), 4u);
+    EXPECT_EQ(s.walls[0].name, "floor");
+    EXPECT_EQ(s.walls[1].name, "wall1");
+    EXPECT_EQ(s.walls[2].name, "wall2");
+    EXPECT_EQ(s.walls[3].name, "wall3");
+    EXPECT_EQ(s.walls[0].material, 0);
+    EXPECT_EQ(s.walls[1].material, 1);
+    EXPECT_EQ(s.walls[0].mesh.size(), 8u);   // 2 * 2 * 2
+    EXPECT_EQ(s.walls[1].mesh.size(), 10u);  // box without its top
+    EXPECT_GE(s.walls[2].mesh.size(), 16u);  // at least the side facets
+    for (const auto& w : s.walls)
+        EXPECT_GT(w.mesh.vertices.size(), 0u) << w.name;
+    // STL: scaled by 1e-3 and shifted by the offset.
+    ASSERT_EQ(s.walls[3].mesh.size(), 4u);
+    double zmax = -1;
+    for (const auto& v : s.walls[3].mesh.vertices)
+        zmax = std::max(zmax, v.z);
+    EXPECT_NEAR(zmax, 0.06, 1e-15);
+    EXPECT_EQ(s.walls[3].velocity, (Vec3{0, 0, -0.1}));
+    EXPECT_EQ(s.walls[3].angular_velocity, (Vec3{0, 0, 1}));
+    EXPECT_EQ(s.walls[3].rotation_center, (Vec3{0.05, 0.05, 0}));
+    EXPECT_EQ(s.walls[0].velocity, (Vec3{}));
+}
+
+TEST(SceneReader, DefaultsAndNumericSkin) {
+    const Scene s = parse_scene(kHead + "contact_detection: {skin: 0.5}\n", "s.yaml", "");
+    EXPECT_FALSE(s.detection.auto_skin);
+    EXPECT_DOUBLE_EQ(s.detection.skin_factor, 0.5);
+    EXPECT_EQ(s.gravity, (Vec3{0, 0, -9.81}));
+    EXPECT_EQ(s.seed, 0u);
+    EXPECT_FALSE(s.domain.enabled);
+    EXPECT_DOUBLE_EQ(s.interactions.fallback.restitution, 0.5);
+    EXPECT_DOUBLE_EQ(s.interactions.fallback.sliding_friction, 0.5);
+    EXPECT_DOUBLE_EQ(s.interactions.fallback.rolling_friction, 0.0);
+    EXPECT_EQ(s.particle_particle.name, "hertz_mindlin");
+    EXPECT_EQ(s.source_file, "s.yaml");
+
+    const Scene a = parse_scene(kHead, "a.yaml", "");
+    EXPECT_TRUE(a.detection.auto_skin);
+    EXPECT_DOUBLE_EQ(a.detection.skin_factor, 0.2);
+    EXPECT_TRUE(a.particles.empty());
+    EXPECT_TRUE(a.walls.empty());
+}
+
+std::string lattice_scene(const std::string& seed_line, const std::string& sim_seed = "") {
+    return "simulation: {time_step: 1e-6, end_time: 1e-3, save_interval: 1e-4" + sim_seed + "}\n" +
+           "materials: [{name: glass, density: 2500, youngs_modulus: 5e7, poisson_ratio: 0.3}]\n"
+           "particles:\n"
+           "  - lattice:\n"
+           "      material: glass\n"
+           "      radius: 0.5e-3\n"
+           "      origin: [0, 0, 0]\n"
+           "      spacing: 2e-3\n"
+           "      count: [4, 3, 2]\n"
+           "      jitter: 1e-4\n"
+           "      velocity: [0, 0, -1]\n"
+           "      velocity_jitter: 0.5\n" +
+           seed_line;
+}
+
+TEST(SceneReader, LatticeJitterIsSeededAndReproducible) {
+    const Scene a = parse_scene(lattice_scene("      seed: 7\n"), "a.yaml", "");
+    const Scene b = parse_scene(lattice_scene("      seed: 7\n"), "b.yaml", "");
+    const Scene c = parse_scene(lattice_scene("      seed: 8\n"), "c.yaml", "");
+    const Scene d = parse_scene(lattice_scene("", ", seed: 7"), "d.yaml", "");  // default: simulation.seed
+    ASSERT_EQ(a.particles.size(), 24u);
+    int differ = 0;
+    for (std::size_t n = 0; n < a.particles.size(); ++n) {
+        EXPECT_EQ(a.particles[n].position, b.particles[n].position);
+        EXPECT_EQ(a.particles[n].velocity, b.particles[n].velocity);
+        EXPECT_EQ(a.particles[n].position, d.particles[n].position);
+        EXPECT_EQ(a.particles[n].velocity, d.particles[n].velocity);
+        differ += a.particles[n].position != c.particles[n].position;
+        const int i = static_cast<int>(n % 4), j = static_cast<int>(n / 4 % 3), k = static_cast<int>(n / 12);
+        const Vec3 grid{i * 2e-3, j * 2e-3, k * 2e-3};
+        for (int q = 0; q < 3; ++q) {
+            EXPECT_LE(std::abs(a.particles[n].position[q] - grid[q]), 1e-4);
+            EXPECT_LE(std::abs(a.particles[n].velocity[q] - (q == 2 ? -1.0 : 0.0)), 0.5);
+        }
+    }
+    EXPECT_EQ(differ, 24);
+    // The documented generator: std::mt19937_64(seed), (x >> 11) * 2^-53, six draws per particle
+    // (3 position, then 3 velocity). mt19937_64 is fully specified by the standard.
+    std::mt19937_64 gen(7);
+    double u[6];
+    for (double& x : u)
+        x = static_cast<double>(gen() >> 11) * 0x1.0p-53;
+    EXPECT_DOUBLE_EQ(a.particles[0].position.x, 1e-4 * (2 * u[0] - 1));
+    EXPECT_DOUBLE_EQ(a.particles[0].position.z, 1e-4 * (2 * u[2] - 1));
+    EXPECT_DOUBLE_EQ(a.particles[0].velocity.x, 0.5 * (2 * u[3] - 1));
+    EXPECT_DOUBLE_EQ(a.particles[0].velocity.z, -1 + 0.5 * (2 * u[5] - 1));
+}
+
+struct BadCase {
+    std::string label;
+    std::string text;
+    int line;
+    std::string field;
+    std::string why;  // a substring of the message
+};
+
+void expect_input_error(const BadCase& c, const std::string& file = "bad.yaml") {
+    SCOPED_TRACE(c.label);
+    try {
+        parse_scene(c.text, "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error for: " << c.label;
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.line(), c.line) << what;
+        EXPECT_EQ(e.field(), c.field) << what;
+        EXPECT_NE(what.find(file + ":" + std::to_string(c.line) + ":"), std::string::npos) << what;
+        if (!c.field.empty()) {
+            EXPECT_NE(what.find("'" + c.field + "'"), std::string::npos) << what;
+        }
+        if (std::getenv("KIESEL_PRINT_ERRORS")) std::printf("%s\n", what.c_str());
+        EXPECT_NE(what.find(c.why), std::string::npos) << what;
+    }
+}
+
+const std::string kMat2 = "  - name: steel\n    density: 7800\n    youngs_modulus: 2e11\n    poisson_ratio: 0.29\n";
+
+TEST(SceneReader, BadInputGivesInputErrorWithFileLineAndField) {
+    const std::vector<BadCase> cases = {
+        {"unknown top key", kHead + "gravty: [0, 0, -9.81]\n", 10, "gravty",
+         "unknown key 'gravty'; allowed keys: simulation, gravity, materials"},
+        {"unknown nested key", head_with("  end_time: 0.02\n", "  end_tme: 0.02\n"), 3, "simulation.end_tme",
+         "allowed keys: time_step, end_time, save_interval, seed"},
+        {"duplicate key", kHead + "gravity: [0, 0, 0]\ngravity: [0, 0, 1]\n", 11, "gravity", "duplicate key"},
+        {"not a number", head_with("time_step: 1.0e-6", "time_step: fast"), 2, "simulation.time_step",
+         "expected a number, got 'fast'"},
+        {"empty value", head_with("time_step: 1.0e-6", "time_step:"), 2, "simulation.time_step",
+         "expected a number, got nothing"},
+        {"vector of 2", kHead + "gravity: [0, -9.81]\n", 10, "gravity", "expected a list of 3 numbers"},
+        {"vector element", kHead + "gravity: [0, a, 1]\n", 10, "gravity", "expected a list of 3 numbers"},
+        {"missing required", head_with("  save_interval: 1.0e-3\n", ""), 1, "simulation.save_interval",
+         "missing required field"},
+        {"missing materials", "simulation: {time_step: 1, end_time: 1, save_interval: 1}\n", 1, "materials",
+         "missing required field"},
+        {"empty materials", "simulation: {time_step: 1, end_time: 1, save_interval: 1}\nmaterials: []\n", 2,
+         "materials", "at least one material"},
+        {"time_step 0", head_with("time_step: 1.0e-6", "time_step: 0"), 2, "simulation.time_step", "must be > 0"},
+        {"end_time < 0", head_with("end_time: 0.02", "end_time: -1"), 3, "simulation.end_time", "must be > 0"},
+        {"save_interval 0", head_with("save_interval: 1.0e-3", "save_interval: 0.0"), 4, "simulation.save_interval",
+         "must be > 0"},
+        {"density 0", head_with("density: 2500", "density: 0"), 7, "materials[0].density", "must be > 0"},
+        {"youngs < 0", head_with("youngs_modulus: 5.0e7", "youngs_modulus: -5"), 8, "materials[0].youngs_modulus",
+         "must be > 0"},
+        {"poisson 0.5", head_with("poisson_ratio: 0.3", "poisson_ratio: 0.5"), 9, "materials[0].poisson_ratio",
+         "(-1, 0.5)"},
+        {"poisson -1", head_with("poisson_ratio: 0.3", "poisson_ratio: -1"), 9, "materials[0].poisson_ratio",
+         "(-1, 0.5)"},
+        {"duplicate material", kHead + "  - name: glass\n    density: 1\n    youngs_modulus: 1\n    poisson_ratio: 0\n",
+         10, "materials[1].name", "duplicate material name 'glass' (first defined at line 6)"},
+        {"property not a number",
+         head_with("    poisson_ratio: 0.3\n", "    poisson_ratio: 0.3\n    properties: {surface_energy: high}\n"), 10,
+         "materials[0].properties.surface_energy", "expected a number"},
+        {"restitution 0", kHead + "interactions:\n  default: {restitution: 0}\n", 11,
+         "interactions.default.restitution", "(0, 1]"},
+        {"restitution > 1",
+         kHead + kMat2 +
+             "interactions:\n  pairs:\n    - materials: [glass, steel]\n"
+             "      restitution: 1.5\n",
+         17, "interactions.pairs[0].restitution", "(0, 1]"},
+        {"negative sliding", kHead + "interactions:\n  default:\n    sliding_friction: -0.1\n", 12,
+         "interactions.default.sliding_friction", "must be >= 0"},
+        {"negative rolling",
+         kHead + "interactions:\n  pairs:\n    - {materials: [glass, glass], rolling_friction: -1}\n", 12,
+         "interactions.pairs[0].rolling_friction", "must be >= 0"},
+        {"pair unknown material", kHead + kMat2 + "interactions:\n  pairs:\n    - materials: [glass, iron]\n", 16,
+         "interactions.pairs[0].materials[1]", "unknown material 'iron'; known materials: glass, steel"},
+        {"pair of 3", kHead + "interactions:\n  pairs:\n    - materials: [glass, glass, glass]\n", 12,
+         "interactions.pairs[0].materials", "expected a list of 2 material names"},
+        {"duplicate pair",
+         kHead + kMat2 +
+             "interactions:\n  pairs:\n    - materials: [glass, steel]\n"
+             "    - materials: [steel, glass]\n",
+         17, "interactions.pairs[1].materials", "duplicate pair"},
+        {"unknown model", kHead + "models:\n  particle_particle: hooke\n", 11, "models.particle_particle",
+         "unknown particle_particle model 'hooke'; valid models: hertz_mindlin"},
+        {"unknown model in map", kHead + "models:\n  particle_wall: {name: jkr}\n", 11, "models.particle_wall.name",
+         "valid models: hertz_mindlin"},
+        {"unknown model parameter",
+         kHead + "models:\n  particle_wall:\n    name: hertz_mindlin\n    parameters:\n"
+                 "      stiffness: 3\n",
+         14, "models.particle_wall.parameters.stiffness", "unknown parameter 'stiffness'"},
+        {"skin negative", kHead + "contact_detection: {skin: -0.1}\n", 10, "contact_detection.skin", "must be > 0"},
+        {"skin word", kHead + "contact_detection: {skin: big}\n", 10, "contact_detection.skin",
+         "expected 'auto' or a number > 0"},
+        {"domain max <= min", kHead + "domain:\n  min: [0, 0, 0]\n  max: [1, 0, 1]\n", 12, "domain.max",
+         "max must exceed min"},
+        {"lattice radius < 0",
+         kHead + "particles:\n  - lattice:\n      material: glass\n      radius: -1e-3\n"
+                 "      origin: [0, 0, 0]\n      spacing: 1e-3\n      count: [1, 1, 1]\n",
+         13, "particles[0].lattice.radius", "must be > 0"},
+        {"lattice radius 0",
+         kHead + "particles:\n  - lattice: {material: glass, radius: 0, origin: [0, 0, 0], "
+                 "spacing: 1, count: [1, 1, 1]}\n",
+         11, "particles[0].lattice.radius", "must be > 0"},
+        {"lattice unknown material", kHead + "particles:\n  - lattice:\n      material: sand\n", 12,
+         "particles[0].lattice.material", "unknown material 'sand'; known materials: glass"},
+        {"lattice count not integer",
+         kHead + "particles:\n  - lattice: {material: glass, radius: 1, "
+                 "origin: [0, 0, 0], spacing: 1,\n      count: [2, 2.5, 1]}\n",
+         12, "particles[0].lattice.count[1]", "expected an integer"},
+        {"lattice count zero",
+         kHead + "particles:\n  - lattice: {material: glass, radius: 1, origin: [0, 0, 0], "
+                 "spacing: 1, count: [2, 0, 1]}\n",
+         11, "particles[0].lattice.count[1]", "must be between 1 and"},
+        {"lattice spacing 0",
+         kHead + "particles:\n  - lattice: {material: glass, radius: 1, origin: [0, 0, 0], "
+                 "spacing: [1, 0, 1], count: [1, 1, 1]}\n",
+         11, "particles[0].lattice.spacing", "must be > 0"},
+        {"lattice missing count",
+         kHead + "particles:\n  - lattice: {material: glass, radius: 1, origin: [0, 0, 0], "
+                 "spacing: 1}\n",
+         11, "particles[0].lattice.count", "missing required field"},
+        {"contact_radius < radius",
+         kHead + "particles:\n  - list:\n      material: glass\n      radius: 1e-3\n"
+                 "      items:\n        - position: [0, 0, 0]\n"
+                 "          contact_radius: 0.9e-3\n",
+         16, "particles[0].list.items[0].contact_radius", "contact_radius 0.0009 is smaller than radius 0.001"},
+        {"list item without radius",
+         kHead + "particles:\n  - list:\n      material: glass\n      items:\n"
+                 "        - position: [0, 0, 0]\n",
+         14, "particles[0].list.items[0].radius", "missing required field"},
+        {"list item unknown key",
+         kHead + "particles:\n  - list:\n      material: glass\n      items:\n"
+                 "        - {position: [0, 0, 0], mass: 1}\n",
+         14, "particles[0].list.items[0].mass", "allowed keys: position, velocity"},
+        {"two block kinds", kHead + "particles:\n  - list: {items: []}\n    csv: {file: a.csv}\n", 12,
+         "particles[0].csv", "exactly one of the keys list, csv, lattice"},
+        {"csv missing file",
+         kHead + "particles:\n  - csv:\n      file: nothere.csv\n      material: glass\n"
+                 "      radius: 1e-3\n",
+         12, "particles[0].csv.file", "nothere.csv' does not exist"},
+        {"csv directory", kHead + "particles:\n  - csv: {file: ., material: glass, radius: 1e-3}\n", 11,
+         "particles[0].csv.file", "is not a regular file"},
+        {"csv without radius",
+         kHead + "particles:\n  - csv: {file: particles_noheader.csv, material: glass,\n"
+                 "            columns: [x, y, z, vx, vy, vz]}\n",
+         11, "particles[0].csv.radius", "has no radius column"},
+        {"csv unknown column",
+         kHead + "particles:\n  - csv:\n      file: particles_noheader.csv\n"
+                 "      columns: [x, y, z, u, v, w]\n",
+         13, "particles[0].csv.columns", "unknown column 'u'; known columns: x, y, z"},
+        {"wall without shape", kHead + "walls:\n  - material: glass\n", 11, "walls[0]", "missing shape"},
+        {"wall with two shapes",
+         kHead + "walls:\n  - material: glass\n    plane: {center: [0, 0, 0], normal: [0, 0, 1], "
+                 "size: 1}\n    box: {min: [0, 0, 0], max: [1, 1, 1]}\n",
+         13, "walls[0].box", "exactly one shape key"},
+        {"wall missing material", kHead + "walls:\n  - box: {min: [0, 0, 0], max: [1, 1, 1]}\n", 11,
+         "walls[0].material", "missing required field"},
+        {"wall unknown material", kHead + "walls:\n  - {material: rubber, box: {min: [0, 0, 0], max: [1, 1, 1]}}\n", 11,
+         "walls[0].material", "unknown material 'rubber'; known materials: glass"},
+        {"plane zero normal",
+         kHead + "walls:\n  - material: glass\n    plane:\n      center: [0, 0, 0]\n"
+                 "      normal: [0, 0, 0]\n      size: 1\n",
+         14, "walls[0].plane.normal", "must not be zero"},
+        {"box open_top not bool",
+         kHead + "walls:\n  - material: glass\n    box: {min: [0, 0, 0], max: [1, 1, 1], "
+                 "open_top: maybe}\n",
+         12, "walls[0].box.open_top", "expected true or false"},
+        {"cylinder segments",
+         kHead + "walls:\n  - material: glass\n    cylinder: {base: [0, 0, 0], axis: [0, 0, 1], "
+                 "radius: 1, height: 1, segments: 2}\n",
+         12, "walls[0].cylinder.segments", "must be between 3 and"},
+        {"stl missing", kHead + "walls:\n  - material: glass\n    stl:\n      file: nothere.stl\n", 13,
+         "walls[0].stl.file", "nothere.stl' does not exist"},
+        {"yaml syntax", "simulation:\n  time_step: [1, 2\n  end_time: 3\n", 3, "", "YAML syntax error"},
+        {"yaml bad indent", "simulation:\n  time_step: 1\n   end_time: 3\n", 3, "", "YAML syntax error"},
+        {"not a map", "- 1\n- 2\n", 1, "", "expected a map with keys simulation"},
+        {"empty", "# nothing here\n", 1, "", "the scene is empty"},
+    };
+    for (const auto& c : cases)
+        expect_input_error(c);
+}
+
+// Errors inside a CSV file name the CSV file and its line.
+TEST(SceneReader, MalformedCsvNamesCsvFileAndLine) {
+    struct Csv {
+        std::string file;
+        int line;
+        std::string why;
+    };
+    for (const Csv& c : {Csv{"bad_row.csv", 4, "column 'y': expected a number, got 'abc'"},
+                         Csv{"bad_count.csv", 3, "expected 4 values (x, y, z, radius), found 3"},
+                         Csv{"bad_header.csv", 2, "unknown column 'temperature'"}}) {
+        SCOPED_TRACE(c.file);
+        const std::string text = kHead + "particles:\n  - list: {items: []}\n  - csv: {file: " + c.file +
+                                 ", material: glass, radius: 1e-3}\n";
+        try {
+            parse_scene(text, "bad.yaml", kScenes);
+            ADD_FAILURE() << "no error";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(e.file(), kScenes + "/" + c.file);
+            EXPECT_EQ(e.line(), c.line);
+            EXPECT_EQ(e.field(), "particles[1].csv");
+            EXPECT_NE(what.find(c.file + ":" + std::to_string(c.line) + ":"), std::string::npos) << what;
+            EXPECT_NE(what.find(c.why), std::string::npos) << what;
+        }
+    }
+}
+
+TEST(SceneReader, MalformedStlNamesStlFileAndWall) {
+    const std::string text = kHead + "walls:\n  - material: glass\n    stl: {file: bad.stl}\n";
+    try {
+        parse_scene(text, "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.file(), kScenes + "/bad.stl") << what;
+        EXPECT_EQ(e.line(), 5) << what;
+        EXPECT_EQ(e.field(), "walls[0].stl.file") << what;
+        EXPECT_NE(what.find("bad.yaml:12"), std::string::npos) << what;
+    }
+}
+
+TEST(SceneReader, MissingSceneFile) {
+    try {
+        read_scene(kScenes + "/no_such_scene.yaml");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no_such_scene.yaml"), std::string::npos);
+    }
+}
+
+// Every prefix and many single-byte corruptions of a valid scene either parse or give an
+// InputError: nothing else escapes, nothing crashes.
+TEST(SceneReader, NeverCrashesOnCorruptedInput) {
+    const std::string text = read_text(kScenes + "/full.yaml");
+    auto check = [&](const std::string& t) {
+        try {
+            parse_scene(t, "fuzz.yaml", kScenes);
+        } catch (const InputError&) {
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "non-input error " << e.what() << " for:\n" << t;
+        }
+    };
+    for (std::size_t n = 0; n < text.size(); n += 7)
+        check(text.substr(0, n));
+    std::mt19937_64 gen(1);
+    const std::string alphabet = "-:[]{},#&*!|>'\"%@ \n\t0.5e-x";
+    for (int k = 0; k < 400; ++k) {
+        std::string t = text;
+        t[gen() % t.size()] = alphabet[gen() % alphabet.size()];
+        check(t);
+    }
+}
+
+Scene b1_scene(double dt) {
+    Scene s;
+    s.materials.push_back({"b1", 2500, 5e7, 0.3, {}});
+    ParticleInit p;
+    p.radius = p.contact_radius = 0.5e-3;
+    s.particles.push_back(p);
+    p.radius = p.contact_radius = 1e-3;  // the larger one does not set T_R
+    s.particles.push_back(p);
+    s.time_step = dt;
+    s.end_time = 1;
+    s.save_interval = 1e-3;
+    return s;
+}
+
+TEST(SceneChecks, RayleighTimeAgainstHandValue) {
+    // G = 5e7 / 2.6; T_R = pi 0.5e-3 sqrt(2500 / G) / (0.1631 * 0.3 + 0.8766) = 1.935e-5 s.
+    EXPECT_NEAR(rayleigh_time(b1_scene(1e-6)), 1.935e-5, 1.935e-5 * 1e-3);
+    EXPECT_TRUE(std::isinf(rayleigh_time(Scene{})));
+}
+
+TEST(SceneChecks, Warnings) {
+    const auto big = scene_warnings(b1_scene(5e-6));
+    ASSERT_EQ(big.size(), 1u);
+    EXPECT_NE(big[0].find("T_R = 1.935e-05 s"), std::string::npos) << big[0];
+    EXPECT_NE(big[0].find("recommended time_step <= 3.87e-06 s"), std::string::npos) << big[0];
+    EXPECT_TRUE(scene_warnings(b1_scene(1e-6)).empty());
+
+    Scene s = b1_scene(1e-6);
+    s.save_interval = 1e-7;
+    const auto w = scene_warnings(s);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("save_interval"), std::string::npos);
+
+    Scene empty = b1_scene(1e-6);
+    empty.particles.clear();
+    const auto e = scene_warnings(empty);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("no particles"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kiesel::io
