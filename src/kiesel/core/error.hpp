@@ -20,10 +20,18 @@ public:
 private:
     static std::string format(const std::string& file, int line, const std::string& field, const std::string& why) {
         std::string s = file.empty() ? std::string("<input>") : file;
-        if (line > 0) s += ":" + std::to_string(line);
+        if (line > 0) {
+            s += ':';
+            s += std::to_string(line);
+        }
         s += ": ";
-        if (!field.empty()) s += "'" + field + "': ";
-        return s + why;
+        if (!field.empty()) {
+            s += '\'';
+            s += field;
+            s += "': ";
+        }
+        s += why;
+        return s;
     }
     std::string file_;
     int line_;

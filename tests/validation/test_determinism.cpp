@@ -1,0 +1,97 @@
+// Results are bitwise identical for any number of threads and any Verlet
+// skin (including the auto-tuned one): forces are summed per particle in
+// partner order, never in the order threads or neighbour lists happen to
+// produce.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "kiesel/geometry/shapes.hpp"
+#include "validation_util.hpp"
+
+using namespace kiesel;
+using namespace kiesel::testing;
+
+namespace {
+
+// A polydisperse, jittered block of spheres falling into a box: contacts
+// between particles and with facets, edges and corners of the walls.
+Scene bulk_scene() {
+    Scene s = base_scene(2e-6, 1.0);
+    s.gravity = {0, 0, -9.81};
+    s.materials.push_back(material("a", 5e7, 0.3, 2500));
+    s.materials.push_back(material("b", 1e8, 0.25, 4000));
+    s.interactions.fallback = {0.5, 0.5, 0.05};
+    std::mt19937_64 rng(42);
+    auto uniform = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    const real d = 1.2e-3;
+    for (int k = 0; k < 12; ++k)
+        for (int j = 0; j < 10; ++j)
+            for (int i = 0; i < 10; ++i) {
+                const real r = 0.4e-3 + 0.15e-3 * uniform();
+                const Vec3 x{(i + 0.5) * d + 1e-4 * uniform(), (j + 0.5) * d + 1e-4 * uniform(),
+                             (k + 0.5) * d + 1e-4 * uniform()};
+                const Vec3 v{0.2 * (uniform() - 0.5), 0.2 * (uniform() - 0.5), -0.2 - 0.3 * uniform()};
+                s.particles.push_back(sphere(r, x, v, (i + j + k) % 2));
+                s.particles.back().angular_velocity = {10 * uniform(), 0, -5 * uniform()};
+            }
+    s.walls.push_back(wall(geometry::make_box({0, 0, 0}, {10 * d, 10 * d, 20 * d}, true), 0));
+    return s;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+Frame run(int threads, bool auto_skin, real skin_factor, std::uint64_t steps) {
+    Scene s = bulk_scene();
+    s.detection.auto_skin = auto_skin;
+    s.detection.skin_factor = skin_factor;
+    sim::Simulator sim(s, {threads});
+    for (std::uint64_t k = 0; k < steps; ++k) sim.step();
+    return sim.frame();
+}
+
+void expect_identical(const Frame& a, const Frame& b) {
+    EXPECT_TRUE(same_bits(a.position, b.position));
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+    EXPECT_TRUE(same_bits(a.orientation, b.orientation));
+    EXPECT_TRUE(same_bits(a.force, b.force));
+    EXPECT_TRUE(same_bits(a.torque, b.torque));
+    ASSERT_EQ(a.walls.size(), b.walls.size());
+    for (std::size_t w = 0; w < a.walls.size(); ++w) {
+        EXPECT_EQ(std::memcmp(&a.walls[w].force, &b.walls[w].force, sizeof(Vec3)), 0);
+        EXPECT_EQ(std::memcmp(&a.walls[w].torque, &b.walls[w].torque, sizeof(Vec3)), 0);
+    }
+    EXPECT_EQ(a.contacts_pp, b.contacts_pp);
+    EXPECT_EQ(a.contacts_pw, b.contacts_pw);
+}
+
+constexpr std::uint64_t kSteps = 6000;  // the block lands and compacts: many contacts open and close
+
+TEST(Determinism, SameBitsForOneAndTwoThreadsAndAnySkin) {
+    const Frame ref = run(1, false, 0.2, kSteps);
+    ASSERT_GT(ref.contacts_pp, 100u) << "scene too quiet to test anything";
+    ASSERT_GT(ref.contacts_pw, 50u);
+    {
+        SCOPED_TRACE("2 threads");
+        expect_identical(ref, run(2, false, 0.2, kSteps));
+    }
+    {
+        SCOPED_TRACE("small skin");
+        expect_identical(ref, run(1, false, 0.03, kSteps));
+    }
+    {
+        SCOPED_TRACE("large skin, 2 threads");
+        expect_identical(ref, run(2, false, 1.0, kSteps));
+    }
+    {
+        SCOPED_TRACE("auto skin, 2 threads");
+        expect_identical(ref, run(2, true, 0.2, kSteps));
+    }
+}
+
+}  // namespace
