@@ -1,1 +1,3 @@
-# benchmarks: see bench/README.md
+# Benchmarks (not tests): see bench/README.md.
+add_executable(kiesel_b1 b1_kiesel.cpp)
+target_link_libraries(kiesel_b1 PRIVATE kiesel_sim)

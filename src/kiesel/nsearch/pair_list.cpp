@@ -54,13 +54,13 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     cells.grid = make_cell_grid(lo, hi, 2 * max_cr + in.skin, std::max<std::uint64_t>(2 * active, 64));
 
     std::vector<std::uint32_t> cell(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) cell[i] = in.active[i] ? cells.grid.cell_of(in.position[i]) : UINT32_MAX;
     bin_items(cells, cell);
 
     // Count, prefix sum, fill: two scans avoid per-thread buffers.
     list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) {
         if (!in.active[i]) continue;
         std::uint32_t c = 0;
@@ -74,7 +74,7 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
         list.offsets[i + 1] = static_cast<std::uint32_t>(total);
     }
     list.partner.resize(total);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t* out = list.partner.data() + list.offsets[i];
         std::uint32_t c = 0;

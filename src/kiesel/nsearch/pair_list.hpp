@@ -28,6 +28,7 @@ struct PairListInput {
     const std::uint8_t* active;
     std::size_t count;
     real skin;
+    int threads;  // OpenMP threads for the build
 };
 
 // Bins active particles into `cells` (grid sized for the largest cutoff)
@@ -38,11 +39,11 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in);
 // the pairs present in both; other new slots get `empty`.
 template <class T>
 void carry_over(const PairList& old_list, const std::vector<T>& old_values, const PairList& new_list,
-                std::vector<T>& new_values, const T& empty) {
+                std::vector<T>& new_values, const T& empty, int threads) {
     const std::size_t n = new_list.offsets.size() - 1;
     new_values.assign(new_list.slots(), empty);
     if (old_list.offsets.size() != new_list.offsets.size()) return;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t a = old_list.offsets[i];
         const std::uint32_t a_end = old_list.offsets[i + 1];

@@ -30,7 +30,7 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
     // (cell, triangle) entries: a cell gets a triangle if some point of the
     // cell may be within `reach` of it (centre distance <= half diagonal + reach).
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> per_tri(in.triangle_count);
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) num_threads(in.threads)
     for (std::size_t t = 0; t < in.triangle_count; ++t) {
         const auto& tri = in.triangles[t];
         const Vec3 a = in.vertices[tri[0]], b = in.vertices[tri[1]], c = in.vertices[tri[2]];
@@ -80,7 +80,7 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
                 visit(t);
         }
     };
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t c = 0;
         scan(i, [&](std::uint32_t) { ++c; });
@@ -88,7 +88,7 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
     }
     for (std::size_t i = 0; i < n; ++i) list.offsets[i + 1] += list.offsets[i];
     list.triangle.resize(list.offsets[n]);
-#pragma omp parallel for schedule(dynamic, 1024)
+#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t* out = list.triangle.data() + list.offsets[i];
         std::uint32_t c = 0;

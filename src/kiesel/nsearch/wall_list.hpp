@@ -26,6 +26,7 @@ struct WallListInput {
     const Vec3* vertices;                          // world coordinates now
     const std::array<std::uint32_t, 3>* triangles; // global vertex indices
     std::size_t triangle_count;
+    int threads;  // OpenMP threads for the build
 };
 
 // Uses the grid of `particle_cells` (already built for this step): each

@@ -33,6 +33,7 @@ struct PairReaction {
 };
 
 constexpr std::uint32_t kNoResult = 0xFFFFFFFFu;
+constexpr std::uint32_t kWasInContact = 0xFFFFFFFEu;  // after a rebuild, until the next pair pass
 constexpr int kThreadBits = 6;                        // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
 constexpr std::size_t kBlock = 4096;                  // particles per reduction block (thread-count independent)
@@ -52,14 +53,12 @@ struct Simulator::Impl {
     std::size_t nm;  // materials
     std::vector<PPModel::Params> pp_params;
     std::vector<PWModel::Params> pw_params;
-    std::vector<Vec3> face_normals;
 
     nsearch::CellList cells;
     nsearch::PairList pairs;
     std::vector<PPModel::History> pair_history;
     std::vector<std::uint32_t> pair_result;  // per slot: (thread, index) into reactions, or kNoResult
     std::vector<std::vector<PairReaction>> reactions;  // per thread
-    std::vector<Vec3> own_force, own_torque;
     nsearch::WallList wall_list;
     std::vector<WallHistory> wall_history;
 
@@ -99,18 +98,10 @@ struct Simulator::Impl {
                                                       in.rolling_friction);
                 pw_params[a * nm + b] = pp_params[a * nm + b];
             }
-        for (const auto& t : walls.triangles()) {
-            const auto& v = walls.vertices();
-            const Vec3 nrm = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
-            const real len = norm(nrm);
-            face_normals.push_back(len > 0 ? nrm / len : Vec3{0, 0, 1});
-        }
         min_contact_radius = std::numeric_limits<real>::max();
         for (const real r : p.contact_radius) min_contact_radius = std::min(min_contact_radius, r);
         if (p.size() == 0) min_contact_radius = 1;
         reactions.resize(static_cast<std::size_t>(threads));
-        own_force.assign(p.size(), Vec3{});
-        own_torque.assign(p.size(), Vec3{});
         blocks = (p.size() + kBlock - 1) / kBlock;
         block_wall_force.assign(blocks * walls.wall_count(), Vec3{});
         block_wall_torque.assign(blocks * walls.wall_count(), Vec3{});
@@ -121,17 +112,23 @@ struct Simulator::Impl {
         skin = tuner.factor() * min_contact_radius;
         nsearch::PairList new_pairs;
         nsearch::build_pair_list(new_pairs, cells,
-                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin});
+                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
         std::vector<PPModel::History> new_history;
-        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PPModel::History{});
+        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PPModel::History{}, threads);
+        // Remember which carried slots were in contact: if one opens in the
+        // next step, its history must be cleared (see pair_pass).
+        std::vector<std::uint32_t> new_result;
+        nsearch::carry_over(pairs, pair_result, new_pairs, new_result, kNoResult, threads);
+        for (std::uint32_t& r : new_result)
+            if (r != kNoResult) r = kWasInContact;
         pairs = std::move(new_pairs);
         pair_history = std::move(new_history);
-        pair_result.assign(pairs.slots(), kNoResult);
+        pair_result = std::move(new_result);
 
         nsearch::WallList new_walls;
         nsearch::build_wall_list(new_walls, cells,
                                  {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin,
-                                  walls.vertices().data(), walls.triangles().data(), walls.triangle_count()});
+                                  walls.vertices().data(), walls.triangles().data(), walls.triangle_count(), threads});
         std::vector<WallHistory> new_wall_history(new_walls.slots());
         if (wall_list.offsets.size() == new_walls.offsets.size()) {
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -165,47 +162,69 @@ struct Simulator::Impl {
     // partners.
     void pair_pass(real dt) {
         std::uint64_t contacts = 0;
+        bool overflow = false;
         const std::size_t n = p.size();
-#pragma omp parallel num_threads(threads) reduction(+ : contacts)
+        // Raw pointers: the compiler cannot prove that stores to the history
+        // do not alias the particle arrays, and would reload them per slot.
+        const Vec3* __restrict x = p.position.data();
+        const Vec3* __restrict v = p.velocity.data();
+        const Vec3* __restrict w = p.angular_velocity.data();
+        const real* __restrict rad = p.radius.data();
+        const real* __restrict mass = p.mass.data();
+        const std::int32_t* __restrict mat = p.material.data();
+        const std::uint8_t* __restrict act = p.active.data();
+        const std::uint32_t* __restrict offsets = pairs.offsets.data();
+        const std::uint32_t* __restrict partner = pairs.partner.data();
+        std::uint32_t* __restrict result = pair_result.data();
+        PPModel::History* __restrict history = pair_history.data();
+        const PPModel::Params* __restrict params = pp_params.data();
+        Vec3* __restrict force = p.force.data();
+        Vec3* __restrict torque = p.torque.data();
+#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow)
         {
             const int tid = omp_get_thread_num();
             std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)];
             out.clear();
+            const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
 #pragma omp for schedule(dynamic, 512)
             for (std::size_t i = 0; i < n; ++i) {
                 Vec3 f{}, t{};
-                if (p.active[i]) {
-                    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.angular_velocity[i];
-                    const real ri = p.radius[i], mi = p.mass[i];
-                    const std::size_t mat_row = static_cast<std::size_t>(p.material[i]) * nm;
-                    for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
-                        const std::uint32_t j = pairs.partner[k];
+                if (act[i]) {
+                    const Vec3 xi = x[i];
+                    const real ri = rad[i];
+                    const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm;
+                    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                        const std::uint32_t j = partner[k];
+                        const real sum_r = ri + rad[j];
+                        // Cheap rejection first: most list entries are not in contact.
+                        if (norm2(xi - x[j]) >= sum_r * sum_r || !act[j]) {
+                            if (result[k] != kNoResult) {  // the contact opened in this step
+                                result[k] = kNoResult;
+                                history[k] = PPModel::History{};
+                            }
+                            continue;
+                        }
                         backend::PairContactResult r;
-                        if (!p.active[j] ||
-                            !backend::evaluate_pair<PPModel>(
-                                pp_params[mat_row + static_cast<std::size_t>(p.material[j])], pair_history[k], xi,
-                                p.position[j], vi, p.velocity[j], wi, p.angular_velocity[j], ri, p.radius[j], mi,
-                                p.mass[j], dt, r)) {
-                            pair_result[k] = kNoResult;
+                        if (!backend::evaluate_pair<PPModel>(params[mat_row + static_cast<std::size_t>(mat[j])],
+                                                             history[k], xi, x[j], v[i], v[j], w[i], w[j], ri, rad[j],
+                                                             mass[i], mass[j], dt, r)) {
+                            result[k] = kNoResult;
+                            history[k] = PPModel::History{};
                             continue;
                         }
                         f += r.force_i;
                         t += r.torque_i;
-                        pair_result[k] = (static_cast<std::uint32_t>(tid) << (32 - kThreadBits)) |
-                                         static_cast<std::uint32_t>(out.size());
+                        overflow = overflow || out.size() >= kIndexMask - 1;
+                        result[k] = tag | static_cast<std::uint32_t>(out.size());
                         out.push_back({-r.force_i, r.torque_j});
                         ++contacts;
                     }
                 }
-                own_force[i] = f;
-                own_torque[i] = t;
+                force[i] = f;
+                torque[i] = t;
             }
-            if (out.size() > kIndexMask)
-#pragma omp critical
-                contacts = std::numeric_limits<std::uint64_t>::max();
         }
-        if (contacts == std::numeric_limits<std::uint64_t>::max())
-            throw SimulationError("too many contacts for one thread's reaction buffer");
+        if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         stats.contacts_pp = contacts;
     }
 
@@ -218,13 +237,20 @@ struct Simulator::Impl {
         const Vec3 x = p.position[i];
         const real r = p.radius[i];
         touches.clear();
+        const Vec3* normals = walls.normals().data();
+        const real* offsets = walls.plane_offsets().data();
+        bool had_contact = false;
         for (std::uint32_t s = begin; s < end; ++s) {
+            const std::uint32_t tri = wall_list.triangle[s];
+            had_contact = had_contact || wall_history[s].active;
+            if (std::fabs(dot(normals[tri], x) - offsets[tri]) >= r) continue;  // beyond the triangle's plane
             backend::WallTouch wt;
             wt.slot = s;
-            wt.triangle = wall_list.triangle[s];
-            if (backend::touch_triangle(x, r, walls.vertices().data(), walls.triangles()[wt.triangle], wt))
+            wt.triangle = tri;
+            if (backend::touch_triangle(x, r, walls.vertices().data(), walls.triangles()[tri], wt))
                 touches.push_back(wt);
         }
+        if (touches.empty() && !had_contact) return 0;
         backend::apply_uniqueness_rule(touches.data(), static_cast<int>(touches.size()), walls.triangles().data(),
                                        1e-9 * r);
         std::uint32_t contacts = 0;
@@ -252,7 +278,7 @@ struct Simulator::Impl {
             const Vec3 wall_v = walls.velocity_at(wall, wt.point);
             const models::ContactState c = backend::wall_contact_state(
                 wt, x, p.velocity[i], p.angular_velocity[i], r, p.mass[i], wall_v, walls.angular_velocity(wall),
-                face_normals[wt.triangle]);
+                walls.normals()[wt.triangle]);
             const std::size_t mat = static_cast<std::size_t>(p.material[i]) * nm +
                                     static_cast<std::size_t>(walls.material(wall));
             const models::ContactForce cf = PWModel::evaluate(pw_params[mat], c, h.model, dt);
@@ -284,6 +310,19 @@ struct Simulator::Impl {
         std::size_t first_bad = std::numeric_limits<std::size_t>::max();
         std::fill(block_wall_force.begin(), block_wall_force.end(), Vec3{});
         std::fill(block_wall_torque.begin(), block_wall_torque.end(), Vec3{});
+        Vec3* __restrict x = p.position.data();
+        Vec3* __restrict v = p.velocity.data();
+        Vec3* __restrict w = p.angular_velocity.data();
+        Quat* __restrict q = p.orientation.data();
+        Vec3* __restrict force = p.force.data();
+        Vec3* __restrict torque = p.torque.data();
+        const real* __restrict inv_mass = p.inv_mass.data();
+        const real* __restrict inv_inertia = p.inv_inertia.data();
+        const Vec3* __restrict x_build = position_at_build.data();
+        std::uint8_t* __restrict act = p.active.data();
+        const std::uint32_t* __restrict in_offsets = pairs.in_offsets.data();
+        const std::uint32_t* __restrict in_slots = pairs.in_slots.data();
+        const std::uint32_t* __restrict result = pair_result.data();
 #pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
     reduction(min : first_bad)
         {
@@ -294,30 +333,33 @@ struct Simulator::Impl {
                 Vec3* wt = block_wall_torque.data() + b * nw;
                 const std::size_t end = std::min(n, (b + 1) * kBlock);
                 for (std::size_t i = b * kBlock; i < end; ++i) {
-                    if (!p.active[i]) continue;
-                    Vec3 f = own_force[i], t = own_torque[i];
-                    for (std::uint32_t s = pairs.in_offsets[i]; s < pairs.in_offsets[i + 1]; ++s) {
-                        const std::uint32_t ref = pair_result[pairs.in_slots[s]];
-                        if (ref == kNoResult) continue;
+                    if (!act[i]) continue;
+                    Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
+                    for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
+                        const std::uint32_t ref = result[in_slots[s]];
+                        if (ref >= kWasInContact) continue;
                         const PairReaction& r = reactions[ref >> (32 - kThreadBits)][ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
                     }
                     wall_contacts_total += wall_contacts(i, f, t, dt, touches, wf, wt);
-                    p.force[i] = f;
-                    p.torque[i] = t;
-                    integrate::kick_drift(p.position[i], p.velocity[i], f * p.inv_mass[i] + g, kick_dt, dt);
-                    integrate::kick(p.angular_velocity[i], t * p.inv_inertia[i], kick_dt);
-                    integrate::rotate_orientation(p.orientation[i], p.angular_velocity[i], dt);
-                    const Vec3 x = p.position[i];
-                    if (!std::isfinite(x.x + x.y + x.z + p.velocity[i].x + p.velocity[i].y + p.velocity[i].z)) {
+                    force[i] = f;
+                    torque[i] = t;
+                    Vec3& xi = x[i];
+                    Vec3& vi = v[i];
+                    integrate::kick_drift(xi, vi, f * inv_mass[i] + g, kick_dt, dt);
+                    integrate::kick(w[i], t * inv_inertia[i], kick_dt);
+                    integrate::rotate_orientation(q[i], w[i], dt);
+                    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0.
+                    const real sum = xi.x + xi.y + xi.z + vi.x + vi.y + vi.z;
+                    if (!(sum - sum == 0)) {
                         first_bad = std::min(first_bad, i);
                         continue;
                     }
-                    disp2 = std::max(disp2, norm2(x - position_at_build[i]));
-                    if (dom.enabled && (x.x < dom.min.x || x.y < dom.min.y || x.z < dom.min.z || x.x > dom.max.x ||
-                                        x.y > dom.max.y || x.z > dom.max.z)) {
-                        p.active[i] = 0;
+                    disp2 = std::max(disp2, norm2(xi - x_build[i]));
+                    if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z ||
+                                        xi.x > dom.max.x || xi.y > dom.max.y || xi.z > dom.max.z)) {
+                        act[i] = 0;
                         ++lost;
                     }
                 }

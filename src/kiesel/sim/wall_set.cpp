@@ -15,6 +15,8 @@ WallSet::WallSet(const std::vector<WallSpec>& walls) {
         m.first_vertex = static_cast<std::uint32_t>(initial_vertices_.size());
         m.vertex_count = static_cast<std::uint32_t>(spec.mesh.vertices.size());
         m.moving = norm2(m.velocity) > 0 || norm2(m.angular_velocity) > 0;
+        m.first_triangle = static_cast<std::uint32_t>(triangles_.size());
+        m.triangle_count = static_cast<std::uint32_t>(spec.mesh.triangles.size());
         for (const Vec3& v : spec.mesh.vertices) {
             initial_vertices_.push_back(v);
             m.reach = std::max(m.reach, norm(v - m.centre));
@@ -26,8 +28,22 @@ WallSet::WallSet(const std::vector<WallSpec>& walls) {
         motion_.push_back(m);
     }
     vertices_ = initial_vertices_;
+    normals_.resize(triangles_.size());
+    plane_offsets_.resize(triangles_.size());
+    update_planes(0, triangles_.size());
     states_.assign(motion_.size(), WallState{});
     move_to(0.0);
+}
+
+void WallSet::update_planes(std::size_t first_triangle, std::size_t end_triangle) {
+    for (std::size_t t = first_triangle; t < end_triangle; ++t) {
+        const auto& tri = triangles_[t];
+        const Vec3 a = vertices_[tri[0]];
+        const Vec3 n = cross(vertices_[tri[1]] - a, vertices_[tri[2]] - a);
+        const real len = norm(n);
+        normals_[t] = len > 0 ? n / len : Vec3{0, 0, 1};
+        plane_offsets_[t] = dot(normals_[t], a);
+    }
 }
 
 void WallSet::move_to(double time) {
@@ -42,6 +58,7 @@ void WallSet::move_to(double time) {
         m.centre_now = m.centre + s.offset;
         for (std::uint32_t k = m.first_vertex; k < m.first_vertex + m.vertex_count; ++k)
             vertices_[k] = m.centre_now + rotate(s.rotation, initial_vertices_[k] - m.centre);
+        update_planes(m.first_triangle, m.first_triangle + m.triangle_count);
     }
 }
 

@@ -22,6 +22,11 @@ public:
     const std::vector<Vec3>& vertices() const { return vertices_; }
     const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
     std::uint32_t wall_of(std::uint32_t triangle) const { return triangle_wall_[triangle]; }
+    // Unit normal (right-hand rule) and the plane offset n.x of each triangle
+    // now: a one-dot-product test rejects most candidates before the exact
+    // closest-point search.
+    const std::vector<Vec3>& normals() const { return normals_; }
+    const std::vector<real>& plane_offsets() const { return plane_offsets_; }
     int material(std::size_t wall) const { return motion_[wall].material; }
 
     // Velocity of the wall's material point at p (world), now.
@@ -44,12 +49,16 @@ private:
         Vec3 velocity, angular_velocity, centre, centre_now;
         real reach = 0;  // largest distance of a vertex from the rotation centre
         std::uint32_t first_vertex = 0, vertex_count = 0;
+        std::uint32_t first_triangle = 0, triangle_count = 0;
         int material = 0;
         bool moving = false;
     };
     std::vector<Vec3> initial_vertices_, vertices_;
     std::vector<std::array<std::uint32_t, 3>> triangles_;
     std::vector<std::uint32_t> triangle_wall_;
+    std::vector<Vec3> normals_;
+    std::vector<real> plane_offsets_;
+    void update_planes(std::size_t first_triangle, std::size_t end_triangle);
     std::vector<Motion> motion_;
     std::vector<WallState> states_;
 };

@@ -5,7 +5,9 @@ namespace kiesel::backend {
 
 // Force and torques of one particle-particle contact (i, j), shared by the
 // CPU loop and the CUDA kernel. n points from j to i; each contact arm runs
-// from a centre to the middle of the overlap.
+// from a centre to the middle of the overlap. Returns false (and leaves the
+// history alone: the driver resets it when a contact opens) when the
+// spheres do not overlap.
 struct PairContactResult {
     Vec3 force_i;   // N, on i (j gets -force_i)
     Vec3 torque_i;  // N m
@@ -19,10 +21,7 @@ KIESEL_HDI bool evaluate_pair(const typename Model::Params& params, typename Mod
     const Vec3 d = xi - xj;
     const real dist2 = norm2(d);
     const real sum_r = ri + rj;
-    if (dist2 >= sum_r * sum_r || dist2 == 0) {
-        history = typename Model::History{};
-        return false;
-    }
+    if (dist2 >= sum_r * sum_r || dist2 == 0) return false;
     const real dist = sqrt(dist2);
     models::ContactState c;
     c.normal = d * (1 / dist);

@@ -1,0 +1,97 @@
+// Kiesel side of benchmark B1 "settle" (../shared/bench/B1.md): reads the
+// particle file written by gen_lattice.py, runs the scene for a number of
+// steps without output and prints timings, memory and the physics checks
+// (contacts, kinetic energies, centre of mass) as one JSON line.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "kiesel/geometry/shapes.hpp"
+#include "kiesel/sim/simulator.hpp"
+
+using namespace kiesel;
+
+namespace {
+
+Scene b1_scene(const std::string& txt, bool auto_skin, real skin_factor) {
+    std::ifstream in(txt);
+    if (!in) throw std::runtime_error("cannot open " + txt);
+    std::string header;
+    std::getline(in, header);
+    // "# B1 settle lattice NX NY NZ seed S box LX LY LZ d D rho RHO"
+    std::istringstream hs(header);
+    std::string tok;
+    real lx = 0, ly = 0, lz = 0, d = 1e-3, rho = 2500;
+    while (hs >> tok) {
+        if (tok == "box") hs >> lx >> ly >> lz;
+        if (tok == "d") hs >> d;
+        if (tok == "rho") hs >> rho;
+    }
+    Scene s;
+    s.time_step = 1e-6;
+    s.end_time = 0.02;
+    s.save_interval = 0.02;
+    s.gravity = {0, 0, -9.81};
+    s.materials.push_back({"b1", rho, 5.0e7, 0.3, {}});
+    s.interactions.fallback = {0.5, 0.5, 0.0};
+    s.detection.auto_skin = auto_skin;
+    s.detection.skin_factor = skin_factor;
+    ParticleInit p;
+    p.radius = p.contact_radius = d / 2;
+    while (in >> p.position.x >> p.position.y >> p.position.z >> p.velocity.x >> p.velocity.y >> p.velocity.z)
+        s.particles.push_back(p);
+    WallSpec w;
+    w.name = "container";
+    w.mesh = geometry::make_box({0, 0, 0}, {lx, ly, 4 * lz}, true);
+    s.walls.push_back(w);
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || std::string(argv[1]) == "--help") {
+        std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius]\n");
+        return argc < 2 ? 2 : 0;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::uint64_t steps = argc > 2 ? std::stoull(argv[2]) : 20000;
+    const int threads = argc > 3 ? std::stoi(argv[3]) : 1;
+    const std::string skin = argc > 4 ? argv[4] : "auto";
+    const bool auto_skin = skin == "auto";
+    const Scene scene = b1_scene(argv[1], auto_skin, auto_skin ? 0.2 : std::stod(skin));
+    sim::Simulator sim(scene, {threads});
+    const auto t1 = std::chrono::steady_clock::now();
+    for (std::uint64_t k = 0; k < steps; ++k) sim.step();
+    const auto t2 = std::chrono::steady_clock::now();
+    const Frame f = sim.frame();
+    real ke_t = 0, ke_r = 0, zsum = 0, zmax = -1e300;
+    const real r = scene.particles[0].radius;
+    const real m = scene.materials[0].density * 4.0 / 3.0 * M_PI * r * r * r;
+    for (std::size_t i = 0; i < f.position.size(); ++i) {
+        ke_t += 0.5 * m * norm2(f.velocity[i]);
+        ke_r += 0.5 * 0.4 * m * r * r * norm2(f.angular_velocity[i]);
+        zsum += f.position[i].z;
+        zmax = std::max(zmax, f.position[i].z);
+    }
+    const double loop = std::chrono::duration<double>(t2 - t1).count();
+    const double wall = std::chrono::duration<double>(t2 - t0).count();
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const auto st = sim.stats();
+    std::printf(
+        "{\"code\": \"kiesel\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
+        "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
+        "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
+        "\"rebuilds\": %llu}\n",
+        f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
+        f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
+        static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
+        1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds));
+    return 0;
+}
