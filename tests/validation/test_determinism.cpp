@@ -95,3 +95,34 @@ TEST(Determinism, SameBitsForOneAndTwoThreadsAndAnySkin) {
 }
 
 }  // namespace
+
+namespace {
+
+// A plane wall moving into a resting sphere: the contact must be found
+// whatever the skin (the rebuild rule counts wall motion too), with the
+// same bits.
+Frame moving_wall_run(real skin_factor) {
+    Scene s = base_scene(1e-6, 1.0);
+    s.materials.push_back(material("a", 5e7, 0.3, 2500));
+    s.interactions.fallback = {0.5, 0.3, 0.0};
+    s.particles.push_back(sphere(1e-3, {0.2e-3, 0.1e-3, 1e-3}, {}));
+    WallSpec w = wall(fan_plane(0.01, -4e-3), 0);
+    w.velocity = {0, 0, 1.0};  // reaches the sphere after 4 ms
+    w.angular_velocity = {0, 0, 2.0};
+    s.walls.push_back(w);
+    s.detection.auto_skin = false;
+    s.detection.skin_factor = skin_factor;
+    sim::Simulator sim(s, {1});
+    sim.advance_to(6e-3);
+    return sim.frame();
+}
+
+TEST(Determinism, MovingWallContactIndependentOfSkin) {
+    const Frame a = moving_wall_run(0.02);
+    const Frame b = moving_wall_run(1.5);
+    EXPECT_GT(a.velocity[0].z, 0.5) << "the moving wall must have pushed the sphere";
+    EXPECT_GT(norm(a.angular_velocity[0]), 0.0) << "the rotating wall must have spun the sphere";
+    expect_identical(a, b);
+}
+
+}  // namespace
