@@ -26,8 +26,8 @@ struct Frame {
     double time = 0;            // s
     std::uint64_t step = 0;     // time-step counter
     std::vector<Vec3> position;          // m
-    std::vector<Vec3> velocity;          // m/s (synchronised to `time`)
-    std::vector<Vec3> angular_velocity;  // rad/s
+    std::vector<Vec3> velocity;          // m/s, leap-frog half-step velocity v(time - dt/2)
+    std::vector<Vec3> angular_velocity;  // rad/s, at time - dt/2 like velocity
     std::vector<Quat> orientation;
     std::vector<Vec3> force;             // N, total contact force
     std::vector<Vec3> torque;            // N m, total contact torque

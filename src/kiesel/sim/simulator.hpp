@@ -35,7 +35,7 @@ public:
     double time() const;          // s
     std::uint64_t step_count() const;
     double time_step() const;     // s
-    Frame frame() const;          // state now, velocities synchronised to time()
+    Frame frame() const;          // state now; velocities are the half-step ones, v(time - dt/2)
     StepStats stats() const;
 
 private:
