@@ -83,6 +83,9 @@ struct Simulator::Impl {
           walls(s.walls),
           nm(s.materials.size()),
           tuner(s.detection.skin_factor, s.detection.auto_skin) {
+        // Below ~512 particles per thread, fork/join costs more than it saves
+        // (and far more on an oversubscribed machine). Results do not depend on it.
+        threads = std::min<int>(threads, static_cast<int>(1 + p.size() / 512));
         if (threads > (1 << kThreadBits)) threads = 1 << kThreadBits;
         if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
             throw InputError(scene.source_file, 0, "models", "unknown contact model");

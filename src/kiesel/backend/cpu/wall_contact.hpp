@@ -45,8 +45,9 @@ KIESEL_HDI bool triangle_has_vertex(const std::array<std::uint32_t, 3>& tri, std
 // one contact. Face contacts always count. An edge or vertex contact is a
 // true contact only if it is a local minimum of the distance over the
 // surface: it is dropped when a triangle sharing a vertex with that feature
-// reaches closer, and, among equally close ones (the same point seen from
-// several triangles), only a face or else the lowest triangle id is kept.
+// reaches closer, and when the same point is seen from several triangles,
+// only a face or else the lowest triangle id keeps it. Distinct points at
+// equal distance (a concave corner) remain distinct contacts.
 KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::array<std::uint32_t, 3>* triangles,
                                       real tolerance) {
     for (int a = 0; a < count; ++a) {
@@ -61,9 +62,9 @@ KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::
                 continue;
             if (o.distance < t.distance - tolerance) {
                 t.kept = false;
-            } else if (o.distance <= t.distance + tolerance &&
+            } else if (norm2(o.point - t.point) <= tolerance * tolerance &&
                        (o.feature == geometry::Feature::Face || o.triangle < t.triangle)) {
-                t.kept = false;
+                t.kept = false;  // the same point seen from another triangle
             }
         }
     }

@@ -1,0 +1,109 @@
+// Hertz-Mindlin law at chosen states against hand computation, Newton's
+// third law of the pair evaluation, and no force out of contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kiesel/backend/cpu/pair_contact.hpp"
+#include "kiesel/models/pp/hertz_mindlin.hpp"
+
+using namespace kiesel;
+using models::HertzMindlin;
+
+namespace {
+
+TEST(HertzMindlinParams, EffectiveModuliAndDamping) {
+    const auto p = models::make_hertz_mindlin_params(5e7, 0.3, 5e7, 0.3, 0.5, 0.5, 0.1);
+    EXPECT_NEAR(p.e_star, 5e7 / (2 * (1 - 0.09)), 1e-6);  // 2.747e7 Pa (B1.md)
+    const real g = 5e7 / 2.6;
+    EXPECT_NEAR(p.g_star, g / (2 * 1.7), 1e-6);  // 5.656e6 Pa
+    EXPECT_NEAR(p.beta, std::log(0.5) / std::sqrt(M_PI * M_PI + std::log(0.5) * std::log(0.5)), 1e-15);
+    EXPECT_EQ(models::make_hertz_mindlin_params(1e9, 0.2, 1e9, 0.2, 1.0, 0, 0).beta, 0.0);
+}
+
+TEST(HertzMindlin, NormalForceIsHertzPlusTsujiDamping) {
+    const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 2e8, 0.3, 0.7, 0.4, 0.0);
+    models::ContactState c;
+    c.normal = {0, 0, 1};
+    c.overlap = 2e-6;
+    c.rel_velocity = {0, 0, -0.3};
+    c.r_eff = 5e-4;
+    c.m_eff = 1e-6;
+    HertzMindlin::History h;
+    const auto f = HertzMindlin::evaluate(p, c, h, 1e-7);
+    const real sn = 2 * p.e_star * std::sqrt(c.r_eff * c.overlap);
+    const real elastic = 4.0 / 3.0 * p.e_star * std::sqrt(c.r_eff) * std::pow(c.overlap, 1.5);
+    const real damping = 2 * std::sqrt(5.0 / 6.0) * p.beta * (-0.3) * std::sqrt(sn * c.m_eff);
+    EXPECT_NEAR(f.normal_force, elastic + damping, 1e-12 * elastic);
+    EXPECT_GT(damping, 0) << "damping must resist approach";
+    EXPECT_NEAR(f.force.z, f.normal_force, 1e-15);
+    EXPECT_EQ(f.force.x, 0.0);
+    EXPECT_EQ(h.tangential, Vec3{});
+}
+
+TEST(HertzMindlin, TangentialSpringThenCoulombCap) {
+    const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 1e8, 0.25, 1.0, 0.3, 0.0);
+    models::ContactState c;
+    c.normal = {0, 0, 1};
+    c.overlap = 1e-6;
+    c.rel_velocity = {0.01, 0, 0};
+    c.r_eff = 1e-3;
+    c.m_eff = 1e-6;
+    HertzMindlin::History h;
+    const real dt = 1e-7;
+    auto f = HertzMindlin::evaluate(p, c, h, dt);
+    const real st = 8 * p.g_star * std::sqrt(c.r_eff * c.overlap);
+    EXPECT_NEAR(h.tangential.x, 0.01 * dt, 1e-20);
+    EXPECT_NEAR(f.force.x, -st * 0.01 * dt, 1e-12 * st * 0.01 * dt);  // e = 1: no damping
+    // Keep sliding: the force saturates at mu |Fn| and the spring follows it.
+    for (int k = 0; k < 100000; ++k) f = HertzMindlin::evaluate(p, c, h, dt);
+    EXPECT_NEAR(f.force.x, -0.3 * f.normal_force, 1e-12 * f.normal_force);
+    EXPECT_NEAR(h.tangential.x, 0.3 * f.normal_force / st, 1e-12);
+}
+
+TEST(HertzMindlin, HistoryIsRotatedIntoTheTangentPlaneKeepingItsLength) {
+    const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 1e8, 0.25, 1.0, 10.0, 0.0);
+    models::ContactState c;
+    const real a = 0.1;
+    c.normal = {std::sin(a), 0, std::cos(a)};  // the contact turned by 0.1 rad about y
+    c.overlap = 1e-6;
+    c.r_eff = 1e-3;
+    c.m_eff = 1e-6;
+    HertzMindlin::History h{{1e-7, 0, 0}};
+    HertzMindlin::evaluate(p, c, h, 1e-7);
+    EXPECT_NEAR(norm(h.tangential), 1e-7, 1e-20);
+    EXPECT_NEAR(dot(h.tangential, c.normal), 0.0, 1e-22);
+}
+
+TEST(HertzMindlin, RollingResistanceOpposesRelativeRotation) {
+    const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 1e8, 0.25, 1.0, 0.5, 0.05);
+    models::ContactState c;
+    c.normal = {0, 0, 1};
+    c.overlap = 1e-6;
+    c.r_eff = 1e-3;
+    c.m_eff = 1e-6;
+    c.rel_angular_velocity = {0, 3, 0};
+    HertzMindlin::History h;
+    const auto f = HertzMindlin::evaluate(p, c, h, 1e-7);
+    EXPECT_NEAR(f.rolling_torque.y, -0.05 * f.normal_force * 1e-3, 1e-15);
+    EXPECT_EQ(f.rolling_torque.x, 0.0);
+}
+
+TEST(PairEvaluation, NewtonsThirdLawAndNoForceOutOfRange) {
+    const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 1e8, 0.25, 0.6, 0.5, 0.02);
+    HertzMindlin::History h;
+    backend::PairContactResult r;
+    const Vec3 xi{0, 0, 0}, xj{1.5e-3, 0.2e-3, -0.1e-3};
+    const Vec3 vi{0.1, 0, 0}, vj{-0.1, 0.05, 0}, wi{0, 10, 3}, wj{5, 0, 0};
+    ASSERT_TRUE(backend::evaluate_pair<HertzMindlin>(p, h, xi, xj, vi, vj, wi, wj, 1e-3, 0.6e-3, 4e-6, 1e-6, 1e-7, r));
+    // Linear momentum: j gets -F by construction. Angular momentum about the
+    // origin is conserved up to the rolling couple: r_i x F_i + r_j x F_j + T_i + T_j
+    // has no contribution from the contact force itself.
+    const Vec3 l = cross(xi, r.force_i) + cross(xj, -r.force_i) + r.torque_i + r.torque_j;
+    EXPECT_LT(norm(l), 1e-12 * norm(r.force_i) * 1e-3);
+    const real gap = 1e-9;
+    EXPECT_FALSE(backend::evaluate_pair<HertzMindlin>(p, h, xi, {1.6e-3 + gap, 0, 0}, vi, vj, wi, wj, 1e-3, 0.6e-3,
+                                                      4e-6, 1e-6, 1e-7, r));
+}
+
+}  // namespace

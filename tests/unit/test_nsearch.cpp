@@ -1,0 +1,153 @@
+// Neighbour search: the Verlet half list and the wall list hold exactly the
+// pairs a brute-force search finds, sorted as the force sums require.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "kiesel/geometry/shapes.hpp"
+#include "kiesel/geometry/triangle_distance.hpp"
+#include "kiesel/nsearch/pair_list.hpp"
+#include "kiesel/nsearch/skin_tuner.hpp"
+#include "kiesel/nsearch/wall_list.hpp"
+
+using namespace kiesel;
+using namespace kiesel::nsearch;
+
+namespace {
+
+struct Cloud {
+    std::vector<Vec3> x;
+    std::vector<real> cr;
+    std::vector<std::uint8_t> active;
+};
+
+Cloud random_cloud(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.x.push_back({0.02 * u(), 0.01 * u(), 0.015 * u()});
+        c.cr.push_back(0.2e-3 + 0.8e-3 * u());  // wide size ratio
+        c.active.push_back(u() < 0.95 ? 1 : 0);
+    }
+    return c;
+}
+
+TEST(PairList, MatchesBruteForceAndIsSorted) {
+    const Cloud c = random_cloud(3000, 1);
+    const real skin = 0.3e-3;
+    for (int threads : {1, 2}) {
+        PairList list;
+        CellList cells;
+        build_pair_list(list, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, threads});
+        std::set<std::pair<std::uint32_t, std::uint32_t>> expected, found;
+        for (std::uint32_t i = 0; i < c.x.size(); ++i)
+            for (std::uint32_t j = i + 1; j < c.x.size(); ++j) {
+                const real cut = c.cr[i] + c.cr[j] + skin;
+                if (c.active[i] && c.active[j] && norm2(c.x[i] - c.x[j]) < cut * cut) expected.insert({i, j});
+            }
+        for (std::uint32_t i = 0; i < c.x.size(); ++i)
+            for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                found.insert({i, list.partner[k]});
+                if (k > list.offsets[i]) EXPECT_LT(list.partner[k - 1], list.partner[k]);
+            }
+        ASSERT_GT(expected.size(), 1000u);
+        EXPECT_EQ(found, expected);
+        // Transposed view: every slot once, grouped by partner, owners ascending.
+        ASSERT_EQ(list.in_slots.size(), list.slots());
+        for (std::uint32_t j = 0; j < c.x.size(); ++j)
+            for (std::uint32_t s = list.in_offsets[j]; s < list.in_offsets[j + 1]; ++s) {
+                EXPECT_EQ(list.partner[list.in_slots[s]], j);
+                if (s > list.in_offsets[j]) EXPECT_LT(list.in_slots[s - 1], list.in_slots[s]);
+            }
+    }
+}
+
+TEST(PairList, CarryOverKeepsValuesOfPersistentPairs) {
+    Cloud c = random_cloud(500, 2);
+    PairList a, b;
+    CellList cells;
+    build_pair_list(a, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), 0.5e-3, 1});
+    std::vector<std::uint64_t> values(a.slots());
+    for (std::uint32_t i = 0; i < c.x.size(); ++i)
+        for (std::uint32_t k = a.offsets[i]; k < a.offsets[i + 1]; ++k) values[k] = (std::uint64_t{i} << 32) | a.partner[k];
+    for (Vec3& x : c.x) x.z += 0.1e-3;  // shift, and a smaller skin drops some pairs
+    build_pair_list(b, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), 0.2e-3, 1});
+    std::vector<std::uint64_t> carried;
+    carry_over(a, values, b, carried, std::uint64_t{0}, 2);
+    std::size_t kept = 0;
+    for (std::uint32_t i = 0; i < c.x.size(); ++i)
+        for (std::uint32_t k = b.offsets[i]; k < b.offsets[i + 1]; ++k) {
+            EXPECT_EQ(carried[k], (std::uint64_t{i} << 32) | b.partner[k]);  // all of b is in a here
+            ++kept;
+        }
+    EXPECT_GT(kept, 0u);
+}
+
+TEST(WallList, MatchesBruteForce) {
+    const Cloud c = random_cloud(2000, 3);
+    const geometry::TriangleMesh box = geometry::make_box({0.001, 0.001, 0.001}, {0.019, 0.009, 0.014}, false);
+    geometry::TriangleMesh cyl = geometry::make_cylinder({0.01, 0.005, 0}, {0, 0, 1}, 0.004, 0.015, 24, true, false);
+    std::vector<Vec3> verts = box.vertices;
+    std::vector<std::array<std::uint32_t, 3>> tris = box.triangles;
+    for (const auto& t : cyl.triangles) {
+        const auto base = static_cast<std::uint32_t>(box.vertices.size());
+        tris.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    verts.insert(verts.end(), cyl.vertices.begin(), cyl.vertices.end());
+    const real skin = 0.25e-3;
+    PairList pairs;
+    CellList cells;
+    build_pair_list(pairs, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, 1});
+    WallList list;
+    build_wall_list(list, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, verts.data(),
+                                  tris.data(), tris.size(), 2});
+    std::size_t total = 0;
+    for (std::uint32_t i = 0; i < c.x.size(); ++i) {
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t t = 0; t < tris.size(); ++t) {
+            const real cut = c.cr[i] + skin;
+            const Vec3 cp = geometry::closest_point_on_triangle(c.x[i], verts[tris[t][0]], verts[tris[t][1]],
+                                                                verts[tris[t][2]]).point;
+            if (c.active[i] && norm2(c.x[i] - cp) < cut * cut) expected.push_back(t);
+        }
+        const std::vector<std::uint32_t> found(list.triangle.begin() + list.offsets[i],
+                                               list.triangle.begin() + list.offsets[i + 1]);
+        EXPECT_EQ(found, expected) << "particle " << i;
+        total += expected.size();
+    }
+    EXPECT_GT(total, 200u);
+}
+
+TEST(CellGrid, CapsTheNumberOfCells) {
+    const CellGrid g = make_cell_grid({0, 0, 0}, {1, 1, 1}, 1e-4, 1000);
+    EXPECT_LE(g.cell_count(), 1000u);
+    EXPECT_GE(g.cell_size, 1e-4);
+    EXPECT_EQ(g.cell_of({-5, -5, -5}), 0u);  // clamped
+}
+
+TEST(SkinTuner, FindsTheCheapestFactorOfAModelCost) {
+    // Synthetic cost per step: list work grows with the skin, rebuilds get
+    // rarer with it; minimum at factor 0.3.
+    SkinTuner tuner(1.0, true);
+    std::uint64_t since_rebuild = 0;
+    for (int step = 0; step < 400000 && tuner.trials() < 60; ++step) {
+        const real f = tuner.factor();
+        const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);  // steps between rebuilds
+        const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+        since_rebuild = rebuild ? 1 : since_rebuild + 1;
+        const double cost = 1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0);  // d/df of the mean = 0 at f = 0.3
+        if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+    }
+    EXPECT_GT(tuner.trials(), 3u);
+    EXPECT_NEAR(std::log(tuner.factor()), std::log(0.3), std::log(1.6));
+}
+
+TEST(SkinTuner, DisabledKeepsTheFactor) {
+    SkinTuner tuner(0.4, false);
+    for (int i = 0; i < 10000; ++i) EXPECT_FALSE(tuner.record_step(1e-3, i % 10 == 0));
+    EXPECT_EQ(tuner.factor(), 0.4);
+}
+
+}  // namespace
