@@ -1,0 +1,56 @@
+// `kiesel export vtk`: ParaView files from a results file.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/vtk_writer.hpp"
+
+namespace kiesel::cli {
+
+namespace {
+
+struct ExportOptions {
+    std::string results;
+    std::string out_dir;
+};
+
+int export_vtk_files(const ExportOptions& o) {
+    const io::ResultsReader results(o.results);  // InputError (exit 2) is reported by main()
+    io::export_vtk(results, o.out_dir);
+    // export_vtk writes, per frame, one particles_<k>.vtp and one walls_<k>.vtp, then two .pvd series.
+    const std::size_t frames = results.frame_count();
+    const std::filesystem::path dir(o.out_dir);
+    fmt::print("Wrote {} files for {} frames to {}\n", 2 * frames + 2, frames, o.out_dir);
+    fmt::print("Open in ParaView:\n  {}\n  {}\n", (dir / "particles.pvd").string(), (dir / "walls.pvd").string());
+    return kExitOk;
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, CommandAction& action) {
+    CLI::App* cmd = app.add_subcommand("export", "Convert a results file for other programs");
+    cmd->require_subcommand(1);
+    cmd->footer(
+        "Formats: vtk (ParaView). See `kiesel export vtk --help`.\n\nExample:\n  kiesel export vtk hopper.h5 "
+        "hopper_vtk");
+
+    auto o = std::make_shared<ExportOptions>();
+    CLI::App* vtk = cmd->add_subcommand("vtk", "Write VTK XML files (ParaView) for every saved frame");
+    vtk->footer(
+        "Writes VTK XML files for every saved frame k: DIR/particles_<k>.vtp (particles as points with radius,\n"
+        "velocity, force, ... as point data) and DIR/walls_<k>.vtp (wall triangles at that time), and the time\n"
+        "series DIR/particles.pvd and DIR/walls.pvd to open in ParaView. DIR is created if needed; existing\n"
+        "files of the same names are replaced.\n"
+        "\n"
+        "Example:\n  kiesel export vtk hopper.h5 hopper_vtk && paraview hopper_vtk/particles.pvd");
+    vtk->add_option("FILE", o->results, "Results file (.h5)")->required();
+    vtk->add_option("DIR", o->out_dir, "Output directory")->required();
+    vtk->callback([o, &action] { action = [o] { return export_vtk_files(*o); }; });
+}
+
+}  // namespace kiesel::cli

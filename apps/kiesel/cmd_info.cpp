@@ -1,0 +1,37 @@
+// `kiesel info`: a human-readable overview of a results file.
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results_summary.hpp"
+
+namespace kiesel::cli {
+
+namespace {
+
+int show_info(const std::string& path) {
+    const io::ResultsReader results(path);  // InputError (exit 2) is reported by main()
+    fmt::print("{}", io::summarize_results(results));
+    return kExitOk;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, CommandAction& action) {
+    auto path = std::make_shared<std::string>();
+    CLI::App* cmd = app.add_subcommand("info", "Print an overview of a results file");
+    cmd->footer(
+        "Prints an overview of a results file written by `kiesel run`: file size, scene source, particles, walls,\n"
+        "materials, frames and their time range, time step, models, gravity, seed, and the contacts and active\n"
+        "particles at the last frame. Works on the file of a run that is still going or was killed.\n"
+        "\n"
+        "Example:\n  kiesel info hopper.h5");
+    cmd->add_option("FILE", *path, "Results file (.h5)")->required();
+    cmd->callback([path, &action] { action = [path] { return show_info(*path); }; });
+}
+
+}  // namespace kiesel::cli

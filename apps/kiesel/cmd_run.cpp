@@ -1,0 +1,254 @@
+// `kiesel run`: reads a scene, runs it to its end time and writes the results file.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/scene_checks.hpp"
+#include "kiesel/io/scene_reader.hpp"
+#include "kiesel/sim/simulator.hpp"
+#include "progress.hpp"
+#include "run_report.hpp"
+#include "signals.hpp"
+
+namespace kiesel::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct RunOptions {
+    std::string scene;
+    std::string output;
+    int threads = 0;
+    bool quiet = false;
+    std::string progress = "auto";
+    std::string summary_json;
+};
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string default_output(const std::string& scene_path) { return fs::path(scene_path).stem().string() + ".h5"; }
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec) && !ec;
+}
+
+ProgressSample sample_of(const sim::Simulator& sim, const Scene& scene, const RunPlan& plan) {
+    return {sim.time(), scene.end_time, sim.step_count(), plan.last_step, sim.stats()};
+}
+
+const char* signal_name(int signal_number) {
+    switch (signal_number) {
+        case SIGINT:
+            return "SIGINT";
+        case SIGTERM:
+            return "SIGTERM";
+        default:
+            return "a signal";
+    }
+}
+
+// A file the writer created but that holds no frame is of no use and would look like a result.
+void remove_empty_results(io::ResultsWriter& writer) {
+    const std::string path = writer.path();
+    try {
+        writer.close();
+    } catch (const std::exception&) {
+        // The file goes anyway.
+    }
+    std::error_code ec;
+    fs::remove(path, ec);
+}
+
+int run_scene(const RunOptions& o) {
+    const Clock::time_point command_start = Clock::now();
+
+    Scene scene;
+    try {
+        scene = io::read_scene(o.scene);
+    } catch (const InputError& e) {
+        spdlog::error("{}", e.what());
+        return kExitBadInput;
+    }
+    for (const std::string& w : io::scene_warnings(scene))
+        spdlog::warn("{}", w);
+
+    const RunPlan plan = make_run_plan(scene, o.threads, o.output.empty() ? default_output(o.scene) : o.output);
+    if (same_file(plan.output, o.scene)) {
+        spdlog::error("{}: the output file is the scene file; choose another with -o", plan.output);
+        return kExitBadInput;
+    }
+
+    // Everything that can fail because of a path is checked before the (possibly long) run.
+    std::ofstream json_file;
+    if (!o.summary_json.empty()) {
+        json_file.open(o.summary_json, std::ios::out | std::ios::trunc);
+        if (!json_file) {
+            spdlog::error("{}: cannot create the summary file", o.summary_json);
+            return kExitBadInput;
+        }
+    }
+    // A failed run leaves no summary file: an empty one would read as a broken benchmark, a stale one as a result.
+    const auto discard_summary = [&] {
+        if (!json_file.is_open()) return;
+        json_file.close();
+        std::error_code ec;
+        fs::remove(o.summary_json, ec);
+    };
+    std::optional<io::ResultsWriter> writer;
+    try {
+        writer.emplace(plan.output, scene);
+    } catch (const InputError& e) {
+        discard_summary();
+        spdlog::error("{}", e.what());
+        return kExitBadInput;
+    }
+
+    std::unique_ptr<sim::Simulator> sim;
+    try {
+        sim = std::make_unique<sim::Simulator>(scene, sim::SimulatorOptions{o.threads});
+    } catch (const InputError& e) {
+        remove_empty_results(*writer);
+        discard_summary();
+        spdlog::error("{}", e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        remove_empty_results(*writer);
+        discard_summary();
+        spdlog::error("{}", e.what());
+        return kExitRuntimeError;
+    }
+
+    if (!o.quiet) {
+        fmt::print("{}\n", start_line(scene, plan));
+        std::fflush(stdout);
+    }
+
+    const ProgressMode mode = o.quiet ? ProgressMode::None : progress_mode_from(o.progress, stderr);
+    ProgressReporter progress(mode, stderr, sim->step_count(), plan.last_step);
+    bool interrupted = false;
+    double loop_seconds = 0;
+    install_stop_handlers();
+    try {
+        writer->write_frame(sim->frame());
+        std::uint64_t last_saved = 0;
+        const Clock::time_point loop_start = Clock::now();
+        while (sim->step_count() < plan.last_step) {
+            // Checked before each step: a stop always ends on a completed step.
+            if (stop_requested()) {
+                interrupted = true;
+                break;
+            }
+            sim->step();
+            const std::uint64_t k = sim->step_count();
+            if (k % plan.save_every == 0 || k == plan.last_step) {
+                writer->write_frame(sim->frame());
+                last_saved = k;
+            }
+            if (progress.due(k)) progress.show(sample_of(*sim, scene, plan));
+        }
+        loop_seconds = seconds_since(loop_start);
+        progress.finish(sample_of(*sim, scene, plan));
+        if (interrupted && last_saved != sim->step_count()) writer->write_frame(sim->frame());
+        writer->close();
+        remove_stop_handlers();
+    } catch (const std::exception& e) {
+        // SimulationError (the state blew up) or a failed write: the frames already written are
+        // complete on disk (the writer flushes each one), so close and keep the file.
+        remove_stop_handlers();
+        discard_summary();
+        progress.interrupt_line();
+        spdlog::error("{}", e.what());
+        try {
+            writer->close();
+        } catch (const std::exception& close_error) {
+            spdlog::error("{}: closing the results file failed: {}", plan.output, close_error.what());
+        }
+        spdlog::error("the results file {} holds the {} frames saved before the error", plan.output,
+                      writer->frames_written());
+        return kExitRuntimeError;
+    }
+
+    if (interrupted)
+        spdlog::warn("interrupted by {} at t = {:g} s (step {} of {}); saved the state and closed {}",
+                     signal_name(stop_signal()), sim->time(), sim->step_count(), plan.last_step, plan.output);
+
+    const sim::StepStats stats = sim->stats();
+    RunSummary summary;
+    summary.completed = !interrupted;
+    summary.particles = scene.particles.size();
+    summary.steps = sim->step_count();
+    summary.simulated_time = sim->time();
+    summary.frames = writer->frames_written();
+    summary.loop_seconds = loop_seconds;
+    summary.contacts_pp = stats.contacts_pp;
+    summary.contacts_pw = stats.contacts_pw;
+    summary.lost_particles = stats.lost_particles;
+    summary.verlet_rebuilds = stats.verlet_rebuilds;
+    summary.skin = stats.skin;
+    summary.threads = plan.threads;
+    summary.output = plan.output;
+    summary.wall_seconds = seconds_since(command_start);
+
+    if (!o.quiet) fmt::print("{}", summary_text(summary));
+    if (json_file.is_open()) {
+        json_file << summary_json(summary);
+        json_file.close();
+        if (!json_file) {
+            spdlog::error("{}: writing the summary failed", o.summary_json);
+            return kExitRuntimeError;
+        }
+    }
+    return interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, CommandAction& action) {
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* cmd = app.add_subcommand("run", "Run a scene file and write the results (HDF5)");
+    cmd->add_option("SCENE", o->scene, "Scene file (YAML)")->required();
+    cmd->add_option("-o,--output", o->output,
+                    "Results file (replaced if it exists); default: SCENE's stem + .h5 in the current directory")
+        ->type_name("FILE");
+    cmd->add_option("-t,--threads", o->threads, "OpenMP threads; 0 = OpenMP's default (OMP_NUM_THREADS or all cores)")
+        ->type_name("N")
+        ->check(CLI::Range(0, 4096))
+        ->capture_default_str();
+    cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors (no start line, progress or summary)");
+    cmd->add_option("--progress", o->progress,
+                    "Progress on stderr: bar (redrawn line), plain (a line per 10 s), none; auto: bar on a terminal")
+        ->type_name("MODE")
+        ->check(CLI::IsMember({"auto", "bar", "plain", "none"}))
+        ->capture_default_str();
+    cmd->add_option("--summary-json", o->summary_json, "Also write the summary as a JSON object to FILE (for scripts)")
+        ->type_name("FILE");
+    cmd->footer(
+        "Runs the scene (docs/scene.md) from t = 0 to its end time and saves the state at t = 0, every save\n"
+        "interval and at the end time to an HDF5 results file, which can be read while the run goes on.\n"
+        "Ctrl-C (SIGINT) or SIGTERM stops after the current step, saves that state, closes the file and exits\n"
+        "with code 130; a second Ctrl-C kills at once (frames saved so far stay readable).\n"
+        "\n"
+        "Examples:\n"
+        "  kiesel run hopper.yaml                      writes hopper.h5\n"
+        "  kiesel run hopper.yaml -o out/hopper.h5 --threads 8\n"
+        "  kiesel run hopper.yaml --progress plain --summary-json bench.json > run.log");
+    cmd->callback([o, &action] { action = [o] { return run_scene(*o); }; });
+}
+
+}  // namespace kiesel::cli

@@ -1,0 +1,357 @@
+// The `kiesel` program end to end: help texts, a small run and its frames, input and usage errors
+// with their exit codes, info, export vtk, and a graceful stop on SIGINT/SIGTERM. Runs the built
+// binary (KIESEL_CLI_PATH) as a child process, so it tests exactly what users get.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "kiesel/io/results_reader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using kiesel::io::ResultsReader;
+
+// 4 particles dropped onto a plane: 1000 steps (dt 5 us to 5 ms); save every 300 steps, so the
+// frames are at steps 0, 300, 600, 900 and the end step 1000, which is no multiple of 300.
+constexpr const char* kFallingScene = R"(simulation:
+  time_step: 5.0e-6
+  end_time: 5.0e-3
+  save_interval: 1.5e-3
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+particles:
+  - lattice:
+      material: glass
+      radius: 1.0e-3
+      origin: [0, 0, 1.05e-3]
+      spacing: 2.5e-3
+      count: [2, 2, 1]
+      velocity: [0, 0, -0.5]
+walls:
+  - name: floor
+    material: glass
+    plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}
+)";
+
+// The same for 10 s of simulated time (2 million steps, minutes of wall time): only ever stopped by
+// a signal. Saves every 40 steps so that frames appear within milliseconds.
+constexpr const char* kLongScene = R"(simulation:
+  time_step: 5.0e-6
+  end_time: 10.0
+  save_interval: 2.0e-4
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+particles:
+  - lattice:
+      material: glass
+      radius: 1.0e-3
+      origin: [0, 0, 1.05e-3]
+      spacing: 2.5e-3
+      count: [4, 4, 2]
+walls:
+  - name: floor
+    material: glass
+    plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}
+)";
+
+struct Result {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+class CliTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() / ("kiesel_cli_" + std::to_string(::getpid()) + "_" + info->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+
+    fs::path write_file(const std::string& name, const std::string& text) const {
+        const fs::path p = dir_ / name;
+        std::ofstream(p) << text;
+        return p;
+    }
+
+    // Runs `kiesel ARGS` through the shell, in `cwd` (default: the test's directory), with one
+    // thread: on shared 2-core machines OpenMP threads that spin-wait slow a tiny scene down 50x.
+    Result kiesel(const std::string& args, const fs::path& cwd = {}) const {
+        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+        const std::string command = "cd " + quoted((cwd.empty() ? dir_ : cwd).string()) + " && OMP_NUM_THREADS=1 " +
+                                    quoted(KIESEL_CLI_PATH) + " " + args + " > " + quoted(out.string()) + " 2> " +
+                                    quoted(err.string());
+        const int status = std::system(command.c_str());
+        Result r;
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = read_text(out);
+        r.err = read_text(err);
+        return r;
+    }
+
+    fs::path dir_;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST_F(CliTest, HelpOfEveryCommandExitsZeroAndNamesItsOptions) {
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"--help", {"run", "info", "export", "models", "--version", "Example", "Exit codes", "130"}},
+        {"run --help", {"SCENE", "--output", "--threads", "--quiet", "--progress", "--summary-json", "Example", "130"}},
+        {"info --help", {"FILE", "Example"}},
+        {"export --help", {"vtk", "Example"}},
+        {"export vtk --help", {"FILE", "DIR", ".pvd", "Example"}},
+        {"models --help", {"Example"}},
+    };
+    for (const auto& [args, words] : cases) {
+        const Result r = kiesel(args);
+        EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+        for (const std::string& w : words)
+            EXPECT_TRUE(contains(r.out, w)) << "'kiesel " << args << "' lacks " << w;
+    }
+}
+
+TEST_F(CliTest, VersionExitsZero) {
+    const Result r = kiesel("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(contains(r.out, "kiesel ")) << r.out;
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+    for (const std::string args : {"", "frobnicate", "run", "run x.yaml --threads -1", "run x.yaml --progress fancy",
+                                   "run x.yaml --no-such-option", "export", "export vtk only_one_arg"}) {
+        const Result r = kiesel(args);
+        EXPECT_EQ(r.code, 2) << "kiesel " << args << "\n" << r.out << r.err;
+        EXPECT_FALSE(r.err.empty()) << "kiesel " << args;
+    }
+}
+
+TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o out.h5 --summary-json summary.json");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "4 particles")) << r.out;
+    EXPECT_TRUE(contains(r.out, "out.h5")) << r.out;
+    EXPECT_TRUE(contains(r.out, "Finished")) << r.out;
+    EXPECT_TRUE(contains(r.out, "particle-steps/s")) << r.out;
+
+    const ResultsReader results((dir_ / "out.h5").string());
+    EXPECT_EQ(results.particle_count(), 4u);
+    const std::vector<double> times = results.times();
+    const std::vector<double> expected = {0, 300 * 5e-6, 600 * 5e-6, 900 * 5e-6, 1000 * 5e-6};
+    ASSERT_EQ(times.size(), expected.size());
+    for (std::size_t k = 0; k < times.size(); ++k)
+        EXPECT_NEAR(times[k], expected[k], 1e-12) << "frame " << k;
+    EXPECT_EQ(results.read_frame(times.size() - 1).step, 1000u);
+
+    const std::string json = read_text(dir_ / "summary.json");
+    for (const char* key : {"particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second",
+                            "contacts_pp", "contacts_pw", "lost_particles", "verlet_rebuilds", "skin_m", "threads"})
+        EXPECT_TRUE(contains(json, std::string("\"") + key + "\":")) << key << " missing in\n" << json;
+    EXPECT_TRUE(std::regex_search(json, std::regex("\"steps\": 1000,"))) << json;
+    EXPECT_TRUE(std::regex_search(json, std::regex("\"particles\": 4,"))) << json;
+    EXPECT_TRUE(std::regex_search(json, std::regex("\"completed\": true,"))) << json;
+}
+
+TEST_F(CliTest, DefaultOutputIsSceneStemInCurrentDirectory) {
+    fs::create_directories(dir_ / "scenes");
+    fs::create_directories(dir_ / "work");
+    write_file("scenes/fall.yaml", kFallingScene);
+    const Result r = kiesel("run ../scenes/fall.yaml --quiet", dir_ / "work");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "work" / "fall.h5"));
+    EXPECT_FALSE(fs::exists(dir_ / "scenes" / "fall.h5"));
+    EXPECT_TRUE(r.out.empty()) << "--quiet printed: " << r.out;
+}
+
+TEST_F(CliTest, PlainProgressHasNoControlCharacters) {
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml --progress plain");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "100.0 %")) << r.err;
+    for (char c : r.err)
+        EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "control character " << +c;
+    // Not a terminal: auto means plain too.
+    const Result automatic = kiesel("run fall.yaml");
+    EXPECT_EQ(automatic.err.find('\r'), std::string::npos);
+}
+
+TEST_F(CliTest, UnknownKeyExitsTwoNamingFileLineAndField) {
+    std::string text = kFallingScene;
+    text.replace(text.find("save_interval"), 13, "save_intervall");
+    write_file("typo.yaml", text);
+    const Result r = kiesel("run typo.yaml");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, "error: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "typo.yaml:4:")) << r.err;
+    EXPECT_TRUE(contains(r.err, "simulation.save_intervall")) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "typo.h5"));
+}
+
+TEST_F(CliTest, MissingSceneExitsTwo) {
+    const Result r = kiesel("run no_such_scene.yaml");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, "no_such_scene.yaml")) << r.err;
+}
+
+TEST_F(CliTest, UnwritableOutputExitsTwoBeforeRunning) {
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o /nonexistent/dir/x.h5");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.err, "/nonexistent/dir/x.h5")) << r.err;
+    EXPECT_FALSE(contains(r.out, "Running")) << r.out;
+    const Result json = kiesel("run fall.yaml --summary-json /nonexistent/dir/s.json");
+    EXPECT_EQ(json.code, 2);
+    EXPECT_FALSE(fs::exists(dir_ / "fall.h5"));
+}
+
+TEST_F(CliTest, OutputOverSceneIsRefused) {
+    const fs::path scene = write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o fall.yaml");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(read_text(scene), kFallingScene);
+}
+
+// Gravity of 1e308 m/s^2 overflows the velocity to infinity in the second step: a SimulationError.
+TEST_F(CliTest, SimulationErrorExitsOneAndKeepsSavedFrames) {
+    write_file("blow.yaml", R"(simulation: {time_step: 1.0, end_time: 10.0, save_interval: 1.0}
+gravity: [0, 0, -1.0e308]
+materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
+particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0]}]}}]
+)");
+    const Result r = kiesel("run blow.yaml --summary-json blow.json");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "error: numerical blow-up")) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "blow.json"));
+    const ResultsReader results((dir_ / "blow.h5").string());
+    EXPECT_EQ(results.times(), (std::vector<double>{0.0, 1.0}));
+}
+
+TEST_F(CliTest, InfoPrintsParticleCount) {
+    write_file("fall.yaml", kFallingScene);
+    ASSERT_EQ(kiesel("run fall.yaml -q").code, 0);
+    const Result r = kiesel("info fall.h5");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("Particles:\\s+4\\b"))) << r.out;
+
+    EXPECT_EQ(kiesel("info missing.h5").code, 2);
+    EXPECT_EQ(kiesel("info fall.yaml").code, 2);  // not a results file
+}
+
+TEST_F(CliTest, ExportVtkWritesPvd) {
+    write_file("fall.yaml", kFallingScene);
+    ASSERT_EQ(kiesel("run fall.yaml -q").code, 0);
+    const Result r = kiesel("export vtk fall.h5 vtk");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "vtk" / "particles.pvd"));
+    EXPECT_TRUE(fs::exists(dir_ / "vtk" / "walls.pvd"));
+    EXPECT_TRUE(fs::exists(dir_ / "vtk" / "particles_000004.vtp"));
+    EXPECT_TRUE(contains(r.out, "12 files")) << r.out;  // 5 frames x 2 + 2 series
+    EXPECT_TRUE(contains(r.out, "particles.pvd")) << r.out;
+}
+
+TEST_F(CliTest, ModelsListsTheCatalog) {
+    const Result r = kiesel("models");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(contains(r.out, "particle_particle")) << r.out;
+    EXPECT_TRUE(contains(r.out, "particle_wall")) << r.out;
+    EXPECT_TRUE(contains(r.out, "hertz_mindlin")) << r.out;
+}
+
+// Starts the long run with fork/exec, waits until its results file holds a few frames (read live,
+// SWMR), sends `signal_number` and expects exit code 130 and a closed, readable file whose last
+// frame is the state at the stop.
+void expect_graceful_stop(const fs::path& dir, int signal_number) {
+    const std::string scene = (dir / "long.yaml").string();
+    const std::string output = (dir / "long.h5").string();
+    const std::string json = (dir / "long.json").string();
+    std::ofstream(scene) << kLongScene;
+
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+        ::setenv("OMP_NUM_THREADS", "1", 1);
+        const char* argv[] = {KIESEL_CLI_PATH,  "run",        scene.c_str(), "-o", output.c_str(),
+                              "--summary-json", json.c_str(), nullptr};
+        ::execv(KIESEL_CLI_PATH, const_cast<char* const*>(argv));
+        ::_exit(127);
+    }
+
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    std::size_t frames = 0;
+    while (frames < 3 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (!fs::exists(output)) continue;
+        try {
+            frames = ResultsReader(output).frame_count();
+        } catch (const std::exception&) {
+            // Not yet a complete results file.
+        }
+    }
+    ASSERT_GE(frames, 3u) << "the run wrote no frames";
+    ::kill(pid, signal_number);
+
+    int status = 0;
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &status, 0);
+            FAIL() << "kiesel did not stop after the signal";
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+
+    const ResultsReader results(output);
+    ASSERT_GE(results.frame_count(), frames);
+    const kiesel::Frame last = results.read_frame(results.frame_count() - 1);
+    EXPECT_GT(last.time, 0.0);
+    EXPECT_LT(last.time, 10.0);
+    // The last frame is the state at the stop: its step is the summary's step count.
+    const std::string summary = read_text(json);
+    EXPECT_TRUE(contains(summary, "\"completed\": false")) << summary;
+    EXPECT_TRUE(contains(summary, "\"steps\": " + std::to_string(last.step) + ",")) << summary;
+}
+
+TEST_F(CliTest, SigintSavesClosesAndExits130) { expect_graceful_stop(dir_, SIGINT); }
+
+TEST_F(CliTest, SigtermSavesClosesAndExits130) { expect_graceful_stop(dir_, SIGTERM); }
+
+}  // namespace
