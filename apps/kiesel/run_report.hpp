@@ -12,7 +12,7 @@ namespace kiesel::cli {
 struct RunPlan {
     std::uint64_t last_step = 0;   // llround(end_time / dt)
     std::uint64_t save_every = 1;  // max(1, llround(save_interval / dt))
-    int threads = 1;               // OpenMP threads the simulator will use
+    int threads = 1;               // OpenMP threads the simulator will use (fewer than asked for small scenes)
     std::string output;            // results file
 
     // Frames a complete run writes: t = 0, every save_every steps, and the last step.
