@@ -4,19 +4,13 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <omp.h>
 
+#include "kiesel/sim/simulator.hpp"
 #include "progress.hpp"
 
 namespace kiesel::cli {
 
 namespace {
-
-// The thread count the CPU simulator really uses, mirrored from src/kiesel/sim/simulator.cpp until
-// Simulator reports it itself: at most 1 + N/512 (fork/join costs more than it saves below ~512
-// particles per thread) and at most 64 (kThreadBits: the thread index is packed into 6 bits).
-constexpr int kParticlesPerThread = 512;
-constexpr int kMaxSimulatorThreads = 64;
 
 // JSON has no inf or nan.
 std::string json_number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : std::string("null"); }
@@ -50,10 +44,7 @@ RunPlan make_run_plan(const Scene& scene, int requested_threads, std::string out
     const double dt = scene.time_step;
     plan.last_step = static_cast<std::uint64_t>(std::max(0LL, std::llround(scene.end_time / dt)));
     plan.save_every = static_cast<std::uint64_t>(std::max(1LL, std::llround(scene.save_interval / dt)));
-    const int wanted = requested_threads > 0 ? requested_threads : omp_get_max_threads();
-    const auto useful = static_cast<int>(std::min<std::size_t>(1 + scene.particles.size() / kParticlesPerThread,
-                                                               static_cast<std::size_t>(kMaxSimulatorThreads)));
-    plan.threads = std::min(wanted, useful);
+    plan.threads = sim::effective_threads(scene.particles.size(), requested_threads);
     plan.output = std::move(output);
     return plan;
 }

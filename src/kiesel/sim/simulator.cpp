@@ -78,15 +78,11 @@ struct Simulator::Impl {
 
     Impl(const Scene& s, SimulatorOptions o)
         : scene(s),
-          threads(o.threads > 0 ? o.threads : omp_get_max_threads()),
+          threads(effective_threads(s.particles.size(), o.threads)),
           p(make_particle_state(s)),
           walls(s.walls),
           nm(s.materials.size()),
           tuner(s.detection.skin_factor, s.detection.auto_skin) {
-        // Below ~512 particles per thread, fork/join costs more than it saves
-        // (and far more on an oversubscribed machine). Results do not depend on it.
-        threads = std::min<int>(threads, static_cast<int>(1 + p.size() / 512));
-        if (threads > (1 << kThreadBits)) threads = 1 << kThreadBits;
         if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
             throw InputError(scene.source_file, 0, "models", "unknown contact model");
         pp_params.resize(nm * nm);
@@ -407,6 +403,13 @@ struct Simulator::Impl {
     }
 };
 
+int effective_threads(std::size_t particles, int requested) {
+    const int wanted = requested > 0 ? requested : omp_get_max_threads();
+    const std::size_t useful = 1 + particles / 512;  // fork/join costs more than it saves below that
+    return static_cast<int>(std::min<std::size_t>({static_cast<std::size_t>(wanted), useful,
+                                                   std::size_t{1} << kThreadBits}));
+}
+
 Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>(scene, options)) {}
 Simulator::~Simulator() = default;
 
@@ -421,6 +424,7 @@ double Simulator::time() const { return impl_->time; }
 std::uint64_t Simulator::step_count() const { return impl_->step; }
 double Simulator::time_step() const { return impl_->scene.time_step; }
 StepStats Simulator::stats() const { return impl_->stats; }
+int Simulator::threads() const { return impl_->threads; }
 
 Frame Simulator::frame() const {
     const ParticleState& p = impl_->p;

@@ -21,6 +21,12 @@ struct StepStats {
     double skin = 0;                   // m, current Verlet skin
 };
 
+// Threads the simulator really uses for `particles` when `requested` are
+// asked for (0 = OpenMP's default): at most one per 512 particles, since
+// fork/join costs more than it saves below that, and at most 64. Results
+// never depend on it.
+int effective_threads(std::size_t particles, int requested);
+
 // CPU (OpenMP) soft-sphere DEM simulator. Owns the particle state as
 // structure-of-arrays; the scene is copied at construction.
 class Simulator {
@@ -37,6 +43,7 @@ public:
     double time_step() const;     // s
     Frame frame() const;          // state now; velocities are the half-step ones, v(time - dt/2)
     StepStats stats() const;
+    int threads() const;          // OpenMP threads in use (see effective_threads)
 
 private:
     struct Impl;
