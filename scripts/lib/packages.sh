@@ -1,0 +1,74 @@
+# shellcheck shell=bash
+# The Debian 12 packages Kiesel needs, and a function that installs the
+# missing ones. Sourced by scripts/setup.sh and scripts/test.sh; this is the
+# only place the list lives.
+#
+#   build-essential cmake ninja-build ccache pkg-config   compilers and build tools
+#   libyaml-cpp-dev                      find_package(yaml-cpp): scene files
+#   libhdf5-dev                          find_package(HDF5 COMPONENTS C): results
+#   libcli11-dev libspdlog-dev libfmt-dev  find_package(CLI11/spdlog/fmt): the CLI
+#   libgtest-dev libgmock-dev            find_package(GTest): tests
+#   libbenchmark-dev                     Google Benchmark: bench/
+#   libomp-dev                           OpenMP runtime for clang (gcc brings libgomp)
+#   python3-numpy python3-h5py           checks that read results with h5py (/usr/bin/python3)
+
+KIESEL_DEBIAN_PACKAGES=(
+    build-essential cmake ninja-build ccache pkg-config
+    libyaml-cpp-dev libhdf5-dev
+    libcli11-dev libspdlog-dev libfmt-dev
+    libgtest-dev libgmock-dev libbenchmark-dev
+    libomp-dev
+    python3-numpy python3-h5py
+)
+
+kiesel_log() { printf '[kiesel] %s\n' "$*"; }
+
+# Prints the packages of KIESEL_DEBIAN_PACKAGES that are not installed.
+kiesel_missing_packages() {
+    local pkg status
+    for pkg in "${KIESEL_DEBIAN_PACKAGES[@]}"; do
+        status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+        if [[ "$status" != "install ok installed" ]]; then
+            printf '%s\n' "$pkg"
+        fi
+    done
+}
+
+# Installs the missing packages: apt-get update and install only when
+# something is missing; as root directly, otherwise through sudo.
+kiesel_ensure_packages() {
+    if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
+        kiesel_log "error: dpkg-query/apt-get not found; these scripts expect Debian 12." >&2
+        kiesel_log "Install the equivalents of: ${KIESEL_DEBIAN_PACKAGES[*]}" >&2
+        return 1
+    fi
+    local missing=()
+    mapfile -t missing < <(kiesel_missing_packages)
+    if ((${#missing[@]} == 0)); then
+        kiesel_log "all ${#KIESEL_DEBIAN_PACKAGES[@]} required Debian packages are installed"
+        return 0
+    fi
+    local sudo=()
+    if ((EUID != 0)); then
+        if command -v sudo >/dev/null 2>&1; then
+            sudo=(sudo)
+        else
+            kiesel_log "error: missing Debian packages: ${missing[*]}" >&2
+            kiesel_log "error: not running as root and sudo is not available; install them as root:" >&2
+            kiesel_log "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+            return 1
+        fi
+    fi
+    kiesel_log "installing missing Debian packages: ${missing[*]}"
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# Configures and builds a CMake preset (default: release).
+kiesel_build() {
+    local preset=${1:-release}
+    kiesel_log "configuring: cmake --preset $preset"
+    cmake --preset "$preset"
+    kiesel_log "building: cmake --build --preset $preset"
+    cmake --build --preset "$preset"
+}

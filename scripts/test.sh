@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Quick start, step 2 (and what .ci/run calls): installs the missing Debian 12
+# packages, builds the Release preset and runs the whole test suite with
+# `ctest --preset release` (output on failure, 2 jobs). Exits non-zero when
+# the build or any test fails. Extra arguments go to ctest, e.g.
+#   ./scripts/test.sh -L unit
+set -euo pipefail
+
+repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$repo_root"
+# shellcheck source=scripts/lib/packages.sh
+source scripts/lib/packages.sh
+
+kiesel_log "repository: $repo_root"
+kiesel_ensure_packages
+kiesel_build release
+
+kiesel_log "testing: ctest --preset release $*"
+ctest --preset release "$@"
+kiesel_log "all tests passed"
