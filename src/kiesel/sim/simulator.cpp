@@ -38,10 +38,7 @@ constexpr int kThreadBits = 6;                        // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
 constexpr std::size_t kBlock = 4096;                  // particles per reduction block (thread-count independent)
 
-struct WallHistory {
-    PWModel::History model;
-    std::uint8_t active = 0;  // kept as a contact in the last step
-};
+using WallHistory = backend::WallSlotHistory<PWModel>;
 
 }  // namespace
 
@@ -227,77 +224,6 @@ struct Simulator::Impl {
         stats.contacts_pp = contacts;
     }
 
-    // Wall contacts of particle i; adds to f and t and to the block's wall
-    // reactions. Returns the number of contacts.
-    std::uint32_t wall_contacts(std::size_t i, Vec3& f, Vec3& t, real dt, std::vector<backend::WallTouch>& touches,
-                                Vec3* wall_force, Vec3* wall_torque) {
-        const std::uint32_t begin = wall_list.offsets[i], end = wall_list.offsets[i + 1];
-        if (begin == end) return 0;
-        const Vec3 x = p.position[i];
-        const real r = p.radius[i];
-        touches.clear();
-        const Vec3* normals = walls.normals().data();
-        const real* offsets = walls.plane_offsets().data();
-        bool had_contact = false;
-        for (std::uint32_t s = begin; s < end; ++s) {
-            const std::uint32_t tri = wall_list.triangle[s];
-            had_contact = had_contact || wall_history[s].active;
-            if (std::fabs(dot(normals[tri], x) - offsets[tri]) >= r) continue;  // beyond the triangle's plane
-            backend::WallTouch wt;
-            wt.slot = s;
-            wt.triangle = tri;
-            if (backend::touch_triangle(x, r, walls.vertices().data(), walls.triangles()[tri], wt))
-                touches.push_back(wt);
-        }
-        if (touches.empty() && !had_contact) return 0;
-        backend::apply_uniqueness_rule(touches.data(), static_cast<int>(touches.size()), walls.triangles().data(),
-                                       1e-9 * r);
-        std::uint32_t contacts = 0;
-        for (backend::WallTouch& wt : touches) {
-            if (!wt.kept) continue;
-            WallHistory& h = wall_history[wt.slot];
-            const std::uint32_t wall = walls.wall_of(wt.triangle);
-            if (!h.active) {
-                // A contact sliding onto a neighbouring triangle of the same
-                // wall keeps its tangential spring: take it from a contact of
-                // that wall which ended in this step.
-                for (std::uint32_t s = begin; s < end; ++s) {
-                    WallHistory& old = wall_history[s];
-                    if (!old.active || walls.wall_of(wall_list.triangle[s]) != wall) continue;
-                    const bool still = std::any_of(touches.begin(), touches.end(), [&](const backend::WallTouch& o) {
-                        return o.kept && o.slot == s;
-                    });
-                    if (still) continue;
-                    h.model = old.model;
-                    old = WallHistory{};
-                    break;
-                }
-            }
-            h.active = 2;  // touched in this step (set to 1 below)
-            const Vec3 wall_v = walls.velocity_at(wall, wt.point);
-            const models::ContactState c = backend::wall_contact_state(
-                wt, x, p.velocity[i], p.angular_velocity[i], r, p.mass[i], wall_v, walls.angular_velocity(wall),
-                walls.normals()[wt.triangle]);
-            const std::size_t mat = static_cast<std::size_t>(p.material[i]) * nm +
-                                    static_cast<std::size_t>(walls.material(wall));
-            const models::ContactForce cf = PWModel::evaluate(pw_params[mat], c, h.model, dt);
-            f += cf.force;
-            t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
-            wall_force[wall] -= cf.force;
-            wall_torque[wall] += cross(wt.point - walls.rotation_centre(wall), -cf.force) - cf.rolling_torque;
-            ++contacts;
-        }
-        for (std::uint32_t s = begin; s < end; ++s) {
-            WallHistory& h = wall_history[s];
-            if (h.active == 2) {
-                h.active = 1;
-            } else {
-                h = WallHistory{};
-            }
-        }
-        return contacts;
-    }
-
     // Pass 2: gather reactions in partner order, add wall contacts, integrate.
     void gather_and_integrate(real dt, real kick_dt) {
         const std::size_t n = p.size();
@@ -322,10 +248,17 @@ struct Simulator::Impl {
         const std::uint32_t* __restrict in_offsets = pairs.in_offsets.data();
         const std::uint32_t* __restrict in_slots = pairs.in_slots.data();
         const std::uint32_t* __restrict result = pair_result.data();
+        const real* __restrict radius = p.radius.data();
+        const real* __restrict mass = p.mass.data();
+        const std::int32_t* __restrict mat = p.material.data();
+        const std::uint32_t* __restrict wall_offsets = wall_list.offsets.data();
+        const std::uint32_t* __restrict wall_triangle = wall_list.triangle.data();
+        WallHistory* __restrict wall_hist = wall_history.data();
+        const backend::WallGeometryView wall_view = walls.view();
+        std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
 #pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
-    reduction(min : first_bad)
+    reduction(min : first_bad, too_many_touches)
         {
-            std::vector<backend::WallTouch> touches;
 #pragma omp for schedule(dynamic, 1)
             for (std::size_t b = 0; b < blocks; ++b) {
                 Vec3* wf = block_wall_force.data() + b * nw;
@@ -341,7 +274,21 @@ struct Simulator::Impl {
                         f += r.force;
                         t += r.torque;
                     }
-                    wall_contacts_total += wall_contacts(i, f, t, dt, touches, wf, wt);
+                    const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+                    if (wb != we) {
+                        const int c = backend::particle_wall_contacts<PWModel>(
+                            x[i], v[i], w[i], radius[i], mass[i], static_cast<std::size_t>(mat[i]) * nm,
+                            pw_params.data(), wall_view, wb, we, wall_triangle, wall_hist, dt, f, t,
+                            [&](std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
+                                wf[wall] += rf;
+                                wt[wall] += rt;
+                            });
+                        if (c < 0) {
+                            too_many_touches = std::min(too_many_touches, i);
+                        } else {
+                            wall_contacts_total += static_cast<std::uint64_t>(c);
+                        }
+                    }
                     force[i] = f;
                     torque[i] = t;
                     Vec3& xi = x[i];
@@ -363,6 +310,13 @@ struct Simulator::Impl {
                     }
                 }
             }
+        }
+        if (too_many_touches != std::numeric_limits<std::size_t>::max()) {
+            std::ostringstream msg;
+            msg << "particle " << too_many_touches << " touches more than " << backend::kMaxWallTouches
+                << " wall triangles at t = " << time + dt
+                << " s: the wall mesh is much finer than the particles; coarsen it";
+            throw SimulationError(msg.str());
         }
         if (first_bad != std::numeric_limits<std::size_t>::max()) {
             std::ostringstream msg;

@@ -26,6 +26,10 @@ WallSet::WallSet(const std::vector<WallSpec>& walls) {
             triangle_wall_.push_back(static_cast<std::uint32_t>(w));
         }
         motion_.push_back(m);
+        wall_material_.push_back(m.material);
+        wall_velocity_.push_back(m.velocity);
+        wall_angular_velocity_.push_back(m.angular_velocity);
+        wall_centre_.push_back(m.centre);
     }
     vertices_ = initial_vertices_;
     normals_.resize(triangles_.size());
@@ -56,6 +60,7 @@ void WallSet::move_to(double time) {
         s.offset = m.velocity * time;
         s.rotation = from_rotation_vector(m.angular_velocity * time);
         m.centre_now = m.centre + s.offset;
+        wall_centre_[w] = m.centre_now;
         for (std::uint32_t k = m.first_vertex; k < m.first_vertex + m.vertex_count; ++k)
             vertices_[k] = m.centre_now + rotate(s.rotation, initial_vertices_[k] - m.centre);
         update_planes(m.first_triangle, m.first_triangle + m.triangle_count);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kiesel/backend/cpu/wall_contact.hpp"
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
 
@@ -37,6 +38,13 @@ public:
     Vec3 rotation_centre(std::size_t wall) const { return motion_[wall].centre_now; }
     const Vec3& angular_velocity(std::size_t wall) const { return motion_[wall].angular_velocity; }
 
+    // Raw view for the contact routine (valid until the next move_to).
+    backend::WallGeometryView view() const {
+        return {vertices_.data(),       triangles_.data(),    normals_.data(),
+                plane_offsets_.data(),  triangle_wall_.data(), wall_material_.data(),
+                wall_velocity_.data(),  wall_angular_velocity_.data(), wall_centre_.data()};
+    }
+
     // Upper bound of how far any wall point moved between two times.
     real max_displacement(double t0, double t1) const;
 
@@ -57,6 +65,9 @@ private:
     std::vector<std::array<std::uint32_t, 3>> triangles_;
     std::vector<std::uint32_t> triangle_wall_;
     std::vector<Vec3> normals_;
+    // Per wall, as arrays for the view.
+    std::vector<std::int32_t> wall_material_;
+    std::vector<Vec3> wall_velocity_, wall_angular_velocity_, wall_centre_;
     std::vector<real> plane_offsets_;
     void update_planes(std::size_t first_triangle, std::size_t end_triangle);
     std::vector<Motion> motion_;

@@ -86,3 +86,99 @@ KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec
 }
 
 }  // namespace kiesel::backend
+
+namespace kiesel::backend {
+
+// Raw views of the walls for the per-particle contact routine (host or device memory).
+struct WallGeometryView {
+    const Vec3* vertices;
+    const std::array<std::uint32_t, 3>* triangles;
+    const Vec3* normals;         // unit triangle normals
+    const real* plane_offsets;   // n . x of each triangle's plane
+    const std::uint32_t* triangle_wall;
+    const std::int32_t* wall_material;
+    const Vec3* wall_velocity;
+    const Vec3* wall_angular_velocity;
+    const Vec3* wall_centre;     // rotation centre now
+};
+
+template <class Model>
+struct WallSlotHistory {
+    typename Model::History model;
+    std::uint8_t active = 0;  // 1: a kept contact in the last step
+};
+
+// Most triangles one particle may touch at once; more means the mesh is far
+// finer than the particles, which the caller reports as an error.
+constexpr int kMaxWallTouches = 32;
+
+// All wall contacts of one particle, written once for the CPU loop and the
+// CUDA kernel: closest points, uniqueness rule, history hand-over between
+// neighbouring triangles, the model, and the reactions on the walls (passed
+// to `sink(wall, force, torque)`). Adds to f and t; returns the number of
+// contacts, or -1 if more than kMaxWallTouches triangles touch.
+template <class Model, class Sink>
+KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& w, real r, real m, std::size_t mat_row,
+                                      const typename Model::Params* params, const WallGeometryView& g,
+                                      std::uint32_t begin, std::uint32_t end, const std::uint32_t* slot_triangle,
+                                      WallSlotHistory<Model>* history, real dt, Vec3& f, Vec3& t, Sink&& sink) {
+    WallTouch touches[kMaxWallTouches];
+    int count = 0;
+    bool had_contact = false;
+    for (std::uint32_t s = begin; s < end; ++s) {
+        const std::uint32_t tri = slot_triangle[s];
+        had_contact = had_contact || history[s].active;
+        if (fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= r) continue;  // beyond the triangle's plane
+        WallTouch wt;
+        wt.slot = s;
+        wt.triangle = tri;
+        if (!touch_triangle(x, r, g.vertices, g.triangles[tri], wt)) continue;
+        if (count == kMaxWallTouches) return -1;
+        touches[count++] = wt;
+    }
+    if (count == 0 && !had_contact) return 0;
+    apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * r);
+
+    int contacts = 0;
+    for (int a = 0; a < count; ++a) {
+        const WallTouch& wt = touches[a];
+        if (!wt.kept) continue;
+        WallSlotHistory<Model>& h = history[wt.slot];
+        const std::uint32_t wall = g.triangle_wall[wt.triangle];
+        if (!h.active) {
+            // A contact sliding onto a neighbouring triangle of the same wall
+            // keeps its tangential spring: take it from a contact of that
+            // wall which ended in this step.
+            for (std::uint32_t s = begin; s < end; ++s) {
+                WallSlotHistory<Model>& old = history[s];
+                if (old.active != 1 || g.triangle_wall[slot_triangle[s]] != wall) continue;
+                bool still = false;
+                for (int b = 0; b < count; ++b) still = still || (touches[b].kept && touches[b].slot == s);
+                if (still) continue;
+                h.model = old.model;
+                old = WallSlotHistory<Model>{};
+                break;
+            }
+        }
+        h.active = 2;  // in contact in this step; becomes 1 below
+        const Vec3 wall_v = g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
+        const models::ContactState c =
+            wall_contact_state(wt, x, v, w, r, m, wall_v, g.wall_angular_velocity[wall], g.normals[wt.triangle]);
+        const models::ContactForce cf =
+            Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
+        f += cf.force;
+        t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
+        sink(wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
+        ++contacts;
+    }
+    for (std::uint32_t s = begin; s < end; ++s) {
+        WallSlotHistory<Model>& h = history[s];
+        if (h.active == 2)
+            h.active = 1;
+        else
+            h = WallSlotHistory<Model>{};
+    }
+    return contacts;
+}
+
+}  // namespace kiesel::backend
