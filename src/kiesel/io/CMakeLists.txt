@@ -1,4 +1,8 @@
 add_library(kiesel_io STATIC
+  results_writer.cpp
+  results_reader.cpp
+  results_summary.cpp
+  vtk_writer.cpp
   stl_reader.cpp
   stl_writer.cpp
   scene_reader.cpp

@@ -1,0 +1,308 @@
+// ParaView export: the .vtp/.pvd files are well-formed XML, hold the right
+// counts and values (decoded from base64 here), and the series lists every
+// frame with its time.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/vtk_writer.hpp"
+
+namespace {
+
+using kiesel::Frame;
+using kiesel::Quat;
+using kiesel::Scene;
+using kiesel::Vec3;
+namespace fs = std::filesystem;
+
+constexpr double kPi = 3.14159265358979323846;
+
+Scene vtk_scene() {
+    Scene s;
+    s.materials.push_back({"glass", 2500, 6.3e10, 0.25, {}});
+    s.materials.push_back({"steel", 7850, 2.1e11, 0.3, {}});
+    for (int i = 0; i < 4; ++i) {
+        kiesel::ParticleInit p;
+        p.radius = 0.001 * (i + 1);
+        p.contact_radius = 0.0011 * (i + 1);
+        p.material = i % 2;
+        s.particles.push_back(p);
+    }
+    for (int w = 0; w < 2; ++w) {
+        kiesel::WallSpec spec;
+        spec.name = "wall" + std::to_string(w);
+        spec.mesh.vertices = {{1, 0, 0}, {2, 0, 0}, {1, 1, 0}};
+        spec.mesh.triangles = {{0, 1, 2}};
+        spec.rotation_center = {1, 0, 0};
+        s.walls.push_back(spec);
+    }
+    return s;
+}
+
+Frame vtk_frame(const Scene& s, int k) {
+    Frame f;
+    f.time = 0.1 * k + 1.0 / 3.0;
+    f.step = 100 * k;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        const double v = k * 10.0 + static_cast<double>(i) + 1.0 / 7.0;
+        f.position.push_back({v, -v, 2 * v});
+        f.velocity.push_back({v + 0.5, 0, 0});
+        f.angular_velocity.push_back({0, v, 0});
+        f.force.push_back({0, 0, -v});
+        f.torque.push_back({v, v, v});
+        f.orientation.push_back(Quat{});
+        f.active.push_back(static_cast<std::uint8_t>(i != 2));
+    }
+    f.walls.resize(s.walls.size());
+    // Wall 1 turns by 90 degrees about z through its centre (1, 0, 0), then moves up by k.
+    if (f.walls.size() > 1) {
+        f.walls[1].rotation = kiesel::from_rotation_vector({0, 0, kPi / 2});
+        f.walls[1].offset = {0, 0, static_cast<double>(k)};
+    }
+    return f;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+// Checks that every tag is closed in order; returns "" or the first problem.
+std::string xml_problem(const std::string& xml) {
+    std::vector<std::string> open;
+    std::size_t pos = 0;
+    while ((pos = xml.find('<', pos)) != std::string::npos) {
+        const std::size_t end = xml.find('>', pos);
+        if (end == std::string::npos) return "unterminated tag";
+        const std::string tag = xml.substr(pos + 1, end - pos - 1);
+        pos = end + 1;
+        if (tag.empty()) return "empty tag";
+        if (tag.front() == '?') continue;
+        const bool closing = tag.front() == '/';
+        const bool self_closing = tag.back() == '/';
+        std::string name = tag.substr(closing ? 1 : 0);
+        name = name.substr(0, name.find_first_of(" /\n"));
+        if (closing) {
+            if (open.empty() || open.back() != name) return "unexpected </" + name + ">";
+            open.pop_back();
+        } else if (!self_closing) {
+            open.push_back(name);
+        }
+        // Text between tags may hold only base64 and whitespace.
+        const std::size_t next = xml.find('<', pos);
+        for (std::size_t i = pos; i < (next == std::string::npos ? xml.size() : next); ++i)
+            if (!std::isalnum(static_cast<unsigned char>(xml[i])) && !std::strchr("+/= \n", xml[i]))
+                return "stray character in text";
+    }
+    return open.empty() ? "" : "unclosed <" + open.back() + ">";
+}
+
+std::string attribute(const std::string& xml, const std::string& name) {
+    const std::string key = " " + name + "=\"";
+    const std::size_t p = xml.find(key);
+    if (p == std::string::npos) return "";
+    const std::size_t b = p + key.size();
+    return xml.substr(b, xml.find('"', b) - b);
+}
+
+// Decodes base64 group by group, so that separately padded blocks (header,
+// then data) decode as one byte sequence, as VTK's reader does.
+std::vector<unsigned char> base64_decode(const std::string& text) {
+    auto sextet = [](char c) -> int {
+        if (c >= 'A' && c <= 'Z') return c - 'A';
+        if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+        if (c >= '0' && c <= '9') return c - '0' + 52;
+        return c == '+' ? 62 : (c == '/' ? 63 : -1);
+    };
+    std::vector<unsigned char> out;
+    for (std::size_t i = 0; i + 4 <= text.size(); i += 4) {
+        std::uint32_t v = 0;
+        int bytes = 3;
+        for (int j = 0; j < 4; ++j) {
+            const char c = text[i + j];
+            if (c == '=') --bytes;
+            v = v << 6 | static_cast<std::uint32_t>(c == '=' ? 0 : sextet(c));
+        }
+        for (int j = 0; j < bytes; ++j)
+            out.push_back(static_cast<unsigned char>(v >> (16 - 8 * j)));
+    }
+    return out;
+}
+
+// The values of the DataArray called `name`, after checking its UInt64 header.
+template <class T>
+std::vector<T> data_array(const std::string& xml, const std::string& name) {
+    const std::size_t p = xml.find("Name=\"" + name + "\"");
+    EXPECT_NE(p, std::string::npos) << name;
+    if (p == std::string::npos) return {};
+    const std::size_t b = xml.find('>', p) + 1;
+    const std::vector<unsigned char> bytes = base64_decode(xml.substr(b, xml.find("</DataArray>", b) - b));
+    std::uint64_t header = 0;
+    EXPECT_GE(bytes.size(), sizeof header);
+    std::memcpy(&header, bytes.data(), sizeof header);
+    EXPECT_EQ(header + sizeof header, bytes.size()) << name;
+    std::vector<T> values((bytes.size() - sizeof header) / sizeof(T));
+    std::memcpy(values.data(), bytes.data() + sizeof header, values.size() * sizeof(T));
+    return values;
+}
+
+class VtkTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("kiesel_vtk_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string results_file(const Scene& scene, int frames) {
+        const std::string p = (dir_ / "run.h5").string();
+        kiesel::io::ResultsWriter w(p, scene);
+        for (int k = 0; k < frames; ++k)
+            w.write_frame(vtk_frame(scene, k));
+        w.close();
+        return p;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(VtkTest, ExportsEveryFrame) {
+    const Scene scene = vtk_scene();
+    const kiesel::io::ResultsReader results(results_file(scene, 3));
+    const fs::path out = dir_ / "vtk" / "nested";
+    kiesel::io::export_vtk(results, out.string());
+
+    for (int k = 0; k < 3; ++k) {
+        SCOPED_TRACE("frame " + std::to_string(k));
+        char name[32];
+        std::snprintf(name, sizeof name, "particles_%06d.vtp", k);
+        const std::string xml = slurp(out / name);
+        EXPECT_EQ(xml_problem(xml), "");
+        EXPECT_EQ(attribute(xml, "NumberOfPoints"), "4");
+        EXPECT_EQ(attribute(xml, "NumberOfVerts"), "4");
+        const Frame f = vtk_frame(scene, k);
+        const auto pos = data_array<double>(xml, "position");
+        ASSERT_EQ(pos.size(), 12u);
+        for (int i = 0; i < 4; ++i) {
+            EXPECT_EQ(pos[3 * i], f.position[i].x);
+            EXPECT_EQ(pos[3 * i + 1], f.position[i].y);
+            EXPECT_EQ(pos[3 * i + 2], f.position[i].z);
+        }
+        EXPECT_EQ(data_array<double>(xml, "radius"), (std::vector<double>{0.001, 0.002, 0.003, 0.004}));
+        EXPECT_EQ(data_array<double>(xml, "velocity")[3], f.velocity[1].x);
+        EXPECT_EQ(data_array<double>(xml, "force")[11], f.force[3].z);
+        EXPECT_EQ(data_array<std::int32_t>(xml, "material"), (std::vector<std::int32_t>{0, 1, 0, 1}));
+        EXPECT_EQ(data_array<std::int64_t>(xml, "id"), (std::vector<std::int64_t>{0, 1, 2, 3}));
+        EXPECT_EQ(data_array<std::uint8_t>(xml, "active"), (std::vector<std::uint8_t>{1, 1, 0, 1}));
+        EXPECT_EQ(data_array<std::int64_t>(xml, "offsets"), (std::vector<std::int64_t>{1, 2, 3, 4}));
+        EXPECT_EQ(data_array<double>(xml, "contact_radius").size(), 4u);
+        EXPECT_EQ(data_array<double>(xml, "orientation").size(), 16u);
+
+        std::snprintf(name, sizeof name, "walls_%06d.vtp", k);
+        const std::string walls = slurp(out / name);
+        EXPECT_EQ(xml_problem(walls), "");
+        EXPECT_EQ(attribute(walls, "NumberOfPoints"), "6");
+        EXPECT_EQ(attribute(walls, "NumberOfPolys"), "2");
+        EXPECT_EQ(data_array<std::int32_t>(walls, "wall_id"), (std::vector<std::int32_t>{0, 1}));
+        EXPECT_EQ(data_array<std::int64_t>(walls, "connectivity"), (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5}));
+        const auto p = data_array<double>(walls, "position");
+        ASSERT_EQ(p.size(), 18u);
+        EXPECT_EQ(p[3], 2.0);  // wall 0 does not move: vertex (2, 0, 0)
+        // Wall 1, vertex (2, 0, 0): turned about (1, 0, 0) to (1, 1, 0), then lifted by k.
+        EXPECT_NEAR(p[12], 1.0, 1e-15);
+        EXPECT_NEAR(p[13], 1.0, 1e-15);
+        EXPECT_EQ(p[14], static_cast<double>(k));
+    }
+
+    for (const char* series : {"particles", "walls"}) {
+        const std::string pvd = slurp(out / (std::string(series) + ".pvd"));
+        EXPECT_EQ(xml_problem(pvd), "");
+        std::size_t pos = 0;
+        int k = 0;
+        while ((pos = pvd.find("<DataSet ", pos)) != std::string::npos) {
+            const std::string entry = pvd.substr(pos, pvd.find("/>", pos) - pos);
+            EXPECT_EQ(std::strtod(attribute(entry, "timestep").c_str(), nullptr), vtk_frame(scene, k).time);
+            char name[32];
+            std::snprintf(name, sizeof name, "%s_%06d.vtp", series, k);
+            EXPECT_EQ(attribute(entry, "file"), name);
+            EXPECT_TRUE(fs::exists(out / name));
+            ++pos;
+            ++k;
+        }
+        EXPECT_EQ(k, 3) << series;
+    }
+}
+
+// VTK's own reader, where /usr/bin/python3 has the vtk module (Debian python3-vtk9).
+TEST_F(VtkTest, VtkReaderAgrees) {
+    if (std::system("/usr/bin/python3 -c 'import vtk' 2>/dev/null") != 0)
+        GTEST_SKIP() << "/usr/bin/python3 without the vtk module";
+    const Scene scene = vtk_scene();
+    const kiesel::io::ResultsReader results(results_file(scene, 2));
+    kiesel::io::export_vtk(results, (dir_ / "vtk").string());
+    const fs::path script = dir_ / "check.py";
+    std::ofstream(script) << R"(import sys, vtk
+from vtk.util.numpy_support import vtk_to_numpy
+def read(name):
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(sys.argv[1] + '/' + name)
+    r.Update()
+    assert r.GetErrorCode() == 0, name
+    return r.GetOutput()
+p = read('particles_000001.vtp')
+assert p.GetNumberOfPoints() == 4 and p.GetNumberOfVerts() == 4
+assert abs(p.GetPoint(3)[0] - (13 + 1 / 7)) < 1e-12
+pd = p.GetPointData()
+assert list(vtk_to_numpy(pd.GetArray('id'))) == [0, 1, 2, 3]
+assert list(vtk_to_numpy(pd.GetArray('active'))) == [1, 1, 0, 1]
+assert pd.GetArray('velocity').GetNumberOfComponents() == 3
+assert abs(pd.GetArray('radius').GetValue(2) - 0.003) < 1e-18
+w = read('walls_000001.vtp')
+assert w.GetNumberOfPoints() == 6 and w.GetNumberOfPolys() == 2
+assert list(vtk_to_numpy(w.GetCellData().GetArray('wall_id'))) == [0, 1]
+assert abs(w.GetPoint(4)[1] - 1) < 1e-12 and w.GetPoint(4)[2] == 1
+)";
+    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + (dir_ / "vtk").string() + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+TEST_F(VtkTest, EmptySceneExports) {
+    const kiesel::io::ResultsReader results(results_file(Scene{}, 1));
+    kiesel::io::export_vtk(results, (dir_ / "vtk").string());
+    const std::string xml = slurp(dir_ / "vtk" / "particles_000000.vtp");
+    EXPECT_EQ(xml_problem(xml), "");
+    EXPECT_EQ(attribute(xml, "NumberOfPoints"), "0");
+    EXPECT_TRUE(data_array<double>(xml, "position").empty());
+    EXPECT_EQ(xml_problem(slurp(dir_ / "vtk" / "walls_000000.vtp")), "");
+}
+
+TEST_F(VtkTest, UnwritableDirectoryIsInputError) {
+    const kiesel::io::ResultsReader results(results_file(vtk_scene(), 1));
+    std::ofstream(dir_ / "a_file") << "x";
+    const std::string out = (dir_ / "a_file" / "vtk").string();
+    try {
+        kiesel::io::export_vtk(results, out);
+        FAIL() << "expected InputError";
+    } catch (const kiesel::InputError& e) {
+        EXPECT_EQ(e.file(), out);
+    }
+}
+
+}  // namespace
