@@ -56,7 +56,8 @@ Scene b1_scene(const std::string& txt, bool auto_skin, real skin_factor) {
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help") {
-        std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius]\n");
+        std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
+                    "[device: cpu | device-host | gpu]\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
     const std::string skin = argc > 4 ? argv[4] : "auto";
     const bool auto_skin = skin == "auto";
     const Scene scene = b1_scene(argv[1], auto_skin, auto_skin ? 0.2 : std::stod(skin));
-    sim::Simulator sim(scene, {threads});
+    const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
+    sim::Simulator sim(scene, {threads, backend});
     const auto t1 = std::chrono::steady_clock::now();
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
@@ -85,11 +87,11 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     const auto st = sim.stats();
     std::printf(
-        "{\"code\": \"kiesel\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
+        "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
         "\"rebuilds\": %llu}\n",
-        f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
+        sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
         f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
         static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
         1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds));

@@ -1,6 +1,34 @@
+# The simulator: the facade, the CPU (OpenMP) engine and the device engine.
+# The device engine's one source (device/device_engine.inl) is compiled for
+# the host against Thrust's OpenMP backend ("device on host", always when
+# Thrust headers exist) and by nvcc for CUDA (when nvcc exists).
 add_library(kiesel_sim STATIC
   particle_state.cpp
   wall_set.cpp
+  cpu_engine.cpp
   simulator.cpp
+  device/device_engine_none.cpp
 )
 target_link_libraries(kiesel_sim PUBLIC kiesel_models kiesel_geometry kiesel_nsearch OpenMP::OpenMP_CXX)
+
+find_path(KIESEL_THRUST_INCLUDE_DIR thrust/version.h
+  HINTS /usr/local/cuda/include/cccl /usr/local/cuda/include
+  DOC "Thrust headers (CCCL from the CUDA toolkit, or Debian's libthrust-dev)")
+if(KIESEL_THRUST_INCLUDE_DIR)
+  target_sources(kiesel_sim PRIVATE device/device_engine_omp.cpp)
+  set_source_files_properties(device/device_engine_omp.cpp PROPERTIES
+    INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}"
+    COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP;THRUST_HOST_SYSTEM=THRUST_HOST_SYSTEM_CPP")
+  target_compile_definitions(kiesel_sim PRIVATE KIESEL_HAVE_THRUST)
+  message(STATUS "Kiesel: device-host engine with Thrust from ${KIESEL_THRUST_INCLUDE_DIR}")
+else()
+  message(STATUS "Kiesel: no Thrust headers; the device-host engine is disabled")
+endif()
+if(KIESEL_HAVE_CUDA)
+  target_sources(kiesel_sim PRIVATE device/device_engine_cuda.cu)
+  target_compile_definitions(kiesel_sim PRIVATE KIESEL_HAVE_CUDA)
+  set_source_files_properties(device/device_engine_cuda.cu PROPERTIES
+    COMPILE_OPTIONS "--expt-relaxed-constexpr;-Xcudafe=--diag_suppress=esa_on_defaulted_function_ignored")
+  find_package(CUDAToolkit REQUIRED)
+  target_link_libraries(kiesel_sim PRIVATE CUDA::cudart_static)
+endif()

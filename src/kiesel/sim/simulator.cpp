@@ -1,401 +1,53 @@
 #include "kiesel/sim/simulator.hpp"
 
-#include <omp.h>
+#include <stdexcept>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <limits>
-#include <sstream>
-
-#include "kiesel/backend/cpu/pair_contact.hpp"
-#include "kiesel/backend/cpu/wall_contact.hpp"
-#include "kiesel/core/error.hpp"
-#include "kiesel/integrate/leapfrog.hpp"
-#include "kiesel/models/pw/hertz_mindlin.hpp"
-#include "kiesel/nsearch/pair_list.hpp"
-#include "kiesel/nsearch/skin_tuner.hpp"
-#include "kiesel/nsearch/wall_list.hpp"
-#include "kiesel/sim/particle_state.hpp"
-#include "kiesel/sim/wall_set.hpp"
+#include "kiesel/sim/engine.hpp"
 
 namespace kiesel::sim {
-namespace {
-
-using PPModel = models::HertzMindlin;
-using PWModel = models::WallHertzMindlin;
-
-// Reaction of a contact on the partner particle, kept until the partner
-// gathers it (a fixed-order reduction instead of atomics or races).
-struct PairReaction {
-    Vec3 force;
-    Vec3 torque;
-};
-
-constexpr std::uint32_t kNoResult = 0xFFFFFFFFu;
-constexpr std::uint32_t kWasInContact = 0xFFFFFFFEu;  // after a rebuild, until the next pair pass
-constexpr int kThreadBits = 6;                        // up to 64 threads
-constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
-constexpr std::size_t kBlock = 4096;                  // particles per reduction block (thread-count independent)
-
-using WallHistory = backend::WallSlotHistory<PWModel>;
-
-}  // namespace
 
 struct Simulator::Impl {
-    Scene scene;
-    int threads;
-    ParticleState p;
-    WallSet walls;
-    std::size_t nm;  // materials
-    std::vector<PPModel::Params> pp_params;
-    std::vector<PWModel::Params> pw_params;
-
-    nsearch::CellList cells;
-    nsearch::PairList pairs;
-    std::vector<PPModel::History> pair_history;
-    std::vector<std::uint32_t> pair_result;  // per slot: (thread, index) into reactions, or kNoResult
-    std::vector<std::vector<PairReaction>> reactions;  // per thread
-    nsearch::WallList wall_list;
-    std::vector<WallHistory> wall_history;
-
-    nsearch::SkinTuner tuner;
-    real min_contact_radius = 0;
-    real skin = 0;           // skin of the current lists
-    std::vector<Vec3> position_at_build;
-    double time_at_build = 0;
-    real max_disp2 = 0;      // largest squared particle displacement since the build
-    bool force_rebuild = true;
-
-    double time = 0;
-    std::uint64_t step = 0;
-    StepStats stats;
-    std::size_t blocks = 0;
-    std::vector<Vec3> block_wall_force, block_wall_torque;  // blocks x walls
-
-    Impl(const Scene& s, SimulatorOptions o)
-        : scene(s),
-          threads(effective_threads(s.particles.size(), o.threads)),
-          p(make_particle_state(s)),
-          walls(s.walls),
-          nm(s.materials.size()),
-          tuner(s.detection.skin_factor, s.detection.auto_skin) {
-        if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
-            throw InputError(scene.source_file, 0, "models", "unknown contact model");
-        pp_params.resize(nm * nm);
-        pw_params.resize(nm * nm);
-        for (std::size_t a = 0; a < nm; ++a)
-            for (std::size_t b = 0; b < nm; ++b) {
-                const Material &ma = scene.materials[a], &mb = scene.materials[b];
-                const Interaction& in = scene.interactions.get(static_cast<int>(a), static_cast<int>(b));
-                pp_params[a * nm + b] =
-                    models::make_hertz_mindlin_params(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus,
-                                                      mb.poisson_ratio, in.restitution, in.sliding_friction,
-                                                      in.rolling_friction);
-                pw_params[a * nm + b] = pp_params[a * nm + b];
-            }
-        min_contact_radius = std::numeric_limits<real>::max();
-        for (const real r : p.contact_radius) min_contact_radius = std::min(min_contact_radius, r);
-        if (p.size() == 0) min_contact_radius = 1;
-        reactions.resize(static_cast<std::size_t>(threads));
-        blocks = (p.size() + kBlock - 1) / kBlock;
-        block_wall_force.assign(blocks * walls.wall_count(), Vec3{});
-        block_wall_torque.assign(blocks * walls.wall_count(), Vec3{});
-        stats.active_particles = p.size();
-    }
-
-    void rebuild() {
-        skin = tuner.factor() * min_contact_radius;
-        nsearch::PairList new_pairs;
-        nsearch::build_pair_list(new_pairs, cells,
-                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
-        std::vector<PPModel::History> new_history;
-        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PPModel::History{}, threads);
-        // Remember which carried slots were in contact: if one opens in the
-        // next step, its history must be cleared (see pair_pass).
-        std::vector<std::uint32_t> new_result;
-        nsearch::carry_over(pairs, pair_result, new_pairs, new_result, kNoResult, threads);
-        for (std::uint32_t& r : new_result)
-            if (r != kNoResult) r = kWasInContact;
-        pairs = std::move(new_pairs);
-        pair_history = std::move(new_history);
-        pair_result = std::move(new_result);
-
-        nsearch::WallList new_walls;
-        nsearch::build_wall_list(new_walls, cells,
-                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin,
-                                  walls.vertices().data(), walls.triangles().data(), walls.triangle_count(), threads});
-        std::vector<WallHistory> new_wall_history(new_walls.slots());
-        if (wall_list.offsets.size() == new_walls.offsets.size()) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                std::uint32_t a = wall_list.offsets[i];
-                for (std::uint32_t b = new_walls.offsets[i]; b < new_walls.offsets[i + 1]; ++b) {
-                    while (a < wall_list.offsets[i + 1] && wall_list.triangle[a] < new_walls.triangle[b]) ++a;
-                    if (a < wall_list.offsets[i + 1] && wall_list.triangle[a] == new_walls.triangle[b])
-                        new_wall_history[b] = wall_history[a];
-                }
-            }
-        }
-        wall_list = std::move(new_walls);
-        wall_history = std::move(new_wall_history);
-
-        position_at_build = p.position;
-        time_at_build = time;
-        max_disp2 = 0;
-        force_rebuild = false;
-        ++stats.verlet_rebuilds;
-        stats.skin = skin;
-    }
-
-    bool needs_rebuild() const {
-        const real half = 0.5 * skin;
-        return force_rebuild || max_disp2 > half * half || walls.max_displacement(time_at_build, time) > half;
-    }
-
-    // Pass 1: every particle evaluates its own half-list contacts, sums the
-    // forces on itself in partner order and leaves the reactions for the
-    // partners.
-    void pair_pass(real dt) {
-        std::uint64_t contacts = 0;
-        bool overflow = false;
-        const std::size_t n = p.size();
-        // Raw pointers: the compiler cannot prove that stores to the history
-        // do not alias the particle arrays, and would reload them per slot.
-        const Vec3* __restrict x = p.position.data();
-        const Vec3* __restrict v = p.velocity.data();
-        const Vec3* __restrict w = p.angular_velocity.data();
-        const real* __restrict rad = p.radius.data();
-        const real* __restrict mass = p.mass.data();
-        const std::int32_t* __restrict mat = p.material.data();
-        const std::uint8_t* __restrict act = p.active.data();
-        const std::uint32_t* __restrict offsets = pairs.offsets.data();
-        const std::uint32_t* __restrict partner = pairs.partner.data();
-        std::uint32_t* __restrict result = pair_result.data();
-        PPModel::History* __restrict history = pair_history.data();
-        const PPModel::Params* __restrict params = pp_params.data();
-        Vec3* __restrict force = p.force.data();
-        Vec3* __restrict torque = p.torque.data();
-#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow)
-        {
-            const int tid = omp_get_thread_num();
-            std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)];
-            out.clear();
-            const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
-#pragma omp for schedule(dynamic, 512)
-            for (std::size_t i = 0; i < n; ++i) {
-                Vec3 f{}, t{};
-                if (act[i]) {
-                    const Vec3 xi = x[i];
-                    const real ri = rad[i];
-                    const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm;
-                    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-                        const std::uint32_t j = partner[k];
-                        const real sum_r = ri + rad[j];
-                        // Cheap rejection first: most list entries are not in contact.
-                        if (norm2(xi - x[j]) >= sum_r * sum_r || !act[j]) {
-                            if (result[k] != kNoResult) {  // the contact opened in this step
-                                result[k] = kNoResult;
-                                history[k] = PPModel::History{};
-                            }
-                            continue;
-                        }
-                        backend::PairContactResult r;
-                        if (!backend::evaluate_pair<PPModel>(params[mat_row + static_cast<std::size_t>(mat[j])],
-                                                             history[k], xi, x[j], v[i], v[j], w[i], w[j], ri, rad[j],
-                                                             mass[i], mass[j], dt, r)) {
-                            result[k] = kNoResult;
-                            history[k] = PPModel::History{};
-                            continue;
-                        }
-                        f += r.force_i;
-                        t += r.torque_i;
-                        overflow = overflow || out.size() >= kIndexMask - 1;
-                        result[k] = tag | static_cast<std::uint32_t>(out.size());
-                        out.push_back({-r.force_i, r.torque_j});
-                        ++contacts;
-                    }
-                }
-                force[i] = f;
-                torque[i] = t;
-            }
-        }
-        if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
-        stats.contacts_pp = contacts;
-    }
-
-    // Pass 2: gather reactions in partner order, add wall contacts, integrate.
-    void gather_and_integrate(real dt, real kick_dt) {
-        const std::size_t n = p.size();
-        const std::size_t nw = walls.wall_count();
-        const Vec3 g = scene.gravity;
-        const Domain dom = scene.domain;
-        std::uint64_t wall_contacts_total = 0, lost = 0;
-        real disp2 = 0;
-        std::size_t first_bad = std::numeric_limits<std::size_t>::max();
-        std::fill(block_wall_force.begin(), block_wall_force.end(), Vec3{});
-        std::fill(block_wall_torque.begin(), block_wall_torque.end(), Vec3{});
-        Vec3* __restrict x = p.position.data();
-        Vec3* __restrict v = p.velocity.data();
-        Vec3* __restrict w = p.angular_velocity.data();
-        Quat* __restrict q = p.orientation.data();
-        Vec3* __restrict force = p.force.data();
-        Vec3* __restrict torque = p.torque.data();
-        const real* __restrict inv_mass = p.inv_mass.data();
-        const real* __restrict inv_inertia = p.inv_inertia.data();
-        const Vec3* __restrict x_build = position_at_build.data();
-        std::uint8_t* __restrict act = p.active.data();
-        const std::uint32_t* __restrict in_offsets = pairs.in_offsets.data();
-        const std::uint32_t* __restrict in_slots = pairs.in_slots.data();
-        const std::uint32_t* __restrict result = pair_result.data();
-        const real* __restrict radius = p.radius.data();
-        const real* __restrict mass = p.mass.data();
-        const std::int32_t* __restrict mat = p.material.data();
-        const std::uint32_t* __restrict wall_offsets = wall_list.offsets.data();
-        const std::uint32_t* __restrict wall_triangle = wall_list.triangle.data();
-        WallHistory* __restrict wall_hist = wall_history.data();
-        const backend::WallGeometryView wall_view = walls.view();
-        std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
-#pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
-    reduction(min : first_bad, too_many_touches)
-        {
-#pragma omp for schedule(dynamic, 1)
-            for (std::size_t b = 0; b < blocks; ++b) {
-                Vec3* wf = block_wall_force.data() + b * nw;
-                Vec3* wt = block_wall_torque.data() + b * nw;
-                const std::size_t end = std::min(n, (b + 1) * kBlock);
-                for (std::size_t i = b * kBlock; i < end; ++i) {
-                    if (!act[i]) continue;
-                    Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
-                    for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
-                        const std::uint32_t ref = result[in_slots[s]];
-                        if (ref >= kWasInContact) continue;
-                        const PairReaction& r = reactions[ref >> (32 - kThreadBits)][ref & kIndexMask];
-                        f += r.force;
-                        t += r.torque;
-                    }
-                    const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
-                    if (wb != we) {
-                        const int c = backend::particle_wall_contacts<PWModel>(
-                            x[i], v[i], w[i], radius[i], mass[i], static_cast<std::size_t>(mat[i]) * nm,
-                            pw_params.data(), wall_view, wb, we, wall_triangle, wall_hist, dt, f, t,
-                            [&](std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
-                                wf[wall] += rf;
-                                wt[wall] += rt;
-                            });
-                        if (c < 0) {
-                            too_many_touches = std::min(too_many_touches, i);
-                        } else {
-                            wall_contacts_total += static_cast<std::uint64_t>(c);
-                        }
-                    }
-                    force[i] = f;
-                    torque[i] = t;
-                    Vec3& xi = x[i];
-                    Vec3& vi = v[i];
-                    integrate::kick_drift(xi, vi, f * inv_mass[i] + g, kick_dt, dt);
-                    integrate::kick(w[i], t * inv_inertia[i], kick_dt);
-                    integrate::rotate_orientation(q[i], w[i], dt);
-                    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0.
-                    const real sum = xi.x + xi.y + xi.z + vi.x + vi.y + vi.z;
-                    if (!(sum - sum == 0)) {
-                        first_bad = std::min(first_bad, i);
-                        continue;
-                    }
-                    disp2 = std::max(disp2, norm2(xi - x_build[i]));
-                    if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z ||
-                                        xi.x > dom.max.x || xi.y > dom.max.y || xi.z > dom.max.z)) {
-                        act[i] = 0;
-                        ++lost;
-                    }
-                }
-            }
-        }
-        if (too_many_touches != std::numeric_limits<std::size_t>::max()) {
-            std::ostringstream msg;
-            msg << "particle " << too_many_touches << " touches more than " << backend::kMaxWallTouches
-                << " wall triangles at t = " << time + dt
-                << " s: the wall mesh is much finer than the particles; coarsen it";
-            throw SimulationError(msg.str());
-        }
-        if (first_bad != std::numeric_limits<std::size_t>::max()) {
-            std::ostringstream msg;
-            msg << "numerical blow-up: particle " << first_bad << " has a non-finite position or velocity at t = "
-                << time + dt << " s (step " << step + 1
-                << "); the time step is probably too large for the stiffest contact (compare with the Rayleigh "
-                   "time) or particles started deeply overlapping";
-            throw SimulationError(msg.str());
-        }
-        max_disp2 = std::max(max_disp2, disp2);
-        stats.contacts_pw = wall_contacts_total;
-        stats.lost_particles += lost;
-        stats.active_particles -= lost;
-        auto& states = walls.mutable_states();
-        for (std::size_t w = 0; w < nw; ++w) {
-            Vec3 f{}, t{};
-            for (std::size_t b = 0; b < blocks; ++b) {
-                f += block_wall_force[b * nw + w];
-                t += block_wall_torque[b * nw + w];
-            }
-            states[w].force = f;
-            states[w].torque = t;
-        }
-    }
-
-    void do_step() {
-        const auto start = std::chrono::steady_clock::now();
-        const bool rebuilt = needs_rebuild();
-        if (rebuilt) rebuild();
-        const real dt = scene.time_step;
-        pair_pass(dt);
-        gather_and_integrate(dt, step == 0 ? 0.5 * dt : dt);
-        ++step;
-        time = static_cast<double>(step) * dt;
-        walls.move_to(time);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (tuner.record_step(seconds, rebuilt)) force_rebuild = true;
-    }
+    std::unique_ptr<Engine> engine;
+    double dt;
 };
 
-int effective_threads(std::size_t particles, int requested) {
-    const int wanted = requested > 0 ? requested : omp_get_max_threads();
-    const std::size_t useful = 1 + particles / 512;  // fork/join costs more than it saves below that
-    return static_cast<int>(std::min<std::size_t>({static_cast<std::size_t>(wanted), useful,
-                                                   std::size_t{1} << kThreadBits}));
+const char* backend_name(Backend b) {
+    switch (b) {
+        case Backend::Cpu: return "cpu";
+        case Backend::DeviceHost: return "device-host";
+        case Backend::Cuda: return "cuda";
+    }
+    return "?";
 }
 
-Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>(scene, options)) {}
+Backend parse_backend(const std::string& name) {
+    if (name == "cpu") return Backend::Cpu;
+    if (name == "device-host") return Backend::DeviceHost;
+    if (name == "cuda" || name == "gpu") return Backend::Cuda;
+    throw std::invalid_argument("unknown device '" + name + "' (valid: cpu, gpu, device-host)");
+}
+
+Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>()) {
+    switch (options.backend) {
+        case Backend::Cpu: impl_->engine = make_cpu_engine(scene, options); break;
+        case Backend::DeviceHost: impl_->engine = make_device_host_engine(scene, options); break;
+        case Backend::Cuda: impl_->engine = make_cuda_engine(scene, options); break;
+    }
+    impl_->dt = scene.time_step;
+}
 Simulator::~Simulator() = default;
 
-void Simulator::step() { impl_->do_step(); }
+void Simulator::step() { impl_->engine->step(); }
 
 void Simulator::advance_to(double t) {
-    const double dt = impl_->scene.time_step;
-    while (impl_->time < t - 0.5 * dt) impl_->do_step();
+    while (impl_->engine->current_time() < t - 0.5 * impl_->dt) impl_->engine->step();
 }
 
-double Simulator::time() const { return impl_->time; }
-std::uint64_t Simulator::step_count() const { return impl_->step; }
-double Simulator::time_step() const { return impl_->scene.time_step; }
-StepStats Simulator::stats() const { return impl_->stats; }
-int Simulator::threads() const { return impl_->threads; }
-
-Frame Simulator::frame() const {
-    const ParticleState& p = impl_->p;
-    Frame f;
-    f.time = impl_->time;
-    f.step = impl_->step;
-    f.position = p.position;
-    f.velocity = p.velocity;
-    f.angular_velocity = p.angular_velocity;
-    f.orientation = p.orientation;
-    f.force = p.force;
-    f.torque = p.torque;
-    f.active = p.active;
-    f.walls = impl_->walls.states();
-    f.contacts_pp = impl_->stats.contacts_pp;
-    f.contacts_pw = impl_->stats.contacts_pw;
-    return f;
-}
+double Simulator::time() const { return impl_->engine->current_time(); }
+std::uint64_t Simulator::step_count() const { return impl_->engine->steps(); }
+double Simulator::time_step() const { return impl_->dt; }
+StepStats Simulator::stats() const { return impl_->engine->current_stats(); }
+int Simulator::threads() const { return impl_->engine->thread_count(); }
+Frame Simulator::frame() const { return impl_->engine->snapshot(); }
 
 }  // namespace kiesel::sim

@@ -1,14 +1,22 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
 
 namespace kiesel::sim {
 
+// Where a scene runs. DeviceHost is the GPU engine's very source compiled
+// for the host (Thrust's OpenMP backend): what CI tests without a GPU.
+enum class Backend { Cpu, DeviceHost, Cuda };
+const char* backend_name(Backend backend);
+Backend parse_backend(const std::string& name);  // cpu | gpu (= cuda) | device-host
+
 struct SimulatorOptions {
     int threads = 0;  // OpenMP threads; 0 = OpenMP's default
+    Backend backend = Backend::Cpu;
 };
 
 // Counters describing the current state, for progress display and logs.
@@ -27,8 +35,9 @@ struct StepStats {
 // never depend on it.
 int effective_threads(std::size_t particles, int requested);
 
-// CPU (OpenMP) soft-sphere DEM simulator. Owns the particle state as
-// structure-of-arrays; the scene is copied at construction.
+// Soft-sphere DEM simulator: a scene advanced by one of the engines (CPU
+// OpenMP, or the device engine on CUDA or on the host). Owns the state as
+// structure of arrays; the scene is copied at construction.
 class Simulator {
 public:
     explicit Simulator(const Scene& scene, SimulatorOptions options = {});

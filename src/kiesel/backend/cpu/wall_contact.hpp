@@ -115,7 +115,7 @@ constexpr int kMaxWallTouches = 32;
 // All wall contacts of one particle, written once for the CPU loop and the
 // CUDA kernel: closest points, uniqueness rule, history hand-over between
 // neighbouring triangles, the model, and the reactions on the walls (passed
-// to `sink(wall, force, torque)`). Adds to f and t; returns the number of
+// to `sink(slot, wall, force, torque)`). Adds to f and t; returns the number of
 // contacts, or -1 if more than kMaxWallTouches triangles touch.
 template <class Model, class Sink>
 KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& w, real r, real m, std::size_t mat_row,
@@ -168,7 +168,7 @@ KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& 
             Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
         f += cf.force;
         t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
-        sink(wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
+        sink(wt.slot, wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
         ++contacts;
     }
     for (std::uint32_t s = begin; s < end; ++s) {

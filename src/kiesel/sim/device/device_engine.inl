@@ -1,0 +1,878 @@
+// The device engine: the whole time step written with Thrust primitives and
+// host/device functors over structure-of-arrays data. This one source is
+// compiled twice: by nvcc for CUDA (device_engine_cuda.cu) and by the host
+// compiler against Thrust's OpenMP backend (device_engine_omp.cpp), which is
+// how CI tests the GPU code without a GPU. Include it with
+// KIESEL_DEVICE_NS defined to a namespace name of its own.
+//
+// Every force law, the contact geometry and the integrator are the CPU
+// engine's functions (backend/cpu/*.hpp, integrate/leapfrog.hpp). The force
+// on a particle is summed in the same fixed order as on the CPU: own
+// contacts in ascending partner id, then incoming ones in ascending owner
+// id, then the walls in ascending triangle id. No floating-point atomics,
+// so two runs give the same bits, and the particle order in memory (Morton
+// re-sorting) changes nothing.
+#include <thrust/binary_search.h>
+#include <thrust/copy.h>
+#include <thrust/device_vector.h>
+#include <thrust/fill.h>
+#include <thrust/for_each.h>
+#include <thrust/gather.h>
+#include <thrust/host_vector.h>
+#include <thrust/iterator/counting_iterator.h>
+#include <thrust/iterator/transform_iterator.h>
+#include <thrust/reduce.h>
+#include <thrust/scan.h>
+#include <thrust/sequence.h>
+#include <thrust/sort.h>
+#include <thrust/transform.h>
+#include <thrust/transform_reduce.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "kiesel/backend/cpu/pair_contact.hpp"
+#include "kiesel/backend/cpu/wall_contact.hpp"
+#include "kiesel/core/error.hpp"
+#include "kiesel/integrate/leapfrog.hpp"
+#include "kiesel/models/pw/hertz_mindlin.hpp"
+#include "kiesel/nsearch/cell_grid.hpp"
+#include "kiesel/nsearch/morton.hpp"
+#include "kiesel/nsearch/skin_tuner.hpp"
+#include "kiesel/sim/contact_params.hpp"
+#include "kiesel/sim/engine.hpp"
+#include "kiesel/sim/particle_state.hpp"
+#include "kiesel/sim/wall_set.hpp"
+
+namespace kiesel::sim::KIESEL_DEVICE_NS {
+namespace {
+
+using PPModel = models::HertzMindlin;
+using PWModel = models::WallHertzMindlin;
+using WallHistory = backend::WallSlotHistory<PWModel>;
+template <class T>
+using dvec = thrust::device_vector<T>;
+template <class T>
+T* raw(dvec<T>& v) {
+    return thrust::raw_pointer_cast(v.data());
+}
+template <class T>
+const T* raw(const dvec<T>& v) {
+    return thrust::raw_pointer_cast(v.data());
+}
+thrust::counting_iterator<std::uint32_t> count_from(std::uint32_t i) { return thrust::counting_iterator<std::uint32_t>(i); }
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+constexpr std::uint64_t kReorderEvery = 16;  // Morton re-sort every this many list builds
+
+KIESEL_HDI std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+
+// First index in sorted keys[0, n) holding key, or kNone.
+KIESEL_HDI std::uint32_t find_key(const std::uint64_t* keys, std::uint32_t n, std::uint64_t key) {
+    std::uint32_t lo = 0, hi = n;
+    while (lo < hi) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        if (keys[mid] < key)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < n && keys[lo] == key ? lo : kNone;
+}
+
+// ---- views -----------------------------------------------------------------
+
+struct ParticleView {
+    const std::uint32_t* id;
+    Vec3 *x, *v, *w, *f, *t;
+    Quat* q;
+    const Vec3* x_build;
+    const real *r, *cr, *m, *inv_m, *inv_i;
+    const std::int32_t* mat;
+    std::uint8_t* act;
+};
+
+struct Bounds {
+    Vec3 lo, hi;
+    real max_cr;
+    std::uint32_t active;
+};
+struct BoundsOf {
+    ParticleView p;
+    KIESEL_HDI Bounds operator()(std::uint32_t i) const {
+        if (!p.act[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0};
+        return {p.x[i], p.x[i], p.cr[i], 1};
+    }
+};
+struct MergeBounds {
+    KIESEL_HDI Bounds operator()(const Bounds& a, const Bounds& b) const {
+        return {vmin(a.lo, b.lo), vmax(a.hi, b.hi), a.max_cr > b.max_cr ? a.max_cr : b.max_cr, a.active + b.active};
+    }
+};
+
+struct CellOf {
+    ParticleView p;
+    nsearch::CellGrid grid;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const { return p.act[i] ? grid.cell_of(p.x[i]) : kNone; }
+};
+
+struct MortonOf {
+    ParticleView p;
+    nsearch::CellGrid grid;
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t i) const {
+        if (!p.act[i]) return ~std::uint64_t{0};
+        int cx, cy, cz;
+        grid.cell_coords(p.x[i], cx, cy, cz);
+        return nsearch::morton_code(cx, cy, cz);
+    }
+};
+
+// ---- particle-particle list ------------------------------------------------
+
+struct CellsView {
+    nsearch::CellGrid grid;
+    const std::uint32_t* start;  // cells + 1
+    const std::uint32_t* items;  // particle indices by cell
+};
+
+// Partners j of particle i with id_j > id_i within cr_i + cr_j + skin, from
+// the 27 cells around it; `emit` receives each. Same criterion as the CPU
+// list, but on ids, so that memory order does not matter.
+template <class Emit>
+KIESEL_HDI void scan_candidates(const ParticleView& p, const CellsView& c, real skin, std::uint32_t i, Emit& emit) {
+    const Vec3 xi = p.x[i];
+    const real ri = p.cr[i] + skin;
+    const std::uint32_t idi = p.id[i];
+    int cx, cy, cz;
+    c.grid.cell_coords(xi, cx, cy, cz);
+    for (int z = cz - 1; z <= cz + 1; ++z) {
+        if (z < 0 || z >= c.grid.dims[2]) continue;
+        for (int y = cy - 1; y <= cy + 1; ++y) {
+            if (y < 0 || y >= c.grid.dims[1]) continue;
+            const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < c.grid.dims[0] ? cx + 1 : c.grid.dims[0] - 1;
+            const std::uint32_t b = c.start[c.grid.index(x0, y, z)], e = c.start[c.grid.index(x1, y, z) + 1];
+            for (std::uint32_t k = b; k < e; ++k) {
+                const std::uint32_t j = c.items[k];
+                if (p.id[j] <= idi) continue;
+                const real cut = ri + p.cr[j];
+                if (norm2(p.x[j] - xi) < cut * cut) emit(j);
+            }
+        }
+    }
+}
+
+struct Counter {
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t) { ++n; }
+};
+struct Writer {
+    std::uint32_t* out;
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t j) { out[n++] = j; }
+};
+
+struct CountPairs {
+    ParticleView p;
+    CellsView c;
+    real skin;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Counter k;
+        if (p.act[i]) scan_candidates(p, c, skin, i, k);
+        count[i] = k.n;
+    }
+};
+
+// Writes i's partners and sorts them by id (insertion sort: rows are short).
+struct FillPairs {
+    ParticleView p;
+    CellsView c;
+    real skin;
+    const std::uint32_t* offsets;
+    std::uint32_t* partner;
+    std::uint64_t* key;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Writer wr{partner + offsets[i]};
+        if (p.act[i]) scan_candidates(p, c, skin, i, wr);
+        std::uint32_t* row = partner + offsets[i];
+        for (std::uint32_t a = 1; a < wr.n; ++a) {
+            const std::uint32_t j = row[a];
+            std::uint32_t b = a;
+            while (b > 0 && p.id[row[b - 1]] > p.id[j]) {
+                row[b] = row[b - 1];
+                --b;
+            }
+            row[b] = j;
+        }
+        for (std::uint32_t a = 0; a < wr.n; ++a) key[offsets[i] + a] = pair_key(p.id[i], p.id[row[a]]);
+    }
+};
+
+// For the transposed view: sort slots by (partner index, owner id).
+struct IncomingKey {
+    ParticleView p;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    std::uint64_t* in_key;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) in_key[k] = pair_key(partner[k], p.id[i]);
+    }
+};
+struct RowStartKey {
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t j) const { return std::uint64_t{j} << 32; }
+};
+
+// Copies per-slot values of pairs present before the rebuild, matched by key.
+template <class T>
+struct CarryOver {
+    const std::uint64_t* new_key;
+    const std::uint64_t* old_sorted_key;
+    const std::uint32_t* old_slot;  // slot of each sorted old key
+    std::uint32_t old_count;
+    const T* old_value;
+    T* new_value;
+    KIESEL_HDI void operator()(std::uint32_t k) const {
+        const std::uint32_t at = find_key(old_sorted_key, old_count, new_key[k]);
+        new_value[k] = at == kNone ? T{} : old_value[old_slot[at]];
+    }
+};
+
+// ---- particle-wall list ----------------------------------------------------
+
+struct TriangleView {
+    const Vec3* vertices;
+    const std::array<std::uint32_t, 3>* triangles;
+    const Vec3* normals;
+    const real* plane_offsets;
+};
+
+// Cells (of the particle grid) that triangle t may reach; emit(cell).
+template <class Emit>
+KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::CellGrid& g, real reach, std::uint32_t t,
+                               Emit& emit) {
+    const auto& tri = tv.triangles[t];
+    const Vec3 a = tv.vertices[tri[0]], b = tv.vertices[tri[1]], c = tv.vertices[tri[2]];
+    const Vec3 lo = vmin(vmin(a, b), c) - Vec3{reach, reach, reach};
+    const Vec3 hi = vmax(vmax(a, b), c) + Vec3{reach, reach, reach};
+    int l[3], h[3];
+    for (int d = 0; d < 3; ++d) {
+        const real grid_hi = g.origin[d] + g.dims[d] * g.cell_size;
+        if (hi[d] < g.origin[d] - g.cell_size || lo[d] > grid_hi + g.cell_size) return;
+        l[d] = g.coord(lo[d], g.origin[d], g.dims[d]);
+        h[d] = g.coord(hi[d], g.origin[d], g.dims[d]);
+    }
+    const real lim = 0.8660254037844386 * g.cell_size + reach;  // half diagonal + reach
+    for (int z = l[2]; z <= h[2]; ++z)
+        for (int y = l[1]; y <= h[1]; ++y)
+            for (int x = l[0]; x <= h[0]; ++x) {
+                const Vec3 centre =
+                    g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size, (z + 0.5) * g.cell_size};
+                if (norm2(centre - geometry::closest_point_on_triangle(centre, a, b, c).point) <= lim * lim)
+                    emit(g.index(x, y, z));
+            }
+}
+
+struct CountTriangleCells {
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    real reach;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t t) const {
+        Counter k;
+        triangle_cells(tv, grid, reach, t, k);
+        count[t] = k.n;
+    }
+};
+struct KeyWriter {
+    std::uint64_t* out;
+    std::uint32_t tri;
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t cell) { out[n++] = pair_key(cell, tri); }
+};
+struct FillTriangleCells {
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    real reach;
+    const std::uint32_t* offsets;
+    std::uint64_t* key;
+    KIESEL_HDI void operator()(std::uint32_t t) const {
+        KeyWriter w{key + offsets[t], t};
+        triangle_cells(tv, grid, reach, t, w);
+    }
+};
+
+// Triangles of particle i's cell closer than cr_i + skin, ascending.
+template <class Emit>
+KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, const nsearch::CellGrid& g,
+                               const std::uint32_t* cell_start, const std::uint64_t* entry, real skin, std::uint32_t i,
+                               Emit& emit) {
+    if (!p.act[i]) return;
+    const Vec3 x = p.x[i];
+    const std::uint32_t cell = g.cell_of(x);
+    const real cut = p.cr[i] + skin;
+    for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+        const std::uint32_t t = static_cast<std::uint32_t>(entry[k] & 0xFFFFFFFFu);
+        const auto& tri = tv.triangles[t];
+        const Vec3 cp =
+            geometry::closest_point_on_triangle(x, tv.vertices[tri[0]], tv.vertices[tri[1]], tv.vertices[tri[2]]).point;
+        if (norm2(x - cp) < cut * cut) emit(t);
+    }
+}
+struct CountWallSlots {
+    ParticleView p;
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    const std::uint32_t* cell_start;
+    const std::uint64_t* entry;
+    real skin;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Counter k;
+        scan_triangles(p, tv, grid, cell_start, entry, skin, i, k);
+        count[i] = k.n;
+    }
+};
+struct FillWallSlots {
+    ParticleView p;
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    const std::uint32_t* cell_start;
+    const std::uint64_t* entry;
+    real skin;
+    const std::uint32_t* offsets;
+    std::uint32_t* triangle;
+    std::uint64_t* key;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Writer w{triangle + offsets[i]};
+        scan_triangles(p, tv, grid, cell_start, entry, skin, i, w);
+        for (std::uint32_t a = 0; a < w.n; ++a) key[offsets[i] + a] = pair_key(p.id[i], triangle[offsets[i] + a]);
+    }
+};
+
+// ---- the step --------------------------------------------------------------
+
+struct PairPass {
+    ParticleView p;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    PPModel::History* history;
+    std::uint8_t* in_contact;  // per slot: overlapping in this step
+    Vec3* react_f;             // per slot: force on the partner
+    Vec3* react_t;             // per slot: torque on the partner
+    const PPModel::Params* params;
+    std::uint32_t nm;
+    std::uint32_t* pp_count;   // per particle
+    real dt;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Vec3 f{}, t{};
+        std::uint32_t n = 0;
+        if (p.act[i]) {
+            const Vec3 xi = p.x[i];
+            const real ri = p.r[i];
+            const std::uint32_t row = static_cast<std::uint32_t>(p.mat[i]) * nm;
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const std::uint32_t j = partner[k];
+                const real sum_r = ri + p.r[j];
+                backend::PairContactResult r;
+                if (norm2(xi - p.x[j]) >= sum_r * sum_r || !p.act[j] ||
+                    !backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])], history[k], xi,
+                                                     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j], ri, p.r[j], p.m[i],
+                                                     p.m[j], dt, r)) {
+                    if (in_contact[k]) {  // the contact opened in this step
+                        in_contact[k] = 0;
+                        history[k] = PPModel::History{};
+                    }
+                    continue;
+                }
+                f += r.force_i;
+                t += r.torque_i;
+                react_f[k] = -r.force_i;
+                react_t[k] = r.torque_j;
+                in_contact[k] = 1;
+                ++n;
+            }
+        }
+        p.f[i] = f;
+        p.t[i] = t;
+        pp_count[i] = n;
+    }
+};
+
+// Per-particle outcome of a step, reduced in one pass.
+struct StepInfo {
+    real max_disp2;
+    std::uint32_t lost, wall_contacts, pair_contacts, bad_id, wall_overflow_id;
+};
+struct MergeInfo {
+    KIESEL_HDI StepInfo operator()(const StepInfo& a, const StepInfo& b) const {
+        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2, a.lost + b.lost,
+                a.wall_contacts + b.wall_contacts, a.pair_contacts + b.pair_contacts,
+                a.bad_id < b.bad_id ? a.bad_id : b.bad_id,
+                a.wall_overflow_id < b.wall_overflow_id ? a.wall_overflow_id : b.wall_overflow_id};
+    }
+};
+
+struct NoSink {
+    KIESEL_HDI void operator()(std::uint32_t, std::uint32_t, const Vec3&, const Vec3&) const {}
+};
+struct SlotSink {
+    Vec3* force;
+    Vec3* torque;
+    KIESEL_HDI void operator()(std::uint32_t slot, std::uint32_t, const Vec3& f, const Vec3& t) const {
+        force[slot] = f;
+        torque[slot] = t;
+    }
+};
+
+struct GatherIntegrate {
+    ParticleView p;
+    const std::uint32_t* in_offsets;
+    const std::uint32_t* in_slots;
+    const std::uint8_t* in_contact;
+    const Vec3* react_f;
+    const Vec3* react_t;
+    const std::uint32_t* pp_count;
+    backend::WallGeometryView walls;
+    const std::uint32_t* wall_offsets;
+    const std::uint32_t* wall_triangle;
+    WallHistory* wall_history;
+    Vec3* wall_react_f;
+    Vec3* wall_react_t;
+    const PWModel::Params* pw_params;
+    std::uint32_t nm;
+    Vec3 gravity;
+    Domain domain;
+    real dt, kick_dt;
+    StepInfo* info;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        StepInfo out{0, 0, 0, pp_count[i], kNone, kNone};
+        if (!p.act[i]) {
+            info[i] = out;
+            return;
+        }
+        Vec3 f = p.f[i], t = p.t[i];
+        for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
+            const std::uint32_t k = in_slots[s];
+            if (!in_contact[k]) continue;
+            f += react_f[k];
+            t += react_t[k];
+        }
+        const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+        if (wb != we) {
+            const int c = backend::particle_wall_contacts<PWModel>(
+                p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb,
+                we, wall_triangle, wall_history, dt, f, t, SlotSink{wall_react_f, wall_react_t});
+            if (c < 0)
+                out.wall_overflow_id = p.id[i];
+            else
+                out.wall_contacts = static_cast<std::uint32_t>(c);
+        }
+        p.f[i] = f;
+        p.t[i] = t;
+        integrate::kick_drift(p.x[i], p.v[i], f * p.inv_m[i] + gravity, kick_dt, dt);
+        integrate::kick(p.w[i], t * p.inv_i[i], kick_dt);
+        integrate::rotate_orientation(p.q[i], p.w[i], dt);
+        const Vec3 x = p.x[i], v = p.v[i];
+        const real sum = x.x + x.y + x.z + v.x + v.y + v.z;
+        if (!(sum - sum == 0)) {
+            out.bad_id = p.id[i];
+            info[i] = out;
+            return;
+        }
+        out.max_disp2 = norm2(x - p.x_build[i]);
+        if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z ||
+                               x.x > domain.max.x || x.y > domain.max.y || x.z > domain.max.z)) {
+            p.act[i] = 0;
+            out.lost = 1;
+        }
+        info[i] = out;
+    }
+};
+
+// Wall reactions of one wall, summed over its kept contact slots.
+struct WallReaction {
+    Vec3 f, t;
+};
+struct WallReactionOf {
+    const std::uint32_t* wall_triangle;
+    const std::uint32_t* triangle_wall;
+    const WallHistory* history;
+    const Vec3* react_f;
+    const Vec3* react_t;
+    std::uint32_t wall;
+    KIESEL_HDI WallReaction operator()(std::uint32_t s) const {
+        if (history[s].active != 1 || triangle_wall[wall_triangle[s]] != wall) return {};
+        return {react_f[s], react_t[s]};
+    }
+};
+struct AddReaction {
+    KIESEL_HDI WallReaction operator()(const WallReaction& a, const WallReaction& b) const {
+        return {a.f + b.f, a.t + b.t};
+    }
+};
+
+// ---- the engine ------------------------------------------------------------
+
+class DeviceEngine final : public Engine {
+public:
+    DeviceEngine(const Scene& scene, const SimulatorOptions& options, int threads)
+        : scene_(scene), threads_(threads), walls_(scene.walls), tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
+        if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
+            throw InputError(scene.source_file, 0, "models", "unknown contact model");
+        (void)options;
+        const ParticleState s = make_particle_state(scene);
+        n_ = static_cast<std::uint32_t>(s.size());
+        thrust::host_vector<std::uint32_t> ids(n_);
+        for (std::uint32_t i = 0; i < n_; ++i) ids[i] = i;
+        id_ = ids;
+        x_ = s.position;
+        v_ = s.velocity;
+        w_ = s.angular_velocity;
+        q_ = s.orientation;
+        f_ = s.force;
+        t_ = s.torque;
+        r_ = s.radius;
+        cr_ = s.contact_radius;
+        m_ = s.mass;
+        inv_m_ = s.inv_mass;
+        inv_i_ = s.inv_inertia;
+        mat_ = s.material;
+        act_ = s.active;
+        x_build_ = s.position;
+        pp_count_.assign(n_, 0);
+        info_.resize(n_);
+        nm_ = static_cast<std::uint32_t>(scene.materials.size());
+        const auto params = make_pair_params(scene);
+        pp_params_ = params;
+        pw_params_ = params;
+        min_cr_ = n_ ? *std::min_element(s.contact_radius.begin(), s.contact_radius.end()) : 1.0;
+        offsets_.assign(n_ + 1, 0);
+        in_offsets_.assign(n_ + 1, 0);
+        wall_offsets_.assign(n_ + 1, 0);
+        upload_walls(true);
+        stats_.active_particles = n_;
+    }
+
+    void step() override {
+        set_threads();
+        const auto start = std::chrono::steady_clock::now();
+        const real half = 0.5 * skin_;
+        const bool rebuilt = force_rebuild_ || max_disp2_ > half * half ||
+                             walls_.max_displacement(time_at_build_, time_) > half;
+        if (rebuilt) rebuild();
+        const real dt = scene_.time_step;
+        const ParticleView p = view();
+        thrust::for_each(count_from(0), count_from(n_),
+                         PairPass{p, raw(offsets_), raw(partner_), raw(history_), raw(in_contact_), raw(react_f_),
+                                  raw(react_t_), raw(pp_params_), nm_, raw(pp_count_), dt});
+        thrust::for_each(count_from(0), count_from(n_),
+                         GatherIntegrate{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
+                                         raw(react_t_), raw(pp_count_), wall_view(), raw(wall_offsets_),
+                                         raw(wall_triangle_), raw(wall_history_), raw(wall_react_f_),
+                                         raw(wall_react_t_), raw(pw_params_), nm_, scene_.gravity, scene_.domain, dt,
+                                         step_ == 0 ? 0.5 * dt : dt, raw(info_)});
+        const StepInfo sum = thrust::reduce(info_.begin(), info_.end(), StepInfo{0, 0, 0, 0, kNone, kNone}, MergeInfo{});
+        if (sum.wall_overflow_id != kNone) {
+            std::ostringstream msg;
+            msg << "particle " << sum.wall_overflow_id << " touches more than " << backend::kMaxWallTouches
+                << " wall triangles at t = " << time_ + dt
+                << " s: the wall mesh is much finer than the particles; coarsen it";
+            throw SimulationError(msg.str());
+        }
+        if (sum.bad_id != kNone) {
+            std::ostringstream msg;
+            msg << "numerical blow-up: particle " << sum.bad_id << " has a non-finite position or velocity at t = "
+                << time_ + dt << " s (step " << step_ + 1
+                << "); the time step is probably too large for the stiffest contact (compare with the Rayleigh "
+                   "time) or particles started deeply overlapping";
+            throw SimulationError(msg.str());
+        }
+        max_disp2_ = std::max(max_disp2_, sum.max_disp2);
+        stats_.contacts_pp = sum.pair_contacts;
+        stats_.contacts_pw = sum.wall_contacts;
+        stats_.lost_particles += sum.lost;
+        stats_.active_particles -= sum.lost;
+        ++step_;
+        time_ = static_cast<double>(step_) * dt;
+        walls_.move_to(time_);
+        upload_walls(false);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (tuner_.record_step(seconds, rebuilt)) force_rebuild_ = true;
+    }
+
+    double current_time() const override { return time_; }
+    std::uint64_t steps() const override { return step_; }
+    StepStats current_stats() const override { return stats_; }
+    int thread_count() const override { return threads_; }
+
+    Frame snapshot() const override {
+        Frame fr;
+        fr.time = time_;
+        fr.step = step_;
+        const thrust::host_vector<std::uint32_t> id = id_;
+        const thrust::host_vector<Vec3> x = x_, v = v_, w = w_, f = f_, t = t_;
+        const thrust::host_vector<Quat> q = q_;
+        const thrust::host_vector<std::uint8_t> act = act_;
+        fr.position.resize(n_);
+        fr.velocity.resize(n_);
+        fr.angular_velocity.resize(n_);
+        fr.force.resize(n_);
+        fr.torque.resize(n_);
+        fr.orientation.resize(n_);
+        fr.active.resize(n_);
+        for (std::uint32_t i = 0; i < n_; ++i) {  // back into id order
+            const std::uint32_t k = id[i];
+            fr.position[k] = x[i];
+            fr.velocity[k] = v[i];
+            fr.angular_velocity[k] = w[i];
+            fr.force[k] = f[i];
+            fr.torque[k] = t[i];
+            fr.orientation[k] = q[i];
+            fr.active[k] = act[i];
+        }
+        fr.walls = walls_.states();
+        for (std::uint32_t wall = 0; wall < fr.walls.size(); ++wall) {
+            const WallReaction r = thrust::transform_reduce(
+                count_from(0), count_from(static_cast<std::uint32_t>(wall_triangle_.size())),
+                WallReactionOf{raw(wall_triangle_), raw(triangle_wall_), raw(wall_history_), raw(wall_react_f_),
+                               raw(wall_react_t_), wall},
+                WallReaction{}, AddReaction{});
+            fr.walls[wall].force = r.f;
+            fr.walls[wall].torque = r.t;
+        }
+        fr.contacts_pp = stats_.contacts_pp;
+        fr.contacts_pw = stats_.contacts_pw;
+        return fr;
+    }
+
+private:
+    void set_threads() const {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_OMP
+        omp_set_num_threads(threads_);
+#endif
+    }
+
+    ParticleView view() {
+        return {raw(id_), raw(x_), raw(v_), raw(w_), raw(f_), raw(t_), raw(q_), raw(x_build_), raw(r_), raw(cr_),
+                raw(m_), raw(inv_m_), raw(inv_i_), raw(mat_), raw(act_)};
+    }
+
+    backend::WallGeometryView wall_view() const {
+        return {raw(vertices_),      raw(triangles_),      raw(normals_),       raw(plane_offsets_), raw(triangle_wall_),
+                raw(wall_material_), raw(wall_velocity_), raw(wall_angular_), raw(wall_centre_)};
+    }
+
+    // Walls live on the host (few triangles, closed-form motion); their
+    // current geometry is copied to the device after each move.
+    void upload_walls(bool first) {
+        const backend::WallGeometryView h = walls_.view();
+        const std::size_t nt = walls_.triangle_count(), nw = walls_.wall_count();
+        const std::size_t nv = walls_.vertices().size();
+        if (first) {
+            triangles_.assign(h.triangles, h.triangles + nt);
+            triangle_wall_.assign(h.triangle_wall, h.triangle_wall + nt);
+            wall_material_.assign(h.wall_material, h.wall_material + nw);
+            wall_velocity_.assign(h.wall_velocity, h.wall_velocity + nw);
+            wall_angular_.assign(h.wall_angular_velocity, h.wall_angular_velocity + nw);
+        } else if (walls_.max_displacement(0, 1) == 0) {
+            return;  // nothing moves
+        }
+        vertices_.assign(h.vertices, h.vertices + nv);
+        normals_.assign(h.normals, h.normals + nt);
+        plane_offsets_.assign(h.plane_offsets, h.plane_offsets + nt);
+        wall_centre_.assign(h.wall_centre, h.wall_centre + nw);
+    }
+
+    // Sorts the particles along a Morton curve of the grid's cells. All
+    // per-particle arrays move together; lists are rebuilt right after and
+    // matched by ids, so results do not change.
+    void reorder(const nsearch::CellGrid& grid) {
+        dvec<std::uint64_t> code(n_);
+        thrust::transform(count_from(0), count_from(n_), code.begin(), MortonOf{view(), grid});
+        dvec<std::uint32_t> perm(n_);
+        thrust::sequence(perm.begin(), perm.end());
+        thrust::stable_sort_by_key(code.begin(), code.end(), perm.begin());
+        permute(id_, perm);
+        permute(x_, perm);
+        permute(v_, perm);
+        permute(w_, perm);
+        permute(q_, perm);
+        permute(f_, perm);
+        permute(t_, perm);
+        permute(r_, perm);
+        permute(cr_, perm);
+        permute(m_, perm);
+        permute(inv_m_, perm);
+        permute(inv_i_, perm);
+        permute(mat_, perm);
+        permute(act_, perm);
+    }
+    template <class T>
+    static void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) {
+        dvec<T> out(v.size());
+        thrust::gather(perm.begin(), perm.end(), v.begin(), out.begin());
+        v.swap(out);
+    }
+
+    // Old (key, slot) sorted by key, for carrying values into a new list.
+    static void sorted_keys(const dvec<std::uint64_t>& keys, dvec<std::uint64_t>& sorted, dvec<std::uint32_t>& slot) {
+        sorted = keys;
+        slot.resize(keys.size());
+        thrust::sequence(slot.begin(), slot.end());
+        thrust::sort_by_key(sorted.begin(), sorted.end(), slot.begin());
+    }
+    template <class T>
+    static void carry(const dvec<std::uint64_t>& old_keys, const dvec<T>& old_values, const dvec<std::uint64_t>& new_keys,
+                      dvec<T>& new_values) {
+        dvec<std::uint64_t> sorted;
+        dvec<std::uint32_t> slot;
+        sorted_keys(old_keys, sorted, slot);
+        new_values.resize(new_keys.size());
+        thrust::for_each(count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
+                         CarryOver<T>{raw(new_keys), raw(sorted), raw(slot), static_cast<std::uint32_t>(sorted.size()),
+                                      raw(old_values), raw(new_values)});
+    }
+
+    void rebuild() {
+        skin_ = tuner_.factor() * min_cr_;
+        const Bounds b = thrust::transform_reduce(count_from(0), count_from(n_), BoundsOf{view()},
+                                                  Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0},
+                                                  MergeBounds{});
+        const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
+        const nsearch::CellGrid grid = nsearch::make_cell_grid(
+            lo, hi, 2 * b.max_cr + skin_, std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64));
+        if (builds_ % kReorderEvery == 0) reorder(grid);
+
+        // Bin particles by cell (stable: ascending index within a cell).
+        const auto cells = static_cast<std::uint32_t>(grid.cell_count());
+        dvec<std::uint32_t> cell(n_), items(n_), cell_start(cells + 1);
+        thrust::transform(count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
+        thrust::sequence(items.begin(), items.end());
+        thrust::stable_sort_by_key(cell.begin(), cell.end(), items.begin());
+        thrust::lower_bound(cell.begin(), cell.end(), count_from(0), count_from(cells + 1), cell_start.begin());
+        const CellsView cv{grid, raw(cell_start), raw(items)};
+        const ParticleView p = view();
+
+        // Pair list: count, scan, fill (rows sorted by partner id).
+        dvec<std::uint32_t> count(n_ + 1, 0);
+        thrust::for_each(count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
+        offsets_.resize(n_ + 1);
+        thrust::exclusive_scan(count.begin(), count.end(), offsets_.begin());
+        const std::uint32_t slots = offsets_.back();
+        partner_.resize(slots);
+        dvec<std::uint64_t> key(slots);
+        thrust::for_each(count_from(0), count_from(n_),
+                         FillPairs{p, cv, skin_, raw(offsets_), raw(partner_), raw(key)});
+        // Histories and contact flags of pairs that persist.
+        dvec<PPModel::History> history;
+        dvec<std::uint8_t> in_contact;
+        carry(pair_key_, history_, key, history);
+        carry(pair_key_, in_contact_, key, in_contact);
+        history_.swap(history);
+        in_contact_.swap(in_contact);
+        pair_key_.swap(key);
+        react_f_.resize(slots);
+        react_t_.resize(slots);
+        // Transposed view: slots grouped by partner, owners by ascending id.
+        dvec<std::uint64_t> in_key(slots);
+        thrust::for_each(count_from(0), count_from(n_), IncomingKey{p, raw(offsets_), raw(partner_), raw(in_key)});
+        in_slots_.resize(slots);
+        thrust::sequence(in_slots_.begin(), in_slots_.end());
+        thrust::sort_by_key(in_key.begin(), in_key.end(), in_slots_.begin());
+        in_offsets_.resize(n_ + 1);
+        thrust::lower_bound(in_key.begin(), in_key.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+                            thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}), in_offsets_.begin());
+
+        rebuild_wall_list(grid, b.max_cr);
+        x_build_ = x_;
+        time_at_build_ = time_;
+        max_disp2_ = 0;
+        force_rebuild_ = false;
+        ++builds_;
+        ++stats_.verlet_rebuilds;
+        stats_.skin = skin_;
+    }
+
+    void rebuild_wall_list(const nsearch::CellGrid& grid, real max_cr) {
+        const auto nt = static_cast<std::uint32_t>(walls_.triangle_count());
+        const TriangleView tv{raw(vertices_), raw(triangles_), raw(normals_), raw(plane_offsets_)};
+        const real reach = max_cr + skin_;
+        dvec<std::uint32_t> tcount(nt + 1, 0), toffsets(nt + 1);
+        thrust::for_each(count_from(0), count_from(nt), CountTriangleCells{tv, grid, reach, raw(tcount)});
+        thrust::exclusive_scan(tcount.begin(), tcount.end(), toffsets.begin());
+        dvec<std::uint64_t> entry(toffsets.back());
+        thrust::for_each(count_from(0), count_from(nt), FillTriangleCells{tv, grid, reach, raw(toffsets), raw(entry)});
+        thrust::sort(entry.begin(), entry.end());  // by cell, then triangle
+        const auto cells = static_cast<std::uint32_t>(grid.cell_count());
+        dvec<std::uint32_t> cell_start(cells + 1);
+        thrust::lower_bound(entry.begin(), entry.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+                            thrust::make_transform_iterator(count_from(cells + 1), RowStartKey{}), cell_start.begin());
+        const ParticleView p = view();
+        dvec<std::uint32_t> count(n_ + 1, 0);
+        thrust::for_each(count_from(0), count_from(n_),
+                         CountWallSlots{p, tv, grid, raw(cell_start), raw(entry), skin_, raw(count)});
+        wall_offsets_.resize(n_ + 1);
+        thrust::exclusive_scan(count.begin(), count.end(), wall_offsets_.begin());
+        const std::uint32_t slots = wall_offsets_.back();
+        wall_triangle_.resize(slots);
+        dvec<std::uint64_t> key(slots);
+        thrust::for_each(count_from(0), count_from(n_),
+                         FillWallSlots{p, tv, grid, raw(cell_start), raw(entry), skin_, raw(wall_offsets_),
+                                       raw(wall_triangle_), raw(key)});
+        dvec<WallHistory> history;
+        carry(wall_key_, wall_history_, key, history);
+        wall_history_.swap(history);
+        wall_key_.swap(key);
+        wall_react_f_.resize(slots);
+        wall_react_t_.resize(slots);
+    }
+
+    Scene scene_;
+    int threads_;
+    WallSet walls_;
+    nsearch::SkinTuner tuner_;
+    std::uint32_t n_ = 0, nm_ = 0;
+    dvec<std::uint32_t> id_;
+    dvec<Vec3> x_, v_, w_, f_, t_, x_build_;
+    dvec<Quat> q_;
+    dvec<real> r_, cr_, m_, inv_m_, inv_i_;
+    dvec<std::int32_t> mat_;
+    dvec<std::uint8_t> act_;
+    dvec<std::uint32_t> pp_count_;
+    dvec<StepInfo> info_;
+    dvec<PPModel::Params> pp_params_, pw_params_;
+    // particle-particle list
+    dvec<std::uint32_t> offsets_, partner_, in_offsets_, in_slots_;
+    dvec<std::uint64_t> pair_key_;
+    dvec<PPModel::History> history_;
+    dvec<std::uint8_t> in_contact_;
+    dvec<Vec3> react_f_, react_t_;
+    // particle-wall list and walls
+    dvec<std::uint32_t> wall_offsets_, wall_triangle_;
+    dvec<std::uint64_t> wall_key_;
+    dvec<WallHistory> wall_history_;
+    dvec<Vec3> wall_react_f_, wall_react_t_;
+    dvec<Vec3> vertices_, normals_, wall_velocity_, wall_angular_, wall_centre_;
+    dvec<std::array<std::uint32_t, 3>> triangles_;
+    dvec<real> plane_offsets_;
+    dvec<std::uint32_t> triangle_wall_;
+    dvec<std::int32_t> wall_material_;
+
+    real min_cr_ = 1, skin_ = 0, max_disp2_ = 0;
+    double time_ = 0, time_at_build_ = 0;
+    std::uint64_t step_ = 0, builds_ = 0;
+    bool force_rebuild_ = true;
+    StepStats stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_engine(const Scene& scene, const SimulatorOptions& options, int threads) {
+    return std::make_unique<DeviceEngine>(scene, options, threads);
+}
+
+}  // namespace kiesel::sim::KIESEL_DEVICE_NS

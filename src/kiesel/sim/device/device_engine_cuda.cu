@@ -1,0 +1,20 @@
+// The device engine compiled by nvcc for CUDA.
+#include <cuda_runtime.h>
+
+#define KIESEL_DEVICE_NS device_cuda
+#include "kiesel/sim/device/device_engine.inl"
+
+namespace kiesel::sim {
+
+bool cuda_device_available() {
+    int count = 0;
+    return cudaGetDeviceCount(&count) == cudaSuccess && count > 0;
+}
+
+std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options) {
+    if (!cuda_device_available())
+        throw SimulationError("no CUDA device is available (cudaGetDeviceCount found none); run with --device cpu");
+    return device_cuda::make_engine(scene, options, 1);
+}
+
+}  // namespace kiesel::sim

@@ -1,0 +1,14 @@
+// The device engine compiled for the host with Thrust's OpenMP backend
+// ("device on host"): CI runs the GPU engine's code through this target.
+#include <omp.h>
+
+#define KIESEL_DEVICE_NS device_host
+#include "kiesel/sim/device/device_engine.inl"
+
+namespace kiesel::sim {
+
+std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const SimulatorOptions& options) {
+    return device_host::make_engine(scene, options, effective_threads(scene.particles.size(), options.threads));
+}
+
+}  // namespace kiesel::sim

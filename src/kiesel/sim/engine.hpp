@@ -1,0 +1,30 @@
+#pragma once
+#include <memory>
+
+#include "kiesel/sim/simulator.hpp"
+
+namespace kiesel::sim {
+
+// One way of advancing a scene: the CPU (OpenMP) engine, or the device
+// engine built on Thrust for CUDA or for the host ("device on host").
+// Engines share every physics function; they differ in how they loop.
+class Engine {
+public:
+    virtual ~Engine() = default;
+    virtual void step() = 0;
+    virtual double current_time() const = 0;
+    virtual std::uint64_t steps() const = 0;
+    virtual Frame snapshot() const = 0;
+    virtual StepStats current_stats() const = 0;
+    virtual int thread_count() const = 0;
+};
+
+std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options);
+// Thrust's OpenMP backend: the GPU engine's source, compiled for the host.
+std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const SimulatorOptions& options);
+// Thrust's CUDA backend; throws SimulationError when built without CUDA or
+// when no GPU is present.
+std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options);
+bool cuda_device_available();
+
+}  // namespace kiesel::sim
