@@ -14,10 +14,19 @@ target_compile_definitions(kiesel_tests PRIVATE
 add_dependencies(kiesel_tests kiesel)
 gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The validation bodies run once per backend: CPU engine, device engine on
+# the host (Thrust OpenMP backend) and CUDA (skips without a GPU).
 file(GLOB KIESEL_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
-if(KIESEL_VALIDATION_SOURCES)
-  add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
-  target_link_libraries(kiesel_validation PRIVATE kiesel_io GTest::gtest_main)
-  target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(kiesel_validation PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
+target_link_libraries(kiesel_validation PRIVATE kiesel_io GTest::gtest)
+target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(KIESEL_TEST_BACKENDS cpu device-host)
+if(KIESEL_HAVE_CUDA)
+  list(APPEND KIESEL_TEST_BACKENDS cuda)
 endif()
+foreach(backend IN LISTS KIESEL_TEST_BACKENDS)
+  gtest_discover_tests(kiesel_validation
+    TEST_PREFIX "${backend}."
+    PROPERTIES LABELS "validation;${backend}" ENVIRONMENT "KIESEL_TEST_BACKEND=${backend}"
+    DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -23,7 +23,7 @@ struct ImpactRecord {
 // largest overlap (from positions), largest contact force and duration.
 template <class Overlap>
 ImpactRecord run_impact(const Scene& scene, Overlap overlap_of, std::size_t force_particle = 0) {
-    sim::Simulator sim(scene, {1});
+    sim::Simulator sim(scene, options(1));
     ImpactRecord rec;
     bool started = false;
     double t_start = 0;

@@ -49,7 +49,7 @@ Frame run(int threads, bool auto_skin, real skin_factor, std::uint64_t steps) {
     Scene s = bulk_scene();
     s.detection.auto_skin = auto_skin;
     s.detection.skin_factor = skin_factor;
-    sim::Simulator sim(s, {threads});
+    sim::Simulator sim(s, options(threads));
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     return sim.frame();
 }
@@ -112,7 +112,7 @@ Frame moving_wall_run(real skin_factor) {
     s.walls.push_back(w);
     s.detection.auto_skin = false;
     s.detection.skin_factor = skin_factor;
-    sim::Simulator sim(s, {1});
+    sim::Simulator sim(s, options(1));
     sim.advance_to(6e-3);
     return sim.frame();
 }

@@ -36,7 +36,7 @@ InclineResult run_incline(real theta_deg, real mu, bool tilt_plane) {
     sc.particles.push_back(sphere(kR, tilt(Vec3{-1e-3, 2e-4, kR * 0.9999}), {}));
     const Vec3 downhill = tilt_plane ? Vec3{c, 0, -s} : Vec3{1, 0, 0};
 
-    sim::Simulator sim(sc, {1});
+    sim::Simulator sim(sc, options(1));
     sim.advance_to(0.01);  // initial settling into the static overlap
     const Frame f1 = sim.frame();
     sim.advance_to(0.04);  // ~1000 contact periods

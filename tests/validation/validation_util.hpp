@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "kiesel/core/scene.hpp"
+#include "backend.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 namespace kiesel::testing {

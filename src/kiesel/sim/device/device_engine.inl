@@ -493,26 +493,36 @@ struct GatherIntegrate {
     }
 };
 
-// Wall reactions of one wall, summed over its kept contact slots.
-struct WallReaction {
-    Vec3 f, t;
-};
-struct WallReactionOf {
+// Wall reactions summed per block of 4096 particle ids, serially in (id,
+// triangle) order within a block: the CPU engine's order, whatever the
+// thread count, the skin or the particles' order in memory.
+constexpr std::uint32_t kReactionBlock = 4096;
+struct BlockWallReactions {
+    const std::uint32_t* sorted_slot;  // wall slots in ascending (id, triangle)
+    const std::uint32_t* block_start;  // first sorted slot of each id block (blocks + 1)
     const std::uint32_t* wall_triangle;
     const std::uint32_t* triangle_wall;
     const WallHistory* history;
     const Vec3* react_f;
     const Vec3* react_t;
-    std::uint32_t wall;
-    KIESEL_HDI WallReaction operator()(std::uint32_t s) const {
-        if (history[s].active != 1 || triangle_wall[wall_triangle[s]] != wall) return {};
-        return {react_f[s], react_t[s]};
+    std::uint32_t walls;
+    Vec3* block_f;  // blocks x walls
+    Vec3* block_t;
+    KIESEL_HDI void operator()(std::uint32_t b) const {
+        Vec3* f = block_f + static_cast<std::size_t>(b) * walls;
+        Vec3* t = block_t + static_cast<std::size_t>(b) * walls;
+        for (std::uint32_t w = 0; w < walls; ++w) f[w] = t[w] = Vec3{};
+        for (std::uint32_t k = block_start[b]; k < block_start[b + 1]; ++k) {
+            const std::uint32_t s = sorted_slot[k];
+            if (history[s].active != 1) continue;
+            const std::uint32_t w = triangle_wall[wall_triangle[s]];
+            f[w] += react_f[s];
+            t[w] += react_t[s];
+        }
     }
 };
-struct AddReaction {
-    KIESEL_HDI WallReaction operator()(const WallReaction& a, const WallReaction& b) const {
-        return {a.f + b.f, a.t + b.t};
-    }
+struct BlockStartKey {
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t b) const { return std::uint64_t{b} * kReactionBlock << 32; }
 };
 
 // ---- the engine ------------------------------------------------------------
@@ -635,15 +645,25 @@ public:
             fr.active[k] = act[i];
         }
         fr.walls = walls_.states();
-        for (std::uint32_t wall = 0; wall < fr.walls.size(); ++wall) {
-            const WallReaction r = thrust::transform_reduce(
-                count_from(0), count_from(static_cast<std::uint32_t>(wall_triangle_.size())),
-                WallReactionOf{raw(wall_triangle_), raw(triangle_wall_), raw(wall_history_), raw(wall_react_f_),
-                               raw(wall_react_t_), wall},
-                WallReaction{}, AddReaction{});
-            fr.walls[wall].force = r.f;
-            fr.walls[wall].torque = r.t;
-        }
+        const auto nw = static_cast<std::uint32_t>(fr.walls.size());
+        const std::uint32_t blocks = (n_ + kReactionBlock - 1) / kReactionBlock;
+        dvec<std::uint64_t> keys;
+        dvec<std::uint32_t> sorted_slot, block_start(blocks + 1);
+        sorted_keys(wall_key_, keys, sorted_slot);
+        thrust::lower_bound(keys.begin(), keys.end(), thrust::make_transform_iterator(count_from(0), BlockStartKey{}),
+                            thrust::make_transform_iterator(count_from(blocks + 1), BlockStartKey{}),
+                            block_start.begin());
+        dvec<Vec3> block_f(static_cast<std::size_t>(blocks) * nw), block_t(static_cast<std::size_t>(blocks) * nw);
+        thrust::for_each(count_from(0), count_from(blocks),
+                         BlockWallReactions{raw(sorted_slot), raw(block_start), raw(wall_triangle_),
+                                            raw(triangle_wall_), raw(wall_history_), raw(wall_react_f_),
+                                            raw(wall_react_t_), nw, raw(block_f), raw(block_t)});
+        const thrust::host_vector<Vec3> hf = block_f, ht = block_t;
+        for (std::uint32_t b = 0; b < blocks; ++b)
+            for (std::uint32_t wall = 0; wall < nw; ++wall) {
+                fr.walls[wall].force += hf[static_cast<std::size_t>(b) * nw + wall];
+                fr.walls[wall].torque += ht[static_cast<std::size_t>(b) * nw + wall];
+            }
         fr.contacts_pp = stats_.contacts_pp;
         fr.contacts_pw = stats_.contacts_pw;
         return fr;

@@ -1,0 +1,142 @@
+// The engines give the same answers: few-body cases agree with the CPU
+// engine to 1e-9 relative, bulk cases agree statistically, and two runs on
+// one backend are bitwise identical. On the CPU backend, the comparison
+// partner is the device engine compiled for the host.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "kiesel/geometry/shapes.hpp"
+#include "validation_util.hpp"
+
+using namespace kiesel;
+using namespace kiesel::testing;
+
+namespace {
+
+sim::Backend other_backend() {
+    return test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : test_backend();
+}
+
+Frame run(const Scene& s, sim::Backend b, std::uint64_t steps, int threads = 1) {
+    sim::Simulator sim(s, {threads, b});
+    for (std::uint64_t k = 0; k < steps; ++k) sim.step();
+    return sim.frame();
+}
+
+void expect_close(const std::vector<Vec3>& a, const std::vector<Vec3>& b, real scale, const char* what) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_LE(norm(a[i] - b[i]), 1e-9 * scale) << what << " of particle " << i;
+}
+
+// An oblique sphere-wall impact (Chung & Ooi test 4 at 40 degrees) and a
+// sphere-sphere collision with spin: the few-body cases.
+Scene few_body() {
+    Scene s = base_scene(2e-8, 1.0);
+    s.materials.push_back(material("alumina", 3.8e11, 0.23, 4000));
+    s.interactions.fallback = {0.98, 0.092, 0.01};
+    const real th = 40 * M_PI / 180;
+    s.particles.push_back(sphere(2.5e-3, {0.1, 0.2, 2.5e-3 + 1e-9}, {3.9 * std::sin(th), 0, -3.9 * std::cos(th)}));
+    s.particles.push_back(sphere(2.5e-3, {0.3, 0.3, 0.01}, {0.5, 0.1, 0}));
+    s.particles.push_back(sphere(2.0e-3, {0.3 + 5.0e-3, 0.3 + 1e-3, 0.01}, {-0.5, 0, 0}));
+    s.particles.back().angular_velocity = {0, 100, 50};
+    s.walls.push_back(wall(fan_plane(1.0, 0.0), 0));
+    return s;
+}
+
+TEST(Backends, FewBodyCasesAgreeWithTheCpuEngine) {
+    const Scene s = few_body();
+    const std::uint64_t steps = 60000;  // both contacts start and end
+    const Frame a = run(s, sim::Backend::Cpu, steps);
+    const Frame b = run(s, other_backend(), steps);
+    ASSERT_GT(std::abs(a.angular_velocity[0].y), 100.0) << "the impact must have happened";
+    expect_close(a.position, b.position, 1e-2, "position");
+    expect_close(a.velocity, b.velocity, 4.0, "velocity");
+    expect_close(a.angular_velocity, b.angular_velocity, 600.0, "angular velocity");
+}
+
+Scene bulk() {
+    Scene s = base_scene(2e-6, 1.0);
+    s.gravity = {0, 0, -9.81};
+    s.materials.push_back(material("a", 5e7, 0.3, 2500));
+    s.interactions.fallback = {0.5, 0.5, 0.0};
+    std::mt19937_64 rng(7);
+    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    const real d = 1.2e-3;
+    for (int k = 0; k < 12; ++k)
+        for (int j = 0; j < 10; ++j)
+            for (int i = 0; i < 10; ++i)
+                s.particles.push_back(sphere(0.45e-3 + 0.1e-3 * u(),
+                                             {(i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d + 0.2e-3},
+                                             {0.1 * (u() - 0.5), 0.1 * (u() - 0.5), -0.3 * u()}));
+    s.walls.push_back(wall(geometry::make_box({0, 0, 0}, {10 * d, 10 * d, 20 * d}, true), 0));
+    return s;
+}
+
+struct BulkState {
+    real z_cm, ke;
+    std::uint64_t contacts;
+};
+BulkState bulk_state(const Scene& s, const Frame& f) {
+    BulkState b{0, 0, f.contacts_pp};
+    for (std::size_t i = 0; i < f.position.size(); ++i) {
+        const real r = s.particles[i].radius;
+        b.z_cm += f.position[i].z / f.position.size();
+        b.ke += 0.5 * 2500 * 4.0 / 3.0 * M_PI * r * r * r * norm2(f.velocity[i]);
+    }
+    return b;
+}
+
+TEST(Backends, BulkCaseAgreesStatistically) {
+    const Scene s = bulk();
+    const std::uint64_t steps = 8000;
+    const BulkState a = bulk_state(s, run(s, sim::Backend::Cpu, steps));
+    const BulkState b = bulk_state(s, run(s, other_backend(), steps, 2));
+    ASSERT_GT(a.contacts, 300u);
+    EXPECT_NEAR(b.z_cm, a.z_cm, 5e-3 * a.z_cm);          // packing height within 0.5 %
+    EXPECT_NEAR(b.ke, a.ke, 0.05 * a.ke);                // kinetic energy within 5 %
+    EXPECT_NEAR(static_cast<real>(b.contacts), static_cast<real>(a.contacts), 0.05 * a.contacts);  // contacts within 5 %
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Backends, TwoRunsOnOneBackendAreBitwiseIdentical) {
+    const Scene s = bulk();
+    const Frame a = run(s, test_backend(), 4000, 2);
+    const Frame b = run(s, test_backend(), 4000, 2);
+    EXPECT_TRUE(same_bits(a.position, b.position));
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+    EXPECT_TRUE(same_bits(a.force, b.force));
+}
+
+}  // namespace
+
+namespace {
+
+// The device engine compiled for the host performs the very same floating-
+// point operations in the same order as the CPU engine: same bits.
+TEST(Backends, DeviceOnHostMatchesTheCpuEngineBitwise) {
+    if (test_backend() == sim::Backend::Cuda) GTEST_SKIP() << "CUDA contracts to FMA: compared to 1e-9 above";
+    const Scene s = bulk();
+    const Frame a = run(s, sim::Backend::Cpu, 6000, 2);
+    const Frame b = run(s, sim::Backend::DeviceHost, 6000, 1);
+    EXPECT_TRUE(same_bits(a.position, b.position));
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+    EXPECT_TRUE(same_bits(a.orientation, b.orientation));
+    EXPECT_TRUE(same_bits(a.force, b.force));
+    EXPECT_TRUE(same_bits(a.torque, b.torque));
+    ASSERT_EQ(a.walls.size(), b.walls.size());
+    EXPECT_EQ(std::memcmp(&a.walls[0].force, &b.walls[0].force, sizeof(Vec3)), 0);
+    EXPECT_EQ(a.contacts_pp, b.contacts_pp);
+    EXPECT_EQ(a.contacts_pw, b.contacts_pw);
+}
+
+}  // namespace
