@@ -34,6 +34,7 @@ struct RunOptions {
     std::string scene;
     std::string output;
     int threads = 0;
+    std::string device;  // empty: the scene's simulation.device
     bool quiet = false;
     std::string progress = "auto";
     std::string summary_json;
@@ -88,7 +89,8 @@ int run_scene(const RunOptions& o) {
     for (const std::string& w : io::scene_warnings(scene))
         spdlog::warn("{}", w);
 
-    const RunPlan plan = make_run_plan(scene, o.threads, o.output.empty() ? default_output(o.scene) : o.output);
+    const RunPlan plan = make_run_plan(scene, o.threads, o.device.empty() ? scene.device : o.device,
+                                       o.output.empty() ? default_output(o.scene) : o.output);
     if (same_file(plan.output, o.scene)) {
         spdlog::error("{}: the output file is the scene file; choose another with -o", plan.output);
         return kExitBadInput;
@@ -121,7 +123,8 @@ int run_scene(const RunOptions& o) {
 
     std::unique_ptr<sim::Simulator> sim;
     try {
-        sim = std::make_unique<sim::Simulator>(scene, sim::SimulatorOptions{o.threads});
+        sim = std::make_unique<sim::Simulator>(scene,
+                                               sim::SimulatorOptions{o.threads, sim::parse_backend(plan.device)});
     } catch (const InputError& e) {
         remove_empty_results(*writer);
         discard_summary();
@@ -202,6 +205,7 @@ int run_scene(const RunOptions& o) {
     summary.verlet_rebuilds = stats.verlet_rebuilds;
     summary.skin = stats.skin;
     summary.threads = plan.threads;
+    summary.device = plan.device;
     summary.output = plan.output;
     summary.wall_seconds = seconds_since(command_start);
 
@@ -230,6 +234,11 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         ->type_name("N")
         ->check(CLI::Range(0, 4096))
         ->capture_default_str();
+    cmd->add_option("-d,--device", o->device,
+                    "Engine: cpu (OpenMP), gpu (CUDA), device-host (the GPU engine on the CPU, for testing); "
+                    "default: the scene's simulation.device, else cpu")
+        ->type_name("DEVICE")
+        ->check(CLI::IsMember({"cpu", "gpu", "device-host"}));
     cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors (no start line, progress or summary)");
     cmd->add_option("--progress", o->progress,
                     "Progress on stderr: bar (redrawn line), plain (a line per 10 s), none; auto: bar on a terminal")
@@ -247,6 +256,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         "Examples:\n"
         "  kiesel run hopper.yaml                      writes hopper.h5\n"
         "  kiesel run hopper.yaml -o out/hopper.h5 --threads 8\n"
+        "  kiesel run hopper.yaml --device gpu\n"
         "  kiesel run hopper.yaml --progress plain --summary-json bench.json > run.log");
     cmd->callback([o, &action] { action = [o] { return run_scene(*o); }; });
 }

@@ -39,12 +39,13 @@ std::size_t RunPlan::expected_frames() const {
     return 1 + static_cast<std::size_t>(last_step / save_every) + (last_step % save_every != 0 ? 1 : 0);
 }
 
-RunPlan make_run_plan(const Scene& scene, int requested_threads, std::string output) {
+RunPlan make_run_plan(const Scene& scene, int requested_threads, std::string device, std::string output) {
     RunPlan plan;
     const double dt = scene.time_step;
     plan.last_step = static_cast<std::uint64_t>(std::max(0LL, std::llround(scene.end_time / dt)));
     plan.save_every = static_cast<std::uint64_t>(std::max(1LL, std::llround(scene.save_interval / dt)));
     plan.threads = sim::effective_threads(scene.particles.size(), requested_threads);
+    plan.device = std::move(device);
     plan.output = std::move(output);
     return plan;
 }
@@ -55,12 +56,12 @@ std::string start_line(const Scene& scene, const RunPlan& plan) {
         triangles += w.mesh.triangles.size();
     return fmt::format(
         "Running {}: {} {}, {} {} ({} triangles), {} {}; dt {:g} s, end time {:g} s ({} steps), save interval {:g} s "
-        "(every {} steps, {} frames); {} {}; output {}",
+        "(every {} steps, {} frames); device {}, {} {}; output {}",
         scene.source_file.empty() ? "<scene>" : scene.source_file, scene.particles.size(),
         plural(scene.particles.size(), "particle", "particles"), scene.walls.size(),
         plural(scene.walls.size(), "wall", "walls"), triangles, scene.materials.size(),
         plural(scene.materials.size(), "material", "materials"), scene.time_step, scene.end_time, plan.last_step,
-        scene.save_interval, plan.save_every, plan.expected_frames(), plan.threads,
+        scene.save_interval, plan.save_every, plan.expected_frames(), plan.device, plan.threads,
         plural(static_cast<std::size_t>(plan.threads), "thread", "threads"), plan.output);
 }
 
@@ -102,6 +103,7 @@ std::string summary_json(const RunSummary& s) {
     out += fmt::format("  \"verlet_rebuilds\": {},\n", s.verlet_rebuilds);
     out += fmt::format("  \"skin_m\": {},\n", json_number(s.skin));
     out += fmt::format("  \"threads\": {},\n", s.threads);
+    out += fmt::format("  \"device\": {},\n", json_string(s.device));
     out += fmt::format("  \"output\": {}\n", json_string(s.output));
     return out + "}\n";
 }

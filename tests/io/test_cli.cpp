@@ -3,6 +3,8 @@
 // binary (KIESEL_CLI_PATH) as a child process, so it tests exactly what users get.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include "kiesel/sim/engine.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -184,6 +186,38 @@ TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
     EXPECT_TRUE(std::regex_search(json, std::regex("\"steps\": 1000,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"particles\": 4,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"completed\": true,"))) << json;
+}
+
+TEST_F(CliTest, DeviceHostGivesTheSameFramesAsCpu) {
+    write_file("fall.yaml", kFallingScene);
+    ASSERT_EQ(kiesel("run fall.yaml -o cpu.h5 --device cpu -q").code, 0);
+    const Result r = kiesel("run fall.yaml -o dev.h5 --device device-host");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "device device-host")) << r.out;
+    const ResultsReader a((dir_ / "cpu.h5").string()), b((dir_ / "dev.h5").string());
+    ASSERT_EQ(a.frame_count(), b.frame_count());
+    const kiesel::Frame fa = a.read_frame(a.frame_count() - 1), fb = b.read_frame(b.frame_count() - 1);
+    for (std::size_t i = 0; i < fa.position.size(); ++i) EXPECT_EQ(fa.position[i], fb.position[i]) << i;
+}
+
+TEST_F(CliTest, GpuWithoutAGpuExitsOneWithAMessage) {
+    if (kiesel::sim::cuda_device_available()) GTEST_SKIP() << "a GPU is present";
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o gpu.h5 --device gpu");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "CUDA")) << r.err;
+}
+
+TEST_F(CliTest, UnknownDeviceInTheSceneIsAnInputError) {
+    std::string scene = kFallingScene;
+    const auto at = scene.find("simulation:");
+    ASSERT_NE(at, std::string::npos);
+    scene.insert(scene.find('\n', at) + 1, "  device: tpu\n");
+    write_file("bad.yaml", scene);
+    const Result r = kiesel("run bad.yaml -o x.h5");
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "simulation.device")) << r.err;
+    EXPECT_TRUE(contains(r.err, "tpu")) << r.err;
 }
 
 TEST_F(CliTest, DefaultOutputIsSceneStemInCurrentDirectory) {

@@ -95,6 +95,9 @@ struct Scene {
     ModelSpec particle_wall{"hertz_mindlin", {}};
     ContactDetection detection;
     std::uint64_t seed = 0;
+    // Engine that runs the scene: "cpu", "gpu" (CUDA) or "device-host" (the
+    // GPU engine compiled for the host); `kiesel run --device` overrides it.
+    std::string device = "cpu";
 
     int material_index(const std::string& name) const {
         for (std::size_t i = 0; i < materials.size(); ++i)

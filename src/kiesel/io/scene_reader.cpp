@@ -289,11 +289,18 @@ std::string Parser::resolve(const std::string& path) const {
 // --- sections -------------------------------------------------------------------
 
 void Parser::read_simulation(const Field& f) {
-    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed"});
+    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed", "device"});
     scene_.time_step = positive(required(m, "time_step"));
     scene_.end_time = positive(required(m, "end_time"));
     scene_.save_interval = positive(required(m, "save_interval"));
     if (m.has("seed")) scene_.seed = seed(m.get("seed"));
+    if (m.has("device")) {
+        const Field d = m.get("device");
+        const std::string v = name(d);
+        if (v != "cpu" && v != "gpu" && v != "device-host")
+            fail(d, "unknown device '" + v + "' (valid: cpu, gpu, device-host)");
+        scene_.device = v;
+    }
 }
 
 void Parser::read_materials(const Field& f) {
