@@ -19,6 +19,22 @@ struct WallState {
     Vec3 torque;           // N m, about the wall's rotation centre
 };
 
+// Contact history at a saved time: with the particle state of the frame,
+// what a run needs to continue exactly as if it had never stopped (the
+// neighbour lists themselves are rebuilt; results do not depend on them).
+// Sorted by (first id, second id).
+struct ContactHistory {
+    std::vector<std::uint32_t> pair_ids;  // 2 per contact: particle ids i < j
+    std::vector<Vec3> pair_tangential;    // m, tangential spring of each pair contact
+    std::vector<std::uint32_t> wall_ids;  // 2 per contact: particle id, triangle id (walls in scene order)
+    std::vector<Vec3> wall_tangential;    // m
+    double skin_factor = 0;               // the skin tuner's factor, to resume without re-tuning
+    bool valid = false;                   // false: the file holds no history for this frame
+
+    std::size_t pair_count() const { return pair_tangential.size(); }
+    std::size_t wall_count() const { return wall_tangential.size(); }
+};
+
 // One saved time of a run: the time-dependent particle and wall state.
 // Arrays are indexed by particle id (the order of the scene); particles
 // that left the domain keep their last state and have active == 0.
@@ -35,6 +51,7 @@ struct Frame {
     std::vector<WallState> walls;
     std::uint64_t contacts_pp = 0;       // particle-particle contacts
     std::uint64_t contacts_pw = 0;       // particle-wall contacts
+    ContactHistory history;              // for restarts
 };
 
 }  // namespace kiesel

@@ -16,6 +16,13 @@ SkinTuner::SkinTuner(real start_factor, bool enabled, real min_factor, real max_
     : enabled_(enabled), factor_(start_factor), min_factor_(min_factor), max_factor_(max_factor),
       best_factor_(start_factor) {}
 
+void SkinTuner::resume_at(real factor) {
+    factor_ = best_factor_ = std::clamp(factor, min_factor_, max_factor_);
+    if (!enabled_) return;
+    stride_ = 1.1;
+    best_cost_ = -1;
+}
+
 bool SkinTuner::record_step(double seconds, bool rebuilt) {
     if (!enabled_) return false;
     if (converged_) {

@@ -27,6 +27,9 @@ public:
 
     std::uint64_t trials() const { return trials_; }
 
+    // Continues a resumed run from a factor found before, with a narrow search.
+    void resume_at(real factor);
+
 private:
     void finish_trial();
 

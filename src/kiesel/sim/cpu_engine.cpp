@@ -367,7 +367,73 @@ public:
         f.walls = walls.states();
         f.contacts_pp = stats.contacts_pp;
         f.contacts_pw = stats.contacts_pw;
+        f.history = contact_history();
         return f;
+    }
+
+    // Contacts of the last step with their springs, in (id, id) order: row
+    // owners ascend and rows are sorted, so no sort is needed.
+    ContactHistory contact_history() const {
+        ContactHistory h;
+        h.valid = true;
+        h.skin_factor = tuner.factor();
+        for (std::size_t i = 0; i + 1 < pairs.offsets.size(); ++i)
+            for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k)
+                if (pair_result[k] != kNoResult) {
+                    h.pair_ids.push_back(static_cast<std::uint32_t>(i));
+                    h.pair_ids.push_back(pairs.partner[k]);
+                    h.pair_tangential.push_back(pair_history[k].tangential);
+                }
+        for (std::size_t i = 0; i + 1 < wall_list.offsets.size(); ++i)
+            for (std::uint32_t s = wall_list.offsets[i]; s < wall_list.offsets[i + 1]; ++s)
+                if (wall_history[s].active == 1) {
+                    h.wall_ids.push_back(static_cast<std::uint32_t>(i));
+                    h.wall_ids.push_back(wall_list.triangle[s]);
+                    h.wall_tangential.push_back(wall_history[s].model.tangential);
+                }
+        return h;
+    }
+
+    // The saved contacts become the "previous" lists; the first step's
+    // rebuild carries them over like any other rebuild does.
+    void restore(const Frame& f) override {
+        p.position = f.position;
+        p.velocity = f.velocity;
+        p.angular_velocity = f.angular_velocity;
+        p.orientation = f.orientation;
+        p.active = f.active;
+        step_index = f.step;
+        time = static_cast<double>(step_index) * scene.time_step;
+        walls.move_to(time);
+        const std::size_t n = p.size();
+        pairs = nsearch::PairList{};
+        pairs.offsets.assign(n + 1, 0);
+        for (std::size_t k = 0; k < f.history.pair_count(); ++k) ++pairs.offsets[f.history.pair_ids[2 * k] + 1];
+        for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] += pairs.offsets[i];
+        pairs.partner.resize(f.history.pair_count());
+        pair_history.resize(f.history.pair_count());
+        for (std::size_t k = 0; k < f.history.pair_count(); ++k) {  // sorted input: rows fill in order
+            pairs.partner[k] = f.history.pair_ids[2 * k + 1];
+            pair_history[k].tangential = f.history.pair_tangential[k];
+        }
+        pair_result.assign(pairs.slots(), kWasInContact);
+        wall_list = nsearch::WallList{};
+        wall_list.offsets.assign(n + 1, 0);
+        for (std::size_t k = 0; k < f.history.wall_count(); ++k) ++wall_list.offsets[f.history.wall_ids[2 * k] + 1];
+        for (std::size_t i = 0; i < n; ++i) wall_list.offsets[i + 1] += wall_list.offsets[i];
+        wall_list.triangle.resize(f.history.wall_count());
+        wall_history.assign(f.history.wall_count(), WallHistory{});
+        for (std::size_t k = 0; k < f.history.wall_count(); ++k) {
+            wall_list.triangle[k] = f.history.wall_ids[2 * k + 1];
+            wall_history[k].model.tangential = f.history.wall_tangential[k];
+            wall_history[k].active = 1;
+        }
+        std::uint64_t inactive = 0;
+        for (const std::uint8_t a : p.active) inactive += a ? 0 : 1;
+        stats.lost_particles = inactive;
+        stats.active_particles = n - inactive;
+        if (f.history.skin_factor > 0) tuner.resume_at(f.history.skin_factor);
+        force_rebuild = true;
     }
 };
 

@@ -17,7 +17,13 @@ public:
     virtual Frame snapshot() const = 0;
     virtual StepStats current_stats() const = 0;
     virtual int thread_count() const = 0;
+    // Replaces the state with a saved one (positions, half-step velocities,
+    // spins, orientations, activity, step counter, contact history).
+    virtual void restore(const Frame& frame) = 0;
 };
+
+// Checks a restart frame against the scene; throws InputError naming the problem.
+void check_restart_frame(const Scene& scene, const Frame& frame);
 
 std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options);
 // Thrust's OpenMP backend: the GPU engine's source, compiled for the host.

@@ -1,6 +1,9 @@
 #include "kiesel/sim/simulator.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "kiesel/core/error.hpp"
 
 #include "kiesel/sim/engine.hpp"
 
@@ -35,6 +38,34 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::
     }
     impl_->dt = scene.time_step;
 }
+Simulator::Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart) : Simulator(scene, options) {
+    check_restart_frame(scene, restart);
+    impl_->engine->restore(restart);
+}
+
+void check_restart_frame(const Scene& scene, const Frame& f) {
+    const std::size_t n = scene.particles.size();
+    auto fail = [&](const std::string& why) { throw InputError(scene.source_file, 0, "", "cannot resume: " + why); };
+    if (f.position.size() != n || f.velocity.size() != n || f.angular_velocity.size() != n ||
+        f.orientation.size() != n || f.active.size() != n)
+        fail("the saved frame has " + std::to_string(f.position.size()) + " particles, the scene " + std::to_string(n));
+    if (!f.history.valid) fail("the saved frame at t = " + std::to_string(f.time) + " s holds no contact history");
+    if (f.history.pair_ids.size() != 2 * f.history.pair_count() || f.history.wall_ids.size() != 2 * f.history.wall_count())
+        fail("the contact history is inconsistent");
+    std::size_t triangles = 0;
+    for (const WallSpec& w : scene.walls) triangles += w.mesh.triangles.size();
+    for (std::size_t k = 0; k < f.history.pair_count(); ++k)
+        if (f.history.pair_ids[2 * k] >= n || f.history.pair_ids[2 * k + 1] >= n ||
+            f.history.pair_ids[2 * k] >= f.history.pair_ids[2 * k + 1])
+            fail("a pair contact names particles that do not exist");
+    for (std::size_t k = 0; k < f.history.wall_count(); ++k)
+        if (f.history.wall_ids[2 * k] >= n || f.history.wall_ids[2 * k + 1] >= triangles)
+            fail("a wall contact names a particle or triangle that does not exist");
+    const double steps = f.time / scene.time_step;
+    if (std::abs(steps - static_cast<double>(f.step)) > 1e-6 * std::max(1.0, steps))
+        fail("the frame's step and time do not match the scene's time step");
+}
+
 Simulator::~Simulator() = default;
 
 void Simulator::step() { impl_->engine->step(); }

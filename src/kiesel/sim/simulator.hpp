@@ -41,6 +41,9 @@ int effective_threads(std::size_t particles, int requested);
 class Simulator {
 public:
     explicit Simulator(const Scene& scene, SimulatorOptions options = {});
+    // Continues a run from a saved frame that carries its contact history:
+    // the continuation is bitwise identical to the run that was not stopped.
+    Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart);
     ~Simulator();
     Simulator(const Simulator&) = delete;
     Simulator& operator=(const Simulator&) = delete;

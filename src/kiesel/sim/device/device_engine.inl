@@ -666,7 +666,86 @@ public:
             }
         fr.contacts_pp = stats_.contacts_pp;
         fr.contacts_pw = stats_.contacts_pw;
+        fr.history = contact_history();
         return fr;
+    }
+
+    // Contacts of the last step with their springs, sorted by (id, id).
+    ContactHistory contact_history() const {
+        ContactHistory h;
+        h.valid = true;
+        h.skin_factor = tuner_.factor();
+        const thrust::host_vector<std::uint64_t> pk = pair_key_, wk = wall_key_;
+        const thrust::host_vector<std::uint8_t> in_contact = in_contact_;
+        const thrust::host_vector<PPModel::History> ph = history_;
+        const thrust::host_vector<WallHistory> wh = wall_history_;
+        std::vector<std::pair<std::uint64_t, Vec3>> pairs, walls;
+        for (std::size_t k = 0; k < pk.size(); ++k)
+            if (in_contact[k]) pairs.push_back({pk[k], ph[k].tangential});
+        for (std::size_t k = 0; k < wk.size(); ++k)
+            if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model.tangential});
+        auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        std::sort(walls.begin(), walls.end(), by_key);
+        for (const auto& [key, xi] : pairs) {
+            h.pair_ids.push_back(static_cast<std::uint32_t>(key >> 32));
+            h.pair_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
+            h.pair_tangential.push_back(xi);
+        }
+        for (const auto& [key, xi] : walls) {
+            h.wall_ids.push_back(static_cast<std::uint32_t>(key >> 32));
+            h.wall_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
+            h.wall_tangential.push_back(xi);
+        }
+        return h;
+    }
+
+    // The saved contacts become the "previous" lists (keyed by ids); the
+    // first step's rebuild carries them over like any other rebuild.
+    void restore(const Frame& f) override {
+        thrust::host_vector<std::uint32_t> ids(n_);
+        for (std::uint32_t i = 0; i < n_; ++i) ids[i] = i;
+        id_ = ids;  // state arrives in id order
+        x_ = f.position;
+        v_ = f.velocity;
+        w_ = f.angular_velocity;
+        q_ = f.orientation;
+        act_ = f.active;
+        const ParticleState s = make_particle_state(scene_);
+        r_ = s.radius;
+        cr_ = s.contact_radius;
+        m_ = s.mass;
+        inv_m_ = s.inv_mass;
+        inv_i_ = s.inv_inertia;
+        mat_ = s.material;
+        step_ = f.step;
+        time_ = static_cast<double>(step_) * scene_.time_step;
+        walls_.move_to(time_);
+        upload_walls(true);
+        thrust::host_vector<std::uint64_t> pk(f.history.pair_count()), wk(f.history.wall_count());
+        thrust::host_vector<PPModel::History> ph(f.history.pair_count());
+        thrust::host_vector<WallHistory> wh(f.history.wall_count());
+        for (std::size_t k = 0; k < pk.size(); ++k) {
+            pk[k] = pair_key(f.history.pair_ids[2 * k], f.history.pair_ids[2 * k + 1]);
+            ph[k].tangential = f.history.pair_tangential[k];
+        }
+        for (std::size_t k = 0; k < wk.size(); ++k) {
+            wk[k] = pair_key(f.history.wall_ids[2 * k], f.history.wall_ids[2 * k + 1]);
+            wh[k].model.tangential = f.history.wall_tangential[k];
+            wh[k].active = 1;
+        }
+        pair_key_ = pk;
+        history_ = ph;
+        in_contact_.assign(pk.size(), 1);
+        wall_key_ = wk;
+        wall_history_ = wh;
+        std::uint64_t inactive = 0;
+        for (const std::uint8_t a : f.active) inactive += a ? 0 : 1;
+        stats_.lost_particles = inactive;
+        stats_.active_particles = n_ - inactive;
+        if (f.history.skin_factor > 0) tuner_.resume_at(f.history.skin_factor);
+        builds_ = 0;
+        force_rebuild_ = true;
     }
 
 private:
