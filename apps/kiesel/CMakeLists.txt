@@ -5,6 +5,7 @@ add_executable(kiesel
   cmd_export.cpp
   cmd_models.cpp
   run_report.cpp
+  resume.cpp
   progress.cpp
   signals.cpp
 )

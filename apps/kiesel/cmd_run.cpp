@@ -20,6 +20,7 @@
 #include "kiesel/io/scene_reader.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "progress.hpp"
+#include "resume.hpp"
 #include "run_report.hpp"
 #include "signals.hpp"
 
@@ -38,6 +39,8 @@ struct RunOptions {
     bool quiet = false;
     std::string progress = "auto";
     std::string summary_json;
+    std::string resume;  // results file to continue
+    double until = -1;   // s; < 0: the scene's end time
 };
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -79,20 +82,38 @@ void remove_empty_results(io::ResultsWriter& writer) {
 int run_scene(const RunOptions& o) {
     const Clock::time_point command_start = Clock::now();
 
+    if (o.resume.empty() == o.scene.empty()) {
+        spdlog::error("give either a SCENE or --resume FILE");
+        return kExitBadInput;
+    }
     Scene scene;
+    std::optional<ResumePoint> resume;
     try {
-        scene = io::read_scene(o.scene);
+        if (o.resume.empty()) {
+            scene = io::read_scene(o.scene);
+        } else {
+            resume = load_resume_point(o.resume);
+            scene = resume->scene;
+        }
     } catch (const InputError& e) {
         spdlog::error("{}", e.what());
         return kExitBadInput;
     }
     for (const std::string& w : io::scene_warnings(scene))
         spdlog::warn("{}", w);
+    if (o.until >= 0) scene.end_time = o.until;
 
+    const std::string input = o.resume.empty() ? o.scene : o.resume;
+    const std::string default_out =
+        o.resume.empty() ? default_output(o.scene) : fs::path(o.resume).stem().string() + "_resumed.h5";
     const RunPlan plan = make_run_plan(scene, o.threads, o.device.empty() ? scene.device : o.device,
-                                       o.output.empty() ? default_output(o.scene) : o.output);
-    if (same_file(plan.output, o.scene)) {
-        spdlog::error("{}: the output file is the scene file; choose another with -o", plan.output);
+                                       o.output.empty() ? default_out : o.output);
+    if (resume && plan.last_step <= resume->frame.step) {
+        spdlog::error("{}: the run already reached t = {:g} s; give a later --until", o.resume, resume->frame.time);
+        return kExitBadInput;
+    }
+    if (same_file(plan.output, input)) {
+        spdlog::error("{}: the output file is the input file; choose another with -o", plan.output);
         return kExitBadInput;
     }
 
@@ -123,8 +144,9 @@ int run_scene(const RunOptions& o) {
 
     std::unique_ptr<sim::Simulator> sim;
     try {
-        sim = std::make_unique<sim::Simulator>(scene,
-                                               sim::SimulatorOptions{o.threads, sim::parse_backend(plan.device)});
+        const sim::SimulatorOptions options{o.threads, sim::parse_backend(plan.device)};
+        sim = resume ? std::make_unique<sim::Simulator>(scene, options, resume->frame)
+                     : std::make_unique<sim::Simulator>(scene, options);
     } catch (const InputError& e) {
         remove_empty_results(*writer);
         discard_summary();
@@ -148,8 +170,8 @@ int run_scene(const RunOptions& o) {
     double loop_seconds = 0;
     install_stop_handlers();
     try {
-        writer->write_frame(sim->frame());
-        std::uint64_t last_saved = 0;
+        writer->write_frame(sim->frame());  // t = 0, or the state resumed from
+        std::uint64_t last_saved = sim->step_count();
         const Clock::time_point loop_start = Clock::now();
         while (sim->step_count() < plan.last_step) {
             // Checked before each step: a stop always ends on a completed step.
@@ -226,7 +248,14 @@ int run_scene(const RunOptions& o) {
 void add_run_command(CLI::App& app, CommandAction& action) {
     auto o = std::make_shared<RunOptions>();
     CLI::App* cmd = app.add_subcommand("run", "Run a scene file and write the results (HDF5)");
-    cmd->add_option("SCENE", o->scene, "Scene file (YAML)")->required();
+    cmd->add_option("SCENE", o->scene, "Scene file (YAML); not with --resume");
+    cmd->add_option("--resume", o->resume,
+                    "Continue the run saved in this results file from its last frame, bit for bit as if it had "
+                    "not stopped; writes a new file (default: FILE's stem + _resumed.h5)")
+        ->type_name("FILE");
+    cmd->add_option("--until", o->until, "Stop at this time instead of the scene's end time")
+        ->type_name("T")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("-o,--output", o->output,
                     "Results file (replaced if it exists); default: SCENE's stem + .h5 in the current directory")
         ->type_name("FILE");
@@ -257,6 +286,9 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         "  kiesel run hopper.yaml                      writes hopper.h5\n"
         "  kiesel run hopper.yaml -o out/hopper.h5 --threads 8\n"
         "  kiesel run hopper.yaml --device gpu\n"
+        "  kiesel run hopper.yaml --until 0.5        stop early at t = 0.5 s\n"
+        "  kiesel run --resume hopper.h5              continue to the end: hopper_resumed.h5\n"
+        "  kiesel file merge hopper.h5 hopper_resumed.h5 -o whole.h5\n"
         "  kiesel run hopper.yaml --progress plain --summary-json bench.json > run.log");
     cmd->callback([o, &action] { action = [o] { return run_scene(*o); }; });
 }

@@ -31,22 +31,32 @@ class Hdf5Reader {
         fail(field, what + (why.empty() ? "" : ": " + why));
     }
 
+    // Fails with `missing` when there is no such link, and with HDF5's reason when the group that
+    // should hold it cannot be read (damaged metadata): "missing" would mislead there.
+    void require_link(hid_t loc, const std::string& name, const std::string& field, const char* missing) const {
+        const htri_t exists = H5Lexists(loc, name.c_str(), H5P_DEFAULT);
+        if (exists < 0) fail_hdf5(field, "cannot read the containing group (damaged file?)");
+        if (exists == 0) fail(field, missing);
+    }
+
     Handle group(hid_t loc, const std::string& name, const std::string& field) const {
-        if (!link_exists(loc, name)) fail(field, "missing group");
+        require_link(loc, name, field, "missing group");
         const hid_t id = H5Gopen2(loc, name.c_str(), H5P_DEFAULT);
         if (id < 0) fail_hdf5(field, "cannot open group");
         return group_handle(id);
     }
 
     Handle dataset(hid_t loc, const std::string& name, const std::string& field) const {
-        if (!link_exists(loc, name)) fail(field, "missing dataset");
+        require_link(loc, name, field, "missing dataset");
         const hid_t id = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
         if (id < 0) fail_hdf5(field, "cannot open dataset");
         return dataset_handle(id);
     }
 
     Handle attribute(hid_t loc, const char* name, const std::string& field) const {
-        if (H5Aexists(loc, name) <= 0) fail(field, "missing attribute");
+        const htri_t exists = H5Aexists(loc, name);
+        if (exists < 0) fail_hdf5(field, "cannot read the attributes (damaged file?)");
+        if (exists == 0) fail(field, "missing attribute");
         const hid_t id = H5Aopen(loc, name, H5P_DEFAULT);
         if (id < 0) fail_hdf5(field, "cannot open attribute");
         return attribute_handle(id);
@@ -193,6 +203,10 @@ struct ResultsReader::Impl {
     Series time, step, contacts_pp, contacts_pw;
     Series position, velocity, angular_velocity, force, torque, orientation, active;
     Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
+    // Contact history (restarts); absent in files written before it existed.
+    bool has_history = false;
+    Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
+    Handle pair_ids, pair_tangential, wall_ids, wall_tangential;
 
     explicit Impl(const std::string& path) : h5(path) {}
 
@@ -216,7 +230,13 @@ struct ResultsReader::Impl {
                 &wall_rotation};
     }
 
-    void open(const std::string& path) {
+    std::vector<Series*> history_series() {
+        if (!has_history) return {};
+        return {&history_pair_first, &history_pair_count, &history_wall_first, &history_wall_count,
+                &history_skin_factor};
+    }
+
+    void open(const std::string& path, const ResultsReadOptions& options) {
         std::error_code ec;
         if (!std::filesystem::exists(path, ec)) h5.fail("", "no such file");
         if (std::filesystem::is_directory(path, ec)) h5.fail("", "is a directory, not a results file");
@@ -225,10 +245,10 @@ struct ResultsReader::Impl {
         // in older formats refuse it, so fall back to a plain read-only open.
         // A SWMR reader re-reads metadata whose checksum fails, in case it
         // raced the writer, sleeping 1, 2, 4, ... ns in between. HDF5's default
-        // of 100 attempts would stall for ages on damaged metadata; 24 give a
-        // live writer about 16 ms to finish a write.
+        // of 100 attempts would stall for ages on damaged metadata; 24 (our
+        // default) give a live writer about 16 ms to finish a write.
         Handle fapl = plist_handle(H5Pcreate(H5P_FILE_ACCESS));
-        H5Pset_metadata_read_attempts(fapl.get(), 24);
+        H5Pset_metadata_read_attempts(fapl.get(), std::max(1u, options.metadata_read_attempts));
         hid_t fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.get());
         swmr = fid >= 0;
         if (fid < 0) fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -238,7 +258,9 @@ struct ResultsReader::Impl {
 
     void read_root() {
         const hid_t root = file.get();
-        if (H5Aexists(root, "format") <= 0) h5.fail("format", "not a Kiesel results file (no 'format' attribute)");
+        const htri_t has_format = H5Aexists(root, "format");
+        if (has_format < 0) h5.fail_hdf5("format", "cannot read the root group's attributes (damaged file?)");
+        if (has_format == 0) h5.fail("format", "not a Kiesel results file (no 'format' attribute)");
         const std::string format = h5.attr_string(root, "format", "format");
         if (format != kResultsFormat) h5.fail("format", "not a Kiesel results file (format is '" + format + "')");
         const std::int64_t version = h5.attr_int64(root, "format_version", "format_version");
@@ -373,6 +395,19 @@ struct ResultsReader::Impl {
         open_series(f, wall_force, "wall_force", 3, w, 3);
         open_series(f, wall_torque, "wall_torque", 3, w, 3);
         open_series(f, wall_rotation, "wall_rotation", 3, w, 4);
+        has_history = H5Lexists(file.get(), "history", H5P_DEFAULT) > 0;
+        if (has_history) {
+            open_series(f, history_pair_first, "history_pair_first", 1, 0, 0);
+            open_series(f, history_pair_count, "history_pair_count", 1, 0, 0);
+            open_series(f, history_wall_first, "history_wall_first", 1, 0, 0);
+            open_series(f, history_wall_count, "history_wall_count", 1, 0, 0);
+            open_series(f, history_skin_factor, "history_skin_factor", 1, 0, 0);
+            Handle hg = h5.group(file.get(), "history", "/history");
+            pair_ids = h5.dataset(hg.get(), "pair_ids", "/history/pair_ids");
+            pair_tangential = h5.dataset(hg.get(), "pair_tangential", "/history/pair_tangential");
+            wall_ids = h5.dataset(hg.get(), "wall_ids", "/history/wall_ids");
+            wall_tangential = h5.dataset(hg.get(), "wall_tangential", "/history/wall_tangential");
+        }
         count_frames();
     }
 
@@ -382,6 +417,8 @@ struct ResultsReader::Impl {
         hsize_t count = time.frames;
         for (Series* s : all_series())
             count = std::min(count, s->frames);
+        for (Series* s : history_series())
+            count = std::min(count, s->frames);
         frame_count = static_cast<std::size_t>(count);
     }
 
@@ -390,6 +427,12 @@ struct ResultsReader::Impl {
             if (swmr && H5Drefresh(s->dset.get()) < 0) h5.fail_hdf5(s->field, "cannot refresh");
             update_extent(*s);
         }
+        for (Series* s : history_series()) {
+            if (swmr && H5Drefresh(s->dset.get()) < 0) h5.fail_hdf5(s->field, "cannot refresh");
+            update_extent(*s);
+        }
+        if (has_history && swmr)
+            for (Handle* d : {&pair_ids, &pair_tangential, &wall_ids, &wall_tangential}) H5Drefresh(d->get());
         count_frames();
     }
 
@@ -443,13 +486,69 @@ struct ResultsReader::Impl {
         read_walls<Vec3>(wall_force, k, f, [](WallState& w, const Vec3& v) { w.force = v; });
         read_walls<Vec3>(wall_torque, k, f, [](WallState& w, const Vec3& v) { w.torque = v; });
         read_walls<Quat>(wall_rotation, k, f, [](WallState& w, const Quat& q) { w.rotation = q; });
+        if (has_history) read_history(k, f.history);
         return f;
+    }
+
+    // Rows [first, first + count) of a (R, cols) table, with bounds checked
+    // against the table so a damaged index cannot read out of range.
+    void read_table(const Handle& d, const char* field, hsize_t first, hsize_t count, hsize_t cols, hid_t mem_type,
+                    void* out) const {
+        if (count == 0) return;
+        Handle space = space_handle(H5Dget_space(d.get()));
+        hsize_t dims[2] = {0, 0};
+        if (H5Sget_simple_extent_ndims(space.get()) != 2) h5.fail(field, "expected rank 2");
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+        if (dims[1] != cols || first > dims[0] || count > dims[0] - first)
+            h5.fail(field, "the contact history index points outside the table");
+        const hsize_t start[2] = {first, 0}, block[2] = {count, cols};
+        const hsize_t elements = count * cols;
+        Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
+        if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr) < 0 ||
+            H5Dread(d.get(), mem_type, mem_space.get(), space.get(), H5P_DEFAULT, out) < 0)
+            h5.fail_hdf5(field, "cannot read the contact history");
+    }
+
+    void read_history(hsize_t k, ContactHistory& h) const {
+        std::uint64_t pf = 0, pc = 0, wf = 0, wc = 0;
+        read_row(history_pair_first, k, H5T_NATIVE_UINT64, &pf);
+        read_row(history_pair_count, k, H5T_NATIVE_UINT64, &pc);
+        read_row(history_wall_first, k, H5T_NATIVE_UINT64, &wf);
+        read_row(history_wall_count, k, H5T_NATIVE_UINT64, &wc);
+        read_row(history_skin_factor, k, H5T_NATIVE_DOUBLE, &h.skin_factor);
+        if (pf == UINT64_MAX || wf == UINT64_MAX) return;  // saved without history
+        // Check the index against the tables before allocating: a damaged
+        // count must give an error, not an enormous allocation.
+        auto rows_of = [&](const Handle& d) {
+            Handle space = space_handle(H5Dget_space(d.get()));
+            hsize_t dims[2] = {0, 0};
+            if (H5Sget_simple_extent_ndims(space.get()) == 2) H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+            return static_cast<std::uint64_t>(dims[0]);
+        };
+        if (pf > rows_of(pair_ids) || pc > rows_of(pair_ids) - pf || pf > rows_of(pair_tangential) ||
+            pc > rows_of(pair_tangential) - pf)
+            h5.fail("/frames/history_pair_count", "the contact history index points outside /history");
+        if (wf > rows_of(wall_ids) || wc > rows_of(wall_ids) - wf || wf > rows_of(wall_tangential) ||
+            wc > rows_of(wall_tangential) - wf)
+            h5.fail("/frames/history_wall_count", "the contact history index points outside /history");
+        h.pair_ids.resize(2 * pc);
+        h.pair_tangential.resize(pc);
+        h.wall_ids.resize(2 * wc);
+        h.wall_tangential.resize(wc);
+        read_table(pair_ids, "/history/pair_ids", pf, pc, 2, H5T_NATIVE_UINT32, h.pair_ids.data());
+        read_table(pair_tangential, "/history/pair_tangential", pf, pc, 3, H5T_NATIVE_DOUBLE, h.pair_tangential.data());
+        read_table(wall_ids, "/history/wall_ids", wf, wc, 2, H5T_NATIVE_UINT32, h.wall_ids.data());
+        read_table(wall_tangential, "/history/wall_tangential", wf, wc, 3, H5T_NATIVE_DOUBLE, h.wall_tangential.data());
+        h.valid = true;
     }
 };
 
-ResultsReader::ResultsReader(const std::string& path) : impl_(std::make_unique<Impl>(path)) {
+ResultsReader::ResultsReader(const std::string& path) : ResultsReader(path, ResultsReadOptions{}) {}
+
+ResultsReader::ResultsReader(const std::string& path, const ResultsReadOptions& options)
+    : impl_(std::make_unique<Impl>(path)) {
     ErrorSilencer quiet;
-    impl_->open(path);
+    impl_->open(path, options);
     impl_->read_root();
     impl_->read_scene();
     impl_->read_materials();

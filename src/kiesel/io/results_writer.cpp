@@ -226,6 +226,39 @@ class Hdf5Writer {
               "cannot write /frames/" + s.name);
     }
 
+    // Table growing by rows (contact history of all frames, concatenated):
+    // shape (R, cols), chunked by many rows.
+    Series rows_table(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, hsize_t cols) const {
+        Series s;
+        s.name = name;
+        s.rank = 2;
+        s.rows = cols;  // `rows` holds the column count for a table
+        s.mem_type = mem_type;
+        const hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
+        const hsize_t chunk[2] = {std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * cols) / 4), cols};
+        Handle space = space_handle(H5Screate_simple(2, dims, maxdims));
+        Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
+        check(H5Pset_chunk(dcpl.get(), 2, chunk), "chunking");
+        compress(dcpl.get());
+        s.dset = dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                                         std::string("cannot create dataset /history/") + name));
+        return s;
+    }
+
+    // Appends `count` rows at row `first` of a table.
+    void append_rows(Series& s, hsize_t first, hsize_t count, const void* data) const {
+        if (count == 0) return;
+        const hsize_t extent[2] = {first + count, s.rows};
+        check(H5Dset_extent(s.dset.get(), extent), "cannot extend /history/" + s.name);
+        const hsize_t start[2] = {first, 0}, block[2] = {count, s.rows};
+        Handle file_space = space_handle(H5Dget_space(s.dset.get()));
+        check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr), "selection");
+        const hsize_t elements = count * s.rows;
+        Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
+        check(H5Dwrite(s.dset.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
+              "cannot write /history/" + s.name);
+    }
+
     const std::string& path() const { return path_; }
 
   private:
@@ -264,6 +297,11 @@ struct ResultsWriter::Impl {
     Series time, step, contacts_pp, contacts_pw;
     Series position, velocity, angular_velocity, force, torque, orientation, active;
     Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
+    // Contact history for restarts: per frame the first row and row count in
+    // the /history tables, which hold all frames' contacts one after another.
+    Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
+    Series pair_ids, pair_tangential, wall_ids, wall_tangential;
+    std::uint64_t pair_rows = 0, wall_rows = 0;
 
     explicit Impl(const std::string& path) : h5(path) {}
 
@@ -356,6 +394,36 @@ struct ResultsWriter::Impl {
         wall_force = vec("wall_force", w, 3);
         wall_torque = vec("wall_torque", w, 3);
         wall_rotation = vec("wall_rotation", w, 4);
+        auto counter = [&](const char* name) { return h5.series(f, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false); };
+        history_pair_first = counter("history_pair_first");
+        history_pair_count = counter("history_pair_count");
+        history_wall_first = counter("history_wall_first");
+        history_wall_count = counter("history_wall_count");
+        history_skin_factor = h5.series(f, "history_skin_factor", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, 0, 0, false);
+        Handle hg = h5.create_group(file.get(), "history");
+        pair_ids = h5.rows_table(hg.get(), "pair_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2);
+        pair_tangential = h5.rows_table(hg.get(), "pair_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
+        wall_ids = h5.rows_table(hg.get(), "wall_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2);
+        wall_tangential = h5.rows_table(hg.get(), "wall_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
+    }
+
+    void write_history(hsize_t k, const ContactHistory& h) {
+        const std::uint64_t np = h.valid ? h.pair_count() : 0, nw = h.valid ? h.wall_count() : 0;
+        if (h.valid && (h.pair_ids.size() != 2 * np || h.wall_ids.size() != 2 * nw))
+            throw std::invalid_argument(h5.path() + ": inconsistent contact history");
+        h5.append_rows(pair_ids, pair_rows, np, h.pair_ids.data());
+        h5.append_rows(pair_tangential, pair_rows, np, h.pair_tangential.data());
+        h5.append_rows(wall_ids, wall_rows, nw, h.wall_ids.data());
+        h5.append_rows(wall_tangential, wall_rows, nw, h.wall_tangential.data());
+        // A frame without history is marked by first = UINT64_MAX.
+        const std::uint64_t pf = h.valid ? pair_rows : UINT64_MAX, wf = h.valid ? wall_rows : UINT64_MAX;
+        h5.append(history_pair_first, k, &pf);
+        h5.append(history_pair_count, k, &np);
+        h5.append(history_wall_first, k, &wf);
+        h5.append(history_wall_count, k, &nw);
+        h5.append(history_skin_factor, k, &h.skin_factor);
+        pair_rows += np;
+        wall_rows += nw;
     }
 
     void require_open() const {
@@ -407,6 +475,7 @@ struct ResultsWriter::Impl {
         append_walls<Vec3>(wall_force, k, frame, [](const WallState& w) { return w.force; });
         append_walls<Vec3>(wall_torque, k, frame, [](const WallState& w) { return w.torque; });
         append_walls<Quat>(wall_rotation, k, frame, [](const WallState& w) { return w.rotation; });
+        write_history(k, frame.history);
         // Everything else reaches the disk before /frames/time grows, so a
         // reader that trusts time's length never sees a half-written frame.
         flush();
@@ -433,7 +502,16 @@ struct ResultsWriter::Impl {
                          &wall_angular_velocity,
                          &wall_force,
                          &wall_torque,
-                         &wall_rotation};
+                         &wall_rotation,
+                         &history_pair_first,
+                         &history_pair_count,
+                         &history_wall_first,
+                         &history_wall_count,
+                         &history_skin_factor,
+                         &pair_ids,
+                         &pair_tangential,
+                         &wall_ids,
+                         &wall_tangential};
         for (Series* s : all)
             s->dset.reset();
         if (!file.reset()) h5.fail("cannot close");
