@@ -10,6 +10,15 @@
 
 namespace kiesel::io {
 
+// How ResultsReader opens a file.
+struct ResultsReadOptions {
+    // In SWMR-read mode, HDF5 re-reads metadata whose checksum fails (it may
+    // have raced a live writer), sleeping 1, 2, 4, ... ns in between; 24
+    // attempts give a writer about 16 ms to finish. 1 = no retry: for tools
+    // that read many damaged files (the fuzzer), where each retry is wasted.
+    unsigned metadata_read_attempts = 24;
+};
+
 // Reads a results file written by ResultsWriter (docs/results-format.md).
 //
 // Opens read-only in SWMR-read mode, so it can open the file of a run that is
@@ -22,6 +31,7 @@ class ResultsReader {
     // not HDF5, not a Kiesel results file, of an unsupported format_version,
     // or missing a dataset or attribute (named in `field`).
     explicit ResultsReader(const std::string& path);
+    ResultsReader(const std::string& path, const ResultsReadOptions& options);
     ResultsReader(const ResultsReader&) = delete;
     ResultsReader& operator=(const ResultsReader&) = delete;
     ResultsReader(ResultsReader&&) noexcept;
