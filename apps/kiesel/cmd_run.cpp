@@ -18,6 +18,7 @@
 #include "kiesel/io/results_writer.hpp"
 #include "kiesel/io/scene_checks.hpp"
 #include "kiesel/io/scene_reader.hpp"
+#include "kiesel/sim/initial_checks.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "progress.hpp"
 #include "resume.hpp"
@@ -79,6 +80,23 @@ void remove_empty_results(io::ResultsWriter& writer) {
     fs::remove(path, ec);
 }
 
+// After a blow-up in the step after `failed_at`, the state just before it
+// is recomputed exactly from the last saved frame (a restart is bitwise
+// faithful) and saved, so the file ends on the last good state.
+void save_last_good_state(const Scene& scene, const sim::SimulatorOptions& options, const Frame& last_saved,
+                          std::uint64_t failed_at, io::ResultsWriter& writer) {
+    if (!last_saved.history.valid || failed_at <= last_saved.step) return;
+    try {
+        sim::Simulator replay(scene, options, last_saved);
+        while (replay.step_count() < failed_at) replay.step();
+        writer.write_frame(replay.frame());
+        spdlog::error("saved the last good state, t = {:g} s (step {}), as the last frame", replay.time(),
+                      replay.step_count());
+    } catch (const std::exception& e) {
+        spdlog::error("could not recompute the last good state: {}", e.what());
+    }
+}
+
 int run_scene(const RunOptions& o) {
     const Clock::time_point command_start = Clock::now();
 
@@ -101,6 +119,14 @@ int run_scene(const RunOptions& o) {
     }
     for (const std::string& w : io::scene_warnings(scene))
         spdlog::warn("{}", w);
+    if (!resume) {  // a resumed state is the run's own, not an initial one
+        const sim::InitialCheck check = sim::check_initial_state(scene, o.threads);
+        for (const std::string& w : check.warnings)
+            spdlog::warn("{}", w);
+        for (const std::string& e : check.errors)
+            spdlog::error("{}: {}", o.scene, e);
+        if (!check.errors.empty()) return kExitBadInput;
+    }
     if (o.until >= 0) scene.end_time = o.until;
 
     const std::string input = o.resume.empty() ? o.scene : o.resume;
@@ -168,9 +194,11 @@ int run_scene(const RunOptions& o) {
     ProgressReporter progress(mode, stderr, sim->step_count(), plan.last_step);
     bool interrupted = false;
     double loop_seconds = 0;
+    Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
     install_stop_handlers();
     try {
-        writer->write_frame(sim->frame());  // t = 0, or the state resumed from
+        last_frame = sim->frame();
+        writer->write_frame(last_frame);  // t = 0, or the state resumed from
         std::uint64_t last_saved = sim->step_count();
         const Clock::time_point loop_start = Clock::now();
         while (sim->step_count() < plan.last_step) {
@@ -182,7 +210,8 @@ int run_scene(const RunOptions& o) {
             sim->step();
             const std::uint64_t k = sim->step_count();
             if (k % plan.save_every == 0 || k == plan.last_step) {
-                writer->write_frame(sim->frame());
+                last_frame = sim->frame();
+                writer->write_frame(last_frame);
                 last_saved = k;
             }
             if (progress.due(k)) progress.show(sample_of(*sim, scene, plan));
@@ -199,6 +228,9 @@ int run_scene(const RunOptions& o) {
         discard_summary();
         progress.interrupt_line();
         spdlog::error("{}", e.what());
+        if (dynamic_cast<const SimulationError*>(&e) != nullptr)
+            save_last_good_state(scene, sim::SimulatorOptions{o.threads, sim::parse_backend(plan.device)}, last_frame,
+                                 sim->step_count(), *writer);
         try {
             writer->close();
         } catch (const std::exception& close_error) {

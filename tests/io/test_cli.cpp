@@ -279,19 +279,24 @@ TEST_F(CliTest, OutputOverSceneIsRefused) {
     EXPECT_EQ(read_text(scene), kFallingScene);
 }
 
-// Gravity of 1e308 m/s^2 overflows the velocity to infinity in the second step: a SimulationError.
-TEST_F(CliTest, SimulationErrorExitsOneAndKeepsSavedFrames) {
-    write_file("blow.yaml", R"(simulation: {time_step: 1.0, end_time: 10.0, save_interval: 1.0}
-gravity: [0, 0, -1.0e308]
+// A particle accelerating without bound: at step 26 it moves more than a quarter of its radius per
+// step (an absurd speed for dt = 1 s) and the run stops. The last frame is the last good state,
+// step 25, recomputed from the frame saved at step 20.
+TEST_F(CliTest, SimulationErrorExitsOneAndEndsOnTheLastGoodState) {
+    write_file("blow.yaml", R"(simulation: {time_step: 1.0, end_time: 100.0, save_interval: 10.0}
+gravity: [0, 0, -1.0e-5]
 materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
 particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0]}]}}]
 )");
     const Result r = kiesel("run blow.yaml --summary-json blow.json");
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_TRUE(contains(r.err, "error: numerical blow-up")) << r.err;
+    EXPECT_TRUE(contains(r.err, "particle 0")) << r.err;
+    EXPECT_TRUE(contains(r.err, "Rayleigh")) << r.err;
+    EXPECT_TRUE(contains(r.err, "last good state")) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "blow.json"));
     const ResultsReader results((dir_ / "blow.h5").string());
-    EXPECT_EQ(results.times(), (std::vector<double>{0.0, 1.0}));
+    EXPECT_EQ(results.times(), (std::vector<double>{0.0, 10.0, 20.0, 25.0}));
 }
 
 TEST_F(CliTest, InfoPrintsParticleCount) {

@@ -1,5 +1,7 @@
 #include "kiesel/io/scene_checks.hpp"
 
+#include "kiesel/sim/stability.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -19,18 +21,7 @@ double floor_significant(double x, int digits) {
 
 }  // namespace
 
-double rayleigh_time(const Scene& scene) {
-    double t = std::numeric_limits<double>::infinity();
-    for (const auto& p : scene.particles) {
-        if (p.material < 0 || static_cast<std::size_t>(p.material) >= scene.materials.size()) continue;
-        const Material& m = scene.materials[static_cast<std::size_t>(p.material)];
-        const double nu = m.poisson_ratio;
-        const double shear_modulus = m.youngs_modulus / (2 * (1 + nu));
-        const double tr = std::numbers::pi * p.radius * std::sqrt(m.density / shear_modulus) / (0.1631 * nu + 0.8766);
-        if (tr < t) t = tr;
-    }
-    return t;
-}
+double rayleigh_time(const Scene& scene) { return sim::rayleigh_time(scene); }
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
     std::vector<std::string> warnings;

@@ -4,6 +4,8 @@
 # Thrust headers exist) and by nvcc for CUDA (when nvcc exists).
 add_library(kiesel_sim STATIC
   particle_state.cpp
+  stability.cpp
+  initial_checks.cpp
   wall_set.cpp
   cpu_engine.cpp
   simulator.cpp

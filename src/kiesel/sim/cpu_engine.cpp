@@ -11,6 +11,7 @@
 #include "kiesel/backend/cpu/pair_contact.hpp"
 #include "kiesel/backend/cpu/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/geometry/triangle_distance.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
 #include "kiesel/models/pw/hertz_mindlin.hpp"
 #include "kiesel/nsearch/pair_list.hpp"
@@ -18,6 +19,7 @@
 #include "kiesel/nsearch/wall_list.hpp"
 #include "kiesel/sim/contact_params.hpp"
 #include "kiesel/sim/particle_state.hpp"
+#include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
 
 namespace kiesel::sim {
@@ -168,7 +170,8 @@ public:
         const PPModel::Params* __restrict params = pp_params.data();
         Vec3* __restrict force = p.force.data();
         Vec3* __restrict torque = p.torque.data();
-#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow)
+        bool deep = false;  // an overlap beyond the blow-up limit
+#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow, deep)
         {
             const int tid = omp_get_thread_num();
             std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)];
@@ -202,6 +205,7 @@ public:
                         }
                         f += r.force_i;
                         t += r.torque_i;
+                        deep = deep || r.overlap > kMaxOverlapFraction * std::min(ri, rad[j]);
                         overflow = overflow || out.size() >= kIndexMask - 1;
                         result[k] = tag | static_cast<std::uint32_t>(out.size());
                         out.push_back({-r.force_i, r.torque_j});
@@ -213,7 +217,28 @@ public:
             }
         }
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
+        if (deep) report_deepest_pair();
         stats.contacts_pp = contacts;
+    }
+
+    // Rare path: find the pair that overlaps most (lowest ids first) and stop.
+    [[noreturn]] void report_deepest_pair() const {
+        std::size_t bi = 0, bj = 0;
+        real worst = -1;
+        for (std::size_t i = 0; i + 1 < pairs.offsets.size(); ++i)
+            for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
+                const std::uint32_t j = pairs.partner[k];
+                if (!p.active[i] || !p.active[j]) continue;
+                const real ratio = (p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j])) /
+                                   std::min(p.radius[i], p.radius[j]);
+                if (ratio > worst) {
+                    worst = ratio;
+                    bi = i;
+                    bj = j;
+                }
+            }
+        report_blow_up(scene, BlowUp::Overlap, bi, static_cast<std::int64_t>(bj), worst, time + scene.time_step,
+                       step_index + 1);
     }
 
     // Pass 2: gather reactions in partner order, add wall contacts, integrate.
@@ -248,8 +273,9 @@ public:
         WallHistory* __restrict wall_hist = wall_history.data();
         const backend::WallGeometryView wall_view = walls.view();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
+        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
 #pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
-    reduction(min : first_bad, too_many_touches)
+    reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
 #pragma omp for schedule(dynamic, 1)
             for (std::size_t b = 0; b < blocks; ++b) {
@@ -267,10 +293,11 @@ public:
                         t += r.torque;
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+                    real wall_ratio = 0;
                     if (wb != we) {
                         const int c = backend::particle_wall_contacts<PWModel>(
                             x[i], v[i], w[i], radius[i], mass[i], static_cast<std::size_t>(mat[i]) * nm,
-                            pw_params.data(), wall_view, wb, we, wall_triangle, wall_hist, dt, f, t,
+                            pw_params.data(), wall_view, wb, we, wall_triangle, wall_hist, dt, f, t, wall_ratio,
                             [&](std::uint32_t, std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
                                 wf[wall] += rf;
                                 wt[wall] += rt;
@@ -281,6 +308,7 @@ public:
                             wall_contacts_total += static_cast<std::uint64_t>(c);
                         }
                     }
+                    if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
                     force[i] = f;
                     torque[i] = t;
                     Vec3& xi = x[i];
@@ -294,6 +322,8 @@ public:
                         first_bad = std::min(first_bad, i);
                         continue;
                     }
+                    const real travel = kMaxStepTravelFraction * radius[i];
+                    if (norm2(vi) * dt * dt > travel * travel) too_fast = std::min(too_fast, i);
                     disp2 = std::max(disp2, norm2(xi - x_build[i]));
                     if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z ||
                                         xi.x > dom.max.x || xi.y > dom.max.y || xi.z > dom.max.z)) {
@@ -303,21 +333,27 @@ public:
                 }
             }
         }
-        if (too_many_touches != std::numeric_limits<std::size_t>::max()) {
-            std::ostringstream msg;
-            msg << "particle " << too_many_touches << " touches more than " << backend::kMaxWallTouches
-                << " wall triangles at t = " << time + dt
-                << " s: the wall mesh is much finer than the particles; coarsen it";
-            throw SimulationError(msg.str());
+        constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+        const double t_next = time + dt;
+        if (too_many_touches != kNone)
+            report_blow_up(scene, BlowUp::TooManyWallTriangles, too_many_touches, -1, backend::kMaxWallTouches, t_next,
+                           step_index + 1);
+        if (first_bad != kNone) report_blow_up(scene, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index + 1);
+        if (deep_wall != kNone) {
+            // The ratio of that particle, recomputed on the rare path.
+            real ratio = 0;
+            for (std::uint32_t s = wall_list.offsets[deep_wall]; s < wall_list.offsets[deep_wall + 1]; ++s) {
+                const auto& tri = walls.triangles()[wall_list.triangle[s]];
+                const auto& vx = walls.vertices();
+                const Vec3 cp = geometry::closest_point_on_triangle(p.position[deep_wall], vx[tri[0]], vx[tri[1]],
+                                                                    vx[tri[2]]).point;
+                ratio = std::max(ratio, (p.radius[deep_wall] - norm(p.position[deep_wall] - cp)) / p.radius[deep_wall]);
+            }
+            report_blow_up(scene, BlowUp::WallOverlap, deep_wall, -1, ratio, t_next, step_index + 1);
         }
-        if (first_bad != std::numeric_limits<std::size_t>::max()) {
-            std::ostringstream msg;
-            msg << "numerical blow-up: particle " << first_bad << " has a non-finite position or velocity at t = "
-                << time + dt << " s (step " << step_index + 1
-                << "); the time step is probably too large for the stiffest contact (compare with the Rayleigh "
-                   "time) or particles started deeply overlapping";
-            throw SimulationError(msg.str());
-        }
+        if (too_fast != kNone)
+            report_blow_up(scene, BlowUp::Speed, too_fast, -1, norm(p.velocity[too_fast]) * dt / p.radius[too_fast],
+                           t_next, step_index + 1);
         max_disp2 = std::max(max_disp2, disp2);
         stats.contacts_pw = wall_contacts_total;
         stats.lost_particles += lost;

@@ -12,6 +12,7 @@ struct PairContactResult {
     Vec3 force_i;   // N, on i (j gets -force_i)
     Vec3 torque_i;  // N m
     Vec3 torque_j;  // N m
+    real overlap;   // m
 };
 
 template <class Model>
@@ -33,6 +34,7 @@ KIESEL_HDI bool evaluate_pair(const typename Model::Params& params, typename Mod
     c.m_eff = mi * mj / (mi + mj);
     const models::ContactForce f = Model::evaluate(params, c, history, dt);
     const Vec3 nxf = cross(c.normal, f.force);
+    out.overlap = c.overlap;
     out.force_i = f.force;
     out.torque_i = f.rolling_torque - arm_i * nxf;
     out.torque_j = -f.rolling_torque - arm_j * nxf;

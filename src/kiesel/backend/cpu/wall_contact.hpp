@@ -115,13 +115,15 @@ constexpr int kMaxWallTouches = 32;
 // All wall contacts of one particle, written once for the CPU loop and the
 // CUDA kernel: closest points, uniqueness rule, history hand-over between
 // neighbouring triangles, the model, and the reactions on the walls (passed
-// to `sink(slot, wall, force, torque)`). Adds to f and t; returns the number of
+// to `sink(slot, wall, force, torque)`). Adds to f and t and raises
+// max_overlap_ratio to the largest overlap / r; returns the number of
 // contacts, or -1 if more than kMaxWallTouches triangles touch.
 template <class Model, class Sink>
 KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& w, real r, real m, std::size_t mat_row,
                                       const typename Model::Params* params, const WallGeometryView& g,
                                       std::uint32_t begin, std::uint32_t end, const std::uint32_t* slot_triangle,
-                                      WallSlotHistory<Model>* history, real dt, Vec3& f, Vec3& t, Sink&& sink) {
+                                      WallSlotHistory<Model>* history, real dt, Vec3& f, Vec3& t,
+                                      real& max_overlap_ratio, Sink&& sink) {
     WallTouch touches[kMaxWallTouches];
     int count = 0;
     bool had_contact = false;
@@ -164,6 +166,7 @@ KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& 
         const Vec3 wall_v = g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
         const models::ContactState c =
             wall_contact_state(wt, x, v, w, r, m, wall_v, g.wall_angular_velocity[wall], g.normals[wt.triangle]);
+        if (c.overlap > max_overlap_ratio * r) max_overlap_ratio = c.overlap / r;
         const models::ContactForce cf =
             Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
         f += cf.force;

@@ -46,6 +46,7 @@
 #include "kiesel/sim/contact_params.hpp"
 #include "kiesel/sim/engine.hpp"
 #include "kiesel/sim/particle_state.hpp"
+#include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
@@ -67,6 +68,7 @@ const T* raw(const dvec<T>& v) {
 thrust::counting_iterator<std::uint32_t> count_from(std::uint32_t i) { return thrust::counting_iterator<std::uint32_t>(i); }
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+constexpr std::uint32_t kDeepFlag = 0x80000000u;
 constexpr std::uint64_t kReorderEvery = 16;  // Morton re-sort every this many list builds
 
 KIESEL_HDI std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
@@ -365,11 +367,12 @@ struct PairPass {
     Vec3* react_t;             // per slot: torque on the partner
     const PPModel::Params* params;
     std::uint32_t nm;
-    std::uint32_t* pp_count;   // per particle
+    std::uint32_t* pp_count;   // per particle; the top bit flags an overlap past the blow-up limit
     real dt;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Vec3 f{}, t{};
         std::uint32_t n = 0;
+        bool deep = false;
         if (p.act[i]) {
             const Vec3 xi = p.x[i];
             const real ri = p.r[i];
@@ -390,6 +393,7 @@ struct PairPass {
                 }
                 f += r.force_i;
                 t += r.torque_i;
+                deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.r[j] ? ri : p.r[j]);
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
                 in_contact[k] = 1;
@@ -398,21 +402,27 @@ struct PairPass {
         }
         p.f[i] = f;
         p.t[i] = t;
-        pp_count[i] = n;
+        pp_count[i] = n | (deep ? kDeepFlag : 0u);
     }
 };
 
 // Per-particle outcome of a step, reduced in one pass.
 struct StepInfo {
     real max_disp2;
-    std::uint32_t lost, wall_contacts, pair_contacts, bad_id, wall_overflow_id;
+    std::uint32_t lost, wall_contacts, pair_contacts, bad_id, wall_overflow_id, deep_id, deep_wall_id, fast_id;
 };
 struct MergeInfo {
     KIESEL_HDI StepInfo operator()(const StepInfo& a, const StepInfo& b) const {
-        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2, a.lost + b.lost,
-                a.wall_contacts + b.wall_contacts, a.pair_contacts + b.pair_contacts,
-                a.bad_id < b.bad_id ? a.bad_id : b.bad_id,
-                a.wall_overflow_id < b.wall_overflow_id ? a.wall_overflow_id : b.wall_overflow_id};
+        auto lo = [](std::uint32_t x, std::uint32_t y) { return x < y ? x : y; };
+        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2,
+                a.lost + b.lost,
+                a.wall_contacts + b.wall_contacts,
+                a.pair_contacts + b.pair_contacts,
+                lo(a.bad_id, b.bad_id),
+                lo(a.wall_overflow_id, b.wall_overflow_id),
+                lo(a.deep_id, b.deep_id),
+                lo(a.deep_wall_id, b.deep_wall_id),
+                lo(a.fast_id, b.fast_id)};
     }
 };
 
@@ -449,7 +459,8 @@ struct GatherIntegrate {
     real dt, kick_dt;
     StepInfo* info;
     KIESEL_HDI void operator()(std::uint32_t i) const {
-        StepInfo out{0, 0, 0, pp_count[i], kNone, kNone};
+        StepInfo out{0, 0, 0, pp_count[i] & ~kDeepFlag, kNone, kNone, (pp_count[i] & kDeepFlag) ? p.id[i] : kNone,
+                     kNone, kNone};
         if (!p.act[i]) {
             info[i] = out;
             return;
@@ -462,10 +473,12 @@ struct GatherIntegrate {
             t += react_t[k];
         }
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+        real wall_ratio = 0;
         if (wb != we) {
             const int c = backend::particle_wall_contacts<PWModel>(
                 p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb,
-                we, wall_triangle, wall_history, dt, f, t, SlotSink{wall_react_f, wall_react_t});
+                we, wall_triangle, wall_history, dt, f, t, wall_ratio, SlotSink{wall_react_f, wall_react_t});
+            if (wall_ratio > kMaxOverlapFraction) out.deep_wall_id = p.id[i];
             if (c < 0)
                 out.wall_overflow_id = p.id[i];
             else
@@ -483,6 +496,8 @@ struct GatherIntegrate {
             info[i] = out;
             return;
         }
+        const real travel = kMaxStepTravelFraction * p.r[i];
+        if (norm2(v) * dt * dt > travel * travel) out.fast_id = p.id[i];
         out.max_disp2 = norm2(x - p.x_build[i]);
         if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z ||
                                x.x > domain.max.x || x.y > domain.max.y || x.z > domain.max.z)) {
@@ -585,22 +600,11 @@ public:
                                          raw(wall_triangle_), raw(wall_history_), raw(wall_react_f_),
                                          raw(wall_react_t_), raw(pw_params_), nm_, scene_.gravity, scene_.domain, dt,
                                          step_ == 0 ? 0.5 * dt : dt, raw(info_)});
-        const StepInfo sum = thrust::reduce(info_.begin(), info_.end(), StepInfo{0, 0, 0, 0, kNone, kNone}, MergeInfo{});
-        if (sum.wall_overflow_id != kNone) {
-            std::ostringstream msg;
-            msg << "particle " << sum.wall_overflow_id << " touches more than " << backend::kMaxWallTouches
-                << " wall triangles at t = " << time_ + dt
-                << " s: the wall mesh is much finer than the particles; coarsen it";
-            throw SimulationError(msg.str());
-        }
-        if (sum.bad_id != kNone) {
-            std::ostringstream msg;
-            msg << "numerical blow-up: particle " << sum.bad_id << " has a non-finite position or velocity at t = "
-                << time_ + dt << " s (step " << step_ + 1
-                << "); the time step is probably too large for the stiffest contact (compare with the Rayleigh "
-                   "time) or particles started deeply overlapping";
-            throw SimulationError(msg.str());
-        }
+        const StepInfo sum = thrust::reduce(info_.begin(), info_.end(),
+                                            StepInfo{0, 0, 0, 0, kNone, kNone, kNone, kNone, kNone}, MergeInfo{});
+        if (sum.wall_overflow_id != kNone || sum.bad_id != kNone || sum.deep_id != kNone ||
+            sum.deep_wall_id != kNone || sum.fast_id != kNone)
+            report(sum, dt);
         max_disp2_ = std::max(max_disp2_, sum.max_disp2);
         stats_.contacts_pp = sum.pair_contacts;
         stats_.contacts_pw = sum.wall_contacts;
@@ -749,6 +753,44 @@ public:
     }
 
 private:
+    // Rare path: details of a blow-up from a host copy of the state.
+    [[noreturn]] void report(const StepInfo& sum, real dt) const {
+        const double t = time_ + dt;
+        const std::uint64_t k = step_ + 1;
+        if (sum.wall_overflow_id != kNone)
+            report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, backend::kMaxWallTouches, t, k);
+        if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
+        const Frame f = snapshot();
+        const ParticleState s = make_particle_state(scene_);
+        if (sum.deep_id != kNone) {
+            const std::uint32_t i = sum.deep_id;
+            std::int64_t partner = -1;
+            real worst = -1;
+            for (std::uint32_t j = 0; j < n_; ++j) {
+                if (j == i || !f.active[j]) continue;
+                const real ratio =
+                    (s.radius[i] + s.radius[j] - norm(f.position[i] - f.position[j])) / std::min(s.radius[i], s.radius[j]);
+                if (ratio > worst) {
+                    worst = ratio;
+                    partner = j;
+                }
+            }
+            report_blow_up(scene_, BlowUp::Overlap, i, partner, worst, t, k);
+        }
+        if (sum.deep_wall_id != kNone) {
+            const std::uint32_t i = sum.deep_wall_id;
+            real ratio = 0;
+            const auto& vx = walls_.vertices();
+            for (const auto& tri : walls_.triangles()) {
+                const Vec3 cp = geometry::closest_point_on_triangle(f.position[i], vx[tri[0]], vx[tri[1]], vx[tri[2]]).point;
+                ratio = std::max(ratio, (s.radius[i] - norm(f.position[i] - cp)) / s.radius[i]);
+            }
+            report_blow_up(scene_, BlowUp::WallOverlap, i, -1, ratio, t, k);
+        }
+        report_blow_up(scene_, BlowUp::Speed, sum.fast_id, -1, norm(f.velocity[sum.fast_id]) * dt / s.radius[sum.fast_id],
+                       t, k);
+    }
+
     void set_threads() const {
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_OMP
         omp_set_num_threads(threads_);
