@@ -4,6 +4,7 @@ add_executable(kiesel
   cmd_info.cpp
   cmd_export.cpp
   cmd_models.cpp
+  cmd_file.cpp
   run_report.cpp
   resume.cpp
   progress.cpp

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
                            "  kiesel info hopper.h5                   what is in a results file\n"
                            "  kiesel export vtk hopper.h5 vtk/        files for ParaView\n"
                            "  kiesel models                           contact models and parameters\n"
+                           "  kiesel file check hopper.h5             integrity of a results file (also cut, thin, merge)\n"
                            "  kiesel COMMAND --help                   options of one command\n"
                            "\n") +
                kExitCodeHelp);
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     add_info_command(app, action);
     add_export_command(app, action);
     add_models_command(app, action);
+    add_file_command(app, action);
 
     try {
         app.parse(argc, argv);

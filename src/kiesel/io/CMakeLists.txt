@@ -2,6 +2,9 @@ add_library(kiesel_io STATIC
   results_writer.cpp
   results_reader.cpp
   results_summary.cpp
+  results_check.cpp
+  results_tools.cpp
+  frame_interpolation.cpp
   vtk_writer.cpp
   stl_reader.cpp
   stl_writer.cpp

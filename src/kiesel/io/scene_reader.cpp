@@ -184,7 +184,9 @@ MapView Parser::map(const Field& f, const std::vector<std::string>& allowed) con
     MapView m;
     m.self = f;
     for (auto it = f.node.begin(); it != f.node.end(); ++it) {
-        const YAML::Node& key = it->first;
+        // A copy: `it->` returns a proxy that dies with the full expression, so a reference to its
+        // `first` dangles (found by the fuzzer, ASan stack-use-after-scope).
+        const YAML::Node key = it->first;
         const int key_line = mark_line(key, f.line);
         const std::string k = key.IsScalar() ? key.Scalar() : std::string();
         const std::string path = f.path.empty() ? k : f.path + "." + k;
