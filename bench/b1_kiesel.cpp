@@ -6,32 +6,24 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 
 #include "kiesel/geometry/shapes.hpp"
+#include "kiesel/sim/engine.hpp"
 #include "kiesel/sim/simulator.hpp"
+#include "python_random.hpp"
 
 using namespace kiesel;
 
 namespace {
 
-Scene b1_scene(const std::string& txt, bool auto_skin, real skin_factor) {
-    std::ifstream in(txt);
-    if (!in) throw std::runtime_error("cannot open " + txt);
-    std::string header;
-    std::getline(in, header);
-    // "# B1 settle lattice NX NY NZ seed S box LX LY LZ d D rho RHO"
-    std::istringstream hs(header);
-    std::string tok;
-    real lx = 0, ly = 0, lz = 0, d = 1e-3, rho = 2500;
-    while (hs >> tok) {
-        if (tok == "box") hs >> lx >> ly >> lz;
-        if (tok == "d") hs >> d;
-        if (tok == "rho") hs >> rho;
-    }
+// The B1 scene around a particle list: material, contact law, walls, gravity.
+Scene b1_scene(std::vector<ParticleInit> particles, real lx, real ly, real lz, real d, real rho, bool auto_skin,
+               real skin_factor) {
     Scene s;
     s.time_step = 1e-6;
     s.end_time = 0.02;
@@ -41,10 +33,7 @@ Scene b1_scene(const std::string& txt, bool auto_skin, real skin_factor) {
     s.interactions.fallback = {0.5, 0.5, 0.0};
     s.detection.auto_skin = auto_skin;
     s.detection.skin_factor = skin_factor;
-    ParticleInit p;
-    p.radius = p.contact_radius = d / 2;
-    while (in >> p.position.x >> p.position.y >> p.position.z >> p.velocity.x >> p.velocity.y >> p.velocity.z)
-        s.particles.push_back(p);
+    s.particles = std::move(particles);
     WallSpec w;
     w.name = "container";
     w.mesh = geometry::make_box({0, 0, 0}, {lx, ly, 4 * lz}, true);
@@ -52,10 +41,54 @@ Scene b1_scene(const std::string& txt, bool auto_skin, real skin_factor) {
     return s;
 }
 
+// Reads the particle file of gen_lattice.py: "# B1 settle lattice NX NY NZ seed S box LX LY LZ d D rho RHO".
+Scene read_b1(const std::string& txt, bool auto_skin, real skin_factor) {
+    std::ifstream in(txt);
+    if (!in) throw std::runtime_error("cannot open " + txt);
+    std::string header;
+    std::getline(in, header);
+    std::istringstream hs(header);
+    std::string tok;
+    real lx = 0, ly = 0, lz = 0, d = 1e-3, rho = 2500;
+    while (hs >> tok) {
+        if (tok == "box") hs >> lx >> ly >> lz;
+        if (tok == "d") hs >> d;
+        if (tok == "rho") hs >> rho;
+    }
+    std::vector<ParticleInit> ps;
+    ParticleInit p;
+    p.radius = p.contact_radius = d / 2;
+    while (in >> p.position.x >> p.position.y >> p.position.z >> p.velocity.x >> p.velocity.y >> p.velocity.z)
+        ps.push_back(p);
+    return b1_scene(std::move(ps), lx, ly, lz, d, rho, auto_skin, skin_factor);
+}
+
+// The same lattice built in memory, as gen_lattice.py does (seed 12345).
+Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
+    const real d = 1.0e-3, rho = 2500, s = 1.2 * d;
+    bench::PythonRandom rng(12345);
+    std::vector<ParticleInit> ps;
+    ps.reserve(static_cast<std::size_t>(nx) * ny * nz);
+    ParticleInit p;
+    p.radius = p.contact_radius = d / 2;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                p.velocity.x = rng.uniform(-0.01, 0.01);
+                p.velocity.y = rng.uniform(-0.01, 0.01);
+                p.velocity.z = rng.uniform(-0.01, 0.01);
+                p.position = {(i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s};
+                ps.push_back(p);
+            }
+    return b1_scene(std::move(ps), nx * s, ny * s, (nz + 2) * s, d, rho, auto_skin, skin_factor);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help") {
+        std::printf("       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
+                    "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n");
         std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
                     "[device: cpu | device-host | gpu]\n");
         return argc < 2 ? 2 : 0;
@@ -65,12 +98,19 @@ int main(int argc, char** argv) {
     const int threads = argc > 3 ? std::stoi(argv[3]) : 1;
     const std::string skin = argc > 4 ? argv[4] : "auto";
     const bool auto_skin = skin == "auto";
-    const Scene scene = b1_scene(argv[1], auto_skin, auto_skin ? 0.2 : std::stod(skin));
+    const std::string input = argv[1];
+    int nx = 0, ny = 0, nz = 0;
+    const Scene scene = std::sscanf(input.c_str(), "%dx%dx%d", &nx, &ny, &nz) == 3
+                            ? make_b1(nx, ny, nz, auto_skin, auto_skin ? 0.2 : std::stod(skin))
+                            : read_b1(input, auto_skin, auto_skin ? 0.2 : std::stod(skin));
     const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
-    sim::Simulator sim(scene, {threads, backend});
+    const bool profile = std::getenv("KIESEL_PROFILE") != nullptr;
+    const std::size_t gpu_before = sim::device_memory_used_bytes();
+    sim::Simulator sim(scene, {threads, backend, profile});
     const auto t1 = std::chrono::steady_clock::now();
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
+    const std::size_t gpu_after = sim::device_memory_used_bytes();  // after the last list build, before the copy
     const Frame f = sim.frame();
     real ke_t = 0, ke_r = 0, zsum = 0, zmax = -1e300;
     const real r = scene.particles[0].radius;
@@ -90,10 +130,14 @@ int main(int argc, char** argv) {
         "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
-        "\"rebuilds\": %llu}\n",
+        "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f",
         sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
         f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
         static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
-        1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds));
+        1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
+        static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()));
+    for (const auto& [phase, seconds] : sim.phase_seconds())
+        std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
+    std::printf("}\n");
     return 0;
 }

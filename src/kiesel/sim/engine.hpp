@@ -1,5 +1,8 @@
 #pragma once
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "kiesel/sim/simulator.hpp"
 
@@ -20,7 +23,13 @@ public:
     // Replaces the state with a saved one (positions, half-step velocities,
     // spins, orientations, activity, step counter, contact history).
     virtual void restore(const Frame& frame) = 0;
+    // Wall seconds spent per phase of the step since the start, when the
+    // engine was asked to profile (SimulatorOptions::profile).
+    virtual std::vector<std::pair<std::string, double>> phase_seconds() const { return {}; }
 };
+
+// Bytes of GPU memory in use on the current device (0 without CUDA).
+std::size_t device_memory_used_bytes();
 
 // Checks a restart frame against the scene; throws InputError naming the problem.
 void check_restart_frame(const Scene& scene, const Frame& frame);

@@ -80,5 +80,6 @@ double Simulator::time_step() const { return impl_->dt; }
 StepStats Simulator::stats() const { return impl_->engine->current_stats(); }
 int Simulator::threads() const { return impl_->engine->thread_count(); }
 Frame Simulator::frame() const { return impl_->engine->snapshot(); }
+std::vector<std::pair<std::string, double>> Simulator::phase_seconds() const { return impl_->engine->phase_seconds(); }
 
 }  // namespace kiesel::sim

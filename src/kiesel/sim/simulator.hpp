@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
@@ -17,6 +19,7 @@ Backend parse_backend(const std::string& name);  // cpu | gpu (= cuda) | device-
 struct SimulatorOptions {
     int threads = 0;  // OpenMP threads; 0 = OpenMP's default
     Backend backend = Backend::Cpu;
+    bool profile = false;  // time the phases of the step (device engine; synchronises after each)
 };
 
 // Counters describing the current state, for progress display and logs.
@@ -56,6 +59,8 @@ public:
     Frame frame() const;          // state now; velocities are the half-step ones, v(time - dt/2)
     StepStats stats() const;
     int threads() const;          // OpenMP threads in use (see effective_threads)
+    // Seconds per phase of the step with SimulatorOptions::profile (device engine).
+    std::vector<std::pair<std::string, double>> phase_seconds() const;
 
 private:
     struct Impl;

@@ -49,6 +49,10 @@
 #include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
 
+namespace kiesel::sim {
+void device_synchronize();  // cudaDeviceSynchronize with CUDA, nothing otherwise
+}
+
 namespace kiesel::sim::KIESEL_DEVICE_NS {
 namespace {
 
@@ -548,7 +552,7 @@ public:
         : scene_(scene), threads_(threads), walls_(scene.walls), tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
         if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
             throw InputError(scene.source_file, 0, "models", "unknown contact model");
-        (void)options;
+        profile_ = options.profile;
         const ParticleState s = make_particle_state(scene);
         n_ = static_cast<std::uint32_t>(s.size());
         thrust::host_vector<std::uint32_t> ids(n_);
@@ -585,21 +589,25 @@ public:
     void step() override {
         set_threads();
         const auto start = std::chrono::steady_clock::now();
+        phase_start_ = start;
         const real half = 0.5 * skin_;
         const bool rebuilt = force_rebuild_ || max_disp2_ > half * half ||
                              walls_.max_displacement(time_at_build_, time_) > half;
         if (rebuilt) rebuild();
+        lap(0);
         const real dt = scene_.time_step;
         const ParticleView p = view();
         thrust::for_each(count_from(0), count_from(n_),
                          PairPass{p, raw(offsets_), raw(partner_), raw(history_), raw(in_contact_), raw(react_f_),
                                   raw(react_t_), raw(pp_params_), nm_, raw(pp_count_), dt});
+        lap(1);
         thrust::for_each(count_from(0), count_from(n_),
                          GatherIntegrate{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
                                          raw(react_t_), raw(pp_count_), wall_view(), raw(wall_offsets_),
                                          raw(wall_triangle_), raw(wall_history_), raw(wall_react_f_),
                                          raw(wall_react_t_), raw(pw_params_), nm_, scene_.gravity, scene_.domain, dt,
                                          step_ == 0 ? 0.5 * dt : dt, raw(info_)});
+        lap(2);
         const StepInfo sum = thrust::reduce(info_.begin(), info_.end(),
                                             StepInfo{0, 0, 0, 0, kNone, kNone, kNone, kNone, kNone}, MergeInfo{});
         if (sum.wall_overflow_id != kNone || sum.bad_id != kNone || sum.deep_id != kNone ||
@@ -612,14 +620,25 @@ public:
         stats_.active_particles -= sum.lost;
         ++step_;
         time_ = static_cast<double>(step_) * dt;
+        lap(3);
         walls_.move_to(time_);
         upload_walls(false);
+        lap(4);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (tuner_.record_step(seconds, rebuilt)) force_rebuild_ = true;
     }
 
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_; }
+
+    std::vector<std::pair<std::string, double>> phase_seconds() const override {
+        if (!profile_) return {};
+        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair forces", "gather + walls + integrate",
+                                             "step reduction + checks", "wall motion + upload"};
+        std::vector<std::pair<std::string, double>> out;
+        for (int k = 0; k < kPhases; ++k) out.push_back({names[k], phase_[k]});
+        return out;
+    }
     StepStats current_stats() const override { return stats_; }
     int thread_count() const override { return threads_; }
 
@@ -753,6 +772,16 @@ public:
     }
 
 private:
+    static constexpr int kPhases = 5;
+    // Ends phase k of the step (profiling only: synchronises the device).
+    void lap(int k) {
+        if (!profile_) return;
+        device_synchronize();
+        const auto now = std::chrono::steady_clock::now();
+        phase_[k] += std::chrono::duration<double>(now - phase_start_).count();
+        phase_start_ = now;
+    }
+
     // Rare path: details of a blow-up from a host copy of the state.
     [[noreturn]] void report(const StepInfo& sum, real dt) const {
         const double t = time_ + dt;
@@ -1008,6 +1037,9 @@ private:
     std::uint64_t step_ = 0, builds_ = 0;
     bool force_rebuild_ = true;
     StepStats stats_;
+    bool profile_ = false;
+    double phase_[kPhases] = {};
+    std::chrono::steady_clock::time_point phase_start_;
 };
 
 }  // namespace

@@ -11,6 +11,14 @@ bool cuda_device_available() {
     return cudaGetDeviceCount(&count) == cudaSuccess && count > 0;
 }
 
+std::size_t device_memory_used_bytes() {
+    std::size_t free = 0, total = 0;
+    if (cudaMemGetInfo(&free, &total) != cudaSuccess) return 0;
+    return total - free;
+}
+
+void device_synchronize() { cudaDeviceSynchronize(); }
+
 std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options) {
     if (!cuda_device_available())
         throw SimulationError("no CUDA device is available (cudaGetDeviceCount found none); run with --device cpu");

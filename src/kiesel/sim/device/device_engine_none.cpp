@@ -6,6 +6,8 @@ namespace kiesel::sim {
 
 #ifndef KIESEL_HAVE_CUDA
 bool cuda_device_available() { return false; }
+std::size_t device_memory_used_bytes() { return 0; }
+void device_synchronize() {}
 
 std::unique_ptr<Engine> make_cuda_engine(const Scene&, const SimulatorOptions&) {
     throw SimulationError("this Kiesel was built without CUDA (no nvcc found at configure time); run with --device cpu");

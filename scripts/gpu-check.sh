@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# GPU check (issue 3): on a machine with an NVIDIA GPU, builds Kiesel with
+# CUDA, runs the CUDA test suite, runs benchmark B1 on the GPU at 1M and 10M
+# particles and on the CPU (and device-on-host) at 100k, and prints one
+# table: particle-steps/s, GPU memory per particle, share of the main
+# phases. Meant to finish within 8 minutes on one H100.
+#
+# usage: scripts/gpu-check.sh            env: STEPS (20000), ARCH (90), BUILD (build/gpu), JOBS (nproc)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+steps=${STEPS:-20000}
+arch=${ARCH:-90}
+build=${BUILD:-build/gpu}
+jobs=${JOBS:-$(nproc)}
+start=$(date +%s)
+say() { printf '[gpu-check %4ds] %s\n' $(($(date +%s) - start)) "$*"; }
+
+command -v nvidia-smi >/dev/null && nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader || true
+gen=Ninja
+command -v ninja >/dev/null || gen="Unix Makefiles"
+say "configure + build (CUDA arch sm_$arch, $jobs jobs)"
+cmake -S . -B "$build" -G "$gen" -DCMAKE_BUILD_TYPE=Release -DKIESEL_CUDA=ON \
+  -DCMAKE_CUDA_ARCHITECTURES="$arch" -DCMAKE_CUDA_COMPILER=${CUDACXX:-/usr/local/cuda/bin/nvcc} >"$build.configure.log" 2>&1 ||
+  { tail -30 "$build.configure.log"; exit 1; }
+cmake --build "$build" -j "$jobs" --target kiesel_b1 kiesel_validation >"$build.build.log" 2>&1 ||
+  { tail -40 "$build.build.log"; exit 1; }
+
+say "CUDA validation suite"
+set +e
+KIESEL_TEST_BACKEND=cuda timeout 240 "$build/tests/kiesel_validation" --gtest_brief=1 >"$build.cuda-tests.log" 2>&1
+tests_rc=$?
+set -e
+tail -3 "$build.cuda-tests.log"
+
+b1() {  # LATTICE THREADS DEVICE -> json line
+  KIESEL_PROFILE=${PROFILE:-0} timeout 300 "$build/bench/kiesel_b1" "$1" "$steps" "$2" auto "$3" 2>/dev/null | tail -1
+}
+say "B1 GPU 1M";    g1=$(PROFILE=1 b1 400x250x10 1 gpu)
+say "B1 GPU 10M";   g10=$(PROFILE=1 b1 1000x1000x10 1 gpu)
+say "B1 CPU 100k";  c100=$(b1 100x100x10 0 cpu)
+say "B1 device-on-host 100k"; d100=$(b1 100x100x10 0 device-host)
+
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+"$py" - "$g1" "$g10" "$c100" "$d100" <<'PY'
+import json, sys
+rows = [json.loads(a) for a in sys.argv[1:] if a.strip().startswith("{")]
+print("\n| device | N | threads | loop s | particle-steps/s | GPU B/particle | contacts pp | KE trans J | z_cm mm |")
+print("|---|---|---|---|---|---|---|---|---|")
+for r in rows:
+    print("| %s | %d | %d | %.2f | %.3g | %s | %d | %.4g | %.4f |" % (
+        r["device"], r["particles"], r["threads"], r["loop_s"], r["particle_steps_per_s"],
+        "%.0f" % r["gpu_bytes_per_particle"] if r["device"] == "cuda" else "-", r["contacts_pp"],
+        r["ke_trans_J"], r["z_cm_mm"]))
+for r in rows:
+    phases = {k[6:-2]: v for k, v in r.items() if k.startswith("phase ")}
+    total = sum(phases.values())
+    if total > 0:
+        print("\nphases, %s %d: " % (r["device"], r["particles"]) +
+              ", ".join("%s %.0f %%" % (k, 100 * v / total) for k, v in phases.items()))
+cpu = [r for r in rows if r["device"] == "cpu"]
+dev = [r for r in rows if r["device"] == "device-host"]
+if cpu and dev:
+    print("\ndevice-on-host / CPU engine at 100k: %.2f" % (dev[0]["particle_steps_per_s"] / cpu[0]["particle_steps_per_s"]))
+PY
+say "done (CUDA tests exit code $tests_rc)"
+exit $tests_rc
