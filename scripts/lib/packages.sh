@@ -10,6 +10,9 @@
 #   libgtest-dev libgmock-dev            find_package(GTest): tests
 #   libbenchmark-dev                     Google Benchmark: bench/
 #   libomp-dev                           OpenMP runtime for clang (gcc brings libgomp)
+#   libthrust-dev libcub-dev             Thrust for the device engine on the host where there is
+#                                        no CUDA toolkit (its own copy, CCCL, is preferred)
+#   python3-vtk9                         a test reads our .vtp files back with VTK's own reader
 #   python3-numpy python3-h5py           checks that read results with h5py (/usr/bin/python3)
 
 KIESEL_DEBIAN_PACKAGES=(
@@ -18,7 +21,8 @@ KIESEL_DEBIAN_PACKAGES=(
     libcli11-dev libspdlog-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     libomp-dev
-    python3-numpy python3-h5py
+    libthrust-dev libcub-dev
+    python3-numpy python3-h5py python3-vtk9
 )
 
 kiesel_log() { printf '[kiesel] %s\n' "$*"; }
