@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Quick start, step 2 (and what .ci/run calls): installs the missing Debian 12
 # packages, builds the Release preset and runs the whole test suite with
-# `ctest --preset release` (output on failure, 2 jobs). Exits non-zero when
-# the build or any test fails. Extra arguments go to ctest, e.g.
+# `ctest --preset release` (output on failure, 2 jobs), then fuzzes each input
+# reader for 15 s (scripts/fuzz.sh). Exits non-zero when the build, any test
+# or the fuzzing fails. Extra arguments go to ctest, e.g.
 #   ./scripts/test.sh -L unit
 set -euo pipefail
 
@@ -18,3 +19,8 @@ kiesel_build release
 kiesel_log "testing: ctest --preset release $*"
 ctest --preset release "$@"
 kiesel_log "all tests passed"
+
+# A short fuzzing run of the input readers (scene, STL, results), 15 s each; scripts/fuzz.sh skips
+# it with a message when clang's fuzzer runtime is not installed.
+kiesel_log "fuzzing: scripts/fuzz.sh 15"
+scripts/fuzz.sh 15

@@ -10,6 +10,9 @@
 #   libgtest-dev libgmock-dev            find_package(GTest): tests
 #   libbenchmark-dev                     Google Benchmark: bench/
 #   libomp-dev                           OpenMP runtime for clang (gcc brings libgomp)
+#   clang libclang-rt-14-dev             libFuzzer targets (fuzz/, scripts/fuzz.sh): clang and its
+#                                        sanitizer/fuzzer runtimes (only recommended by clang, and
+#                                        recommendations are not installed)
 #   libthrust-dev libcub-dev             Thrust for the device engine on the host where there is
 #                                        no CUDA toolkit (its own copy, CCCL, is preferred)
 #   python3-vtk9                         a test reads our .vtp files back with VTK's own reader
@@ -20,7 +23,7 @@ KIESEL_DEBIAN_PACKAGES=(
     libyaml-cpp-dev libhdf5-dev
     libcli11-dev libspdlog-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    libomp-dev
+    libomp-dev clang libclang-rt-14-dev
     libthrust-dev libcub-dev
     python3-numpy python3-h5py python3-vtk9
 )
