@@ -5,6 +5,8 @@ add_executable(kiesel
   cmd_export.cpp
   cmd_models.cpp
   cmd_file.cpp
+  async_writer.cpp
+  disk_check.cpp
   run_report.cpp
   resume.cpp
   progress.cpp

@@ -12,7 +12,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "async_writer.hpp"
 #include "commands.hpp"
+#include "disk_check.hpp"
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results_writer.hpp"
@@ -142,6 +144,10 @@ int run_scene(const RunOptions& o) {
         spdlog::error("{}: the output file is the input file; choose another with -o", plan.output);
         return kExitBadInput;
     }
+    if (const std::string full = disk_space_problem(scene, plan.expected_frames(), plan.output); !full.empty()) {
+        spdlog::error("{}", full);
+        return kExitBadInput;
+    }
 
     // Everything that can fail because of a path is checked before the (possibly long) run.
     std::ofstream json_file;
@@ -197,8 +203,11 @@ int run_scene(const RunOptions& o) {
     Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
     install_stop_handlers();
     try {
+        // Compression and I/O on a writer thread, overlapping the steps; unwinding an error out of
+        // this block first writes what is queued and joins the thread (async_writer.hpp).
+        AsyncWriter saver(*writer);
         last_frame = sim->frame();
-        writer->write_frame(last_frame);  // t = 0, or the state resumed from
+        saver.write(last_frame);  // t = 0, or the state resumed from
         std::uint64_t last_saved = sim->step_count();
         const Clock::time_point loop_start = Clock::now();
         while (sim->step_count() < plan.last_step) {
@@ -211,14 +220,15 @@ int run_scene(const RunOptions& o) {
             const std::uint64_t k = sim->step_count();
             if (k % plan.save_every == 0 || k == plan.last_step) {
                 last_frame = sim->frame();
-                writer->write_frame(last_frame);
+                saver.write(last_frame);
                 last_saved = k;
             }
             if (progress.due(k)) progress.show(sample_of(*sim, scene, plan));
         }
         loop_seconds = seconds_since(loop_start);
         progress.finish(sample_of(*sim, scene, plan));
-        if (interrupted && last_saved != sim->step_count()) writer->write_frame(sim->frame());
+        if (interrupted && last_saved != sim->step_count()) saver.write(sim->frame());
+        saver.finish();
         writer->close();
         remove_stop_handlers();
     } catch (const std::exception& e) {

@@ -1,0 +1,103 @@
+#include "disk_check.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace kiesel::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Per frame and particle: 5 vectors of 3 doubles, a quaternion of 4, the active byte.
+constexpr std::uint64_t kParticleBytes = 5 * 3 * 8 + 4 * 8 + 1;
+// Per frame and wall: offset, velocity, angular velocity, force, torque, rotation.
+constexpr std::uint64_t kWallBytes = 5 * 3 * 8 + 4 * 8;
+// Per frame: time, step, two contact counts, and the history index (4 counters, the skin factor).
+constexpr std::uint64_t kFrameScalarBytes = 4 * 8 + 5 * 8;
+// Contact history rows: two uint32 ids and a tangential spring of 3 doubles.
+constexpr std::uint64_t kHistoryRowBytes = 2 * 4 + 3 * 8;
+constexpr std::uint64_t kPairContactsPerParticle = 6;  // half of a dense packing's 12 neighbours
+constexpr std::uint64_t kWallContactsPerParticle = 3;  // a particle in a corner of three walls
+constexpr std::uint64_t kFrameOverhead = 8 * 1024;     // chunk index entries, page rounding
+constexpr std::uint64_t kFixedOverhead = 128 * 1024;   // superblock, groups, object headers (4 KiB pages)
+
+// a * b + c, saturating instead of wrapping.
+std::uint64_t mul_add(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+    constexpr std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+    if (a != 0 && b > (max - c) / a) return max;
+    return a * b + c;
+}
+
+std::string plural(std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); }
+
+// "1.2 GiB (1288490188 B)", or "1000 B" below a KiB.
+std::string human(std::uint64_t bytes) {
+    static constexpr const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+    double v = static_cast<double>(bytes);
+    int u = 0;
+    while (v >= 1024 && u < 6) {
+        v /= 1024;
+        ++u;
+    }
+    return u == 0 ? fmt::format("{} B", bytes) : fmt::format("{:.1f} {} ({} B)", v, kUnits[u], bytes);
+}
+
+}  // namespace
+
+std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames) {
+    const std::uint64_t n = scene.particles.size(), w = scene.walls.size();
+    const std::uint64_t history = kHistoryRowBytes * (kPairContactsPerParticle + kWallContactsPerParticle);
+    std::uint64_t per_frame = mul_add(n, kParticleBytes + history, mul_add(w, kWallBytes, kFrameScalarBytes));
+    per_frame = mul_add(1, per_frame, kFrameOverhead);
+    std::uint64_t fixed = kFixedOverhead + scene.source_text.size() + scene.source_file.size();
+    fixed = mul_add(n, 2 * 8 + 4, fixed);  // radius, contact radius, material
+    for (const Material& m : scene.materials)
+        fixed = mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
+    for (const WallSpec& wall : scene.walls) {
+        fixed = mul_add(wall.mesh.vertices.size(), 3 * 8, fixed);
+        fixed = mul_add(wall.mesh.triangles.size(), 3 * 4, fixed + wall.name.size() + 4096);
+    }
+    return mul_add(frames, per_frame, fixed);
+}
+
+std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
+    if (const char* fake = std::getenv("KIESEL_FAKE_FREE_BYTES")) {
+        const std::string_view s(fake);
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (ec == std::errc() && end == s.data() + s.size()) return v;
+    }
+    fs::path dir = fs::path(output).parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    const fs::space_info info = fs::space(dir, ec);
+    if (ec || info.available == static_cast<std::uintmax_t>(-1)) return std::nullopt;
+    std::uint64_t free = info.available;
+    const auto existing = fs::file_size(output, ec);  // replaced by the run: its space comes back
+    if (!ec) free = mul_add(1, free, existing);
+    return free;
+}
+
+std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output) {
+    const auto free = free_bytes_for(output);
+    if (!free) return {};
+    const std::uint64_t need = estimate_results_bytes(scene, frames);
+    if (need <= *free) return {};
+    return fmt::format(
+        "{}: not enough disk space: the results need up to {} for {} of {} and {} (an upper bound, without "
+        "compression), but {} are free; free some space, write elsewhere with -o, or save less often "
+        "(simulation.save_interval)",
+        output, human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
+        plural(scene.walls.size(), "wall"), human(*free));
+}
+
+}  // namespace kiesel::cli

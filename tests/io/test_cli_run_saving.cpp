@@ -1,0 +1,105 @@
+// kiesel run's saving end to end: with the writer thread every frame arrives, in order, with the
+// state of its own step; a disk too small for the estimated output stops the run before any step.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "kiesel/io/results_reader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using kiesel::io::ResultsReader;
+
+// 64 particles with random velocities falling onto a floor; 400 steps.
+std::string scene(double save_interval) {
+    std::ostringstream s;
+    s << "simulation: {time_step: 5.0e-6, end_time: 2.0e-3, save_interval: " << save_interval << "}\n"
+      << R"(materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
+particles:
+  - lattice: {material: glass, radius: 1.0e-3, origin: [0, 0, 1.05e-3], spacing: 2.1e-3, count: [4, 4, 4],
+              velocity: [0, 0, -0.5], velocity_jitter: 0.2}
+walls:
+  - {name: floor, material: glass, plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}}
+)";
+    return s.str();
+}
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+class CliSavingTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() / ("kiesel_cli_saving_" + std::to_string(::getpid()) + "_" + info->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    static std::string slurp(const fs::path& p) {
+        std::ifstream in(p);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+    Result kiesel(const std::string& args, const std::string& env = "") const {
+        const std::string cmd = "cd '" + dir_.string() + "' && " + env + " OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH +
+                                "' " + args + " > out.txt 2> err.txt";
+        const int status = std::system(cmd.c_str());
+        Result r;
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = slurp(dir_ / "out.txt");
+        r.err = slurp(dir_ / "err.txt");
+        return r;
+    }
+    fs::path dir_;
+};
+
+TEST_F(CliSavingTest, EveryFrameArrivesInOrderWithTheStateOfItsStep) {
+    std::ofstream(dir_ / "every.yaml") << scene(5.0e-6);   // a frame every step: 401 frames
+    std::ofstream(dir_ / "sparse.yaml") << scene(5.0e-4);  // every 100 steps: 5 frames
+    ASSERT_EQ(kiesel("run every.yaml -q").code, 0);
+    ASSERT_EQ(kiesel("run sparse.yaml -q").code, 0);
+    const ResultsReader every((dir_ / "every.h5").string()), sparse((dir_ / "sparse.h5").string());
+    ASSERT_EQ(every.frame_count(), 401u);
+    ASSERT_EQ(sparse.frame_count(), 5u);
+    for (std::size_t k = 0; k < every.frame_count(); ++k)
+        ASSERT_EQ(every.read_frame(k).step, k) << "frame " << k << " out of order";
+    // The same physics (deterministic): frames at steps 0, 100, ..., 400 are bit for bit those of the sparse run,
+    // so each saved snapshot is the state of its own step, not a later one.
+    for (std::size_t j = 0; j < 5; ++j) {
+        const kiesel::Frame a = every.read_frame(100 * j), b = sparse.read_frame(j);
+        EXPECT_EQ(a.time, b.time);
+        EXPECT_EQ(a.position, b.position) << "step " << 100 * j;
+        EXPECT_EQ(a.velocity, b.velocity) << "step " << 100 * j;
+        EXPECT_EQ(a.force, b.force) << "step " << 100 * j;
+    }
+}
+
+TEST_F(CliSavingTest, TooLittleDiskSpaceExitsTwoBeforeAnyStep) {
+    std::ofstream(dir_ / "s.yaml") << scene(5.0e-6);
+    const Result r = kiesel("run s.yaml -o out.h5 --summary-json s.json", "KIESEL_FAKE_FREE_BYTES=100000");
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("error: out.h5: not enough disk space"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("but 97.7 KiB (100000 B) are free"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("401 frames of 64 particles and 1 wall"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("Running"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "out.h5"));
+    EXPECT_FALSE(fs::exists(dir_ / "s.json"));
+
+    const Result ok = kiesel("run s.yaml -o out.h5 -q", "KIESEL_FAKE_FREE_BYTES=100000000000");
+    EXPECT_EQ(ok.code, 0) << ok.err;
+    EXPECT_TRUE(fs::exists(dir_ / "out.h5"));
+}
+
+}  // namespace
