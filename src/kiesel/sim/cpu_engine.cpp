@@ -59,7 +59,12 @@ public:
     nsearch::PairList pairs;
     std::vector<PPModel::History> pair_history;
     std::vector<std::uint32_t> pair_result;  // per slot: (thread, index) into reactions, or kNoResult
-    std::vector<std::vector<PairReaction>> reactions;  // per thread
+    // One buffer per thread, each on its own cache line: push_back updates
+    // the vector's end pointer, which must not be shared between cores.
+    struct alignas(64) ReactionBuffer {
+        std::vector<PairReaction> items;
+    };
+    std::vector<ReactionBuffer> reactions;
     nsearch::WallList wall_list;
     std::vector<WallHistory> wall_history;
 
@@ -174,7 +179,7 @@ public:
 #pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow, deep)
         {
             const int tid = omp_get_thread_num();
-            std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)];
+            std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)].items;
             out.clear();
             const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
 #pragma omp for schedule(dynamic, 512)
@@ -288,7 +293,7 @@ public:
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
                         if (ref >= kWasInContact) continue;
-                        const PairReaction& r = reactions[ref >> (32 - kThreadBits)][ref & kIndexMask];
+                        const PairReaction& r = reactions[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
                     }
