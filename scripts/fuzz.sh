@@ -11,11 +11,11 @@
 # output); 0 with a message, doing nothing, when clang or its fuzzer runtime (Debian:
 # libclang-rt-14-dev) is missing.
 #
-# Known HDF5 bugs: HDF5 1.10.8 itself crashes on some damaged files (e.g. an out-of-bounds memcpy
-# in H5HG_read on a corrupted global heap; fuzz/hdf5_issues/README.md). A crash whose stack starts
-# inside libhdf5 on memory libhdf5 allocated is not ours: it is reported as a warning, its input
-# kept under build/fuzz/artifacts/<target>/hdf5/, and the target restarts for the rest of its
-# budget. Leaks inside libhdf5 are suppressed (fuzz/lsan.supp).
+# Known HDF5 bugs: HDF5 1.10.8 itself crashes or hangs on some damaged files (an out-of-bounds
+# memcpy in H5HG_read, an endless loop loading a global heap; fuzz/hdf5_issues/README.md). A crash
+# or timeout whose stack starts inside libhdf5 (on memory libhdf5 allocated) is not ours: it is
+# reported as a warning, its input kept under build/fuzz/artifacts/<target>/hdf5/, and the target
+# restarts for the rest of its budget. Leaks inside libhdf5 are suppressed (fuzz/lsan.supp).
 set -euo pipefail
 
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -60,15 +60,17 @@ cmake --build --preset fuzz
 export LSAN_OPTIONS="suppressions=$repo_root/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 
-# Prints "hdf5" when the sanitizer report in log $1 is a crash inside libhdf5 on memory libhdf5
-# allocated (or a signal raised inside libhdf5), else "ours".
+# Prints "hdf5" when the report in log $1 is a crash inside libhdf5 on memory libhdf5 allocated, a
+# signal raised inside libhdf5, or a timeout (hang) inside libhdf5; else "ours".
 classify() {
     awk '
         function frame_is_runtime(line) {
-            return line ~ /__interceptor_|__asan|__sanitizer|__lsan|__ubsan|in malloc|in calloc|in realloc|in free|in operator new|in operator delete|libc\.so|ld-linux/
+            return line ~ /__interceptor_|__asan|__sanitizer|__lsan|__ubsan|fuzzer::|in malloc|in calloc|in realloc|in free|in operator new|in operator delete|libc\.so|ld-linux/
         }
         /ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer/ { in_report = 1 }
-        /ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer: (timeout|out-of-memory)/ { ours = 1 }
+        # Leaks (libhdf5 ones are suppressed), undefined behaviour (libhdf5 is not instrumented) and
+        # running out of memory are ours; a crash or a timeout (a hang) is classified by its stack.
+        /ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer: out-of-memory/ { ours = 1 }
         in_report && /^ *#[0-9]+ / {
             if (!frame_is_runtime($0)) {
                 if (!stack_done) { first = $0; stack_done = 1 }
@@ -106,7 +108,7 @@ for name in "${targets[@]}"; do
         set +e
         # timeout: a hang outside libFuzzer's own -timeout (e.g. at exit) must not stall CI.
         timeout --signal=KILL "$wall_limit" \
-            "$binary" "${limit[@]}" -timeout=30 -print_final_stats=1 \
+            "$binary" "${limit[@]}" -timeout=10 -print_final_stats=1 \
             -artifact_prefix="$artifacts/" "$work" "$seeds" > "$run_log" 2>&1
         rc=$?
         set -e
