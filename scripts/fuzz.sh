@@ -61,7 +61,8 @@ export LSAN_OPTIONS="suppressions=$repo_root/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 
 # Prints "hdf5" when the report in log $1 is a crash inside libhdf5 on memory libhdf5 allocated, a
-# signal raised inside libhdf5, or a timeout (hang) inside libhdf5; else "ours".
+# signal raised inside libhdf5, a timeout (hang) inside libhdf5, or a malloc beyond libFuzzer's
+# limit called by libhdf5; else "ours".
 classify() {
     awk '
         function frame_is_runtime(line) {
@@ -69,8 +70,9 @@ classify() {
         }
         /ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer/ { in_report = 1 }
         # Leaks (libhdf5 ones are suppressed), undefined behaviour (libhdf5 is not instrumented) and
-        # running out of memory are ours; a crash or a timeout (a hang) is classified by its stack.
-        /ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer: out-of-memory/ { ours = 1 }
+        # exceeding the RSS limit are ours; a crash, a timeout (a hang) or a single huge malloc is
+        # classified by its stack.
+        /ERROR: LeakSanitizer|runtime error:|ERROR: libFuzzer: out-of-memory \(used/ { ours = 1 }
         in_report && /^ *#[0-9]+ / {
             if (!frame_is_runtime($0)) {
                 if (!stack_done) { first = $0; stack_done = 1 }
