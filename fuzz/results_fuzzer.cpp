@@ -16,9 +16,11 @@
 #include "kiesel/io/results_reader.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    // Let HDF5 keep and reuse freed blocks without limit: every open allocates a metadata cache of
-    // about a megabyte, which under ASan would otherwise be a fresh mmap (and page faults) per input.
-    H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
+    // Let HDF5 keep and reuse freed "regular" blocks up to 4 MiB each: every open allocates a
+    // metadata cache of about a megabyte, which under ASan would otherwise be a fresh mmap (and page
+    // faults) per input, 5x slower. Bounded (16 MiB in all per kind; the other kinds at HDF5's
+    // defaults): without limits the lists of odd-sized blocks grew past libFuzzer's 2 GiB RSS limit.
+    H5set_free_list_limits(16 << 20, 4 << 20, 4 << 20, 256 << 10, 16 << 20, 1 << 20);
     return 0;
 }
 
