@@ -1,28 +1,56 @@
-// `kiesel models`: the contact models a scene file may name.
+// `kiesel models`: the models a scene file may name.
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "kiesel/models/model_catalog.hpp"
+#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/plugin_loader.hpp"
 
 namespace kiesel::cli {
 
 namespace {
 
-int list_models() {
-    for (const models::Family family : {models::Family::ParticleParticle, models::Family::ParticleWall}) {
+const char* role_name(models::Role r) {
+    switch (r) {
+        case models::Role::Contact:
+            return "contact model (one per family)";
+        case models::Role::Additive:
+            return "additive (any number, added to the contact model)";
+        case models::Role::Field:
+            return "external field";
+    }
+    return "";
+}
+
+int list_models(const std::vector<std::string>& plugins) {
+    models::load_plugins_from_environment();
+    for (const std::string& p : plugins) models::load_plugin(p);
+    for (const models::Family family :
+         {models::Family::ParticleParticle, models::Family::ParticleWall, models::Family::ExternalField}) {
         fmt::print("{} (models.{}):\n", models::family_name(family), models::family_name(family));
         for (const models::ModelInfo& m : models::model_catalog()) {
             if (m.family != family) continue;
-            fmt::print("  {}\n    law: {}\n", m.name, m.law);
+            fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m.role), m.device ? "" : "; CPU only",
+                       m.law);
+            if (!m.reference.empty()) fmt::print("    reference: {}\n", m.reference);
+            if (!m.material_properties.empty()) {
+                fmt::print("    material properties:\n");
+                for (const models::PropertyInfo& p : m.material_properties)
+                    fmt::print("      {} [{}]: {}\n", p.name, p.unit.empty() ? "-" : p.unit, p.description);
+            }
+            if (m.exchanges_heat) fmt::print("    thermal: exchanges heat (materials need heat_capacity [J/(kg K)])\n");
             if (m.parameters.empty()) {
                 fmt::print("    parameters: none\n");
                 continue;
             }
             fmt::print("    parameters:\n");
-            for (const models::ParameterInfo& p : m.parameters)
-                fmt::print("      {} [{}] default {:g}: {}\n", p.name, p.unit.empty() ? "-" : p.unit, p.default_value,
-                           p.description);
+            for (const models::ParameterInfo& p : m.parameters) {
+                const std::string c = p.constraint == models::Constraint::Any
+                                          ? std::string()
+                                          : ", " + models::constraint_text(p.constraint);
+                fmt::print("      {} [{}] default {:g}{}: {}\n", p.name, p.unit.empty() ? "-" : p.unit,
+                           p.default_value, c, p.description);
+            }
         }
     }
     return kExitOk;
@@ -31,13 +59,18 @@ int list_models() {
 }  // namespace
 
 void add_models_command(CLI::App& app, CommandAction& action) {
-    CLI::App* cmd = app.add_subcommand("models", "List the contact models and their parameters");
+    CLI::App* cmd = app.add_subcommand("models", "List the models and their parameters");
+    static std::vector<std::string> plugins;
+    cmd->add_option("--plugin", plugins, "also list the models of this plugin library (repeatable)")
+        ->check(CLI::ExistingFile);
     cmd->footer(
-        "Lists the contact models a scene file may name under `models:`, per family (particle_particle,\n"
-        "particle_wall): name, contact law, and each parameter with its unit, default and meaning.\n"
+        "Lists the models a scene file may name under `models:`, per family (particle_particle,\n"
+        "particle_wall, external_fields): name, role, law, the material properties it needs, and\n"
+        "each parameter with its unit, default, constraint and meaning. Plugins named by\n"
+        "KIESEL_PLUGIN_PATH (paths separated by ':') or --plugin are listed too.\n"
         "\n"
-        "Example:\n  kiesel models");
-    cmd->callback([&action] { action = [] { return list_models(); }; });
+        "Examples:\n  kiesel models\n  kiesel models --plugin build/plugins/libmy_model.so");
+    cmd->callback([&action] { action = [] { return list_models(plugins); }; });
 }
 
 }  // namespace kiesel::cli

@@ -56,8 +56,8 @@ Scene make_scene() {
     s.time_step = 1.25e-6;
     s.end_time = 0.5;
     s.save_interval = 0.01;
-    s.particle_particle.name = "hertz_mindlin";
-    s.particle_wall.name = "linear_spring";
+    s.particle_particle = {{"hertz_mindlin", {}}};
+    s.particle_wall = {{"linear_spring", {}}, {"heat_transfer", {}}};
     s.seed = 0xfeedfacecafebeefULL;
     return s;
 }
@@ -184,7 +184,7 @@ TEST_F(ResultsTest, RoundTripIsBitExact) {
     EXPECT_TRUE(same_bits(r.gravity(), scene.gravity));
     EXPECT_EQ(r.seed(), scene.seed);
     EXPECT_EQ(r.pp_model(), "hertz_mindlin");
-    EXPECT_EQ(r.pw_model(), "linear_spring");
+    EXPECT_EQ(r.pw_model(), "linear_spring+heat_transfer");
     EXPECT_EQ(r.kiesel_version().empty(), false);
     EXPECT_EQ(r.created().size(), 20u);  // YYYY-MM-DDTHH:MM:SSZ
     EXPECT_EQ(r.created().back(), 'Z');

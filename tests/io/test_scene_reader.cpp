@@ -84,8 +84,8 @@ TEST(SceneReader, FullSceneParsesIntoExpectedValues) {
     EXPECT_DOUBLE_EQ(ss.rolling_friction, 0.0);
     EXPECT_EQ(&s.interactions.get(0, 0), &s.interactions.fallback);
 
-    EXPECT_EQ(s.particle_particle.name, "hertz_mindlin");
-    EXPECT_EQ(s.particle_wall.name, "hertz_mindlin");
+    EXPECT_EQ(model_names(s.particle_particle), "hertz_mindlin");
+    EXPECT_EQ(model_names(s.particle_wall), "hertz_mindlin");
     EXPECT_TRUE(s.detection.auto_skin);
     EXPECT_DOUBLE_EQ(s.detection.skin_factor, 0.3);
     EXPECT_TRUE(s.domain.enabled);
@@ -170,7 +170,7 @@ TEST(SceneReader, DefaultsAndNumericSkin) {
     EXPECT_DOUBLE_EQ(s.interactions.fallback.restitution, 0.5);
     EXPECT_DOUBLE_EQ(s.interactions.fallback.sliding_friction, 0.5);
     EXPECT_DOUBLE_EQ(s.interactions.fallback.rolling_friction, 0.0);
-    EXPECT_EQ(s.particle_particle.name, "hertz_mindlin");
+    EXPECT_EQ(model_names(s.particle_particle), "hertz_mindlin");
     EXPECT_EQ(s.source_file, "s.yaml");
 
     const Scene a = parse_scene(kHead, "a.yaml", "");

@@ -28,6 +28,11 @@ struct ContactHistory {
     std::vector<Vec3> pair_tangential;    // m, tangential spring of each pair contact
     std::vector<std::uint32_t> wall_ids;  // 2 per contact: particle id, triangle id (walls in scene order)
     std::vector<Vec3> wall_tangential;    // m
+    // Model state beyond the tangential spring (e.g. "adhesive neck formed",
+    // "liquid bridge present", as bit flags or a scalar); empty when no
+    // model of the run keeps one, else one per contact like the springs.
+    std::vector<double> pair_aux;
+    std::vector<double> wall_aux;
     double skin_factor = 0;               // the skin tuner's factor, to resume without re-tuning
     bool valid = false;                   // false: the file holds no history for this frame
 
@@ -48,6 +53,8 @@ struct Frame {
     std::vector<Vec3> force;             // N, total contact force
     std::vector<Vec3> torque;            // N m, total contact torque
     std::vector<std::uint8_t> active;    // 1 = in the simulation
+    // K, per particle; empty when the run has no thermal model.
+    std::vector<double> temperature;
     std::vector<WallState> walls;
     std::uint64_t contacts_pp = 0;       // particle-particle contacts
     std::uint64_t contacts_pw = 0;       // particle-wall contacts

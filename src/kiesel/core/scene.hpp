@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -51,6 +52,7 @@ struct ParticleInit {
     Vec3 velocity;            // m/s
     Vec3 angular_velocity;    // rad/s
     Quat orientation;         // unit quaternion
+    real temperature = 0;     // K; 0: the scene's initial_temperature
 };
 
 struct WallSpec {
@@ -69,10 +71,32 @@ struct Domain {
     Vec3 min, max;  // m
 };
 
+// One model a scene names, with every parameter resolved (catalog defaults
+// applied by the scene reader).
 struct ModelSpec {
     std::string name;
     std::map<std::string, real> parameters;
 };
+
+// "hertz_mindlin+heat_conduction": how a list of models is named in results
+// files and summaries.
+inline std::string model_names(const std::vector<ModelSpec>& models) {
+    std::string out;
+    for (const ModelSpec& m : models) out += (out.empty() ? "" : "+") + m.name;
+    return out.empty() ? "none" : out;
+}
+
+inline std::vector<ModelSpec> models_from_names(const std::string& names) {
+    std::vector<ModelSpec> out;
+    if (names == "none") return out;
+    std::size_t start = 0;
+    while (start <= names.size()) {
+        const std::size_t end = std::min(names.find('+', start), names.size());
+        out.push_back({names.substr(start, end - start), {}});
+        start = end + 1;
+    }
+    return out;
+}
 
 struct ContactDetection {
     bool auto_skin = true;
@@ -91,8 +115,14 @@ struct Scene {
     real time_step = 0;      // s
     real end_time = 0;       // s
     real save_interval = 0;  // s
-    ModelSpec particle_particle{"hertz_mindlin", {}};
-    ModelSpec particle_wall{"hertz_mindlin", {}};
+    // Models acting in each family, in the scene's order: at most one contact
+    // model per contact family plus any number of additive ones (see
+    // models/catalog.hpp); forces, torques and heat flows add up.
+    std::vector<ModelSpec> particle_particle{{"hertz_mindlin", {}}};
+    std::vector<ModelSpec> particle_wall{{"hertz_mindlin", {}}};
+    std::vector<ModelSpec> external_fields;
+    // Thermal state: present when a model needs temperatures.
+    real initial_temperature = 293.15;  // K, for particles that do not give one
     ContactDetection detection;
     std::uint64_t seed = 0;
     // Engine that runs the scene: "cpu", "gpu" (CUDA) or "device-host" (the

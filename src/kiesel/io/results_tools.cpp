@@ -100,8 +100,8 @@ Scene scene_of(const ResultsReader& r) {
     s.save_interval = r.save_interval();
     s.gravity = r.gravity();
     s.seed = r.seed();
-    s.particle_particle.name = r.pp_model();
-    s.particle_wall.name = r.pw_model();
+    s.particle_particle = models_from_names(r.pp_model());
+    s.particle_wall = models_from_names(r.pw_model());
     s.particles.resize(r.particle_count());
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
         s.particles[i].radius = r.radius()[i];

@@ -321,8 +321,8 @@ struct ResultsWriter::Impl {
         h5.attr(g.get(), "save_interval", double{scene.save_interval});
         h5.attr(g.get(), "gravity", scene.gravity);
         h5.attr(g.get(), "seed", std::uint64_t{scene.seed});
-        h5.attr(g.get(), "pp_model", scene.particle_particle.name);
-        h5.attr(g.get(), "pw_model", scene.particle_wall.name);
+        h5.attr(g.get(), "pp_model", model_names(scene.particle_particle));
+        h5.attr(g.get(), "pw_model", model_names(scene.particle_wall));
         h5.attr(g.get(), "n_particles", static_cast<std::int64_t>(scene.particles.size()));
         h5.attr(g.get(), "n_walls", static_cast<std::int64_t>(scene.walls.size()));
         h5.text(g.get(), "text", scene.source_text);

@@ -19,7 +19,8 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/shapes.hpp"
 #include "kiesel/io/stl_reader.hpp"
-#include "kiesel/models/model_catalog.hpp"
+#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/plugin_loader.hpp"
 
 namespace kiesel::io {
 namespace {
@@ -162,8 +163,11 @@ class Parser {
     void read_materials(const Field& f);
     Interaction read_interaction(const MapView& m, const Interaction& defaults) const;
     void read_interactions(const Field& f);
+    void read_plugins(const Field& f);
     ModelSpec read_model(const Field& f, models::Family family) const;
+    std::vector<ModelSpec> read_model_list(const Field& f, models::Family family) const;
     void read_models(const Field& f);
+    void check_model_needs() const;
     void read_contact_detection(const Field& f);
     void read_domain(const Field& f);
     int material_ref(const Field& f) const;
@@ -177,6 +181,8 @@ class Parser {
     std::string file_;
     std::string base_dir_;
     Scene scene_;
+    std::vector<int> material_lines_;  // line of each material's entry
+    int models_line_ = 0;              // line of the `models` section (0: absent)
 };
 
 MapView Parser::map(const Field& f, const std::vector<std::string>& allowed) const {
@@ -291,7 +297,8 @@ std::string Parser::resolve(const std::string& path) const {
 // --- sections -------------------------------------------------------------------
 
 void Parser::read_simulation(const Field& f) {
-    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed", "device"});
+    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed", "device", "initial_temperature"});
+    if (m.has("initial_temperature")) scene_.initial_temperature = positive(m.get("initial_temperature"));
     scene_.time_step = positive(required(m, "time_step"));
     scene_.end_time = positive(required(m, "end_time"));
     scene_.save_interval = positive(required(m, "save_interval"));
@@ -343,6 +350,7 @@ void Parser::read_materials(const Field& f) {
         }
         scene_.materials.push_back(std::move(mat));
         name_lines.push_back(name_f.line);
+        material_lines_.push_back(item.line);
     }
 }
 
@@ -446,16 +454,107 @@ ModelSpec Parser::read_model(const Field& f, models::Family family) const {
                          (valid.empty() ? std::string("this model has no parameters")
                                         : "valid parameters: " + join(valid)));
             spec.parameters[key] = number(v);
+            for (const auto& info_p : info->parameters)
+                if (info_p.name == key && !models::satisfies(info_p.constraint, spec.parameters[key]))
+                    fail(v, fmt::format("parameter '{}' of model '{}' must be {}, got {}", key, spec.name,
+                                        models::constraint_text(info_p.constraint), spec.parameters[key]));
         }
     }
     return spec;
 }
 
+// A family's models: one model, or a list of them.
+std::vector<ModelSpec> Parser::read_model_list(const Field& f, models::Family family) const {
+    std::vector<ModelSpec> specs;
+    if (f.node.IsSequence()) {
+        for (const Field& item : list(f)) specs.push_back(read_model(item, family));
+        if (specs.empty()) fail(f, "expected at least one model");
+    } else {
+        specs.push_back(read_model(f, family));
+    }
+    int contact_line = 0;
+    std::string contact_name;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const models::ModelInfo* info = models::find_model(family, specs[i].name);
+        for (std::size_t k = 0; k < i; ++k)
+            if (specs[k].name == specs[i].name) fail(f, "model '" + specs[i].name + "' is named twice");
+        if (family != models::Family::ExternalField && info->role == models::Role::Contact) {
+            if (!contact_name.empty())
+                fail(f, "two contact models, '" + contact_name + "' and '" + specs[i].name +
+                            "': a family has one contact model, plus any number of additive ones");
+            contact_name = specs[i].name;
+            contact_line = f.line;
+        }
+    }
+    if (family != models::Family::ExternalField && contact_name.empty()) {
+        std::vector<std::string> contact;
+        for (const auto& m : models::model_catalog())
+            if (m.family == family && m.role == models::Role::Contact) contact.push_back(m.name);
+        fail(f, "no contact model: name one of " + join(contact) + " besides the additive models");
+    }
+    (void)contact_line;
+    return specs;
+}
+
+void Parser::read_plugins(const Field& f) {
+    for (const Field& item : list(f)) {
+        const std::string path = resolve(name(item));
+        try {
+            models::load_plugin(path);
+        } catch (const std::exception& e) {
+            fail(item, e.what());
+        }
+    }
+}
+
 void Parser::read_models(const Field& f) {
-    const MapView m = map(f, {"particle_particle", "particle_wall"});
+    models_line_ = f.line;
+    const MapView m = map(f, {"particle_particle", "particle_wall", "external_fields"});
     if (m.has("particle_particle"))
-        scene_.particle_particle = read_model(m.get("particle_particle"), models::Family::ParticleParticle);
-    if (m.has("particle_wall")) scene_.particle_wall = read_model(m.get("particle_wall"), models::Family::ParticleWall);
+        scene_.particle_particle = read_model_list(m.get("particle_particle"), models::Family::ParticleParticle);
+    if (m.has("particle_wall"))
+        scene_.particle_wall = read_model_list(m.get("particle_wall"), models::Family::ParticleWall);
+    if (m.has("external_fields"))
+        scene_.external_fields = read_model_list(m.get("external_fields"), models::Family::ExternalField);
+}
+
+// Every material a particle or wall uses must carry the properties its
+// models need; a run whose models exchange heat needs heat capacities.
+void Parser::check_model_needs() const {
+    std::vector<bool> particle_material(scene_.materials.size()), wall_material(scene_.materials.size());
+    for (const ParticleInit& p : scene_.particles) particle_material[static_cast<std::size_t>(p.material)] = true;
+    for (const WallSpec& w : scene_.walls) wall_material[static_cast<std::size_t>(w.material)] = true;
+    const auto need = [&](const std::string& model, const std::string& family, const models::PropertyInfo& prop,
+                          const std::vector<bool>& used) {
+        for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
+            if (!used[i] || scene_.materials[i].properties.count(prop.name)) continue;
+            fail(material_lines_[i], "materials." + scene_.materials[i].name + ".properties",
+                 fmt::format("material '{}' lacks property '{}' [{}] ({}), needed by the {} model '{}'",
+                             scene_.materials[i].name, prop.name, prop.unit.empty() ? "-" : prop.unit,
+                             prop.description, family, model));
+        }
+    };
+    bool heat = false;
+    const std::pair<const std::vector<ModelSpec>*, models::Family> families[] = {
+        {&scene_.particle_particle, models::Family::ParticleParticle},
+        {&scene_.particle_wall, models::Family::ParticleWall},
+        {&scene_.external_fields, models::Family::ExternalField}};
+    for (const auto& [specs, family] : families) {
+        for (const ModelSpec& spec : *specs) {
+            const models::ModelInfo* info = models::find_model(family, spec.name);
+            if (!info) continue;
+            heat = heat || info->exchanges_heat;
+            for (const models::PropertyInfo& prop : info->material_properties) {
+                need(spec.name, models::family_name(family), prop, particle_material);
+                // Wall models read the wall's material too.
+                if (family == models::Family::ParticleWall) need(spec.name, models::family_name(family), prop, wall_material);
+            }
+        }
+    }
+    if (heat) {
+        const models::PropertyInfo cp{"heat_capacity", "J/(kg K)", "specific heat capacity"};
+        need("(temperature update)", "thermal", cp, particle_material);
+    }
 }
 
 void Parser::read_contact_detection(const Field& f) {
@@ -514,15 +613,18 @@ void Parser::read_particles(const Field& f) {
 }
 
 void Parser::read_list_block(const Field& f) {
-    const MapView m = map(f, {"material", "radius", "contact_radius", "items"});
+    const MapView m = map(f, {"material", "radius", "contact_radius", "temperature", "items"});
     BlockDefaults d;
+    const real block_temperature = m.has("temperature") ? positive(m.get("temperature")) : 0;
     if (m.has("material")) d.material = material_ref(m.get("material"));
     if (m.has("radius")) d.radius = positive(m.get("radius"));
     if (m.has("contact_radius")) d.contact_radius = {{positive(m.get("contact_radius")), m.get("contact_radius")}};
     for (const Field& item : list(required(m, "items"))) {
         const MapView im = map(
-            item, {"position", "velocity", "angular_velocity", "orientation", "radius", "contact_radius", "material"});
+            item, {"position", "velocity", "angular_velocity", "orientation", "radius", "contact_radius", "material",
+                   "temperature"});
         ParticleInit p;
+        p.temperature = im.has("temperature") ? positive(im.get("temperature")) : block_temperature;
         p.position = vec3(required(im, "position"));
         if (im.has("velocity")) p.velocity = vec3(im.get("velocity"));
         if (im.has("angular_velocity")) p.angular_velocity = vec3(im.get("angular_velocity"));
@@ -575,7 +677,7 @@ void Parser::read_csv_block(const Field& f) {
     const MapView m = map(f, {"file", "material", "radius", "contact_radius", "columns"});
     static const std::vector<std::string> known = {
         "x",        "y",  "z",  "vx", "vy", "vz", "wx", "wy", "wz", "radius", "contact_radius",
-        "material", "qw", "qx", "qy", "qz"};
+        "material", "qw", "qx", "qy", "qz", "temperature"};
     BlockDefaults d;
     if (m.has("material")) d.material = material_ref(m.get("material"));
     if (m.has("radius")) d.radius = positive(m.get("radius"));
@@ -627,13 +729,14 @@ void Parser::read_csv_block(const Field& f) {
     int line_no = 0;
     bool have_columns = !columns.empty();
     int ix = -1, iy = -1, iz = -1, ivx = -1, ivy = -1, ivz = -1, iwx = -1, iwy = -1, iwz = -1, ir = -1, icr = -1,
-        imat = -1, iqw = -1, iqx = -1, iqy = -1, iqz = -1;
+        imat = -1, iqw = -1, iqx = -1, iqy = -1, iqz = -1, itemp = -1;
     auto locate = [&] {
         ix = column("x"), iy = column("y"), iz = column("z");
         ivx = column("vx"), ivy = column("vy"), ivz = column("vz");
         iwx = column("wx"), iwy = column("wy"), iwz = column("wz");
         ir = column("radius"), icr = column("contact_radius"), imat = column("material");
         iqw = column("qw"), iqx = column("qx"), iqy = column("qy"), iqz = column("qz");
+        itemp = column("temperature");
         if (ir < 0 && !d.radius)
             fail(m.get("radius").line, m.get("radius").path,
                  "missing required field: the CSV file '" + path + "' has no radius column");
@@ -683,6 +786,9 @@ void Parser::read_csv_block(const Field& f) {
         p.radius = value(ir, d.radius.value_or(0));
         if (!(p.radius > 0)) fail_csv(line_no, fmt::format("radius must be > 0, got {}", p.radius));
         p.contact_radius = value(icr, d.contact_radius ? d.contact_radius->first : p.radius);
+        p.temperature = value(itemp, 0);
+        if (itemp >= 0 && !(p.temperature > 0))
+            fail_csv(line_no, fmt::format("temperature must be > 0 K, got {}", p.temperature));
         if (p.contact_radius < p.radius)
             fail_csv(line_no, fmt::format("contact_radius {} is smaller than radius {}", p.contact_radius, p.radius));
         if (imat >= 0) {
@@ -717,8 +823,9 @@ void Parser::read_csv_block(const Field& f) {
 
 void Parser::read_lattice_block(const Field& f) {
     const MapView m = map(f, {"material", "radius", "contact_radius", "origin", "spacing", "count", "jitter",
-                              "velocity", "velocity_jitter", "seed"});
+                              "velocity", "velocity_jitter", "seed", "temperature"});
     ParticleInit proto;
+    if (m.has("temperature")) proto.temperature = positive(m.get("temperature"));
     proto.material = material_ref(required(m, "material"));
     proto.radius = positive(required(m, "radius"));
     proto.contact_radius = proto.radius;
@@ -891,8 +998,9 @@ void Parser::read_walls(const Field& f) {
 }
 
 Scene Parser::run(const YAML::Node& root) {
-    static const std::vector<std::string> top = {"simulation",        "gravity", "materials", "interactions", "models",
-                                                 "contact_detection", "domain",  "particles", "walls"};
+    static const std::vector<std::string> top = {"simulation", "gravity",           "materials", "interactions",
+                                                 "plugins",    "models",            "contact_detection", "domain",
+                                                 "particles",  "walls"};
     Field r;
     r.node = root;
     r.line = r.key_line = 1;
@@ -905,11 +1013,18 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("gravity")) scene_.gravity = vec3(m.get("gravity"));
     read_materials(required(m, "materials"));
     if (m.has("interactions")) read_interactions(m.get("interactions"));
+    try {
+        models::load_plugins_from_environment();
+    } catch (const std::exception& e) {
+        fail(0, "KIESEL_PLUGIN_PATH", e.what());
+    }
+    if (m.has("plugins")) read_plugins(m.get("plugins"));
     if (m.has("models")) read_models(m.get("models"));
     if (m.has("contact_detection")) read_contact_detection(m.get("contact_detection"));
     if (m.has("domain")) read_domain(m.get("domain"));
     if (m.has("particles")) read_particles(m.get("particles"));
     if (m.has("walls")) read_walls(m.get("walls"));
+    check_model_needs();
     return std::move(scene_);
 }
 

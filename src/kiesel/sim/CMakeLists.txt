@@ -4,6 +4,7 @@
 # Thrust headers exist) and by nvcc for CUDA (when nvcc exists).
 add_library(kiesel_sim STATIC
   particle_state.cpp
+  law_tables.cpp
   stability.cpp
   initial_checks.cpp
   wall_set.cpp
@@ -11,7 +12,7 @@ add_library(kiesel_sim STATIC
   simulator.cpp
   device/device_engine_none.cpp
 )
-target_link_libraries(kiesel_sim PUBLIC kiesel_models kiesel_geometry kiesel_nsearch OpenMP::OpenMP_CXX)
+target_link_libraries(kiesel_sim PUBLIC kiesel_models kiesel_catalog kiesel_geometry kiesel_nsearch OpenMP::OpenMP_CXX)
 
 find_path(KIESEL_THRUST_INCLUDE_DIR thrust/version.h
   HINTS /usr/local/cuda/include/cccl /usr/local/cuda/include

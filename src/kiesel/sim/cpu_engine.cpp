@@ -13,11 +13,12 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/triangle_distance.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
-#include "kiesel/models/pw/hertz_mindlin.hpp"
+#include "kiesel/models/contact_law.hpp"
+#include "kiesel/models/field_law.hpp"
 #include "kiesel/nsearch/pair_list.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
 #include "kiesel/nsearch/wall_list.hpp"
-#include "kiesel/sim/contact_params.hpp"
+#include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
@@ -25,14 +26,15 @@
 namespace kiesel::sim {
 namespace {
 
-using PPModel = models::HertzMindlin;
-using PWModel = models::WallHertzMindlin;
+using PPModel = models::PairLaw;
+using PWModel = models::WallLaw;
 
 // Reaction of a contact on the partner particle, kept until the partner
 // gathers it (a fixed-order reduction instead of atomics or races).
 struct PairReaction {
     Vec3 force;
     Vec3 torque;
+    real heat;  // W, into the partner
 };
 
 constexpr std::uint32_t kNoResult = 0xFFFFFFFFu;
@@ -49,11 +51,11 @@ class CpuEngine final : public Engine {
 public:
     Scene scene;
     int threads;
+    LawTables laws;
     ParticleState p;
     WallSet walls;
     std::size_t nm;  // materials
-    std::vector<PPModel::Params> pp_params;
-    std::vector<PWModel::Params> pw_params;
+    std::vector<real> heat;  // W per particle, this step's contact heat flows (thermal runs only)
 
     nsearch::CellList cells;
     nsearch::PairList pairs;
@@ -85,14 +87,12 @@ public:
     CpuEngine(const Scene& s, const SimulatorOptions& o)
         : scene(s),
           threads(effective_threads(s.particles.size(), o.threads)),
-          p(make_particle_state(s)),
+          laws(make_law_tables(s)),
+          p(make_particle_state(s, laws.temperatures, laws.heat)),
           walls(s.walls),
           nm(s.materials.size()),
           tuner(s.detection.skin_factor, s.detection.auto_skin) {
-        if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
-            throw InputError(scene.source_file, 0, "models", "unknown contact model");
-        pp_params = make_pair_params(scene);
-        pw_params = pp_params;  // walls: the same law and the materials of particle and wall
+        if (laws.temperatures) heat.assign(p.size(), 0);
         min_contact_radius = std::numeric_limits<real>::max();
         for (const real r : p.contact_radius) min_contact_radius = std::min(min_contact_radius, r);
         if (p.size() == 0) min_contact_radius = 1;
@@ -165,14 +165,17 @@ public:
         const Vec3* __restrict v = p.velocity.data();
         const Vec3* __restrict w = p.angular_velocity.data();
         const real* __restrict rad = p.radius.data();
+        const real* __restrict crad = p.contact_radius.data();
         const real* __restrict mass = p.mass.data();
+        const real* __restrict temp = laws.temperatures ? p.temperature.data() : nullptr;
+        real* __restrict heat_i = laws.temperatures ? heat.data() : nullptr;
         const std::int32_t* __restrict mat = p.material.data();
         const std::uint8_t* __restrict act = p.active.data();
         const std::uint32_t* __restrict offsets = pairs.offsets.data();
         const std::uint32_t* __restrict partner = pairs.partner.data();
         std::uint32_t* __restrict result = pair_result.data();
         PPModel::History* __restrict history = pair_history.data();
-        const PPModel::Params* __restrict params = pp_params.data();
+        const PPModel::Params* __restrict params = laws.pair.data();
         Vec3* __restrict force = p.force.data();
         Vec3* __restrict torque = p.torque.data();
         bool deep = false;  // an overlap beyond the blow-up limit
@@ -185,15 +188,16 @@ public:
 #pragma omp for schedule(dynamic, 512)
             for (std::size_t i = 0; i < n; ++i) {
                 Vec3 f{}, t{};
+                real q = 0;
                 if (act[i]) {
                     const Vec3 xi = x[i];
-                    const real ri = rad[i];
+                    const real ri = rad[i], rci = crad[i];
                     const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm;
                     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                         const std::uint32_t j = partner[k];
-                        const real sum_r = ri + rad[j];
-                        // Cheap rejection first: most list entries are not in contact.
-                        if (norm2(xi - x[j]) >= sum_r * sum_r || !act[j]) {
+                        const real range = rci + crad[j];
+                        // Cheap rejection first: most list entries are out of contact range.
+                        if (norm2(xi - x[j]) >= range * range || !act[j]) {
                             if (result[k] != kNoResult) {  // the contact opened in this step
                                 result[k] = kNoResult;
                                 history[k] = PPModel::History{};
@@ -201,24 +205,28 @@ public:
                             continue;
                         }
                         backend::PairContactResult r;
+                        const backend::PairBodies bodies{xi,      x[j],    v[i],    v[j],
+                                                         w[i],    w[j],    ri,      rad[j],
+                                                         mass[i], mass[j], temp ? temp[i] : 0, temp ? temp[j] : 0};
                         if (!backend::evaluate_pair<PPModel>(params[mat_row + static_cast<std::size_t>(mat[j])],
-                                                             history[k], xi, x[j], v[i], v[j], w[i], w[j], ri, rad[j],
-                                                             mass[i], mass[j], dt, r)) {
+                                                             history[k], bodies, range, dt, r)) {
                             result[k] = kNoResult;
                             history[k] = PPModel::History{};
                             continue;
                         }
                         f += r.force_i;
                         t += r.torque_i;
+                        q += r.heat;
                         deep = deep || r.overlap > kMaxOverlapFraction * std::min(ri, rad[j]);
                         overflow = overflow || out.size() >= kIndexMask - 1;
                         result[k] = tag | static_cast<std::uint32_t>(out.size());
-                        out.push_back({-r.force_i, r.torque_j});
-                        ++contacts;
+                        out.push_back({-r.force_i, r.torque_j, -r.heat});
+                        if (r.overlap > 0) ++contacts;
                     }
                 }
                 force[i] = f;
                 torque[i] = t;
+                if (heat_i) heat_i[i] = q;
             }
         }
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
@@ -273,6 +281,13 @@ public:
         const real* __restrict radius = p.radius.data();
         const real* __restrict mass = p.mass.data();
         const std::int32_t* __restrict mat = p.material.data();
+        const real* __restrict crad = p.contact_radius.data();
+        real* __restrict temp = laws.temperatures ? p.temperature.data() : nullptr;
+        const real* __restrict inv_cp = laws.temperatures ? p.inv_heat_capacity.data() : nullptr;
+        const real* __restrict heat_i = laws.temperatures ? heat.data() : nullptr;
+        const models::FieldLaw::Params& field = laws.field;
+        const double now = time;
+        const std::uint64_t step_now = step_index;
         const std::uint32_t* __restrict wall_offsets = wall_list.offsets.data();
         const std::uint32_t* __restrict wall_triangle = wall_list.triangle.data();
         WallHistory* __restrict wall_hist = wall_history.data();
@@ -290,32 +305,47 @@ public:
                 for (std::size_t i = b * kBlock; i < end; ++i) {
                     if (!act[i]) continue;
                     Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
+                    real qh = heat_i ? heat_i[i] : 0;
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
                         if (ref >= kWasInContact) continue;
                         const PairReaction& r = reactions[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
+                        qh += r.heat;
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
                     real wall_ratio = 0;
                     if (wb != we) {
-                        const int c = backend::particle_wall_contacts<PWModel>(
-                            x[i], v[i], w[i], radius[i], mass[i], static_cast<std::size_t>(mat[i]) * nm,
-                            pw_params.data(), wall_view, wb, we, wall_triangle, wall_hist, dt, f, t, wall_ratio,
+                        const backend::WallBody body{x[i],      v[i],    w[i],
+                                                     radius[i], crad[i], mass[i], temp ? temp[i] : 0};
+                        const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
+                            body, static_cast<std::size_t>(mat[i]) * nm, laws.wall.data(), wall_view, wb, we,
+                            wall_triangle, wall_hist, dt, f, t,
                             [&](std::uint32_t, std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
                                 wf[wall] += rf;
                                 wt[wall] += rt;
                             });
-                        if (c < 0) {
+                        if (c.contacts < 0) {
                             too_many_touches = std::min(too_many_touches, i);
                         } else {
-                            wall_contacts_total += static_cast<std::uint64_t>(c);
+                            wall_contacts_total += static_cast<std::uint64_t>(c.contacts);
                         }
+                        wall_ratio = c.max_overlap_ratio;
+                        qh += c.heat;
                     }
                     if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
-                    force[i] = f;
+                    force[i] = f;  // contact forces only, as saved
                     torque[i] = t;
+                    if (field.any) {
+                        const models::FieldState fs{x[i],   v[i], w[i],     radius[i], mass[i], temp ? temp[i] : 0,
+                                                    now,    step_now, static_cast<std::uint32_t>(i)};
+                        const models::FieldResult fr = models::FieldLaw::evaluate(field, fs, dt);
+                        f += fr.force;
+                        t += fr.torque;
+                        qh += fr.heat;
+                    }
+                    if (temp) temp[i] += dt * qh * inv_cp[i];
                     Vec3& xi = x[i];
                     Vec3& vi = v[i];
                     integrate::kick_drift(xi, vi, f * inv_mass[i] + g, kick_dt, dt);
@@ -406,6 +436,7 @@ public:
         f.torque = p.torque;
         f.active = p.active;
         f.walls = walls.states();
+        if (laws.temperatures) f.temperature.assign(p.temperature.begin(), p.temperature.end());
         f.contacts_pp = stats.contacts_pp;
         f.contacts_pw = stats.contacts_pw;
         f.history = contact_history();
@@ -424,6 +455,7 @@ public:
                     h.pair_ids.push_back(static_cast<std::uint32_t>(i));
                     h.pair_ids.push_back(pairs.partner[k]);
                     h.pair_tangential.push_back(pair_history[k].tangential);
+                    if (laws.aux) h.pair_aux.push_back(pair_history[k].aux);
                 }
         for (std::size_t i = 0; i + 1 < wall_list.offsets.size(); ++i)
             for (std::uint32_t s = wall_list.offsets[i]; s < wall_list.offsets[i + 1]; ++s)
@@ -431,6 +463,7 @@ public:
                     h.wall_ids.push_back(static_cast<std::uint32_t>(i));
                     h.wall_ids.push_back(wall_list.triangle[s]);
                     h.wall_tangential.push_back(wall_history[s].model.tangential);
+                    if (laws.aux) h.wall_aux.push_back(wall_history[s].model.aux);
                 }
         return h;
     }
@@ -443,6 +476,8 @@ public:
         p.angular_velocity = f.angular_velocity;
         p.orientation = f.orientation;
         p.active = f.active;
+        if (laws.temperatures && f.temperature.size() == p.size())
+            p.temperature.assign(f.temperature.begin(), f.temperature.end());
         step_index = f.step;
         time = static_cast<double>(step_index) * scene.time_step;
         walls.move_to(time);
@@ -456,6 +491,7 @@ public:
         for (std::size_t k = 0; k < f.history.pair_count(); ++k) {  // sorted input: rows fill in order
             pairs.partner[k] = f.history.pair_ids[2 * k + 1];
             pair_history[k].tangential = f.history.pair_tangential[k];
+            if (k < f.history.pair_aux.size()) pair_history[k].aux = f.history.pair_aux[k];
         }
         pair_result.assign(pairs.slots(), kWasInContact);
         wall_list = nsearch::WallList{};
@@ -467,6 +503,7 @@ public:
         for (std::size_t k = 0; k < f.history.wall_count(); ++k) {
             wall_list.triangle[k] = f.history.wall_ids[2 * k + 1];
             wall_history[k].model.tangential = f.history.wall_tangential[k];
+            if (k < f.history.wall_aux.size()) wall_history[k].model.aux = f.history.wall_aux[k];
             wall_history[k].active = 1;
         }
         std::uint64_t inactive = 0;

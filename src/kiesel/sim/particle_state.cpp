@@ -4,7 +4,7 @@
 
 namespace kiesel::sim {
 
-ParticleState make_particle_state(const Scene& scene) {
+ParticleState make_particle_state(const Scene& scene, bool temperatures, bool heat) {
     ParticleState s;
     const std::size_t n = scene.particles.size();
     s.position.resize(n);
@@ -34,6 +34,18 @@ ParticleState make_particle_state(const Scene& scene) {
         s.mass[i] = m;
         s.inv_mass[i] = 1 / m;
         s.inv_inertia[i] = 1 / (0.4 * m * p.radius * p.radius);
+    }
+    if (temperatures) {
+        s.temperature.resize(n);
+        s.inv_heat_capacity.assign(n, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const ParticleInit& p = scene.particles[i];
+            s.temperature[i] = p.temperature > 0 ? p.temperature : scene.initial_temperature;
+            if (!heat) continue;
+            const Material& mat = scene.materials.at(static_cast<std::size_t>(p.material));
+            const auto cp = mat.properties.find("heat_capacity");
+            if (cp != mat.properties.end() && cp->second > 0) s.inv_heat_capacity[i] = 1 / (s.mass[i] * cp->second);
+        }
     }
     return s;
 }

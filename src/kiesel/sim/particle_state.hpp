@@ -15,12 +15,17 @@ struct ParticleState {
     std::vector<real> radius, contact_radius, mass, inv_mass, inv_inertia;
     std::vector<std::int32_t> material;
     std::vector<std::uint8_t> active;
+    // Thermal state, only when a model needs it (else empty): K, and
+    // 1 / (m c_p) in K/J (0 without heat exchange).
+    std::vector<real> temperature, inv_heat_capacity;
 
     std::size_t size() const { return position.size(); }
 };
 
 // Expands the scene's particles; mass and inertia of solid spheres from the
-// physical radius and the material density.
-ParticleState make_particle_state(const Scene& scene);
+// physical radius and the material density. With `temperatures`, fills the
+// thermal state (heat capacities from the materials' `heat_capacity` when
+// `heat`).
+ParticleState make_particle_state(const Scene& scene, bool temperatures = false, bool heat = false);
 
 }  // namespace kiesel::sim

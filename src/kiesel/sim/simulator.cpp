@@ -52,6 +52,12 @@ void check_restart_frame(const Scene& scene, const Frame& f) {
     if (!f.history.valid) fail("the saved frame at t = " + std::to_string(f.time) + " s holds no contact history");
     if (f.history.pair_ids.size() != 2 * f.history.pair_count() || f.history.wall_ids.size() != 2 * f.history.wall_count())
         fail("the contact history is inconsistent");
+    if ((!f.history.pair_aux.empty() && f.history.pair_aux.size() != f.history.pair_count()) ||
+        (!f.history.wall_aux.empty() && f.history.wall_aux.size() != f.history.wall_count()))
+        fail("the contact history's model states do not match its contacts");
+    if (!f.temperature.empty() && f.temperature.size() != n)
+        fail("the saved frame has " + std::to_string(f.temperature.size()) + " temperatures for " + std::to_string(n) +
+             " particles");
     std::size_t triangles = 0;
     for (const WallSpec& w : scene.walls) triangles += w.mesh.triangles.size();
     for (std::size_t k = 0; k < f.history.pair_count(); ++k)

@@ -71,7 +71,7 @@ KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::
 }
 
 // Contact state of a particle with a wall point. The arm runs from the
-// centre to the wall surface.
+// centre to the wall surface; overlap = r - distance (< 0 while apart).
 KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec3& p, const Vec3& v, const Vec3& w,
                                                   real r, real m, const Vec3& wall_velocity,
                                                   const Vec3& wall_angular_velocity, const Vec3& face_normal) {
@@ -82,6 +82,8 @@ KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec
     c.rel_angular_velocity = w - wall_angular_velocity;
     c.r_eff = r;
     c.m_eff = m;
+    c.radius_i = r;
+    c.radius_j = 0;  // a wall
     return c;
 }
 
@@ -105,7 +107,23 @@ struct WallGeometryView {
 template <class Model>
 struct WallSlotHistory {
     typename Model::History model;
-    std::uint8_t active = 0;  // 1: a kept contact in the last step
+    std::uint8_t active = 0;  // 1: a kept contact (within contact range) in the last step
+};
+
+// One particle as the wall routine sees it.
+struct WallBody {
+    Vec3 x, v, w;      // m, m/s, rad/s
+    real r;            // m, physical radius
+    real range;        // m, contact radius (>= r): models act within it
+    real m;            // kg
+    real temperature;  // K (0 without temperatures)
+};
+
+// What the wall contacts of one particle add up to.
+struct WallContactSums {
+    int contacts = 0;          // kept contacts with overlap > 0; -1: too many triangles
+    real max_overlap_ratio = 0;  // largest overlap / r
+    real heat = 0;             // W, into the particle
 };
 
 // Most triangles one particle may touch at once; more means the mesh is far
@@ -113,35 +131,38 @@ struct WallSlotHistory {
 constexpr int kMaxWallTouches = 32;
 
 // All wall contacts of one particle, written once for the CPU loop and the
-// CUDA kernel: closest points, uniqueness rule, history hand-over between
-// neighbouring triangles, the model, and the reactions on the walls (passed
-// to `sink(slot, wall, force, torque)`). Adds to f and t and raises
-// max_overlap_ratio to the largest overlap / r; returns the number of
-// contacts, or -1 if more than kMaxWallTouches triangles touch.
+// CUDA kernel: closest points within the contact radius, uniqueness rule,
+// history hand-over between neighbouring triangles, the model, and the
+// reactions on the walls (passed to `sink(slot, wall, force, torque)`). Adds
+// to f and t; returns the counts (contacts -1 if more than kMaxWallTouches
+// triangles are in range).
 template <class Model, class Sink>
-KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& w, real r, real m, std::size_t mat_row,
-                                      const typename Model::Params* params, const WallGeometryView& g,
-                                      std::uint32_t begin, std::uint32_t end, const std::uint32_t* slot_triangle,
-                                      WallSlotHistory<Model>* history, real dt, Vec3& f, Vec3& t,
-                                      real& max_overlap_ratio, Sink&& sink) {
+KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t mat_row,
+                                                  const typename Model::Params* params, const WallGeometryView& g,
+                                                  std::uint32_t begin, std::uint32_t end,
+                                                  const std::uint32_t* slot_triangle, WallSlotHistory<Model>* history,
+                                                  real dt, Vec3& f, Vec3& t, Sink&& sink) {
+    WallContactSums sums;
     WallTouch touches[kMaxWallTouches];
     int count = 0;
     bool had_contact = false;
     for (std::uint32_t s = begin; s < end; ++s) {
         const std::uint32_t tri = slot_triangle[s];
         had_contact = had_contact || history[s].active;
-        if (fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= r) continue;  // beyond the triangle's plane
+        if (fabs(dot(g.normals[tri], b.x) - g.plane_offsets[tri]) >= b.range) continue;  // beyond the triangle's plane
         WallTouch wt;
         wt.slot = s;
         wt.triangle = tri;
-        if (!touch_triangle(x, r, g.vertices, g.triangles[tri], wt)) continue;
-        if (count == kMaxWallTouches) return -1;
+        if (!touch_triangle(b.x, b.range, g.vertices, g.triangles[tri], wt)) continue;
+        if (count == kMaxWallTouches) {
+            sums.contacts = -1;
+            return sums;
+        }
         touches[count++] = wt;
     }
-    if (count == 0 && !had_contact) return 0;
-    apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * r);
+    if (count == 0 && !had_contact) return sums;
+    apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * b.r);
 
-    int contacts = 0;
     for (int a = 0; a < count; ++a) {
         const WallTouch& wt = touches[a];
         if (!wt.kept) continue;
@@ -155,24 +176,26 @@ KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& 
                 WallSlotHistory<Model>& old = history[s];
                 if (old.active != 1 || g.triangle_wall[slot_triangle[s]] != wall) continue;
                 bool still = false;
-                for (int b = 0; b < count; ++b) still = still || (touches[b].kept && touches[b].slot == s);
+                for (int k = 0; k < count; ++k) still = still || (touches[k].kept && touches[k].slot == s);
                 if (still) continue;
                 h.model = old.model;
                 old = WallSlotHistory<Model>{};
                 break;
             }
         }
-        h.active = 2;  // in contact in this step; becomes 1 below
+        h.active = 2;  // in range in this step; becomes 1 below
         const Vec3 wall_v = g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
-        const models::ContactState c =
-            wall_contact_state(wt, x, v, w, r, m, wall_v, g.wall_angular_velocity[wall], g.normals[wt.triangle]);
-        if (c.overlap > max_overlap_ratio * r) max_overlap_ratio = c.overlap / r;
+        models::ContactState c = wall_contact_state(wt, b.x, b.v, b.w, b.r, b.m, wall_v, g.wall_angular_velocity[wall],
+                                                    g.normals[wt.triangle]);
+        c.temperature_i = b.temperature;
+        if (c.overlap > sums.max_overlap_ratio * b.r) sums.max_overlap_ratio = c.overlap / b.r;
         const models::ContactForce cf =
             Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
         f += cf.force;
         t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
+        sums.heat += cf.heat;
         sink(wt.slot, wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
-        ++contacts;
+        if (c.overlap > 0) ++sums.contacts;
     }
     for (std::uint32_t s = begin; s < end; ++s) {
         WallSlotHistory<Model>& h = history[s];
@@ -181,7 +204,7 @@ KIESEL_HDI int particle_wall_contacts(const Vec3& x, const Vec3& v, const Vec3& 
         else
             h = WallSlotHistory<Model>{};
     }
-    return contacts;
+    return sums;
 }
 
 }  // namespace kiesel::backend

@@ -7,7 +7,7 @@
 #include "kiesel/backend/cpu/pair_contact.hpp"
 #include "kiesel/backend/cpu/wall_contact.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
-#include "kiesel/models/pp/hertz_mindlin.hpp"
+#include "kiesel/models/contact_law.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
 
 namespace kiesel::backend::cuda {
@@ -41,11 +41,10 @@ __global__ void pair_pass_kernel(ParticleView p, const std::uint32_t* offsets, c
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
         PairContactResult r;
-        const bool touching =
-            p.active[j] && evaluate_pair<Model>(params[p.material[i] * materials + p.material[j]], history[k],
-                                                p.position[i], p.position[j], p.velocity[i], p.velocity[j],
-                                                p.angular_velocity[i], p.angular_velocity[j], p.radius[i],
-                                                p.radius[j], p.mass[i], p.mass[j], dt, r);
+        const PairBodies b{p.position[i], p.position[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                           p.angular_velocity[j], p.radius[i], p.radius[j], p.mass[i], p.mass[j], 0, 0};
+        const bool touching = p.active[j] && evaluate_pair<Model>(params[p.material[i] * materials + p.material[j]],
+                                                                  history[k], b, p.radius[i] + p.radius[j], dt, r);
         if (!touching) history[k] = typename Model::History{};
         in_contact[k] = touching ? 1 : 0;
         slot_result[k] = r;
@@ -102,9 +101,8 @@ __global__ void wall_touch_kernel(const Vec3* position, const real* radius, cons
 }
 
 // One instantiation per model of the registry.
-template __global__ void pair_pass_kernel<models::HertzMindlin>(ParticleView, const std::uint32_t*,
-                                                                const std::uint32_t*, models::HertzMindlin::History*,
-                                                                const models::HertzMindlin::Params*, std::uint32_t,
-                                                                PairContactResult*, std::uint8_t*, real);
+template __global__ void pair_pass_kernel<models::PairLaw>(ParticleView, const std::uint32_t*, const std::uint32_t*,
+                                                           models::PairLaw::History*, const models::PairLaw::Params*,
+                                                           std::uint32_t, PairContactResult*, std::uint8_t*, real);
 
 }  // namespace kiesel::backend::cuda

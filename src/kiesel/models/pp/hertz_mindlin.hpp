@@ -27,12 +27,15 @@ struct HertzMindlin {
         real mu_r = 0;    // -, rolling friction
     };
 
-    struct History {
-        Vec3 tangential;  // m, tangential spring displacement xi
-    };
+    // Uses the tangential spring; not `aux`.
+    using History = PairHistory;
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
+        if (c.overlap <= 0) {  // within contact range but apart: no force, no spring
+            h.tangential = Vec3{};
+            return {};
+        }
         const Vec3& n = c.normal;
         const real sqrt_rd = sqrt(c.r_eff * c.overlap);
         const real s_n = 2 * p.e_star * sqrt_rd;

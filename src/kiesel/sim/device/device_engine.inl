@@ -39,11 +39,12 @@
 #include "kiesel/backend/cpu/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
-#include "kiesel/models/pw/hertz_mindlin.hpp"
+#include "kiesel/models/contact_law.hpp"
+#include "kiesel/models/field_law.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
-#include "kiesel/sim/contact_params.hpp"
+#include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/engine.hpp"
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
@@ -56,8 +57,8 @@ void device_synchronize();  // cudaDeviceSynchronize with CUDA, nothing otherwis
 namespace kiesel::sim::KIESEL_DEVICE_NS {
 namespace {
 
-using PPModel = models::HertzMindlin;
-using PWModel = models::WallHertzMindlin;
+using PPModel = models::PairLaw;
+using PWModel = models::WallLaw;
 using WallHistory = backend::WallSlotHistory<PWModel>;
 template <class T>
 using dvec = thrust::device_vector<T>;
@@ -100,6 +101,9 @@ struct ParticleView {
     const real *r, *cr, *m, *inv_m, *inv_i;
     const std::int32_t* mat;
     std::uint8_t* act;
+    real* temp;          // K; thermal runs only
+    const real* inv_cp;  // 1 / (m c_p); thermal runs only
+    bool thermal;
 };
 
 struct Bounds {
@@ -369,26 +373,34 @@ struct PairPass {
     std::uint8_t* in_contact;  // per slot: overlapping in this step
     Vec3* react_f;             // per slot: force on the partner
     Vec3* react_t;             // per slot: torque on the partner
+    real* react_q;             // per slot: heat into the partner (thermal runs only)
+    real* own_q;               // per particle: heat from its own slots (thermal runs only)
     const PPModel::Params* params;
     std::uint32_t nm;
     std::uint32_t* pp_count;   // per particle; the top bit flags an overlap past the blow-up limit
     real dt;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Vec3 f{}, t{};
+        real q = 0;
         std::uint32_t n = 0;
         bool deep = false;
         if (p.act[i]) {
             const Vec3 xi = p.x[i];
-            const real ri = p.r[i];
+            const real ri = p.r[i], rci = p.cr[i];
+            const real ti = p.thermal ? p.temp[i] : 0;
             const std::uint32_t row = static_cast<std::uint32_t>(p.mat[i]) * nm;
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const std::uint32_t j = partner[k];
-                const real sum_r = ri + p.r[j];
+                const real range = rci + p.cr[j];
                 backend::PairContactResult r;
-                if (norm2(xi - p.x[j]) >= sum_r * sum_r || !p.act[j] ||
-                    !backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])], history[k], xi,
-                                                     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j], ri, p.r[j], p.m[i],
-                                                     p.m[j], dt, r)) {
+                bool in_range = norm2(xi - p.x[j]) < range * range && p.act[j];
+                if (in_range) {
+                    const backend::PairBodies bodies{xi,     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
+                                                     ri,     p.r[j], p.m[i], p.m[j], ti,     p.thermal ? p.temp[j] : 0};
+                    in_range = backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])],
+                                                               history[k], bodies, range, dt, r);
+                }
+                if (!in_range) {
                     if (in_contact[k]) {  // the contact opened in this step
                         in_contact[k] = 0;
                         history[k] = PPModel::History{};
@@ -397,15 +409,18 @@ struct PairPass {
                 }
                 f += r.force_i;
                 t += r.torque_i;
+                q += r.heat;
                 deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.r[j] ? ri : p.r[j]);
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
+                if (p.thermal) react_q[k] = -r.heat;
                 in_contact[k] = 1;
-                ++n;
+                if (r.overlap > 0) ++n;
             }
         }
         p.f[i] = f;
         p.t[i] = t;
+        if (p.thermal) own_q[i] = q;
         pp_count[i] = n | (deep ? kDeepFlag : 0u);
     }
 };
@@ -449,6 +464,8 @@ struct GatherIntegrate {
     const std::uint8_t* in_contact;
     const Vec3* react_f;
     const Vec3* react_t;
+    const real* react_q;
+    const real* own_q;
     const std::uint32_t* pp_count;
     backend::WallGeometryView walls;
     const std::uint32_t* wall_offsets;
@@ -457,6 +474,9 @@ struct GatherIntegrate {
     Vec3* wall_react_f;
     Vec3* wall_react_t;
     const PWModel::Params* pw_params;
+    models::FieldLaw::Params field;
+    double time;
+    std::uint64_t step;
     std::uint32_t nm;
     Vec3 gravity;
     Domain domain;
@@ -470,26 +490,38 @@ struct GatherIntegrate {
             return;
         }
         Vec3 f = p.f[i], t = p.t[i];
+        real q = p.thermal ? own_q[i] : 0;
         for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
             const std::uint32_t k = in_slots[s];
             if (!in_contact[k]) continue;
             f += react_f[k];
             t += react_t[k];
+            if (p.thermal) q += react_q[k];
         }
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
-        real wall_ratio = 0;
+        const real ti = p.thermal ? p.temp[i] : 0;
         if (wb != we) {
-            const int c = backend::particle_wall_contacts<PWModel>(
-                p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb,
-                we, wall_triangle, wall_history, dt, f, t, wall_ratio, SlotSink{wall_react_f, wall_react_t});
-            if (wall_ratio > kMaxOverlapFraction) out.deep_wall_id = p.id[i];
-            if (c < 0)
+            const backend::WallBody body{p.x[i], p.v[i], p.w[i], p.r[i], p.cr[i], p.m[i], ti};
+            const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
+                body, static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb, we, wall_triangle, wall_history,
+                dt, f, t, SlotSink{wall_react_f, wall_react_t});
+            if (c.max_overlap_ratio > kMaxOverlapFraction) out.deep_wall_id = p.id[i];
+            if (c.contacts < 0)
                 out.wall_overflow_id = p.id[i];
             else
-                out.wall_contacts = static_cast<std::uint32_t>(c);
+                out.wall_contacts = static_cast<std::uint32_t>(c.contacts);
+            q += c.heat;
         }
-        p.f[i] = f;
+        p.f[i] = f;  // contact forces only, as saved
         p.t[i] = t;
+        if (field.any) {
+            const models::FieldState fs{p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], ti, time, step, p.id[i]};
+            const models::FieldResult fr = models::FieldLaw::evaluate(field, fs, dt);
+            f += fr.force;
+            t += fr.torque;
+            q += fr.heat;
+        }
+        if (p.thermal) p.temp[i] += dt * q * p.inv_cp[i];
         integrate::kick_drift(p.x[i], p.v[i], f * p.inv_m[i] + gravity, kick_dt, dt);
         integrate::kick(p.w[i], t * p.inv_i[i], kick_dt);
         integrate::rotate_orientation(p.q[i], p.w[i], dt);
@@ -549,11 +581,17 @@ struct BlockStartKey {
 class DeviceEngine final : public Engine {
 public:
     DeviceEngine(const Scene& scene, const SimulatorOptions& options, int threads)
-        : scene_(scene), threads_(threads), walls_(scene.walls), tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
-        if (scene.particle_particle.name != PPModel::kName || scene.particle_wall.name != PWModel::kName)
-            throw InputError(scene.source_file, 0, "models", "unknown contact model");
+        : scene_(scene),
+          threads_(threads),
+          laws_(make_law_tables(scene)),
+          walls_(scene.walls),
+          tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
+        if (!laws_.host_only.empty())
+            throw InputError(scene.source_file, 0, "models",
+                             "model '" + laws_.host_only.front() +
+                                 "' is a plugin and runs in the CPU engine only; run with --device cpu");
         profile_ = options.profile;
-        const ParticleState s = make_particle_state(scene);
+        const ParticleState s = make_particle_state(scene, laws_.temperatures, laws_.heat);
         n_ = static_cast<std::uint32_t>(s.size());
         thrust::host_vector<std::uint32_t> ids(n_);
         for (std::uint32_t i = 0; i < n_; ++i) ids[i] = i;
@@ -571,13 +609,15 @@ public:
         inv_i_ = s.inv_inertia;
         mat_ = s.material;
         act_ = s.active;
+        temp_ = s.temperature;
+        inv_cp_ = s.inv_heat_capacity;
+        if (laws_.temperatures) own_q_.assign(n_, 0);
         x_build_ = s.position;
         pp_count_.assign(n_, 0);
         info_.resize(n_);
         nm_ = static_cast<std::uint32_t>(scene.materials.size());
-        const auto params = make_pair_params(scene);
-        pp_params_ = params;
-        pw_params_ = params;
+        pp_params_ = laws_.pair;
+        pw_params_ = laws_.wall;
         min_cr_ = n_ ? *std::min_element(s.contact_radius.begin(), s.contact_radius.end()) : 1.0;
         offsets_.assign(n_ + 1, 0);
         in_offsets_.assign(n_ + 1, 0);
@@ -599,13 +639,14 @@ public:
         const ParticleView p = view();
         thrust::for_each(count_from(0), count_from(n_),
                          PairPass{p, raw(offsets_), raw(partner_), raw(history_), raw(in_contact_), raw(react_f_),
-                                  raw(react_t_), raw(pp_params_), nm_, raw(pp_count_), dt});
+                                  raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
         lap(1);
         thrust::for_each(count_from(0), count_from(n_),
                          GatherIntegrate{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
-                                         raw(react_t_), raw(pp_count_), wall_view(), raw(wall_offsets_),
-                                         raw(wall_triangle_), raw(wall_history_), raw(wall_react_f_),
-                                         raw(wall_react_t_), raw(pw_params_), nm_, scene_.gravity, scene_.domain, dt,
+                                         raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
+                                         raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
+                                         raw(wall_react_f_), raw(wall_react_t_), raw(pw_params_), laws_.field, time_,
+                                         step_, nm_, scene_.gravity, scene_.domain, dt,
                                          step_ == 0 ? 0.5 * dt : dt, raw(info_)});
         lap(2);
         const StepInfo sum = thrust::reduce(info_.begin(), info_.end(),
@@ -650,6 +691,8 @@ public:
         const thrust::host_vector<Vec3> x = x_, v = v_, w = w_, f = f_, t = t_;
         const thrust::host_vector<Quat> q = q_;
         const thrust::host_vector<std::uint8_t> act = act_;
+        const thrust::host_vector<real> temp = temp_;
+        if (laws_.temperatures) fr.temperature.resize(n_);
         fr.position.resize(n_);
         fr.velocity.resize(n_);
         fr.angular_velocity.resize(n_);
@@ -666,6 +709,7 @@ public:
             fr.torque[k] = t[i];
             fr.orientation[k] = q[i];
             fr.active[k] = act[i];
+            if (laws_.temperatures) fr.temperature[k] = temp[i];
         }
         fr.walls = walls_.states();
         const auto nw = static_cast<std::uint32_t>(fr.walls.size());
@@ -702,23 +746,25 @@ public:
         const thrust::host_vector<std::uint8_t> in_contact = in_contact_;
         const thrust::host_vector<PPModel::History> ph = history_;
         const thrust::host_vector<WallHistory> wh = wall_history_;
-        std::vector<std::pair<std::uint64_t, Vec3>> pairs, walls;
+        std::vector<std::pair<std::uint64_t, PPModel::History>> pairs, walls;
         for (std::size_t k = 0; k < pk.size(); ++k)
-            if (in_contact[k]) pairs.push_back({pk[k], ph[k].tangential});
+            if (in_contact[k]) pairs.push_back({pk[k], ph[k]});
         for (std::size_t k = 0; k < wk.size(); ++k)
-            if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model.tangential});
+            if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
         std::sort(pairs.begin(), pairs.end(), by_key);
         std::sort(walls.begin(), walls.end(), by_key);
         for (const auto& [key, xi] : pairs) {
             h.pair_ids.push_back(static_cast<std::uint32_t>(key >> 32));
             h.pair_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
-            h.pair_tangential.push_back(xi);
+            h.pair_tangential.push_back(xi.tangential);
+            if (laws_.aux) h.pair_aux.push_back(xi.aux);
         }
         for (const auto& [key, xi] : walls) {
             h.wall_ids.push_back(static_cast<std::uint32_t>(key >> 32));
             h.wall_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
-            h.wall_tangential.push_back(xi);
+            h.wall_tangential.push_back(xi.tangential);
+            if (laws_.aux) h.wall_aux.push_back(xi.aux);
         }
         return h;
     }
@@ -734,7 +780,16 @@ public:
         w_ = f.angular_velocity;
         q_ = f.orientation;
         act_ = f.active;
-        const ParticleState s = make_particle_state(scene_);
+        const ParticleState s = make_particle_state(scene_, laws_.temperatures, laws_.heat);
+        inv_cp_ = s.inv_heat_capacity;
+        if (laws_.temperatures) {
+            if (f.temperature.size() == n_) {
+                const std::vector<real> t(f.temperature.begin(), f.temperature.end());
+                temp_ = t;
+            } else {
+                temp_ = s.temperature;
+            }
+        }
         r_ = s.radius;
         cr_ = s.contact_radius;
         m_ = s.mass;
@@ -751,10 +806,12 @@ public:
         for (std::size_t k = 0; k < pk.size(); ++k) {
             pk[k] = pair_key(f.history.pair_ids[2 * k], f.history.pair_ids[2 * k + 1]);
             ph[k].tangential = f.history.pair_tangential[k];
+            if (k < f.history.pair_aux.size()) ph[k].aux = f.history.pair_aux[k];
         }
         for (std::size_t k = 0; k < wk.size(); ++k) {
             wk[k] = pair_key(f.history.wall_ids[2 * k], f.history.wall_ids[2 * k + 1]);
             wh[k].model.tangential = f.history.wall_tangential[k];
+            if (k < f.history.wall_aux.size()) wh[k].model.aux = f.history.wall_aux[k];
             wh[k].active = 1;
         }
         pair_key_ = pk;
@@ -827,8 +884,9 @@ private:
     }
 
     ParticleView view() {
-        return {raw(id_), raw(x_), raw(v_), raw(w_), raw(f_), raw(t_), raw(q_), raw(x_build_), raw(r_), raw(cr_),
-                raw(m_), raw(inv_m_), raw(inv_i_), raw(mat_), raw(act_)};
+        return {raw(id_),    raw(x_),     raw(v_),     raw(w_),   raw(f_),   raw(t_),
+                raw(q_),     raw(x_build_), raw(r_),   raw(cr_),  raw(m_),   raw(inv_m_),
+                raw(inv_i_), raw(mat_),   raw(act_),   raw(temp_), raw(inv_cp_), laws_.temperatures};
     }
 
     backend::WallGeometryView wall_view() const {
@@ -880,6 +938,10 @@ private:
         permute(inv_i_, perm);
         permute(mat_, perm);
         permute(act_, perm);
+        if (laws_.temperatures) {
+            permute(temp_, perm);
+            permute(inv_cp_, perm);
+        }
     }
     template <class T>
     static void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) {
@@ -947,6 +1009,7 @@ private:
         pair_key_.swap(key);
         react_f_.resize(slots);
         react_t_.resize(slots);
+        if (laws_.temperatures) react_q_.resize(slots);
         // Transposed view: slots grouped by partner, owners by ascending id.
         dvec<std::uint64_t> in_key(slots);
         thrust::for_each(count_from(0), count_from(n_), IncomingKey{p, raw(offsets_), raw(partner_), raw(in_key)});
@@ -1003,6 +1066,7 @@ private:
 
     Scene scene_;
     int threads_;
+    LawTables laws_;
     WallSet walls_;
     nsearch::SkinTuner tuner_;
     std::uint32_t n_ = 0, nm_ = 0;
@@ -1010,17 +1074,20 @@ private:
     dvec<Vec3> x_, v_, w_, f_, t_, x_build_;
     dvec<Quat> q_;
     dvec<real> r_, cr_, m_, inv_m_, inv_i_;
+    dvec<real> temp_, inv_cp_, own_q_;  // thermal runs only
     dvec<std::int32_t> mat_;
     dvec<std::uint8_t> act_;
     dvec<std::uint32_t> pp_count_;
     dvec<StepInfo> info_;
-    dvec<PPModel::Params> pp_params_, pw_params_;
+    dvec<PPModel::Params> pp_params_;
+    dvec<PWModel::Params> pw_params_;
     // particle-particle list
     dvec<std::uint32_t> offsets_, partner_, in_offsets_, in_slots_;
     dvec<std::uint64_t> pair_key_;
     dvec<PPModel::History> history_;
     dvec<std::uint8_t> in_contact_;
     dvec<Vec3> react_f_, react_t_;
+    dvec<real> react_q_;  // thermal runs only
     // particle-wall list and walls
     dvec<std::uint32_t> wall_offsets_, wall_triangle_;
     dvec<std::uint64_t> wall_key_;

@@ -1,0 +1,97 @@
+#pragma once
+// The catalogue of models a scene may name: names, roles, parameters (units,
+// defaults, constraints), the material properties each needs, and how each
+// turns scene values into the POD parameters of the composite laws. Used by
+// the scene reader (unknown names or parameters are errors listing the valid
+// ones), the engines (law_tables), `kiesel models` and the docs. The physics
+// lives in the model headers; this is host code only.
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kiesel/core/scene.hpp"
+#include "kiesel/models/contact_law.hpp"
+#include "kiesel/models/field_law.hpp"
+
+namespace kiesel::models {
+
+enum class Family { ParticleParticle, ParticleWall, ExternalField };
+
+// Contact: the one contact-mechanics model of its family (at most one per
+// run). Additive: added to it. Field: an external field.
+enum class Role { Contact, Additive, Field };
+
+enum class Constraint { Any, Positive, NonNegative, Fraction };  // Fraction: in [0, 1]
+
+struct ParameterInfo {
+    std::string name;
+    std::string unit;  // SI; "" for dimensionless
+    real default_value = 0;
+    std::string description;
+    Constraint constraint = Constraint::Any;
+};
+
+// A named material property (`materials[].properties`) that a model needs.
+struct PropertyInfo {
+    std::string name;
+    std::string unit;
+    std::string description;
+};
+
+// What a builder sees for one material pair: particle material a, partner
+// material b (a particle's or the wall's), their interaction, and the
+// model's parameter values (every one present: the reader applies defaults).
+struct PairInputs {
+    const Material& a;
+    const Material& b;
+    const Interaction& interaction;
+    const std::map<std::string, real>& parameters;
+};
+
+struct FieldInputs {
+    const std::map<std::string, real>& parameters;
+    std::uint64_t seed;  // the scene's seed, for random fields
+};
+
+struct ModelInfo {
+    std::string name;
+    Family family = Family::ParticleParticle;
+    Role role = Role::Contact;
+    std::string law;  // one line
+    std::vector<ParameterInfo> parameters;
+    std::vector<PropertyInfo> material_properties;
+    bool uses_temperature = false;  // reads particle temperatures
+    bool exchanges_heat = false;    // changes them: materials need `heat_capacity`
+    bool uses_aux = false;          // keeps PairHistory::aux (saved for restarts)
+    bool device = true;             // runs in the device engine (false for plugins)
+    std::string reference;          // for `kiesel models` and docs
+    std::function<void(const PairInputs&, PairLaw::Params&)> build_pair;
+    std::function<void(const PairInputs&, WallLaw::Params&)> build_wall;
+    std::function<void(const FieldInputs&, FieldLaw::Params&)> build_field;
+};
+
+// Built-in models, then the plugins registered so far.
+const std::vector<ModelInfo>& model_catalog();
+const ModelInfo* find_model(Family family, std::string_view name);
+// Adds a model (a plugin's); throws std::runtime_error on a name clash.
+void register_model(ModelInfo info);
+
+std::string family_name(Family f);      // "particle_particle", "particle_wall", "external_fields"
+std::string constraint_text(Constraint c);  // "> 0", ...
+bool satisfies(Constraint c, real value);
+
+// The value of a material property a model declared in material_properties
+// (the scene reader has checked that it is there).
+real material_property(const Material& m, const std::string& name);
+
+// Tables of the built-in models by group (catalog/*_models.cpp); each
+// entry names its family.
+std::vector<ModelInfo> particle_particle_models();  // Hertz-Mindlin
+std::vector<ModelInfo> particle_wall_models();      // Hertz-Mindlin
+std::vector<ModelInfo> elastic_adhesive_models();   // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
+std::vector<ModelInfo> liquid_sintering_heat_models();  // liquid bridge, lubrication, sintering, heat
+std::vector<ModelInfo> field_models();
+
+}  // namespace kiesel::models

@@ -1,0 +1,43 @@
+#pragma once
+// Every built-in model, registered once: each list entry X(Type, id) names
+// the model's struct (its header under pp/, pw/, ef/) and the identifier
+// that the composite laws (contact_law.hpp, field_law.hpp) use for its
+// parameter member. The scene name, parameters and documentation of each
+// model live in the catalogue (catalog/), keyed by the same id.
+//
+// Adding a model: write its header, add one line here and its catalogue
+// entry, test it (tests/unit/test_models_*.cpp) and document it (docs/models.md).
+#include "kiesel/models/pp/hertz_mindlin.hpp"
+// elastic and adhesive group
+// liquid, sintering and heat group
+// external fields
+
+// The lists are split by group (elastic and adhesive contacts; liquid
+// bridges, lubrication, sintering and heat) only to keep each line short.
+
+// Contact mechanics between two particles: exactly one acts per run.
+// `evaluate(params, state, history, dt)`; may keep the tangential spring
+// and PairHistory::aux.
+#define KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X)
+#define KIESEL_PP_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PP_CONTACT_MODELS(X) \
+    X(HertzMindlin, hertz_mindlin) KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PP_CONTACT_LIQUID_SINTERING(X)
+
+// Added to the contact model: any number (heat conduction, lubrication, ...).
+// Stateless: `evaluate(params, state, dt)`.
+#define KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X)
+#define KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PP_ADDITIVE_MODELS(X) KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
+
+// Particle-wall contact mechanics (the wall as a rigid partner) and additions.
+#define KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X)
+#define KIESEL_PW_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PW_CONTACT_MODELS(X) \
+    X(HertzMindlin, hertz_mindlin) KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PW_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X)
+#define KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PW_ADDITIVE_MODELS(X) KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X)
+
+// External fields acting on every particle (gravity is the scene's global
+// acceleration and is not listed): `evaluate(params, field_state, dt)`.
+#define KIESEL_FIELD_MODELS(X)
