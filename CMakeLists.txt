@@ -56,6 +56,7 @@ target_include_directories(kiesel_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 add_subdirectory(src/kiesel)
 add_subdirectory(apps/kiesel)
+include(cmake/plugin_package.cmake)
 
 if(KIESEL_BUILD_TESTS)
   enable_testing()

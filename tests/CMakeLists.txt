@@ -10,7 +10,12 @@ target_link_libraries(kiesel_tests PRIVATE kiesel_io GTest::gtest_main)
 target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KIESEL_CLI_PATH="$<TARGET_FILE:kiesel>")
+  KIESEL_CLI_PATH="$<TARGET_FILE:kiesel>"
+  # test_plugin.cpp builds plugins/template out of tree against this build tree.
+  KIESEL_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  KIESEL_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+  KIESEL_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+  KIESEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(kiesel_tests kiesel)
 gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

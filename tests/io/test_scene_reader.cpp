@@ -422,7 +422,7 @@ TEST(SceneReader, MalformedCsvNamesCsvFileAndLine) {
     };
     for (const Csv& c : {Csv{"bad_row.csv", 4, "column 'y': expected a number, got 'abc'"},
                          Csv{"bad_count.csv", 3, "expected 4 values (x, y, z, radius), found 3"},
-                         Csv{"bad_header.csv", 2, "unknown column 'temperature'"}}) {
+                         Csv{"bad_header.csv", 2, "unknown column 'colour'"}}) {
         SCOPED_TRACE(c.file);
         const std::string text = kHead + "particles:\n  - list: {items: []}\n  - csv: {file: " + c.file +
                                  ", material: glass, radius: 1e-3}\n";
