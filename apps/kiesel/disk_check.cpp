@@ -17,14 +17,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Per frame and particle: 5 vectors of 3 doubles, a quaternion of 4, the active byte.
-constexpr std::uint64_t kParticleBytes = 5 * 3 * 8 + 4 * 8 + 1;
+// Per frame and particle: 5 vectors of 3 doubles, a quaternion of 4, the active byte, and the
+// temperature (saved by runs with a thermal model only; counted always: an upper bound).
+constexpr std::uint64_t kParticleBytes = 5 * 3 * 8 + 4 * 8 + 1 + 8;
 // Per frame and wall: offset, velocity, angular velocity, force, torque, rotation.
 constexpr std::uint64_t kWallBytes = 5 * 3 * 8 + 4 * 8;
 // Per frame: time, step, two contact counts, and the history index (4 counters, the skin factor).
 constexpr std::uint64_t kFrameScalarBytes = 4 * 8 + 5 * 8;
-// Contact history rows: two uint32 ids and a tangential spring of 3 doubles.
-constexpr std::uint64_t kHistoryRowBytes = 2 * 4 + 3 * 8;
+// Contact history rows: two uint32 ids, a tangential spring of 3 doubles and an aux value (saved
+// by runs whose models keep one only; counted always).
+constexpr std::uint64_t kHistoryRowBytes = 2 * 4 + 3 * 8 + 8;
 constexpr std::uint64_t kPairContactsPerParticle = 6;  // half of a dense packing's 12 neighbours
 constexpr std::uint64_t kWallContactsPerParticle = 3;  // a particle in a corner of three walls
 constexpr std::uint64_t kFrameOverhead = 8 * 1024;     // chunk index entries, page rounding

@@ -113,9 +113,9 @@ TEST_F(AsyncWriterTest, DiskEstimateBoundsRealFiles) {
         const auto actual = fs::file_size(dir_ / "e.h5");
         const auto estimate = kiesel::cli::estimate_results_bytes(scene, frames);
         EXPECT_GE(estimate, actual) << n << " particles";
-        // Per frame: 153 B per particle, 152 B per wall, 72 B of scalars, 9 x 32 B of contact history per
-        // particle, 8 KiB of overhead.
-        EXPECT_EQ(kiesel::cli::estimate_results_bytes(scene, frames + 1) - estimate, n * (153 + 288) + 152 + 72 + 8192);
+        // Per frame: 161 B per particle (temperature included), 152 B per wall, 72 B of scalars, 9 x 40 B of
+        // contact history per particle (aux values included), 8 KiB of overhead.
+        EXPECT_EQ(kiesel::cli::estimate_results_bytes(scene, frames + 1) - estimate, n * (161 + 360) + 152 + 72 + 8192);
     }
     // Saturates instead of wrapping.
     EXPECT_EQ(kiesel::cli::estimate_results_bytes(tool_scene(10), std::numeric_limits<std::size_t>::max()),

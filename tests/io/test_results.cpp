@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results_check.hpp"
 #include "kiesel/io/results_reader.hpp"
 #include "kiesel/io/results_summary.hpp"
 #include "kiesel/io/results_writer.hpp"
@@ -277,6 +278,53 @@ TEST_F(ResultsTest, CannotCreateFile) {
     }
 }
 
+// A file of the previous format (variable-length strings) is refused with a clear message, by the
+// reader and by the check, without any of its strings being read.
+TEST_F(ResultsTest, FormatOneFileIsRefusedClearly) {
+    const std::string p = std::string(KIESEL_TEST_DATA_DIR) + "/format1_two_particles_floor.h5";
+    try {
+        ResultsReader r(p);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "format_version");
+        EXPECT_EQ(e.why(), "written by an older Kiesel (format 1); this build reads format 2");
+    }
+    const auto report = kiesel::io::check_results(p);
+    EXPECT_EQ(report.status, kiesel::io::CheckStatus::NotResults);
+    EXPECT_NE(report.text().find("written by an older Kiesel (format 1); this build reads format 2"),
+              std::string::npos)
+        << report.text();
+}
+
+// Every string is stored fixed-length with its exact bytes: empty ones, UTF-8, and a scene text
+// of a few MiB; more than 64 MiB (what the reader accepts) is refused by the writer.
+TEST_F(ResultsTest, StringsKeepTheirBytesAndHaveALimit) {
+    Scene scene = make_scene();
+    scene.source_file = "";
+    scene.materials[0].name = "";
+    scene.materials[1].name = "St\xc3\xa4hle mit langem Namen";
+    scene.walls[0].name = "";
+    scene.source_text.assign(3 << 20, 'x');
+    scene.source_text += "\xe2\x82\xac";
+    const fs::path p = write_file(scene, 1);
+    const ResultsReader r(p.string());
+    EXPECT_EQ(r.source_file(), "");
+    EXPECT_EQ(r.scene_text(), scene.source_text);
+    EXPECT_EQ(r.materials()[0].name, "");
+    EXPECT_EQ(r.materials()[1].name, scene.materials[1].name);
+    EXPECT_EQ(r.walls()[0].name, "");
+
+    scene.source_text.assign((64 << 20) + 1, 'x');
+    try {
+        ResultsWriter w((dir_ / "huge.h5").string(), scene);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "/scene/text");
+        EXPECT_NE(e.why().find("more than a results file holds (64 MiB)"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "huge.h5"));
+}
+
 TEST_F(ResultsTest, MissingFileIsInputError) {
     const std::string p = (dir_ / "missing.h5").string();
     try {
@@ -318,8 +366,30 @@ TEST_F(ResultsTest, WrongContentNamesTheProblem) {
     EXPECT_NE(error_field(other).find("not a Kiesel results file"), std::string::npos) << error_field(other);
 
     const fs::path p = write_file(make_scene(), 1);
-    ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'r+').attrs['format_version'] = 2\n", p), 0);
-    EXPECT_EQ(error_field(p).rfind("format_version: unsupported version 2", 0), 0u) << error_field(p);
+    ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'r+').attrs['format_version'] = 3\n", p), 0);
+    EXPECT_EQ(error_field(p), "format_version: unsupported version 3 (this build reads format 2)");
+
+    // Variable-length strings (h5py's str, format 1) are refused unread, wherever they are.
+    const fs::path vlen = write_file(make_scene(), 1);
+    ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'r+')['walls/0'].attrs['name'] = 'floor'\n", vlen),
+              0);
+    EXPECT_EQ(error_field(vlen).rfind("/walls/0/name: expected fixed-length strings, found a variable-length string", 0),
+              0u)
+        << error_field(vlen);
+    const fs::path vlen_text = write_file(make_scene(), 1);
+    ASSERT_EQ(run_python(dir_,
+                         "import sys, h5py\nf = h5py.File(sys.argv[1], 'r+')\ndel f['scene/text']\n"
+                         "f['scene/text'] = 'a: 1'\n",
+                         vlen_text),
+              0);
+    EXPECT_EQ(error_field(vlen_text).rfind("/scene/text: expected fixed-length strings, found a variable-length", 0), 0u)
+        << error_field(vlen_text);
+    const fs::path vlen_format = dir_ / "vlen_format.h5";
+    ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'w').attrs['format'] = 'kiesel-results'\n",
+                         vlen_format),
+              0);
+    EXPECT_EQ(error_field(vlen_format).rfind("format: not a Kiesel results file ('format' is a variable-length", 0), 0u)
+        << error_field(vlen_format);
 
     const fs::path q = write_file(make_scene(), 1);
     ASSERT_EQ(run_python(dir_, "import sys, h5py\ndel h5py.File(sys.argv[1], 'r+')['frames/velocity']\n", q), 0);
@@ -436,12 +506,15 @@ print(f['frames/position'].shape)
 assert f['frames/position'].shape == (3, 5, 3)
 assert f['frames/orientation'].shape == (3, 5, 4)
 assert f['frames/wall_rotation'].shape == (3, 1, 4)
-assert f.attrs['format'] == 'kiesel-results' and f.attrs['format_version'] == 1
+assert f.attrs['format'].decode() == 'kiesel-results' and f.attrs['format_version'] == 2
 assert f['scene'].attrs['n_particles'] == 5
 assert f['materials/name'].asstr()[1] == 'steel'
 assert f['walls/0/triangles'].shape == (2, 3)
-assert f['walls/0'].attrs['name'] == 'floor'
+assert f['walls/0'].attrs['name'].decode() == 'floor'
 assert f['scene/text'].asstr()[()].startswith('# a comment')
+assert f['scene/text'].asstr()[()].endswith('Kugel\u00e4"\n')
+assert f['scene'].attrs['source_file'].decode() == 'scenes/box.yaml'
+assert 'temperature' not in f['frames'] and 'pair_aux' not in f['history']
 )";
     EXPECT_EQ(run_python(dir_, code, p), 0);
 }

@@ -277,7 +277,7 @@ TEST_F(ResultsToolsTest, CheckClassifiesFilesEditedWithH5py) {
                                "d = sys.argv[1]\n"
                                "h5py.File(d + '/foreign.h5', 'w').attrs['format'] = 'something-else'\n"
                                "h5py.File(d + '/plain.h5', 'w').create_dataset('x', data=[1, 2])\n"
-                               "with h5py.File(d + '/version.h5', 'a') as f: f.attrs['format_version'] = 2\n"
+                               "with h5py.File(d + '/version.h5', 'a') as f: f.attrs['format_version'] = 3\n"
                                "with h5py.File(d + '/missing.h5', 'a') as f: del f['frames/torque']\n"
                                "with h5py.File(d + '/short.h5', 'a') as f: f['frames/force'].resize(2, axis=0)\n";
     std::ofstream(path("edit.py")) << script;
@@ -286,7 +286,7 @@ TEST_F(ResultsToolsTest, CheckClassifiesFilesEditedWithH5py) {
     EXPECT_EQ(kiesel::io::check_results(path("plain.h5")).status, CheckStatus::NotResults);
     const auto version = kiesel::io::check_results(path("version.h5"));
     EXPECT_EQ(version.status, CheckStatus::NotResults);
-    EXPECT_NE(version.text().find("format version 2"), std::string::npos) << version.text();
+    EXPECT_NE(version.text().find("unsupported version 3"), std::string::npos) << version.text();
     const auto missing = kiesel::io::check_results(path("missing.h5"));
     EXPECT_EQ(missing.status, CheckStatus::Damaged);
     EXPECT_NE(missing.text().find("/frames/torque"), std::string::npos) << missing.text();

@@ -283,6 +283,43 @@ assert abs(w.GetPoint(4)[1] - 1) < 1e-12 and w.GetPoint(4)[2] == 1
     EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
+// Temperatures (runs with a thermal model) become the point-data array "temperature"; files
+// without them get no such array.
+TEST_F(VtkTest, ExportsTemperatureWhenPresent) {
+    const Scene scene = vtk_scene();
+    const std::string p = (dir_ / "thermal.h5").string();
+    {
+        kiesel::io::ResultsContents contents;
+        contents.temperature = true;
+        kiesel::io::ResultsWriter w(p, scene, contents);
+        for (int k = 0; k < 2; ++k) {
+            Frame f = vtk_frame(scene, k);
+            for (std::size_t i = 0; i < scene.particles.size(); ++i)
+                f.temperature.push_back(300 + 10 * k + static_cast<double>(i) / 3);
+            w.write_frame(f);
+        }
+    }
+    kiesel::io::export_vtk(kiesel::io::ResultsReader(p), (dir_ / "thermal").string());
+    const std::string xml = slurp(dir_ / "thermal" / "particles_000001.vtp");
+    EXPECT_EQ(xml_problem(xml), "");
+    EXPECT_EQ(data_array<double>(xml, "temperature"), (std::vector<double>{310, 310 + 1.0 / 3, 310 + 2.0 / 3, 311}));
+
+    kiesel::io::export_vtk(kiesel::io::ResultsReader(results_file(scene, 1)), (dir_ / "plain").string());
+    EXPECT_EQ(slurp(dir_ / "plain" / "particles_000000.vtp").find("temperature"), std::string::npos);
+
+    if (std::system("/usr/bin/python3 -c 'import vtk' 2>/dev/null") != 0) GTEST_SKIP() << "no vtk module";
+    std::ofstream(dir_ / "check.py") << R"(import sys, vtk
+r = vtk.vtkXMLPolyDataReader()
+r.SetFileName(sys.argv[1])
+r.Update()
+t = r.GetOutput().GetPointData().GetArray('temperature')
+assert t.GetNumberOfComponents() == 1 and t.GetNumberOfTuples() == 4 and t.GetValue(3) == 311
+)";
+    const std::string cmd = "/usr/bin/python3 '" + (dir_ / "check.py").string() + "' '" +
+                            (dir_ / "thermal" / "particles_000001.vtp").string() + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
 TEST_F(VtkTest, EmptySceneExports) {
     const kiesel::io::ResultsReader results(results_file(Scene{}, 1));
     kiesel::io::export_vtk(results, (dir_ / "vtk").string());

@@ -3,6 +3,7 @@ add_library(kiesel_io STATIC
   results_reader.cpp
   results_summary.cpp
   results_check.cpp
+  results_format.cpp
   results_tools.cpp
   frame_interpolation.cpp
   vtk_writer.cpp

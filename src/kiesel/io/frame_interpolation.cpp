@@ -49,6 +49,8 @@ Frame interpolate_between(const Frame& a, const Frame& b, double t) {
     f.force = blend(a.force, b.force, vec);
     f.torque = blend(a.torque, b.torque, vec);
     f.orientation = blend(a.orientation, b.orientation, [s](const Quat& x, const Quat& y) { return nlerp(x, y, s); });
+    if (a.temperature.size() == n && b.temperature.size() == n)
+        f.temperature = blend(a.temperature, b.temperature, [s](double x, double y) { return x + (y - x) * s; });
     f.active = blend(a.active, b.active,
                      [](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>(x != 0 && y != 0); });
     f.walls = blend(a.walls, b.walls, [s](const WallState& x, const WallState& y) {

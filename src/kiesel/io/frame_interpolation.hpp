@@ -8,7 +8,8 @@ namespace kiesel::io {
 // (for display and analysis, as MUSEN does; not a simulated state):
 // - exactly at a saved time: that frame, bit for bit;
 // - between frames a (t_a < t) and b (t < t_b), with s = (t - t_a) / (t_b - t_a):
-//   positions, velocities, angular velocities, forces and torques a + s (b - a);
+//   positions, velocities, angular velocities, forces, torques and
+//   temperatures (when both frames have them) a + s (b - a);
 //   orientations by normalised lerp (nlerp) of a and b, with b negated first
 //   when the two lie in opposite hemispheres (q and -q are the same rotation);
 //   active = active in both; walls the same way (offset, velocity, angular

@@ -86,19 +86,6 @@ inline std::string last_error_message() {
     return message;
 }
 
-// Variable-length UTF-8 string type: what h5py writes for Python str.
-inline Handle vlen_string_type() {
-    Handle t = type_handle(H5Tcopy(H5T_C_S1));
-    H5Tset_size(t.get(), H5T_VARIABLE);
-    H5Tset_cset(t.get(), H5T_CSET_UTF8);
-    return t;
-}
-
 inline bool link_exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
-
-// Identification of the results layout (docs/results-format.md), shared by
-// the writer and the reader so that the two cannot drift apart.
-inline constexpr const char* kResultsFormat = "kiesel-results";
-inline constexpr std::int64_t kResultsFormatVersion = 1;
 
 }  // namespace kiesel::io::detail

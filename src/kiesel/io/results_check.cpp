@@ -16,6 +16,7 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/hdf5_util.hpp"
+#include "kiesel/io/results_format.hpp"
 
 namespace kiesel::io {
 
@@ -64,40 +65,20 @@ class Problems {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const Quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 
-// A string attribute (variable- or fixed-length), or nullopt when it cannot be read.
+// A fixed-length string attribute, or nullopt when it cannot be read. A
+// variable-length one is refused unread (results_format.hpp says why).
 std::optional<std::string> string_attribute(hid_t loc, const char* name) {
     Handle a = attribute_handle(H5Aopen(loc, name, H5P_DEFAULT));
     if (!a.valid()) return std::nullopt;
     Handle type = type_handle(H5Aget_type(a.get()));
     Handle space = space_handle(H5Aget_space(a.get()));
-    if (!type.valid() || !space.valid() || H5Tget_class(type.get()) != H5T_STRING ||
-        H5Sget_simple_extent_npoints(space.get()) != 1)
+    if (!type.valid() || !space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1 ||
+        !string_type_problem(type.get(), 1).empty())
         return std::nullopt;
-    if (H5Tis_variable_str(type.get()) > 0) {
-        Handle mem = vlen_string_type();
-        char* p = nullptr;
-        if (H5Aread(a.get(), mem.get(), &p) < 0) return std::nullopt;
-        std::string s = p ? p : "";
-        H5free_memory(p);
-        return s;
-    }
-    const std::size_t size = H5Tget_size(type.get());
-    if (size == 0) return std::nullopt;
-    Handle mem = type_handle(H5Tcopy(H5T_C_S1));
-    H5Tset_size(mem.get(), size);
-    std::vector<char> buf(size, '\0');
-    if (H5Aread(a.get(), mem.get(), buf.data()) < 0) return std::nullopt;
-    return std::string(buf.data(), strnlen(buf.data(), size));
-}
-
-std::optional<std::int64_t> int_attribute(hid_t loc, const char* name) {
-    Handle a = attribute_handle(H5Aopen(loc, name, H5P_DEFAULT));
-    if (!a.valid()) return std::nullopt;
-    Handle space = space_handle(H5Aget_space(a.get()));
-    if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
-    std::int64_t v = 0;
-    if (H5Aread(a.get(), H5T_NATIVE_INT64, &v) < 0) return std::nullopt;
-    return v;
+    std::vector<std::string> value;
+    if (!read_fixed_strings(type.get(), 1, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }, value))
+        return std::nullopt;
+    return value.front();
 }
 
 // Name and row count (first extent) of every dataset directly in /frames.
@@ -175,6 +156,16 @@ void check_frame(const Frame& f, const std::string& where, Problems& problems) {
             problems.add("active flag",
                          fmt::format("{}: {} active flag{} neither 0 nor 1 (first: particle {}, value {})", where, bad,
                                      bad == 1 ? "" : "s", first, int{f.active[first]}));
+    }
+    {
+        // Absolute temperatures: finite and not below 0 K.
+        std::size_t bad = 0, first = 0;
+        for (std::size_t i = 0; i < f.temperature.size(); ++i)
+            if (!(std::isfinite(f.temperature[i]) && f.temperature[i] >= 0) && bad++ == 0) first = i;
+        if (bad > 0)
+            problems.add("temperature",
+                         fmt::format("{}: {} temperature{} not finite or below 0 K (first: particle {}, {} K)", where,
+                                     bad, bad == 1 ? "" : "s", first, f.temperature[first]));
     }
     for (std::size_t w = 0; w < f.walls.size(); ++w) {
         const WallState& s = f.walls[w];
@@ -282,30 +273,20 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
             problems.add("open", "an HDF5 signature but the file does not open" + (why.empty() ? "" : ": " + why));
             return finish(CheckStatus::Damaged);
         }
-        const htri_t has_format = H5Aexists(file.get(), "format");
-        if (has_format < 0) {
-            problems.add("root", "the root group's attributes cannot be read: " + last_error_message());
-            return finish(CheckStatus::Damaged);
+        const FormatCheck format = check_format(file.get());
+        switch (format.verdict) {
+            case FormatCheck::Verdict::Current:
+                break;
+            case FormatCheck::Verdict::NotCurrent:
+                return not_results(format.field + ": " + format.why);
+            case FormatCheck::Verdict::Unreadable:
+                problems.add("root", "'" + format.field + "': " + format.why);
+                return finish(CheckStatus::Damaged);
         }
-        if (has_format == 0) return not_results("HDF5, but no 'format' attribute: not a Kiesel results file");
-        const auto format = string_attribute(file.get(), "format");
-        if (!format) {
-            problems.add("root", "the 'format' attribute cannot be read");
-            return finish(CheckStatus::Damaged);
-        }
-        if (*format != kResultsFormat) return not_results("HDF5 with format '" + *format + "', not " + kResultsFormat);
-        const auto version = int_attribute(file.get(), "format_version");
-        if (!version) {
-            problems.add("root", "the 'format_version' attribute is missing or cannot be read");
-            return finish(CheckStatus::Damaged);
-        }
-        if (*version != kResultsFormatVersion)
-            return not_results(fmt::format("format version {} is not supported (this build reads version {})",
-                                           *version, kResultsFormatVersion));
         const auto writer = string_attribute(file.get(), "kiesel_version");
         const auto created = string_attribute(file.get(), "created");
-        report.facts.push_back(fmt::format("format      {} version {}, written by kiesel {} ({})", *format, *version,
-                                           writer.value_or("?"), created.value_or("?")));
+        report.facts.push_back(fmt::format("format      {} version {}, written by kiesel {} ({})", kResultsFormat,
+                                           kResultsFormatVersion, writer.value_or("?"), created.value_or("?")));
         report.facts.push_back(report.closed_cleanly
                                    ? std::string("writer      closed the file")
                                    : std::string("writer      did not close the file (a run killed or still going); "
@@ -321,8 +302,14 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
         return finish(CheckStatus::Damaged);
     }
     const ResultsReader& r = *reader;
-    report.facts.push_back(fmt::format("contents    {}, {}, {}", plural(r.particle_count(), "particle"),
-                                       plural(r.wall_count(), "wall"), plural(r.materials().size(), "material")));
+    std::string optional_data;
+    for (const auto& [held, name] : {std::pair{r.contents().temperature, "temperature"},
+                                     std::pair{r.contents().pair_aux, "pair_aux"},
+                                     std::pair{r.contents().wall_aux, "wall_aux"}})
+        if (held) optional_data += (optional_data.empty() ? "; with " : ", ") + std::string(name);
+    report.facts.push_back(fmt::format("contents    {}, {}, {}{}", plural(r.particle_count(), "particle"),
+                                       plural(r.wall_count(), "wall"), plural(r.materials().size(), "material"),
+                                       optional_data));
 
     // Row counts: /frames/time's length is the number of complete frames; the others may hold
     // one more row (a frame a kill interrupted), never fewer.

@@ -11,6 +11,7 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/hdf5_util.hpp"
+#include "kiesel/io/results_format.hpp"
 
 namespace kiesel::io {
 
@@ -99,8 +100,8 @@ class Hdf5Reader {
         Handle a = attribute(loc, name, field);
         Handle type = type_handle(H5Aget_type(a.get()));
         Handle space = space_handle(H5Aget_space(a.get()));
-        if (H5Tget_class(type.get()) != H5T_STRING || H5Sget_simple_extent_npoints(space.get()) != 1)
-            fail(field, "expected a single string");
+        if (!type.valid() || !space.valid()) fail_hdf5(field, "cannot read attribute");
+        if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(field, "expected a single string");
         return read_strings(type.get(), space.get(), field,
                             [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); })
             .front();
@@ -111,7 +112,8 @@ class Hdf5Reader {
         Handle d = dataset(loc, name, field);
         Handle type = type_handle(H5Dget_type(d.get()));
         Handle space = space_handle(H5Dget_space(d.get()));
-        if (H5Tget_class(type.get()) != H5T_STRING) fail(field, "expected strings");
+        if (!type.valid() || !space.valid()) fail_hdf5(field, "cannot read dataset");
+        if (H5Sget_simple_extent_ndims(space.get()) > 1) fail(field, "expected rank 0 or 1");
         return read_strings(type.get(), space.get(), field, [&](hid_t mem, void* buf) {
             return H5Dread(d.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
         });
@@ -143,30 +145,16 @@ class Hdf5Reader {
     const std::string& path() const { return path_; }
 
   private:
-    // Variable-length (h5py's str, our writer) or fixed-length strings.
+    // Fixed-length strings only: the type is checked before anything is read,
+    // so a variable-length string (format 1, h5py's str) is never read
+    // (results_format.hpp says why).
     template <class Read>
     std::vector<std::string> read_strings(hid_t file_type, hid_t space, const std::string& field, Read read) const {
         const hssize_t n = H5Sget_simple_extent_npoints(space);
+        if (const std::string problem = string_type_problem(file_type, n); !problem.empty())
+            fail(field, "expected fixed-length strings, found " + problem);
         std::vector<std::string> out;
-        if (n <= 0) return out;
-        if (H5Tis_variable_str(file_type) > 0) {
-            Handle mem = vlen_string_type();
-            std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
-            if (read(mem.get(), ptrs.data()) < 0) fail_hdf5(field, "cannot read strings");
-            for (char* p : ptrs)
-                out.emplace_back(p ? p : "");
-            H5Dvlen_reclaim(mem.get(), space, H5P_DEFAULT, ptrs.data());
-        } else {
-            const std::size_t size = H5Tget_size(file_type);
-            Handle mem = type_handle(H5Tcopy(H5T_C_S1));
-            H5Tset_size(mem.get(), size);
-            std::vector<char> buf(size * static_cast<std::size_t>(n));
-            if (read(mem.get(), buf.data()) < 0) fail_hdf5(field, "cannot read strings");
-            for (hssize_t i = 0; i < n; ++i) {
-                const char* p = buf.data() + static_cast<std::size_t>(i) * size;
-                out.emplace_back(p, strnlen(p, size));
-            }
-        }
+        if (!read_fixed_strings(file_type, n, read, out)) fail_hdf5(field, "cannot read strings");
         return out;
     }
 
@@ -203,10 +191,13 @@ struct ResultsReader::Impl {
     Series time, step, contacts_pp, contacts_pw;
     Series position, velocity, angular_velocity, force, torque, orientation, active;
     Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
-    // Contact history (restarts); absent in files written before it existed.
-    bool has_history = false;
+    // Contact history (restarts).
     Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
     Handle pair_ids, pair_tangential, wall_ids, wall_tangential;
+    // Optional data (results_contents.hpp): open only where contents says so.
+    ResultsContents contents;
+    Series temperature;
+    Handle pair_aux, wall_aux;
 
     explicit Impl(const std::string& path) : h5(path) {}
 
@@ -227,13 +218,26 @@ struct ResultsReader::Impl {
                 &wall_angular_velocity,
                 &wall_force,
                 &wall_torque,
-                &wall_rotation};
+                &wall_rotation,
+                &history_pair_first,
+                &history_pair_count,
+                &history_wall_first,
+                &history_wall_count,
+                &history_skin_factor};
     }
 
-    std::vector<Series*> history_series() {
-        if (!has_history) return {};
-        return {&history_pair_first, &history_pair_count, &history_wall_first, &history_wall_count,
-                &history_skin_factor};
+    // Every per-frame dataset the file holds, the optional ones included.
+    std::vector<Series*> open_series_list() {
+        std::vector<Series*> all = all_series();
+        if (contents.temperature) all.push_back(&temperature);
+        return all;
+    }
+
+    std::vector<const Handle*> history_tables() const {
+        std::vector<const Handle*> all = {&pair_ids, &pair_tangential, &wall_ids, &wall_tangential};
+        if (contents.pair_aux) all.push_back(&pair_aux);
+        if (contents.wall_aux) all.push_back(&wall_aux);
+        return all;
     }
 
     void open(const std::string& path, const ResultsReadOptions& options) {
@@ -258,15 +262,8 @@ struct ResultsReader::Impl {
 
     void read_root() {
         const hid_t root = file.get();
-        const htri_t has_format = H5Aexists(root, "format");
-        if (has_format < 0) h5.fail_hdf5("format", "cannot read the root group's attributes (damaged file?)");
-        if (has_format == 0) h5.fail("format", "not a Kiesel results file (no 'format' attribute)");
-        const std::string format = h5.attr_string(root, "format", "format");
-        if (format != kResultsFormat) h5.fail("format", "not a Kiesel results file (format is '" + format + "')");
-        const std::int64_t version = h5.attr_int64(root, "format_version", "format_version");
-        if (version != kResultsFormatVersion)
-            h5.fail("format_version", "unsupported version " + std::to_string(version) + " (this build reads " +
-                                          std::to_string(kResultsFormatVersion) + ")");
+        const FormatCheck format = check_format(root);
+        if (format.verdict != FormatCheck::Verdict::Current) h5.fail(format.field, format.why);
         kiesel_version = h5.attr_string(root, "kiesel_version", "kiesel_version");
         created = h5.attr_string(root, "created", "created");
     }
@@ -395,44 +392,50 @@ struct ResultsReader::Impl {
         open_series(f, wall_force, "wall_force", 3, w, 3);
         open_series(f, wall_torque, "wall_torque", 3, w, 3);
         open_series(f, wall_rotation, "wall_rotation", 3, w, 4);
-        has_history = H5Lexists(file.get(), "history", H5P_DEFAULT) > 0;
-        if (has_history) {
-            open_series(f, history_pair_first, "history_pair_first", 1, 0, 0);
-            open_series(f, history_pair_count, "history_pair_count", 1, 0, 0);
-            open_series(f, history_wall_first, "history_wall_first", 1, 0, 0);
-            open_series(f, history_wall_count, "history_wall_count", 1, 0, 0);
-            open_series(f, history_skin_factor, "history_skin_factor", 1, 0, 0);
-            Handle hg = h5.group(file.get(), "history", "/history");
-            pair_ids = h5.dataset(hg.get(), "pair_ids", "/history/pair_ids");
-            pair_tangential = h5.dataset(hg.get(), "pair_tangential", "/history/pair_tangential");
-            wall_ids = h5.dataset(hg.get(), "wall_ids", "/history/wall_ids");
-            wall_tangential = h5.dataset(hg.get(), "wall_tangential", "/history/wall_tangential");
-        }
+        open_series(f, history_pair_first, "history_pair_first", 1, 0, 0);
+        open_series(f, history_pair_count, "history_pair_count", 1, 0, 0);
+        open_series(f, history_wall_first, "history_wall_first", 1, 0, 0);
+        open_series(f, history_wall_count, "history_wall_count", 1, 0, 0);
+        open_series(f, history_skin_factor, "history_skin_factor", 1, 0, 0);
+        contents.temperature = optional_link(f, "temperature", "/frames/temperature");
+        if (contents.temperature) open_series(f, temperature, "temperature", 2, n, 0);
+        Handle hg = h5.group(file.get(), "history", "/history");
+        pair_ids = h5.dataset(hg.get(), "pair_ids", "/history/pair_ids");
+        pair_tangential = h5.dataset(hg.get(), "pair_tangential", "/history/pair_tangential");
+        wall_ids = h5.dataset(hg.get(), "wall_ids", "/history/wall_ids");
+        wall_tangential = h5.dataset(hg.get(), "wall_tangential", "/history/wall_tangential");
+        contents.pair_aux = optional_link(hg.get(), "pair_aux", "/history/pair_aux");
+        if (contents.pair_aux) pair_aux = h5.dataset(hg.get(), "pair_aux", "/history/pair_aux");
+        contents.wall_aux = optional_link(hg.get(), "wall_aux", "/history/wall_aux");
+        if (contents.wall_aux) wall_aux = h5.dataset(hg.get(), "wall_aux", "/history/wall_aux");
         count_frames();
+    }
+
+    // Whether an optional dataset is there; a group that cannot be read is an
+    // error, not "absent" (which would silently drop the data).
+    bool optional_link(hid_t loc, const char* name, const std::string& field) const {
+        const htri_t exists = H5Lexists(loc, name, H5P_DEFAULT);
+        if (exists < 0) h5.fail_hdf5(field, "cannot read the containing group (damaged file?)");
+        return exists > 0;
     }
 
     // The writer grows /frames/time last; the minimum also guards against a
     // file whose datasets were cut short some other way.
     void count_frames() {
         hsize_t count = time.frames;
-        for (Series* s : all_series())
-            count = std::min(count, s->frames);
-        for (Series* s : history_series())
+        for (Series* s : open_series_list())
             count = std::min(count, s->frames);
         frame_count = static_cast<std::size_t>(count);
     }
 
     void refresh() {
-        for (Series* s : all_series()) {
+        for (Series* s : open_series_list()) {
             if (swmr && H5Drefresh(s->dset.get()) < 0) h5.fail_hdf5(s->field, "cannot refresh");
             update_extent(*s);
         }
-        for (Series* s : history_series()) {
-            if (swmr && H5Drefresh(s->dset.get()) < 0) h5.fail_hdf5(s->field, "cannot refresh");
-            update_extent(*s);
-        }
-        if (has_history && swmr)
-            for (Handle* d : {&pair_ids, &pair_tangential, &wall_ids, &wall_tangential}) H5Drefresh(d->get());
+        if (swmr)
+            for (const Handle* d : history_tables())
+                H5Drefresh(d->get());
         count_frames();
     }
 
@@ -479,6 +482,10 @@ struct ResultsReader::Impl {
         read_row(torque, k, H5T_NATIVE_DOUBLE, f.torque.data());
         read_row(orientation, k, H5T_NATIVE_DOUBLE, f.orientation.data());
         read_row(active, k, H5T_NATIVE_UINT8, f.active.data());
+        if (contents.temperature) {
+            f.temperature.resize(n_particles);
+            read_row(temperature, k, H5T_NATIVE_DOUBLE, f.temperature.data());
+        }
         f.walls.resize(n_walls);
         read_walls<Vec3>(wall_offset, k, f, [](WallState& w, const Vec3& v) { w.offset = v; });
         read_walls<Vec3>(wall_velocity, k, f, [](WallState& w, const Vec3& v) { w.velocity = v; });
@@ -486,23 +493,37 @@ struct ResultsReader::Impl {
         read_walls<Vec3>(wall_force, k, f, [](WallState& w, const Vec3& v) { w.force = v; });
         read_walls<Vec3>(wall_torque, k, f, [](WallState& w, const Vec3& v) { w.torque = v; });
         read_walls<Quat>(wall_rotation, k, f, [](WallState& w, const Quat& q) { w.rotation = q; });
-        if (has_history) read_history(k, f.history);
+        read_history(k, f.history);
         return f;
     }
 
-    // Rows [first, first + count) of a (R, cols) table, with bounds checked
+    // Rank of a history table: (R, cols), or (R) for cols == 0.
+    static int table_rank(hsize_t cols) { return cols == 0 ? 1 : 2; }
+
+    // Rows of a history table, 0 when it has not the expected shape (then
+    // read_table names the problem).
+    static std::uint64_t table_rows(const Handle& d, hsize_t cols) {
+        Handle space = space_handle(H5Dget_space(d.get()));
+        hsize_t dims[2] = {0, 0};
+        if (H5Sget_simple_extent_ndims(space.get()) != table_rank(cols)) return 0;
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+        return static_cast<std::uint64_t>(dims[0]);
+    }
+
+    // Rows [first, first + count) of a history table, with bounds checked
     // against the table so a damaged index cannot read out of range.
     void read_table(const Handle& d, const char* field, hsize_t first, hsize_t count, hsize_t cols, hid_t mem_type,
                     void* out) const {
         if (count == 0) return;
+        const int rank = table_rank(cols);
         Handle space = space_handle(H5Dget_space(d.get()));
         hsize_t dims[2] = {0, 0};
-        if (H5Sget_simple_extent_ndims(space.get()) != 2) h5.fail(field, "expected rank 2");
+        if (H5Sget_simple_extent_ndims(space.get()) != rank) h5.fail(field, "expected rank " + std::to_string(rank));
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-        if (dims[1] != cols || first > dims[0] || count > dims[0] - first)
+        if ((rank == 2 && dims[1] != cols) || first > dims[0] || count > dims[0] - first)
             h5.fail(field, "the contact history index points outside the table");
         const hsize_t start[2] = {first, 0}, block[2] = {count, cols};
-        const hsize_t elements = count * cols;
+        const hsize_t elements = count * std::max<hsize_t>(cols, 1);
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
         if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr) < 0 ||
             H5Dread(d.get(), mem_type, mem_space.get(), space.get(), H5P_DEFAULT, out) < 0)
@@ -519,18 +540,15 @@ struct ResultsReader::Impl {
         if (pf == UINT64_MAX || wf == UINT64_MAX) return;  // saved without history
         // Check the index against the tables before allocating: a damaged
         // count must give an error, not an enormous allocation.
-        auto rows_of = [&](const Handle& d) {
-            Handle space = space_handle(H5Dget_space(d.get()));
-            hsize_t dims[2] = {0, 0};
-            if (H5Sget_simple_extent_ndims(space.get()) == 2) H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-            return static_cast<std::uint64_t>(dims[0]);
+        auto inside = [](std::uint64_t first, std::uint64_t count, std::uint64_t rows) {
+            return first <= rows && count <= rows - first;
         };
-        if (pf > rows_of(pair_ids) || pc > rows_of(pair_ids) - pf || pf > rows_of(pair_tangential) ||
-            pc > rows_of(pair_tangential) - pf)
-            h5.fail("/frames/history_pair_count", "the contact history index points outside /history");
-        if (wf > rows_of(wall_ids) || wc > rows_of(wall_ids) - wf || wf > rows_of(wall_tangential) ||
-            wc > rows_of(wall_tangential) - wf)
-            h5.fail("/frames/history_wall_count", "the contact history index points outside /history");
+        bool pair_ok = inside(pf, pc, table_rows(pair_ids, 2)) && inside(pf, pc, table_rows(pair_tangential, 3));
+        bool wall_ok = inside(wf, wc, table_rows(wall_ids, 2)) && inside(wf, wc, table_rows(wall_tangential, 3));
+        if (contents.pair_aux) pair_ok = pair_ok && inside(pf, pc, table_rows(pair_aux, 0));
+        if (contents.wall_aux) wall_ok = wall_ok && inside(wf, wc, table_rows(wall_aux, 0));
+        if (!pair_ok) h5.fail("/frames/history_pair_count", "the contact history index points outside /history");
+        if (!wall_ok) h5.fail("/frames/history_wall_count", "the contact history index points outside /history");
         h.pair_ids.resize(2 * pc);
         h.pair_tangential.resize(pc);
         h.wall_ids.resize(2 * wc);
@@ -539,6 +557,14 @@ struct ResultsReader::Impl {
         read_table(pair_tangential, "/history/pair_tangential", pf, pc, 3, H5T_NATIVE_DOUBLE, h.pair_tangential.data());
         read_table(wall_ids, "/history/wall_ids", wf, wc, 2, H5T_NATIVE_UINT32, h.wall_ids.data());
         read_table(wall_tangential, "/history/wall_tangential", wf, wc, 3, H5T_NATIVE_DOUBLE, h.wall_tangential.data());
+        if (contents.pair_aux) {
+            h.pair_aux.resize(pc);
+            read_table(pair_aux, "/history/pair_aux", pf, pc, 0, H5T_NATIVE_DOUBLE, h.pair_aux.data());
+        }
+        if (contents.wall_aux) {
+            h.wall_aux.resize(wc);
+            read_table(wall_aux, "/history/wall_aux", wf, wc, 0, H5T_NATIVE_DOUBLE, h.wall_aux.data());
+        }
         h.valid = true;
     }
 };
@@ -617,5 +643,6 @@ const std::vector<double>& ResultsReader::contact_radius() const { return impl_-
 const std::vector<int>& ResultsReader::material() const { return impl_->material; }
 const std::vector<Material>& ResultsReader::materials() const { return impl_->materials; }
 const std::vector<WallSpec>& ResultsReader::walls() const { return impl_->walls; }
+const ResultsContents& ResultsReader::contents() const { return impl_->contents; }
 
 }  // namespace kiesel::io

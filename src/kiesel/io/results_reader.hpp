@@ -7,6 +7,7 @@
 
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
+#include "kiesel/io/results_contents.hpp"
 
 namespace kiesel::io {
 
@@ -28,8 +29,10 @@ struct ResultsReadOptions {
 class ResultsReader {
   public:
     // Throws InputError(path, 0, field, why) for a missing file, a file that is
-    // not HDF5, not a Kiesel results file, of an unsupported format_version,
-    // or missing a dataset or attribute (named in `field`).
+    // not HDF5, not a Kiesel results file, of another format_version (format 1
+    // files of older Kiesel versions included), missing a dataset or attribute
+    // (named in `field`), or holding a variable-length string (which is never
+    // read: docs/results-format.md).
     explicit ResultsReader(const std::string& path);
     ResultsReader(const std::string& path, const ResultsReadOptions& options);
     ResultsReader(const ResultsReader&) = delete;
@@ -45,8 +48,11 @@ class ResultsReader {
     // open or refresh).
     std::size_t frame_count() const;
     std::vector<double> times() const;  // s, one per frame
-    // Throws std::out_of_range for k >= frame_count().
+    // Throws std::out_of_range for k >= frame_count(). The optional data
+    // (temperature, the history's pair_aux and wall_aux) is filled where the
+    // file holds it (contents()) and left empty otherwise.
     Frame read_frame(std::size_t k) const;
+    const ResultsContents& contents() const;  // the optional data the file holds
 
     const std::string& path() const;
     std::uint64_t file_size_bytes() const;

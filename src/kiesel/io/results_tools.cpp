@@ -35,7 +35,7 @@ ToolSummary copy_frames(const ResultsReader& from,
                         const Scene& scene,
                         ToolSummary summary) {
     summary.output = output;
-    ResultsWriter writer(output, scene);
+    ResultsWriter writer(output, scene, from.contents());
     try {
         for (std::size_t k : frames) {
             const Frame f = from.read_frame(k);
@@ -80,6 +80,12 @@ std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
             x.mesh.vertices != y.mesh.vertices || x.mesh.triangles != y.mesh.triangles)
             return fmt::format("wall {} ('{}' against '{}') differs", w, x.name, y.name);
     }
+    // The output holds one set of optional datasets: a part without one would lose data.
+    const ResultsContents &ca = a.contents(), &cb = b.contents();
+    if (ca.temperature != cb.temperature)
+        return fmt::format("temperatures only in the {} file", ca.temperature ? "first" : "second");
+    if (ca.pair_aux != cb.pair_aux || ca.wall_aux != cb.wall_aux)
+        return "the contact history's aux values are not in both files";
     return {};
 }
 
@@ -160,7 +166,7 @@ ToolSummary merge_results(const std::string& first, const std::string& second, c
     ToolSummary summary;
     summary.output = output;
     summary.frames_in = ta.size() + tb.size();
-    ResultsWriter writer(output, scene_of(b));
+    ResultsWriter writer(output, scene_of(b), b.contents());
     try {
         auto put = [&](const Frame& f) {
             if (summary.frames_out == 0) summary.first_time = f.time;

@@ -10,7 +10,8 @@ namespace kiesel::io {
 // Tools that make a new results file from existing ones (`kiesel file cut`,
 // `thin`, `merge`). Each copies frames through ResultsReader and
 // ResultsWriter, so the output is an ordinary results file (same format,
-// static data and scene text as the input, crash-safe while it is written).
+// static data, scene text and optional data (temperature, contact aux values)
+// as the input, crash-safe while it is written).
 // Inputs may be files of runs that were killed or are still going: only
 // complete frames are copied. An output that exists is replaced; an output
 // that is one of the inputs is refused (InputError).
@@ -42,7 +43,8 @@ ToolSummary thin_results(const std::string& input, const std::string& output, st
 // frames of `second` after first's last time (frames of `second` at or before
 // it are dropped: a resumed run starts with the state it resumed from). The
 // two must hold the same scene: particle count, radii, contact radii,
-// materials and walls; else InputError naming the difference. The output
+// materials and walls, and the same optional data; else InputError naming the
+// difference. The output
 // takes `second`'s run parameters and scene text (the continued run's).
 ToolSummary merge_results(const std::string& first, const std::string& second, const std::string& output);
 

@@ -14,6 +14,7 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/hdf5_util.hpp"
+#include "kiesel/io/results_format.hpp"
 
 // The build does not (yet) pass the project version down; keep in step with
 // project(VERSION) in the top-level CMakeLists.txt until it does.
@@ -96,10 +97,18 @@ class Hdf5Writer {
                                                 std::string("cannot create attribute ") + name));
         check(H5Awrite(attr.get(), mem_type, value), std::string("cannot write attribute ") + name);
     }
+    // Strings are fixed-length (results_format.hpp: no global heap); the
+    // reader refuses more than kMaxStringBytes, so the writer never writes it.
+    void require_string_size(std::size_t bytes, const std::string& what) const {
+        if (bytes > kMaxStringBytes)
+            throw InputError(path_, 0, what,
+                             std::to_string(bytes) + " bytes of text, more than a results file holds (" +
+                                 std::to_string(kMaxStringBytes >> 20) + " MiB)");
+    }
     void attr(hid_t loc, const char* name, const std::string& value) const {
-        Handle type = vlen_string_type();
-        const char* p = value.c_str();
-        attr_raw(loc, name, type.get(), type.get(), 0, &p);
+        require_string_size(value.size(), name);
+        Handle type = fixed_string_type(value.size());
+        attr_raw(loc, name, type.get(), type.get(), 0, value.c_str());  // "" writes its nul: size 1
     }
     void attr(hid_t loc, const char* name, double value) const {
         attr_raw(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, &value);
@@ -144,29 +153,35 @@ class Hdf5Writer {
                   std::string("cannot write dataset ") + name);
     }
 
+    // 1-D dataset of strings, each padded with nuls to the longest.
     void strings(hid_t loc, const char* name, const std::vector<std::string>& values) const {
-        std::vector<const char*> ptrs;
+        std::size_t size = 1;
         for (const auto& v : values)
-            ptrs.push_back(v.c_str());
-        Handle type = vlen_string_type();
+            size = std::max(size, v.size());
+        require_string_size(size * values.size(), name);
+        std::vector<char> buf(size * values.size(), '\0');
+        for (std::size_t i = 0; i < values.size(); ++i)
+            std::memcpy(buf.data() + i * size, values[i].data(), values[i].size());
+        Handle type = fixed_string_type(size);
         const hsize_t n = values.size();
         Handle space = space_handle(H5Screate_simple(1, &n, nullptr));
         Handle dset = dataset_handle(
             check_id(H5Dcreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      std::string("cannot create dataset ") + name));
         if (n > 0)
-            check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
+            check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()),
                   std::string("cannot write dataset ") + name);
     }
 
+    // Scalar dataset holding one string (the scene text).
     void text(hid_t loc, const char* name, const std::string& value) const {
-        Handle type = vlen_string_type();
+        require_string_size(value.size(), name);
+        Handle type = fixed_string_type(value.size());
         Handle space = space_handle(H5Screate(H5S_SCALAR));
         Handle dset = dataset_handle(
             check_id(H5Dcreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      std::string("cannot create dataset ") + name));
-        const char* p = value.c_str();
-        check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p),
+        check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()),
               std::string("cannot write dataset ") + name);
     }
 
@@ -227,18 +242,19 @@ class Hdf5Writer {
     }
 
     // Table growing by rows (contact history of all frames, concatenated):
-    // shape (R, cols), chunked by many rows.
+    // shape (R, cols), or (R) for cols == 0, chunked by many rows.
     Series rows_table(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, hsize_t cols) const {
         Series s;
         s.name = name;
-        s.rank = 2;
+        s.rank = cols == 0 ? 1 : 2;
         s.rows = cols;  // `rows` holds the column count for a table
         s.mem_type = mem_type;
         const hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
-        const hsize_t chunk[2] = {std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * cols) / 4), cols};
-        Handle space = space_handle(H5Screate_simple(2, dims, maxdims));
+        const hsize_t chunk[2] = {
+            std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * std::max<hsize_t>(cols, 1)) / 4), cols};
+        Handle space = space_handle(H5Screate_simple(s.rank, dims, maxdims));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
-        check(H5Pset_chunk(dcpl.get(), 2, chunk), "chunking");
+        check(H5Pset_chunk(dcpl.get(), s.rank, chunk), "chunking");
         compress(dcpl.get());
         s.dset = dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                                          std::string("cannot create dataset /history/") + name));
@@ -253,7 +269,7 @@ class Hdf5Writer {
         const hsize_t start[2] = {first, 0}, block[2] = {count, s.rows};
         Handle file_space = space_handle(H5Dget_space(s.dset.get()));
         check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr), "selection");
-        const hsize_t elements = count * s.rows;
+        const hsize_t elements = count * std::max<hsize_t>(s.rows, 1);
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
         check(H5Dwrite(s.dset.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
               "cannot write /history/" + s.name);
@@ -294,13 +310,16 @@ struct ResultsWriter::Impl {
     std::size_t n_particles = 0;
     std::size_t n_walls = 0;
     std::size_t frames = 0;
+    ResultsContents contents;
     Series time, step, contacts_pp, contacts_pw;
     Series position, velocity, angular_velocity, force, torque, orientation, active;
+    Series temperature;  // only with contents.temperature
     Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
     // Contact history for restarts: per frame the first row and row count in
     // the /history tables, which hold all frames' contacts one after another.
     Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
     Series pair_ids, pair_tangential, wall_ids, wall_tangential;
+    Series pair_aux, wall_aux;  // only with contents.pair_aux, contents.wall_aux
     std::uint64_t pair_rows = 0, wall_rows = 0;
 
     explicit Impl(const std::string& path) : h5(path) {}
@@ -325,6 +344,7 @@ struct ResultsWriter::Impl {
         h5.attr(g.get(), "pw_model", model_names(scene.particle_wall));
         h5.attr(g.get(), "n_particles", static_cast<std::int64_t>(scene.particles.size()));
         h5.attr(g.get(), "n_walls", static_cast<std::int64_t>(scene.walls.size()));
+        h5.require_string_size(scene.source_text.size(), "/scene/text");  // names the dataset in the error
         h5.text(g.get(), "text", scene.source_text);
     }
 
@@ -388,6 +408,8 @@ struct ResultsWriter::Impl {
         torque = vec("torque", n, 3);
         orientation = vec("orientation", n, 4);
         active = h5.series(f, "active", H5T_STD_U8LE, H5T_NATIVE_UINT8, 2, n, 0, true);
+        if (contents.temperature)
+            temperature = h5.series(f, "temperature", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 2, n, 0, true);
         wall_offset = vec("wall_offset", w, 3);
         wall_velocity = vec("wall_velocity", w, 3);
         wall_angular_velocity = vec("wall_angular_velocity", w, 3);
@@ -405,16 +427,18 @@ struct ResultsWriter::Impl {
         pair_tangential = h5.rows_table(hg.get(), "pair_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
         wall_ids = h5.rows_table(hg.get(), "wall_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2);
         wall_tangential = h5.rows_table(hg.get(), "wall_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
+        if (contents.pair_aux) pair_aux = h5.rows_table(hg.get(), "pair_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0);
+        if (contents.wall_aux) wall_aux = h5.rows_table(hg.get(), "wall_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0);
     }
 
     void write_history(hsize_t k, const ContactHistory& h) {
         const std::uint64_t np = h.valid ? h.pair_count() : 0, nw = h.valid ? h.wall_count() : 0;
-        if (h.valid && (h.pair_ids.size() != 2 * np || h.wall_ids.size() != 2 * nw))
-            throw std::invalid_argument(h5.path() + ": inconsistent contact history");
         h5.append_rows(pair_ids, pair_rows, np, h.pair_ids.data());
         h5.append_rows(pair_tangential, pair_rows, np, h.pair_tangential.data());
         h5.append_rows(wall_ids, wall_rows, nw, h.wall_ids.data());
         h5.append_rows(wall_tangential, wall_rows, nw, h.wall_tangential.data());
+        if (contents.pair_aux) h5.append_rows(pair_aux, pair_rows, np, h.pair_aux.data());
+        if (contents.wall_aux) h5.append_rows(wall_aux, wall_rows, nw, h.wall_aux.data());
         // A frame without history is marked by first = UINT64_MAX.
         const std::uint64_t pf = h.valid ? pair_rows : UINT64_MAX, wf = h.valid ? wall_rows : UINT64_MAX;
         h5.append(history_pair_first, k, &pf);
@@ -446,6 +470,25 @@ struct ResultsWriter::Impl {
         need(frame.torque.size(), n_particles, "torque");
         need(frame.active.size(), n_particles, "active");
         need(frame.walls.size(), n_walls, "walls");
+        // Optional data: exactly what the file was created for. Data the file
+        // has no dataset for is refused, not dropped: nothing is lost silently.
+        auto optional_field = [&](bool in_file, std::size_t got, std::size_t want, const char* field) {
+            if (in_file) {
+                need(got, want, field);
+            } else if (got != 0) {
+                throw std::invalid_argument(h5.path() + ": frame field '" + field +
+                                            "' is given, but the file was created without it (ResultsContents)");
+            }
+        };
+        optional_field(contents.temperature, frame.temperature.size(), n_particles, "temperature");
+        const ContactHistory& h = frame.history;
+        if (h.valid && (h.pair_ids.size() != 2 * h.pair_count() || h.wall_ids.size() != 2 * h.wall_count()))
+            throw std::invalid_argument(h5.path() + ": inconsistent contact history");
+        // A frame saved without history (valid == false) writes none of it.
+        if (h.valid) {
+            optional_field(contents.pair_aux, h.pair_aux.size(), h.pair_count(), "history.pair_aux");
+            optional_field(contents.wall_aux, h.wall_aux.size(), h.wall_count(), "history.wall_aux");
+        }
     }
 
     template <class T, class Get>
@@ -469,6 +512,7 @@ struct ResultsWriter::Impl {
         h5.append(torque, k, frame.torque.data());
         h5.append(orientation, k, frame.orientation.data());
         h5.append(active, k, frame.active.data());
+        if (contents.temperature) h5.append(temperature, k, frame.temperature.data());
         append_walls<Vec3>(wall_offset, k, frame, [](const WallState& w) { return w.offset; });
         append_walls<Vec3>(wall_velocity, k, frame, [](const WallState& w) { return w.velocity; });
         append_walls<Vec3>(wall_angular_velocity, k, frame, [](const WallState& w) { return w.angular_velocity; });
@@ -497,6 +541,7 @@ struct ResultsWriter::Impl {
                          &torque,
                          &orientation,
                          &active,
+                         &temperature,
                          &wall_offset,
                          &wall_velocity,
                          &wall_angular_velocity,
@@ -511,16 +556,20 @@ struct ResultsWriter::Impl {
                          &pair_ids,
                          &pair_tangential,
                          &wall_ids,
-                         &wall_tangential};
+                         &wall_tangential,
+                         &pair_aux,
+                         &wall_aux};
         for (Series* s : all)
             s->dset.reset();
         if (!file.reset()) h5.fail("cannot close");
     }
 };
 
-ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene) : impl_(std::make_unique<Impl>(path)) {
+ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const ResultsContents& contents)
+    : impl_(std::make_unique<Impl>(path)) {
     ErrorSilencer quiet;
     Impl& m = *impl_;
+    m.contents = contents;
     m.n_particles = scene.particles.size();
     m.n_walls = scene.walls.size();
 
@@ -595,6 +644,8 @@ void ResultsWriter::close() {
 }
 
 std::size_t ResultsWriter::frames_written() const { return impl_->frames; }
+
+const ResultsContents& ResultsWriter::contents() const { return impl_->contents; }
 
 const std::string& ResultsWriter::path() const { return impl_->h5.path(); }
 

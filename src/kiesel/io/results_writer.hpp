@@ -5,6 +5,7 @@
 
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
+#include "kiesel/io/results_contents.hpp"
 
 namespace kiesel::io {
 
@@ -18,9 +19,11 @@ namespace kiesel::io {
 // complete frames.
 class ResultsWriter {
   public:
-    // Creates (or truncates) `path` and stores the scene's static data.
-    // Throws InputError(path, 0, "", reason) if the file cannot be created.
-    ResultsWriter(const std::string& path, const Scene& scene);
+    // Creates (or truncates) `path` and stores the scene's static data, with
+    // datasets for the optional per-frame data in `contents` (and none for the
+    // rest). Throws InputError(path, 0, field, reason) if the file cannot be
+    // created, or a string (e.g. the scene text) is over 64 MiB.
+    ResultsWriter(const std::string& path, const Scene& scene, const ResultsContents& contents = {});
     ResultsWriter(const ResultsWriter&) = delete;
     ResultsWriter& operator=(const ResultsWriter&) = delete;
     ResultsWriter(ResultsWriter&&) noexcept;
@@ -28,9 +31,11 @@ class ResultsWriter {
     ~ResultsWriter();  // closes; errors are swallowed (call close() to see them)
 
     // Appends one frame and flushes it to disk. The frame's arrays must hold
-    // one entry per scene particle and `walls` one per scene wall, else
-    // std::invalid_argument (nothing is written). I/O failure and use after
-    // close() throw std::runtime_error.
+    // one entry per scene particle and `walls` one per scene wall; the optional
+    // ones (temperature, the history's pair_aux and wall_aux) that much where
+    // `contents` has them, else nothing: otherwise std::invalid_argument
+    // (nothing is written). I/O failure and use after close() throw
+    // std::runtime_error.
     void write_frame(const Frame& frame);
 
     // Flushes HDF5's buffers to the file (write_frame already does).
@@ -41,6 +46,7 @@ class ResultsWriter {
     void close();
 
     std::size_t frames_written() const;
+    const ResultsContents& contents() const;
     const std::string& path() const;
 
   private:

@@ -127,6 +127,8 @@ std::string particles_vtp(const ResultsReader& results, const Frame& frame) {
     data_array(out, "Int32", "material", 1, material);
     data_array(out, "Int64", "id", 1, id);
     data_array(out, "UInt8", "active", 1, frame.active);
+    // Runs with a thermal model only; unitless names like the other arrays (SI units).
+    if (frame.temperature.size() == n) data_array(out, "Float64", "temperature", 1, frame.temperature);
     out += "      </PointData>\n      <Points>\n";
     data_array(out, "Float64", "position", 3, frame.position);
     out += "      </Points>\n";

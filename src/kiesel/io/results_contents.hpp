@@ -1,0 +1,17 @@
+#pragma once
+
+namespace kiesel::io {
+
+// The optional per-frame data of a results file (docs/results-format.md).
+// In SWMR mode a writer can create datasets only before the first frame, so a
+// run says up front which of these it saves; the file then holds a dataset for
+// each (and none for the others), and a reader reports what the file holds.
+struct ResultsContents {
+    bool temperature = false;  // /frames/temperature: Frame::temperature, K, one per particle
+    bool pair_aux = false;     // /history/pair_aux: ContactHistory::pair_aux, one per pair contact
+    bool wall_aux = false;     // /history/wall_aux: ContactHistory::wall_aux, one per wall contact
+
+    bool operator==(const ResultsContents&) const = default;
+};
+
+}  // namespace kiesel::io
