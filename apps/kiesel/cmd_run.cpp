@@ -21,6 +21,7 @@
 #include "kiesel/io/scene_checks.hpp"
 #include "kiesel/io/scene_reader.hpp"
 #include "kiesel/sim/initial_checks.hpp"
+#include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "progress.hpp"
 #include "resume.hpp"
@@ -167,7 +168,10 @@ int run_scene(const RunOptions& o) {
     };
     std::optional<io::ResultsWriter> writer;
     try {
-        writer.emplace(plan.output, scene);
+        // The optional data the engines save (temperatures, contact aux values): in SWMR mode the
+        // file gets its datasets now, before the first frame.
+        const sim::LawTables laws = sim::make_law_tables(scene);
+        writer.emplace(plan.output, scene, io::ResultsContents{laws.temperatures, laws.aux, laws.aux});
     } catch (const InputError& e) {
         discard_summary();
         spdlog::error("{}", e.what());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results_reader.hpp"
 #include "kiesel/io/scene_reader.hpp"
 #include "kiesel/models/catalog.hpp"
 #include "kiesel/models/plugin_loader.hpp"
@@ -138,6 +139,42 @@ TEST(Plugin, AFileThatIsNoPluginGivesAClearError) {
         EXPECT_NE(std::string(e.what()).find("plugin.yaml:5: 'plugins[0]'"), std::string::npos) << e.what();
     }
     fs::remove(bogus);
+}
+
+// A plugin model keeps a per-contact aux value (the loader cannot know that it does not): `kiesel
+// run` saves it in /history/pair_aux and wall_aux, and a resumed run continues from it bit for bit.
+TEST(Plugin, RunSavesTheAuxValuesAndResumesFromThem) {
+    const std::string lib = template_plugin();
+    ASSERT_FALSE(lib.empty());
+    const fs::path dir = fs::temp_directory_path() / ("kiesel_plugin_run_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string scene = scene_text(lib, "{stiffness: 2.0e5}");
+    scene.replace(scene.find("end_time: 1.0e-7"), 16, "end_time: 6.0e-7");
+    std::ofstream(dir / "plugin.yaml") << scene;
+    const auto kiesel_cli = [&](const std::string& args) {
+        const std::string cmd = "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH + "' " + args +
+                                " > out.txt 2> err.txt";
+        return std::system(cmd.c_str());
+    };
+    ASSERT_EQ(kiesel_cli("run plugin.yaml -o whole.h5 -q"), 0);
+    ASSERT_EQ(kiesel_cli("run plugin.yaml -o part.h5 -q --until 3.0e-7"), 0);
+    ASSERT_EQ(kiesel_cli("run --resume part.h5 -q"), 0);  // -> part_resumed.h5
+    EXPECT_EQ(kiesel_cli("file check whole.h5"), 0);
+    const kiesel::io::ResultsReader whole((dir / "whole.h5").string()), rest((dir / "part_resumed.h5").string());
+    EXPECT_FALSE(whole.contents().temperature);
+    EXPECT_TRUE(whole.contents().pair_aux);
+    EXPECT_TRUE(whole.contents().wall_aux);
+    ASSERT_EQ(whole.frame_count(), 7u);
+    ASSERT_EQ(rest.frame_count(), 4u);  // 3e-7 .. 6e-7 s
+    const kiesel::Frame a = whole.read_frame(6), b = rest.read_frame(3);
+    ASSERT_TRUE(a.history.valid);
+    EXPECT_EQ(a.history.pair_count(), 1u);
+    EXPECT_EQ(a.history.pair_aux.size(), 1u);
+    EXPECT_EQ(a.history.pair_aux, b.history.pair_aux);
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.velocity, b.velocity);
+    fs::remove_all(dir);
 }
 
 }  // namespace
