@@ -10,6 +10,13 @@
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 // elastic and adhesive group
 // liquid, sintering and heat group
+#include "kiesel/models/pp/heat_conduction.hpp"
+#include "kiesel/models/pp/hertz_mindlin_liquid.hpp"
+#include "kiesel/models/pp/lubrication.hpp"
+#include "kiesel/models/pp/sintering.hpp"
+#include "kiesel/models/pp/sintering_temperature.hpp"
+#include "kiesel/models/pw/heat_transfer.hpp"
+#include "kiesel/models/pw/hertz_mindlin_liquid.hpp"
 // external fields
 
 // The lists are split by group (elastic and adhesive contacts; liquid
@@ -19,23 +26,24 @@
 // `evaluate(params, state, history, dt)`; may keep the tangential spring
 // and PairHistory::aux.
 #define KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X)
-#define KIESEL_PP_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PP_CONTACT_LIQUID_SINTERING(X) \
+    X(HertzMindlinLiquid, hertz_mindlin_liquid) X(Sintering, sintering) X(SinteringTemperature, sintering_temperature)
 #define KIESEL_PP_CONTACT_MODELS(X) \
     X(HertzMindlin, hertz_mindlin) KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PP_CONTACT_LIQUID_SINTERING(X)
 
 // Added to the contact model: any number (heat conduction, lubrication, ...).
 // Stateless: `evaluate(params, state, dt)`.
 #define KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X)
-#define KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X) X(Lubrication, lubrication) X(HeatConduction, heat_conduction)
 #define KIESEL_PP_ADDITIVE_MODELS(X) KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
 
 // Particle-wall contact mechanics (the wall as a rigid partner) and additions.
 #define KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X)
-#define KIESEL_PW_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PW_CONTACT_LIQUID_SINTERING(X) X(WallHertzMindlinLiquid, hertz_mindlin_liquid)
 #define KIESEL_PW_CONTACT_MODELS(X) \
     X(HertzMindlin, hertz_mindlin) KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PW_CONTACT_LIQUID_SINTERING(X)
 #define KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X)
-#define KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X) X(HeatTransfer, heat_transfer)
 #define KIESEL_PW_ADDITIVE_MODELS(X) KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X)
 
 // External fields acting on every particle (gravity is the scene's global
