@@ -100,6 +100,56 @@ TEST(ModelsLiquidBridgePhysics, SphereLeavingAWallLosesTheCapillaryWorkUpToRuptu
     EXPECT_NEAR(f.velocity[0].z / v_expected, 1.0, 1e-3);
 }
 
+// A bridge lives in PairHistory::aux: a run resumed from a frame saved while
+// the bridges stretch (apart, so only aux keeps them) ends bitwise like the
+// run that never stopped.
+TEST(ModelsLiquidBridgePhysics, BridgesSurviveARestartBitwise) {
+    const real r = 1e-3, v0 = 0.1, volume = 1e-11;
+    Scene s = base_scene(1e-6, 1.0);
+    s.materials.push_back(material("glass", 1e8, 0.3, 2500));
+    const ModelSpec liquid{"hertz_mindlin_liquid", {{"bridge_volume", volume}, {"viscosity", 0.01}}};
+    s.particle_particle = {liquid};
+    s.particle_wall = {liquid};
+    s.particles.push_back(sphere(r, {-(r - 5e-13), 0, 0.01}, {-v0, 0.01, 0}));
+    s.particles.push_back(sphere(r, {r - 5e-13, 0, 0.01}, {v0, 0, 0}));
+    s.particles.push_back(sphere(r, {2e-3, 1e-3, r - 1e-12}, {0.01, 0, 2 * v0}));
+    for (auto& p : s.particles)
+        p.contact_radius = r + 1.2 * std::cbrt(volume);
+    s.walls.push_back(wall(fan_plane(0.01, 0.0), 0));
+    const int steps = 1500, cut = 600;  // the bridges rupture near steps 1100-1300
+    sim::Simulator whole(s, options(1));
+    for (int k = 0; k < steps; ++k)
+        whole.step();
+    const Frame reference = whole.frame();
+    sim::Simulator first(s, options(1));
+    for (int k = 0; k < cut; ++k)
+        first.step();
+    const Frame saved = first.frame();
+    ASSERT_GT(gap_of(saved, 2 * r), 5e-5) << "apart at the cut: only aux keeps the bridge";
+    ASSERT_GT(norm(saved.force[0]), 0);
+    sim::Simulator resumed(s, options(1), saved);
+    for (int k = cut; k < steps; ++k)
+        resumed.step();
+    const Frame end = resumed.frame();
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(end.position[i], reference.position[i]) << i;
+        EXPECT_EQ(end.velocity[i], reference.velocity[i]) << i;
+    }
+    // The check can fail: without the saved aux the bridges are gone.
+    Frame dry = saved;
+    ASSERT_EQ(dry.history.pair_aux.size(), dry.history.pair_count());
+    ASSERT_EQ(dry.history.wall_aux.size(), dry.history.wall_count());
+    for (double& a : dry.history.pair_aux)
+        a = 0;
+    for (double& a : dry.history.wall_aux)
+        a = 0;
+    sim::Simulator lost(s, options(1), dry);
+    for (int k = cut; k < steps; ++k)
+        lost.step();
+    EXPECT_GT(lost.frame().velocity[1].x, reference.velocity[1].x * (1 + 1e-3));
+    EXPECT_GT(lost.frame().velocity[2].z, reference.velocity[2].z * (1 + 1e-3));
+}
+
 // ------------------------------------------------------------------ lubrication
 
 // Two equal spheres approach through a film (no contact is reached): the
