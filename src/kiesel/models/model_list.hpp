@@ -9,6 +9,16 @@
 // entry, test it (tests/unit/test_models_*.cpp) and document it (docs/models.md).
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 // elastic and adhesive group
+#include "kiesel/models/pp/hertz.hpp"
+#include "kiesel/models/pp/hertz_mindlin_vdw.hpp"
+#include "kiesel/models/pp/jkr.hpp"
+#include "kiesel/models/pp/linear_spring_dashpot.hpp"
+#include "kiesel/models/pp/popov_jkr.hpp"
+#include "kiesel/models/pp/simple_viscoelastic.hpp"
+#include "kiesel/models/pw/jkr.hpp"
+#include "kiesel/models/pw/linear_spring_dashpot.hpp"
+#include "kiesel/models/pw/popov_jkr.hpp"
+#include "kiesel/models/pw/simple_viscoelastic.hpp"
 // liquid, sintering and heat group
 #include "kiesel/models/pp/heat_conduction.hpp"
 #include "kiesel/models/pp/hertz_mindlin_liquid.hpp"
@@ -25,7 +35,9 @@
 // Contact mechanics between two particles: exactly one acts per run.
 // `evaluate(params, state, history, dt)`; may keep the tangential spring
 // and PairHistory::aux.
-#define KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X)
+#define KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X)                                                                  \
+    X(Hertz, hertz) X(LinearSpringDashpot, linear_spring_dashpot) X(SimpleViscoElastic, simple_viscoelastic) \
+    X(Jkr, jkr) X(PopovJkr, popov_jkr) X(HertzMindlinVdW, hertz_mindlin_vdw)
 #define KIESEL_PP_CONTACT_LIQUID_SINTERING(X) \
     X(HertzMindlinLiquid, hertz_mindlin_liquid) X(Sintering, sintering) X(SinteringTemperature, sintering_temperature)
 #define KIESEL_PP_CONTACT_MODELS(X) \
@@ -38,7 +50,9 @@
 #define KIESEL_PP_ADDITIVE_MODELS(X) KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
 
 // Particle-wall contact mechanics (the wall as a rigid partner) and additions.
-#define KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X)
+#define KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X)                                                        \
+    X(WallLinearSpringDashpot, linear_spring_dashpot) X(WallSimpleViscoElastic, simple_viscoelastic) \
+    X(WallJkr, jkr) X(WallPopovJkr, popov_jkr)
 #define KIESEL_PW_CONTACT_LIQUID_SINTERING(X) X(WallHertzMindlinLiquid, hertz_mindlin_liquid)
 #define KIESEL_PW_CONTACT_MODELS(X) \
     X(HertzMindlin, hertz_mindlin) KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PW_CONTACT_LIQUID_SINTERING(X)

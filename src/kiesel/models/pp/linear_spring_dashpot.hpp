@@ -1,0 +1,90 @@
+#pragma once
+#include <cmath>
+
+#include "kiesel/models/contact_state.hpp"
+
+namespace kiesel::models {
+
+// Linear spring-dashpot contact (Cundall & Strack 1979) with the damping
+// ratio that gives exactly the pair's restitution coefficient e:
+//   zeta = -ln e / sqrt(pi^2 + ln^2 e),  c_n = 2 zeta sqrt(k_n m*)
+//   F_n  = k_n d - c_n v_n                        (not clipped at zero)
+//   xi  <- rotate(xi) + v_t dt,  F_t = -k_t xi - c_t v_t,  c_t = 2 zeta sqrt(k_t (2/7) m*)
+//   |F_t| <= mu_s |F_n| (then F_t = -mu_s |F_n| xi/|xi|, no damping, xi = -F_t/k_t)
+//   M_r = -mu_r |F_n| R* w_rel / |w_rel|
+// The normal force is a damped linear oscillator for as long as d > 0; its
+// free half-period ends with the rebound speed e times the approach speed
+// for every speed and mass. Clipping the force at zero (it turns attractive,
+// -c_n v_n, as d returns to 0) would end the contact early and give more
+// than e, so it is not clipped, as in hertz_mindlin.
+// (2/7) m* is the tangential effective mass of two solid spheres (and of a
+// sphere on a wall), 1/m_t = sum (1/m + R^2/I): with k_t = (2/7) k_n the
+// tangential and normal oscillations have the same period, and c_t gives the
+// tangential oscillation the same damping ratio.
+// Uses the tangential spring xi [m]; not `aux`.
+struct LinearSpringDashpot {
+    static constexpr const char* kName = "linear_spring_dashpot";
+
+    struct Params {
+        real k_n = 0;   // N/m, normal stiffness
+        real k_t = 0;   // N/m, tangential stiffness
+        real zeta = 0;  // -, damping ratio from the restitution coefficient (>= 0)
+        real mu_s = 0;  // -, sliding friction
+        real mu_r = 0;  // -, rolling friction
+    };
+
+    using History = PairHistory;
+
+    KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
+        if (c.overlap <= 0) {
+            h.tangential = Vec3{};
+            return {};
+        }
+        const Vec3& n = c.normal;
+        const real v_n = dot(c.rel_velocity, n);
+        const Vec3 v_t = c.rel_velocity - v_n * n;
+        const real f_n = p.k_n * c.overlap - 2 * p.zeta * sqrt(p.k_n * c.m_eff) * v_n;
+
+        Vec3 f_t;
+        if (p.k_t > 0) {
+            Vec3 xi = h.tangential;
+            const real len2 = norm2(xi);
+            if (len2 > 0) {
+                xi = xi - dot(xi, n) * n;
+                const real proj2 = norm2(xi);
+                if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
+            }
+            xi += v_t * dt;
+            f_t = -p.k_t * xi;
+            const real f_t_max = p.mu_s * fabs(f_n);
+            const real len2_f = norm2(f_t);
+            if (len2_f > f_t_max * f_t_max) {
+                f_t = f_t * (f_t_max / sqrt(len2_f));
+                xi = f_t * (-1.0 / p.k_t);
+            } else {
+                constexpr real kTwoSevenths = 2.0 / 7.0;
+                f_t -= (2 * p.zeta * sqrt(p.k_t * kTwoSevenths * c.m_eff)) * v_t;
+            }
+            h.tangential = xi;
+        } else {
+            h.tangential = Vec3{};  // no tangential spring: nothing to remember
+        }
+
+        ContactForce out;
+        out.normal_force = f_n;
+        out.force = f_n * n + f_t;
+        const real w_len = norm(c.rel_angular_velocity);
+        if (p.mu_r > 0 && w_len > 0)
+            out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * fabs(f_n) * c.r_eff / w_len);
+        return out;
+    }
+};
+
+// Damping ratio of the linear oscillator whose rebound is e (0 < e <= 1).
+KIESEL_HDI real linear_damping_ratio(real restitution) {
+    const real ln_e = log(restitution);
+    constexpr real kPi2 = 9.869604401089358;  // pi^2
+    return -ln_e / sqrt(kPi2 + ln_e * ln_e);
+}
+
+}  // namespace kiesel::models
