@@ -245,6 +245,69 @@ TEST(ModelsPopovJkr, ImpactLosesTheWorkOfTheNeck) {
     check_adhesive_impact({"popov_jkr", false});
 }
 
+// The neck lives in PairHistory::aux: a run resumed from a frame saved while
+// the neck holds in tension (apart, so only aux keeps it) ends bitwise like
+// the run that never stopped, and differs when the saved aux is cleared.
+TEST(ModelsJkr, NeckSurvivesARestartBitwise) {
+    for (const bool on_wall : {true, false}) {
+        SCOPED_TRACE(on_wall ? "wall" : "head-on");
+        const real r = 1e-3, rho = 1000, e_young = 1e7, nu = 0.3, gamma = 0.5, v = on_wall ? 0.2 : 0.1;
+        const real e_star = e_young / (2 * (1 - nu * nu));
+        const real r_eff = on_wall ? r : r / 2, m_eff = on_wall ? sphere_mass(rho, r) : sphere_mass(rho, r) / 2;
+        const real d_c = models::Jkr::break_overlap(gamma, e_star, r_eff);
+        const HertzImpact h = hertz_impact(e_star, r_eff, m_eff, on_wall ? v : 2 * v);
+        Scene s = one_material_scene(h.contact_time / 2000, e_young, nu, rho, 0.9);
+        s.materials[0].properties["surface_energy"] = gamma;
+        s.interactions.fallback.sliding_friction = 0.3;
+        s.particle_particle = {{"jkr", {}}};
+        s.particle_wall = {{"jkr", {}}};
+        if (on_wall)
+            add_wall_impact(s, r, r + 2 * std::abs(d_c), 1e-9, v);
+        else
+            add_head_on(s, r, r + std::abs(d_c), 1e-9, v);
+        s.particles[0].velocity.y = 0.01;  // some sliding for the tangential spring
+        const auto overlap = [&](const Frame& f) { return on_wall ? wall_overlap(f, r) : pair_overlap(f, r); };
+        // Cut half-way through the tension phase: apart, attracted.
+        sim::Simulator first(s, options(1));
+        bool touched = false;
+        std::uint64_t cut = 0;
+        for (std::uint64_t k = 1; k < 100000 && cut == 0; ++k) {
+            first.step();
+            const Frame f = first.frame();
+            touched = touched || overlap(f) > 0;
+            if (touched && overlap(f) < 0.5 * d_c && norm(f.force[0]) > 0) cut = k;
+        }
+        ASSERT_GT(cut, 0u);
+        const Frame saved = first.frame();
+        const std::uint64_t steps = cut + 3000;  // past the break
+        sim::Simulator whole(s, options(1));
+        for (std::uint64_t k = 0; k < steps; ++k) whole.step();
+        const Frame reference = whole.frame();
+        ASSERT_LT(overlap(reference), 2 * d_c) << "the neck must have broken by the end";
+        sim::Simulator resumed(s, options(1), saved);
+        for (std::uint64_t k = cut; k < steps; ++k) resumed.step();
+        const Frame end = resumed.frame();
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            EXPECT_EQ(end.position[i], reference.position[i]) << i;
+            EXPECT_EQ(end.velocity[i], reference.velocity[i]) << i;
+            EXPECT_EQ(end.angular_velocity[i], reference.angular_velocity[i]) << i;
+        }
+        // The check can fail: without the saved aux the neck is gone and the rebound faster.
+        Frame cleared = saved;
+        ASSERT_EQ(cleared.history.pair_aux.size(), cleared.history.pair_count());
+        ASSERT_EQ(cleared.history.wall_aux.size(), cleared.history.wall_count());
+        ASSERT_EQ(on_wall ? cleared.history.wall_count() : cleared.history.pair_count(), 1u);
+        for (double& a : cleared.history.pair_aux) a = 0;
+        for (double& a : cleared.history.wall_aux) a = 0;
+        sim::Simulator lost(s, options(1), cleared);
+        for (std::uint64_t k = cut; k < steps; ++k) lost.step();
+        const Frame lf = lost.frame();
+        const real v_ref = on_wall ? reference.velocity[0].z : reference.velocity[1].x - reference.velocity[0].x;
+        const real v_lost = on_wall ? lf.velocity[0].z : lf.velocity[1].x - lf.velocity[0].x;
+        EXPECT_GT(v_lost, v_ref * (1 + 1e-3));
+    }
+}
+
 // ----------------------------------------------------- hertz_mindlin_vdw
 
 TEST(ModelsHertzMindlinVdW, ApproachFromRestFollowsTheVanDerWaalsPotential) {
