@@ -25,9 +25,9 @@ struct WallState {
 // Sorted by (first id, second id).
 struct ContactHistory {
     std::vector<std::uint32_t> pair_ids;  // 2 per contact: particle ids i < j
-    std::vector<Vec3> pair_tangential;    // m, tangential spring of each pair contact
+    std::vector<Vec3> pair_tangential;    // tangential state of each pair contact (m; N for `hertz`)
     std::vector<std::uint32_t> wall_ids;  // 2 per contact: particle id, triangle id (walls in scene order)
-    std::vector<Vec3> wall_tangential;    // m
+    std::vector<Vec3> wall_tangential;    // likewise, per wall contact
     // Model state beyond the tangential spring (e.g. "adhesive neck formed",
     // "liquid bridge present", as bit flags or a scalar); empty when no
     // model of the run keeps one, else one per contact like the springs.

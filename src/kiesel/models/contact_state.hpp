@@ -32,7 +32,8 @@ struct ContactState {
 // overlap reached, ...). Each model documents its use of `aux`; at most one
 // contact model acts per pair, so they never share it.
 struct PairHistory {
-    Vec3 tangential;  // m, tangential spring displacement xi
+    Vec3 tangential;  // the tangential state: a spring displacement xi in m for most models; `hertz`
+                      // accumulates the tangential force itself, in N (each model documents its use)
     real aux = 0;
 };
 
