@@ -53,6 +53,7 @@ struct PairInputs {
 struct FieldInputs {
     const std::map<std::string, real>& parameters;
     std::uint64_t seed;  // the scene's seed, for random fields
+    Vec3 gravity;        // m/s^2, the scene's (for buoyancy)
 };
 
 struct ModelInfo {

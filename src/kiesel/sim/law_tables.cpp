@@ -74,7 +74,7 @@ LawTables make_law_tables(const Scene& scene) {
         const auto values = with_defaults(info, spec);
         if (!info.build_field) continue;
         try {
-            info.build_field(models::FieldInputs{values, scene.seed}, t.field);
+            info.build_field(models::FieldInputs{values, scene.seed, scene.gravity}, t.field);
         } catch (const std::exception& e) {
             throw InputError(scene.source_file, 0, "models.external_fields." + spec.name, e.what());
         }
