@@ -28,6 +28,10 @@
 #include "kiesel/models/pw/heat_transfer.hpp"
 #include "kiesel/models/pw/hertz_mindlin_liquid.hpp"
 // external fields
+#include "kiesel/models/ef/centrifugal_casting.hpp"
+#include "kiesel/models/ef/heat_exchange.hpp"
+#include "kiesel/models/ef/langevin.hpp"
+#include "kiesel/models/ef/viscous_drag.hpp"
 
 // The lists are split by group (elastic and adhesive contacts; liquid
 // bridges, lubrication, sintering and heat) only to keep each line short.
@@ -62,4 +66,6 @@
 
 // External fields acting on every particle (gravity is the scene's global
 // acceleration and is not listed): `evaluate(params, field_state, dt)`.
-#define KIESEL_FIELD_MODELS(X)
+#define KIESEL_FIELD_MODELS(X)                                        \
+    X(ViscousDrag, viscous_drag) X(CentrifugalCasting, centrifugal_casting) \
+        X(HeatExchange, heat_exchange) X(Langevin, langevin)
