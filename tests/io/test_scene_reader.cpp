@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/scene_checks.hpp"
 #include "kiesel/io/scene_reader.hpp"
+#include "kiesel/sim/law_tables.hpp"
 
 namespace kiesel::io {
 namespace {
@@ -540,3 +542,26 @@ TEST(SceneChecks, Warnings) {
 
 }  // namespace
 }  // namespace kiesel::io
+
+namespace {
+
+// Every example the README points to must stay a valid scene whose models the engines accept.
+TEST(Examples, EverySceneReadsAndItsModelsBuild) {
+    int scenes = 0;
+    for (const auto& dir : std::filesystem::directory_iterator(std::string(KIESEL_SOURCE_DIR) + "/examples")) {
+        const std::filesystem::path file = dir.path() / "scene.yaml";
+        if (!std::filesystem::exists(file)) continue;
+        SCOPED_TRACE(file.string());
+        try {
+            const kiesel::Scene scene = kiesel::io::read_scene(file.string());
+            EXPECT_FALSE(scene.particles.empty());
+            (void)kiesel::sim::make_law_tables(scene);
+            ++scenes;
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << e.what();
+        }
+    }
+    EXPECT_GE(scenes, 4);
+}
+
+}  // namespace
