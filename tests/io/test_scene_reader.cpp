@@ -540,6 +540,28 @@ TEST(SceneChecks, Warnings) {
     EXPECT_NE(e[0].find("no particles"), std::string::npos);
 }
 
+TEST(SceneChecks, DragFieldTimeStepAgainstItsRelaxationTime) {
+    // Stokes time of the 0.5 mm particle in a liquid of 1 Pa s: m / (6 pi mu R) with
+    // m = 2500 * 4/3 pi (0.5e-3)^3 = 1.309e-6 kg: 1.309e-6 / (6 pi * 1 * 0.5e-3) = 1.389e-4 s;
+    // the rotational time is 6/20 of it, 4.167e-5 s, and sets the limit (0.2 of it: 8.33e-6 s).
+    Scene s = b1_scene(1e-6);
+    s.external_fields = {{"viscous_drag", {{"medium_viscosity", 1.0}, {"medium_density", 1000}}}};
+    EXPECT_TRUE(scene_warnings(s).empty());
+    s.time_step = 2e-5;  // also above 0.2 T_R: two warnings
+    const auto w = scene_warnings(s);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NE(w[1].find("relaxation time 4.167e-05 s of field 'viscous_drag' for particle 0"), std::string::npos)
+        << w[1];
+    EXPECT_NE(w[1].find("recommended time_step <= 8.33e-06 s"), std::string::npos) << w[1];
+    s.external_fields[0].parameters["rotational_drag"] = 0;  // translational only: 1.389e-4 s
+    s.time_step = 1e-6;
+    EXPECT_TRUE(scene_warnings(s).empty());
+    s.time_step = 5e-5;
+    const auto t = scene_warnings(s);
+    ASSERT_EQ(t.size(), 2u);
+    EXPECT_NE(t[1].find("relaxation time 0.0001389 s"), std::string::npos) << t[1];
+}
+
 }  // namespace
 }  // namespace kiesel::io
 

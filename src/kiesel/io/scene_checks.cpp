@@ -1,11 +1,13 @@
 #include "kiesel/io/scene_checks.hpp"
 
+#include "kiesel/models/catalog.hpp"
 #include "kiesel/sim/stability.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 namespace kiesel::io {
@@ -32,6 +34,34 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
             "time_step {:.4g} s is {:.0f} % of the Rayleigh time T_R = {:.4g} s (smallest particle); above 20 % "
             "the integration may be unstable: recommended time_step <= {:.3g} s (0.2 T_R)",
             scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(0.2 * tr, 3)));
+    }
+    // Fields with a relaxation time (drag): the smallest over the particles.
+    for (const ModelSpec& spec : scene.external_fields) {
+        const models::ModelInfo* info = models::find_model(models::Family::ExternalField, spec.name);
+        if (!info || !info->time_step_limit || scene.particles.empty()) continue;
+        std::map<std::string, real> values;
+        for (const auto& p : info->parameters) values[p.name] = p.default_value;
+        for (const auto& [k, v] : spec.parameters) values[k] = v;
+        const models::FieldInputs in{values, scene.seed, scene.gravity};
+        double limit = std::numeric_limits<double>::infinity();
+        std::size_t worst = 0;
+        for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+            const ParticleInit& p = scene.particles[i];
+            const real mass = scene.materials.at(static_cast<std::size_t>(p.material)).density * 4.0 / 3.0 *
+                              std::numbers::pi * p.radius * p.radius * p.radius;
+            const double t = info->time_step_limit(in, p.radius, mass);
+            if (t < limit) {
+                limit = t;
+                worst = i;
+            }
+        }
+        if (scene.time_step > 0.2 * limit)
+            warnings.push_back(fmt::format(
+                "time_step {:.4g} s is {:.0f} % of the relaxation time {:.4g} s of field '{}' for particle {} "
+                "(radius {:.4g} m): above 20 % the explicit step under-resolves it (beyond 100 % the drag is capped "
+                "at m/time_step and the particle moves too fast); recommended time_step <= {:.3g} s",
+                scene.time_step, 100 * scene.time_step / limit, limit, spec.name, worst,
+                scene.particles[worst].radius, floor_significant(0.2 * limit, 3)));
     }
     if (scene.save_interval > 0 && scene.time_step > 0 && scene.save_interval < scene.time_step) {
         warnings.push_back(fmt::format(

@@ -71,6 +71,10 @@ struct ModelInfo {
     std::function<void(const PairInputs&, PairLaw::Params&)> build_pair;
     std::function<void(const PairInputs&, WallLaw::Params&)> build_wall;
     std::function<void(const FieldInputs&, FieldLaw::Params&)> build_field;
+    // Largest time step (s) at which an explicit step resolves this field for a
+    // particle of the given radius (m) and mass (kg), e.g. a drag relaxation
+    // time; empty or +inf: no limit. The scene checks warn when it is exceeded.
+    std::function<double(const FieldInputs&, real radius, real mass)> time_step_limit;
 };
 
 // Built-in models, then the plugins registered so far.

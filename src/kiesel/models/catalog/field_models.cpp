@@ -29,6 +29,14 @@ ParameterInfo switch_parameter(const char* name, real default_value, const char*
 const char* kStabilityNote =
     "; exact for dt <= m/k (k = |F|/|v|), drag capped at m/dt beyond: keep dt << m/(6 pi mu R)";
 
+// Time constant of Stokes drag, m / (6 pi mu R), or of the rotational drag,
+// I / (8 pi mu R^3) = m / (20 pi mu R), when that is on: the explicit step
+// resolves the drag only well below it (the drag is capped at m/dt beyond).
+double stokes_relaxation_time(real viscosity, bool rotational, real r, real mass) {
+    const real translational = mass / (6 * M_PI * viscosity * r);
+    return rotational ? translational * 6.0 / 20.0 : translational;
+}
+
 }  // namespace
 
 std::vector<ModelInfo> field_models() {
@@ -60,6 +68,9 @@ std::vector<ModelInfo> field_models() {
             d.stokes_only = flag(in, "stokes_only");
             d.rotational = flag(in, "rotational_drag");
             d.buoyancy = flag(in, "include_buoyancy") ? in.gravity * -d.density : Vec3{};
+        };
+        m.time_step_limit = [](const FieldInputs& in, real r, real mass) {
+            return stokes_relaxation_time(value(in, "medium_viscosity"), flag(in, "rotational_drag"), r, mass);
         };
         list.push_back(std::move(m));
     }
@@ -106,6 +117,9 @@ std::vector<ModelInfo> field_models() {
             c.stokes_only = flag(in, "stokes_only");
             c.rotational = flag(in, "rotational_drag");
             c.rotating_frame = flag(in, "rotating_frame");
+        };
+        m.time_step_limit = [](const FieldInputs& in, real r, real mass) {
+            return stokes_relaxation_time(value(in, "liquid_viscosity"), flag(in, "rotational_drag"), r, mass);
         };
         list.push_back(std::move(m));
     }
