@@ -27,6 +27,14 @@ const std::string& template_plugin(std::string* log_out = nullptr) {
         const fs::path dir = fs::temp_directory_path() / ("kiesel_plugin_" + std::to_string(::getpid()));
         fs::remove_all(dir);
         fs::create_directories(dir);
+        // Removed when the test program exits (the library stays loaded until then).
+        static const struct Cleanup {
+            fs::path dir;
+            ~Cleanup() {
+                std::error_code ec;
+                fs::remove_all(dir, ec);
+            }
+        } cleanup{dir};
         const fs::path log_file = dir / "build.log";
         const std::string configure = std::string("\"") + KIESEL_CMAKE_COMMAND + "\" -S \"" + KIESEL_SOURCE_DIR +
                                       "/plugins/template\" -B \"" + (dir / "build").string() + "\" -G \"" +
