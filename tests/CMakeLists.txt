@@ -32,6 +32,9 @@ endif()
 foreach(backend IN LISTS KIESEL_TEST_BACKENDS)
   gtest_discover_tests(kiesel_validation
     TEST_PREFIX "${backend}."
-    PROPERTIES LABELS "validation;${backend}" ENVIRONMENT "KIESEL_TEST_BACKEND=${backend}"
+    # One label per test: a list here would be split into separate arguments
+    # of set_tests_properties and swallow ENVIRONMENT. `ctest -L validation`
+    # and `ctest -L cuda` still select them (labels match as regular expressions).
+    PROPERTIES LABELS "validation-${backend}" ENVIRONMENT "KIESEL_TEST_BACKEND=${backend}"
     DISCOVERY_TIMEOUT 60)
 endforeach()
