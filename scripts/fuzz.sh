@@ -59,6 +59,20 @@ cmake --build --preset fuzz
 
 export LSAN_OPTIONS="suppressions=$repo_root/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+# Speed (fuzz/README.md, "Speed"): ASan keeps 8 MiB of freed memory in quarantine instead of 256 MiB,
+# so allocations reuse warm pages instead of faulting in fresh ones (2x for the results and scene
+# targets; a use after free is still caught unless 8 MiB were freed in between).
+export ASAN_OPTIONS="quarantine_size_mb=8${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+
+# libFuzzer flags of one target. results: leaks are checked when the process ends instead of after
+# each input that allocated more than it freed, which with HDF5's free lists is most inputs and
+# costs a rerun and a scan of the whole heap each (a third of the time). A leak still fails the run
+# (LeakSanitizer reports it at exit), without naming the input: reproduce by running the work corpus.
+target_flags() {
+    case $1 in
+        results) echo "-detect_leaks=0" ;;
+    esac
+}
 
 # Prints "hdf5" when the report in log $1 is a crash inside libhdf5 on memory libhdf5 allocated, a
 # signal raised inside libhdf5, a timeout (hang) inside libhdf5, or a malloc beyond libFuzzer's
@@ -109,8 +123,9 @@ for name in "${targets[@]}"; do
         fi
         set +e
         # timeout: a hang outside libFuzzer's own -timeout (e.g. at exit) must not stall CI.
+        # shellcheck disable=SC2046  # target_flags prints whole flags, none with spaces
         timeout --signal=KILL "$wall_limit" \
-            "$binary" "${limit[@]}" -timeout=10 -print_final_stats=1 \
+            "$binary" "${limit[@]}" -timeout=10 -print_final_stats=1 $(target_flags "$name") \
             -artifact_prefix="$artifacts/" "$work" "$seeds" > "$run_log" 2>&1
         rc=$?
         set -e

@@ -97,4 +97,22 @@ TEST(FuzzCorpus, ResultsFilesReadAndCheck) {
     }
 }
 
+// The HDF5 1.10.8 bugs in fuzz/hdf5_issues that a damaged global heap triggers (a heap overflow, an
+// endless loop, a 4 GiB allocation) are out of reach since results format 2: a reader reads no
+// variable-length string, so these files (format 1) are refused cleanly and quickly.
+// (checksum_leak.h5 is not here: HDF5 leaks on it, which the asan preset would report.)
+TEST(FuzzCorpus, GlobalHeapReproducersAreRefusedCleanly) {
+    int seen = 0;
+    for (const auto& e : fs::directory_iterator(kCorpus.parent_path() / "hdf5_issues")) {
+        if (e.path().extension() != ".h5" || e.path().filename().string().rfind("global_heap_", 0) != 0) continue;
+        ++seen;
+        SCOPED_TRACE(e.path().string());
+        EXPECT_THROW(kiesel::io::ResultsReader(e.path().string()), kiesel::InputError);
+        const auto report = kiesel::io::check_results(e.path().string());
+        EXPECT_EQ(report.status, kiesel::io::CheckStatus::NotResults) << report.text();
+        EXPECT_NE(report.text().find("written by an older Kiesel (format 1)"), std::string::npos) << report.text();
+    }
+    EXPECT_EQ(seen, 3);
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -242,16 +243,22 @@ class Hdf5Writer {
     }
 
     // Table growing by rows (contact history of all frames, concatenated):
-    // shape (R, cols), or (R) for cols == 0, chunked by many rows.
-    Series rows_table(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, hsize_t cols) const {
+    // shape (R, cols), or (R) for cols == 0, chunked by about `frame_rows`
+    // (the rows one frame is expected to add), at least 256 rows and at most
+    // a quarter of kChunkBytes. Reading one frame's rows decompresses whole
+    // chunks: a chunk far larger than a frame's rows (e.g. 256 KiB for the
+    // four contacts of a small scene) would be decompressed for every read.
+    Series rows_table(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, hsize_t cols,
+                      hsize_t frame_rows) const {
         Series s;
         s.name = name;
         s.rank = cols == 0 ? 1 : 2;
         s.rows = cols;  // `rows` holds the column count for a table
         s.mem_type = mem_type;
         const hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
-        const hsize_t chunk[2] = {
-            std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * std::max<hsize_t>(cols, 1)) / 4), cols};
+        const hsize_t max_rows =
+            std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * std::max<hsize_t>(cols, 1)) / 4);
+        const hsize_t chunk[2] = {std::min(max_rows, std::bit_ceil(std::max<hsize_t>(frame_rows, 256))), cols};
         Handle space = space_handle(H5Screate_simple(s.rank, dims, maxdims));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
         check(H5Pset_chunk(dcpl.get(), s.rank, chunk), "chunking");
@@ -423,12 +430,19 @@ struct ResultsWriter::Impl {
         history_wall_count = counter("history_wall_count");
         history_skin_factor = h5.series(f, "history_skin_factor", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, 0, 0, false);
         Handle hg = h5.create_group(file.get(), "history");
-        pair_ids = h5.rows_table(hg.get(), "pair_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2);
-        pair_tangential = h5.rows_table(hg.get(), "pair_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
-        wall_ids = h5.rows_table(hg.get(), "wall_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2);
-        wall_tangential = h5.rows_table(hg.get(), "wall_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3);
-        if (contents.pair_aux) pair_aux = h5.rows_table(hg.get(), "pair_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0);
-        if (contents.wall_aux) wall_aux = h5.rows_table(hg.get(), "wall_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0);
+        // Contacts per frame: about 6 per particle in a dense packing (half its
+        // 12 neighbours), up to 3 walls (a corner).
+        const hsize_t pair_rows_hint = 6 * n, wall_rows_hint = 3 * n;
+        pair_ids = h5.rows_table(hg.get(), "pair_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2, pair_rows_hint);
+        pair_tangential =
+            h5.rows_table(hg.get(), "pair_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, pair_rows_hint);
+        wall_ids = h5.rows_table(hg.get(), "wall_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2, wall_rows_hint);
+        wall_tangential =
+            h5.rows_table(hg.get(), "wall_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, wall_rows_hint);
+        if (contents.pair_aux)
+            pair_aux = h5.rows_table(hg.get(), "pair_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, pair_rows_hint);
+        if (contents.wall_aux)
+            wall_aux = h5.rows_table(hg.get(), "wall_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, wall_rows_hint);
     }
 
     void write_history(hsize_t k, const ContactHistory& h) {
