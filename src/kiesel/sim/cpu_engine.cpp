@@ -45,6 +45,14 @@ constexpr std::size_t kBlock = 4096;                  // particles per reduction
 
 using WallHistory = backend::WallSlotHistory<PWModel>;
 
+// Out of line on purpose: inlined, the field models' code (random streams,
+// drag correlations) raised the register pressure of the whole integration
+// loop and cost runs without fields ~10 % (B1).
+[[gnu::noinline]] models::FieldResult field_action(const models::FieldLaw::Params& field, const models::FieldState& s,
+                                                   real dt) {
+    return models::FieldLaw::evaluate(field, s, dt);
+}
+
 }  // namespace
 
 class CpuEngine final : public Engine {
@@ -155,7 +163,10 @@ public:
     // Pass 1: every particle evaluates its own half-list contacts, sums the
     // forces on itself in partner order and leaves the reactions for the
     // partners.
-    void pair_pass(real dt) {
+    void pair_pass(real dt) { laws.temperatures ? pair_pass_as<true>(dt) : pair_pass_as<false>(dt); }
+
+    template <bool kThermal>
+    void pair_pass_as(real dt) {
         std::uint64_t contacts = 0;
         bool overflow = false;
         const std::size_t n = p.size();
@@ -207,7 +218,8 @@ public:
                         backend::PairContactResult r;
                         const backend::PairBodies bodies{xi,      x[j],    v[i],    v[j],
                                                          w[i],    w[j],    ri,      rad[j],
-                                                         mass[i], mass[j], temp ? temp[i] : 0, temp ? temp[j] : 0};
+                                                         mass[i], mass[j], kThermal ? temp[i] : 0,
+                                                         kThermal ? temp[j] : 0};
                         if (!backend::evaluate_pair<PPModel>(params[mat_row + static_cast<std::size_t>(mat[j])],
                                                              history[k], bodies, range, dt, r)) {
                             result[k] = kNoResult;
@@ -216,7 +228,7 @@ public:
                         }
                         f += r.force_i;
                         t += r.torque_i;
-                        q += r.heat;
+                        if constexpr (kThermal) q += r.heat;
                         deep = deep || r.overlap > kMaxOverlapFraction * std::min(ri, rad[j]);
                         overflow = overflow || out.size() >= kIndexMask - 1;
                         result[k] = tag | static_cast<std::uint32_t>(out.size());
@@ -226,7 +238,7 @@ public:
                 }
                 force[i] = f;
                 torque[i] = t;
-                if (heat_i) heat_i[i] = q;
+                if constexpr (kThermal) heat_i[i] = q;
             }
         }
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
@@ -255,7 +267,19 @@ public:
     }
 
     // Pass 2: gather reactions in partner order, add wall contacts, integrate.
+    // The thermal and field parts are compile-time switches: as run-time
+    // branches they cost runs without them ~8 % more instructions (B1).
     void gather_and_integrate(real dt, real kick_dt) {
+        if (laws.temperatures)
+            laws.field.any ? gather_and_integrate_as<true, true>(dt, kick_dt)
+                           : gather_and_integrate_as<true, false>(dt, kick_dt);
+        else
+            laws.field.any ? gather_and_integrate_as<false, true>(dt, kick_dt)
+                           : gather_and_integrate_as<false, false>(dt, kick_dt);
+    }
+
+    template <bool kThermal, bool kFields>
+    void gather_and_integrate_as(real dt, real kick_dt) {
         const std::size_t n = p.size();
         const std::size_t nw = walls.wall_count();
         const Vec3 g = scene.gravity;
@@ -305,20 +329,20 @@ public:
                 for (std::size_t i = b * kBlock; i < end; ++i) {
                     if (!act[i]) continue;
                     Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
-                    real qh = heat_i ? heat_i[i] : 0;
+                    real qh = kThermal ? heat_i[i] : 0;
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
                         if (ref >= kWasInContact) continue;
                         const PairReaction& r = reactions[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
-                        qh += r.heat;
+                        if constexpr (kThermal) qh += r.heat;
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
                     real wall_ratio = 0;
                     if (wb != we) {
                         const backend::WallBody body{x[i],      v[i],    w[i],
-                                                     radius[i], crad[i], mass[i], temp ? temp[i] : 0};
+                                                     radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
                         const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
                             body, static_cast<std::size_t>(mat[i]) * nm, laws.wall.data(), wall_view, wb, we,
                             wall_triangle, wall_hist, dt, f, t,
@@ -337,15 +361,15 @@ public:
                     if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
                     force[i] = f;  // contact forces only, as saved
                     torque[i] = t;
-                    if (field.any) {
-                        const models::FieldState fs{x[i],   v[i], w[i],     radius[i], mass[i], temp ? temp[i] : 0,
+                    if constexpr (kFields) {
+                        const models::FieldState fs{x[i],   v[i], w[i],     radius[i], mass[i], kThermal ? temp[i] : 0,
                                                     now,    step_now, static_cast<std::uint32_t>(i)};
-                        const models::FieldResult fr = models::FieldLaw::evaluate(field, fs, dt);
+                        const models::FieldResult fr = field_action(field, fs, dt);
                         f += fr.force;
                         t += fr.torque;
                         qh += fr.heat;
                     }
-                    if (temp) temp[i] += dt * qh * inv_cp[i];
+                    if constexpr (kThermal) temp[i] += dt * qh * inv_cp[i];
                     Vec3& xi = x[i];
                     Vec3& vi = v[i];
                     integrate::kick_drift(xi, vi, f * inv_mass[i] + g, kick_dt, dt);
