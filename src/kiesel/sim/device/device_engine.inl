@@ -609,9 +609,13 @@ public:
         inv_i_ = s.inv_inertia;
         mat_ = s.material;
         act_ = s.active;
-        temp_ = s.temperature;
-        inv_cp_ = s.inv_heat_capacity;
-        if (laws_.temperatures) own_q_.assign(n_, 0);
+        // Thermal arrays only for thermal runs (copying an empty std::vector
+        // into a device_vector binds a reference to null, which UBSan reports).
+        if (laws_.temperatures) {
+            temp_ = s.temperature;
+            inv_cp_ = s.inv_heat_capacity;
+            own_q_.assign(n_, 0);
+        }
         x_build_ = s.position;
         pp_count_.assign(n_, 0);
         info_.resize(n_);
@@ -691,7 +695,8 @@ public:
         const thrust::host_vector<Vec3> x = x_, v = v_, w = w_, f = f_, t = t_;
         const thrust::host_vector<Quat> q = q_;
         const thrust::host_vector<std::uint8_t> act = act_;
-        const thrust::host_vector<real> temp = temp_;
+        const thrust::host_vector<real> temp = laws_.temperatures ? thrust::host_vector<real>(temp_)
+                                                                  : thrust::host_vector<real>();
         if (laws_.temperatures) fr.temperature.resize(n_);
         fr.position.resize(n_);
         fr.velocity.resize(n_);
@@ -781,8 +786,8 @@ public:
         q_ = f.orientation;
         act_ = f.active;
         const ParticleState s = make_particle_state(scene_, laws_.temperatures, laws_.heat);
-        inv_cp_ = s.inv_heat_capacity;
         if (laws_.temperatures) {
+            inv_cp_ = s.inv_heat_capacity;
             if (f.temperature.size() == n_) {
                 const std::vector<real> t(f.temperature.begin(), f.temperature.end());
                 temp_ = t;
