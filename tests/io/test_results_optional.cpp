@@ -60,8 +60,9 @@ Frame thermal_frame(const Scene& scene, std::uint64_t k, const ResultsContents& 
     return f;
 }
 
+// (memcmp of empty vectors would pass it null pointers: undefined, and UBSan says so.)
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 class ResultsOptionalTest : public ::testing::Test {

@@ -157,7 +157,8 @@ std::vector<T> data_array(const std::string& xml, const std::string& name) {
     std::memcpy(&header, bytes.data(), sizeof header);
     EXPECT_EQ(header + sizeof header, bytes.size()) << name;
     std::vector<T> values((bytes.size() - sizeof header) / sizeof(T));
-    std::memcpy(values.data(), bytes.data() + sizeof header, values.size() * sizeof(T));
+    // An empty array has a null data(): memcpy must not see it (UBSan's nonnull check).
+    if (!values.empty()) std::memcpy(values.data(), bytes.data() + sizeof header, values.size() * sizeof(T));
     return values;
 }
 
