@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
+#include "kiesel/models/pp/tangential_spring.hpp"
 
 namespace kiesel::models {
 
@@ -45,27 +46,9 @@ struct HertzMindlin {
         const Vec3 v_t = c.rel_velocity - v_n * n;
         const real f_n = (2.0 / 3.0) * s_n * c.overlap + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
 
-        // Rotate the old displacement into the current tangent plane, keeping
-        // its length, then add this step's tangential motion.
         Vec3 xi = h.tangential;
-        const real xi_len2 = norm2(xi);
-        if (xi_len2 > 0) {
-            xi = xi - dot(xi, n) * n;
-            const real proj_len2 = norm2(xi);
-            if (proj_len2 > 0) xi = xi * sqrt(xi_len2 / proj_len2);
-        }
-        xi += v_t * dt;
-
-        Vec3 f_t = -s_t * xi;
-        const real f_t_max = p.mu_s * fabs(f_n);
-        const real f_t_len2 = norm2(f_t);
-        if (f_t_len2 > f_t_max * f_t_max) {
-            // Gross sliding: Coulomb force along the spring, spring shortened to match.
-            f_t = f_t * (f_t_max / sqrt(f_t_len2));
-            xi = s_t > 0 ? f_t * (-1.0 / s_t) : Vec3{};
-        } else {
-            f_t += (kDamp * p.beta * sqrt(s_t * c.m_eff)) * v_t;
-        }
+        const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * fabs(f_n), dt,
+                                                 [&] { return kDamp * p.beta * sqrt(s_t * c.m_eff); });
         h.tangential = xi;
 
         ContactForce out;

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
+#include "kiesel/models/pp/tangential_spring.hpp"
 
 namespace kiesel::models {
 
@@ -107,22 +108,8 @@ struct Jkr {
         const real f_n = f_jkr + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
 
         Vec3 xi = h.tangential;
-        const real len2 = norm2(xi);
-        if (len2 > 0) {
-            xi = xi - dot(xi, n) * n;
-            const real proj2 = norm2(xi);
-            if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
-        }
-        xi += v_t * dt;
-        Vec3 f_t = -s_t * xi;
-        const real f_t_max = p.mu_s * (load > 0 ? load : 0);
-        const real f_t_len2 = norm2(f_t);
-        if (f_t_len2 > f_t_max * f_t_max) {
-            f_t = f_t * (f_t_max / sqrt(f_t_len2));
-            xi = s_t > 0 ? f_t * (-1.0 / s_t) : Vec3{};
-        } else {
-            f_t += (kDamp * p.beta * sqrt(s_t * c.m_eff)) * v_t;
-        }
+        const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * (load > 0 ? load : 0), dt,
+                                                 [&] { return kDamp * p.beta * sqrt(s_t * c.m_eff); });
         h.tangential = xi;
 
         ContactForce out;

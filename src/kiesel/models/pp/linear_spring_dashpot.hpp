@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
+#include "kiesel/models/pp/tangential_spring.hpp"
 
 namespace kiesel::models {
 
@@ -47,24 +48,11 @@ struct LinearSpringDashpot {
 
         Vec3 f_t;
         if (p.k_t > 0) {
+            // Tangential mass (2/7) m*: the same damping ratio as the normal direction.
+            constexpr real kTwoSevenths = 2.0 / 7.0;
             Vec3 xi = h.tangential;
-            const real len2 = norm2(xi);
-            if (len2 > 0) {
-                xi = xi - dot(xi, n) * n;
-                const real proj2 = norm2(xi);
-                if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
-            }
-            xi += v_t * dt;
-            f_t = -p.k_t * xi;
-            const real f_t_max = p.mu_s * fabs(f_n);
-            const real len2_f = norm2(f_t);
-            if (len2_f > f_t_max * f_t_max) {
-                f_t = f_t * (f_t_max / sqrt(len2_f));
-                xi = f_t * (-1.0 / p.k_t);
-            } else {
-                constexpr real kTwoSevenths = 2.0 / 7.0;
-                f_t -= (2 * p.zeta * sqrt(p.k_t * kTwoSevenths * c.m_eff)) * v_t;
-            }
+            f_t = tangential_spring_force(xi, n, v_t, p.k_t, p.mu_s * fabs(f_n), dt,
+                                          [&] { return -(2 * p.zeta * sqrt(p.k_t * kTwoSevenths * c.m_eff)); });
             h.tangential = xi;
         } else {
             h.tangential = Vec3{};  // no tangential spring: nothing to remember
