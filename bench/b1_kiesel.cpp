@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
     const std::size_t gpu_after = sim::device_memory_used_bytes();  // after the last list build, before the copy
+    const sim::DeviceMemory memory = sim.device_memory();  // the engine's own count (device engines)
     const Frame f = sim.frame();
     real ke_t = 0, ke_r = 0, zsum = 0, zmax = -1e300;
     const real r = scene.particles[0].radius;
@@ -130,12 +131,15 @@ int main(int argc, char** argv) {
         "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
-        "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f",
+        "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f, \"device_bytes_per_particle\": %.0f, "
+        "\"device_peak_bytes_per_particle\": %.0f",
         sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
         f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
         static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
         1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
-        static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()));
+        static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()),
+        static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
+        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()));
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

@@ -44,13 +44,16 @@ py=/usr/bin/python3; [ -x "$py" ] || py=python3
 "$py" - "$g1" "$g10" "$c100" "$d100" <<'PY'
 import json, sys
 rows = [json.loads(a) for a in sys.argv[1:] if a.strip().startswith("{")]
-print("\n| device | N | threads | loop s | particle-steps/s | GPU B/particle | contacts pp | KE trans J | z_cm mm |")
-print("|---|---|---|---|---|---|---|---|---|")
+# GPU B/particle: cudaMemGetInfo after the run minus before (CUDA only);
+# engine B/particle: the engine's own count, at the end / at its peak (any device engine).
+print("\n| device | N | threads | loop s | particle-steps/s | GPU B/particle | engine B/particle end / peak | contacts pp | KE trans J | z_cm mm |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
-    print("| %s | %d | %d | %.2f | %.3g | %s | %d | %.4g | %.4f |" % (
+    print("| %s | %d | %d | %.2f | %.3g | %s | %s | %d | %.4g | %.4f |" % (
         r["device"], r["particles"], r["threads"], r["loop_s"], r["particle_steps_per_s"],
-        "%.0f" % r["gpu_bytes_per_particle"] if r["device"] == "cuda" else "-", r["contacts_pp"],
-        r["ke_trans_J"], r["z_cm_mm"]))
+        "%.0f" % r["gpu_bytes_per_particle"] if r["device"] == "cuda" else "-",
+        "%.0f / %.0f" % (r["device_bytes_per_particle"], r["device_peak_bytes_per_particle"]) if r["device"] != "cpu" else "-",
+        r["contacts_pp"], r["ke_trans_J"], r["z_cm_mm"]))
 for r in rows:
     phases = {k[6:-2]: v for k, v in r.items() if k.startswith("phase ")}
     total = sum(phases.values())

@@ -129,6 +129,7 @@ TEST_F(CrashSafetyTest, SigkillAtRandomMomentsLeavesReadableFiles) {
     std::mt19937 random(20261214);
     std::uniform_int_distribution<int> delay_ms(50, 800);
     std::size_t total_frames = 0;
+    int runs_with_frames = 0;
     for (int run = 0; run < 20; ++run) {
         const fs::path out = dir_ / ("run" + std::to_string(run) + ".h5");
         const int delay = delay_ms(random);
@@ -149,12 +150,17 @@ TEST_F(CrashSafetyTest, SigkillAtRandomMomentsLeavesReadableFiles) {
             ADD_FAILURE() << "run " << run << " (killed " << delay << " ms after its file appeared): " << e.what();
             continue;
         }
-        EXPECT_GE(frames, 1u) << "run " << run << " killed after " << delay << " ms";
+        // No frame is fine when the kill came before the first save (the file is at its path
+        // before the simulator is built, so that path errors come first): on a loaded machine
+        // that can take longer than the delay. The file must still open and pass the check.
+        runs_with_frames += frames > 0 ? 1 : 0;
         EXPECT_EQ(file_check(out), 0) << "run " << run << ":\n" << slurp(out.string() + ".check.txt");
         total_frames += frames;
         fs::remove(out);
     }
+    EXPECT_GT(runs_with_frames, 0) << "no run saved a frame before its kill: nothing was tested";
     RecordProperty("frames_in_20_killed_runs", static_cast<int>(total_frames));
+    RecordProperty("killed_runs_with_frames", runs_with_frames);
 }
 
 TEST_F(CrashSafetyTest, SigkillWhileCreatingTheFileLeavesNoHalfMadeFile) {

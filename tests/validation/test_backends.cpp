@@ -140,3 +140,33 @@ TEST(Backends, DeviceOnHostMatchesTheCpuEngineBitwise) {
 }
 
 }  // namespace
+
+namespace {
+
+// The device engine counts its own memory (arrays and Thrust's temporaries),
+// the same count on CUDA and on the host. Issue 3 budgets 600 B per
+// particle; a settled bed with its contact lists must stay within it.
+TEST(Backends, DeviceEngineMemoryPerParticleIsWithinBudget) {
+    const sim::Backend b = test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : test_backend();
+    const Scene s = bulk();
+    sim::Simulator sim(s, {1, b});
+    for (int k = 0; k < 8000; ++k) sim.step();
+    const sim::DeviceMemory m = sim.device_memory();
+    const double n = static_cast<double>(s.particles.size());
+    ASSERT_GT(sim.stats().contacts_pp, 300u);
+    // Per particle alone: id, x, v, w, f, t, x at build, q, radii, masses, inertia, ... >= 250 B.
+    EXPECT_GE(m.current_bytes / n, 250.0);
+    EXPECT_GE(m.peak_bytes, m.current_bytes);
+    EXPECT_LE(m.peak_bytes / n, 600.0) << "current " << m.current_bytes / n << " B per particle";
+    RecordProperty("device_bytes_per_particle", std::to_string(m.current_bytes / n));
+    RecordProperty("device_peak_bytes_per_particle", std::to_string(m.peak_bytes / n));
+}
+
+// The CPU engine has no device memory.
+TEST(Backends, CpuEngineReportsNoDeviceMemory) {
+    sim::Simulator sim(bulk(), {1, sim::Backend::Cpu});
+    sim.step();
+    EXPECT_EQ(sim.device_memory().peak_bytes, 0u);
+}
+
+}  // namespace

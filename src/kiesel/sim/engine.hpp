@@ -26,6 +26,7 @@ public:
     // Wall seconds spent per phase of the step since the start, when the
     // engine was asked to profile (SimulatorOptions::profile).
     virtual std::vector<std::pair<std::string, double>> phase_seconds() const { return {}; }
+    virtual DeviceMemory device_memory() const { return {}; }
 };
 
 // Bytes of GPU memory in use on the current device (0 without CUDA).

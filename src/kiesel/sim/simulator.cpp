@@ -87,5 +87,6 @@ StepStats Simulator::stats() const { return impl_->engine->current_stats(); }
 int Simulator::threads() const { return impl_->engine->thread_count(); }
 Frame Simulator::frame() const { return impl_->engine->snapshot(); }
 std::vector<std::pair<std::string, double>> Simulator::phase_seconds() const { return impl_->engine->phase_seconds(); }
+DeviceMemory Simulator::device_memory() const { return impl_->engine->device_memory(); }
 
 }  // namespace kiesel::sim

@@ -32,6 +32,14 @@ struct StepStats {
     double skin = 0;                   // m, current Verlet skin
 };
 
+// Device memory the device engine holds: its arrays and Thrust's temporary
+// buffers, counted by the engine (the same count on CUDA and on the host).
+// Zero for the CPU engine.
+struct DeviceMemory {
+    std::size_t current_bytes = 0;
+    std::size_t peak_bytes = 0;  // since the engine was made
+};
+
 // Threads the simulator really uses for `particles` when `requested` are
 // asked for (0 = OpenMP's default): at most one per 512 particles, since
 // fork/join costs more than it saves below that, and at most 64. Results
@@ -61,6 +69,7 @@ public:
     int threads() const;          // OpenMP threads in use (see effective_threads)
     // Seconds per phase of the step with SimulatorOptions::profile (device engine).
     std::vector<std::pair<std::string, double>> phase_seconds() const;
+    DeviceMemory device_memory() const;
 
 private:
     struct Impl;

@@ -15,6 +15,7 @@
 #include <thrust/binary_search.h>
 #include <thrust/copy.h>
 #include <thrust/device_vector.h>
+#include <thrust/execution_policy.h>
 #include <thrust/fill.h>
 #include <thrust/for_each.h>
 #include <thrust/gather.h>
@@ -49,6 +50,7 @@
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
+#include "kiesel/sim/device/device_memory.hpp"
 
 namespace kiesel::sim {
 void device_synchronize();  // cudaDeviceSynchronize with CUDA, nothing otherwise
@@ -61,7 +63,7 @@ using PPModel = models::PairLaw;
 using PWModel = models::WallLaw;
 using WallHistory = backend::WallSlotHistory<PWModel>;
 template <class T>
-using dvec = thrust::device_vector<T>;
+using dvec = thrust::device_vector<T, MeteredAllocator<T>>;
 template <class T>
 T* raw(dvec<T>& v) {
     return thrust::raw_pointer_cast(v.data());
@@ -369,7 +371,8 @@ struct PairPass {
     ParticleView p;
     const std::uint32_t* offsets;
     const std::uint32_t* partner;
-    PPModel::History* history;
+    Vec3* tangential;          // per slot: the tangential spring
+    real* aux;                 // per slot: the model's state (runs with such a model only, else null)
     std::uint8_t* in_contact;  // per slot: overlapping in this step
     Vec3* react_f;             // per slot: force on the partner
     Vec3* react_t;             // per slot: torque on the partner
@@ -397,13 +400,17 @@ struct PairPass {
                 if (in_range) {
                     const backend::PairBodies bodies{xi,     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
                                                      ri,     p.r[j], p.m[i], p.m[j], ti,     p.thermal ? p.temp[j] : 0};
-                    in_range = backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])],
-                                                               history[k], bodies, range, dt, r);
+                    PPModel::History h{tangential[k], aux ? aux[k] : 0};
+                    in_range = backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
+                                                               bodies, range, dt, r);
+                    tangential[k] = h.tangential;
+                    if (aux) aux[k] = h.aux;
                 }
                 if (!in_range) {
                     if (in_contact[k]) {  // the contact opened in this step
                         in_contact[k] = 0;
-                        history[k] = PPModel::History{};
+                        tangential[k] = Vec3{};
+                        if (aux) aux[k] = 0;
                     }
                     continue;
                 }
@@ -425,25 +432,36 @@ struct PairPass {
     }
 };
 
-// Per-particle outcome of a step, reduced in one pass.
+// Per-particle outcome of a step (16 B: it is written and read every step),
+// and its sum over the particles. Problems are flags here; the rare report
+// finds the particles from a host copy.
+enum StepFlag : std::uint8_t { kNonFinite = 1, kWallOverflow = 2, kDeepPair = 4, kDeepWall = 8, kFast = 16 };
 struct StepInfo {
     real max_disp2;
-    std::uint32_t lost, wall_contacts, pair_contacts, bad_id, wall_overflow_id, deep_id, deep_wall_id, fast_id;
+    std::uint32_t pair_contacts;
+    std::uint16_t wall_contacts;  // at most backend::kMaxWallTouches
+    std::uint8_t lost;
+    std::uint8_t flags;  // StepFlag bits
 };
-struct MergeInfo {
-    KIESEL_HDI StepInfo operator()(const StepInfo& a, const StepInfo& b) const {
-        auto lo = [](std::uint32_t x, std::uint32_t y) { return x < y ? x : y; };
-        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2,
-                a.lost + b.lost,
-                a.wall_contacts + b.wall_contacts,
-                a.pair_contacts + b.pair_contacts,
-                lo(a.bad_id, b.bad_id),
-                lo(a.wall_overflow_id, b.wall_overflow_id),
-                lo(a.deep_id, b.deep_id),
-                lo(a.deep_wall_id, b.deep_wall_id),
-                lo(a.fast_id, b.fast_id)};
+struct StepTotals {
+    real max_disp2;
+    std::uint64_t pair_contacts, wall_contacts;
+    std::uint32_t lost;
+    std::uint8_t flags;
+};
+struct TotalOf {
+    KIESEL_HDI StepTotals operator()(const StepInfo& a) const {
+        return {a.max_disp2, a.pair_contacts, a.wall_contacts, a.lost, a.flags};
     }
 };
+struct MergeTotals {
+    KIESEL_HDI StepTotals operator()(const StepTotals& a, const StepTotals& b) const {
+        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2, a.pair_contacts + b.pair_contacts,
+                a.wall_contacts + b.wall_contacts, a.lost + b.lost, static_cast<std::uint8_t>(a.flags | b.flags)};
+    }
+};
+static_assert(sizeof(StepInfo) == 16, "StepInfo is read and written per particle and step");
+static_assert(backend::kMaxWallTouches <= 0xFFFF, "wall contacts per particle must fit StepInfo");
 
 struct NoSink {
     KIESEL_HDI void operator()(std::uint32_t, std::uint32_t, const Vec3&, const Vec3&) const {}
@@ -483,8 +501,8 @@ struct GatherIntegrate {
     real dt, kick_dt;
     StepInfo* info;
     KIESEL_HDI void operator()(std::uint32_t i) const {
-        StepInfo out{0, 0, 0, pp_count[i] & ~kDeepFlag, kNone, kNone, (pp_count[i] & kDeepFlag) ? p.id[i] : kNone,
-                     kNone, kNone};
+        StepInfo out{0, pp_count[i] & ~kDeepFlag, 0, 0,
+                     static_cast<std::uint8_t>((pp_count[i] & kDeepFlag) ? kDeepPair : 0)};
         if (!p.act[i]) {
             info[i] = out;
             return;
@@ -505,11 +523,11 @@ struct GatherIntegrate {
             const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
                 body, static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb, we, wall_triangle, wall_history,
                 dt, f, t, SlotSink{wall_react_f, wall_react_t});
-            if (c.max_overlap_ratio > kMaxOverlapFraction) out.deep_wall_id = p.id[i];
+            if (c.max_overlap_ratio > kMaxOverlapFraction) out.flags |= kDeepWall;
             if (c.contacts < 0)
-                out.wall_overflow_id = p.id[i];
+                out.flags |= kWallOverflow;
             else
-                out.wall_contacts = static_cast<std::uint32_t>(c.contacts);
+                out.wall_contacts = static_cast<std::uint16_t>(c.contacts);
             q += c.heat;
         }
         p.f[i] = f;  // contact forces only, as saved
@@ -528,12 +546,12 @@ struct GatherIntegrate {
         const Vec3 x = p.x[i], v = p.v[i];
         const real sum = x.x + x.y + x.z + v.x + v.y + v.z;
         if (!(sum - sum == 0)) {
-            out.bad_id = p.id[i];
+            out.flags |= kNonFinite;
             info[i] = out;
             return;
         }
         const real travel = kMaxStepTravelFraction * p.r[i];
-        if (norm2(v) * dt * dt > travel * travel) out.fast_id = p.id[i];
+        if (norm2(v) * dt * dt > travel * travel) out.flags |= kFast;
         out.max_disp2 = norm2(x - p.x_build[i]);
         if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z ||
                                x.x > domain.max.x || x.y > domain.max.y || x.z > domain.max.z)) {
@@ -586,6 +604,8 @@ public:
           laws_(make_law_tables(scene)),
           walls_(scene.walls),
           tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
+        memory_base_ = memory_meter().current;
+        memory_meter().peak = memory_base_;
         if (!laws_.host_only.empty())
             throw InputError(scene.source_file, 0, "models",
                              "model '" + laws_.host_only.front() +
@@ -641,11 +661,11 @@ public:
         lap(0);
         const real dt = scene_.time_step;
         const ParticleView p = view();
-        thrust::for_each(count_from(0), count_from(n_),
-                         PairPass{p, raw(offsets_), raw(partner_), raw(history_), raw(in_contact_), raw(react_f_),
+        thrust::for_each(exec(), count_from(0), count_from(n_),
+                         PairPass{p, raw(offsets_), raw(partner_), raw(tangential_), laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_),
                                   raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
         lap(1);
-        thrust::for_each(count_from(0), count_from(n_),
+        thrust::for_each(exec(), count_from(0), count_from(n_),
                          GatherIntegrate{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
                                          raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
                                          raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
@@ -653,11 +673,9 @@ public:
                                          step_, nm_, scene_.gravity, scene_.domain, dt,
                                          step_ == 0 ? 0.5 * dt : dt, raw(info_)});
         lap(2);
-        const StepInfo sum = thrust::reduce(info_.begin(), info_.end(),
-                                            StepInfo{0, 0, 0, 0, kNone, kNone, kNone, kNone, kNone}, MergeInfo{});
-        if (sum.wall_overflow_id != kNone || sum.bad_id != kNone || sum.deep_id != kNone ||
-            sum.deep_wall_id != kNone || sum.fast_id != kNone)
-            report(sum, dt);
+        const StepTotals sum = thrust::transform_reduce(exec(), info_.begin(), info_.end(), TotalOf{},
+                                                        StepTotals{0, 0, 0, 0, 0}, MergeTotals{});
+        if (sum.flags) report(dt);
         max_disp2_ = std::max(max_disp2_, sum.max_disp2);
         stats_.contacts_pp = sum.pair_contacts;
         stats_.contacts_pw = sum.wall_contacts;
@@ -685,6 +703,9 @@ public:
         return out;
     }
     StepStats current_stats() const override { return stats_; }
+    DeviceMemory device_memory() const override {
+        return {memory_meter().current - memory_base_, memory_meter().peak - memory_base_};
+    }
     int thread_count() const override { return threads_; }
 
     Frame snapshot() const override {
@@ -719,14 +740,15 @@ public:
         fr.walls = walls_.states();
         const auto nw = static_cast<std::uint32_t>(fr.walls.size());
         const std::uint32_t blocks = (n_ + kReactionBlock - 1) / kReactionBlock;
-        dvec<std::uint64_t> keys;
-        dvec<std::uint32_t> sorted_slot, block_start(blocks + 1);
-        sorted_keys(wall_key_, keys, sorted_slot);
-        thrust::lower_bound(keys.begin(), keys.end(), thrust::make_transform_iterator(count_from(0), BlockStartKey{}),
+        const OldKeys by_key = sort_keys(wall_key_);
+        const dvec<std::uint64_t>& keys = by_key.sorted;
+        const dvec<std::uint32_t>& sorted_slot = by_key.slot;
+        dvec<std::uint32_t> block_start(blocks + 1);
+        thrust::lower_bound(exec(), keys.begin(), keys.end(), thrust::make_transform_iterator(count_from(0), BlockStartKey{}),
                             thrust::make_transform_iterator(count_from(blocks + 1), BlockStartKey{}),
                             block_start.begin());
         dvec<Vec3> block_f(static_cast<std::size_t>(blocks) * nw), block_t(static_cast<std::size_t>(blocks) * nw);
-        thrust::for_each(count_from(0), count_from(blocks),
+        thrust::for_each(exec(), count_from(0), count_from(blocks),
                          BlockWallReactions{raw(sorted_slot), raw(block_start), raw(wall_triangle_),
                                             raw(triangle_wall_), raw(wall_history_), raw(wall_react_f_),
                                             raw(wall_react_t_), nw, raw(block_f), raw(block_t)});
@@ -749,11 +771,12 @@ public:
         h.skin_factor = tuner_.factor();
         const thrust::host_vector<std::uint64_t> pk = pair_key_, wk = wall_key_;
         const thrust::host_vector<std::uint8_t> in_contact = in_contact_;
-        const thrust::host_vector<PPModel::History> ph = history_;
+        const thrust::host_vector<Vec3> tangential = tangential_;
+        const thrust::host_vector<real> aux = laws_.aux ? thrust::host_vector<real>(aux_) : thrust::host_vector<real>();
         const thrust::host_vector<WallHistory> wh = wall_history_;
         std::vector<std::pair<std::uint64_t, PPModel::History>> pairs, walls;
         for (std::size_t k = 0; k < pk.size(); ++k)
-            if (in_contact[k]) pairs.push_back({pk[k], ph[k]});
+            if (in_contact[k]) pairs.push_back({pk[k], {tangential[k], laws_.aux ? aux[k] : 0}});
         for (std::size_t k = 0; k < wk.size(); ++k)
             if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
@@ -806,12 +829,13 @@ public:
         walls_.move_to(time_);
         upload_walls(true);
         thrust::host_vector<std::uint64_t> pk(f.history.pair_count()), wk(f.history.wall_count());
-        thrust::host_vector<PPModel::History> ph(f.history.pair_count());
+        thrust::host_vector<Vec3> tangential(f.history.pair_count());
+        thrust::host_vector<real> aux(laws_.aux ? f.history.pair_count() : 0);
         thrust::host_vector<WallHistory> wh(f.history.wall_count());
         for (std::size_t k = 0; k < pk.size(); ++k) {
             pk[k] = pair_key(f.history.pair_ids[2 * k], f.history.pair_ids[2 * k + 1]);
-            ph[k].tangential = f.history.pair_tangential[k];
-            if (k < f.history.pair_aux.size()) ph[k].aux = f.history.pair_aux[k];
+            tangential[k] = f.history.pair_tangential[k];
+            if (laws_.aux && k < f.history.pair_aux.size()) aux[k] = f.history.pair_aux[k];
         }
         for (std::size_t k = 0; k < wk.size(); ++k) {
             wk[k] = pair_key(f.history.wall_ids[2 * k], f.history.wall_ids[2 * k + 1]);
@@ -820,7 +844,8 @@ public:
             wh[k].active = 1;
         }
         pair_key_ = pk;
-        history_ = ph;
+        tangential_ = tangential;
+        if (laws_.aux) aux_ = aux;
         in_contact_.assign(pk.size(), 1);
         wall_key_ = wk;
         wall_history_ = wh;
@@ -835,6 +860,9 @@ public:
 
 private:
     static constexpr int kPhases = 5;
+    // Thrust's algorithms on the device system, with temporaries from the pool.
+    PoolPolicy exec() const { return thrust::device(pool_); }
+
     // Ends phase k of the step (profiling only: synchronises the device).
     void lap(int k) {
         if (!profile_) return;
@@ -845,9 +873,30 @@ private:
     }
 
     // Rare path: details of a blow-up from a host copy of the state.
-    [[noreturn]] void report(const StepInfo& sum, real dt) const {
+    // Lowest id flagged with each problem, as the CPU engine reports it.
+    struct Problems {
+        std::uint32_t bad_id = kNone, wall_overflow_id = kNone, deep_id = kNone, deep_wall_id = kNone, fast_id = kNone;
+    };
+    Problems find_problems() const {
+        const thrust::host_vector<StepInfo> info = info_;
+        const thrust::host_vector<std::uint32_t> id = id_;
+        Problems out;
+        auto lowest = [](std::uint32_t& slot, std::uint32_t i) { slot = i < slot ? i : slot; };
+        for (std::uint32_t i = 0; i < n_; ++i) {
+            const std::uint8_t fl = info[i].flags;
+            if (fl & kNonFinite) lowest(out.bad_id, id[i]);
+            if (fl & kWallOverflow) lowest(out.wall_overflow_id, id[i]);
+            if (fl & kDeepPair) lowest(out.deep_id, id[i]);
+            if (fl & kDeepWall) lowest(out.deep_wall_id, id[i]);
+            if (fl & kFast) lowest(out.fast_id, id[i]);
+        }
+        return out;
+    }
+
+    [[noreturn]] void report(real dt) const {
         const double t = time_ + dt;
         const std::uint64_t k = step_ + 1;
+        const Problems sum = find_problems();
         if (sum.wall_overflow_id != kNone)
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, backend::kMaxWallTouches, t, k);
         if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
@@ -925,10 +974,10 @@ private:
     // matched by ids, so results do not change.
     void reorder(const nsearch::CellGrid& grid) {
         dvec<std::uint64_t> code(n_);
-        thrust::transform(count_from(0), count_from(n_), code.begin(), MortonOf{view(), grid});
+        thrust::transform(exec(), count_from(0), count_from(n_), code.begin(), MortonOf{view(), grid});
         dvec<std::uint32_t> perm(n_);
-        thrust::sequence(perm.begin(), perm.end());
-        thrust::stable_sort_by_key(code.begin(), code.end(), perm.begin());
+        thrust::sequence(exec(), perm.begin(), perm.end());
+        thrust::stable_sort_by_key(exec(), code.begin(), code.end(), perm.begin());
         permute(id_, perm);
         permute(x_, perm);
         permute(v_, perm);
@@ -949,34 +998,37 @@ private:
         }
     }
     template <class T>
-    static void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) {
+    void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) const {
         dvec<T> out(v.size());
-        thrust::gather(perm.begin(), perm.end(), v.begin(), out.begin());
+        thrust::gather(exec(), perm.begin(), perm.end(), v.begin(), out.begin());
         v.swap(out);
     }
 
-    // Old (key, slot) sorted by key, for carrying values into a new list.
-    static void sorted_keys(const dvec<std::uint64_t>& keys, dvec<std::uint64_t>& sorted, dvec<std::uint32_t>& slot) {
-        sorted = keys;
-        slot.resize(keys.size());
-        thrust::sequence(slot.begin(), slot.end());
-        thrust::sort_by_key(sorted.begin(), sorted.end(), slot.begin());
-    }
-    template <class T>
-    static void carry(const dvec<std::uint64_t>& old_keys, const dvec<T>& old_values, const dvec<std::uint64_t>& new_keys,
-                      dvec<T>& new_values) {
+    // A list's keys sorted, with the slot each came from: the lookup table
+    // that carries per-slot values over a rebuild.
+    struct OldKeys {
         dvec<std::uint64_t> sorted;
         dvec<std::uint32_t> slot;
-        sorted_keys(old_keys, sorted, slot);
-        new_values.resize(new_keys.size());
-        thrust::for_each(count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
-                         CarryOver<T>{raw(new_keys), raw(sorted), raw(slot), static_cast<std::uint32_t>(sorted.size()),
-                                      raw(old_values), raw(new_values)});
+    };
+    OldKeys sort_keys(const dvec<std::uint64_t>& keys) const {
+        OldKeys out{keys, dvec<std::uint32_t>(keys.size())};
+        thrust::sequence(exec(), out.slot.begin(), out.slot.end());
+        thrust::sort_by_key(exec(), out.sorted.begin(), out.sorted.end(), out.slot.begin());
+        return out;
+    }
+    // values (per old slot) become values per new slot, matched by key; new pairs get T{}.
+    template <class T>
+    void carry(const OldKeys& old, const dvec<std::uint64_t>& new_keys, dvec<T>& values) const {
+        dvec<T> out(new_keys.size());
+        thrust::for_each(exec(), count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
+                         CarryOver<T>{raw(new_keys), raw(old.sorted), raw(old.slot),
+                                      static_cast<std::uint32_t>(old.sorted.size()), raw(values), raw(out)});
+        values.swap(out);
     }
 
     void rebuild() {
         skin_ = tuner_.factor() * min_cr_;
-        const Bounds b = thrust::transform_reduce(count_from(0), count_from(n_), BoundsOf{view()},
+        const Bounds b = thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
                                                   Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0},
                                                   MergeBounds{});
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
@@ -987,42 +1039,42 @@ private:
         // Bin particles by cell (stable: ascending index within a cell).
         const auto cells = static_cast<std::uint32_t>(grid.cell_count());
         dvec<std::uint32_t> cell(n_), items(n_), cell_start(cells + 1);
-        thrust::transform(count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
-        thrust::sequence(items.begin(), items.end());
-        thrust::stable_sort_by_key(cell.begin(), cell.end(), items.begin());
-        thrust::lower_bound(cell.begin(), cell.end(), count_from(0), count_from(cells + 1), cell_start.begin());
+        thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
+        thrust::sequence(exec(), items.begin(), items.end());
+        thrust::stable_sort_by_key(exec(), cell.begin(), cell.end(), items.begin());
+        thrust::lower_bound(exec(), cell.begin(), cell.end(), count_from(0), count_from(cells + 1), cell_start.begin());
         const CellsView cv{grid, raw(cell_start), raw(items)};
         const ParticleView p = view();
 
         // Pair list: count, scan, fill (rows sorted by partner id).
         dvec<std::uint32_t> count(n_ + 1, 0);
-        thrust::for_each(count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
+        thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
         offsets_.resize(n_ + 1);
-        thrust::exclusive_scan(count.begin(), count.end(), offsets_.begin());
+        thrust::exclusive_scan(exec(), count.begin(), count.end(), offsets_.begin());
         const std::uint32_t slots = offsets_.back();
         partner_.resize(slots);
         dvec<std::uint64_t> key(slots);
-        thrust::for_each(count_from(0), count_from(n_),
+        thrust::for_each(exec(), count_from(0), count_from(n_),
                          FillPairs{p, cv, skin_, raw(offsets_), raw(partner_), raw(key)});
-        // Histories and contact flags of pairs that persist.
-        dvec<PPModel::History> history;
-        dvec<std::uint8_t> in_contact;
-        carry(pair_key_, history_, key, history);
-        carry(pair_key_, in_contact_, key, in_contact);
-        history_.swap(history);
-        in_contact_.swap(in_contact);
+        // Springs, model states and contact flags of pairs that persist.
+        {
+            const OldKeys old = sort_keys(pair_key_);
+            carry(old, key, tangential_);
+            if (laws_.aux) carry(old, key, aux_);
+            carry(old, key, in_contact_);
+        }
         pair_key_.swap(key);
         react_f_.resize(slots);
         react_t_.resize(slots);
         if (laws_.temperatures) react_q_.resize(slots);
         // Transposed view: slots grouped by partner, owners by ascending id.
         dvec<std::uint64_t> in_key(slots);
-        thrust::for_each(count_from(0), count_from(n_), IncomingKey{p, raw(offsets_), raw(partner_), raw(in_key)});
+        thrust::for_each(exec(), count_from(0), count_from(n_), IncomingKey{p, raw(offsets_), raw(partner_), raw(in_key)});
         in_slots_.resize(slots);
-        thrust::sequence(in_slots_.begin(), in_slots_.end());
-        thrust::sort_by_key(in_key.begin(), in_key.end(), in_slots_.begin());
+        thrust::sequence(exec(), in_slots_.begin(), in_slots_.end());
+        thrust::sort_by_key(exec(), in_key.begin(), in_key.end(), in_slots_.begin());
         in_offsets_.resize(n_ + 1);
-        thrust::lower_bound(in_key.begin(), in_key.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+        thrust::lower_bound(exec(), in_key.begin(), in_key.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
                             thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}), in_offsets_.begin());
 
         rebuild_wall_list(grid, b.max_cr);
@@ -1040,35 +1092,35 @@ private:
         const TriangleView tv{raw(vertices_), raw(triangles_), raw(normals_), raw(plane_offsets_)};
         const real reach = max_cr + skin_;
         dvec<std::uint32_t> tcount(nt + 1, 0), toffsets(nt + 1);
-        thrust::for_each(count_from(0), count_from(nt), CountTriangleCells{tv, grid, reach, raw(tcount)});
-        thrust::exclusive_scan(tcount.begin(), tcount.end(), toffsets.begin());
+        thrust::for_each(exec(), count_from(0), count_from(nt), CountTriangleCells{tv, grid, reach, raw(tcount)});
+        thrust::exclusive_scan(exec(), tcount.begin(), tcount.end(), toffsets.begin());
         dvec<std::uint64_t> entry(toffsets.back());
-        thrust::for_each(count_from(0), count_from(nt), FillTriangleCells{tv, grid, reach, raw(toffsets), raw(entry)});
-        thrust::sort(entry.begin(), entry.end());  // by cell, then triangle
+        thrust::for_each(exec(), count_from(0), count_from(nt), FillTriangleCells{tv, grid, reach, raw(toffsets), raw(entry)});
+        thrust::sort(exec(), entry.begin(), entry.end());  // by cell, then triangle
         const auto cells = static_cast<std::uint32_t>(grid.cell_count());
         dvec<std::uint32_t> cell_start(cells + 1);
-        thrust::lower_bound(entry.begin(), entry.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+        thrust::lower_bound(exec(), entry.begin(), entry.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
                             thrust::make_transform_iterator(count_from(cells + 1), RowStartKey{}), cell_start.begin());
         const ParticleView p = view();
         dvec<std::uint32_t> count(n_ + 1, 0);
-        thrust::for_each(count_from(0), count_from(n_),
+        thrust::for_each(exec(), count_from(0), count_from(n_),
                          CountWallSlots{p, tv, grid, raw(cell_start), raw(entry), skin_, raw(count)});
         wall_offsets_.resize(n_ + 1);
-        thrust::exclusive_scan(count.begin(), count.end(), wall_offsets_.begin());
+        thrust::exclusive_scan(exec(), count.begin(), count.end(), wall_offsets_.begin());
         const std::uint32_t slots = wall_offsets_.back();
         wall_triangle_.resize(slots);
         dvec<std::uint64_t> key(slots);
-        thrust::for_each(count_from(0), count_from(n_),
+        thrust::for_each(exec(), count_from(0), count_from(n_),
                          FillWallSlots{p, tv, grid, raw(cell_start), raw(entry), skin_, raw(wall_offsets_),
                                        raw(wall_triangle_), raw(key)});
-        dvec<WallHistory> history;
-        carry(wall_key_, wall_history_, key, history);
-        wall_history_.swap(history);
+        carry(sort_keys(wall_key_), key, wall_history_);
         wall_key_.swap(key);
         wall_react_f_.resize(slots);
         wall_react_t_.resize(slots);
     }
 
+    mutable TemporaryPool pool_;  // first member: the last to go
+    std::size_t memory_base_ = 0;
     Scene scene_;
     int threads_;
     LawTables laws_;
@@ -1089,7 +1141,8 @@ private:
     // particle-particle list
     dvec<std::uint32_t> offsets_, partner_, in_offsets_, in_slots_;
     dvec<std::uint64_t> pair_key_;
-    dvec<PPModel::History> history_;
+    dvec<Vec3> tangential_;
+    dvec<real> aux_;  // runs whose models keep a per-contact state only (LawTables::aux)
     dvec<std::uint8_t> in_contact_;
     dvec<Vec3> react_f_, react_t_;
     dvec<real> react_q_;  // thermal runs only
