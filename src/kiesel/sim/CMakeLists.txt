@@ -23,7 +23,19 @@ if(KIESEL_THRUST_INCLUDE_DIR)
     INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}"
     COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP;THRUST_HOST_SYSTEM=THRUST_HOST_SYSTEM_CPP")
   target_compile_definitions(kiesel_sim PRIVATE KIESEL_HAVE_THRUST)
-  message(STATUS "Kiesel: device-host engine with Thrust from ${KIESEL_THRUST_INCLUDE_DIR}")
+  file(STRINGS "${KIESEL_THRUST_INCLUDE_DIR}/thrust/version.h" _thrust_version REGEX "^#define THRUST_VERSION [0-9]+")
+  string(REGEX MATCH "[0-9]+" _thrust_version "${_thrust_version}")
+  message(STATUS "Kiesel: device-host engine with Thrust ${_thrust_version} from ${KIESEL_THRUST_INCLUDE_DIR}")
+  # Thrust before CCCL 3.1 dispatches through references bound to null
+  # execution policies inside its own headers (thrust/detail/reference.h,
+  # select_system.inl; NVIDIA/cccl#1645, fixed by cccl#4226): under UBSan every
+  # device-host run stops there, in code that is not ours. In sanitizer builds
+  # only that one check is turned off, and only for this file; its functors are
+  # the CPU engine's functions, which are checked with it on.
+  if(_thrust_version LESS 300100 AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+    set_property(SOURCE device/device_engine_omp.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
+    message(STATUS "Kiesel: UBSan's null check is off for device_engine_omp.cpp (Thrust ${_thrust_version} < 3.1)")
+  endif()
 else()
   message(STATUS "Kiesel: no Thrust headers; the device-host engine is disabled")
 endif()
