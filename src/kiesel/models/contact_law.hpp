@@ -22,6 +22,7 @@ namespace kiesel::models {
         break;
 #define KIESEL_X_ADDITIVE_CALL(Type, id) \
     if (p.use_##id) f += Type::evaluate(p.id, c, dt);
+#define KIESEL_X_ADDITIVE_OFF(Type, id) && !p.use_##id
 
 // Particle-particle law; one Params per ordered material pair.
 struct PairLaw {
@@ -36,6 +37,11 @@ struct PairLaw {
         PluginModel additive_plugin;  // an additive plugin model
     };
     using History = PairHistory;
+
+    // No additive model (built in or plugin) is on: the contact model's force is the law's.
+    KIESEL_HDI static bool contact_only(const Params& p) {
+        return !p.use_additive_plugin KIESEL_PP_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_OFF);
+    }
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         ContactForce f;
@@ -74,6 +80,11 @@ struct WallLaw {
     };
     using History = PairHistory;
 
+    // No additive model (built in or plugin) is on: the contact model's force is the law's.
+    KIESEL_HDI static bool contact_only(const Params& p) {
+        return !p.use_additive_plugin KIESEL_PW_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_OFF);
+    }
+
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         ContactForce f;
         switch (p.kind) {
@@ -102,5 +113,6 @@ struct WallLaw {
 #undef KIESEL_X_OPTIONAL_MEMBER
 #undef KIESEL_X_CONTACT_CASE
 #undef KIESEL_X_ADDITIVE_CALL
+#undef KIESEL_X_ADDITIVE_OFF
 
 }  // namespace kiesel::models

@@ -15,6 +15,7 @@
 #include "kiesel/integrate/leapfrog.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
+#include "kiesel/models/sole_contact_law.hpp"
 #include "kiesel/nsearch/pair_list.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
 #include "kiesel/nsearch/wall_list.hpp"
@@ -28,6 +29,18 @@ namespace {
 
 using PPModel = models::PairLaw;
 using PWModel = models::WallLaw;
+// Fast paths for tables that hold Hertz-Mindlin alone, the default model:
+// the passes run with its evaluate inlined (sole_contact_law.hpp), B1 needs
+// 2 % fewer instructions. Only in runs without temperatures: with them the
+// contact heat comes from additive models, which these paths exclude, so
+// more instantiations of the passes would buy nothing.
+using PPHertzMindlin = models::SolePairHertzMindlin;
+using PWHertzMindlin = models::SoleWallHertzMindlin;
+
+template <class Sole, class Params>
+bool covers_all(const std::vector<Params>& table) {
+    return std::all_of(table.begin(), table.end(), [](const Params& p) { return Sole::covers(p); });
+}
 
 // Reaction of a contact on the partner particle, kept until the partner
 // gathers it (a fixed-order reduction instead of atomics or races).
@@ -64,6 +77,7 @@ public:
     WallSet walls;
     std::size_t nm;  // materials
     std::vector<real> heat;  // W per particle, this step's contact heat flows (thermal runs only)
+    bool pair_hertz_mindlin_only, wall_hertz_mindlin_only;  // the fast paths apply
 
     nsearch::CellList cells;
     nsearch::PairList pairs;
@@ -99,6 +113,8 @@ public:
           p(make_particle_state(s, laws.temperatures, laws.heat)),
           walls(s.walls),
           nm(s.materials.size()),
+          pair_hertz_mindlin_only(covers_all<PPHertzMindlin>(laws.pair)),
+          wall_hertz_mindlin_only(covers_all<PWHertzMindlin>(laws.wall)),
           tuner(s.detection.skin_factor, s.detection.auto_skin) {
         if (laws.temperatures) heat.assign(p.size(), 0);
         min_contact_radius = std::numeric_limits<real>::max();
@@ -163,9 +179,16 @@ public:
     // Pass 1: every particle evaluates its own half-list contacts, sums the
     // forces on itself in partner order and leaves the reactions for the
     // partners.
-    void pair_pass(real dt) { laws.temperatures ? pair_pass_as<true>(dt) : pair_pass_as<false>(dt); }
+    void pair_pass(real dt) {
+        if (laws.temperatures)
+            pair_pass_as<true, PPModel>(dt);
+        else if (pair_hertz_mindlin_only)
+            pair_pass_as<false, PPHertzMindlin>(dt);
+        else
+            pair_pass_as<false, PPModel>(dt);
+    }
 
-    template <bool kThermal>
+    template <bool kThermal, class PPLaw>
     void pair_pass_as(real dt) {
         std::uint64_t contacts = 0;
         bool overflow = false;
@@ -220,8 +243,8 @@ public:
                                                          w[i],    w[j],    ri,      rad[j],
                                                          mass[i], mass[j], kThermal ? temp[i] : 0,
                                                          kThermal ? temp[j] : 0};
-                        if (!backend::evaluate_pair<PPModel>(params[mat_row + static_cast<std::size_t>(mat[j])],
-                                                             history[k], bodies, range, dt, r)) {
+                        if (!backend::evaluate_pair<PPLaw>(params[mat_row + static_cast<std::size_t>(mat[j])],
+                                                           history[k], bodies, range, dt, r)) {
                             result[k] = kNoResult;
                             history[k] = PPModel::History{};
                             continue;
@@ -271,14 +294,17 @@ public:
     // branches they cost runs without them ~8 % more instructions (B1).
     void gather_and_integrate(real dt, real kick_dt) {
         if (laws.temperatures)
-            laws.field.any ? gather_and_integrate_as<true, true>(dt, kick_dt)
-                           : gather_and_integrate_as<true, false>(dt, kick_dt);
+            laws.field.any ? gather_and_integrate_as<true, true, PWModel>(dt, kick_dt)
+                           : gather_and_integrate_as<true, false, PWModel>(dt, kick_dt);
+        else if (wall_hertz_mindlin_only)
+            laws.field.any ? gather_and_integrate_as<false, true, PWHertzMindlin>(dt, kick_dt)
+                           : gather_and_integrate_as<false, false, PWHertzMindlin>(dt, kick_dt);
         else
-            laws.field.any ? gather_and_integrate_as<false, true>(dt, kick_dt)
-                           : gather_and_integrate_as<false, false>(dt, kick_dt);
+            laws.field.any ? gather_and_integrate_as<false, true, PWModel>(dt, kick_dt)
+                           : gather_and_integrate_as<false, false, PWModel>(dt, kick_dt);
     }
 
-    template <bool kThermal, bool kFields>
+    template <bool kThermal, bool kFields, class PWLaw>
     void gather_and_integrate_as(real dt, real kick_dt) {
         const std::size_t n = p.size();
         const std::size_t nw = walls.wall_count();
@@ -343,7 +369,7 @@ public:
                     if (wb != we) {
                         const backend::WallBody body{x[i],      v[i],    w[i],
                                                      radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
-                        const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
+                        const backend::WallContactSums c = backend::particle_wall_contacts<PWLaw>(
                             body, static_cast<std::size_t>(mat[i]) * nm, laws.wall.data(), wall_view, wb, we,
                             wall_triangle, wall_hist, dt, f, t,
                             [&](std::uint32_t, std::uint32_t wall, const Vec3& rf, const Vec3& rt) {

@@ -104,11 +104,16 @@ struct WallGeometryView {
     const Vec3* wall_centre;     // rotation centre now
 };
 
-template <class Model>
-struct WallSlotHistory {
-    typename Model::History model;
+template <class History>
+struct WallSlot {
+    History model;
     std::uint8_t active = 0;  // 1: a kept contact (within contact range) in the last step
 };
+
+// By the model's history type, so that laws with one history (a composite
+// and its sole-model fast path, sole_contact_law.hpp) share the slots.
+template <class Model>
+using WallSlotHistory = WallSlot<typename Model::History>;
 
 // One particle as the wall routine sees it.
 struct WallBody {
