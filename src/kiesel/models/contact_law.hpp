@@ -11,103 +11,82 @@
 
 namespace kiesel::models {
 
+// The plugin parts of a composite law, out of the macro below because a
+// macro cannot hold the #if: on a device they leave the force alone.
+KIESEL_HDI void plugin_contact(const PluginModel& m, const ContactState& c, PairHistory& h, real dt, ContactForce& f) {
+#if !defined(__CUDA_ARCH__)
+    f = call_plugin(m, c, h, dt);
+#endif
+}
+
+KIESEL_HDI void add_plugin(bool on, const PluginModel& m, const ContactState& c, real dt, ContactForce& f) {
+#if !defined(__CUDA_ARCH__)
+    if (on) {
+        PairHistory scratch;  // additive models keep no history
+        f += call_plugin(m, c, scratch, dt);
+    }
+#endif
+}
+
 #define KIESEL_X_ENUM(Type, id) id,
 #define KIESEL_X_MEMBER(Type, id) Type::Params id;
 #define KIESEL_X_OPTIONAL_MEMBER(Type, id) \
     bool use_##id = false;                 \
     Type::Params id;
-#define KIESEL_X_CONTACT_CASE(Type, id) \
-    case Kind::id:                      \
+#define KIESEL_X_CONTACT_CASE(Type, id)     \
+    case Kind::id:                          \
         f = Type::evaluate(p.id, c, h, dt); \
         break;
 #define KIESEL_X_ADDITIVE_CALL(Type, id) \
     if (p.use_##id) f += Type::evaluate(p.id, c, dt);
 #define KIESEL_X_ADDITIVE_OFF(Type, id) && !p.use_##id
 
+// Stamps out the composite law `Name` of a family from its two model lists
+// (model_list.hpp): CONTACTS, of which `kind` picks one, and ADDITIVES, each
+// added where its `use_<id>` is set; a plugin may take either role. The
+// particle-particle and particle-wall laws differ in nothing else.
+#define KIESEL_COMPOSITE_LAW(Name, CONTACTS, ADDITIVES)                                                     \
+    struct Name {                                                                                           \
+        enum class Kind : std::uint8_t { none, CONTACTS(KIESEL_X_ENUM) plugin };                            \
+                                                                                                            \
+        struct Params {                                                                                     \
+            Kind kind = Kind::none;                                                                         \
+            CONTACTS(KIESEL_X_MEMBER)                                                                       \
+            ADDITIVES(KIESEL_X_OPTIONAL_MEMBER)                                                             \
+            PluginModel plugin; /* when kind == plugin */                                                   \
+            bool use_additive_plugin = false;                                                               \
+            PluginModel additive_plugin;                                                                    \
+        };                                                                                                  \
+        using History = PairHistory;                                                                        \
+                                                                                                            \
+        /* No additive model (built in or plugin) is on: the contact model's force is the law's. */        \
+        KIESEL_HDI static bool contact_only(const Params& p) {                                              \
+            return !p.use_additive_plugin ADDITIVES(KIESEL_X_ADDITIVE_OFF);                                 \
+        }                                                                                                   \
+                                                                                                            \
+        KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) { \
+            ContactForce f;                                                                                 \
+            switch (p.kind) {                                                                               \
+                CONTACTS(KIESEL_X_CONTACT_CASE)                                                             \
+                case Kind::plugin:                                                                          \
+                    plugin_contact(p.plugin, c, h, dt, f);                                                  \
+                    break;                                                                                  \
+                case Kind::none:                                                                            \
+                    break;                                                                                  \
+            }                                                                                               \
+            ADDITIVES(KIESEL_X_ADDITIVE_CALL)                                                               \
+            add_plugin(p.use_additive_plugin, p.additive_plugin, c, dt, f);                                 \
+            return f;                                                                                       \
+        }                                                                                                   \
+    }
+
 // Particle-particle law; one Params per ordered material pair.
-struct PairLaw {
-    enum class Kind : std::uint8_t { none, KIESEL_PP_CONTACT_MODELS(KIESEL_X_ENUM) plugin };
-
-    struct Params {
-        Kind kind = Kind::none;
-        KIESEL_PP_CONTACT_MODELS(KIESEL_X_MEMBER)
-        KIESEL_PP_ADDITIVE_MODELS(KIESEL_X_OPTIONAL_MEMBER)
-        PluginModel plugin;           // when kind == plugin
-        bool use_additive_plugin = false;
-        PluginModel additive_plugin;  // an additive plugin model
-    };
-    using History = PairHistory;
-
-    // No additive model (built in or plugin) is on: the contact model's force is the law's.
-    KIESEL_HDI static bool contact_only(const Params& p) {
-        return !p.use_additive_plugin KIESEL_PP_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_OFF);
-    }
-
-    KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
-        ContactForce f;
-        switch (p.kind) {
-            KIESEL_PP_CONTACT_MODELS(KIESEL_X_CONTACT_CASE)
-            case Kind::plugin:
-#if !defined(__CUDA_ARCH__)
-                f = call_plugin(p.plugin, c, h, dt);
-#endif
-                break;
-            case Kind::none:
-                break;
-        }
-        KIESEL_PP_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_CALL)
-#if !defined(__CUDA_ARCH__)
-        if (p.use_additive_plugin) {
-            PairHistory scratch;
-            f += call_plugin(p.additive_plugin, c, scratch, dt);
-        }
-#endif
-        return f;
-    }
-};
+KIESEL_COMPOSITE_LAW(PairLaw, KIESEL_PP_CONTACT_MODELS, KIESEL_PP_ADDITIVE_MODELS);
 
 // Particle-wall law; one Params per (particle material, wall material).
-struct WallLaw {
-    enum class Kind : std::uint8_t { none, KIESEL_PW_CONTACT_MODELS(KIESEL_X_ENUM) plugin };
+KIESEL_COMPOSITE_LAW(WallLaw, KIESEL_PW_CONTACT_MODELS, KIESEL_PW_ADDITIVE_MODELS);
 
-    struct Params {
-        Kind kind = Kind::none;
-        KIESEL_PW_CONTACT_MODELS(KIESEL_X_MEMBER)
-        KIESEL_PW_ADDITIVE_MODELS(KIESEL_X_OPTIONAL_MEMBER)
-        PluginModel plugin;
-        bool use_additive_plugin = false;
-        PluginModel additive_plugin;
-    };
-    using History = PairHistory;
-
-    // No additive model (built in or plugin) is on: the contact model's force is the law's.
-    KIESEL_HDI static bool contact_only(const Params& p) {
-        return !p.use_additive_plugin KIESEL_PW_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_OFF);
-    }
-
-    KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
-        ContactForce f;
-        switch (p.kind) {
-            KIESEL_PW_CONTACT_MODELS(KIESEL_X_CONTACT_CASE)
-            case Kind::plugin:
-#if !defined(__CUDA_ARCH__)
-                f = call_plugin(p.plugin, c, h, dt);
-#endif
-                break;
-            case Kind::none:
-                break;
-        }
-        KIESEL_PW_ADDITIVE_MODELS(KIESEL_X_ADDITIVE_CALL)
-#if !defined(__CUDA_ARCH__)
-        if (p.use_additive_plugin) {
-            PairHistory scratch;
-            f += call_plugin(p.additive_plugin, c, scratch, dt);
-        }
-#endif
-        return f;
-    }
-};
-
+#undef KIESEL_COMPOSITE_LAW
 #undef KIESEL_X_ENUM
 #undef KIESEL_X_MEMBER
 #undef KIESEL_X_OPTIONAL_MEMBER
