@@ -1,10 +1,14 @@
 // Hertz-Mindlin law at chosen states against hand computation, Newton's
-// third law of the pair evaluation, and no force out of contact.
+// third law of the pair evaluation, no force out of contact, and the
+// catalogue's builder of its parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "kiesel/backend/cpu/pair_contact.hpp"
+#include "kiesel/models/catalog.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 
 using namespace kiesel;
@@ -106,6 +110,37 @@ TEST(PairEvaluation, NewtonsThirdLawAndNoForceOutOfRange) {
     backend::PairBodies apart = b;
     apart.xj = {1.6e-3 + gap, 0, 0};
     EXPECT_FALSE(backend::evaluate_pair<HertzMindlin>(p, h, apart, 1.6e-3, 1e-7, r));
+}
+
+// The catalogue's hertz_mindlin entries (both families, one builder): the
+// parameters of make_hertz_mindlin_params with particle material a and
+// partner b, and critical damping in the limit e -> 0 rather than log(0).
+TEST(HertzMindlinCatalog, BothFamiliesBuildTheSameParameters) {
+    const Material a{"a", 2500, 1e8, 0.25, {}}, b{"b", 7800, 2e8, 0.3, {}};
+    const std::map<std::string, real> none;
+    const auto* pp = models::find_model(models::Family::ParticleParticle, "hertz_mindlin");
+    const auto* pw = models::find_model(models::Family::ParticleWall, "hertz_mindlin");
+    ASSERT_TRUE(pp && pw);
+    const Interaction in{0.5, 0.3, 0.01};
+    models::PairLaw::Params p;
+    models::WallLaw::Params w;
+    pp->build_pair({a, b, in, none}, p);
+    pw->build_wall({a, b, in, none}, w);
+    EXPECT_EQ(p.kind, models::PairLaw::Kind::hertz_mindlin);
+    EXPECT_EQ(w.kind, models::WallLaw::Kind::hertz_mindlin);
+    const auto expected = models::make_hertz_mindlin_params(1e8, 0.25, 2e8, 0.3, 0.5, 0.3, 0.01);
+    for (const HertzMindlin::Params& got : {p.hertz_mindlin, w.hertz_mindlin}) {
+        EXPECT_EQ(got.e_star, expected.e_star);
+        EXPECT_EQ(got.g_star, expected.g_star);
+        EXPECT_EQ(got.beta, expected.beta);
+        EXPECT_EQ(got.mu_s, 0.3);
+        EXPECT_EQ(got.mu_r, 0.01);
+    }
+    const Interaction plastic{0, 0.3, 0.01};
+    pp->build_pair({a, b, plastic, none}, p);
+    pw->build_wall({a, b, plastic, none}, w);
+    EXPECT_EQ(p.hertz_mindlin.beta, -1.0);
+    EXPECT_EQ(w.hertz_mindlin.beta, -1.0);
 }
 
 }  // namespace

@@ -93,9 +93,8 @@ real material_property(const Material& m, const std::string& name);
 
 // Tables of the built-in models by group (catalog/*_models.cpp); each
 // entry names its family.
-std::vector<ModelInfo> particle_particle_models();  // Hertz-Mindlin
-std::vector<ModelInfo> particle_wall_models();      // Hertz-Mindlin
-std::vector<ModelInfo> elastic_adhesive_models();   // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
+std::vector<ModelInfo> hertz_mindlin_models();     // particle-particle and particle-wall
+std::vector<ModelInfo> elastic_adhesive_models();  // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
 std::vector<ModelInfo> liquid_sintering_heat_models();  // liquid bridge, lubrication, sintering, heat
 std::vector<ModelInfo> field_models();
 

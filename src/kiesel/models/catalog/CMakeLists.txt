@@ -3,8 +3,7 @@
 # kiesel_models.
 add_library(kiesel_catalog STATIC
   catalog.cpp
-  pp_models.cpp
-  pw_models.cpp
+  hertz_mindlin_models.cpp
   elastic_adhesive_models.cpp
   liquid_sintering_heat_models.cpp
   field_models.cpp

@@ -9,8 +9,8 @@ namespace {
 std::vector<ModelInfo>& registry() {
     static std::vector<ModelInfo> models = [] {
         std::vector<ModelInfo> all;
-        for (auto&& list : {particle_particle_models(), particle_wall_models(), elastic_adhesive_models(),
-                            liquid_sintering_heat_models(), field_models()})
+        for (auto&& list :
+             {hertz_mindlin_models(), elastic_adhesive_models(), liquid_sintering_heat_models(), field_models()})
             all.insert(all.end(), list.begin(), list.end());
         return all;
     }();

@@ -6,21 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/catalog/builders.hpp"
 
 namespace kiesel::models {
 namespace {
 
-real value(const PairInputs& in, const char* name) { return in.parameters.at(name); }
-
-HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
-    HertzMindlin::Params p = make_hertz_mindlin_params(in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus,
-                                                       in.b.poisson_ratio, in.interaction.restitution,
-                                                       in.interaction.sliding_friction,
-                                                       in.interaction.rolling_friction);
-    if (!(in.interaction.restitution > 0)) p.beta = -1;  // the limit e -> 0: critical damping
-    return p;
-}
+using builders::hertz_mindlin_params;
+using builders::value;
 
 // Work of adhesion of the pair from the materials' surface_energy, as MUSEN
 // combines it: w = sqrt(gamma_a gamma_b), which is each material's own value
@@ -115,8 +107,7 @@ std::vector<ModelInfo> elastic_adhesive_models() {
         list.push_back(std::move(m));
     }
     for (const Family family : {Family::ParticleParticle, Family::ParticleWall}) {
-        const bool pw = family == Family::ParticleWall;
-        const std::string wall_note = pw ? "; wall as a rigid body of its material" : "";
+        const std::string wall_note = builders::wall_note(family);
         {
             ModelInfo m;
             m.name = "linear_spring_dashpot";
@@ -125,16 +116,10 @@ std::vector<ModelInfo> elastic_adhesive_models() {
             m.law = kLsdLaw + wall_note;
             m.parameters = lsd_parameters();
             m.reference = kLsdReference;
-            if (pw)
-                m.build_wall = [](const PairInputs& in, WallLaw::Params& p) {
-                    p.kind = WallLaw::Kind::linear_spring_dashpot;
-                    p.linear_spring_dashpot = lsd_params(in);
-                };
-            else
-                m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
-                    p.kind = PairLaw::Kind::linear_spring_dashpot;
-                    p.linear_spring_dashpot = lsd_params(in);
-                };
+            builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
+                p.kind = decltype(p.kind)::linear_spring_dashpot;
+                p.linear_spring_dashpot = lsd_params(in);
+            });
             list.push_back(std::move(m));
         }
         {
@@ -145,16 +130,10 @@ std::vector<ModelInfo> elastic_adhesive_models() {
             m.law = kSveLaw + wall_note;
             m.parameters = sve_parameters();
             m.reference = kSveReference;
-            if (pw)
-                m.build_wall = [](const PairInputs& in, WallLaw::Params& p) {
-                    p.kind = WallLaw::Kind::simple_viscoelastic;
-                    p.simple_viscoelastic = sve_params(in);
-                };
-            else
-                m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
-                    p.kind = PairLaw::Kind::simple_viscoelastic;
-                    p.simple_viscoelastic = sve_params(in);
-                };
+            builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
+                p.kind = decltype(p.kind)::simple_viscoelastic;
+                p.simple_viscoelastic = sve_params(in);
+            });
             list.push_back(std::move(m));
         }
         {
@@ -166,16 +145,10 @@ std::vector<ModelInfo> elastic_adhesive_models() {
             m.material_properties = {kSurfaceEnergy};
             m.uses_aux = true;
             m.reference = kJkrReference;
-            if (pw)
-                m.build_wall = [](const PairInputs& in, WallLaw::Params& p) {
-                    p.kind = WallLaw::Kind::jkr;
-                    p.jkr = jkr_params(in);
-                };
-            else
-                m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
-                    p.kind = PairLaw::Kind::jkr;
-                    p.jkr = jkr_params(in);
-                };
+            builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
+                p.kind = decltype(p.kind)::jkr;
+                p.jkr = jkr_params(in);
+            });
             list.push_back(std::move(m));
         }
         {
@@ -187,16 +160,10 @@ std::vector<ModelInfo> elastic_adhesive_models() {
             m.material_properties = {kSurfaceEnergy};
             m.uses_aux = true;
             m.reference = kPopovReference;
-            if (pw)
-                m.build_wall = [](const PairInputs& in, WallLaw::Params& p) {
-                    p.kind = WallLaw::Kind::popov_jkr;
-                    p.popov_jkr = popov_params(in);
-                };
-            else
-                m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
-                    p.kind = PairLaw::Kind::popov_jkr;
-                    p.popov_jkr = popov_params(in);
-                };
+            builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
+                p.kind = decltype(p.kind)::popov_jkr;
+                p.popov_jkr = popov_params(in);
+            });
             list.push_back(std::move(m));
         }
     }

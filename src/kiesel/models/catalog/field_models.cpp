@@ -2,12 +2,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/catalog/builders.hpp"
 
 namespace kiesel::models {
 namespace {
 
-real value(const FieldInputs& in, const char* name) { return in.parameters.at(name); }
+using builders::value;
 
 // A 0/1 switch (declared with Constraint::Fraction, so only 0 and 1 remain to check).
 bool flag(const FieldInputs& in, const char* name) {

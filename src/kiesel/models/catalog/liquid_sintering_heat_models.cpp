@@ -4,18 +4,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/catalog/builders.hpp"
 
 namespace kiesel::models {
 namespace {
 
-real value(const PairInputs& in, const char* name) { return in.parameters.at(name); }
-
-HertzMindlin::Params solid_params(const PairInputs& in) {
-    return make_hertz_mindlin_params(in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus, in.b.poisson_ratio,
-                                     in.interaction.restitution, in.interaction.sliding_friction,
-                                     in.interaction.rolling_friction);
-}
+using builders::value;
 
 // Surface energy of a material pair for the sintering driving force: the
 // mean of the two (equal materials: the material's own).
@@ -40,7 +34,7 @@ std::vector<ParameterInfo> liquid_parameters() {
 
 HertzMindlinLiquid::Params liquid_params(const PairInputs& in) {
     HertzMindlinLiquid::Params p;
-    p.solid = solid_params(in);
+    p.solid = builders::hertz_mindlin_params(in);
     const real theta_deg = value(in, "contact_angle");
     if (theta_deg > 180) throw std::invalid_argument("contact_angle must be in [0, 180] degrees");
     const real theta = theta_deg * M_PI / 180;
@@ -65,35 +59,22 @@ const char* kLiquidReference =
 
 std::vector<ModelInfo> liquid_sintering_heat_models() {
     std::vector<ModelInfo> list;
-    {
+    for (const Family family : {Family::ParticleParticle, Family::ParticleWall}) {
+        const bool pw = family == Family::ParticleWall;
         ModelInfo m;
         m.name = "hertz_mindlin_liquid";
-        m.family = Family::ParticleParticle;
+        m.family = family;
         m.role = Role::Contact;
-        m.law = std::string(kLiquidLaw) + "; needs contact_radius >= radius + rupture distance / 2";
+        m.law = std::string(kLiquidLaw) + (pw ? " (R* = R against the wall); needs contact_radius >= radius + "
+                                                "rupture distance"
+                                              : "; needs contact_radius >= radius + rupture distance / 2");
         m.parameters = liquid_parameters();
         m.uses_aux = true;
-        m.reference = kLiquidReference;
-        m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
-            p.kind = PairLaw::Kind::hertz_mindlin_liquid;
+        m.reference = std::string(kLiquidReference) + (pw ? ", ModelPWHertzMindlinLiquid" : "");
+        builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
+            p.kind = decltype(p.kind)::hertz_mindlin_liquid;
             p.hertz_mindlin_liquid = liquid_params(in);
-        };
-        list.push_back(std::move(m));
-    }
-    {
-        ModelInfo m;
-        m.name = "hertz_mindlin_liquid";
-        m.family = Family::ParticleWall;
-        m.role = Role::Contact;
-        m.law =
-            std::string(kLiquidLaw) + " (R* = R against the wall); needs contact_radius >= radius + rupture distance";
-        m.parameters = liquid_parameters();
-        m.uses_aux = true;
-        m.reference = std::string(kLiquidReference) + ", ModelPWHertzMindlinLiquid";
-        m.build_wall = [](const PairInputs& in, WallLaw::Params& p) {
-            p.kind = WallLaw::Kind::hertz_mindlin_liquid;
-            p.hertz_mindlin_liquid = liquid_params(in);
-        };
+        });
         list.push_back(std::move(m));
     }
     {
@@ -172,7 +153,7 @@ std::vector<ModelInfo> liquid_sintering_heat_models() {
         m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
             p.kind = PairLaw::Kind::sintering_temperature;
             SinteringTemperature::Params& s = p.sintering_temperature;
-            s.solid = solid_params(in);
+            s.solid = builders::hertz_mindlin_params(in);
             s.surface_energy = pair_surface_energy(in);
             s.grain_boundary_diffusion = value(in, "grain_boundary_diffusion");
             s.atomic_volume = value(in, "atomic_volume");

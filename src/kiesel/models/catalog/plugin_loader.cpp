@@ -9,7 +9,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/models/catalog/builders.hpp"
 
 namespace kiesel::models {
 namespace {
@@ -68,27 +68,15 @@ ModelInfo describe(const kiesel_model& m, const std::string& file) {
     }
     const kiesel_model copy = m;
     const bool contact = info.role == Role::Contact;
-    if (info.family == Family::ParticleParticle) {
-        info.build_pair = [copy, names, contact](const PairInputs& in, PairLaw::Params& p) {
-            if (contact) {
-                p.kind = PairLaw::Kind::plugin;
-                p.plugin = prepare(copy, names, in);
-            } else {
-                p.use_additive_plugin = true;
-                p.additive_plugin = prepare(copy, names, in);
-            }
-        };
-    } else {
-        info.build_wall = [copy, names, contact](const PairInputs& in, WallLaw::Params& p) {
-            if (contact) {
-                p.kind = WallLaw::Kind::plugin;
-                p.plugin = prepare(copy, names, in);
-            } else {
-                p.use_additive_plugin = true;
-                p.additive_plugin = prepare(copy, names, in);
-            }
-        };
-    }
+    builders::set_family_builder(info, [copy, names, contact](const PairInputs& in, auto& p) {
+        if (contact) {
+            p.kind = decltype(p.kind)::plugin;
+            p.plugin = prepare(copy, names, in);
+        } else {
+            p.use_additive_plugin = true;
+            p.additive_plugin = prepare(copy, names, in);
+        }
+    });
     return info;
 }
 
