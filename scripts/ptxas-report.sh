@@ -31,6 +31,8 @@ for line in open(log):
     m = re.search(r"Compiling entry function '([^']+)'", line)
     if m:
         cur = next((n for n in names if n in m.group(1)), None)
+        if cur and "SoleContactLaw" in m.group(1):
+            cur += " (Hertz-Mindlin only)"
         continue
     m = re.search(r"(\d+) bytes stack frame, (\d+) bytes spill stores, (\d+) bytes spill loads", line)
     if m and cur:
@@ -43,6 +45,6 @@ for line in open(log):
         cur, stack = None, None
 print("| kernel (sm_%s) | registers | stack B | spill stores B | spill loads B | instances |" % arch)
 print("|---|---|---|---|---|---|")
-for (name, regs, st, ss, sl), count in sorted(rows.items(), key=lambda kv: (names.index(kv[0][0]), -kv[0][1])):
+for (name, regs, st, ss, sl), count in sorted(rows.items(), key=lambda kv: (names.index(kv[0][0].split(" ")[0]), kv[0][0], -kv[0][1])):
     print("| %s | %d | %d | %d | %d | %d |" % (name, regs, st, ss, sl, count))
 PY

@@ -8,6 +8,9 @@
 // model's own evaluate is inlined as it was before the framework. Same
 // arithmetic as the composite for such tables (it would add nothing), so
 // same bits.
+#include <algorithm>
+#include <vector>
+
 #include "kiesel/models/contact_law.hpp"
 
 namespace kiesel::models {
@@ -25,6 +28,13 @@ struct SoleContactLaw {
         return Model::evaluate(p.*kMember, c, h, dt);
     }
 };
+
+// True where Sole gives the composite's result for every entry of a law table
+// (host side: the engines choose their passes with it once).
+template <class Sole, class Params>
+bool covers_all(const std::vector<Params>& table) {
+    return std::all_of(table.begin(), table.end(), [](const Params& p) { return Sole::covers(p); });
+}
 
 // The default contact model of both families, the one worth a fast path.
 using SolePairHertzMindlin =

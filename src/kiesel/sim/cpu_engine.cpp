@@ -37,11 +37,6 @@ using PWModel = models::WallLaw;
 using PPHertzMindlin = models::SolePairHertzMindlin;
 using PWHertzMindlin = models::SoleWallHertzMindlin;
 
-template <class Sole, class Params>
-bool covers_all(const std::vector<Params>& table) {
-    return std::all_of(table.begin(), table.end(), [](const Params& p) { return Sole::covers(p); });
-}
-
 // Reaction of a contact on the partner particle, kept until the partner
 // gathers it (a fixed-order reduction instead of atomics or races).
 struct PairReaction {
@@ -113,8 +108,8 @@ public:
           p(make_particle_state(s, laws.temperatures, laws.heat)),
           walls(s.walls),
           nm(s.materials.size()),
-          pair_hertz_mindlin_only(covers_all<PPHertzMindlin>(laws.pair)),
-          wall_hertz_mindlin_only(covers_all<PWHertzMindlin>(laws.wall)),
+          pair_hertz_mindlin_only(models::covers_all<PPHertzMindlin>(laws.pair)),
+          wall_hertz_mindlin_only(models::covers_all<PWHertzMindlin>(laws.wall)),
           tuner(s.detection.skin_factor, s.detection.auto_skin) {
         if (laws.temperatures) heat.assign(p.size(), 0);
         min_contact_radius = std::numeric_limits<real>::max();

@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "kiesel/backend/cpu/pair_contact.hpp"
@@ -42,6 +43,7 @@
 #include "kiesel/integrate/leapfrog.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
+#include "kiesel/models/sole_contact_law.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
@@ -367,6 +369,9 @@ struct FillWallSlots {
 
 // ---- the step --------------------------------------------------------------
 
+// Law: models::PairLaw, or a narrowed law (sole_contact_law.hpp) when every
+// material pair uses one model alone: a smaller kernel, fewer registers.
+template <class Law>
 struct PairPass {
     ParticleView p;
     const std::uint32_t* offsets;
@@ -378,10 +383,12 @@ struct PairPass {
     Vec3* react_t;             // per slot: torque on the partner
     real* react_q;             // per slot: heat into the partner (thermal runs only)
     real* own_q;               // per particle: heat from its own slots (thermal runs only)
-    const PPModel::Params* params;
+    const typename Law::Params* params;
     std::uint32_t nm;
     std::uint32_t* pp_count;   // per particle; the top bit flags an overlap past the blow-up limit
     real dt;
+    // The narrowed laws run only without temperatures: thermal code compiled out.
+    KIESEL_HDI bool thermal() const { return std::is_same<Law, PPModel>::value && p.thermal; }
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Vec3 f{}, t{};
         real q = 0;
@@ -390,7 +397,7 @@ struct PairPass {
         if (p.act[i]) {
             const Vec3 xi = p.x[i];
             const real ri = p.r[i], rci = p.cr[i];
-            const real ti = p.thermal ? p.temp[i] : 0;
+            const real ti = thermal() ? p.temp[i] : 0;
             const std::uint32_t row = static_cast<std::uint32_t>(p.mat[i]) * nm;
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const std::uint32_t j = partner[k];
@@ -399,9 +406,9 @@ struct PairPass {
                 bool in_range = norm2(xi - p.x[j]) < range * range && p.act[j];
                 if (in_range) {
                     const backend::PairBodies bodies{xi,     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
-                                                     ri,     p.r[j], p.m[i], p.m[j], ti,     p.thermal ? p.temp[j] : 0};
-                    PPModel::History h{tangential[k], aux ? aux[k] : 0};
-                    in_range = backend::evaluate_pair<PPModel>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
+                                                     ri,     p.r[j], p.m[i], p.m[j], ti,     thermal() ? p.temp[j] : 0};
+                    typename Law::History h{tangential[k], aux ? aux[k] : 0};
+                    in_range = backend::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
                                                                bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
@@ -420,14 +427,14 @@ struct PairPass {
                 deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.r[j] ? ri : p.r[j]);
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
-                if (p.thermal) react_q[k] = -r.heat;
+                if (thermal()) react_q[k] = -r.heat;
                 in_contact[k] = 1;
                 if (r.overlap > 0) ++n;
             }
         }
         p.f[i] = f;
         p.t[i] = t;
-        if (p.thermal) own_q[i] = q;
+        if (thermal()) own_q[i] = q;
         pp_count[i] = n | (deep ? kDeepFlag : 0u);
     }
 };
@@ -475,6 +482,7 @@ struct SlotSink {
     }
 };
 
+template <class WallL>  // models::WallLaw, or a narrowed one as for PairPass
 struct GatherIntegrate {
     ParticleView p;
     const std::uint32_t* in_offsets;
@@ -491,7 +499,7 @@ struct GatherIntegrate {
     WallHistory* wall_history;
     Vec3* wall_react_f;
     Vec3* wall_react_t;
-    const PWModel::Params* pw_params;
+    const typename WallL::Params* pw_params;
     models::FieldLaw::Params field;
     double time;
     std::uint64_t step;
@@ -500,6 +508,8 @@ struct GatherIntegrate {
     Domain domain;
     real dt, kick_dt;
     StepInfo* info;
+    // The narrowed wall law runs only without temperatures and fields: their code compiled out.
+    KIESEL_HDI static constexpr bool general() { return std::is_same<WallL, PWModel>::value; }
     KIESEL_HDI void operator()(std::uint32_t i) const {
         StepInfo out{0, pp_count[i] & ~kDeepFlag, 0, 0,
                      static_cast<std::uint8_t>((pp_count[i] & kDeepFlag) ? kDeepPair : 0)};
@@ -508,19 +518,19 @@ struct GatherIntegrate {
             return;
         }
         Vec3 f = p.f[i], t = p.t[i];
-        real q = p.thermal ? own_q[i] : 0;
+        real q = general() && p.thermal ? own_q[i] : 0;
         for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
             const std::uint32_t k = in_slots[s];
             if (!in_contact[k]) continue;
             f += react_f[k];
             t += react_t[k];
-            if (p.thermal) q += react_q[k];
+            if (general() && p.thermal) q += react_q[k];
         }
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
-        const real ti = p.thermal ? p.temp[i] : 0;
+        const real ti = general() && p.thermal ? p.temp[i] : 0;
         if (wb != we) {
             const backend::WallBody body{p.x[i], p.v[i], p.w[i], p.r[i], p.cr[i], p.m[i], ti};
-            const backend::WallContactSums c = backend::particle_wall_contacts<PWModel>(
+            const backend::WallContactSums c = backend::particle_wall_contacts<WallL>(
                 body, static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb, we, wall_triangle, wall_history,
                 dt, f, t, SlotSink{wall_react_f, wall_react_t});
             if (c.max_overlap_ratio > kMaxOverlapFraction) out.flags |= kDeepWall;
@@ -532,14 +542,14 @@ struct GatherIntegrate {
         }
         p.f[i] = f;  // contact forces only, as saved
         p.t[i] = t;
-        if (field.any) {
+        if (general() && field.any) {
             const models::FieldState fs{p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], ti, time, step, p.id[i]};
             const models::FieldResult fr = models::FieldLaw::evaluate(field, fs, dt);
             f += fr.force;
             t += fr.torque;
             q += fr.heat;
         }
-        if (p.thermal) p.temp[i] += dt * q * p.inv_cp[i];
+        if (general() && p.thermal) p.temp[i] += dt * q * p.inv_cp[i];
         integrate::kick_drift(p.x[i], p.v[i], f * p.inv_m[i] + gravity, kick_dt, dt);
         integrate::kick(p.w[i], t * p.inv_i[i], kick_dt);
         integrate::rotate_orientation(p.q[i], p.w[i], dt);
@@ -642,6 +652,12 @@ public:
         nm_ = static_cast<std::uint32_t>(scene.materials.size());
         pp_params_ = laws_.pair;
         pw_params_ = laws_.wall;
+        // Hertz-Mindlin alone (the default) gets its own kernels, as in the CPU engine, with the
+        // thermal and field code compiled out: fewer registers (scripts/ptxas-report.sh). Not in
+        // thermal runs, whose contact heat comes from additive models these exclude.
+        hertz_mindlin_pairs_ = !laws_.temperatures && models::covers_all<models::SolePairHertzMindlin>(laws_.pair);
+        hertz_mindlin_walls_ =
+            !laws_.temperatures && !laws_.field.any && models::covers_all<models::SoleWallHertzMindlin>(laws_.wall);
         min_cr_ = n_ ? *std::min_element(s.contact_radius.begin(), s.contact_radius.end()) : 1.0;
         offsets_.assign(n_ + 1, 0);
         in_offsets_.assign(n_ + 1, 0);
@@ -661,17 +677,15 @@ public:
         lap(0);
         const real dt = scene_.time_step;
         const ParticleView p = view();
-        thrust::for_each(exec(), count_from(0), count_from(n_),
-                         PairPass{p, raw(offsets_), raw(partner_), raw(tangential_), laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_),
-                                  raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
+        if (hertz_mindlin_pairs_)
+            pair_pass<models::SolePairHertzMindlin>(p, dt);
+        else
+            pair_pass<PPModel>(p, dt);
         lap(1);
-        thrust::for_each(exec(), count_from(0), count_from(n_),
-                         GatherIntegrate{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
-                                         raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
-                                         raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
-                                         raw(wall_react_f_), raw(wall_react_t_), raw(pw_params_), laws_.field, time_,
-                                         step_, nm_, scene_.gravity, scene_.domain, dt,
-                                         step_ == 0 ? 0.5 * dt : dt, raw(info_)});
+        if (hertz_mindlin_walls_)
+            gather_integrate<models::SoleWallHertzMindlin>(p, dt);
+        else
+            gather_integrate<PWModel>(p, dt);
         lap(2);
         const StepTotals sum = thrust::transform_reduce(exec(), info_.begin(), info_.end(), TotalOf{},
                                                         StepTotals{0, 0, 0, 0, 0}, MergeTotals{});
@@ -860,6 +874,24 @@ public:
 
 private:
     static constexpr int kPhases = 5;
+
+    template <class Law>
+    void pair_pass(const ParticleView& p, real dt) {
+        thrust::for_each(exec(), count_from(0), count_from(n_),
+                         PairPass<Law>{p, raw(offsets_), raw(partner_), raw(tangential_),
+                                       laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_), raw(react_t_),
+                                       raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
+    }
+    template <class WallL>
+    void gather_integrate(const ParticleView& p, real dt) {
+        thrust::for_each(exec(), count_from(0), count_from(n_),
+                         GatherIntegrate<WallL>{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
+                                                raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
+                                                raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
+                                                raw(wall_react_f_), raw(wall_react_t_), raw(pw_params_), laws_.field,
+                                                time_, step_, nm_, scene_.gravity, scene_.domain, dt,
+                                                step_ == 0 ? 0.5 * dt : dt, raw(info_)});
+    }
     // Thrust's algorithms on the device system, with temporaries from the pool.
     PoolPolicy exec() const { return thrust::device(pool_); }
 
@@ -1161,6 +1193,7 @@ private:
     double time_ = 0, time_at_build_ = 0;
     std::uint64_t step_ = 0, builds_ = 0;
     bool force_rebuild_ = true;
+    bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;
     bool profile_ = false;
     double phase_[kPhases] = {};
