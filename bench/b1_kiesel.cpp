@@ -22,7 +22,7 @@ using namespace kiesel;
 namespace {
 
 // The B1 scene around a particle list: material, contact law, walls, gravity.
-Scene b1_scene(std::vector<ParticleInit> particles, real lx, real ly, real lz, real d, real rho, bool auto_skin,
+Scene b1_scene(std::vector<ParticleInit> particles, real lx, real ly, real lz, real rho, bool auto_skin,
                real skin_factor) {
     Scene s;
     s.time_step = 1e-6;
@@ -60,7 +60,7 @@ Scene read_b1(const std::string& txt, bool auto_skin, real skin_factor) {
     p.radius = p.contact_radius = d / 2;
     while (in >> p.position.x >> p.position.y >> p.position.z >> p.velocity.x >> p.velocity.y >> p.velocity.z)
         ps.push_back(p);
-    return b1_scene(std::move(ps), lx, ly, lz, d, rho, auto_skin, skin_factor);
+    return b1_scene(std::move(ps), lx, ly, lz, rho, auto_skin, skin_factor);
 }
 
 // The same lattice built in memory, as gen_lattice.py does (seed 12345).
@@ -80,7 +80,7 @@ Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
                 p.position = {(i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s};
                 ps.push_back(p);
             }
-    return b1_scene(std::move(ps), nx * s, ny * s, (nz + 2) * s, d, rho, auto_skin, skin_factor);
+    return b1_scene(std::move(ps), nx * s, ny * s, (nz + 2) * s, rho, auto_skin, skin_factor);
 }
 
 }  // namespace
