@@ -6,6 +6,16 @@ include(GoogleTest)
 
 file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp)
 add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES})
+# Parts of the device engine tested on their own, with Thrust's OpenMP backend.
+if(KIESEL_THRUST_INCLUDE_DIR)
+  target_sources(kiesel_tests PRIVATE device/test_device_memory.cpp)
+  set_source_files_properties(device/test_device_memory.cpp PROPERTIES
+    INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}"
+    COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP;THRUST_HOST_SYSTEM=THRUST_HOST_SYSTEM_CPP")
+  if(KIESEL_THRUST_NULL_SANITIZER_OFF)  # as for device_engine_omp.cpp (src/kiesel/sim/CMakeLists.txt)
+    set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
+  endif()
+endif()
 target_link_libraries(kiesel_tests PRIVATE kiesel_io GTest::gtest_main)
 target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

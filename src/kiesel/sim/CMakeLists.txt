@@ -33,8 +33,11 @@ if(KIESEL_THRUST_INCLUDE_DIR)
   # only that one check is turned off, and only for this file; its functors are
   # the CPU engine's functions, which are checked with it on.
   if(_thrust_version LESS 300100 AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+    set(KIESEL_THRUST_NULL_SANITIZER_OFF ON CACHE INTERNAL "Thrust files are built with -fno-sanitize=null")
     set_property(SOURCE device/device_engine_omp.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
     message(STATUS "Kiesel: UBSan's null check is off for device_engine_omp.cpp (Thrust ${_thrust_version} < 3.1)")
+  else()
+    set(KIESEL_THRUST_NULL_SANITIZER_OFF OFF CACHE INTERNAL "Thrust files are built with -fno-sanitize=null")
   endif()
 else()
   message(STATUS "Kiesel: no Thrust headers; the device-host engine is disabled")

@@ -1114,6 +1114,7 @@ private:
         time_at_build_ = time_;
         max_disp2_ = 0;
         force_rebuild_ = false;
+        pool_.trim();
         ++builds_;
         ++stats_.verlet_rebuilds;
         stats_.skin = skin_;

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cstddef>
 #include <map>
+#include <set>
 #include <utility>
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
@@ -91,6 +92,22 @@ public:
         const auto it = used_.find(p);
         free_.emplace(it->second, p);
         used_.erase(it);
+        reused_.insert(p);  // handed out since the last trim
+    }
+    // Gives back the cached buffers not handed out since the last trim. Called
+    // after each list build: lists grow as a bed compacts, and the buffers of
+    // earlier, smaller requests would otherwise stay cached for ever.
+    void trim() {
+        for (auto it = free_.begin(); it != free_.end();) {
+            if (reused_.count(it->second)) {
+                ++it;
+                continue;
+            }
+            thrust::device_free(thrust::device_pointer_cast(it->second));
+            memory_meter().remove(it->first);
+            it = free_.erase(it);
+        }
+        reused_.clear();
     }
     // Gives every cached buffer back to the device.
     void release() {
@@ -104,6 +121,7 @@ public:
 private:
     std::multimap<std::size_t, char*> free_;
     std::map<char*, std::size_t> used_;
+    std::set<char*> reused_;  // handed out since the last trim
 };
 
 // The device system's execution policy with its temporaries from a pool.
