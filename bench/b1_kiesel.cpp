@@ -87,10 +87,11 @@ Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help") {
-        std::printf("       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
-                    "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n");
         std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
-                    "[device: cpu | device-host | gpu]\n");
+                    "[device: cpu | device-host | gpu]\n"
+                    "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
+                    "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n"
+                    "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -106,7 +107,11 @@ int main(int argc, char** argv) {
     const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
     const bool profile = std::getenv("KIESEL_PROFILE") != nullptr;
     const std::size_t gpu_before = sim::device_memory_used_bytes();
-    sim::Simulator sim(scene, {threads, backend, profile});
+    sim::SimulatorOptions options{threads, backend, profile};
+    // KIESEL_MEMORY_PER_PARTICLE=B: a device memory limit of B bytes per particle (the 600 B target).
+    const char* per_particle = std::getenv("KIESEL_MEMORY_PER_PARTICLE");
+    if (per_particle) options.device_memory_limit = std::stoull(per_particle) * scene.particles.size();
+    sim::Simulator sim(scene, options);
     const auto t1 = std::chrono::steady_clock::now();
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
@@ -132,14 +137,14 @@ int main(int argc, char** argv) {
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
         "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f, \"device_bytes_per_particle\": %.0f, "
-        "\"device_peak_bytes_per_particle\": %.0f",
+        "\"device_peak_bytes_per_particle\": %.0f, \"skin_memory_cap_m\": %.4g",
         sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
         f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
         static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
         1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
         static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
-        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()));
+        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap);
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

@@ -45,7 +45,25 @@ struct RunOptions {
     std::string summary_json;
     std::string resume;  // results file to continue
     double until = -1;   // s; < 0: the scene's end time
+    std::uint64_t device_memory_limit = 0;  // bytes; 0 = automatic (SimulatorOptions)
 };
+
+sim::SimulatorOptions simulator_options(const RunOptions& o, const std::string& device) {
+    sim::SimulatorOptions options{o.threads, sim::parse_backend(device)};
+    options.device_memory_limit = o.device_memory_limit;
+    return options;
+}
+
+// Says once that the device memory limit holds the skin down (a slower run, same results).
+void warn_if_skin_capped(const sim::Simulator& sim, bool& warned) {
+    if (warned) return;
+    const double cap = sim.stats().skin_memory_cap;
+    if (cap <= 0) return;
+    warned = true;
+    spdlog::warn("device memory limit: the Verlet skin is held at or below {:.4g} m at t = {:.6g} s, since the lists "
+                 "of a larger one would not fit (results do not change; steps may be slower)",
+                 cap, sim.time());
+}
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -180,7 +198,7 @@ int run_scene(const RunOptions& o) {
 
     std::unique_ptr<sim::Simulator> sim;
     try {
-        const sim::SimulatorOptions options{o.threads, sim::parse_backend(plan.device)};
+        const sim::SimulatorOptions options = simulator_options(o, plan.device);
         sim = resume ? std::make_unique<sim::Simulator>(scene, options, resume->frame)
                      : std::make_unique<sim::Simulator>(scene, options);
     } catch (const InputError& e) {
@@ -205,6 +223,7 @@ int run_scene(const RunOptions& o) {
     bool interrupted = false;
     double loop_seconds = 0;
     Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
+    bool skin_cap_warned = false;
     install_stop_handlers();
     try {
         // Compression and I/O on a writer thread, overlapping the steps; unwinding an error out of
@@ -226,6 +245,7 @@ int run_scene(const RunOptions& o) {
                 last_frame = sim->frame();
                 saver.write(last_frame);
                 last_saved = k;
+                warn_if_skin_capped(*sim, skin_cap_warned);
             }
             if (progress.due(k)) progress.show(sample_of(*sim, scene, plan));
         }
@@ -243,7 +263,7 @@ int run_scene(const RunOptions& o) {
         progress.interrupt_line();
         spdlog::error("{}", e.what());
         if (dynamic_cast<const SimulationError*>(&e) != nullptr)
-            save_last_good_state(scene, sim::SimulatorOptions{o.threads, sim::parse_backend(plan.device)}, last_frame,
+            save_last_good_state(scene, simulator_options(o, plan.device), last_frame,
                                  sim->step_count(), *writer);
         try {
             writer->close();
@@ -314,6 +334,12 @@ void add_run_command(CLI::App& app, CommandAction& action) {
                     "default: the scene's simulation.device, else cpu")
         ->type_name("DEVICE")
         ->check(CLI::IsMember({"cpu", "gpu", "device-host"}));
+    cmd->add_option("--device-memory-limit", o->device_memory_limit,
+                    "Device memory the GPU engine may use, e.g. 20GB or 512MiB (kB = 1000 B, KiB = 1024 B); the "
+                    "Verlet skin is lowered when a larger one's lists would not fit. Default: 90 % of the GPU "
+                    "memory free at the start (none for device-host)")
+        ->type_name("SIZE")
+        ->transform(CLI::AsSizeValue(true));
     cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors (no start line, progress or summary)");
     cmd->add_option("--progress", o->progress,
                     "Progress on stderr: bar (redrawn line), plain (a line per 10 s), none; auto: bar on a terminal")

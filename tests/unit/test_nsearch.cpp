@@ -50,7 +50,9 @@ TEST(PairList, MatchesBruteForceAndIsSorted) {
         for (std::uint32_t i = 0; i < c.x.size(); ++i)
             for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 found.insert({i, list.partner[k]});
-                if (k > list.offsets[i]) EXPECT_LT(list.partner[k - 1], list.partner[k]);
+                if (k > list.offsets[i]) {
+                    EXPECT_LT(list.partner[k - 1], list.partner[k]);
+                }
             }
         ASSERT_GT(expected.size(), 1000u);
         EXPECT_EQ(found, expected);
@@ -59,7 +61,9 @@ TEST(PairList, MatchesBruteForceAndIsSorted) {
         for (std::uint32_t j = 0; j < c.x.size(); ++j)
             for (std::uint32_t s = list.in_offsets[j]; s < list.in_offsets[j + 1]; ++s) {
                 EXPECT_EQ(list.partner[list.in_slots[s]], j);
-                if (s > list.in_offsets[j]) EXPECT_LT(list.in_slots[s - 1], list.in_slots[s]);
+                if (s > list.in_offsets[j]) {
+                    EXPECT_LT(list.in_slots[s - 1], list.in_slots[s]);
+                }
             }
     }
 }
@@ -142,6 +146,35 @@ TEST(SkinTuner, FindsTheCheapestFactorOfAModelCost) {
     }
     EXPECT_GT(tuner.trials(), 3u);
     EXPECT_NEAR(std::log(tuner.factor()), std::log(0.3), std::log(1.6));
+}
+
+TEST(SkinTuner, ACapHoldsTheSearchBelowIt) {
+    // The same model cost, cheapest at 0.3, with a memory cap at 0.15: the
+    // search must end at the cap, never above it.
+    SkinTuner tuner(1.0, true);
+    tuner.cap(0.15);
+    EXPECT_EQ(tuner.factor(), 0.15);
+    std::uint64_t since_rebuild = 0;
+    for (int step = 0; step < 400000 && tuner.trials() < 60; ++step) {
+        const real f = tuner.factor();
+        ASSERT_LE(f, 0.15);
+        const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+        const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+        since_rebuild = rebuild ? 1 : since_rebuild + 1;
+        const double cost = 1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0);
+        if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+    }
+    EXPECT_NEAR(tuner.factor(), 0.15, 0.15 * 0.1);
+    tuner.cap(1e-9);  // never below the smallest factor
+    EXPECT_EQ(tuner.factor(), tuner.min_factor());
+}
+
+TEST(SkinTuner, ACapLowersAFixedSkin) {
+    SkinTuner tuner(0.4, false);
+    tuner.cap(0.25);
+    EXPECT_EQ(tuner.factor(), 0.25);
+    tuner.cap(0.5);  // a cap never raises the factor
+    EXPECT_EQ(tuner.factor(), 0.25);
 }
 
 TEST(SkinTuner, DisabledKeepsTheFactor) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "kiesel/core/error.hpp"
 #include "kiesel/geometry/shapes.hpp"
 #include "validation_util.hpp"
 
@@ -160,6 +161,61 @@ TEST(Backends, DeviceEngineMemoryPerParticleIsWithinBudget) {
     EXPECT_LE(m.peak_bytes / n, 600.0) << "current " << m.current_bytes / n << " B per particle";
     RecordProperty("device_bytes_per_particle", std::to_string(m.current_bytes / n));
     RecordProperty("device_peak_bytes_per_particle", std::to_string(m.peak_bytes / n));
+}
+
+// A device memory limit lowers the skin instead of failing: the lists of a
+// large skin would not fit, so the engine caps the skin, stays within the
+// limit, and gives the same bits (results never depend on the skin).
+TEST(Backends, DeviceMemoryLimitLowersTheSkinAndKeepsTheResults) {
+    const sim::Backend b = other_backend();
+    Scene wide_scene = bulk(), narrow_scene = bulk();
+    wide_scene.detection.auto_skin = narrow_scene.detection.auto_skin = false;
+    wide_scene.detection.skin_factor = 1.0;  // every face neighbour of the lattice is in the list
+    narrow_scene.detection.skin_factor = 0.1;
+    // One engine at a time: the memory meter is process-wide.
+    struct Run {
+        Frame frame;
+        sim::StepStats stats;
+        std::size_t peak;
+    };
+    auto run_with = [](const Scene& s, sim::SimulatorOptions o) {
+        sim::Simulator sim(s, o);
+        for (int k = 0; k < 1500; ++k) sim.step();
+        return Run{sim.frame(), sim.stats(), sim.device_memory().peak_bytes};
+    };
+    const Run wide = run_with(wide_scene, {1, b}), narrow = run_with(narrow_scene, {1, b});
+    ASSERT_LT(narrow.peak, 0.8 * wide.peak) << "the skin must matter for the test to mean anything";
+    EXPECT_EQ(wide.stats.skin_memory_cap, 0.0);
+
+    sim::SimulatorOptions o{1, b};
+    o.device_memory_limit = (narrow.peak + wide.peak) / 2;
+    const Run capped = run_with(wide_scene, o);
+    EXPECT_GT(capped.stats.skin_memory_cap, 0.0);
+    EXPECT_LT(capped.stats.skin, wide.stats.skin);
+    EXPECT_LE(capped.peak, o.device_memory_limit)
+        << "the build's peak estimate (DeviceEngine::pair_build_peak) is below the real peak";
+    const Frame &a = wide.frame, &c = capped.frame;
+    EXPECT_TRUE(same_bits(a.position, c.position));
+    EXPECT_TRUE(same_bits(a.velocity, c.velocity));
+    EXPECT_TRUE(same_bits(a.angular_velocity, c.angular_velocity));
+    EXPECT_EQ(a.contacts_pp, c.contacts_pp);
+}
+
+// No skin fits a limit below what the particles alone need: a clear error at
+// the first list build, with the numbers, not an allocation failure.
+TEST(Backends, DeviceMemoryLimitTooSmallForAnySkinIsAClearError) {
+    sim::SimulatorOptions o{1, other_backend()};
+    o.device_memory_limit = 1000;
+    sim::Simulator sim(bulk(), o);
+    try {
+        sim.step();
+        FAIL() << "expected a SimulationError";
+    } catch (const SimulationError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("device memory limit of 0.001 MB is too small"), std::string::npos) << what;
+        EXPECT_NE(what.find("smallest skin"), std::string::npos) << what;
+        EXPECT_NE(what.find("1200 particles"), std::string::npos) << what;
+    }
 }
 
 // The CPU engine has no device memory.

@@ -59,6 +59,20 @@ TEST(Restart, ContinuedRunIsBitwiseIdenticalToTheUninterruptedOne) {
 
     sim::Simulator resumed(s, options(1), saved);
     EXPECT_EQ(resumed.step_count(), 4321u);
+    // `kiesel run --resume` saves the state it resumed from before the first step.
+    const Frame at_resume = resumed.frame();
+    EXPECT_TRUE(same_bits(at_resume.position, saved.position));
+    EXPECT_TRUE(same_bits(at_resume.velocity, saved.velocity));
+    EXPECT_TRUE(same_bits(at_resume.force, saved.force));
+    EXPECT_TRUE(same_bits(at_resume.torque, saved.torque));
+    EXPECT_EQ(at_resume.contacts_pp, saved.contacts_pp);
+    EXPECT_EQ(at_resume.contacts_pw, saved.contacts_pw);
+    ASSERT_EQ(at_resume.walls.size(), saved.walls.size());
+    for (std::size_t w = 0; w < saved.walls.size(); ++w) {
+        EXPECT_EQ(std::memcmp(&at_resume.walls[w].force, &saved.walls[w].force, sizeof(Vec3)), 0) << "wall " << w;
+        EXPECT_EQ(std::memcmp(&at_resume.walls[w].torque, &saved.walls[w].torque, sizeof(Vec3)), 0) << "wall " << w;
+    }
+    EXPECT_EQ(at_resume.history.pair_count(), saved.history.pair_count());
     while (resumed.step_count() < 7000) resumed.step();
     const Frame f = resumed.frame();
     EXPECT_EQ(f.time, reference.time);

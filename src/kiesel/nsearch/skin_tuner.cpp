@@ -23,6 +23,12 @@ void SkinTuner::resume_at(real factor) {
     best_cost_ = -1;
 }
 
+void SkinTuner::cap(real max_factor) {
+    max_factor_ = std::max(min_factor_, std::min(max_factor_, max_factor));
+    factor_ = std::min(factor_, max_factor_);
+    best_factor_ = std::min(best_factor_, max_factor_);
+}
+
 bool SkinTuner::record_step(double seconds, bool rebuilt) {
     if (!enabled_) return false;
     if (converged_) {

@@ -30,6 +30,14 @@ public:
     // Continues a resumed run from a factor found before, with a narrow search.
     void resume_at(real factor);
 
+    // Lowers the largest factor allowed (never below the smallest), and the
+    // factor itself if it is above: for a memory limit that the lists of a
+    // larger skin would break. Applies to a fixed skin too. Results do not
+    // depend on the skin, so this costs speed only.
+    void cap(real max_factor);
+    real max_factor() const { return max_factor_; }
+    real min_factor() const { return min_factor_; }
+
 private:
     void finish_trial();
 

@@ -521,11 +521,18 @@ public:
         p.angular_velocity = f.angular_velocity;
         p.orientation = f.orientation;
         p.active = f.active;
+        // Forces are recomputed by the next step; restored so that the state at the resume
+        // (which `kiesel run --resume` saves first) is the saved one, forces included.
+        p.force = f.force;
+        p.torque = f.torque;
         if (laws.temperatures && f.temperature.size() == p.size())
             p.temperature.assign(f.temperature.begin(), f.temperature.end());
         step_index = f.step;
         time = static_cast<double>(step_index) * scene.time_step;
         walls.move_to(time);
+        walls.set_reactions(f.walls);
+        stats.contacts_pp = f.contacts_pp;
+        stats.contacts_pw = f.contacts_pw;
         const std::size_t n = p.size();
         pairs = nsearch::PairList{};
         pairs.offsets.assign(n + 1, 0);

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -20,6 +21,10 @@ struct SimulatorOptions {
     int threads = 0;  // OpenMP threads; 0 = OpenMP's default
     Backend backend = Backend::Cpu;
     bool profile = false;  // time the phases of the step (device engine; synchronises after each)
+    // Bytes of device memory the device engine may hold (its arrays and temporaries). The skin
+    // is lowered when a larger one's lists would need more; results do not depend on it.
+    // 0 = automatic: on CUDA, 90 % of the memory free when the engine starts; on the host, none.
+    std::size_t device_memory_limit = 0;
 };
 
 // Counters describing the current state, for progress display and logs.
@@ -30,6 +35,7 @@ struct StepStats {
     std::uint64_t lost_particles = 0;  // deactivated on leaving the domain
     std::uint64_t verlet_rebuilds = 0;
     double skin = 0;                   // m, current Verlet skin
+    double skin_memory_cap = 0;        // m, largest skin the device memory limit allows; 0 = never capped
 };
 
 // Device memory the device engine holds: its arrays and Thrust's temporary

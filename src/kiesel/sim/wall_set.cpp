@@ -77,4 +77,11 @@ real WallSet::max_displacement(double t0, double t1) const {
 
 std::vector<WallState> WallSet::states() const { return states_; }
 
+void WallSet::set_reactions(const std::vector<WallState>& saved) {
+    for (std::size_t w = 0; w < states_.size() && w < saved.size(); ++w) {
+        states_[w].force = saved[w].force;
+        states_[w].torque = saved[w].torque;
+    }
+}
+
 }  // namespace kiesel::sim

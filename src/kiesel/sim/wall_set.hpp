@@ -51,6 +51,8 @@ public:
     // Wall states for a frame; forces set by the simulator.
     std::vector<WallState> states() const;
     std::vector<WallState>& mutable_states() { return states_; }
+    // Forces and torques of a saved frame's walls (a resumed run's state before its first step).
+    void set_reactions(const std::vector<WallState>& saved);
 
 private:
     struct Motion {

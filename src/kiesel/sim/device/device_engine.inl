@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <type_traits>
 #include <vector>
@@ -59,6 +60,10 @@ void device_synchronize();  // cudaDeviceSynchronize with CUDA, nothing otherwis
 }
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
+// Device memory free now (cudaMemGetInfo), or 0 where the device is the host: the automatic
+// memory limit (none on the host, whose memory the operating system manages).
+std::size_t free_device_bytes();
+
 namespace {
 
 using PPModel = models::PairLaw;
@@ -664,6 +669,9 @@ public:
         wall_offsets_.assign(n_ + 1, 0);
         upload_walls(true);
         stats_.active_particles = n_;
+        const std::size_t free = free_device_bytes();
+        limit_ = options.device_memory_limit ? options.device_memory_limit
+                 : free ? held() + free / 10 * 9 : 0;
     }
 
     void step() override {
@@ -673,7 +681,7 @@ public:
         const real half = 0.5 * skin_;
         const bool rebuilt = force_rebuild_ || max_disp2_ > half * half ||
                              walls_.max_displacement(time_at_build_, time_) > half;
-        if (rebuilt) rebuild();
+        if (rebuilt) rebuild_or_explain();
         lap(0);
         const real dt = scene_.time_step;
         const ParticleView p = view();
@@ -697,6 +705,7 @@ public:
         stats_.active_particles -= sum.lost;
         ++step_;
         time_ = static_cast<double>(step_) * dt;
+        resumed_ = false;
         lap(3);
         walls_.move_to(time_);
         upload_walls(false);
@@ -718,8 +727,9 @@ public:
     }
     StepStats current_stats() const override { return stats_; }
     DeviceMemory device_memory() const override {
-        return {memory_meter().current - memory_base_, memory_meter().peak - memory_base_};
+        return {held(), memory_meter().peak - memory_base_};
     }
+    std::size_t memory_limit() const { return limit_; }
     int thread_count() const override { return threads_; }
 
     Frame snapshot() const override {
@@ -752,7 +762,24 @@ public:
             if (laws_.temperatures) fr.temperature[k] = temp[i];
         }
         fr.walls = walls_.states();
-        const auto nw = static_cast<std::uint32_t>(fr.walls.size());
+        if (resumed_) {  // no step since restore(): the lists are not built, the saved reactions hold
+            for (std::size_t w = 0; w < fr.walls.size() && w < resumed_walls_.size(); ++w) {
+                fr.walls[w].force = resumed_walls_[w].force;
+                fr.walls[w].torque = resumed_walls_[w].torque;
+            }
+        } else {
+            add_wall_reactions(fr.walls);
+        }
+        fr.contacts_pp = stats_.contacts_pp;
+        fr.contacts_pw = stats_.contacts_pw;
+        fr.history = contact_history();
+        return fr;
+    }
+
+    // Sums the reactions of the wall slots into the walls, in a fixed order: blocks of
+    // particles, each in slot-key order, then the blocks in order.
+    void add_wall_reactions(std::vector<WallState>& walls) const {
+        const auto nw = static_cast<std::uint32_t>(walls.size());
         const std::uint32_t blocks = (n_ + kReactionBlock - 1) / kReactionBlock;
         const OldKeys by_key = sort_keys(wall_key_);
         const dvec<std::uint64_t>& keys = by_key.sorted;
@@ -769,13 +796,9 @@ public:
         const thrust::host_vector<Vec3> hf = block_f, ht = block_t;
         for (std::uint32_t b = 0; b < blocks; ++b)
             for (std::uint32_t wall = 0; wall < nw; ++wall) {
-                fr.walls[wall].force += hf[static_cast<std::size_t>(b) * nw + wall];
-                fr.walls[wall].torque += ht[static_cast<std::size_t>(b) * nw + wall];
+                walls[wall].force += hf[static_cast<std::size_t>(b) * nw + wall];
+                walls[wall].torque += ht[static_cast<std::size_t>(b) * nw + wall];
             }
-        fr.contacts_pp = stats_.contacts_pp;
-        fr.contacts_pw = stats_.contacts_pw;
-        fr.history = contact_history();
-        return fr;
     }
 
     // Contacts of the last step with their springs, sorted by (id, id).
@@ -822,6 +845,13 @@ public:
         w_ = f.angular_velocity;
         q_ = f.orientation;
         act_ = f.active;
+        // Recomputed by the next step; restored so that a snapshot before it is the saved state.
+        f_ = f.force;
+        t_ = f.torque;
+        resumed_walls_ = f.walls;
+        resumed_ = true;
+        stats_.contacts_pp = f.contacts_pp;
+        stats_.contacts_pw = f.contacts_pw;
         const ParticleState s = make_particle_state(scene_, laws_.temperatures, laws_.heat);
         if (laws_.temperatures) {
             inv_cp_ = s.inv_heat_capacity;
@@ -1010,6 +1040,7 @@ private:
         dvec<std::uint32_t> perm(n_);
         thrust::sequence(exec(), perm.begin(), perm.end());
         thrust::stable_sort_by_key(exec(), code.begin(), code.end(), perm.begin());
+        release(code);
         permute(id_, perm);
         permute(x_, perm);
         permute(v_, perm);
@@ -1028,6 +1059,10 @@ private:
             permute(temp_, perm);
             permute(inv_cp_, perm);
         }
+    }
+    template <class T>
+    static void release(dvec<T>& v) {
+        dvec<T>().swap(v);
     }
     template <class T>
     void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) const {
@@ -1058,6 +1093,22 @@ private:
         values.swap(out);
     }
 
+    // A list build is where the engine allocates; running out of device memory there (the
+    // limit above the memory really free, or bins and sort buffers beyond the estimate) ends
+    // the run with the numbers, not an exception from deep inside Thrust.
+    void rebuild_or_explain() {
+        try {
+            rebuild();
+        } catch (const std::bad_alloc&) {
+            std::ostringstream msg;
+            msg << "out of device memory in the neighbour-list build at time " << time_ << " s (step " << step_
+                << "): the engine held " << held() / 1e6 << " MB for " << n_ << " particles with a skin of "
+                << skin_ << " m; set --device-memory-limit below the device's free memory, or use a smaller "
+                << "skin or a device with more memory";
+            throw SimulationError(msg.str());
+        }
+    }
+
     void rebuild() {
         skin_ = tuner_.factor() * min_cr_;
         const Bounds b = thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
@@ -1066,59 +1117,131 @@ private:
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
         const nsearch::CellGrid grid = nsearch::make_cell_grid(
             lo, hi, 2 * b.max_cr + skin_, std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64));
-        if (builds_ % kReorderEvery == 0) reorder(grid);
+        // Arrays this build writes from scratch go first: the build's peak is then the new
+        // lists beside the old springs alone (pair_build_peak).
+        release(partner_);
+        release(in_slots_);
+        release(react_f_);
+        release(react_t_);
+        release(react_q_);
+        release(wall_react_f_);
+        release(wall_react_t_);
+        if (reorders_now()) reorder(grid);
+        // The lists' own peak, for the memory limit's backstop at the end (the re-sort's,
+        // 48 B a particle above what is held, does not depend on the skin).
+        MemoryMeter& meter = memory_meter();
+        const std::size_t peak_before = meter.peak;
+        meter.peak = meter.current.load();
 
-        // Bin particles by cell (stable: ascending index within a cell).
-        const auto cells = static_cast<std::uint32_t>(grid.cell_count());
-        dvec<std::uint32_t> cell(n_), items(n_), cell_start(cells + 1);
-        thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
-        thrust::sequence(exec(), items.begin(), items.end());
-        thrust::stable_sort_by_key(exec(), cell.begin(), cell.end(), items.begin());
-        thrust::lower_bound(exec(), cell.begin(), cell.end(), count_from(0), count_from(cells + 1), cell_start.begin());
-        const CellsView cv{grid, raw(cell_start), raw(items)};
-        const ParticleView p = view();
-
-        // Pair list: count, scan, fill (rows sorted by partner id).
-        dvec<std::uint32_t> count(n_ + 1, 0);
-        thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
-        offsets_.resize(n_ + 1);
-        thrust::exclusive_scan(exec(), count.begin(), count.end(), offsets_.begin());
-        const std::uint32_t slots = offsets_.back();
-        partner_.resize(slots);
-        dvec<std::uint64_t> key(slots);
-        thrust::for_each(exec(), count_from(0), count_from(n_),
-                         FillPairs{p, cv, skin_, raw(offsets_), raw(partner_), raw(key)});
+        std::uint32_t slots = 0;
+        dvec<std::uint64_t> key;
+        {
+            // Bin particles by cell (stable: ascending index within a cell).
+            const auto cells = static_cast<std::uint32_t>(grid.cell_count());
+            dvec<std::uint32_t> cell(n_), items(n_), cell_start(cells + 1);
+            thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
+            thrust::sequence(exec(), items.begin(), items.end());
+            thrust::stable_sort_by_key(exec(), cell.begin(), cell.end(), items.begin());
+            thrust::lower_bound(exec(), cell.begin(), cell.end(), count_from(0), count_from(cells + 1),
+                                cell_start.begin());
+            const CellsView cv{grid, raw(cell_start), raw(items)};
+            // Pair list: count, scan, fill (rows sorted by partner id).
+            dvec<std::uint32_t> count(n_ + 1, 0);
+            slots = count_pairs(view(), cv, count);
+            partner_.resize(slots);
+            key.resize(slots);
+            thrust::for_each(exec(), count_from(0), count_from(n_),
+                             FillPairs{view(), cv, skin_, raw(offsets_), raw(partner_), raw(key)});
+        }
         // Springs, model states and contact flags of pairs that persist.
         {
             const OldKeys old = sort_keys(pair_key_);
+            release(pair_key_);
             carry(old, key, tangential_);
             if (laws_.aux) carry(old, key, aux_);
             carry(old, key, in_contact_);
         }
         pair_key_.swap(key);
+        // Transposed view: slots grouped by partner, owners by ascending id.
+        {
+            dvec<std::uint64_t> in_key(slots);
+            thrust::for_each(exec(), count_from(0), count_from(n_),
+                             IncomingKey{view(), raw(offsets_), raw(partner_), raw(in_key)});
+            in_slots_.resize(slots);
+            thrust::sequence(exec(), in_slots_.begin(), in_slots_.end());
+            thrust::sort_by_key(exec(), in_key.begin(), in_key.end(), in_slots_.begin());
+            in_offsets_.resize(n_ + 1);
+            thrust::lower_bound(exec(), in_key.begin(), in_key.end(),
+                                thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+                                thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}),
+                                in_offsets_.begin());
+        }
         react_f_.resize(slots);
         react_t_.resize(slots);
         if (laws_.temperatures) react_q_.resize(slots);
-        // Transposed view: slots grouped by partner, owners by ascending id.
-        dvec<std::uint64_t> in_key(slots);
-        thrust::for_each(exec(), count_from(0), count_from(n_), IncomingKey{p, raw(offsets_), raw(partner_), raw(in_key)});
-        in_slots_.resize(slots);
-        thrust::sequence(exec(), in_slots_.begin(), in_slots_.end());
-        thrust::sort_by_key(exec(), in_key.begin(), in_key.end(), in_slots_.begin());
-        in_offsets_.resize(n_ + 1);
-        thrust::lower_bound(exec(), in_key.begin(), in_key.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
-                            thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}), in_offsets_.begin());
 
         rebuild_wall_list(grid, b.max_cr);
         x_build_ = x_;
         time_at_build_ = time_;
         max_disp2_ = 0;
         force_rebuild_ = false;
+        const std::size_t build_peak = meter.peak - memory_base_;
+        meter.peak = std::max(peak_before, meter.peak.load());
+        if (limit_ != 0 && build_peak > limit_) {  // above the estimate (a few hundred bytes in tiny scenes): the next one smaller
+            tuner_.cap(tuner_.factor() * 0.8);
+            stats_.skin_memory_cap = tuner_.factor() * min_cr_;
+        }
         pool_.trim();
         ++builds_;
         ++stats_.verlet_rebuilds;
         stats_.skin = skin_;
     }
+
+    // Counts the new pair list (row sizes into `count`, offsets_ scanned) and returns its slots.
+    // Lowers the skin, and caps the tuner, while the build would take more device memory than
+    // the limit: the lists of a larger skin hold more pairs, and results do not depend on it.
+    std::uint32_t count_pairs(const ParticleView& p, const CellsView& cv, dvec<std::uint32_t>& count) {
+        for (;;) {
+            thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
+            offsets_.resize(n_ + 1);
+            thrust::exclusive_scan(exec(), count.begin(), count.end(), offsets_.begin());
+            const std::uint32_t slots = offsets_.back();
+            const std::size_t need = pair_build_peak(slots);
+            if (limit_ == 0 || need <= limit_) return slots;
+            if (tuner_.factor() <= tuner_.min_factor()) {
+                std::ostringstream msg;
+                msg << "device memory limit of " << limit_ / 1e6 << " MB is too small for this scene: at time "
+                    << time_ << " s the neighbour-list build needs about " << need / 1e6 << " MB even at the "
+                    << "smallest skin (" << skin_ << " m, " << slots << " pairs for " << n_
+                    << " particles); raise --device-memory-limit or use a device with more memory";
+                throw SimulationError(msg.str());
+            }
+            tuner_.cap(tuner_.factor() * 0.8);
+            skin_ = tuner_.factor() * min_cr_;
+            stats_.skin_memory_cap = skin_;
+        }
+    }
+    // Device memory at the peak of the list build with `slots` pair slots, from what is held
+    // now (H: the particles, this build's bins and counts, the old lists, the pool's cached
+    // buffers). O old slots; per slot, the lists keep partner 4 + key 8 + spring 24 + flag 1
+    // (+ aux 8) = k B, and reactions 48 (+ heat 8) B. The peak is the larger of
+    //   carrying the springs: H + (12 + 24) S + 24 O (old keys sorted, their slots, sort buffers),
+    //   the finished lists:   H - k O + (k + 4 + 48) S + 12 max(O, S) (the pool's sort buffers),
+    // the latter with the wall list's build, taken as 120 B per wall slot now (48 B a particle
+    // at the first build, which has no wall list yet); then a margin of 1/16 and 16 KiB for the
+    // small arrays (cell starts, wall entries). An upper bound: Backends.DeviceMemoryLimit*
+    // check it against the meter.
+    std::size_t pair_build_peak(std::uint32_t slots) const {
+        const std::size_t s = slots, o = pair_key_.size(), w = wall_key_.size();
+        const std::size_t k = 37 + (laws_.aux ? 8 : 0), react = 48 + (laws_.temperatures ? 8 : 0);
+        const std::size_t carrying = held() + 36 * s + 24 * o;
+        const std::size_t walls = builds_ == 0 ? 48 * std::size_t{n_} : 120 * w;
+        const std::size_t finished = held() - k * o + (k + 4 + react) * s + 12 * std::max(o, s) + walls;
+        const std::size_t peak = std::max(carrying, finished);
+        return peak + peak / 16 + 16384;
+    }
+    bool reorders_now() const { return builds_ % kReorderEvery == 0; }
+    std::size_t held() const { return memory_meter().current - memory_base_; }
 
     void rebuild_wall_list(const nsearch::CellGrid& grid, real max_cr) {
         const auto nt = static_cast<std::uint32_t>(walls_.triangle_count());
@@ -1154,6 +1277,7 @@ private:
 
     mutable TemporaryPool pool_;  // first member: the last to go
     std::size_t memory_base_ = 0;
+    std::size_t limit_ = 0;  // bytes this engine may hold (SimulatorOptions::device_memory_limit); 0 = none
     Scene scene_;
     int threads_;
     LawTables laws_;
@@ -1194,6 +1318,8 @@ private:
     double time_ = 0, time_at_build_ = 0;
     std::uint64_t step_ = 0, builds_ = 0;
     bool force_rebuild_ = true;
+    bool resumed_ = false;                   // restore() done, no step since
+    std::vector<WallState> resumed_walls_;  // the walls of the frame restored from
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;
     bool profile_ = false;

@@ -6,6 +6,11 @@
 
 namespace kiesel::sim {
 
+std::size_t device_cuda::free_device_bytes() {
+    std::size_t free = 0, total = 0;
+    return cudaMemGetInfo(&free, &total) == cudaSuccess ? free : 0;
+}
+
 bool cuda_device_available() {
     int count = 0;
     return cudaGetDeviceCount(&count) == cudaSuccess && count > 0;

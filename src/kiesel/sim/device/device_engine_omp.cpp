@@ -7,6 +7,8 @@
 
 namespace kiesel::sim {
 
+std::size_t device_host::free_device_bytes() { return 0; }
+
 std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const SimulatorOptions& options) {
     return device_host::make_engine(scene, options, effective_threads(scene.particles.size(), options.threads));
 }
