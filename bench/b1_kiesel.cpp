@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
                     "[device: cpu | device-host | gpu]\n"
                     "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
                     "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n"
+                    "env KIESEL_CUDA_LAUNCH=own|thrust: how the step kernels are launched on CUDA (default own)\n"
                     "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
         return argc < 2 ? 2 : 0;
     }
@@ -105,7 +106,10 @@ int main(int argc, char** argv) {
                             ? make_b1(nx, ny, nz, auto_skin, auto_skin ? 0.2 : std::stod(skin))
                             : read_b1(input, auto_skin, auto_skin ? 0.2 : std::stod(skin));
     const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
-    const bool profile = std::getenv("KIESEL_PROFILE") != nullptr;
+    const char* profile_env = std::getenv("KIESEL_PROFILE");
+    const bool profile = profile_env != nullptr && std::string(profile_env) != "0";
+    const char* launch_env = std::getenv("KIESEL_CUDA_LAUNCH");  // the device engine's step kernels on CUDA
+    const std::string launch = launch_env ? launch_env : "own";
     const std::size_t gpu_before = sim::device_memory_used_bytes();
     sim::SimulatorOptions options{threads, backend, profile};
     // KIESEL_MEMORY_PER_PARTICLE=B: a device memory limit of B bytes per particle (the 600 B target).
@@ -137,14 +141,14 @@ int main(int argc, char** argv) {
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
         "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f, \"device_bytes_per_particle\": %.0f, "
-        "\"device_peak_bytes_per_particle\": %.0f, \"skin_memory_cap_m\": %.4g",
+        "\"device_peak_bytes_per_particle\": %.0f, \"skin_memory_cap_m\": %.4g, \"launch\": \"%s\"",
         sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
         f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
         static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
         1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
         static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
-        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap);
+        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap, launch.c_str());
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

@@ -33,6 +33,8 @@ for line in open(log):
         cur = next((n for n in names if n in m.group(1)), None)
         if cur and "SoleContactLaw" in m.group(1):
             cur += " (Hertz-Mindlin only)"
+        if cur and "each_particle" in m.group(1):
+            cur += " [own launch]"  # the default; KIESEL_CUDA_LAUNCH=thrust runs the other
         continue
     m = re.search(r"(\d+) bytes stack frame, (\d+) bytes spill stores, (\d+) bytes spill loads", line)
     if m and cur:

@@ -270,8 +270,9 @@ int run_scene(const RunOptions& o) {
         } catch (const std::exception& close_error) {
             spdlog::error("{}: closing the results file failed: {}", plan.output, close_error.what());
         }
-        spdlog::error("the results file {} holds the {} frames saved before the error", plan.output,
-                      writer->frames_written());
+        const auto frames = writer->frames_written();
+        spdlog::error("the results file {} holds the {} frame{} saved before the error", plan.output, frames,
+                      frames == 1 ? "" : "s");
         return kExitRuntimeError;
     }
 

@@ -200,6 +200,17 @@ TEST_F(CliTest, DeviceHostGivesTheSameFramesAsCpu) {
     for (std::size_t i = 0; i < fa.position.size(); ++i) EXPECT_EQ(fa.position[i], fb.position[i]) << i;
 }
 
+TEST_F(CliTest, DeviceMemoryLimitTooSmallIsAClearRuntimeError) {
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o small.h5 --device device-host --device-memory-limit 2kB -q");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "device memory limit of 0.002 MB is too small")) << r.err;
+    const Result bad = kiesel("run fall.yaml -o bad.h5 --device device-host --device-memory-limit lots");
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    const Result ok = kiesel("run fall.yaml -o ok.h5 --device device-host --device-memory-limit 1GiB -q");
+    EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
 TEST_F(CliTest, GpuWithoutAGpuExitsOneWithAMessage) {
     if (kiesel::sim::cuda_device_available()) GTEST_SKIP() << "a GPU is present";
     write_file("fall.yaml", kFallingScene);

@@ -63,10 +63,15 @@ protected:
     fs::path dir_;
 };
 
-TEST_F(CliResume, StoppedAndResumedRunEqualsTheWholeRunBitwise) {
-    ASSERT_EQ(run(dir_, "run scene.yaml -o whole.h5 -q"), 0) << text(dir_ / "err.txt");
-    ASSERT_EQ(run(dir_, "run scene.yaml -o part.h5 -q --until 0.0075"), 0) << text(dir_ / "err.txt");
-    ASSERT_EQ(run(dir_, "run --resume part.h5 -q -t 2"), 0) << text(dir_ / "err.txt");  // -> part_resumed.h5
+// On both engines: the device engine (here compiled for the host) resumes the same way. The
+// first frame of the resumed file is the state resumed from, forces and wall forces included.
+class CliResumeOn : public CliResume, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(CliResumeOn, StoppedAndResumedRunEqualsTheWholeRunBitwise) {
+    const std::string device = std::string(" --device ") + GetParam();
+    ASSERT_EQ(run(dir_, "run scene.yaml -o whole.h5 -q" + device), 0) << text(dir_ / "err.txt");
+    ASSERT_EQ(run(dir_, "run scene.yaml -o part.h5 -q --until 0.0075" + device), 0) << text(dir_ / "err.txt");
+    ASSERT_EQ(run(dir_, "run --resume part.h5 -q -t 2" + device), 0) << text(dir_ / "err.txt");  // -> part_resumed.h5
 
     const kiesel::io::ResultsReader whole((dir_ / "whole.h5").string()), part((dir_ / "part.h5").string()),
         rest((dir_ / "part_resumed.h5").string());
@@ -81,11 +86,18 @@ TEST_F(CliResume, StoppedAndResumedRunEqualsTheWholeRunBitwise) {
             EXPECT_EQ(a.position[i], b.position[i]) << "frame " << k << " particle " << i;
             EXPECT_EQ(a.velocity[i], b.velocity[i]) << "frame " << k << " particle " << i;
             EXPECT_EQ(a.angular_velocity[i], b.angular_velocity[i]) << "frame " << k << " particle " << i;
+            EXPECT_EQ(a.force[i], b.force[i]) << "frame " << k << " particle " << i;
         }
+        ASSERT_EQ(a.walls.size(), b.walls.size());
+        for (std::size_t w = 0; w < a.walls.size(); ++w) EXPECT_EQ(a.walls[w].force, b.walls[w].force) << "frame " << k;
+        EXPECT_EQ(a.contacts_pp, b.contacts_pp) << "frame " << k;
         EXPECT_EQ(a.history.pair_ids, b.history.pair_ids);
     }
     EXPECT_GT(whole.read_frame(8).history.pair_count(), 20u) << "the test needs contacts with springs";
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, CliResumeOn, ::testing::Values("cpu", "device-host"),
+                         [](const auto& info) { return std::string(info.param) == "cpu" ? "Cpu" : "DeviceHost"; });
 
 TEST_F(CliResume, NeedsASceneOrAResultsFileAndALaterTime) {
     EXPECT_EQ(run(dir_, "run"), 2);

@@ -32,9 +32,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <new>
 #include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -609,6 +611,49 @@ struct BlockStartKey {
     KIESEL_HDI std::uint64_t operator()(std::uint32_t b) const { return std::uint64_t{b} * kReactionBlock << 32; }
 };
 
+// ---- launching the step kernels ------------------------------------------------
+// One thread per particle. On CUDA the two step kernels are launched here, with launch bounds of
+// their own: Thrust's for_each caps them at 128 registers and they spill there, while this launch
+// compiles them without a spill, the Hertz-Mindlin ones in fewer registers (110 and 120 against
+// 118 and 128 on sm_90; scripts/ptxas-report.sh). KIESEL_CUDA_LAUNCH=thrust goes back to
+// thrust::for_each, for the comparison in scripts/gpu-check.sh. The functor is the same one, so
+// the host build tests it through thrust::for_each: this is the portable twin.
+#ifdef __CUDACC__
+// 128 threads a block: at the 110-142 registers these kernels take, blocks of 4 warps waste
+// less of an SM's 64k registers than blocks of 8 (at 142: 12 warps resident against 8).
+constexpr int kOwnBlock = 128;
+template <class F>
+__global__ void __launch_bounds__(kOwnBlock) each_particle(F f, std::uint32_t n) {
+    const std::uint32_t i = blockIdx.x * kOwnBlock + threadIdx.x;
+    if (i < n) f(i);
+}
+#endif
+
+template <class F>
+void for_each_particle(const PoolPolicy& policy, bool own_launch, std::uint32_t n, const F& f) {
+#ifdef __CUDACC__
+    if (own_launch) {
+        if (n == 0) return;
+        each_particle<<<(n + kOwnBlock - 1) / kOwnBlock, kOwnBlock>>>(f, n);  // default stream, as Thrust's
+        const cudaError_t e = cudaGetLastError();
+        if (e != cudaSuccess)
+            throw SimulationError(std::string("CUDA launch of a step kernel failed: ") + cudaGetErrorString(e));
+        return;
+    }
+#else
+    (void)own_launch;
+#endif
+    thrust::for_each(policy, count_from(0), count_from(n), f);
+}
+
+// KIESEL_CUDA_LAUNCH: own (the default) or thrust. CUDA only; elsewhere it changes nothing.
+inline bool own_launch_requested() {
+    const char* v = std::getenv("KIESEL_CUDA_LAUNCH");
+    if (v == nullptr || std::string(v) == "own") return true;
+    if (std::string(v) == "thrust") return false;
+    throw SimulationError("KIESEL_CUDA_LAUNCH is '" + std::string(v) + "': use own or thrust");
+}
+
 // ---- the engine ------------------------------------------------------------
 
 class DeviceEngine final : public Engine {
@@ -626,6 +671,7 @@ public:
                              "model '" + laws_.host_only.front() +
                                  "' is a plugin and runs in the CPU engine only; run with --device cpu");
         profile_ = options.profile;
+        own_launch_ = own_launch_requested();
         const ParticleState s = make_particle_state(scene, laws_.temperatures, laws_.heat);
         n_ = static_cast<std::uint32_t>(s.size());
         thrust::host_vector<std::uint32_t> ids(n_);
@@ -907,15 +953,15 @@ private:
 
     template <class Law>
     void pair_pass(const ParticleView& p, real dt) {
-        thrust::for_each(exec(), count_from(0), count_from(n_),
-                         PairPass<Law>{p, raw(offsets_), raw(partner_), raw(tangential_),
+        for_each_particle(exec(), own_launch_, n_,
+                          PairPass<Law>{p, raw(offsets_), raw(partner_), raw(tangential_),
                                        laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_), raw(react_t_),
                                        raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
     }
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {
-        thrust::for_each(exec(), count_from(0), count_from(n_),
-                         GatherIntegrate<WallL>{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
+        for_each_particle(exec(), own_launch_, n_,
+                          GatherIntegrate<WallL>{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
                                                 raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
                                                 raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
                                                 raw(wall_react_f_), raw(wall_react_t_), raw(pw_params_), laws_.field,
@@ -1323,6 +1369,7 @@ private:
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;
     bool profile_ = false;
+    bool own_launch_ = true;  // KIESEL_CUDA_LAUNCH: the step kernels launched by for_each_particle's own kernel
     double phase_[kPhases] = {};
     std::chrono::steady_clock::time_point phase_start_;
 };
