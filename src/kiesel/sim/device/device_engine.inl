@@ -215,7 +215,6 @@ struct FillPairs {
     real skin;
     const std::uint32_t* offsets;
     std::uint32_t* partner;
-    std::uint64_t* key;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Writer wr{partner + offsets[i]};
         if (p.act[i]) scan_candidates(p, c, skin, i, wr);
@@ -229,8 +228,47 @@ struct FillPairs {
             }
             row[b] = j;
         }
-        for (std::uint32_t a = 0; a < wr.n; ++a) key[offsets[i] + a] = pair_key(p.id[i], p.id[row[a]]);
     }
+};
+
+// The pair list keeps no keys: a slot's key (owner id, partner id) comes from the row it is in.
+// Keys of every slot with the slot index, for sorting (the old list at a rebuild).
+struct SlotKeys {
+    const std::uint32_t* id;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    std::uint64_t* key;
+    std::uint32_t* slot;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            key[k] = pair_key(id[i], id[partner[k]]);
+            slot[k] = k;
+        }
+    }
+};
+// For each slot of the new list, the old slot of the same pair, or kNone.
+struct MatchOldSlots {
+    const std::uint32_t* id;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    const std::uint64_t* old_sorted_key;
+    const std::uint32_t* old_slot;  // slot of each sorted old key
+    std::uint32_t old_count;
+    std::uint32_t* from;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const std::uint32_t at = find_key(old_sorted_key, old_count, pair_key(id[i], id[partner[k]]));
+            from[k] = at == kNone ? kNone : old_slot[at];
+        }
+    }
+};
+// Per-slot values of the old list moved to the new slots; new pairs get T{}.
+template <class T>
+struct TakeFrom {
+    const std::uint32_t* from;
+    const T* old_value;
+    T* new_value;
+    KIESEL_HDI void operator()(std::uint32_t k) const { new_value[k] = from[k] == kNone ? T{} : old_value[from[k]]; }
 };
 
 // For the transposed view: sort slots by (partner index, owner id).
@@ -852,14 +890,16 @@ public:
         ContactHistory h;
         h.valid = true;
         h.skin_factor = tuner_.factor();
-        const thrust::host_vector<std::uint64_t> pk = pair_key_, wk = wall_key_;
+        const thrust::host_vector<std::uint64_t> wk = wall_key_;
+        const thrust::host_vector<std::uint32_t> id = id_, offsets = offsets_, partner = partner_;
         const thrust::host_vector<std::uint8_t> in_contact = in_contact_;
         const thrust::host_vector<Vec3> tangential = tangential_;
         const thrust::host_vector<real> aux = laws_.aux ? thrust::host_vector<real>(aux_) : thrust::host_vector<real>();
         const thrust::host_vector<WallHistory> wh = wall_history_;
         std::vector<std::pair<std::uint64_t, PPModel::History>> pairs, walls;
-        for (std::size_t k = 0; k < pk.size(); ++k)
-            if (in_contact[k]) pairs.push_back({pk[k], {tangential[k], laws_.aux ? aux[k] : 0}});
+        for (std::uint32_t i = 0; i < n_; ++i)
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+                if (in_contact[k]) pairs.push_back({pair_key(id[i], id[partner[k]]), {tangential[k], laws_.aux ? aux[k] : 0}});
         for (std::size_t k = 0; k < wk.size(); ++k)
             if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
@@ -918,12 +958,16 @@ public:
         time_ = static_cast<double>(step_) * scene_.time_step;
         walls_.move_to(time_);
         upload_walls(true);
-        thrust::host_vector<std::uint64_t> pk(f.history.pair_count()), wk(f.history.wall_count());
+        // The saved pairs as rows of a list (ids are indices now: the state arrives in id order).
+        thrust::host_vector<std::uint32_t> offsets(n_ + 1, 0), partner(f.history.pair_count());
+        thrust::host_vector<std::uint64_t> wk(f.history.wall_count());
         thrust::host_vector<Vec3> tangential(f.history.pair_count());
         thrust::host_vector<real> aux(laws_.aux ? f.history.pair_count() : 0);
         thrust::host_vector<WallHistory> wh(f.history.wall_count());
-        for (std::size_t k = 0; k < pk.size(); ++k) {
-            pk[k] = pair_key(f.history.pair_ids[2 * k], f.history.pair_ids[2 * k + 1]);
+        for (std::size_t k = 0; k < f.history.pair_count(); ++k) ++offsets[f.history.pair_ids[2 * k] + 1];
+        for (std::uint32_t i = 0; i < n_; ++i) offsets[i + 1] += offsets[i];
+        for (std::size_t k = 0; k < f.history.pair_count(); ++k) {  // sorted by (id, id): rows fill in order
+            partner[k] = f.history.pair_ids[2 * k + 1];
             tangential[k] = f.history.pair_tangential[k];
             if (laws_.aux && k < f.history.pair_aux.size()) aux[k] = f.history.pair_aux[k];
         }
@@ -933,10 +977,11 @@ public:
             if (k < f.history.wall_aux.size()) wh[k].model.aux = f.history.wall_aux[k];
             wh[k].active = 1;
         }
-        pair_key_ = pk;
+        offsets_ = offsets;
+        partner_ = partner;
         tangential_ = tangential;
         if (laws_.aux) aux_ = aux;
-        in_contact_.assign(pk.size(), 1);
+        in_contact_.assign(partner.size(), 1);
         wall_key_ = wk;
         wall_history_ = wh;
         std::uint64_t inactive = 0;
@@ -1129,6 +1174,23 @@ private:
         thrust::sort_by_key(exec(), out.sorted.begin(), out.sorted.end(), out.slot.begin());
         return out;
     }
+    // The pair list's keys sorted, with their slots.
+    OldKeys sorted_pair_keys() const {
+        const std::uint32_t slots = static_cast<std::uint32_t>(partner_.size());
+        OldKeys out{dvec<std::uint64_t>(slots), dvec<std::uint32_t>(slots)};
+        thrust::for_each(exec(), count_from(0), count_from(n_),
+                         SlotKeys{raw(id_), raw(offsets_), raw(partner_), raw(out.sorted), raw(out.slot)});
+        thrust::sort_by_key(exec(), out.sorted.begin(), out.sorted.end(), out.slot.begin());
+        return out;
+    }
+    // values (per old slot) become values per new slot: from[k] is slot k's old slot or kNone.
+    template <class T>
+    void take(const dvec<std::uint32_t>& from, dvec<T>& values) const {
+        dvec<T> out(from.size());
+        thrust::for_each(exec(), count_from(0), count_from(static_cast<std::uint32_t>(from.size())),
+                         TakeFrom<T>{raw(from), raw(values), raw(out)});
+        values.swap(out);
+    }
     // values (per old slot) become values per new slot, matched by key; new pairs get T{}.
     template <class T>
     void carry(const OldKeys& old, const dvec<std::uint64_t>& new_keys, dvec<T>& values) const {
@@ -1163,6 +1225,9 @@ private:
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
         const nsearch::CellGrid grid = nsearch::make_cell_grid(
             lo, hi, 2 * b.max_cr + skin_, std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64));
+        // The old pairs' keys, sorted, while the rows and the ids still describe them (the
+        // re-sort below moves the particles): the new slots find their springs by them.
+        OldKeys old_pairs = sorted_pair_keys();
         // Arrays this build writes from scratch go first: the build's peak is then the new
         // lists beside the old springs alone (pair_build_peak).
         release(partner_);
@@ -1180,7 +1245,6 @@ private:
         meter.peak = meter.current.load();
 
         std::uint32_t slots = 0;
-        dvec<std::uint64_t> key;
         {
             // Bin particles by cell (stable: ascending index within a cell).
             const auto cells = static_cast<std::uint32_t>(grid.cell_count());
@@ -1193,21 +1257,24 @@ private:
             const CellsView cv{grid, raw(cell_start), raw(items)};
             // Pair list: count, scan, fill (rows sorted by partner id).
             dvec<std::uint32_t> count(n_ + 1, 0);
-            slots = count_pairs(view(), cv, count);
+            slots = count_pairs(view(), cv, count, old_pairs.sorted.size());
             partner_.resize(slots);
-            key.resize(slots);
             thrust::for_each(exec(), count_from(0), count_from(n_),
-                             FillPairs{view(), cv, skin_, raw(offsets_), raw(partner_), raw(key)});
+                             FillPairs{view(), cv, skin_, raw(offsets_), raw(partner_)});
         }
         // Springs, model states and contact flags of pairs that persist.
         {
-            const OldKeys old = sort_keys(pair_key_);
-            release(pair_key_);
-            carry(old, key, tangential_);
-            if (laws_.aux) carry(old, key, aux_);
-            carry(old, key, in_contact_);
+            dvec<std::uint32_t> from(slots);
+            thrust::for_each(exec(), count_from(0), count_from(n_),
+                             MatchOldSlots{raw(id_), raw(offsets_), raw(partner_), raw(old_pairs.sorted),
+                                           raw(old_pairs.slot), static_cast<std::uint32_t>(old_pairs.sorted.size()),
+                                           raw(from)});
+            release(old_pairs.sorted);
+            release(old_pairs.slot);
+            take(from, tangential_);
+            if (laws_.aux) take(from, aux_);
+            take(from, in_contact_);
         }
-        pair_key_.swap(key);
         // Transposed view: slots grouped by partner, owners by ascending id.
         {
             dvec<std::uint64_t> in_key(slots);
@@ -1246,13 +1313,14 @@ private:
     // Counts the new pair list (row sizes into `count`, offsets_ scanned) and returns its slots.
     // Lowers the skin, and caps the tuner, while the build would take more device memory than
     // the limit: the lists of a larger skin hold more pairs, and results do not depend on it.
-    std::uint32_t count_pairs(const ParticleView& p, const CellsView& cv, dvec<std::uint32_t>& count) {
+    std::uint32_t count_pairs(const ParticleView& p, const CellsView& cv, dvec<std::uint32_t>& count,
+                              std::size_t old_slots) {
         for (;;) {
             thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
             offsets_.resize(n_ + 1);
             thrust::exclusive_scan(exec(), count.begin(), count.end(), offsets_.begin());
             const std::uint32_t slots = offsets_.back();
-            const std::size_t need = pair_build_peak(slots);
+            const std::size_t need = pair_build_peak(slots, old_slots);
             if (limit_ == 0 || need <= limit_) return slots;
             if (tuner_.factor() <= tuner_.min_factor()) {
                 std::ostringstream msg;
@@ -1267,22 +1335,25 @@ private:
             stats_.skin_memory_cap = skin_;
         }
     }
-    // Device memory at the peak of the list build with `slots` pair slots, from what is held
-    // now (H: the particles, this build's bins and counts, the old lists, the pool's cached
-    // buffers). O old slots; per slot, the lists keep partner 4 + key 8 + spring 24 + flag 1
-    // (+ aux 8) = k B, and reactions 48 (+ heat 8) B. The peak is the larger of
-    //   carrying the springs: H + (12 + 24) S + 24 O (old keys sorted, their slots, sort buffers),
-    //   the finished lists:   H - k O + (k + 4 + 48) S + 12 max(O, S) (the pool's sort buffers),
+    // Device memory at the peak of the list build with `slots` (S) pair slots where the old
+    // list had O, from what is held now (H: the particles, this build's bins and counts, the
+    // old keys sorted with their slots (12 B a slot) and the sort's buffers, the old springs,
+    // the pool's other cached buffers). Per slot, the list keeps partner 4 + spring 24 +
+    // flag 1 (+ aux 8) = k B, the reactions 48 (+ heat 8) B, the transposed index 4 B. The
+    // peak is the larger of
+    //   carrying the springs: H + 32 S (partners, the old slot of each new one, new springs),
+    //   the finished lists:   H - (8 + k) O + (k + 4 + reactions + 12) S (the transposed sort's
+    //                         buffers, if the pool cannot reuse the old sort's),
     // the latter with the wall list's build, taken as 120 B per wall slot now (48 B a particle
     // at the first build, which has no wall list yet); then a margin of 1/16 and 16 KiB for the
     // small arrays (cell starts, wall entries). An upper bound: Backends.DeviceMemoryLimit*
     // check it against the meter.
-    std::size_t pair_build_peak(std::uint32_t slots) const {
-        const std::size_t s = slots, o = pair_key_.size(), w = wall_key_.size();
-        const std::size_t k = 37 + (laws_.aux ? 8 : 0), react = 48 + (laws_.temperatures ? 8 : 0);
-        const std::size_t carrying = held() + 36 * s + 24 * o;
+    std::size_t pair_build_peak(std::uint32_t slots, std::size_t old_slots) const {
+        const std::size_t s = slots, o = old_slots, w = wall_key_.size();
+        const std::size_t k = 29 + (laws_.aux ? 8 : 0), react = 48 + (laws_.temperatures ? 8 : 0);
+        const std::size_t carrying = held() + 32 * s;
         const std::size_t walls = builds_ == 0 ? 48 * std::size_t{n_} : 120 * w;
-        const std::size_t finished = held() - k * o + (k + 4 + react) * s + 12 * std::max(o, s) + walls;
+        const std::size_t finished = held() + (k + 16 + react) * s + walls - std::min(held(), (8 + k) * o);
         const std::size_t peak = std::max(carrying, finished);
         return peak + peak / 16 + 16384;
     }
@@ -1343,7 +1414,6 @@ private:
     dvec<PWModel::Params> pw_params_;
     // particle-particle list
     dvec<std::uint32_t> offsets_, partner_, in_offsets_, in_slots_;
-    dvec<std::uint64_t> pair_key_;
     dvec<Vec3> tangential_;
     dvec<real> aux_;  // runs whose models keep a per-contact state only (LawTables::aux)
     dvec<std::uint8_t> in_contact_;
