@@ -10,8 +10,10 @@ add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES})
 if(KIESEL_THRUST_INCLUDE_DIR)
   target_sources(kiesel_tests PRIVATE device/test_device_memory.cpp)
   set_source_files_properties(device/test_device_memory.cpp PROPERTIES
-    INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}"
     COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP;THRUST_HOST_SYSTEM=THRUST_HOST_SYSTEM_CPP")
+  if(KIESEL_THRUST_EXTRA_INCLUDE)  # not for Debian's /usr/include (see src/kiesel/sim/CMakeLists.txt)
+    set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}")
+  endif()
   if(KIESEL_THRUST_NULL_SANITIZER_OFF)  # as for device_engine_omp.cpp (src/kiesel/sim/CMakeLists.txt)
     set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
   endif()

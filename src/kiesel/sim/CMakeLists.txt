@@ -20,8 +20,15 @@ find_path(KIESEL_THRUST_INCLUDE_DIR thrust/version.h
 if(KIESEL_THRUST_INCLUDE_DIR)
   target_sources(kiesel_sim PRIVATE device/device_engine_omp.cpp)
   set_source_files_properties(device/device_engine_omp.cpp PROPERTIES
-    INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}"
     COMPILE_DEFINITIONS "THRUST_DEVICE_SYSTEM=THRUST_DEVICE_SYSTEM_OMP;THRUST_HOST_SYSTEM=THRUST_HOST_SYSTEM_CPP")
+  # Debian's libthrust-dev lives in /usr/include, which the compiler searches anyway; naming it
+  # again can turn it into -isystem /usr/include, which breaks libstdc++'s #include_next.
+  if(KIESEL_THRUST_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES OR KIESEL_THRUST_INCLUDE_DIR STREQUAL "/usr/include")
+    set(KIESEL_THRUST_EXTRA_INCLUDE OFF CACHE INTERNAL "Thrust needs no -I of its own")
+  else()
+    set(KIESEL_THRUST_EXTRA_INCLUDE ON CACHE INTERNAL "Thrust needs -I KIESEL_THRUST_INCLUDE_DIR")
+    set_property(SOURCE device/device_engine_omp.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${KIESEL_THRUST_INCLUDE_DIR}")
+  endif()
   target_compile_definitions(kiesel_sim PRIVATE KIESEL_HAVE_THRUST)
   file(STRINGS "${KIESEL_THRUST_INCLUDE_DIR}/thrust/version.h" _thrust_version REGEX "^#define THRUST_VERSION [0-9]+")
   string(REGEX MATCH "[0-9]+" _thrust_version "${_thrust_version}")
