@@ -49,4 +49,21 @@ TEST(DeviceMemory, PoolReusesBuffersAndGivesBackThoseNotAskedForAgain) {
     EXPECT_EQ(m.current, base) << "the pool gives everything back when it goes";
 }
 
+// A list build's own peak (for the device memory limit), without losing the
+// peak since the engine was made.
+TEST(DeviceMemory, PeakWindowMeasuresItsStretchAndKeepsTheOverallPeak) {
+    MemoryMeter& m = memory_meter();
+    using Vec = thrust::device_vector<char, MeteredAllocator<char>>;
+    { Vec big(50000); }  // an earlier, larger peak
+    const std::size_t overall = m.peak, base = m.current;
+    {
+        const PeakWindow window(m);
+        { Vec a(3000), b(2000); }
+        Vec c(1000);
+        EXPECT_EQ(window.peak() - base, 5000u) << "a and b together";
+        EXPECT_EQ(m.current - base, 1000u);
+    }
+    EXPECT_EQ(m.peak, overall) << "the overall peak is put back";
+}
+
 }  // namespace

@@ -813,7 +813,6 @@ public:
     DeviceMemory device_memory() const override {
         return {held(), memory_meter().peak - memory_base_};
     }
-    std::size_t memory_limit() const { return limit_; }
     int thread_count() const override { return threads_; }
 
     Frame snapshot() const override {
@@ -1240,9 +1239,7 @@ private:
         if (reorders_now()) reorder(grid);
         // The lists' own peak, for the memory limit's backstop at the end (the re-sort's,
         // 48 B a particle above what is held, does not depend on the skin).
-        MemoryMeter& meter = memory_meter();
-        const std::size_t peak_before = meter.peak;
-        meter.peak = meter.current.load();
+        const PeakWindow window(memory_meter());
 
         std::uint32_t slots = 0;
         {
@@ -1298,9 +1295,8 @@ private:
         time_at_build_ = time_;
         max_disp2_ = 0;
         force_rebuild_ = false;
-        const std::size_t build_peak = meter.peak - memory_base_;
-        meter.peak = std::max(peak_before, meter.peak.load());
-        if (limit_ != 0 && build_peak > limit_) {  // above the estimate (a few hundred bytes in tiny scenes): the next one smaller
+        // Above the limit all the same (the estimate fell short): the next build smaller.
+        if (limit_ != 0 && window.peak() - memory_base_ > limit_) {
             tuner_.cap(tuner_.factor() * 0.8);
             stats_.skin_memory_cap = tuner_.factor() * min_cr_;
         }

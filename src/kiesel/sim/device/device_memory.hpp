@@ -13,6 +13,7 @@
 #include <thrust/device_malloc.h>
 #include <thrust/execution_policy.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <map>
@@ -37,6 +38,21 @@ inline MemoryMeter& memory_meter() {
     static MemoryMeter meter;
     return meter;
 }
+
+// The peak of one stretch of work (a list build) on the meter; the meter's own peak, since the
+// engine was made, is put back, raised by this one, when the window closes.
+class PeakWindow {
+public:
+    explicit PeakWindow(MemoryMeter& meter) : meter_(meter), before_(meter.peak) { meter.peak = meter.current.load(); }
+    ~PeakWindow() { meter_.peak = std::max(before_, meter_.peak.load()); }
+    PeakWindow(const PeakWindow&) = delete;
+    PeakWindow& operator=(const PeakWindow&) = delete;
+    std::size_t peak() const { return meter_.peak; }
+
+private:
+    MemoryMeter& meter_;
+    std::size_t before_;
+};
 
 // thrust::device_allocator that reports to the meter.
 template <class T>
