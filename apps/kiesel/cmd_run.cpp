@@ -293,6 +293,9 @@ int run_scene(const RunOptions& o) {
     summary.lost_particles = stats.lost_particles;
     summary.verlet_rebuilds = stats.verlet_rebuilds;
     summary.skin = stats.skin;
+    summary.skin_memory_cap = stats.skin_memory_cap;
+    summary.device_memory_bytes = sim->device_memory().current_bytes;
+    summary.device_memory_peak_bytes = sim->device_memory().peak_bytes;
     summary.threads = plan.threads;
     summary.device = plan.device;
     summary.output = plan.output;

@@ -83,7 +83,14 @@ std::string summary_text(const RunSummary& s) {
     out += fmt::format("  contacts at end  {} particle-particle, {} particle-wall\n", s.contacts_pp, s.contacts_pw);
     out += fmt::format("  lost particles   {}\n", s.lost_particles);
     out += fmt::format("  Verlet rebuilds  {}\n", s.verlet_rebuilds);
-    out += fmt::format("  final skin       {:.4g} m\n", s.skin);
+    out += fmt::format("  final skin       {:.4g} m{}\n", s.skin,
+                       s.skin_memory_cap > 0 ? fmt::format(" (held at or below {:.4g} m by the device memory limit)",
+                                                           s.skin_memory_cap)
+                                             : std::string());
+    if (s.device_memory_peak_bytes > 0)
+        out += fmt::format("  device memory    {:.1f} MB at the end, {:.1f} MB at the peak ({:.0f} B per particle)\n",
+                           s.device_memory_bytes / 1e6, s.device_memory_peak_bytes / 1e6,
+                           s.particles ? static_cast<double>(s.device_memory_peak_bytes) / s.particles : 0.0);
     return out;
 }
 
@@ -102,6 +109,9 @@ std::string summary_json(const RunSummary& s) {
     out += fmt::format("  \"lost_particles\": {},\n", s.lost_particles);
     out += fmt::format("  \"verlet_rebuilds\": {},\n", s.verlet_rebuilds);
     out += fmt::format("  \"skin_m\": {},\n", json_number(s.skin));
+    out += fmt::format("  \"skin_memory_cap_m\": {},\n", json_number(s.skin_memory_cap));
+    out += fmt::format("  \"device_memory_bytes\": {},\n", s.device_memory_bytes);
+    out += fmt::format("  \"device_memory_peak_bytes\": {},\n", s.device_memory_peak_bytes);
     out += fmt::format("  \"threads\": {},\n", s.threads);
     out += fmt::format("  \"device\": {},\n", json_string(s.device));
     out += fmt::format("  \"output\": {}\n", json_string(s.output));

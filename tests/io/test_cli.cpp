@@ -181,11 +181,13 @@ TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
 
     const std::string json = read_text(dir_ / "summary.json");
     for (const char* key : {"particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second",
-                            "contacts_pp", "contacts_pw", "lost_particles", "verlet_rebuilds", "skin_m", "threads"})
+                            "contacts_pp", "contacts_pw", "lost_particles", "verlet_rebuilds", "skin_m",
+                            "skin_memory_cap_m", "device_memory_bytes", "device_memory_peak_bytes", "threads", "device"})
         EXPECT_TRUE(contains(json, std::string("\"") + key + "\":")) << key << " missing in\n" << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"steps\": 1000,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"particles\": 4,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"completed\": true,"))) << json;
+    EXPECT_TRUE(std::regex_search(json, std::regex("\"device_memory_peak_bytes\": 0,"))) << "the CPU engine\n" << json;
 }
 
 TEST_F(CliTest, DeviceHostGivesTheSameFramesAsCpu) {
@@ -194,6 +196,8 @@ TEST_F(CliTest, DeviceHostGivesTheSameFramesAsCpu) {
     const Result r = kiesel("run fall.yaml -o dev.h5 --device device-host");
     ASSERT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_TRUE(contains(r.out, "device device-host")) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("device memory +[0-9.]+ MB at the end, [0-9.]+ MB at the peak")))
+        << r.out;
     const ResultsReader a((dir_ / "cpu.h5").string()), b((dir_ / "dev.h5").string());
     ASSERT_EQ(a.frame_count(), b.frame_count());
     const kiesel::Frame fa = a.read_frame(a.frame_count() - 1), fb = b.read_frame(b.frame_count() - 1);
