@@ -262,7 +262,9 @@ int run_scene(const RunOptions& o) {
         discard_summary();
         progress.interrupt_line();
         spdlog::error("{}", e.what());
-        if (dynamic_cast<const SimulationError*>(&e) != nullptr)
+        // A blow-up: recompute and save the last good state. Not for a memory error: the state is
+        // sound, and the same lists would not fit again.
+        if (dynamic_cast<const SimulationError*>(&e) != nullptr && dynamic_cast<const DeviceMemoryError*>(&e) == nullptr)
             save_last_good_state(scene, simulator_options(o, plan.device), last_frame,
                                  sim->step_count(), *writer);
         try {

@@ -209,6 +209,7 @@ TEST_F(CliTest, DeviceMemoryLimitTooSmallIsAClearRuntimeError) {
     const Result r = kiesel("run fall.yaml -o small.h5 --device device-host --device-memory-limit 2kB -q");
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_TRUE(contains(r.err, "device memory limit of 0.002 MB is too small")) << r.err;
+    EXPECT_FALSE(contains(r.err, "last good state")) << "not a blow-up: nothing to recompute\n" << r.err;
     const Result bad = kiesel("run fall.yaml -o bad.h5 --device device-host --device-memory-limit lots");
     EXPECT_EQ(bad.code, 2) << bad.err;
     const Result ok = kiesel("run fall.yaml -o ok.h5 --device device-host --device-memory-limit 1GiB -q");

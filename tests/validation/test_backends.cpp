@@ -209,8 +209,8 @@ TEST(Backends, DeviceMemoryLimitTooSmallForAnySkinIsAClearError) {
     sim::Simulator sim(bulk(), o);
     try {
         sim.step();
-        FAIL() << "expected a SimulationError";
-    } catch (const SimulationError& e) {
+        FAIL() << "expected a DeviceMemoryError";
+    } catch (const DeviceMemoryError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("device memory limit of 0.001 MB is too small"), std::string::npos) << what;
         EXPECT_NE(what.find("smallest skin"), std::string::npos) << what;

@@ -45,4 +45,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The device engine's lists do not fit its memory limit, or an allocation failed. The state
+// is sound (unlike a blow-up), so there is no last good state to recompute.
+class DeviceMemoryError : public SimulationError {
+public:
+    using SimulationError::SimulationError;
+};
+
 }  // namespace kiesel

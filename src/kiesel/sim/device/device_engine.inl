@@ -1212,7 +1212,7 @@ private:
                 << "): the engine held " << held() / 1e6 << " MB for " << n_ << " particles with a skin of "
                 << skin_ << " m; set --device-memory-limit below the device's free memory, or use a smaller "
                 << "skin or a device with more memory";
-            throw SimulationError(msg.str());
+            throw DeviceMemoryError(msg.str());
         }
     }
 
@@ -1324,7 +1324,7 @@ private:
                     << time_ << " s the neighbour-list build needs about " << need / 1e6 << " MB even at the "
                     << "smallest skin (" << skin_ << " m, " << slots << " pairs for " << n_
                     << " particles); raise --device-memory-limit or use a device with more memory";
-                throw SimulationError(msg.str());
+                throw DeviceMemoryError(msg.str());
             }
             tuner_.cap(tuner_.factor() * 0.8);
             skin_ = tuner_.factor() * min_cr_;
