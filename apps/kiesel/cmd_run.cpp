@@ -296,8 +296,9 @@ int run_scene(const RunOptions& o) {
     summary.verlet_rebuilds = stats.verlet_rebuilds;
     summary.skin = stats.skin;
     summary.skin_memory_cap = stats.skin_memory_cap;
-    summary.device_memory_bytes = sim->device_memory().current_bytes;
-    summary.device_memory_peak_bytes = sim->device_memory().peak_bytes;
+    const sim::DeviceMemory memory = sim->device_memory();
+    summary.device_memory_bytes = memory.current_bytes;
+    summary.device_memory_peak_bytes = memory.peak_bytes;
     summary.threads = plan.threads;
     summary.device = plan.device;
     summary.output = plan.output;

@@ -530,7 +530,7 @@ public:
         step_index = f.step;
         time = static_cast<double>(step_index) * scene.time_step;
         walls.move_to(time);
-        walls.set_reactions(f.walls);
+        copy_reactions(f.walls, walls.mutable_states());
         stats.contacts_pp = f.contacts_pp;
         stats.contacts_pw = f.contacts_pw;
         const std::size_t n = p.size();

@@ -77,10 +77,10 @@ real WallSet::max_displacement(double t0, double t1) const {
 
 std::vector<WallState> WallSet::states() const { return states_; }
 
-void WallSet::set_reactions(const std::vector<WallState>& saved) {
-    for (std::size_t w = 0; w < states_.size() && w < saved.size(); ++w) {
-        states_[w].force = saved[w].force;
-        states_[w].torque = saved[w].torque;
+void copy_reactions(const std::vector<WallState>& from, std::vector<WallState>& to) {
+    for (std::size_t w = 0; w < to.size() && w < from.size(); ++w) {
+        to[w].force = from[w].force;
+        to[w].torque = from[w].torque;
     }
 }
 

@@ -51,8 +51,6 @@ public:
     // Wall states for a frame; forces set by the simulator.
     std::vector<WallState> states() const;
     std::vector<WallState>& mutable_states() { return states_; }
-    // Forces and torques of a saved frame's walls (a resumed run's state before its first step).
-    void set_reactions(const std::vector<WallState>& saved);
 
 private:
     struct Motion {
@@ -75,5 +73,9 @@ private:
     std::vector<Motion> motion_;
     std::vector<WallState> states_;
 };
+
+// Forces and torques of `from`'s walls into `to` (a resumed run's state before its first
+// step: the saved frame's reactions), wall by wall.
+void copy_reactions(const std::vector<WallState>& from, std::vector<WallState>& to);
 
 }  // namespace kiesel::sim

@@ -102,6 +102,19 @@ KIESEL_HDI std::uint32_t find_key(const std::uint64_t* keys, std::uint32_t n, st
     return lo < n && keys[lo] == key ? lo : kNone;
 }
 
+// An old list's keys, sorted, with the slot each came from: how per-slot values find their
+// new slots at a rebuild.
+struct OldKeysView {
+    const std::uint64_t* sorted;
+    const std::uint32_t* slot;
+    std::uint32_t count;
+    // The old slot that held `key`, or kNone.
+    KIESEL_HDI std::uint32_t slot_of(std::uint64_t key) const {
+        const std::uint32_t at = find_key(sorted, count, key);
+        return at == kNone ? kNone : slot[at];
+    }
+};
+
 // ---- views -----------------------------------------------------------------
 
 struct ParticleView {
@@ -251,15 +264,10 @@ struct MatchOldSlots {
     const std::uint32_t* id;
     const std::uint32_t* offsets;
     const std::uint32_t* partner;
-    const std::uint64_t* old_sorted_key;
-    const std::uint32_t* old_slot;  // slot of each sorted old key
-    std::uint32_t old_count;
+    OldKeysView old;
     std::uint32_t* from;
     KIESEL_HDI void operator()(std::uint32_t i) const {
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-            const std::uint32_t at = find_key(old_sorted_key, old_count, pair_key(id[i], id[partner[k]]));
-            from[k] = at == kNone ? kNone : old_slot[at];
-        }
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) from[k] = old.slot_of(pair_key(id[i], id[partner[k]]));
     }
 };
 // Per-slot values of the old list moved to the new slots; new pairs get T{}.
@@ -289,14 +297,12 @@ struct RowStartKey {
 template <class T>
 struct CarryOver {
     const std::uint64_t* new_key;
-    const std::uint64_t* old_sorted_key;
-    const std::uint32_t* old_slot;  // slot of each sorted old key
-    std::uint32_t old_count;
+    OldKeysView old;
     const T* old_value;
     T* new_value;
     KIESEL_HDI void operator()(std::uint32_t k) const {
-        const std::uint32_t at = find_key(old_sorted_key, old_count, new_key[k]);
-        new_value[k] = at == kNone ? T{} : old_value[old_slot[at]];
+        const std::uint32_t s = old.slot_of(new_key[k]);
+        new_value[k] = s == kNone ? T{} : old_value[s];
     }
 };
 
@@ -846,10 +852,7 @@ public:
         }
         fr.walls = walls_.states();
         if (resumed_) {  // no step since restore(): the lists are not built, the saved reactions hold
-            for (std::size_t w = 0; w < fr.walls.size() && w < resumed_walls_.size(); ++w) {
-                fr.walls[w].force = resumed_walls_[w].force;
-                fr.walls[w].torque = resumed_walls_[w].torque;
-            }
+            copy_reactions(resumed_walls_, fr.walls);
         } else {
             add_wall_reactions(fr.walls);
         }
@@ -1166,6 +1169,7 @@ private:
     struct OldKeys {
         dvec<std::uint64_t> sorted;
         dvec<std::uint32_t> slot;
+        OldKeysView view() const { return {raw(sorted), raw(slot), static_cast<std::uint32_t>(sorted.size())}; }
     };
     OldKeys sort_keys(const dvec<std::uint64_t>& keys) const {
         OldKeys out{keys, dvec<std::uint32_t>(keys.size())};
@@ -1195,8 +1199,7 @@ private:
     void carry(const OldKeys& old, const dvec<std::uint64_t>& new_keys, dvec<T>& values) const {
         dvec<T> out(new_keys.size());
         thrust::for_each(exec(), count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
-                         CarryOver<T>{raw(new_keys), raw(old.sorted), raw(old.slot),
-                                      static_cast<std::uint32_t>(old.sorted.size()), raw(values), raw(out)});
+                         CarryOver<T>{raw(new_keys), old.view(), raw(values), raw(out)});
         values.swap(out);
     }
 
@@ -1263,9 +1266,7 @@ private:
         {
             dvec<std::uint32_t> from(slots);
             thrust::for_each(exec(), count_from(0), count_from(n_),
-                             MatchOldSlots{raw(id_), raw(offsets_), raw(partner_), raw(old_pairs.sorted),
-                                           raw(old_pairs.slot), static_cast<std::uint32_t>(old_pairs.sorted.size()),
-                                           raw(from)});
+                             MatchOldSlots{raw(id_), raw(offsets_), raw(partner_), old_pairs.view(), raw(from)});
             release(old_pairs.sorted);
             release(old_pairs.slot);
             take(from, tangential_);
@@ -1296,10 +1297,7 @@ private:
         max_disp2_ = 0;
         force_rebuild_ = false;
         // Above the limit all the same (the estimate fell short): the next build smaller.
-        if (limit_ != 0 && window.peak() - memory_base_ > limit_) {
-            tuner_.cap(tuner_.factor() * 0.8);
-            stats_.skin_memory_cap = tuner_.factor() * min_cr_;
-        }
+        if (limit_ != 0 && window.peak() - memory_base_ > limit_) lower_skin_cap();
         pool_.trim();
         ++builds_;
         ++stats_.verlet_rebuilds;
@@ -1326,10 +1324,14 @@ private:
                     << " particles); raise --device-memory-limit or use a device with more memory";
                 throw DeviceMemoryError(msg.str());
             }
-            tuner_.cap(tuner_.factor() * 0.8);
-            skin_ = tuner_.factor() * min_cr_;
-            stats_.skin_memory_cap = skin_;
+            skin_ = lower_skin_cap();
         }
+    }
+    // Caps the skin a step (x 0.8) below the present one for the memory limit; returns the cap, m.
+    real lower_skin_cap() {
+        tuner_.cap(tuner_.factor() * 0.8);
+        stats_.skin_memory_cap = tuner_.factor() * min_cr_;
+        return stats_.skin_memory_cap;
     }
     // Device memory at the peak of the list build with `slots` (S) pair slots where the old
     // list had O, from what is held now (H: the particles, this build's bins and counts, the
