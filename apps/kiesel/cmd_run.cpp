@@ -365,6 +365,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         "  kiesel run hopper.yaml                      writes hopper.h5\n"
         "  kiesel run hopper.yaml -o out/hopper.h5 --threads 8\n"
         "  kiesel run hopper.yaml --device gpu\n"
+        "  kiesel run hopper.yaml --device gpu --device-memory-limit 20GB\n"
         "  kiesel run hopper.yaml --until 0.5        stop early at t = 0.5 s\n"
         "  kiesel run --resume hopper.h5              continue to the end: hopper_resumed.h5\n"
         "  kiesel file merge hopper.h5 hopper_resumed.h5 -o whole.h5\n"
