@@ -87,12 +87,13 @@ Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help") {
-        std::printf("usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
-                    "[device: cpu | device-host | gpu]\n"
-                    "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
-                    "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n"
-                    "env KIESEL_CUDA_LAUNCH=own|thrust: how the step kernels are launched on CUDA (default own)\n"
-                    "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
+        std::printf(
+            "usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
+            "[device: cpu | device-host | gpu]\n"
+            "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
+            "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n"
+            "env KIESEL_CUDA_LAUNCH=own|thrust: how the step kernels are launched on CUDA (default own)\n"
+            "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -120,7 +121,7 @@ int main(int argc, char** argv) {
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
     const std::size_t gpu_after = sim::device_memory_used_bytes();  // after the last list build, before the copy
-    const sim::DeviceMemory memory = sim.device_memory();  // the engine's own count (device engines)
+    const sim::DeviceMemory memory = sim.device_memory();           // the engine's own count (device engines)
     const Frame f = sim.frame();
     real ke_t = 0, ke_r = 0, zsum = 0, zmax = -1e300;
     const real r = scene.particles[0].radius;
@@ -137,7 +138,8 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     const auto st = sim.stats();
     std::printf(
-        "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": %.3f, \"wall_s\": %.3f, "
+        "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": "
+        "%.3f, \"wall_s\": %.3f, "
         "\"particle_steps_per_s\": %.4g, \"peak_rss_mb\": %.1f, \"contacts_pp\": %llu, \"contacts_pw\": %llu, "
         "\"ke_trans_J\": %.4g, \"ke_rot_J\": %.4g, \"z_cm_mm\": %.4f, \"z_max_mm\": %.4f, \"skin_m\": %.4g, "
         "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f, \"device_bytes_per_particle\": %.0f, "
@@ -148,7 +150,8 @@ int main(int argc, char** argv) {
         1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
         static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
-        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap, launch.c_str());
+        static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap,
+        launch.c_str());
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

@@ -45,7 +45,8 @@ private:
     void init_genrand(std::uint32_t s) {
         mt_[0] = s;
         for (index_ = 1; index_ < kN; ++index_)
-            mt_[index_] = 1812433253u * (mt_[index_ - 1] ^ (mt_[index_ - 1] >> 30)) + static_cast<std::uint32_t>(index_);
+            mt_[index_] =
+                1812433253u * (mt_[index_ - 1] ^ (mt_[index_ - 1] >> 30)) + static_cast<std::uint32_t>(index_);
     }
     std::uint32_t next() {
         if (index_ >= kN) {

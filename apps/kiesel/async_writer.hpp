@@ -23,7 +23,7 @@ namespace kiesel::cli {
 // flushed), later ones are dropped, and the error is rethrown by the next write() or finish().
 // SIGINT and SIGTERM are blocked in the writer thread, so the main loop's handlers see them.
 class AsyncWriter {
-  public:
+public:
     explicit AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending = 2);
     AsyncWriter(const AsyncWriter&) = delete;
     AsyncWriter& operator=(const AsyncWriter&) = delete;
@@ -39,7 +39,7 @@ class AsyncWriter {
     // Idempotent. After it the ResultsWriter may be used directly again.
     void finish();
 
-  private:
+private:
     void run();
     void stop_and_join() noexcept;
 
@@ -48,8 +48,8 @@ class AsyncWriter {
     std::mutex mutex_;
     std::condition_variable changed_;
     std::deque<Frame> queue_;
-    bool busy_ = false;        // the thread holds a frame it is writing
-    bool stopping_ = false;    // no more frames will come
+    bool busy_ = false;         // the thread holds a frame it is writing
+    bool stopping_ = false;     // no more frames will come
     std::exception_ptr error_;  // the first failed write
     bool error_reported_ = false;
     std::thread thread_;

@@ -74,8 +74,9 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     CLI::App* c = add_input(cmd->add_subcommand("cut", "Keep the frames between two times"), o);
     c->add_option("--from", o->from, "First time to keep, s (default: the first frame)")->type_name("T1");
     c->add_option("--to", o->to, "Last time to keep, s (default: the last frame)")->type_name("T2");
-    c->add_option("-o,--output", o->output, "Output file (replaced if it exists); default: FILE's stem + _cut.h5 "
-                                            "next to FILE")
+    c->add_option("-o,--output", o->output,
+                  "Output file (replaced if it exists); default: FILE's stem + _cut.h5 "
+                  "next to FILE")
         ->type_name("OUT");
     c->footer(
         "Writes the frames with T1 <= t <= T2 to a new results file (a frame within a millionth of a time step\n"
@@ -89,8 +90,9 @@ void add_file_command(CLI::App& app, CommandAction& action) {
         ->type_name("K")
         ->required()
         ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
-    t->add_option("-o,--output", o->output, "Output file (replaced if it exists); default: FILE's stem + _thin.h5 "
-                                            "next to FILE")
+    t->add_option("-o,--output", o->output,
+                  "Output file (replaced if it exists); default: FILE's stem + _thin.h5 "
+                  "next to FILE")
         ->type_name("OUT");
     t->footer(
         "Writes frames 0, K, 2K, ... and the last frame (so the end state is kept) to a new results file.\n"

@@ -30,8 +30,7 @@ int list_models(const std::vector<std::string>& plugins) {
         fmt::print("{} (models.{}):\n", models::family_name(family), models::family_name(family));
         for (const models::ModelInfo& m : models::model_catalog()) {
             if (m.family != family) continue;
-            fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m.role), m.device ? "" : "; CPU only",
-                       m.law);
+            fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m.role), m.device ? "" : "; CPU only", m.law);
             if (!m.reference.empty()) fmt::print("    reference: {}\n", m.reference);
             if (!m.material_properties.empty()) {
                 fmt::print("    material properties:\n");
@@ -48,8 +47,8 @@ int list_models(const std::vector<std::string>& plugins) {
                 const std::string c = p.constraint == models::Constraint::Any
                                           ? std::string()
                                           : ", " + models::constraint_text(p.constraint);
-                fmt::print("      {} [{}] default {:g}{}: {}\n", p.name, p.unit.empty() ? "-" : p.unit,
-                           p.default_value, c, p.description);
+                fmt::print("      {} [{}] default {:g}{}: {}\n", p.name, p.unit.empty() ? "-" : p.unit, p.default_value,
+                           c, p.description);
             }
         }
     }

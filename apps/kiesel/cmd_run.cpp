@@ -43,8 +43,8 @@ struct RunOptions {
     bool quiet = false;
     std::string progress = "auto";
     std::string summary_json;
-    std::string resume;  // results file to continue
-    double until = -1;   // s; < 0: the scene's end time
+    std::string resume;                     // results file to continue
+    double until = -1;                      // s; < 0: the scene's end time
     std::uint64_t device_memory_limit = 0;  // bytes; 0 = automatic (SimulatorOptions)
 };
 
@@ -60,9 +60,10 @@ void warn_if_skin_capped(const sim::Simulator& sim, bool& warned) {
     const double cap = sim.stats().skin_memory_cap;
     if (cap <= 0) return;
     warned = true;
-    spdlog::warn("device memory limit: the Verlet skin is held at or below {:.4g} m at t = {:.6g} s, since the lists "
-                 "of a larger one would not fit (results do not change; steps may be slower)",
-                 cap, sim.time());
+    spdlog::warn(
+        "device memory limit: the Verlet skin is held at or below {:.4g} m at t = {:.6g} s, since the lists "
+        "of a larger one would not fit (results do not change; steps may be slower)",
+        cap, sim.time());
 }
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -138,14 +139,11 @@ int run_scene(const RunOptions& o) {
         spdlog::error("{}", e.what());
         return kExitBadInput;
     }
-    for (const std::string& w : io::scene_warnings(scene))
-        spdlog::warn("{}", w);
+    for (const std::string& w : io::scene_warnings(scene)) spdlog::warn("{}", w);
     if (!resume) {  // a resumed state is the run's own, not an initial one
         const sim::InitialCheck check = sim::check_initial_state(scene, o.threads);
-        for (const std::string& w : check.warnings)
-            spdlog::warn("{}", w);
-        for (const std::string& e : check.errors)
-            spdlog::error("{}: {}", o.scene, e);
+        for (const std::string& w : check.warnings) spdlog::warn("{}", w);
+        for (const std::string& e : check.errors) spdlog::error("{}: {}", o.scene, e);
         if (!check.errors.empty()) return kExitBadInput;
     }
     if (o.until >= 0) scene.end_time = o.until;
@@ -264,9 +262,9 @@ int run_scene(const RunOptions& o) {
         spdlog::error("{}", e.what());
         // A blow-up: recompute and save the last good state. Not for a memory error: the state is
         // sound, and the same lists would not fit again.
-        if (dynamic_cast<const SimulationError*>(&e) != nullptr && dynamic_cast<const DeviceMemoryError*>(&e) == nullptr)
-            save_last_good_state(scene, simulator_options(o, plan.device), last_frame,
-                                 sim->step_count(), *writer);
+        if (dynamic_cast<const SimulationError*>(&e) != nullptr &&
+            dynamic_cast<const DeviceMemoryError*>(&e) == nullptr)
+            save_last_good_state(scene, simulator_options(o, plan.device), last_frame, sim->step_count(), *writer);
         try {
             writer->close();
         } catch (const std::exception& close_error) {

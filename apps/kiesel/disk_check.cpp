@@ -62,8 +62,7 @@ std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames) {
     per_frame = mul_add(1, per_frame, kFrameOverhead);
     std::uint64_t fixed = kFixedOverhead + scene.source_text.size() + scene.source_file.size();
     fixed = mul_add(n, 2 * 8 + 4, fixed);  // radius, contact radius, material
-    for (const Material& m : scene.materials)
-        fixed = mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
+    for (const Material& m : scene.materials) fixed = mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
     for (const WallSpec& wall : scene.walls) {
         fixed = mul_add(wall.mesh.vertices.size(), 3 * 8, fixed);
         fixed = mul_add(wall.mesh.triangles.size(), 3 * 4, fixed + wall.name.size() + 4096);

@@ -37,15 +37,16 @@ int main(int argc, char** argv) {
     CLI::App app("Kiesel: discrete element method (DEM) simulations of granular materials.", "kiesel");
     app.set_version_flag("--version", std::string("kiesel ") + KIESEL_VERSION_STRING);
     app.require_subcommand(1);
-    app.footer(std::string("Examples:\n"
-                           "  kiesel run hopper.yaml -o hopper.h5     simulate, save results\n"
-                           "  kiesel info hopper.h5                   what is in a results file\n"
-                           "  kiesel export vtk hopper.h5 vtk/        files for ParaView\n"
-                           "  kiesel models                           contact models and parameters\n"
-                           "  kiesel file check hopper.h5             integrity of a results file (also cut, thin, merge)\n"
-                           "  kiesel COMMAND --help                   options of one command\n"
-                           "\n") +
-               kExitCodeHelp);
+    app.footer(
+        std::string("Examples:\n"
+                    "  kiesel run hopper.yaml -o hopper.h5     simulate, save results\n"
+                    "  kiesel info hopper.h5                   what is in a results file\n"
+                    "  kiesel export vtk hopper.h5 vtk/        files for ParaView\n"
+                    "  kiesel models                           contact models and parameters\n"
+                    "  kiesel file check hopper.h5             integrity of a results file (also cut, thin, merge)\n"
+                    "  kiesel COMMAND --help                   options of one command\n"
+                    "\n") +
+        kExitCodeHelp);
 
     CommandAction action;
     add_run_command(app, action);

@@ -46,9 +46,7 @@ std::string format_duration(double seconds) {
     return fmt::format("{} h {:02} min", total / 3600, (total % 3600) / 60);
 }
 
-ProgressReporter::ProgressReporter(ProgressMode mode,
-                                   std::FILE* stream,
-                                   std::uint64_t first_step,
+ProgressReporter::ProgressReporter(ProgressMode mode, std::FILE* stream, std::uint64_t first_step,
                                    std::uint64_t last_step)
     : mode_(mode),
       stream_(stream),

@@ -32,7 +32,7 @@ struct ProgressSample {
 // so reading the clock every step would cost a measurable fraction). When due() returns true the
 // loop builds a sample and calls show().
 class ProgressReporter {
-  public:
+public:
     using Clock = std::chrono::steady_clock;
 
     ProgressReporter(ProgressMode mode, std::FILE* stream, std::uint64_t first_step, std::uint64_t last_step);
@@ -45,7 +45,7 @@ class ProgressReporter {
     // Clears the bar line so that a message can be printed; the next show() redraws it.
     void interrupt_line();
 
-  private:
+private:
     std::string line(const ProgressSample& sample, bool with_bar) const;
 
     ProgressMode mode_;

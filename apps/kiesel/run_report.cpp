@@ -52,8 +52,7 @@ RunPlan make_run_plan(const Scene& scene, int requested_threads, std::string dev
 
 std::string start_line(const Scene& scene, const RunPlan& plan) {
     std::size_t triangles = 0;
-    for (const WallSpec& w : scene.walls)
-        triangles += w.mesh.triangles.size();
+    for (const WallSpec& w : scene.walls) triangles += w.mesh.triangles.size();
     return fmt::format(
         "Running {}: {} {}, {} {} ({} triangles), {} {}; dt {:g} s, end time {:g} s ({} steps), save interval {:g} s "
         "(every {} steps, {} frames); device {}, {} {}; output {}",
@@ -84,9 +83,9 @@ std::string summary_text(const RunSummary& s) {
     out += fmt::format("  lost particles   {}\n", s.lost_particles);
     out += fmt::format("  Verlet rebuilds  {}\n", s.verlet_rebuilds);
     out += fmt::format("  final skin       {:.4g} m{}\n", s.skin,
-                       s.skin_memory_cap > 0 ? fmt::format(" (held at or below {:.4g} m by the device memory limit)",
-                                                           s.skin_memory_cap)
-                                             : std::string());
+                       s.skin_memory_cap > 0
+                           ? fmt::format(" (held at or below {:.4g} m by the device memory limit)", s.skin_memory_cap)
+                           : std::string());
     if (s.device_memory_peak_bytes > 0)
         out += fmt::format("  device memory    {:.1f} MB at the end, {:.1f} MB at the peak ({:.0f} B per particle)\n",
                            s.device_memory_bytes / 1e6, s.device_memory_peak_bytes / 1e6,

@@ -38,8 +38,8 @@ struct RunSummary {
     std::uint64_t contacts_pw = 0;
     std::uint64_t lost_particles = 0;
     std::uint64_t verlet_rebuilds = 0;
-    double skin = 0;  // m
-    double skin_memory_cap = 0;  // m, the largest skin the device memory limit allowed; 0 = never capped
+    double skin = 0;                           // m
+    double skin_memory_cap = 0;                // m, the largest skin the device memory limit allowed; 0 = never capped
     std::size_t device_memory_bytes = 0;       // the device engine's memory at the end (0 on the CPU engine)
     std::size_t device_memory_peak_bytes = 0;  // ... and its peak
     int threads = 1;

@@ -37,8 +37,8 @@ int prepare(const kiesel_pair_materials* /*materials*/, const double* values, do
 }
 
 // Per contact and step, from many threads at once: pure function of its inputs.
-void evaluate(const double* prepared, const kiesel_contact_state* c, kiesel_contact_history* /*history*/,
-              double /*dt*/, kiesel_contact_force* out) {
+void evaluate(const double* prepared, const kiesel_contact_state* c, kiesel_contact_history* /*history*/, double /*dt*/,
+              kiesel_contact_force* out) {
     if (c->overlap <= 0) return;  // out is zeroed by Kiesel
     const Vec3 n{c->normal[0], c->normal[1], c->normal[2]};
     const Vec3 v{c->rel_velocity[0], c->rel_velocity[1], c->rel_velocity[2]};

@@ -70,15 +70,13 @@ inline Frame tool_frame(const Scene& scene, std::uint64_t k) {
 // Writes frames 0 .. n-1 of tool_frame (or `frames` when given) and closes the file.
 inline void write_tool_file(const std::filesystem::path& path, const Scene& scene, std::uint64_t n) {
     io::ResultsWriter w(path.string(), scene);
-    for (std::uint64_t k = 0; k < n; ++k)
-        w.write_frame(tool_frame(scene, k));
+    for (std::uint64_t k = 0; k < n; ++k) w.write_frame(tool_frame(scene, k));
     w.close();
 }
 
 inline void write_frames(const std::filesystem::path& path, const Scene& scene, const std::vector<Frame>& frames) {
     io::ResultsWriter w(path.string(), scene);
-    for (const Frame& f : frames)
-        w.write_frame(f);
+    for (const Frame& f : frames) w.write_frame(f);
     w.close();
 }
 

@@ -27,7 +27,7 @@ using kiesel::testing::tool_frame;
 using kiesel::testing::tool_scene;
 
 class AsyncWriterTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_async_" + std::to_string(::getpid()) + "_" + info->name());
@@ -47,8 +47,7 @@ TEST_F(AsyncWriterTest, AllFramesArriveInOrder) {
     ResultsWriter writer(path("r.h5"), scene);
     {
         AsyncWriter saver(writer);  // at most 2 pending
-        for (std::uint64_t k = 0; k < 200; ++k)
-            saver.write(tool_frame(scene, k));
+        for (std::uint64_t k = 0; k < 200; ++k) saver.write(tool_frame(scene, k));
         saver.finish();
     }
     EXPECT_EQ(writer.frames_written(), 200u);
@@ -70,8 +69,7 @@ TEST_F(AsyncWriterTest, DestructorWritesWhatIsQueued) {
     ResultsWriter writer(path("r.h5"), scene);
     {
         AsyncWriter saver(writer, 8);
-        for (std::uint64_t k = 0; k < 8; ++k)
-            saver.write(tool_frame(scene, k));
+        for (std::uint64_t k = 0; k < 8; ++k) saver.write(tool_frame(scene, k));
     }  // as when an exception unwinds the time loop
     EXPECT_EQ(writer.frames_written(), 8u);
 }

@@ -4,10 +4,10 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 
-#include "kiesel/sim/engine.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "kiesel/sim/engine.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -85,13 +85,12 @@ std::string read_text(const fs::path& p) {
 
 std::string quoted(const std::string& s) {
     std::string q = "'";
-    for (char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
 }
 
 class CliTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_cli_" + std::to_string(::getpid()) + "_" + info->name());
@@ -141,8 +140,7 @@ TEST_F(CliTest, HelpOfEveryCommandExitsZeroAndNamesItsOptions) {
     for (const auto& [args, words] : cases) {
         const Result r = kiesel(args);
         EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
-        for (const std::string& w : words)
-            EXPECT_TRUE(contains(r.out, w)) << "'kiesel " << args << "' lacks " << w;
+        for (const std::string& w : words) EXPECT_TRUE(contains(r.out, w)) << "'kiesel " << args << "' lacks " << w;
     }
 }
 
@@ -175,14 +173,14 @@ TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
     const std::vector<double> times = results.times();
     const std::vector<double> expected = {0, 300 * 5e-6, 600 * 5e-6, 900 * 5e-6, 1000 * 5e-6};
     ASSERT_EQ(times.size(), expected.size());
-    for (std::size_t k = 0; k < times.size(); ++k)
-        EXPECT_NEAR(times[k], expected[k], 1e-12) << "frame " << k;
+    for (std::size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], expected[k], 1e-12) << "frame " << k;
     EXPECT_EQ(results.read_frame(times.size() - 1).step, 1000u);
 
     const std::string json = read_text(dir_ / "summary.json");
-    for (const char* key : {"particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second",
-                            "contacts_pp", "contacts_pw", "lost_particles", "verlet_rebuilds", "skin_m",
-                            "skin_memory_cap_m", "device_memory_bytes", "device_memory_peak_bytes", "threads", "device"})
+    for (const char* key :
+         {"particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second", "contacts_pp",
+          "contacts_pw", "lost_particles", "verlet_rebuilds", "skin_m", "skin_memory_cap_m", "device_memory_bytes",
+          "device_memory_peak_bytes", "threads", "device"})
         EXPECT_TRUE(contains(json, std::string("\"") + key + "\":")) << key << " missing in\n" << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"steps\": 1000,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"particles\": 4,"))) << json;
@@ -252,8 +250,7 @@ TEST_F(CliTest, PlainProgressHasNoControlCharacters) {
     const Result r = kiesel("run fall.yaml --progress plain");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "100.0 %")) << r.err;
-    for (char c : r.err)
-        EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "control character " << +c;
+    for (char c : r.err) EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << "control character " << +c;
     // Not a terminal: auto means plain too.
     const Result automatic = kiesel("run fall.yaml");
     EXPECT_EQ(automatic.err.find('\r'), std::string::npos);

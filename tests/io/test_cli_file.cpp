@@ -38,7 +38,7 @@ std::string read_text(const fs::path& p) {
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 class CliFileTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_cli_file_" + std::to_string(::getpid()) + "_" + info->name());
@@ -103,10 +103,8 @@ TEST_F(CliFileTest, CutAndThinWriteNextToTheInputByDefault) {
 TEST_F(CliFileTest, MergeJoinsAndRefusesOtherScenes) {
     const auto scene = tool_scene();
     std::vector<kiesel::Frame> a, b;
-    for (std::uint64_t k = 0; k <= 3; ++k)
-        a.push_back(tool_frame(scene, k));
-    for (std::uint64_t k = 3; k <= 6; ++k)
-        b.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 0; k <= 3; ++k) a.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 3; k <= 6; ++k) b.push_back(tool_frame(scene, k));
     write_frames(path("a.h5"), scene, a);
     write_frames(path("b.h5"), scene, b);
     const Result r = kiesel("file merge a.h5 b.h5 -o ab.h5");
@@ -147,9 +145,9 @@ TEST_F(CliFileTest, CheckExitCodesZeroOneTwo) {
 
 TEST_F(CliFileTest, BadArgumentsExitTwo) {
     write_tool_file(path("run.h5"), tool_scene(), 3);
-    for (const std::string args : {"file", "file cut", "file thin run.h5", "file thin run.h5 --every 0",
-                                   "file cut run.h5 --from 1 --to 0", "file cut run.h5 --from 5",
-                                   "file cut run.h5 -o run.h5", "file cut missing.h5", "file frobnicate x"}) {
+    for (const std::string args :
+         {"file", "file cut", "file thin run.h5", "file thin run.h5 --every 0", "file cut run.h5 --from 1 --to 0",
+          "file cut run.h5 --from 5", "file cut run.h5 -o run.h5", "file cut missing.h5", "file frobnicate x"}) {
         const Result r = kiesel(args);
         EXPECT_EQ(r.code, 2) << "kiesel " << args << "\n" << r.out << r.err;
         EXPECT_FALSE(r.err.empty()) << "kiesel " << args;

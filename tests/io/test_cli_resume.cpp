@@ -40,8 +40,8 @@ walls:
 )";
 
 int run(const fs::path& dir, const std::string& args) {
-    const std::string cmd = "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH + "' " + args +
-                            " > out.txt 2> err.txt";
+    const std::string cmd =
+        "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH + "' " + args + " > out.txt 2> err.txt";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -37,7 +37,7 @@ struct Result {
 };
 
 class CliSavingTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_cli_saving_" + std::to_string(::getpid()) + "_" + info->name());

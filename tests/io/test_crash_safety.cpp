@@ -53,7 +53,7 @@ walls:
 bool finite(const kiesel::Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 class CrashSafetyTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() / ("kiesel_crash_" + std::to_string(::getpid()));
         fs::remove_all(dir_);
@@ -113,10 +113,8 @@ class CrashSafetyTest : public ::testing::Test {
             bool ok = std::isfinite(f.time);
             for (std::size_t i = 0; i < f.position.size(); ++i)
                 ok = ok && finite(f.position[i]) && finite(f.velocity[i]) && finite(f.angular_velocity[i]) &&
-                     finite(f.force[i]) && finite(f.torque[i]) && std::isfinite(f.orientation[i].w) &&
-                     f.active[i] <= 1;
-            for (const auto& w : f.walls)
-                ok = ok && finite(w.offset) && finite(w.force);
+                     finite(f.force[i]) && finite(f.torque[i]) && std::isfinite(f.orientation[i].w) && f.active[i] <= 1;
+            for (const auto& w : f.walls) ok = ok && finite(w.offset) && finite(w.force);
             EXPECT_TRUE(ok) << file << ": frame " << k << " has a non-finite value or a bad active flag";
         }
         return r.frame_count();
@@ -137,8 +135,7 @@ TEST_F(CrashSafetyTest, SigkillAtRandomMomentsLeavesReadableFiles) {
         ASSERT_GT(pid, 0);
         // The moment the file is at its path (renamed there once created), then the random delay.
         const auto deadline = Clock::now() + std::chrono::seconds(20);
-        while (!fs::exists(out) && Clock::now() < deadline)
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        while (!fs::exists(out) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         ASSERT_TRUE(fs::exists(out)) << "run " << run << " created no results file";
         std::this_thread::sleep_for(std::chrono::milliseconds(delay));
         kill_and_reap(pid);

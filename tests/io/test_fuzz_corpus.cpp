@@ -86,8 +86,7 @@ TEST(FuzzCorpus, ResultsFilesReadAndCheck) {
     for (const fs::path& p : files) {
         try {
             const kiesel::io::ResultsReader r(p.string());
-            for (std::size_t k = 0; k < r.frame_count(); ++k)
-                (void)r.read_frame(k);
+            for (std::size_t k = 0; k < r.frame_count(); ++k) (void)r.read_frame(k);
             // The seeds are intact files written by kiesel run (one by a killed run).
             const auto report = kiesel::io::check_results(p.string());
             EXPECT_EQ(report.status, kiesel::io::CheckStatus::Ok) << report.text();

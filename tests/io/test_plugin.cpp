@@ -36,11 +36,10 @@ const std::string& template_plugin(std::string* log_out = nullptr) {
             }
         } cleanup{dir};
         const fs::path log_file = dir / "build.log";
-        const std::string configure = std::string("\"") + KIESEL_CMAKE_COMMAND + "\" -S \"" + KIESEL_SOURCE_DIR +
-                                      "/plugins/template\" -B \"" + (dir / "build").string() + "\" -G \"" +
-                                      KIESEL_CMAKE_GENERATOR + "\" -DCMAKE_CXX_COMPILER=\"" + KIESEL_CXX_COMPILER +
-                                      "\" -DKiesel_DIR=\"" + KIESEL_BINARY_DIR + "\" > \"" + log_file.string() +
-                                      "\" 2>&1";
+        const std::string configure =
+            std::string("\"") + KIESEL_CMAKE_COMMAND + "\" -S \"" + KIESEL_SOURCE_DIR + "/plugins/template\" -B \"" +
+            (dir / "build").string() + "\" -G \"" + KIESEL_CMAKE_GENERATOR + "\" -DCMAKE_CXX_COMPILER=\"" +
+            KIESEL_CXX_COMPILER + "\" -DKiesel_DIR=\"" + KIESEL_BINARY_DIR + "\" > \"" + log_file.string() + "\" 2>&1";
         const std::string build = std::string("\"") + KIESEL_CMAKE_COMMAND + "\" --build \"" +
                                   (dir / "build").string() + "\" >> \"" + log_file.string() + "\" 2>&1";
         const bool ok = std::system(configure.c_str()) == 0 && std::system(build.c_str()) == 0;
@@ -59,8 +58,12 @@ std::string scene_text(const std::string& plugin, const std::string& parameters)
     return "simulation: {time_step: 1.0e-7, end_time: 1.0e-7, save_interval: 1.0e-7}\n"
            "gravity: [0, 0, 0]\n"
            "materials:\n  - {name: m, density: 1000, youngs_modulus: 1.0e7, poisson_ratio: 0.3}\n"
-           "plugins: ['" + plugin + "']\n"
-           "models:\n  particle_particle: {name: my_linear_spring, parameters: " + parameters + "}\n"
+           "plugins: ['" +
+           plugin +
+           "']\n"
+           "models:\n  particle_particle: {name: my_linear_spring, parameters: " +
+           parameters +
+           "}\n"
            "particles:\n  - list:\n      material: m\n      radius: 1.0e-3\n      items:\n"
            "        - {position: [0, 0, 0]}\n        - {position: [1.99e-3, 0, 0]}\n";
 }

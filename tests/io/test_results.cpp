@@ -110,8 +110,7 @@ bool same_bits(const T& a, const T& b) {
 template <class T>
 void expect_same_bits(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
     ASSERT_EQ(a.size(), b.size()) << what;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        EXPECT_TRUE(same_bits(a[i], b[i])) << what << "[" << i << "]";
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(same_bits(a[i], b[i])) << what << "[" << i << "]";
 }
 
 void expect_same_frame(const Frame& a, const Frame& b) {
@@ -150,7 +149,7 @@ int run_python(const fs::path& dir, const std::string& code, const fs::path& fil
 }
 
 class ResultsTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() / ("kiesel_results_" + std::to_string(::getpid()) + "_" +
                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -162,8 +161,7 @@ class ResultsTest : public ::testing::Test {
     fs::path write_file(const Scene& scene, int frames) {
         const fs::path p = dir_ / "run.h5";
         ResultsWriter w(p.string(), scene);
-        for (int k = 0; k < frames; ++k)
-            w.write_frame(make_frame(scene, k));
+        for (int k = 0; k < frames; ++k) w.write_frame(make_frame(scene, k));
         EXPECT_EQ(w.frames_written(), static_cast<std::size_t>(frames));
         w.close();
         return p;
@@ -291,8 +289,7 @@ TEST_F(ResultsTest, FormatOneFileIsRefusedClearly) {
     }
     const auto report = kiesel::io::check_results(p);
     EXPECT_EQ(report.status, kiesel::io::CheckStatus::NotResults);
-    EXPECT_NE(report.text().find("written by an older Kiesel (format 1); this build reads format 2"),
-              std::string::npos)
+    EXPECT_NE(report.text().find("written by an older Kiesel (format 1); this build reads format 2"), std::string::npos)
         << report.text();
 }
 
@@ -371,10 +368,11 @@ TEST_F(ResultsTest, WrongContentNamesTheProblem) {
 
     // Variable-length strings (h5py's str, format 1) are refused unread, wherever they are.
     const fs::path vlen = write_file(make_scene(), 1);
-    ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'r+')['walls/0'].attrs['name'] = 'floor'\n", vlen),
-              0);
-    EXPECT_EQ(error_field(vlen).rfind("/walls/0/name: expected fixed-length strings, found a variable-length string", 0),
-              0u)
+    ASSERT_EQ(
+        run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'r+')['walls/0'].attrs['name'] = 'floor'\n", vlen),
+        0);
+    EXPECT_EQ(
+        error_field(vlen).rfind("/walls/0/name: expected fixed-length strings, found a variable-length string", 0), 0u)
         << error_field(vlen);
     const fs::path vlen_text = write_file(make_scene(), 1);
     ASSERT_EQ(run_python(dir_,
@@ -382,7 +380,8 @@ TEST_F(ResultsTest, WrongContentNamesTheProblem) {
                          "f['scene/text'] = 'a: 1'\n",
                          vlen_text),
               0);
-    EXPECT_EQ(error_field(vlen_text).rfind("/scene/text: expected fixed-length strings, found a variable-length", 0), 0u)
+    EXPECT_EQ(error_field(vlen_text).rfind("/scene/text: expected fixed-length strings, found a variable-length", 0),
+              0u)
         << error_field(vlen_text);
     const fs::path vlen_format = dir_ / "vlen_format.h5";
     ASSERT_EQ(run_python(dir_, "import sys, h5py\nh5py.File(sys.argv[1], 'w').attrs['format'] = 'kiesel-results'\n",
@@ -414,8 +413,7 @@ TEST_F(ResultsTest, SurvivesSigkill) {
                 w.flush();
                 if (k == 2 && ::write(to_parent[1], "3", 1) != 1) ::_exit(4);
             }
-            for (;;)
-                ::pause();
+            for (;;) ::pause();
         } catch (...) {
             ::_exit(3);
         }
@@ -467,8 +465,7 @@ TEST_F(ResultsTest, ReaderFollowsLiveWriter) {
             if (::write(to_parent[1], "a", 1) != 1 || ::read(to_child[0], &go, 1) != 1) ::_exit(4);
             w.write_frame(make_frame(scene, 2));
             if (::write(to_parent[1], "b", 1) != 1) ::_exit(4);
-            for (;;)
-                ::pause();
+            for (;;) ::pause();
         } catch (...) {
             ::_exit(3);
         }

@@ -66,7 +66,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 class ResultsOptionalTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_optional_" + std::to_string(::getpid()) + "_" + info->name());
@@ -85,8 +85,7 @@ class ResultsOptionalTest : public ::testing::Test {
         const Scene scene = tool_scene();
         ResultsWriter w(path(name), scene, contents);
         EXPECT_EQ(w.contents(), contents);
-        for (std::uint64_t k = first; k < first + n; ++k)
-            w.write_frame(thermal_frame(scene, k, contents));
+        for (std::uint64_t k = first; k < first + n; ++k) w.write_frame(thermal_frame(scene, k, contents));
         w.close();
         return path(name);
     }
@@ -150,14 +149,15 @@ TEST_F(ResultsOptionalTest, EachKindOnItsOwn) {
 TEST_F(ResultsOptionalTest, ReadableByH5py) {
     if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "no h5py";
     const std::string file = write("run.h5", 4);
-    std::ofstream(path("shapes.py")) << "import h5py, sys\n"
-                                        "f = h5py.File(sys.argv[1], 'r')\n"
-                                        "assert f['frames/temperature'].shape == (4, 3)\n"
-                                        "assert f['frames/temperature'][2, 1] == 293.15 + 2 + 0.125\n"
-                                        "assert f['history/pair_aux'].shape == (4,)\n"
-                                        "assert f['history/wall_aux'].shape == (2,)\n"
-                                        "first, count = f['frames/history_pair_first'][3], f['frames/history_pair_count'][3]\n"
-                                        "assert (first, count) == (2, 2)\n";
+    std::ofstream(path("shapes.py"))
+        << "import h5py, sys\n"
+           "f = h5py.File(sys.argv[1], 'r')\n"
+           "assert f['frames/temperature'].shape == (4, 3)\n"
+           "assert f['frames/temperature'][2, 1] == 293.15 + 2 + 0.125\n"
+           "assert f['history/pair_aux'].shape == (4,)\n"
+           "assert f['history/wall_aux'].shape == (2,)\n"
+           "first, count = f['frames/history_pair_first'][3], f['frames/history_pair_count'][3]\n"
+           "assert (first, count) == (2, 2)\n";
     EXPECT_EQ(std::system(("/usr/bin/python3 " + path("shapes.py") + " " + file).c_str()), 0);
 }
 
@@ -258,8 +258,7 @@ TEST_F(ResultsOptionalTest, FuzzSeed) {
     const Scene scene = tool_scene(3, "# optional_data: tool_scene(3) with temperature, pair_aux and wall_aux\n");
     {
         ResultsWriter w(file, scene, kAll);
-        for (std::uint64_t k = 0; k < 3; ++k)
-            w.write_frame(thermal_frame(scene, k));
+        for (std::uint64_t k = 0; k < 3; ++k) w.write_frame(thermal_frame(scene, k));
     }
     const ResultsReader r(file);
     EXPECT_EQ(r.contents(), kAll);

@@ -37,7 +37,7 @@ using kiesel::testing::write_frames;
 using kiesel::testing::write_tool_file;
 
 class ResultsToolsTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() / ("kiesel_tools_" + std::to_string(::getpid()) + "_" + info->name());
@@ -95,8 +95,7 @@ TEST_F(ResultsToolsTest, CutKeepsFramesInTheClosedRangeWithTheSameStaticData) {
     const ResultsReader in(path("run.h5")), out(path("cut.h5"));
     expect_same_static_data(in, out);
     ASSERT_EQ(out.frame_count(), 6u);
-    for (std::size_t k = 0; k < 6; ++k)
-        expect_same_frame(out.read_frame(k), in.read_frame(k + 3));
+    for (std::size_t k = 0; k < 6; ++k) expect_same_frame(out.read_frame(k), in.read_frame(k + 3));
     EXPECT_DOUBLE_EQ(s.first_time, 900 * 5e-6);
     EXPECT_DOUBLE_EQ(s.last_time, 2400 * 5e-6);
 }
@@ -124,8 +123,7 @@ TEST_F(ResultsToolsTest, ThinKeepsEveryKthFrameAndTheLast) {
     auto steps = [](const std::string& p) {
         std::vector<std::uint64_t> s;
         const ResultsReader r(p);
-        for (std::size_t k = 0; k < r.frame_count(); ++k)
-            s.push_back(r.read_frame(k).step / 300);
+        for (std::size_t k = 0; k < r.frame_count(); ++k) s.push_back(r.read_frame(k).step / 300);
         return s;
     };
     kiesel::io::thin_results(path("run.h5"), path("t3.h5"), 3);
@@ -144,8 +142,7 @@ TEST_F(ResultsToolsTest, MergeAppendsTheContinuationAfterTheFirstPartsLastTime) 
     const Scene scene = tool_scene(3, "# first\n");
     const Scene resumed = tool_scene(3, "# resumed\n");
     std::vector<Frame> a, b;
-    for (std::uint64_t k = 0; k <= 4; ++k)
-        a.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 0; k <= 4; ++k) a.push_back(tool_frame(scene, k));
     for (std::uint64_t k = 3; k <= 8; ++k)  // overlaps: frames 3 and 4 are at or before a's last time
         b.push_back(tool_frame(scene, k));
     b[1].position[0].x = 123;  // b's copy of frame 4 must be the one dropped
@@ -156,12 +153,10 @@ TEST_F(ResultsToolsTest, MergeAppendsTheContinuationAfterTheFirstPartsLastTime) 
     EXPECT_EQ(s.frames_out, 9u);
     const ResultsReader out(path("ab.h5"));
     ASSERT_EQ(out.frame_count(), 9u);
-    for (std::uint64_t k = 0; k <= 8; ++k)
-        expect_same_frame(out.read_frame(k), tool_frame(scene, k));
+    for (std::uint64_t k = 0; k <= 8; ++k) expect_same_frame(out.read_frame(k), tool_frame(scene, k));
     EXPECT_EQ(out.scene_text(), "# resumed\n");
     const std::vector<double> t = out.times();
-    for (std::size_t k = 1; k < t.size(); ++k)
-        EXPECT_GT(t[k], t[k - 1]);
+    for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]);
 }
 
 TEST_F(ResultsToolsTest, MergeRefusesDifferentScenes) {
@@ -204,8 +199,7 @@ TEST_F(ResultsToolsTest, CheckPassesAnUnclosedFileAndSaysSo) {
     if (pid == 0) {
         const Scene scene = tool_scene();
         auto* w = new kiesel::io::ResultsWriter(path("killed.h5"), scene);  // never destroyed
-        for (std::uint64_t k = 0; k < 3; ++k)
-            w->write_frame(tool_frame(scene, k));
+        for (std::uint64_t k = 0; k < 3; ++k) w->write_frame(tool_frame(scene, k));
         ::_exit(0);
     }
     int status = 0;
@@ -221,8 +215,7 @@ TEST_F(ResultsToolsTest, CheckPassesAnUnclosedFileAndSaysSo) {
 TEST_F(ResultsToolsTest, CheckReportsBadValues) {
     const Scene scene = tool_scene();
     std::vector<Frame> frames;
-    for (std::uint64_t k = 0; k < 4; ++k)
-        frames.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 0; k < 4; ++k) frames.push_back(tool_frame(scene, k));
     frames[1].position[2].y = std::numeric_limits<double>::quiet_NaN();
     frames[2].active[0] = 7;
     frames[3].time = frames[2].time;  // not strictly increasing
@@ -271,15 +264,15 @@ TEST_F(ResultsToolsTest, CheckTellsNotAResultsFileFromADamagedOne) {
 TEST_F(ResultsToolsTest, CheckClassifiesFilesEditedWithH5py) {
     if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "no h5py";
     const Scene scene = tool_scene();
-    for (const char* name : {"version.h5", "missing.h5", "short.h5"})
-        write_tool_file(path(name), scene, 4);
-    const std::string script = "import h5py, sys\n"
-                               "d = sys.argv[1]\n"
-                               "h5py.File(d + '/foreign.h5', 'w').attrs['format'] = 'something-else'\n"
-                               "h5py.File(d + '/plain.h5', 'w').create_dataset('x', data=[1, 2])\n"
-                               "with h5py.File(d + '/version.h5', 'a') as f: f.attrs['format_version'] = 3\n"
-                               "with h5py.File(d + '/missing.h5', 'a') as f: del f['frames/torque']\n"
-                               "with h5py.File(d + '/short.h5', 'a') as f: f['frames/force'].resize(2, axis=0)\n";
+    for (const char* name : {"version.h5", "missing.h5", "short.h5"}) write_tool_file(path(name), scene, 4);
+    const std::string script =
+        "import h5py, sys\n"
+        "d = sys.argv[1]\n"
+        "h5py.File(d + '/foreign.h5', 'w').attrs['format'] = 'something-else'\n"
+        "h5py.File(d + '/plain.h5', 'w').create_dataset('x', data=[1, 2])\n"
+        "with h5py.File(d + '/version.h5', 'a') as f: f.attrs['format_version'] = 3\n"
+        "with h5py.File(d + '/missing.h5', 'a') as f: del f['frames/torque']\n"
+        "with h5py.File(d + '/short.h5', 'a') as f: f['frames/force'].resize(2, axis=0)\n";
     std::ofstream(path("edit.py")) << script;
     ASSERT_EQ(std::system(("/usr/bin/python3 " + path("edit.py") + " " + dir_.string()).c_str()), 0);
     EXPECT_EQ(kiesel::io::check_results(path("foreign.h5")).status, CheckStatus::NotResults);
@@ -292,8 +285,7 @@ TEST_F(ResultsToolsTest, CheckClassifiesFilesEditedWithH5py) {
     EXPECT_NE(missing.text().find("/frames/torque"), std::string::npos) << missing.text();
     const auto cut_short = kiesel::io::check_results(path("short.h5"));
     EXPECT_EQ(cut_short.status, CheckStatus::Damaged);
-    EXPECT_NE(cut_short.text().find("/frames/force: 2 rows, fewer than the 4"), std::string::npos)
-        << cut_short.text();
+    EXPECT_NE(cut_short.text().find("/frames/force: 2 rows, fewer than the 4"), std::string::npos) << cut_short.text();
 }
 
 TEST_F(ResultsToolsTest, InterpolationIsLinearBetweenFramesAndExactOnThem) {

@@ -148,13 +148,11 @@ TEST(SceneReader, FullSceneParsesIntoExpectedValues) {
     EXPECT_EQ(s.walls[0].mesh.size(), 8u);   // 2 * 2 * 2
     EXPECT_EQ(s.walls[1].mesh.size(), 10u);  // box without its top
     EXPECT_GE(s.walls[2].mesh.size(), 16u);  // at least the side facets
-    for (const auto& w : s.walls)
-        EXPECT_GT(w.mesh.vertices.size(), 0u) << w.name;
+    for (const auto& w : s.walls) EXPECT_GT(w.mesh.vertices.size(), 0u) << w.name;
     // STL: scaled by 1e-3 and shifted by the offset.
     ASSERT_EQ(s.walls[3].mesh.size(), 4u);
     double zmax = -1;
-    for (const auto& v : s.walls[3].mesh.vertices)
-        zmax = std::max(zmax, v.z);
+    for (const auto& v : s.walls[3].mesh.vertices) zmax = std::max(zmax, v.z);
     EXPECT_NEAR(zmax, 0.06, 1e-15);
     EXPECT_EQ(s.walls[3].velocity, (Vec3{0, 0, -0.1}));
     EXPECT_EQ(s.walls[3].angular_velocity, (Vec3{0, 0, 1}));
@@ -223,8 +221,7 @@ TEST(SceneReader, LatticeJitterIsSeededAndReproducible) {
     // (3 position, then 3 velocity). mt19937_64 is fully specified by the standard.
     std::mt19937_64 gen(7);
     double u[6];
-    for (double& x : u)
-        x = static_cast<double>(gen() >> 11) * 0x1.0p-53;
+    for (double& x : u) x = static_cast<double>(gen() >> 11) * 0x1.0p-53;
     EXPECT_DOUBLE_EQ(a.particles[0].position.x, 1e-4 * (2 * u[0] - 1));
     EXPECT_DOUBLE_EQ(a.particles[0].position.z, 1e-4 * (2 * u[2] - 1));
     EXPECT_DOUBLE_EQ(a.particles[0].velocity.x, 0.5 * (2 * u[3] - 1));
@@ -423,8 +420,7 @@ TEST(SceneReader, BadInputGivesInputErrorWithFileLineAndField) {
         {"not a map", "- 1\n- 2\n", 1, "", "expected a map with keys simulation"},
         {"empty", "# nothing here\n", 1, "", "the scene is empty"},
     };
-    for (const auto& c : cases)
-        expect_input_error(c);
+    for (const auto& c : cases) expect_input_error(c);
 }
 
 // Errors inside a CSV file name the CSV file and its line.
@@ -489,8 +485,7 @@ TEST(SceneReader, NeverCrashesOnCorruptedInput) {
             ADD_FAILURE() << "non-input error " << e.what() << " for:\n" << t;
         }
     };
-    for (std::size_t n = 0; n < text.size(); n += 7)
-        check(text.substr(0, n));
+    for (std::size_t n = 0; n < text.size(); n += 7) check(text.substr(0, n));
     std::mt19937_64 gen(1);
     const std::string alphabet = "-:[]{},#&*!|>'\"%@ \n\t0.5e-x";
     for (int k = 0; k < 400; ++k) {

@@ -39,7 +39,7 @@ void spit(const fs::path& path, const std::string& bytes) {
 
 // A fresh directory per test, so tests can run in parallel (ctest -j).
 class StlTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ =
@@ -55,10 +55,8 @@ class StlTest : public ::testing::Test {
 void expect_same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
     ASSERT_EQ(a.triangles.size(), b.triangles.size());
-    for (std::size_t i = 0; i < a.vertices.size(); ++i)
-        EXPECT_EQ(a.vertices[i], b.vertices[i]) << "vertex " << i;
-    for (std::size_t t = 0; t < a.triangles.size(); ++t)
-        EXPECT_EQ(a.triangles[t], b.triangles[t]) << "triangle " << t;
+    for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_EQ(a.vertices[i], b.vertices[i]) << "vertex " << i;
+    for (std::size_t t = 0; t < a.triangles.size(); ++t) EXPECT_EQ(a.triangles[t], b.triangles[t]) << "triangle " << t;
 }
 
 // Expects read_stl(path) to throw an InputError at `line` whose message names
@@ -144,8 +142,7 @@ TEST_F(StlTest, CrlfTabsAndUppercaseAscii) {
     // Line numbers count CRLF lines correctly: break line 6 and expect the error there.
     std::string broken = slurp(data_file("missing_vertex.stl"));
     std::string broken_crlf;
-    for (char c : broken)
-        broken_crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    for (char c : broken) broken_crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
     spit(tmp("broken_crlf.stl"), broken_crlf);
     expect_input_error(tmp("broken_crlf.stl"), 6, "expected 'vertex'");
 }
@@ -235,8 +232,7 @@ TEST_F(StlTest, ExampleFunnelIsWeldedAndFacesInward) {
     // Open at top and bottom only: every edge but the two rims is shared by two triangles.
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
     for (const auto& tri : m.triangles)
-        for (int k = 0; k < 3; ++k)
-            ++edges[std::minmax(tri[k], tri[(k + 1) % 3])];
+        for (int k = 0; k < 3; ++k) ++edges[std::minmax(tri[k], tri[(k + 1) % 3])];
     int boundary = 0;
     for (const auto& [e, n] : edges) {
         EXPECT_LE(n, 2);
@@ -259,28 +255,24 @@ TEST_F(StlTest, GarbageNeverCrashes) {
         switch (round % 4) {
             case 0: {
                 bytes.resize(rng() % 300);
-                for (auto& c : bytes)
-                    c = static_cast<char>(rng());
+                for (auto& c : bytes) c = static_cast<char>(rng());
                 break;
             }
             case 1: {
                 bytes = "solid ";
                 const int n = rng() % 400;
-                for (int i = 0; i < n; ++i)
-                    bytes += alphabet[rng() % alphabet.size()];
+                for (int i = 0; i < n; ++i) bytes += alphabet[rng() % alphabet.size()];
                 break;
             }
             case 2: {
                 bytes = ascii;
-                for (int k = 0; k < 3; ++k)
-                    bytes[rng() % bytes.size()] = static_cast<char>(rng());
+                for (int k = 0; k < 3; ++k) bytes[rng() % bytes.size()] = static_cast<char>(rng());
                 if (rng() % 2) bytes.resize(rng() % bytes.size());
                 break;
             }
             default: {
                 bytes = binary;
-                for (int k = 0; k < 3; ++k)
-                    bytes[rng() % bytes.size()] = static_cast<char>(rng());
+                for (int k = 0; k < 3; ++k) bytes[rng() % bytes.size()] = static_cast<char>(rng());
                 if (rng() % 2) bytes.resize(rng() % bytes.size());
                 break;
             }
@@ -290,8 +282,7 @@ TEST_F(StlTest, GarbageNeverCrashes) {
             const TriangleMesh m = read_stl(tmp("fuzz.stl"));
             EXPECT_FALSE(m.triangles.empty());
             for (const auto& tri : m.triangles)
-                for (auto i : tri)
-                    ASSERT_LT(i, m.vertices.size());
+                for (auto i : tri) ASSERT_LT(i, m.vertices.size());
         } catch (const InputError&) {
         }
     }

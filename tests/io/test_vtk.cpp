@@ -138,8 +138,7 @@ std::vector<unsigned char> base64_decode(const std::string& text) {
             if (c == '=') --bytes;
             v = v << 6 | static_cast<std::uint32_t>(c == '=' ? 0 : sextet(c));
         }
-        for (int j = 0; j < bytes; ++j)
-            out.push_back(static_cast<unsigned char>(v >> (16 - 8 * j)));
+        for (int j = 0; j < bytes; ++j) out.push_back(static_cast<unsigned char>(v >> (16 - 8 * j)));
     }
     return out;
 }
@@ -163,7 +162,7 @@ std::vector<T> data_array(const std::string& xml, const std::string& name) {
 }
 
 class VtkTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() / ("kiesel_vtk_" + std::to_string(::getpid()) + "_" +
                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -175,8 +174,7 @@ class VtkTest : public ::testing::Test {
     std::string results_file(const Scene& scene, int frames) {
         const std::string p = (dir_ / "run.h5").string();
         kiesel::io::ResultsWriter w(p, scene);
-        for (int k = 0; k < frames; ++k)
-            w.write_frame(vtk_frame(scene, k));
+        for (int k = 0; k < frames; ++k) w.write_frame(vtk_frame(scene, k));
         w.close();
         return p;
     }

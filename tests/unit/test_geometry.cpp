@@ -28,8 +28,7 @@ void expect_valid_indexed(const TriangleMesh& m) {
         EXPECT_NE(tri[1], tri[2]);
         EXPECT_NE(tri[0], tri[2]);
     }
-    for (std::size_t i = 0; i < used.size(); ++i)
-        EXPECT_TRUE(used[i]) << "vertex " << i << " unused";
+    for (std::size_t i = 0; i < used.size(); ++i) EXPECT_TRUE(used[i]) << "vertex " << i << " unused";
 }
 
 // Each undirected edge of a closed, consistently oriented surface is used once in
@@ -37,8 +36,7 @@ void expect_valid_indexed(const TriangleMesh& m) {
 std::size_t count_edges_used_once(const TriangleMesh& m, bool& consistent) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
     for (const auto& tri : m.triangles)
-        for (int k = 0; k < 3; ++k)
-            ++directed[{tri[k], tri[(k + 1) % 3]}];
+        for (int k = 0; k < 3; ++k) ++directed[{tri[k], tri[(k + 1) % 3]}];
     consistent = true;
     std::size_t boundary = 0;
     for (const auto& [e, n] : directed) {

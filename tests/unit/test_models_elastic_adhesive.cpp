@@ -154,7 +154,8 @@ TEST(ModelsLinearSpringDashpot, TangentialSpringDashpotAndCoulombCap) {
     EXPECT_NEAR(f.force.x, -1.2597358e-3, 1e-10);
     EXPECT_NEAR(h.tangential.x, 1e-9, 1e-22);
     // Sliding on: capped at mu_s F_n = 0.3 * 1 N, spring held at 0.3 / k_t = 1.05e-5 m.
-    for (int k = 0; k < 20000; ++k) f = LinearSpringDashpot::evaluate(p, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
+    for (int k = 0; k < 20000; ++k)
+        f = LinearSpringDashpot::evaluate(p, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
     EXPECT_NEAR(f.force.x, -0.3, 1e-12);
     EXPECT_NEAR(h.tangential.x, 1.05e-5, 1e-15);
 }
@@ -202,9 +203,9 @@ TEST(ModelsJkr, ForceAndContactRadiusMatchTheClosedForm) {
     EXPECT_NEAR(k.a_c(), 1.577684e-5, 1e-11);
     EXPECT_NEAR(k.f_c(), 4.712389e-4, 1e-10);
     const Jkr::Params p{k.e_star, 4e6, 0.0, 0.5, 0.0, k.w};
-    // s = 4: d = (a_c^2/R) (16 - 8) = 8 * 2.4890861e-7 = 1.9912689e-6 m, F = (64/9 - 16/3) F_c = 16/9 F_c = 8.377580e-4 N;
-    // s = 16^(1/3) (d = 0): F = (16/9 - 8/3) F_c = -8/9 F_c = -4.18879e-4 N;
-    // s = 9^(1/3) (the largest pull): F = (1 - 2) F_c = -F_c; s = 1.2: near the end of the neck.
+    // s = 4: d = (a_c^2/R) (16 - 8) = 8 * 2.4890861e-7 = 1.9912689e-6 m, F = (64/9 - 16/3) F_c = 16/9 F_c = 8.377580e-4
+    // N; s = 16^(1/3) (d = 0): F = (16/9 - 8/3) F_c = -8/9 F_c = -4.18879e-4 N; s = 9^(1/3) (the largest pull): F = (1
+    // - 2) F_c = -F_c; s = 1.2: near the end of the neck.
     const real cases[] = {4.0, std::cbrt(16.0), std::cbrt(9.0), 1.2, 1.0 + 1e-6, 10.0};
     for (const real s : cases) {
         SCOPED_TRACE(s);
@@ -314,9 +315,9 @@ TEST(ModelsPopovJkr, ValuesAtChosenOverlaps) {
     const struct {
         real d, f;
     } cases[] = {
-        {0.0, -0.88 * f_a},                   // -1 + 0.12: -4.146902e-4 N (JKR: -8/9 F_A)
-        {-d_a, -f_a},                         // the largest pull
-        {7 * d_a, (-1 + 0.12 * 32) * f_a},    // (7 + 1)^(5/3) = 32: 2.84 F_A = 1.338318e-3 N
+        {0.0, -0.88 * f_a},                                          // -1 + 0.12: -4.146902e-4 N (JKR: -8/9 F_A)
+        {-d_a, -f_a},                                                // the largest pull
+        {7 * d_a, (-1 + 0.12 * 32) * f_a},                           // (7 + 1)^(5/3) = 32: 2.84 F_A = 1.338318e-3 N
         {-0.5 * d_a, (-1 + 0.12 * std::pow(0.5, 5.0 / 3.0)) * f_a},  // 0.5^(5/3) = 0.31498: -0.962202 F_A
     };
     for (const auto& cs : cases) {
@@ -350,8 +351,7 @@ TEST(ModelsPopovJkr, PullOffForceAndHysteresis) {
     PopovJkr::History hd;
     hd.aux = 1;
     const real damping = 2 * std::sqrt(5.0 / 6.0) * -0.3 * -0.01 * std::sqrt(2 * e_star * std::sqrt(r * d_a) * 1e-6);
-    EXPECT_NEAR(PopovJkr::evaluate(pd, state(0, -0.01, r, 1e-6), hd, 1e-8).normal_force, -0.88 * f_a + damping,
-                1e-12);
+    EXPECT_NEAR(PopovJkr::evaluate(pd, state(0, -0.01, r, 1e-6), hd, 1e-8).normal_force, -0.88 * f_a + damping, 1e-12);
 }
 
 TEST(ModelsPopovJkr, NewtonsThirdLawAndNothingBeyondRange) {
@@ -419,8 +419,8 @@ Material mat(const char* name, real e, real nu, real gamma) {
 }
 
 TEST(ModelsElasticAdhesiveCatalog, EveryModelIsRegisteredForItsFamilies) {
-    for (const char* name : {"hertz", "linear_spring_dashpot", "simple_viscoelastic", "jkr", "popov_jkr",
-                             "hertz_mindlin_vdw"})
+    for (const char* name :
+         {"hertz", "linear_spring_dashpot", "simple_viscoelastic", "jkr", "popov_jkr", "hertz_mindlin_vdw"})
         EXPECT_NE(find_model(Family::ParticleParticle, name), nullptr) << name;
     for (const char* name : {"linear_spring_dashpot", "simple_viscoelastic", "jkr", "popov_jkr"})
         EXPECT_NE(find_model(Family::ParticleWall, name), nullptr) << name;

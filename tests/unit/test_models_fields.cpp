@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "kiesel/io/scene_reader.hpp"
 #include "kiesel/models/catalog.hpp"
 #include "kiesel/models/ef/counter_rng.hpp"
 #include "kiesel/models/ef/sphere_drag.hpp"
-#include "kiesel/io/scene_reader.hpp"
 #include "kiesel/models/field_law.hpp"
 #include "kiesel/sim/simulator.hpp"
 
@@ -87,10 +87,12 @@ TEST(ModelsCounterRng, PureFunctionOfItsCounter) {
     EXPECT_EQ(a.z0, b.z0);
     EXPECT_EQ(a.z1, b.z1);
     // Every word of the counter and the key matters.
-    const rng::NormalPair others[] = {rng::counter_normals(43, 7, 1000, 1, 0), rng::counter_normals(42, 8, 1000, 1, 0),
+    const rng::NormalPair others[] = {rng::counter_normals(43, 7, 1000, 1, 0),
+                                      rng::counter_normals(42, 8, 1000, 1, 0),
                                       rng::counter_normals(42, 7, 1001, 1, 0),
                                       rng::counter_normals(42, 7, 1000 + (1ull << 32), 1, 0),
-                                      rng::counter_normals(42, 7, 1000, 2, 0), rng::counter_normals(42, 7, 1000, 1, 1),
+                                      rng::counter_normals(42, 7, 1000, 2, 0),
+                                      rng::counter_normals(42, 7, 1000, 1, 1),
                                       rng::counter_normals(42ull | (1ull << 40), 7, 1000, 1, 0)};
     for (const auto& o : others) EXPECT_NE(o.z0, a.z0);
 }
@@ -117,23 +119,23 @@ TEST(ModelsCounterRng, NormalMomentsAndCorrelations) {
             lag_id += z.z1 * next_id.z1;
         }
     const double mean = s1 / n, var = s2 / n - mean * mean, kurt = s4 / n;
-    EXPECT_NEAR(mean, 0.0, 5 / std::sqrt(n));                   // 0.0079
-    EXPECT_NEAR(var, 1.0, 5 * std::sqrt(2 / n));                // 0.011
-    EXPECT_NEAR(kurt, 3.0, 5 * std::sqrt(96 / n));              // var(z^4) = 105 - 9 = 96: 0.077
+    EXPECT_NEAR(mean, 0.0, 5 / std::sqrt(n));                              // 0.0079
+    EXPECT_NEAR(var, 1.0, 5 * std::sqrt(2 / n));                           // 0.011
+    EXPECT_NEAR(kurt, 3.0, 5 * std::sqrt(96 / n));                         // var(z^4) = 105 - 9 = 96: 0.077
     EXPECT_NEAR(tail / n, 0.0455003, 5 * std::sqrt(0.0455 * 0.9545 / n));  // P(|z| > 2)
-    EXPECT_NEAR(pair / (n / 2), 0.0, 5 / std::sqrt(n / 2));     // the two of one draw
-    EXPECT_NEAR(lag_step / (n / 2), 0.0, 5 / std::sqrt(n / 2)); // consecutive steps
-    EXPECT_NEAR(lag_id / (n / 2), 0.0, 5 / std::sqrt(n / 2));   // neighbouring particles
+    EXPECT_NEAR(pair / (n / 2), 0.0, 5 / std::sqrt(n / 2));                // the two of one draw
+    EXPECT_NEAR(lag_step / (n / 2), 0.0, 5 / std::sqrt(n / 2));            // consecutive steps
+    EXPECT_NEAR(lag_id / (n / 2), 0.0, 5 / std::sqrt(n / 2));              // neighbouring particles
 }
 
 // ---- shared sphere drag -----------------------------------------------------
 
 TEST(ModelsSphereDrag, CorrectionIsSchillerNaumannThenNewton) {
-    EXPECT_EQ(drag::correction(0), 1.0);                        // Stokes
-    EXPECT_NEAR(drag::correction(1), 1.15, 1e-15);              // 1 + 0.15 * 1
+    EXPECT_EQ(drag::correction(0), 1.0);                           // Stokes
+    EXPECT_NEAR(drag::correction(1), 1.15, 1e-15);                 // 1 + 0.15 * 1
     EXPECT_NEAR(drag::correction(100), 4.548879546228639, 1e-12);  // 1 + 0.15 * 100^0.687 = 1 + 0.15 * 23.659
     // Newton's C_d = 0.44: f = 0.44 Re / 24 beyond the crossing at Re = 988.95.
-    EXPECT_NEAR(drag::correction(990), 0.44 * 990 / 24, 1e-12);   // 18.15 (Schiller-Naumann: 18.143)
+    EXPECT_NEAR(drag::correction(990), 0.44 * 990 / 24, 1e-12);  // 18.15 (Schiller-Naumann: 18.143)
     EXPECT_NEAR(drag::correction(1e4), 183.33333333333334, 1e-10);
     EXPECT_NEAR(drag::correction(988.9), 1 + 0.15 * std::pow(988.9, 0.687), 1e-12);
 }
@@ -311,21 +313,25 @@ TEST(ModelsHeatExchange, ConvectionAndRadiation) {
     s.temperature = 400;
     s.time = 5;
     // h = 10: Q = 10 A (300 - 400) = -1.25664e-2 W.
-    auto p = build("heat_exchange",
-                   {{"heat_transfer_coefficient", 10}, {"emissivity", 0}, {"temperature_start", 300},
-                    {"temperature_end", 300}});
+    auto p = build(
+        "heat_exchange",
+        {{"heat_transfer_coefficient", 10}, {"emissivity", 0}, {"temperature_start", 300}, {"temperature_end", 300}});
     EXPECT_NEAR(FieldLaw::evaluate(p, s, 1e-6).heat, -0.012566370614359173, 1e-17);
     // eps = 0.5, h = 0: Q = 0.5 sigma A (300^4 - 400^4) = 0.5 5.670374419e-8 1.25664e-5 (-1.75e10) = -6.23490e-3 W.
-    p = build("heat_exchange", {{"heat_transfer_coefficient", 0}, {"emissivity", 0.5}, {"temperature_start", 300},
-                                {"temperature_end", 300}});
+    p = build(
+        "heat_exchange",
+        {{"heat_transfer_coefficient", 0}, {"emissivity", 0.5}, {"temperature_start", 300}, {"temperature_end", 300}});
     EXPECT_NEAR(FieldLaw::evaluate(p, s, 1e-6).heat, -0.006234902316241862, 1e-17);
     // In equilibrium with the environment: nothing; and no force.
     s.temperature = 300;
     EXPECT_EQ(FieldLaw::evaluate(p, s, 1e-6).heat, 0.0);
     EXPECT_EQ(FieldLaw::evaluate(p, s, 1e-6).force, Vec3{});
     // During a ramp the environment of the time counts: 300 -> 500 K over [0, 10] s, at t = 5: 400 K.
-    p = build("heat_exchange", {{"heat_transfer_coefficient", 10}, {"emissivity", 0}, {"temperature_start", 300},
-                                {"temperature_end", 500}, {"time_end", 10}});
+    p = build("heat_exchange", {{"heat_transfer_coefficient", 10},
+                                {"emissivity", 0},
+                                {"temperature_start", 300},
+                                {"temperature_end", 500},
+                                {"time_end", 10}});
     s.temperature = 400;
     EXPECT_EQ(FieldLaw::evaluate(p, s, 1e-6).heat, 0.0);
     const ModelInfo* info = find_model(Family::ExternalField, "heat_exchange");
@@ -434,7 +440,6 @@ TEST(ModelsFields, CompositeLawAddsTheFields) {
         EXPECT_NO_THROW(build(n, {}));
     }
 }
-
 
 // The example of docs/models.md ("External fields") as a scene file: it
 // parses, the fields get their values, and it runs; a switch other than 0/1

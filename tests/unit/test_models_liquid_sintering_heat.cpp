@@ -68,9 +68,7 @@ backend::PairBodies swapped(const backend::PairBodies& b) {
 // Newton's third law of a pair law: j's evaluation (i and j swapped) gives
 // -F and -Q, and the contact forces and couples keep the angular momentum.
 template <class Law>
-void expect_third_law(const typename Law::Params& p,
-                      typename Law::History hi,
-                      const backend::PairBodies& b,
+void expect_third_law(const typename Law::Params& p, typename Law::History hi, const backend::PairBodies& b,
                       real range) {
     typename Law::History hj = hi;
     backend::PairContactResult ri{}, rj{};

@@ -75,7 +75,8 @@ TEST(PairList, CarryOverKeepsValuesOfPersistentPairs) {
     build_pair_list(a, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), 0.5e-3, 1});
     std::vector<std::uint64_t> values(a.slots());
     for (std::uint32_t i = 0; i < c.x.size(); ++i)
-        for (std::uint32_t k = a.offsets[i]; k < a.offsets[i + 1]; ++k) values[k] = (std::uint64_t{i} << 32) | a.partner[k];
+        for (std::uint32_t k = a.offsets[i]; k < a.offsets[i + 1]; ++k)
+            values[k] = (std::uint64_t{i} << 32) | a.partner[k];
     for (Vec3& x : c.x) x.z += 0.1e-3;  // shift, and a smaller skin drops some pairs
     build_pair_list(b, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), 0.2e-3, 1});
     std::vector<std::uint64_t> carried;
@@ -105,15 +106,17 @@ TEST(WallList, MatchesBruteForce) {
     CellList cells;
     build_pair_list(pairs, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, 1});
     WallList list;
-    build_wall_list(list, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, verts.data(),
-                                  tris.data(), tris.size(), 2});
+    build_wall_list(
+        list, cells,
+        {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, verts.data(), tris.data(), tris.size(), 2});
     std::size_t total = 0;
     for (std::uint32_t i = 0; i < c.x.size(); ++i) {
         std::vector<std::uint32_t> expected;
         for (std::uint32_t t = 0; t < tris.size(); ++t) {
             const real cut = c.cr[i] + skin;
-            const Vec3 cp = geometry::closest_point_on_triangle(c.x[i], verts[tris[t][0]], verts[tris[t][1]],
-                                                                verts[tris[t][2]]).point;
+            const Vec3 cp =
+                geometry::closest_point_on_triangle(c.x[i], verts[tris[t][0]], verts[tris[t][1]], verts[tris[t][2]])
+                    .point;
             if (c.active[i] && norm2(c.x[i] - cp) < cut * cut) expected.push_back(t);
         }
         const std::vector<std::uint32_t> found(list.triangle.begin() + list.offsets[i],

@@ -70,11 +70,11 @@ TEST(WallUniqueness, FlatSubdividedPlaneGivesOneContactEverywhere) {
 TEST(WallUniqueness, ConvexBoxEdgeAndCornerFromOutsideGiveOneContact) {
     // Closed box seen from outside (normals point inwards; contact is two-sided).
     const auto box = geometry::make_box({0, 0, 0}, {0.01, 0.01, 0.01}, false);
-    const real r = 1e-3, d = 0.9e-3;  // overlaps of 10-22 %: below the blow-up limit
-    EXPECT_EQ(wall_contacts(box, {0.005, 0.005, 0.01 + d}, r), 1u);                      // top face
-    EXPECT_EQ(wall_contacts(box, {0.005, 0.01 + d / 1.5, 0.01 + d / 1.5}, r), 1u);       // outer edge
-    EXPECT_EQ(wall_contacts(box, {0.01 + d / 2, 0.01 + d / 2, 0.01 + d / 2}, r), 1u);   // outer corner
-    EXPECT_EQ(wall_contacts(box, {0.0, 0.005, 0.01 + d / 1.1}, r), 1u);                 // above a top edge
+    const real r = 1e-3, d = 0.9e-3;                                 // overlaps of 10-22 %: below the blow-up limit
+    EXPECT_EQ(wall_contacts(box, {0.005, 0.005, 0.01 + d}, r), 1u);  // top face
+    EXPECT_EQ(wall_contacts(box, {0.005, 0.01 + d / 1.5, 0.01 + d / 1.5}, r), 1u);     // outer edge
+    EXPECT_EQ(wall_contacts(box, {0.01 + d / 2, 0.01 + d / 2, 0.01 + d / 2}, r), 1u);  // outer corner
+    EXPECT_EQ(wall_contacts(box, {0.0, 0.005, 0.01 + d / 1.1}, r), 1u);                // above a top edge
 }
 
 TEST(WallUniqueness, ConcaveInnerCornerGivesOneContactPerFace) {

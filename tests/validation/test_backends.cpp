@@ -17,9 +17,7 @@ using namespace kiesel::testing;
 
 namespace {
 
-sim::Backend other_backend() {
-    return test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : test_backend();
-}
+sim::Backend other_backend() { return test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : test_backend(); }
 
 Frame run(const Scene& s, sim::Backend b, std::uint64_t steps, int threads = 1) {
     sim::Simulator sim(s, {threads, b});
@@ -97,9 +95,10 @@ TEST(Backends, BulkCaseAgreesStatistically) {
     const BulkState a = bulk_state(s, run(s, sim::Backend::Cpu, steps));
     const BulkState b = bulk_state(s, run(s, other_backend(), steps, 2));
     ASSERT_GT(a.contacts, 300u);
-    EXPECT_NEAR(b.z_cm, a.z_cm, 5e-3 * a.z_cm);          // packing height within 0.5 %
-    EXPECT_NEAR(b.ke, a.ke, 0.05 * a.ke);                // kinetic energy within 5 %
-    EXPECT_NEAR(static_cast<real>(b.contacts), static_cast<real>(a.contacts), 0.05 * a.contacts);  // contacts within 5 %
+    EXPECT_NEAR(b.z_cm, a.z_cm, 5e-3 * a.z_cm);  // packing height within 0.5 %
+    EXPECT_NEAR(b.ke, a.ke, 0.05 * a.ke);        // kinetic energy within 5 %
+    EXPECT_NEAR(static_cast<real>(b.contacts), static_cast<real>(a.contacts),
+                0.05 * a.contacts);  // contacts within 5 %
 }
 
 template <class T>

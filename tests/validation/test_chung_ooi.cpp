@@ -185,9 +185,7 @@ Scene wall_impact_scene(real e_young, real nu, real rho, real r, const Vec3& v, 
 }
 
 TEST(ChungOoiTest3, RestitutionEqualsCoefficientAtAnySpeed) {
-    const struct {
-        real e, nu, rho;
-    } mats[] = {{3.8e11, 0.23, 4000}, {1.0e11, 0.25, 7000}};
+    const struct { real e, nu, rho; } mats[] = {{3.8e11, 0.23, 4000}, {1.0e11, 0.25, 7000}};
     for (const auto& mat : mats)
         for (const real e : {0.2, 0.4, 0.6, 0.8, 1.0})
             for (const real speed : {0.1, 3.9, 10.0}) {
@@ -239,9 +237,7 @@ TEST(ChungOoiTest4, ObliqueImpactGrossSliding) {
 }
 
 TEST(ChungOoiTest4, ObliqueImpactStickRegime) {
-    const struct {
-        real theta, e_t, spin;
-    } rows[] = {{10, 0.687, 213.0}, {20, 0.616, 510.6}, {30, 0.684, 616.5}};
+    const struct { real theta, e_t, spin; } rows[] = {{10, 0.687, 213.0}, {20, 0.616, 510.6}, {30, 0.684, 616.5}};
     for (const auto& row : rows) {
         SCOPED_TRACE(::testing::Message() << "theta=" << row.theta);
         const ObliqueResult res = oblique_impact(row.theta);

@@ -22,7 +22,8 @@ Scene mixed_scene(bool fields) {
     s.gravity = {0, 0, -9.81};
     for (const char* name : {"a", "b"}) {
         Material m = material(name, name[0] == 'a' ? 5e7 : 1e8, 0.3, name[0] == 'a' ? 2500 : 4000);
-        m.properties = {{"surface_energy", 0.05}, {"thermal_conductivity", name[0] == 'a' ? 1.0 : 20.0},
+        m.properties = {{"surface_energy", 0.05},
+                        {"thermal_conductivity", name[0] == 'a' ? 1.0 : 20.0},
                         {"heat_capacity", name[0] == 'a' ? 800.0 : 450.0}};
         s.materials.push_back(m);
     }
@@ -31,8 +32,7 @@ Scene mixed_scene(bool fields) {
     // Bridges of 1e-13 m^3 rupture at (1 + theta/2) V^(1/3) = 5.4e-5 m: contact radii reach 3e-5 m further.
     s.particle_particle = {{"hertz_mindlin_liquid", {{"bridge_volume", 1e-13}}}, {"heat_conduction", {}}};
     s.particle_wall = {{"jkr", {}}, {"heat_transfer", {{"wall_temperature", 400}}}};
-    if (fields)
-        s.external_fields = {{"viscous_drag", {{"medium_viscosity", 1.8e-5}, {"medium_density", 1.2}}}};
+    if (fields) s.external_fields = {{"viscous_drag", {{"medium_viscosity", 1.8e-5}, {"medium_density", 1.2}}}};
     std::mt19937_64 rng(7);
     auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
     const real d = 1.2e-3;

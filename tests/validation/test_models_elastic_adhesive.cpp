@@ -23,7 +23,7 @@ namespace {
 constexpr real kPi = 3.14159265358979323846;
 
 struct Impact {
-    Frame last;           // one step after the contact ended: free rebound velocities
+    Frame last;            // one step after the contact ended: free rebound velocities
     real min_overlap = 0;  // m, smallest overlap while a force acted (< 0: attraction across a gap)
     real max_overlap = 0;
     real max_force = 0;
@@ -112,9 +112,10 @@ TEST(ModelsLinearSpringDashpot, ReboundIsTheRestitutionCoefficientOnAWallAndHead
                 add_wall_impact(s, r, r, 1e-9, v);
             else
                 add_head_on(s, r, r, 1e-9, v);
-            const Impact rec = run_impact(s, [&](const Frame& f) { return on_wall ? wall_overlap(f, r) : pair_overlap(f, r); });
-            const real rebound = on_wall ? rec.last.velocity[0].z / v
-                                         : (rec.last.velocity[1].x - rec.last.velocity[0].x) / (2 * v);
+            const Impact rec =
+                run_impact(s, [&](const Frame& f) { return on_wall ? wall_overlap(f, r) : pair_overlap(f, r); });
+            const real rebound =
+                on_wall ? rec.last.velocity[0].z / v : (rec.last.velocity[1].x - rec.last.velocity[0].x) / (2 * v);
             EXPECT_NEAR(rebound, e, 1e-3);
             EXPECT_NEAR(rec.contact_time, t_c, 0.002 * t_c);  // the damped half-period, to 2 steps
             std::printf("  linear_spring_dashpot e=%.1f %s: rebound %.6f, contact time %.4g s (expected %.4g)\n", e,
@@ -136,18 +137,21 @@ TEST(ModelsSimpleViscoElastic, ReboundOfTheDampedOscillator) {
         const real e = std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta));  // 0.5266 wall, 0.3952 head-on
         const real t_c = kPi / (std::sqrt(kn / m_eff) * std::sqrt(1 - zeta * zeta));
         Scene s = one_material_scene(t_c / 2000, 1e8, 0.3, rho, 1.0);
-        const ModelSpec sve{"simple_viscoelastic", {{"normal_force_coefficient", kn}, {"normal_damping_coefficient", c}}};
+        const ModelSpec sve{"simple_viscoelastic",
+                            {{"normal_force_coefficient", kn}, {"normal_damping_coefficient", c}}};
         s.particle_particle = {sve};
         s.particle_wall = {sve};
         if (on_wall)
             add_wall_impact(s, r, r, 1e-9, v);
         else
             add_head_on(s, r, r, 1e-9, v);
-        const Impact rec = run_impact(s, [&](const Frame& f) { return on_wall ? wall_overlap(f, r) : pair_overlap(f, r); });
-        const real rebound = on_wall ? rec.last.velocity[0].z / v
-                                     : (rec.last.velocity[1].x - rec.last.velocity[0].x) / (2 * v);
+        const Impact rec =
+            run_impact(s, [&](const Frame& f) { return on_wall ? wall_overlap(f, r) : pair_overlap(f, r); });
+        const real rebound =
+            on_wall ? rec.last.velocity[0].z / v : (rec.last.velocity[1].x - rec.last.velocity[0].x) / (2 * v);
         EXPECT_NEAR(rebound, e, 1e-3);
-        std::printf("  simple_viscoelastic %s: rebound %.6f (expected %.6f)\n", on_wall ? "wall" : "head-on", rebound, e);
+        std::printf("  simple_viscoelastic %s: rebound %.6f (expected %.6f)\n", on_wall ? "wall" : "head-on", rebound,
+                    e);
     }
 }
 
@@ -167,8 +171,8 @@ TEST(ModelsHertz, HeadOnImpactIsHertzsAndElastic) {
     EXPECT_NEAR(rec.max_force, h.force_max, 2e-3 * h.force_max);
     EXPECT_NEAR(rec.contact_time, h.contact_time, 2e-3 * h.contact_time);
     EXPECT_NEAR((rec.last.velocity[1].x - rec.last.velocity[0].x) / (2 * v), 1.0, 1e-4);
-    std::printf("  hertz: max overlap %.6g m (%.6g), max force %.6g N (%.6g), contact %.6g s (%.6g)\n",
-                rec.max_overlap, h.delta_max, rec.max_force, h.force_max, rec.contact_time, h.contact_time);
+    std::printf("  hertz: max overlap %.6g m (%.6g), max force %.6g N (%.6g), contact %.6g s (%.6g)\n", rec.max_overlap,
+                h.delta_max, rec.max_force, h.force_max, rec.contact_time, h.contact_time);
 }
 
 // ------------------------------------------------------------------- jkr
@@ -231,8 +235,8 @@ void check_adhesive_impact(const AdhesiveCase& c) {
     EXPECT_NEAR(rec.min_overlap, d_break, 0.01 * std::abs(d_break));  // attracted across a gap down to the break
     EXPECT_NEAR(lost, work, 0.01 * work);
     EXPECT_NEAR(measured, v_out, 2e-3 * v_out);
-    std::printf("  %s %s: work %.5g J (expected %.5g), rebound %.6g m/s (%.6g), neck broke at %.5g m (%.5g)\n",
-                c.model, c.on_wall ? "wall   " : "head-on", lost, work, measured, v_out, rec.min_overlap, d_break);
+    std::printf("  %s %s: work %.5g J (expected %.5g), rebound %.6g m/s (%.6g), neck broke at %.5g m (%.5g)\n", c.model,
+                c.on_wall ? "wall   " : "head-on", lost, work, measured, v_out, rec.min_overlap, d_break);
 }
 
 TEST(ModelsJkr, ImpactLosesTheWorkOfTheNeck) {

@@ -45,9 +45,9 @@ void run_steps(sim::Simulator& sim, std::uint64_t n) {
 TEST(ModelsViscousDrag, StokesTerminalVelocityWithAndWithoutBuoyancy) {
     const real r = 50e-6, rho_p = 2500, rho_f = 900, mu = 0.1, g = 9.81;
     {
-        Scene s = single(1e-6, r, rho_p, {}, {},
-                         {{"viscous_drag",
-                           {{"medium_density", rho_f}, {"medium_viscosity", mu}, {"include_buoyancy", 1}}}});
+        Scene s =
+            single(1e-6, r, rho_p, {}, {},
+                   {{"viscous_drag", {{"medium_density", rho_f}, {"medium_viscosity", mu}, {"include_buoyancy", 1}}}});
         s.gravity = {0, 0, -g};
         sim::Simulator sim(s, options(1));
         run_steps(sim, 300);
@@ -59,12 +59,10 @@ TEST(ModelsViscousDrag, StokesTerminalVelocityWithAndWithoutBuoyancy) {
     {
         // Stokes only, no buoyancy: v_t = m g/(6 pi mu R) = 2 R^2 rho_p g/(9 mu) = 1.3625e-4 m/s.
         // The explicit update's fixed point is the exact terminal velocity.
-        Scene s = single(1e-6, r, rho_p, {}, {},
-                         {{"viscous_drag",
-                           {{"medium_density", rho_f},
-                            {"medium_viscosity", mu},
-                            {"stokes_only", 1},
-                            {"include_buoyancy", 0}}}});
+        Scene s = single(
+            1e-6, r, rho_p, {}, {},
+            {{"viscous_drag",
+              {{"medium_density", rho_f}, {"medium_viscosity", mu}, {"stokes_only", 1}, {"include_buoyancy", 0}}}});
         s.gravity = {0, 0, -g};
         sim::Simulator sim(s, options(1));
         run_steps(sim, 300);
@@ -105,9 +103,9 @@ TEST(ModelsViscousDrag, TerminalVelocityAtHigherReynolds) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.what);
-        Scene s = single(c.dt, c.r, c.rho_p, {}, {},
-                         {{"viscous_drag",
-                           {{"medium_density", c.rho_f}, {"medium_viscosity", c.mu}, {"include_buoyancy", 1}}}});
+        Scene s = single(
+            c.dt, c.r, c.rho_p, {}, {},
+            {{"viscous_drag", {{"medium_density", c.rho_f}, {"medium_viscosity", c.mu}, {"include_buoyancy", 1}}}});
         s.gravity = {0, 0, -9.81};
         sim::Simulator sim(s, options(1));
         run_steps(sim, c.steps);
@@ -235,12 +233,11 @@ constexpr real kHeatArea = 4 * M_PI * 1e-8;                      // m^2
 TEST(ModelsHeatExchange, ConvectiveCoolingIsExponential) {
     // h = 100: rate k = h A/(m c) = 1.5 1/s; dt = 1e-3 s (k dt = 1.5e-3).
     const real h = 100, te = 300, t0 = 400;
-    sim::Simulator sim(thermal(1e-3, t0,
-                               {{"heat_transfer_coefficient", h},
-                                {"emissivity", 0},
-                                {"temperature_start", te},
-                                {"temperature_end", te}}),
-                       options(1));
+    sim::Simulator sim(
+        thermal(
+            1e-3, t0,
+            {{"heat_transfer_coefficient", h}, {"emissivity", 0}, {"temperature_start", te}, {"temperature_end", te}}),
+        options(1));
     const real k = h * kHeatArea / kHeatMc;
     EXPECT_NEAR(k, 1.5, 1e-12);
     for (const std::uint64_t n : {333u, 667u, 1333u}) {

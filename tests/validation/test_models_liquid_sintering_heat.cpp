@@ -50,9 +50,8 @@ TEST(ModelsLiquidBridgePhysics, TwoSpheresSeparatingLoseTheCapillaryWorkUpToRupt
     const real delta0 = 1e-12;  // touching: the bridge forms in the first step
     s.particles.push_back(sphere(r, {-(r - delta0 / 2), 0, 0}, {-v0, 0, 0}));
     s.particles.push_back(sphere(r, {r - delta0 / 2, 0, 0}, {v0, 0, 0}));
-    const real s_r = std::cbrt(volume);  // 2.1544e-4 m
-    for (auto& p : s.particles)
-        p.contact_radius = r + 0.6 * s_r;  // >= r + s_r / 2
+    const real s_r = std::cbrt(volume);                            // 2.1544e-4 m
+    for (auto& p : s.particles) p.contact_radius = r + 0.6 * s_r;  // >= r + s_r / 2
     sim::Simulator sim(s, options(1));
     Frame f;
     real max_gap_with_force = 0;
@@ -113,23 +112,19 @@ TEST(ModelsLiquidBridgePhysics, BridgesSurviveARestartBitwise) {
     s.particles.push_back(sphere(r, {-(r - 5e-13), 0, 0.01}, {-v0, 0.01, 0}));
     s.particles.push_back(sphere(r, {r - 5e-13, 0, 0.01}, {v0, 0, 0}));
     s.particles.push_back(sphere(r, {2e-3, 1e-3, r - 1e-12}, {0.01, 0, 2 * v0}));
-    for (auto& p : s.particles)
-        p.contact_radius = r + 1.2 * std::cbrt(volume);
+    for (auto& p : s.particles) p.contact_radius = r + 1.2 * std::cbrt(volume);
     s.walls.push_back(wall(fan_plane(0.01, 0.0), 0));
     const int steps = 1500, cut = 600;  // the bridges rupture near steps 1100-1300
     sim::Simulator whole(s, options(1));
-    for (int k = 0; k < steps; ++k)
-        whole.step();
+    for (int k = 0; k < steps; ++k) whole.step();
     const Frame reference = whole.frame();
     sim::Simulator first(s, options(1));
-    for (int k = 0; k < cut; ++k)
-        first.step();
+    for (int k = 0; k < cut; ++k) first.step();
     const Frame saved = first.frame();
     ASSERT_GT(gap_of(saved, 2 * r), 5e-5) << "apart at the cut: only aux keeps the bridge";
     ASSERT_GT(norm(saved.force[0]), 0);
     sim::Simulator resumed(s, options(1), saved);
-    for (int k = cut; k < steps; ++k)
-        resumed.step();
+    for (int k = cut; k < steps; ++k) resumed.step();
     const Frame end = resumed.frame();
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_EQ(end.position[i], reference.position[i]) << i;
@@ -139,13 +134,10 @@ TEST(ModelsLiquidBridgePhysics, BridgesSurviveARestartBitwise) {
     Frame dry = saved;
     ASSERT_EQ(dry.history.pair_aux.size(), dry.history.pair_count());
     ASSERT_EQ(dry.history.wall_aux.size(), dry.history.wall_count());
-    for (double& a : dry.history.pair_aux)
-        a = 0;
-    for (double& a : dry.history.wall_aux)
-        a = 0;
+    for (double& a : dry.history.pair_aux) a = 0;
+    for (double& a : dry.history.wall_aux) a = 0;
     sim::Simulator lost(s, options(1), dry);
-    for (int k = cut; k < steps; ++k)
-        lost.step();
+    for (int k = cut; k < steps; ++k) lost.step();
     EXPECT_GT(lost.frame().velocity[1].x, reference.velocity[1].x * (1 + 1e-3));
     EXPECT_GT(lost.frame().velocity[2].z, reference.velocity[2].z * (1 + 1e-3));
 }
@@ -164,8 +156,7 @@ TEST(ModelsLubricationPhysics, ApproachSlowsDownAsTheSqueezeFilmIntegral) {
                            {"lubrication", {{"viscosity", eta}, {"min_gap", 1e-7}, {"max_gap", 1e-4}}}};
     s.particles.push_back(sphere(r, {-(r + h0 / 2), 0, 0}, {u0 / 2, 0, 0}));
     s.particles.push_back(sphere(r, {r + h0 / 2, 0, 0}, {-u0 / 2, 0, 0}));
-    for (auto& p : s.particles)
-        p.contact_radius = r + 0.6e-4;  // >= r + max_gap / 2
+    for (auto& p : s.particles) p.contact_radius = r + 0.6e-4;  // >= r + max_gap / 2
     sim::Simulator sim(s, options(1));
     Frame prev = sim.frame(), f = prev;
     while (gap_of(f, 2 * r) > h1) {

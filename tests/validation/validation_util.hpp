@@ -3,8 +3,8 @@
 #include <cmath>
 #include <functional>
 
-#include "kiesel/core/scene.hpp"
 #include "backend.hpp"
+#include "kiesel/core/scene.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 namespace kiesel::testing {

@@ -10,7 +10,10 @@ class InputError : public std::runtime_error {
 public:
     InputError(std::string file, int line, std::string field, const std::string& why)
         : std::runtime_error(format(file, line, field, why)),
-          file_(std::move(file)), line_(line), field_(std::move(field)), why_(why) {}
+          file_(std::move(file)),
+          line_(line),
+          field_(std::move(field)),
+          why_(why) {}
 
     const std::string& file() const { return file_; }
     int line() const { return line_; }  // 1-based, 0 when unknown

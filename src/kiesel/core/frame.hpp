@@ -11,12 +11,12 @@ namespace kiesel {
 // initial mesh rotated by `rotation` about the wall's rotation centre, then
 // shifted by `offset`.
 struct WallState {
-    Vec3 offset;           // m, translation since t = 0
-    Quat rotation;         // rotation since t = 0
-    Vec3 velocity;         // m/s
-    Vec3 angular_velocity; // rad/s
-    Vec3 force;            // N, total contact force on the wall
-    Vec3 torque;           // N m, about the wall's rotation centre
+    Vec3 offset;            // m, translation since t = 0
+    Quat rotation;          // rotation since t = 0
+    Vec3 velocity;          // m/s
+    Vec3 angular_velocity;  // rad/s
+    Vec3 force;             // N, total contact force on the wall
+    Vec3 torque;            // N m, about the wall's rotation centre
 };
 
 // Contact history at a saved time: with the particle state of the frame,
@@ -33,8 +33,8 @@ struct ContactHistory {
     // model of the run keeps one, else one per contact like the springs.
     std::vector<double> pair_aux;
     std::vector<double> wall_aux;
-    double skin_factor = 0;               // the skin tuner's factor, to resume without re-tuning
-    bool valid = false;                   // false: the file holds no history for this frame
+    double skin_factor = 0;  // the skin tuner's factor, to resume without re-tuning
+    bool valid = false;      // false: the file holds no history for this frame
 
     std::size_t pair_count() const { return pair_tangential.size(); }
     std::size_t wall_count() const { return wall_tangential.size(); }
@@ -44,21 +44,21 @@ struct ContactHistory {
 // Arrays are indexed by particle id (the order of the scene); particles
 // that left the domain keep their last state and have active == 0.
 struct Frame {
-    double time = 0;            // s
-    std::uint64_t step = 0;     // time-step counter
+    double time = 0;                     // s
+    std::uint64_t step = 0;              // time-step counter
     std::vector<Vec3> position;          // m
     std::vector<Vec3> velocity;          // m/s, leap-frog half-step velocity v(time - dt/2)
     std::vector<Vec3> angular_velocity;  // rad/s, at time - dt/2 like velocity
     std::vector<Quat> orientation;
-    std::vector<Vec3> force;             // N, total contact force
-    std::vector<Vec3> torque;            // N m, total contact torque
-    std::vector<std::uint8_t> active;    // 1 = in the simulation
+    std::vector<Vec3> force;           // N, total contact force
+    std::vector<Vec3> torque;          // N m, total contact torque
+    std::vector<std::uint8_t> active;  // 1 = in the simulation
     // K, per particle; empty when the run has no thermal model.
     std::vector<double> temperature;
     std::vector<WallState> walls;
-    std::uint64_t contacts_pp = 0;       // particle-particle contacts
-    std::uint64_t contacts_pw = 0;       // particle-wall contacts
-    ContactHistory history;              // for restarts
+    std::uint64_t contacts_pp = 0;  // particle-particle contacts
+    std::uint64_t contacts_pw = 0;  // particle-wall contacts
+    ContactHistory history;         // for restarts
 };
 
 }  // namespace kiesel

@@ -18,9 +18,9 @@ namespace kiesel {
 
 struct Material {
     std::string name;
-    real density = 0;          // kg/m^3
-    real youngs_modulus = 0;   // Pa
-    real poisson_ratio = 0;    // -
+    real density = 0;         // kg/m^3
+    real youngs_modulus = 0;  // Pa
+    real poisson_ratio = 0;   // -
     // Further named properties (surface energy, thermal conductivity, ...)
     // kept for models that need them.
     std::map<std::string, real> properties;

@@ -12,9 +12,24 @@ struct Vec3 {
 
     KIESEL_HDI constexpr real& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
     KIESEL_HDI constexpr real operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
-    KIESEL_HDI constexpr Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-    KIESEL_HDI constexpr Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-    KIESEL_HDI constexpr Vec3& operator*=(real s) { x *= s; y *= s; z *= s; return *this; }
+    KIESEL_HDI constexpr Vec3& operator+=(const Vec3& o) {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+        return *this;
+    }
+    KIESEL_HDI constexpr Vec3& operator-=(const Vec3& o) {
+        x -= o.x;
+        y -= o.y;
+        z -= o.z;
+        return *this;
+    }
+    KIESEL_HDI constexpr Vec3& operator*=(real s) {
+        x *= s;
+        y *= s;
+        z *= s;
+        return *this;
+    }
 };
 
 KIESEL_HDI constexpr Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }

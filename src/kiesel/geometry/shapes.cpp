@@ -98,12 +98,7 @@ TriangleMesh make_box(const Vec3& min, const Vec3& max, bool open_top) {
     return mesh;
 }
 
-TriangleMesh make_cylinder(const Vec3& base,
-                           const Vec3& axis,
-                           real radius,
-                           real height,
-                           int segments,
-                           bool bottom_cap,
+TriangleMesh make_cylinder(const Vec3& base, const Vec3& axis, real radius, real height, int segments, bool bottom_cap,
                            bool top_cap) {
     if (!finite(base)) throw std::invalid_argument("make_cylinder: base must be finite");
     const Vec3 w = unit_or_throw(axis, "make_cylinder: axis");
@@ -135,14 +130,12 @@ TriangleMesh make_cylinder(const Vec3& base,
     if (bottom_cap) {  // inward = +axis
         const std::uint32_t c = idx(mesh.vertices.size());
         mesh.vertices.push_back(base);
-        for (std::size_t k = 0; k < n; ++k)
-            mesh.triangles.push_back({c, idx(k), idx((k + 1) % n)});
+        for (std::size_t k = 0; k < n; ++k) mesh.triangles.push_back({c, idx(k), idx((k + 1) % n)});
     }
     if (top_cap) {  // inward = -axis
         const std::uint32_t c = idx(mesh.vertices.size());
         mesh.vertices.push_back(top);
-        for (std::size_t k = 0; k < n; ++k)
-            mesh.triangles.push_back({c, idx(n + (k + 1) % n), idx(n + k)});
+        for (std::size_t k = 0; k < n; ++k) mesh.triangles.push_back({c, idx(n + (k + 1) % n), idx(n + k)});
     }
     return mesh;
 }

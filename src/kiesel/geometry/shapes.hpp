@@ -19,7 +19,7 @@ TriangleMesh make_box(const Vec3& min, const Vec3& max, bool open_top = false);
 // Cylinder side surface around `axis` through base centre `base`, from the
 // base to base + height*axis, with `segments` facets around; optional
 // bottom / top caps. Normals point inwards.
-TriangleMesh make_cylinder(const Vec3& base, const Vec3& axis, real radius, real height, int segments,
-                           bool bottom_cap, bool top_cap);
+TriangleMesh make_cylinder(const Vec3& base, const Vec3& axis, real radius, real height, int segments, bool bottom_cap,
+                           bool top_cap);
 
 }  // namespace kiesel::geometry

@@ -73,18 +73,15 @@ TriangleMesh weld(const std::vector<std::array<Vec3, 3>>& soup) {
 }
 
 void translate(TriangleMesh& mesh, const Vec3& offset) {
-    for (auto& v : mesh.vertices)
-        v += offset;
+    for (auto& v : mesh.vertices) v += offset;
 }
 
 void rotate(TriangleMesh& mesh, const Quat& rotation, const Vec3& center) {
-    for (auto& v : mesh.vertices)
-        v = center + kiesel::rotate(rotation, v - center);
+    for (auto& v : mesh.vertices) v = center + kiesel::rotate(rotation, v - center);
 }
 
 void scale(TriangleMesh& mesh, real factor) {
-    for (auto& v : mesh.vertices)
-        v *= factor;
+    for (auto& v : mesh.vertices) v *= factor;
 }
 
 Vec3 triangle_normal(const TriangleMesh& mesh, std::size_t t) {
@@ -103,8 +100,7 @@ real triangle_area(const TriangleMesh& mesh, std::size_t t) {
 
 real surface_area(const TriangleMesh& mesh) {
     real sum = 0;
-    for (std::size_t t = 0; t < mesh.size(); ++t)
-        sum += triangle_area(mesh, t);
+    for (std::size_t t = 0; t < mesh.size(); ++t) sum += triangle_area(mesh, t);
     return sum;
 }
 

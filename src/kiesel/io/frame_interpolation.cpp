@@ -23,8 +23,7 @@ Quat nlerp(const Quat& a, Quat b, double s) {
 template <class T, class F>
 std::vector<T> blend(const std::vector<T>& a, const std::vector<T>& b, F f) {
     std::vector<T> out(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-        out[i] = f(a[i], b[i]);
+    for (std::size_t i = 0; i < a.size(); ++i) out[i] = f(a[i], b[i]);
     return out;
 }
 
@@ -32,10 +31,10 @@ std::vector<T> blend(const std::vector<T>& a, const std::vector<T>& b, F f) {
 
 Frame interpolate_between(const Frame& a, const Frame& b, double t) {
     const std::size_t n = a.position.size();
-    if (b.position.size() != n || a.velocity.size() != n || b.velocity.size() != n ||
-        a.angular_velocity.size() != n || b.angular_velocity.size() != n || a.force.size() != n ||
-        b.force.size() != n || a.torque.size() != n || b.torque.size() != n || a.orientation.size() != n ||
-        b.orientation.size() != n || a.active.size() != n || b.active.size() != n || a.walls.size() != b.walls.size())
+    if (b.position.size() != n || a.velocity.size() != n || b.velocity.size() != n || a.angular_velocity.size() != n ||
+        b.angular_velocity.size() != n || a.force.size() != n || b.force.size() != n || a.torque.size() != n ||
+        b.torque.size() != n || a.orientation.size() != n || b.orientation.size() != n || a.active.size() != n ||
+        b.active.size() != n || a.walls.size() != b.walls.size())
         throw std::invalid_argument("interpolate_between: the two frames differ in size");
     const double s = (t - a.time) / (b.time - a.time);
     const auto vec = [s](const Vec3& x, const Vec3& y) { return lerp(x, y, s); };

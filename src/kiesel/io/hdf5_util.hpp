@@ -14,7 +14,7 @@ namespace kiesel::io::detail {
 
 // Owns one HDF5 identifier and closes it with the matching H5?close.
 class Handle {
-  public:
+public:
     using Closer = herr_t (*)(hid_t);
 
     Handle() = default;
@@ -43,7 +43,7 @@ class Handle {
         return ok;
     }
 
-  private:
+private:
     hid_t id_ = H5I_INVALID_HID;
     Closer closer_ = nullptr;
 };
@@ -59,7 +59,7 @@ inline Handle plist_handle(hid_t id) { return {id, &H5Pclose}; }
 // Silences HDF5's automatic error-stack printing while alive: we turn
 // failures into exceptions with our own messages instead of stderr noise.
 class ErrorSilencer {
-  public:
+public:
     ErrorSilencer() {
         H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -68,7 +68,7 @@ class ErrorSilencer {
     ErrorSilencer& operator=(const ErrorSilencer&) = delete;
     ~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
-  private:
+private:
     H5E_auto2_t func_ = nullptr;
     void* data_ = nullptr;
 };

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 // Problems grouped by kind: the first few of each kind are listed, the rest counted.
 class Problems {
-  public:
+public:
     explicit Problems(std::size_t max_per_kind) : max_(max_per_kind) {}
 
     void add(const std::string& kind, std::string line) {
@@ -44,15 +44,14 @@ class Problems {
         std::vector<std::string> out;
         for (const std::string& kind : order_) {
             const Kind& k = kinds_.at(kind);
-            for (const std::string& l : k.lines)
-                out.push_back(l);
+            for (const std::string& l : k.lines) out.push_back(l);
             if (k.count > k.lines.size())
                 out.push_back(fmt::format("... and {} more of this kind ({})", k.count - k.lines.size(), kind));
         }
         return out;
     }
 
-  private:
+private:
     struct Kind {
         std::vector<std::string> lines;
         std::size_t count = 0;
@@ -63,7 +62,9 @@ class Problems {
 };
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const Quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+bool finite(const Quat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 // A fixed-length string attribute, or nullopt when it cannot be read. A
 // variable-length one is refused unread (results_format.hpp says why).
@@ -76,7 +77,8 @@ std::optional<std::string> string_attribute(hid_t loc, const char* name) {
         !string_type_problem(type.get(), 1).empty())
         return std::nullopt;
     std::vector<std::string> value;
-    if (!read_fixed_strings(type.get(), 1, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }, value))
+    if (!read_fixed_strings(
+            type.get(), 1, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }, value))
         return std::nullopt;
     return value.front();
 }
@@ -182,9 +184,9 @@ void check_static(const ResultsReader& r, Problems& problems) {
         if (!std::isfinite(rad) || !(rad > 0))
             problems.add("particle radius", fmt::format("/particles/radius: particle {} has radius {}", i, rad));
         if (!std::isfinite(cr) || !(cr >= rad))
-            problems.add("particle contact radius",
-                         fmt::format("/particles/contact_radius: particle {} has contact radius {} (radius {})", i, cr,
-                                     rad));
+            problems.add(
+                "particle contact radius",
+                fmt::format("/particles/contact_radius: particle {} has contact radius {} (radius {})", i, cr, rad));
         const int mat = r.material()[i];
         if (mat < 0 || static_cast<std::size_t>(mat) >= m)
             problems.add("particle material",
@@ -194,8 +196,8 @@ void check_static(const ResultsReader& r, Problems& problems) {
     for (std::size_t k = 0; k < m; ++k) {
         const Material& mat = r.materials()[k];
         if (!std::isfinite(mat.density) || !std::isfinite(mat.youngs_modulus) || !std::isfinite(mat.poisson_ratio))
-            problems.add("material", fmt::format("/materials: material {} ('{}') has a non-finite property", k,
-                                                 mat.name));
+            problems.add("material",
+                         fmt::format("/materials: material {} ('{}') has a non-finite property", k, mat.name));
     }
     for (std::size_t w = 0; w < r.wall_count(); ++w) {
         const WallSpec& wall = r.walls()[w];
@@ -203,8 +205,7 @@ void check_static(const ResultsReader& r, Problems& problems) {
             problems.add("wall material", fmt::format("/walls/{}: material {} (the file has {})", w, wall.material,
                                                       plural(m, "material")));
         bool ok = finite(wall.rotation_center);
-        for (const Vec3& v : wall.mesh.vertices)
-            ok = ok && finite(v);
+        for (const Vec3& v : wall.mesh.vertices) ok = ok && finite(v);
         if (!ok) problems.add("wall geometry", fmt::format("/walls/{}: non-finite vertex or rotation centre", w));
     }
 }
@@ -213,12 +214,10 @@ void check_static(const ResultsReader& r, Problems& problems) {
 
 std::string CheckReport::text() const {
     std::string s = fmt::format("Checking {}\n", path);
-    for (const std::string& f : facts)
-        s += "  " + f + "\n";
+    for (const std::string& f : facts) s += "  " + f + "\n";
     if (!problems.empty()) {
         s += fmt::format("Problems ({}):\n", problems.size());
-        for (const std::string& p : problems)
-            s += "  - " + p + "\n";
+        for (const std::string& p : problems) s += "  - " + p + "\n";
     }
     switch (status) {
         case CheckStatus::Ok:
@@ -303,9 +302,9 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
     }
     const ResultsReader& r = *reader;
     std::string optional_data;
-    for (const auto& [held, name] : {std::pair{r.contents().temperature, "temperature"},
-                                     std::pair{r.contents().pair_aux, "pair_aux"},
-                                     std::pair{r.contents().wall_aux, "wall_aux"}})
+    for (const auto& [held, name] :
+         {std::pair{r.contents().temperature, "temperature"}, std::pair{r.contents().pair_aux, "pair_aux"},
+          std::pair{r.contents().wall_aux, "wall_aux"}})
         if (held) optional_data += (optional_data.empty() ? "; with " : ", ") + std::string(name);
     report.facts.push_back(fmt::format("contents    {}, {}, {}{}", plural(r.particle_count(), "particle"),
                                        plural(r.wall_count(), "wall"), plural(r.materials().size(), "material"),
@@ -325,17 +324,16 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
                                                 "/frames/time (frames lost)",
                                                 d.name, d.rows, time_rows));
         } else if (d.rows > time_rows + 1) {
-            problems.add("dataset", fmt::format("/frames/{}: {} rows, more than /frames/time's {} + 1", d.name,
-                                                d.rows, time_rows));
+            problems.add("dataset", fmt::format("/frames/{}: {} rows, more than /frames/time's {} + 1", d.name, d.rows,
+                                                time_rows));
         } else if (d.rows == time_rows + 1) {
             ++extra;
         }
     }
     if (!frames_group_ok) problems.add("dataset", "/frames: cannot list its datasets");
-    report.facts.push_back(
-        fmt::format("datasets    {} in /frames, each with {} rows{}", rows.size(), time_rows,
-                    extra == 0 ? std::string()
-                               : fmt::format(" ({} with one more: a frame cut short by a kill, ignored)", extra)));
+    report.facts.push_back(fmt::format(
+        "datasets    {} in /frames, each with {} rows{}", rows.size(), time_rows,
+        extra == 0 ? std::string() : fmt::format(" ({} with one more: a frame cut short by a kill, ignored)", extra)));
 
     check_static(r, problems);
 
@@ -366,17 +364,16 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
             continue;
         }
         if (previous_step && !(f.step > *previous_step))
-            problems.add("step order",
-                         fmt::format("/frames/step: {} has step {}, not after the previous {}", where, f.step,
-                                     *previous_step));
+            problems.add("step order", fmt::format("/frames/step: {} has step {}, not after the previous {}", where,
+                                                   f.step, *previous_step));
         previous_step = f.step;
         check_frame(f, where, problems);
     }
     if (times.empty())
         report.facts.push_back("frames      0 complete");
     else
-        report.facts.push_back(fmt::format("frames      {} complete, t = {:g} .. {:g} s", report.frames,
-                                           times.front(), times.back()));
+        report.facts.push_back(
+            fmt::format("frames      {} complete, t = {:g} .. {:g} s", report.frames, times.front(), times.back()));
     return finish(CheckStatus::Ok);
 }
 

@@ -38,8 +38,7 @@ struct CheckReport {
 // wall states, and active flags 0 or 1; static data is finite (radii > 0).
 // Never throws for a bad file: everything wrong goes into the report. At most
 // `max_problems_per_kind` lines per kind of problem are listed (then a count).
-CheckReport check_results(const std::string& path,
-                          const ResultsReadOptions& options = ResultsReadOptions{},
+CheckReport check_results(const std::string& path, const ResultsReadOptions& options = ResultsReadOptions{},
                           std::size_t max_problems_per_kind = 5);
 
 }  // namespace kiesel::io

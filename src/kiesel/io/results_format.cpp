@@ -77,7 +77,8 @@ FormatCheck check_format(hid_t file) {
         return {Verdict::NotCurrent, "format", "not a Kiesel results file ('format' is " + problem + ")"};
     if (n != 1) return {Verdict::NotCurrent, "format", "not a Kiesel results file ('format' is not a single string)"};
     std::vector<std::string> format;
-    if (!read_fixed_strings(type.get(), n, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }, format))
+    if (!read_fixed_strings(
+            type.get(), n, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }, format))
         return {Verdict::Unreadable, "format", with_reason("cannot read attribute")};
     if (format.front() != kResultsFormat)
         return {Verdict::NotCurrent, "format", "not a Kiesel results file (format is '" + format.front() + "')"};

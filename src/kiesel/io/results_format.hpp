@@ -52,8 +52,7 @@ bool read_fixed_strings(hid_t type, hssize_t n, Read read, std::vector<std::stri
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
         const char* p = buf.data() + i * size;
         std::size_t len = 0;
-        while (len < size && p[len] != '\0')
-            ++len;
+        while (len < size && p[len] != '\0') ++len;
         out.emplace_back(p, len);
     }
     return true;

@@ -21,7 +21,7 @@ namespace {
 
 // Reading helpers that name the offending object in the InputError.
 class Hdf5Reader {
-  public:
+public:
     explicit Hdf5Reader(std::string path) : path_(std::move(path)) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& why) const {
@@ -122,13 +122,8 @@ class Hdf5Reader {
     // Numeric dataset converted to T; checks the rank and, where `cols` > 0,
     // the second extent. Returns the first extent through `rows`.
     template <class T>
-    std::vector<T> dataset_numbers(hid_t loc,
-                                   const std::string& name,
-                                   const std::string& field,
-                                   hid_t mem_type,
-                                   int rank,
-                                   hsize_t cols,
-                                   hsize_t& rows) const {
+    std::vector<T> dataset_numbers(hid_t loc, const std::string& name, const std::string& field, hid_t mem_type,
+                                   int rank, hsize_t cols, hsize_t& rows) const {
         Handle d = dataset(loc, name, field);
         Handle space = space_handle(H5Dget_space(d.get()));
         hsize_t dims[2] = {0, 0};
@@ -144,7 +139,7 @@ class Hdf5Reader {
 
     const std::string& path() const { return path_; }
 
-  private:
+private:
     // Fixed-length strings only: the type is checked before anything is read,
     // so a variable-length string (format 1, h5py's str) is never read
     // (results_format.hpp says why).
@@ -338,8 +333,7 @@ struct ResultsReader::Impl {
                 h5.dataset_numbers<double>(wg.get(), "vertices", field + "/vertices", H5T_NATIVE_DOUBLE, 2, 3, nv);
             const auto t = h5.dataset_numbers<std::uint32_t>(wg.get(), "triangles", field + "/triangles",
                                                              H5T_NATIVE_UINT32, 2, 3, nt);
-            for (hsize_t i = 0; i < nv; ++i)
-                w.mesh.vertices.push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+            for (hsize_t i = 0; i < nv; ++i) w.mesh.vertices.push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
             for (hsize_t i = 0; i < nt; ++i) {
                 const std::array<std::uint32_t, 3> tri{t[3 * i], t[3 * i + 1], t[3 * i + 2]};
                 for (std::uint32_t idx : tri)
@@ -423,8 +417,7 @@ struct ResultsReader::Impl {
     // file whose datasets were cut short some other way.
     void count_frames() {
         hsize_t count = time.frames;
-        for (Series* s : open_series_list())
-            count = std::min(count, s->frames);
+        for (Series* s : open_series_list()) count = std::min(count, s->frames);
         frame_count = static_cast<std::size_t>(count);
     }
 
@@ -434,8 +427,7 @@ struct ResultsReader::Impl {
             update_extent(*s);
         }
         if (swmr)
-            for (const Handle* d : history_tables())
-                H5Drefresh(d->get());
+            for (const Handle* d : history_tables()) H5Drefresh(d->get());
         count_frames();
     }
 
@@ -443,8 +435,7 @@ struct ResultsReader::Impl {
         const hsize_t start[3] = {k, 0, 0};
         const hsize_t count[3] = {1, s.rows, s.cols};
         hsize_t elements = 1;
-        for (int i = 1; i < s.rank; ++i)
-            elements *= count[i];
+        for (int i = 1; i < s.rank; ++i) elements *= count[i];
         if (elements == 0) return;
         Handle file_space = space_handle(H5Dget_space(s.dset.get()));
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
@@ -457,8 +448,7 @@ struct ResultsReader::Impl {
     void read_walls(const Series& s, hsize_t k, Frame& frame, Set set) const {
         std::vector<T> rows(n_walls);
         read_row(s, k, H5T_NATIVE_DOUBLE, rows.data());
-        for (std::size_t i = 0; i < n_walls; ++i)
-            set(frame.walls[i], rows[i]);
+        for (std::size_t i = 0; i < n_walls; ++i) set(frame.walls[i], rows[i]);
     }
 
     Frame read_frame(std::size_t index) const {

@@ -27,7 +27,7 @@ struct ResultsReadOptions {
 // Static data (scene, materials, particles, walls) is read once on opening;
 // frames are read on demand.
 class ResultsReader {
-  public:
+public:
     // Throws InputError(path, 0, field, why) for a missing file, a file that is
     // not HDF5, not a Kiesel results file, of another format_version (format 1
     // files of older Kiesel versions included), missing a dataset or attribute
@@ -79,7 +79,7 @@ class ResultsReader {
     // velocity fields are not stored and come back zero.
     const std::vector<WallSpec>& walls() const;
 
-  private:
+private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

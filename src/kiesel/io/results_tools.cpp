@@ -29,11 +29,8 @@ void refuse_overwriting_input(const std::string& output, const std::string& inpu
 }
 
 // Writes `frames` (indices into `from`) to `output` with `scene`; a failure removes the half-made output.
-ToolSummary copy_frames(const ResultsReader& from,
-                        const std::vector<std::size_t>& frames,
-                        const std::string& output,
-                        const Scene& scene,
-                        ToolSummary summary) {
+ToolSummary copy_frames(const ResultsReader& from, const std::vector<std::size_t>& frames, const std::string& output,
+                        const Scene& scene, ToolSummary summary) {
     summary.output = output;
     ResultsWriter writer(output, scene, from.contents());
     try {
@@ -131,9 +128,10 @@ ToolSummary cut_results(const std::string& input, const std::string& output, dou
         if (times[k] >= from - tol && times[k] <= to + tol) keep.push_back(k);
     if (keep.empty())
         throw InputError(input, 0, "",
-                         times.empty() ? std::string("the file holds no frames")
-                                       : fmt::format("no frame between {:g} and {:g} s (the file holds t = {:g} .. {:g} s)",
-                                                     from, to, times.front(), times.back()));
+                         times.empty()
+                             ? std::string("the file holds no frames")
+                             : fmt::format("no frame between {:g} and {:g} s (the file holds t = {:g} .. {:g} s)", from,
+                                           to, times.front(), times.back()));
     ToolSummary summary;
     summary.frames_in = times.size();
     return copy_frames(in, keep, output, scene_of(in), summary);
@@ -146,8 +144,7 @@ ToolSummary thin_results(const std::string& input, const std::string& output, st
     const std::size_t n = in.frame_count();
     if (n == 0) throw InputError(input, 0, "", "the file holds no frames");
     std::vector<std::size_t> keep;
-    for (std::size_t k = 0; k < n; k += every)
-        keep.push_back(k);
+    for (std::size_t k = 0; k < n; k += every) keep.push_back(k);
     if (keep.back() != n - 1) keep.push_back(n - 1);
     ToolSummary summary;
     summary.frames_in = n;
@@ -174,8 +171,7 @@ ToolSummary merge_results(const std::string& first, const std::string& second, c
             writer.write_frame(f);
             ++summary.frames_out;
         };
-        for (std::size_t k = 0; k < ta.size(); ++k)
-            put(a.read_frame(k));
+        for (std::size_t k = 0; k < ta.size(); ++k) put(a.read_frame(k));
         for (std::size_t k = 0; k < tb.size(); ++k)
             if (tb[k] > last_a) put(b.read_frame(k));
         writer.close();

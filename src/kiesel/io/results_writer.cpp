@@ -72,7 +72,7 @@ struct Series {
 };
 
 class Hdf5Writer {
-  public:
+public:
     explicit Hdf5Writer(std::string path) : path_(std::move(path)) {}
 
     void check(herr_t status, const std::string& what) const {
@@ -126,22 +126,16 @@ class Hdf5Writer {
 
     // Static (write-once) array of shape `dims`; chunked and compressed when
     // non-empty (an empty dataset cannot be chunked with fixed zero extent).
-    void array(hid_t loc,
-               const char* name,
-               hid_t file_type,
-               hid_t mem_type,
-               std::vector<hsize_t> dims,
+    void array(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, std::vector<hsize_t> dims,
                const void* data) const {
         Handle space = space_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
         hsize_t total = 1;
-        for (hsize_t d : dims)
-            total *= d;
+        for (hsize_t d : dims) total *= d;
         if (total > 0) {
             std::vector<hsize_t> chunk = dims;
             hsize_t row_bytes = H5Tget_size(mem_type);
-            for (std::size_t i = 1; i < dims.size(); ++i)
-                row_bytes *= dims[i];
+            for (std::size_t i = 1; i < dims.size(); ++i) row_bytes *= dims[i];
             chunk[0] = std::clamp<hsize_t>(kChunkBytes / row_bytes, 1, dims[0]);
             check(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), "chunking");
             compress(dcpl.get());
@@ -157,8 +151,7 @@ class Hdf5Writer {
     // 1-D dataset of strings, each padded with nuls to the longest.
     void strings(hid_t loc, const char* name, const std::vector<std::string>& values) const {
         std::size_t size = 1;
-        for (const auto& v : values)
-            size = std::max(size, v.size());
+        for (const auto& v : values) size = std::max(size, v.size());
         require_string_size(size * values.size(), name);
         std::vector<char> buf(size * values.size(), '\0');
         for (std::size_t i = 0; i < values.size(); ++i)
@@ -188,13 +181,7 @@ class Hdf5Writer {
 
     // Extensible series with zero frames. A zero-sized particle or wall axis
     // is made unlimited too: a chunk needs extent >= 1 on every axis.
-    Series series(hid_t loc,
-                  const char* name,
-                  hid_t file_type,
-                  hid_t mem_type,
-                  int rank,
-                  hsize_t rows,
-                  hsize_t cols,
+    Series series(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, int rank, hsize_t rows, hsize_t cols,
                   bool compressed) const {
         Series s;
         s.name = name;
@@ -232,8 +219,7 @@ class Hdf5Writer {
         const hsize_t start[3] = {frame, 0, 0};
         const hsize_t count[3] = {1, s.rows, s.cols};
         hsize_t elements = 1;
-        for (int i = 1; i < s.rank; ++i)
-            elements *= count[i];
+        for (int i = 1; i < s.rank; ++i) elements *= count[i];
         if (elements == 0) return;
         Handle file_space = space_handle(H5Dget_space(s.dset.get()));
         check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "selection");
@@ -263,8 +249,9 @@ class Hdf5Writer {
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
         check(H5Pset_chunk(dcpl.get(), s.rank, chunk), "chunking");
         compress(dcpl.get());
-        s.dset = dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                                         std::string("cannot create dataset /history/") + name));
+        s.dset =
+            dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                                    std::string("cannot create dataset /history/") + name));
         return s;
     }
 
@@ -284,7 +271,7 @@ class Hdf5Writer {
 
     const std::string& path() const { return path_; }
 
-  private:
+private:
     void compress(hid_t dcpl) const {
         // Shuffle groups the bytes of equal significance: doubles then deflate far better.
         check(H5Pset_shuffle(dcpl), "shuffle filter");
@@ -296,16 +283,14 @@ class Hdf5Writer {
 
 std::vector<std::string> material_names(const Scene& scene) {
     std::vector<std::string> names;
-    for (const auto& m : scene.materials)
-        names.push_back(m.name);
+    for (const auto& m : scene.materials) names.push_back(m.name);
     return names;
 }
 
 template <class Get>
 std::vector<double> material_column(const Scene& scene, Get get) {
     std::vector<double> out;
-    for (const auto& m : scene.materials)
-        out.push_back(get(m));
+    for (const auto& m : scene.materials) out.push_back(get(m));
     return out;
 }
 
@@ -423,7 +408,9 @@ struct ResultsWriter::Impl {
         wall_force = vec("wall_force", w, 3);
         wall_torque = vec("wall_torque", w, 3);
         wall_rotation = vec("wall_rotation", w, 4);
-        auto counter = [&](const char* name) { return h5.series(f, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false); };
+        auto counter = [&](const char* name) {
+            return h5.series(f, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false);
+        };
         history_pair_first = counter("history_pair_first");
         history_pair_count = counter("history_pair_count");
         history_wall_first = counter("history_wall_first");
@@ -509,8 +496,7 @@ struct ResultsWriter::Impl {
     void append_walls(Series& s, hsize_t k, const Frame& frame, Get get) {
         std::vector<T> rows;
         rows.reserve(frame.walls.size());
-        for (const auto& w : frame.walls)
-            rows.push_back(get(w));
+        for (const auto& w : frame.walls) rows.push_back(get(w));
         h5.append(s, k, rows.data());
     }
 
@@ -573,8 +559,7 @@ struct ResultsWriter::Impl {
                          &wall_tangential,
                          &pair_aux,
                          &wall_aux};
-        for (Series* s : all)
-            s->dset.reset();
+        for (Series* s : all) s->dset.reset();
         if (!file.reset()) h5.fail("cannot close");
     }
 };

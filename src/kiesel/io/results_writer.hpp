@@ -18,7 +18,7 @@ namespace kiesel::io {
 // /frames/time is extended last in each frame: its length is the count of
 // complete frames.
 class ResultsWriter {
-  public:
+public:
     // Creates (or truncates) `path` and stores the scene's static data, with
     // datasets for the optional per-frame data in `contents` (and none for the
     // rest). Throws InputError(path, 0, field, reason) if the file cannot be
@@ -49,7 +49,7 @@ class ResultsWriter {
     const ResultsContents& contents() const;
     const std::string& path() const;
 
-  private:
+private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

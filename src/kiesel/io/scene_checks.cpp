@@ -60,8 +60,8 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
                 "time_step {:.4g} s is {:.0f} % of the relaxation time {:.4g} s of field '{}' for particle {} "
                 "(radius {:.4g} m): above 20 % the explicit step under-resolves it (beyond 100 % the drag is capped "
                 "at m/time_step and the particle moves too fast); recommended time_step <= {:.3g} s",
-                scene.time_step, 100 * scene.time_step / limit, limit, spec.name, worst,
-                scene.particles[worst].radius, floor_significant(0.2 * limit, 3)));
+                scene.time_step, 100 * scene.time_step / limit, limit, spec.name, worst, scene.particles[worst].radius,
+                floor_significant(0.2 * limit, 3)));
     }
     if (scene.save_interval > 0 && scene.time_step > 0 && scene.save_interval < scene.time_step) {
         warnings.push_back(fmt::format(

@@ -64,8 +64,7 @@ struct MapView {
 
 std::string join(const std::vector<std::string>& items) {
     std::string s;
-    for (const auto& item : items)
-        s += (s.empty() ? "" : ", ") + item;
+    for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
     return s;
 }
 
@@ -128,12 +127,12 @@ std::optional<std::uint64_t> parse_uint(std::string_view s) {
 double uniform01(std::mt19937_64& gen) { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
 
 class Parser {
-  public:
+public:
     Parser(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
 
     Scene run(const YAML::Node& root);
 
-  private:
+private:
     [[noreturn]] void fail(int line, const std::string& path, const std::string& why) const {
         throw InputError(file_, line, path, why);
     }
@@ -198,8 +197,7 @@ MapView Parser::map(const Field& f, const std::vector<std::string>& allowed) con
         const std::string path = f.path.empty() ? k : f.path + "." + k;
         if (!key.IsScalar()) fail(key_line, f.path, "keys must be plain names, got " + describe(key));
         bool known = false;
-        for (const auto& a : allowed)
-            known = known || a == k;
+        for (const auto& a : allowed) known = known || a == k;
         if (!known) fail(key_line, path, "unknown key '" + k + "'; allowed keys: " + join(allowed));
         if (const Field* first = m.find(k))
             fail(key_line, path, fmt::format("duplicate key '{}' (first given at line {})", k, first->key_line));
@@ -359,8 +357,7 @@ int Parser::material_ref(const Field& f) const {
     const int index = scene_.material_index(n);
     if (index < 0) {
         std::vector<std::string> known;
-        for (const auto& m : scene_.materials)
-            known.push_back(m.name);
+        for (const auto& m : scene_.materials) known.push_back(m.name);
         fail(f, "unknown material '" + n + "'; known materials: " + join(known));
     }
     return index;
@@ -446,8 +443,7 @@ ModelSpec Parser::read_model(const Field& f, models::Family family) const {
             v.line = it->second.IsNull() ? v.key_line : mark_line(it->second, v.key_line);
             v.present = true;
             bool known = false;
-            for (const auto& n : valid)
-                known = known || n == key;
+            for (const auto& n : valid) known = known || n == key;
             if (!known)
                 fail(v.key_line, v.path,
                      "unknown parameter '" + key + "' of model '" + spec.name + "'; " +
@@ -530,8 +526,8 @@ void Parser::check_model_needs() const {
             if (!used[i] || scene_.materials[i].properties.count(prop.name)) continue;
             fail(material_lines_[i], "materials." + scene_.materials[i].name + ".properties",
                  fmt::format("material '{}' lacks property '{}' [{}] ({}), needed by the {} model '{}'",
-                             scene_.materials[i].name, prop.name, prop.unit.empty() ? "-" : prop.unit,
-                             prop.description, family, model));
+                             scene_.materials[i].name, prop.name, prop.unit.empty() ? "-" : prop.unit, prop.description,
+                             family, model));
         }
     };
     bool heat = false;
@@ -547,7 +543,8 @@ void Parser::check_model_needs() const {
             for (const models::PropertyInfo& prop : info->material_properties) {
                 need(spec.name, models::family_name(family), prop, particle_material);
                 // Wall models read the wall's material too.
-                if (family == models::Family::ParticleWall) need(spec.name, models::family_name(family), prop, wall_material);
+                if (family == models::Family::ParticleWall)
+                    need(spec.name, models::family_name(family), prop, wall_material);
             }
         }
     }
@@ -620,9 +617,8 @@ void Parser::read_list_block(const Field& f) {
     if (m.has("radius")) d.radius = positive(m.get("radius"));
     if (m.has("contact_radius")) d.contact_radius = {{positive(m.get("contact_radius")), m.get("contact_radius")}};
     for (const Field& item : list(required(m, "items"))) {
-        const MapView im = map(
-            item, {"position", "velocity", "angular_velocity", "orientation", "radius", "contact_radius", "material",
-                   "temperature"});
+        const MapView im = map(item, {"position", "velocity", "angular_velocity", "orientation", "radius",
+                                      "contact_radius", "material", "temperature"});
         ParticleInit p;
         p.temperature = im.has("temperature") ? positive(im.get("temperature")) : block_temperature;
         p.position = vec3(required(im, "position"));
@@ -676,7 +672,7 @@ void Parser::read_list_block(const Field& f) {
 void Parser::read_csv_block(const Field& f) {
     const MapView m = map(f, {"file", "material", "radius", "contact_radius", "columns"});
     static const std::vector<std::string> known = {
-        "x",        "y",  "z",  "vx", "vy", "vz", "wx", "wy", "wz", "radius", "contact_radius",
+        "x",        "y",  "z",  "vx", "vy", "vz",         "wx", "wy", "wz", "radius", "contact_radius",
         "material", "qw", "qx", "qy", "qz", "temperature"};
     BlockDefaults d;
     if (m.has("material")) d.material = material_ref(m.get("material"));
@@ -701,8 +697,7 @@ void Parser::read_csv_block(const Field& f) {
     auto check_columns = [&](auto&& on_error) {
         for (std::size_t i = 0; i < columns.size(); ++i) {
             bool ok = false;
-            for (const auto& k : known)
-                ok = ok || k == columns[i];
+            for (const auto& k : known) ok = ok || k == columns[i];
             if (!ok) on_error("unknown column '" + columns[i] + "'; known columns: " + join(known));
             for (std::size_t j = 0; j < i; ++j)
                 if (columns[j] == columns[i]) on_error("duplicate column '" + columns[i] + "'");
@@ -713,8 +708,7 @@ void Parser::read_csv_block(const Field& f) {
     };
     if (m.has("columns")) {
         const Field cf = m.get("columns");
-        for (const Field& c : list(cf))
-            columns.push_back(name(c));
+        for (const Field& c : list(cf)) columns.push_back(name(c));
         check_columns([&](const std::string& why) { fail(cf, why); });
     }
 
@@ -800,8 +794,7 @@ void Parser::read_csv_block(const Field& f) {
                     p.material = static_cast<int>(*idx);
                 } else {
                     std::vector<std::string> names;
-                    for (const auto& mat : scene_.materials)
-                        names.push_back(mat.name);
+                    for (const auto& mat : scene_.materials) names.push_back(mat.name);
                     fail_csv(line_no, fmt::format("column 'material': unknown material '{}'; known materials "
                                                   "(by name or 0-based index): {}",
                                                   t, join(names)));
@@ -876,10 +869,8 @@ void Parser::read_lattice_block(const Field& f) {
                 p.position = origin + Vec3{static_cast<real>(i) * spacing.x, static_cast<real>(j) * spacing.y,
                                            static_cast<real>(k) * spacing.z};
                 Vec3 dx, dv;
-                for (int c = 0; c < 3; ++c)
-                    dx[c] = jitter * (2 * uniform01(gen) - 1);
-                for (int c = 0; c < 3; ++c)
-                    dv[c] = vjitter * (2 * uniform01(gen) - 1);
+                for (int c = 0; c < 3; ++c) dx[c] = jitter * (2 * uniform01(gen) - 1);
+                for (int c = 0; c < 3; ++c) dv[c] = vjitter * (2 * uniform01(gen) - 1);
                 p.position += dx;
                 p.velocity += dv;
                 scene_.particles.push_back(p);
@@ -957,8 +948,7 @@ geometry::TriangleMesh Parser::read_wall_shape(const std::string& kind, const Fi
     } catch (const std::exception& e) {
         fail(file_f, "cannot read STL file '" + path + "': " + e.what());
     }
-    for (auto& v : mesh.vertices)
-        v += offset;
+    for (auto& v : mesh.vertices) v += offset;
     return mesh;
 }
 
@@ -998,8 +988,8 @@ void Parser::read_walls(const Field& f) {
 }
 
 Scene Parser::run(const YAML::Node& root) {
-    static const std::vector<std::string> top = {"simulation", "gravity",           "materials", "interactions",
-                                                 "plugins",    "models",            "contact_detection", "domain",
+    static const std::vector<std::string> top = {"simulation", "gravity", "materials",         "interactions",
+                                                 "plugins",    "models",  "contact_detection", "domain",
                                                  "particles",  "walls"};
     Field r;
     r.node = root;

@@ -61,8 +61,7 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 // "solid" in their header too, but their float data has NULs.
 bool looks_ascii(std::string_view data) {
     std::size_t i = 0;
-    while (i < data.size() && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n'))
-        ++i;
+    while (i < data.size() && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n')) ++i;
     if (data.size() - i < 5) return false;
     for (int k = 0; k < 5; ++k)
         if ((data[i + k] | 0x20) != "solid"[k]) return false;
@@ -96,27 +95,25 @@ Soup parse_binary(const std::string& path, std::string_view data) {
 // Whitespace-separated tokens with 1-based line numbers. CR counts as
 // whitespace, so CRLF files need nothing special.
 class Tokenizer {
-  public:
+public:
     explicit Tokenizer(std::string_view data) : data_(data) {}
 
     // Next token, or an empty view at end of input; line() is then the token's line.
     std::string_view next() {
         skip_space();
         const std::size_t start = pos_;
-        while (pos_ < data_.size() && !is_space(data_[pos_]))
-            ++pos_;
+        while (pos_ < data_.size() && !is_space(data_[pos_])) ++pos_;
         return data_.substr(start, pos_ - start);
     }
 
     // Skips the rest of the current line (the free-form name after solid/endsolid).
     void skip_line() {
-        while (pos_ < data_.size() && data_[pos_] != '\n')
-            ++pos_;
+        while (pos_ < data_.size() && data_[pos_] != '\n') ++pos_;
     }
 
     int line() const { return line_; }
 
-  private:
+private:
     static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
     void skip_space() {
@@ -152,7 +149,7 @@ std::string describe(std::string_view token) {
 }
 
 class AsciiParser {
-  public:
+public:
     AsciiParser(const std::string& path, std::string_view data) : path_(path), tok_(data) {}
 
     Soup parse() {
@@ -172,7 +169,7 @@ class AsciiParser {
         return std::move(soup_);
     }
 
-  private:
+private:
     [[noreturn]] void fail(const std::string& why) const { throw InputError(path_, tok_.line(), "", why); }
 
     void expect(std::string_view keyword) {
@@ -204,13 +201,11 @@ class AsciiParser {
 
     void parse_facet() {
         expect("normal");
-        for (int k = 0; k < 3; ++k)
-            number();  // checked for syntax, then ignored: we recompute normals
+        for (int k = 0; k < 3; ++k) number();  // checked for syntax, then ignored: we recompute normals
         expect("outer");
         expect("loop");
         std::array<Vec3, 3> tri;
-        for (auto& v : tri)
-            v = vertex();
+        for (auto& v : tri) v = vertex();
         expect("endloop");
         expect("endfacet");
         soup_.push_back(tri);

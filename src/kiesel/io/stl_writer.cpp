@@ -32,8 +32,7 @@ void close_checked(File f, const std::string& path) {
 }
 
 void put_u32_le(std::string& out, std::uint32_t v) {
-    for (int k = 0; k < 4; ++k)
-        out.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
 }
 
 void put_f32_le(std::string& out, real x) {

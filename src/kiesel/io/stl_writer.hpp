@@ -9,8 +9,7 @@ namespace kiesel::io {
 // printed with 17 significant digits, so read_stl gives back the same doubles.
 // Normals are the right-hand normals of the vertex order. Throws
 // std::runtime_error naming the file when it cannot be written.
-void write_stl_ascii(const std::string& path,
-                     const geometry::TriangleMesh& mesh,
+void write_stl_ascii(const std::string& path, const geometry::TriangleMesh& mesh,
                      const std::string& solid_name = "kiesel");
 
 // Writes `mesh` as a binary STL (float32 coordinates: rounds doubles). `header`

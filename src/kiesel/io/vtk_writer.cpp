@@ -44,11 +44,7 @@ void base64_append(std::string& out, const unsigned char* data, std::size_t n) {
 // One inline binary DataArray. VTK expects a byte-count header before the
 // data; the header is base64-encoded on its own, then the data (what VTK's
 // reader and other hand-written writers such as meshio agree on).
-void data_array(std::string& out,
-                const char* type,
-                const char* name,
-                int components,
-                const void* data,
+void data_array(std::string& out, const char* type, const char* name, int components, const void* data,
                 std::size_t bytes) {
     out += fmt::format(R"(        <DataArray type="{}" Name="{}" NumberOfComponents="{}" format="binary">)", type, name,
                        components);
@@ -75,10 +71,8 @@ constexpr const char* kFileFooter = "    </Piece>\n  </PolyData>\n</VTKFile>\n";
 // Cells whose every cell has `corners` points numbered consecutively from 0.
 void consecutive_cells(std::string& out, const char* section, std::size_t cells, std::size_t corners) {
     std::vector<std::int64_t> connectivity(cells * corners), offsets(cells);
-    for (std::size_t i = 0; i < connectivity.size(); ++i)
-        connectivity[i] = static_cast<std::int64_t>(i);
-    for (std::size_t i = 0; i < cells; ++i)
-        offsets[i] = static_cast<std::int64_t>((i + 1) * corners);
+    for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
+    for (std::size_t i = 0; i < cells; ++i) offsets[i] = static_cast<std::int64_t>((i + 1) * corners);
     out += fmt::format("      <{}>\n", section);
     data_array(out, "Int64", "connectivity", 1, connectivity);
     data_array(out, "Int64", "offsets", 1, offsets);
@@ -107,8 +101,7 @@ std::string numbered(const char* stem, std::size_t k) { return fmt::format("{}_{
 std::string particles_vtp(const ResultsReader& results, const Frame& frame) {
     const std::size_t n = frame.position.size();
     std::vector<std::int64_t> id(n);
-    for (std::size_t i = 0; i < n; ++i)
-        id[i] = static_cast<std::int64_t>(i);
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
     std::vector<std::int32_t> material(results.material().begin(), results.material().end());
 
     std::string out = file_header();
@@ -147,8 +140,7 @@ std::string walls_vtp(const std::vector<WallSpec>& walls, const Frame& frame) {
         for (const Vec3& v : spec.mesh.vertices)
             points.push_back(rotate(state.rotation, v - spec.rotation_center) + spec.rotation_center + state.offset);
         for (const auto& t : spec.mesh.triangles) {
-            for (std::uint32_t i : t)
-                connectivity.push_back(base + i);
+            for (std::uint32_t i : t) connectivity.push_back(base + i);
             offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
             wall_id.push_back(static_cast<std::int32_t>(w));
         }

@@ -83,7 +83,7 @@ const ModelInfo* find_model(Family family, std::string_view name);
 // Adds a model (a plugin's); throws std::runtime_error on a name clash.
 void register_model(ModelInfo info);
 
-std::string family_name(Family f);      // "particle_particle", "particle_wall", "external_fields"
+std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields"
 std::string constraint_text(Constraint c);  // "> 0", ...
 bool satisfies(Constraint c, real value);
 
@@ -93,8 +93,8 @@ real material_property(const Material& m, const std::string& name);
 
 // Tables of the built-in models by group (catalog/*_models.cpp); each
 // entry names its family.
-std::vector<ModelInfo> hertz_mindlin_models();     // particle-particle and particle-wall
-std::vector<ModelInfo> elastic_adhesive_models();  // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
+std::vector<ModelInfo> hertz_mindlin_models();          // particle-particle and particle-wall
+std::vector<ModelInfo> elastic_adhesive_models();       // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
 std::vector<ModelInfo> liquid_sintering_heat_models();  // liquid bridge, lubrication, sintering, heat
 std::vector<ModelInfo> field_models();
 

@@ -33,39 +33,51 @@
 #include "kiesel/models/ef/langevin.hpp"
 #include "kiesel/models/ef/viscous_drag.hpp"
 
-// The lists are split by group (elastic and adhesive contacts; liquid
-// bridges, lubrication, sintering and heat) only to keep each line short.
+// One flat list per family, one model per line: X(Type, scene_name). Adding a
+// model is its header above, one line here, its catalogue entry, its test and
+// its docs/models.md section. Kept out of clang-format, which would join the
+// lines.
+// clang-format off
 
 // Contact mechanics between two particles: exactly one acts per run.
 // `evaluate(params, state, history, dt)`; may keep the tangential spring
 // and PairHistory::aux.
-#define KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X)                                                                  \
-    X(Hertz, hertz) X(LinearSpringDashpot, linear_spring_dashpot) X(SimpleViscoElastic, simple_viscoelastic) \
-    X(Jkr, jkr) X(PopovJkr, popov_jkr) X(HertzMindlinVdW, hertz_mindlin_vdw)
-#define KIESEL_PP_CONTACT_LIQUID_SINTERING(X) \
-    X(HertzMindlinLiquid, hertz_mindlin_liquid) X(Sintering, sintering) X(SinteringTemperature, sintering_temperature)
-#define KIESEL_PP_CONTACT_MODELS(X) \
-    X(HertzMindlin, hertz_mindlin) KIESEL_PP_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PP_CONTACT_LIQUID_SINTERING(X)
+#define KIESEL_PP_CONTACT_MODELS(X)                \
+    X(HertzMindlin, hertz_mindlin)                 \
+    X(Hertz, hertz)                                \
+    X(LinearSpringDashpot, linear_spring_dashpot)  \
+    X(SimpleViscoElastic, simple_viscoelastic)     \
+    X(Jkr, jkr)                                    \
+    X(PopovJkr, popov_jkr)                         \
+    X(HertzMindlinVdW, hertz_mindlin_vdw)          \
+    X(HertzMindlinLiquid, hertz_mindlin_liquid)    \
+    X(Sintering, sintering)                        \
+    X(SinteringTemperature, sintering_temperature)
 
 // Added to the contact model: any number (heat conduction, lubrication, ...).
 // Stateless: `evaluate(params, state, dt)`.
-#define KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X)
-#define KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X) X(Lubrication, lubrication) X(HeatConduction, heat_conduction)
-#define KIESEL_PP_ADDITIVE_MODELS(X) KIESEL_PP_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PP_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PP_ADDITIVE_MODELS(X)   \
+    X(Lubrication, lubrication)        \
+    X(HeatConduction, heat_conduction)
 
 // Particle-wall contact mechanics (the wall as a rigid partner) and additions.
-#define KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X)                                                        \
-    X(WallLinearSpringDashpot, linear_spring_dashpot) X(WallSimpleViscoElastic, simple_viscoelastic) \
-    X(WallJkr, jkr) X(WallPopovJkr, popov_jkr)
-#define KIESEL_PW_CONTACT_LIQUID_SINTERING(X) X(WallHertzMindlinLiquid, hertz_mindlin_liquid)
-#define KIESEL_PW_CONTACT_MODELS(X) \
-    X(HertzMindlin, hertz_mindlin) KIESEL_PW_CONTACT_ELASTIC_ADHESIVE(X) KIESEL_PW_CONTACT_LIQUID_SINTERING(X)
-#define KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X)
-#define KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X) X(HeatTransfer, heat_transfer)
-#define KIESEL_PW_ADDITIVE_MODELS(X) KIESEL_PW_ADDITIVE_ELASTIC_ADHESIVE(X) KIESEL_PW_ADDITIVE_LIQUID_SINTERING(X)
+#define KIESEL_PW_CONTACT_MODELS(X)                   \
+    X(HertzMindlin, hertz_mindlin)                    \
+    X(WallLinearSpringDashpot, linear_spring_dashpot) \
+    X(WallSimpleViscoElastic, simple_viscoelastic)    \
+    X(WallJkr, jkr)                                   \
+    X(WallPopovJkr, popov_jkr)                        \
+    X(WallHertzMindlinLiquid, hertz_mindlin_liquid)
+
+#define KIESEL_PW_ADDITIVE_MODELS(X) \
+    X(HeatTransfer, heat_transfer)
 
 // External fields acting on every particle (gravity is the scene's global
 // acceleration and is not listed): `evaluate(params, field_state, dt)`.
-#define KIESEL_FIELD_MODELS(X)                                        \
-    X(ViscousDrag, viscous_drag) X(CentrifugalCasting, centrifugal_casting) \
-        X(HeatExchange, heat_exchange) X(Langevin, langevin)
+#define KIESEL_FIELD_MODELS(X)                 \
+    X(ViscousDrag, viscous_drag)               \
+    X(CentrifugalCasting, centrifugal_casting) \
+    X(HeatExchange, heat_exchange)             \
+    X(Langevin, langevin)
+
+// clang-format on

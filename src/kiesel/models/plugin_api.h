@@ -24,13 +24,13 @@ extern "C" {
 
 /* Same meaning and units as kiesel::models::ContactState (contact_state.hpp). */
 typedef struct kiesel_contact_state {
-    double normal[3];               /* unit vector from the partner to particle i */
-    double overlap;                 /* m, R_i + R_j - distance; < 0 while apart */
-    double rel_velocity[3];         /* m/s, i's contact point relative to the partner's */
-    double rel_angular_velocity[3]; /* rad/s */
-    double r_eff;                   /* m */
-    double m_eff;                   /* kg */
-    double radius_i, radius_j;      /* m; radius_j = 0 for a wall */
+    double normal[3];                    /* unit vector from the partner to particle i */
+    double overlap;                      /* m, R_i + R_j - distance; < 0 while apart */
+    double rel_velocity[3];              /* m/s, i's contact point relative to the partner's */
+    double rel_angular_velocity[3];      /* rad/s */
+    double r_eff;                        /* m */
+    double m_eff;                        /* kg */
+    double radius_i, radius_j;           /* m; radius_j = 0 for a wall */
     double temperature_i, temperature_j; /* K; 0 when the run has no temperatures */
 } kiesel_contact_state;
 
@@ -55,7 +55,7 @@ typedef struct kiesel_pair_materials {
 
 typedef struct kiesel_parameter_info {
     const char* name;
-    const char* unit;   /* SI, "" for dimensionless */
+    const char* unit; /* SI, "" for dimensionless */
     double default_value;
     const char* description;
 } kiesel_parameter_info;
@@ -64,10 +64,10 @@ enum kiesel_family { KIESEL_PARTICLE_PARTICLE = 0, KIESEL_PARTICLE_WALL = 1 };
 enum kiesel_role { KIESEL_CONTACT_MODEL = 0, KIESEL_ADDITIVE_MODEL = 1 };
 
 typedef struct kiesel_model {
-    const char* name;   /* as the scene names it; must not clash with a built-in model */
-    int family;         /* enum kiesel_family */
-    int role;           /* enum kiesel_role: the one contact model, or added to it */
-    const char* law;    /* one line, for `kiesel models` */
+    const char* name; /* as the scene names it; must not clash with a built-in model */
+    int family;       /* enum kiesel_family */
+    int role;         /* enum kiesel_role: the one contact model, or added to it */
+    const char* law;  /* one line, for `kiesel models` */
     int parameter_count;
     const kiesel_parameter_info* parameters;
     /* Once per material pair before the run: turn the scene's parameter values

@@ -32,9 +32,7 @@ struct CellGrid {
         cell_coords(p, cx, cy, cz);
         return index(cx, cy, cz);
     }
-    KIESEL_HDI std::uint64_t cell_count() const {
-        return static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2];
-    }
+    KIESEL_HDI std::uint64_t cell_count() const { return static_cast<std::uint64_t>(dims[0]) * dims[1] * dims[2]; }
 };
 
 // Grid covering [lo, hi] with cells no smaller than min_cell, enlarged when

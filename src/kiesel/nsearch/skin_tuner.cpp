@@ -5,15 +5,18 @@
 
 namespace kiesel::nsearch {
 namespace {
-constexpr std::uint64_t kMinTrialSteps = 200;     // enough to average timer noise
-constexpr std::uint64_t kMaxTrialSteps = 5000;    // cap for slow flows that rarely rebuild
-constexpr std::uint64_t kMinTrialRebuilds = 2;    // the trial's first rebuild plus one natural one
-constexpr std::uint64_t kReopenSteps = 100000;    // search again after this many steps
-constexpr double kBetter = 0.98;                  // 2 % gain needed to keep going (noise margin)
+constexpr std::uint64_t kMinTrialSteps = 200;   // enough to average timer noise
+constexpr std::uint64_t kMaxTrialSteps = 5000;  // cap for slow flows that rarely rebuild
+constexpr std::uint64_t kMinTrialRebuilds = 2;  // the trial's first rebuild plus one natural one
+constexpr std::uint64_t kReopenSteps = 100000;  // search again after this many steps
+constexpr double kBetter = 0.98;                // 2 % gain needed to keep going (noise margin)
 }  // namespace
 
 SkinTuner::SkinTuner(real start_factor, bool enabled, real min_factor, real max_factor)
-    : enabled_(enabled), factor_(start_factor), min_factor_(min_factor), max_factor_(max_factor),
+    : enabled_(enabled),
+      factor_(start_factor),
+      min_factor_(min_factor),
+      max_factor_(max_factor),
       best_factor_(start_factor) {}
 
 void SkinTuner::resume_at(real factor) {
@@ -42,8 +45,8 @@ bool SkinTuner::record_step(double seconds, bool rebuilt) {
     trial_seconds_ += seconds;
     ++trial_steps_;
     trial_rebuilds_ += rebuilt ? 1 : 0;
-    const bool done = trial_steps_ >= kMaxTrialSteps ||
-                      (trial_steps_ >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds);
+    const bool done =
+        trial_steps_ >= kMaxTrialSteps || (trial_steps_ >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds);
     if (!done) return false;
     const real before = factor_;
     finish_trial();

@@ -49,8 +49,8 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
         for (int z = l[2]; z <= h[2]; ++z)
             for (int y = l[1]; y <= h[1]; ++y)
                 for (int x = l[0]; x <= h[0]; ++x) {
-                    const Vec3 centre = g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size,
-                                                        (z + 0.5) * g.cell_size};
+                    const Vec3 centre =
+                        g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size, (z + 0.5) * g.cell_size};
                     // The grid spans every active particle, so no point is clamped
                     // into a cell from outside and the test is exact enough.
                     if (distance2_to_triangle(centre, a, b, c) <= lim * lim)

@@ -23,8 +23,8 @@ struct WallListInput {
     const std::uint8_t* active;
     std::size_t count;
     real skin;
-    const Vec3* vertices;                          // world coordinates now
-    const std::array<std::uint32_t, 3>* triangles; // global vertex indices
+    const Vec3* vertices;                           // world coordinates now
+    const std::array<std::uint32_t, 3>* triangles;  // global vertex indices
     std::size_t triangle_count;
     int threads;  // OpenMP threads for the build
 };

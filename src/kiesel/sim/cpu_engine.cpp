@@ -49,7 +49,7 @@ constexpr std::uint32_t kNoResult = 0xFFFFFFFFu;
 constexpr std::uint32_t kWasInContact = 0xFFFFFFFEu;  // after a rebuild, until the next pair pass
 constexpr int kThreadBits = 6;                        // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
-constexpr std::size_t kBlock = 4096;                  // particles per reduction block (thread-count independent)
+constexpr std::size_t kBlock = 4096;  // particles per reduction block (thread-count independent)
 
 using WallHistory = backend::WallSlotHistory<PWModel>;
 
@@ -70,7 +70,7 @@ public:
     LawTables laws;
     ParticleState p;
     WallSet walls;
-    std::size_t nm;  // materials
+    std::size_t nm;          // materials
     std::vector<real> heat;  // W per particle, this step's contact heat flows (thermal runs only)
     bool pair_hertz_mindlin_only, wall_hertz_mindlin_only;  // the fast paths apply
 
@@ -89,10 +89,10 @@ public:
 
     nsearch::SkinTuner tuner;
     real min_contact_radius = 0;
-    real skin = 0;           // skin of the current lists
+    real skin = 0;  // skin of the current lists
     std::vector<Vec3> position_at_build;
     double time_at_build = 0;
-    real max_disp2 = 0;      // largest squared particle displacement since the build
+    real max_disp2 = 0;  // largest squared particle displacement since the build
     bool force_rebuild = true;
 
     double time = 0;
@@ -125,8 +125,8 @@ public:
     void rebuild() {
         skin = tuner.factor() * min_contact_radius;
         nsearch::PairList new_pairs;
-        nsearch::build_pair_list(new_pairs, cells,
-                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
+        nsearch::build_pair_list(
+            new_pairs, cells, {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
         std::vector<PPModel::History> new_history;
         nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PPModel::History{}, threads);
         // Remember which carried slots were in contact: if one opens in the
@@ -234,9 +234,17 @@ public:
                             continue;
                         }
                         backend::PairContactResult r;
-                        const backend::PairBodies bodies{xi,      x[j],    v[i],    v[j],
-                                                         w[i],    w[j],    ri,      rad[j],
-                                                         mass[i], mass[j], kThermal ? temp[i] : 0,
+                        const backend::PairBodies bodies{xi,
+                                                         x[j],
+                                                         v[i],
+                                                         v[j],
+                                                         w[i],
+                                                         w[j],
+                                                         ri,
+                                                         rad[j],
+                                                         mass[i],
+                                                         mass[j],
+                                                         kThermal ? temp[i] : 0,
                                                          kThermal ? temp[j] : 0};
                         if (!backend::evaluate_pair<PPLaw>(params[mat_row + static_cast<std::size_t>(mat[j])],
                                                            history[k], bodies, range, dt, r)) {
@@ -362,8 +370,8 @@ public:
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
                     real wall_ratio = 0;
                     if (wb != we) {
-                        const backend::WallBody body{x[i],      v[i],    w[i],
-                                                     radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
+                        const backend::WallBody body{
+                            x[i], v[i], w[i], radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
                         const backend::WallContactSums c = backend::particle_wall_contacts<PWLaw>(
                             body, static_cast<std::size_t>(mat[i]) * nm, laws.wall.data(), wall_view, wb, we,
                             wall_triangle, wall_hist, dt, f, t,
@@ -383,8 +391,9 @@ public:
                     force[i] = f;  // contact forces only, as saved
                     torque[i] = t;
                     if constexpr (kFields) {
-                        const models::FieldState fs{x[i],   v[i], w[i],     radius[i], mass[i], kThermal ? temp[i] : 0,
-                                                    now,    step_now, static_cast<std::uint32_t>(i)};
+                        const models::FieldState fs{x[i],      v[i],     w[i],
+                                                    radius[i], mass[i],  kThermal ? temp[i] : 0,
+                                                    now,       step_now, static_cast<std::uint32_t>(i)};
                         const models::FieldResult fr = field_action(field, fs, dt);
                         f += fr.force;
                         t += fr.torque;
@@ -405,8 +414,8 @@ public:
                     const real travel = kMaxStepTravelFraction * radius[i];
                     if (norm2(vi) * dt * dt > travel * travel) too_fast = std::min(too_fast, i);
                     disp2 = std::max(disp2, norm2(xi - x_build[i]));
-                    if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z ||
-                                        xi.x > dom.max.x || xi.y > dom.max.y || xi.z > dom.max.z)) {
+                    if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z || xi.x > dom.max.x ||
+                                        xi.y > dom.max.y || xi.z > dom.max.z)) {
                         act[i] = 0;
                         ++lost;
                     }
@@ -425,8 +434,9 @@ public:
             for (std::uint32_t s = wall_list.offsets[deep_wall]; s < wall_list.offsets[deep_wall + 1]; ++s) {
                 const auto& tri = walls.triangles()[wall_list.triangle[s]];
                 const auto& vx = walls.vertices();
-                const Vec3 cp = geometry::closest_point_on_triangle(p.position[deep_wall], vx[tri[0]], vx[tri[1]],
-                                                                    vx[tri[2]]).point;
+                const Vec3 cp =
+                    geometry::closest_point_on_triangle(p.position[deep_wall], vx[tri[0]], vx[tri[1]], vx[tri[2]])
+                        .point;
                 ratio = std::max(ratio, (p.radius[deep_wall] - norm(p.position[deep_wall] - cp)) / p.radius[deep_wall]);
             }
             report_blow_up(scene, BlowUp::WallOverlap, deep_wall, -1, ratio, t_next, step_index + 1);
@@ -574,8 +584,8 @@ std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptio
 int effective_threads(std::size_t particles, int requested) {
     const int wanted = requested > 0 ? requested : omp_get_max_threads();
     const std::size_t useful = 1 + particles / 512;  // fork/join costs more than it saves below that
-    return static_cast<int>(std::min<std::size_t>({static_cast<std::size_t>(wanted), useful,
-                                                   std::size_t{1} << kThreadBits}));
+    return static_cast<int>(
+        std::min<std::size_t>({static_cast<std::size_t>(wanted), useful, std::size_t{1} << kThreadBits}));
 }
 
 }  // namespace kiesel::sim

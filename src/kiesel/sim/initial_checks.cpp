@@ -70,9 +70,9 @@ InitialCheck check_initial_state(const Scene& scene, int threads) {
     const WallSet walls(scene.walls);
     if (walls.triangle_count() > 0) {
         nsearch::WallList list;
-        nsearch::build_wall_list(list, cells, {p.position.data(), p.contact_radius.data(), p.active.data(), n, 0.0,
-                                               walls.vertices().data(), walls.triangles().data(),
-                                               walls.triangle_count(), nt});
+        nsearch::build_wall_list(list, cells,
+                                 {p.position.data(), p.contact_radius.data(), p.active.data(), n, 0.0,
+                                  walls.vertices().data(), walls.triangles().data(), walls.triangle_count(), nt});
         Worst pw;
         const auto& vx = walls.vertices();
         for (std::size_t i = 0; i < n; ++i) {

@@ -10,8 +10,9 @@ namespace {
 
 const models::ModelInfo& lookup(const Scene& scene, models::Family family, const ModelSpec& spec) {
     const models::ModelInfo* info = models::find_model(family, spec.name);
-    if (!info) throw InputError(scene.source_file, 0, "models." + models::family_name(family),
-                                "unknown model '" + spec.name + "'");
+    if (!info)
+        throw InputError(scene.source_file, 0, "models." + models::family_name(family),
+                         "unknown model '" + spec.name + "'");
     return *info;
 }
 
@@ -64,10 +65,12 @@ void build_family(const Scene& scene, models::Family family, const std::vector<M
 
 LawTables make_law_tables(const Scene& scene) {
     LawTables t;
-    build_family(scene, models::Family::ParticleParticle, scene.particle_particle, t.pair, t,
-                 [](const models::ModelInfo& m) -> const auto& { return m.build_pair; });
-    build_family(scene, models::Family::ParticleWall, scene.particle_wall, t.wall, t,
-                 [](const models::ModelInfo& m) -> const auto& { return m.build_wall; });
+    build_family(
+        scene, models::Family::ParticleParticle, scene.particle_particle, t.pair, t,
+        [](const models::ModelInfo& m) -> const auto& { return m.build_pair; });
+    build_family(
+        scene, models::Family::ParticleWall, scene.particle_wall, t.wall, t,
+        [](const models::ModelInfo& m) -> const auto& { return m.build_wall; });
     for (const ModelSpec& spec : scene.external_fields) {
         const models::ModelInfo& info = lookup(scene, models::Family::ExternalField, spec);
         note(t, info);

@@ -17,9 +17,9 @@ struct LawTables {
     std::vector<models::PairLaw::Params> pair;
     std::vector<models::WallLaw::Params> wall;
     models::FieldLaw::Params field;
-    bool temperatures = false;  // particles carry temperatures (a model reads or changes them)
-    bool heat = false;          // a model exchanges heat: temperatures are integrated
-    bool aux = false;           // a contact model keeps PairHistory::aux (saved for restarts)
+    bool temperatures = false;           // particles carry temperatures (a model reads or changes them)
+    bool heat = false;                   // a model exchanges heat: temperatures are integrated
+    bool aux = false;                    // a contact model keeps PairHistory::aux (saved for restarts)
     std::vector<std::string> host_only;  // models that cannot run on a GPU (plugins)
 };
 

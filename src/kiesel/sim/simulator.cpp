@@ -16,9 +16,12 @@ struct Simulator::Impl {
 
 const char* backend_name(Backend b) {
     switch (b) {
-        case Backend::Cpu: return "cpu";
-        case Backend::DeviceHost: return "device-host";
-        case Backend::Cuda: return "cuda";
+        case Backend::Cpu:
+            return "cpu";
+        case Backend::DeviceHost:
+            return "device-host";
+        case Backend::Cuda:
+            return "cuda";
     }
     return "?";
 }
@@ -32,9 +35,15 @@ Backend parse_backend(const std::string& name) {
 
 Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>()) {
     switch (options.backend) {
-        case Backend::Cpu: impl_->engine = make_cpu_engine(scene, options); break;
-        case Backend::DeviceHost: impl_->engine = make_device_host_engine(scene, options); break;
-        case Backend::Cuda: impl_->engine = make_cuda_engine(scene, options); break;
+        case Backend::Cpu:
+            impl_->engine = make_cpu_engine(scene, options);
+            break;
+        case Backend::DeviceHost:
+            impl_->engine = make_device_host_engine(scene, options);
+            break;
+        case Backend::Cuda:
+            impl_->engine = make_cuda_engine(scene, options);
+            break;
     }
     impl_->dt = scene.time_step;
 }
@@ -50,7 +59,8 @@ void check_restart_frame(const Scene& scene, const Frame& f) {
         f.orientation.size() != n || f.active.size() != n)
         fail("the saved frame has " + std::to_string(f.position.size()) + " particles, the scene " + std::to_string(n));
     if (!f.history.valid) fail("the saved frame at t = " + std::to_string(f.time) + " s holds no contact history");
-    if (f.history.pair_ids.size() != 2 * f.history.pair_count() || f.history.wall_ids.size() != 2 * f.history.wall_count())
+    if (f.history.pair_ids.size() != 2 * f.history.pair_count() ||
+        f.history.wall_ids.size() != 2 * f.history.wall_count())
         fail("the contact history is inconsistent");
     if ((!f.history.pair_aux.empty() && f.history.pair_aux.size() != f.history.pair_count()) ||
         (!f.history.wall_aux.empty() && f.history.wall_aux.size() != f.history.wall_count()))

@@ -29,13 +29,13 @@ struct SimulatorOptions {
 
 // Counters describing the current state, for progress display and logs.
 struct StepStats {
-    std::uint64_t contacts_pp = 0;     // particle-particle contacts (overlapping pairs)
-    std::uint64_t contacts_pw = 0;     // particle-wall contacts
+    std::uint64_t contacts_pp = 0;  // particle-particle contacts (overlapping pairs)
+    std::uint64_t contacts_pw = 0;  // particle-wall contacts
     std::uint64_t active_particles = 0;
     std::uint64_t lost_particles = 0;  // deactivated on leaving the domain
     std::uint64_t verlet_rebuilds = 0;
-    double skin = 0;                   // m, current Verlet skin
-    double skin_memory_cap = 0;        // m, largest skin the device memory limit allows; 0 = never capped
+    double skin = 0;             // m, current Verlet skin
+    double skin_memory_cap = 0;  // m, largest skin the device memory limit allows; 0 = never capped
 };
 
 // Device memory the device engine holds: its arrays and Thrust's temporary
@@ -65,14 +65,14 @@ public:
     Simulator(const Simulator&) = delete;
     Simulator& operator=(const Simulator&) = delete;
 
-    void step();                  // one time step
-    void advance_to(double time); // steps while time() < time - dt/2
-    double time() const;          // s
+    void step();                   // one time step
+    void advance_to(double time);  // steps while time() < time - dt/2
+    double time() const;           // s
     std::uint64_t step_count() const;
-    double time_step() const;     // s
-    Frame frame() const;          // state now; velocities are the half-step ones, v(time - dt/2)
+    double time_step() const;  // s
+    Frame frame() const;       // state now; velocities are the half-step ones, v(time - dt/2)
     StepStats stats() const;
-    int threads() const;          // OpenMP threads in use (see effective_threads)
+    int threads() const;  // OpenMP threads in use (see effective_threads)
     // Seconds per phase of the step with SimulatorOptions::profile (device engine).
     std::vector<std::pair<std::string, double>> phase_seconds() const;
     DeviceMemory device_memory() const;

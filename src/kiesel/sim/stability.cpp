@@ -59,8 +59,7 @@ void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std
               << std::lround(100 * kMaxOverlapFraction) << " %)";
             break;
         case BlowUp::Speed:
-            s << " moves " << value << " radii in one step (limit " << kMaxStepTravelFraction
-              << "): an absurd speed";
+            s << " moves " << value << " radii in one step (limit " << kMaxStepTravelFraction << "): an absurd speed";
             break;
         case BlowUp::TooManyWallTriangles:
             s << " touches more than " << static_cast<long>(value)

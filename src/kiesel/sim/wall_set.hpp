@@ -40,9 +40,9 @@ public:
 
     // Raw view for the contact routine (valid until the next move_to).
     backend::WallGeometryView view() const {
-        return {vertices_.data(),       triangles_.data(),    normals_.data(),
-                plane_offsets_.data(),  triangle_wall_.data(), wall_material_.data(),
-                wall_velocity_.data(),  wall_angular_velocity_.data(), wall_centre_.data()};
+        return {vertices_.data(),      triangles_.data(),     normals_.data(),       plane_offsets_.data(),
+                triangle_wall_.data(), wall_material_.data(), wall_velocity_.data(), wall_angular_velocity_.data(),
+                wall_centre_.data()};
     }
 
     // Upper bound of how far any wall point moved between two times.

@@ -73,8 +73,8 @@ KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::
 // Contact state of a particle with a wall point. The arm runs from the
 // centre to the wall surface; overlap = r - distance (< 0 while apart).
 KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec3& p, const Vec3& v, const Vec3& w,
-                                                  real r, real m, const Vec3& wall_velocity,
-                                                  const Vec3& wall_angular_velocity, const Vec3& face_normal) {
+                                                   real r, real m, const Vec3& wall_velocity,
+                                                   const Vec3& wall_angular_velocity, const Vec3& face_normal) {
     models::ContactState c;
     c.normal = t.distance > 1e-12 * r ? (p - t.point) * (1 / t.distance) : face_normal;
     c.overlap = r - t.distance;
@@ -95,13 +95,13 @@ namespace kiesel::backend {
 struct WallGeometryView {
     const Vec3* vertices;
     const std::array<std::uint32_t, 3>* triangles;
-    const Vec3* normals;         // unit triangle normals
-    const real* plane_offsets;   // n . x of each triangle's plane
+    const Vec3* normals;        // unit triangle normals
+    const real* plane_offsets;  // n . x of each triangle's plane
     const std::uint32_t* triangle_wall;
     const std::int32_t* wall_material;
     const Vec3* wall_velocity;
     const Vec3* wall_angular_velocity;
-    const Vec3* wall_centre;     // rotation centre now
+    const Vec3* wall_centre;  // rotation centre now
 };
 
 template <class History>
@@ -126,9 +126,9 @@ struct WallBody {
 
 // What the wall contacts of one particle add up to.
 struct WallContactSums {
-    int contacts = 0;          // kept contacts with overlap > 0; -1: too many triangles
+    int contacts = 0;            // kept contacts with overlap > 0; -1: too many triangles
     real max_overlap_ratio = 0;  // largest overlap / r
-    real heat = 0;             // W, into the particle
+    real heat = 0;               // W, into the particle
 };
 
 // Most triangles one particle may touch at once; more means the mesh is far
@@ -189,7 +189,8 @@ KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t
             }
         }
         h.active = 2;  // in range in this step; becomes 1 below
-        const Vec3 wall_v = g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
+        const Vec3 wall_v =
+            g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
         models::ContactState c = wall_contact_state(wt, b.x, b.v, b.w, b.r, b.m, wall_v, g.wall_angular_velocity[wall],
                                                     g.normals[wt.triangle]);
         c.temperature_i = b.temperature;

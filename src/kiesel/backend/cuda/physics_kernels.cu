@@ -41,8 +41,18 @@ __global__ void pair_pass_kernel(ParticleView p, const std::uint32_t* offsets, c
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
         PairContactResult r;
-        const PairBodies b{p.position[i], p.position[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                           p.angular_velocity[j], p.radius[i], p.radius[j], p.mass[i], p.mass[j], 0, 0};
+        const PairBodies b{p.position[i],
+                           p.position[j],
+                           p.velocity[i],
+                           p.velocity[j],
+                           p.angular_velocity[i],
+                           p.angular_velocity[j],
+                           p.radius[i],
+                           p.radius[j],
+                           p.mass[i],
+                           p.mass[j],
+                           0,
+                           0};
         const bool touching = p.active[j] && evaluate_pair<Model>(params[p.material[i] * materials + p.material[j]],
                                                                   history[k], b, p.radius[i] + p.radius[j], dt, r);
         if (!touching) history[k] = typename Model::History{};
@@ -52,10 +62,9 @@ __global__ void pair_pass_kernel(ParticleView p, const std::uint32_t* offsets, c
 }
 
 // Gathers own and incoming slot results in partner order and integrates.
-__global__ void gather_integrate_kernel(ParticleView p, const std::uint32_t* offsets,
-                                        const std::uint32_t* in_offsets, const std::uint32_t* in_slots,
-                                        const PairContactResult* slot_result, const std::uint8_t* in_contact,
-                                        Vec3 gravity, real kick_dt, real dt) {
+__global__ void gather_integrate_kernel(ParticleView p, const std::uint32_t* offsets, const std::uint32_t* in_offsets,
+                                        const std::uint32_t* in_slots, const PairContactResult* slot_result,
+                                        const std::uint8_t* in_contact, Vec3 gravity, real kick_dt, real dt) {
     const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= p.count || !p.active[i]) return;
     Vec3 f{}, t{};

@@ -16,10 +16,9 @@ inline real value(const FieldInputs& in, const char* name) { return in.parameter
 // Restitution 0 (not from a scene file: the reader wants e > 0) is taken as
 // its limit, critical damping, instead of log(0).
 inline HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
-    HertzMindlin::Params p = make_hertz_mindlin_params(in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus,
-                                                       in.b.poisson_ratio, in.interaction.restitution,
-                                                       in.interaction.sliding_friction,
-                                                       in.interaction.rolling_friction);
+    HertzMindlin::Params p = make_hertz_mindlin_params(
+        in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus, in.b.poisson_ratio, in.interaction.restitution,
+        in.interaction.sliding_friction, in.interaction.rolling_friction);
     if (!(in.interaction.restitution > 0)) p.beta = -1;
     return p;
 }

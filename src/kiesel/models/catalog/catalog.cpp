@@ -35,8 +35,7 @@ const ModelInfo* find_model(Family family, std::string_view name) {
 void register_model(ModelInfo info) {
     const std::lock_guard<std::mutex> lock(registry_mutex());
     if (find_model(info.family, info.name))
-        throw std::runtime_error("a " + family_name(info.family) + " model named '" + info.name +
-                                 "' exists already");
+        throw std::runtime_error("a " + family_name(info.family) + " model named '" + info.name + "' exists already");
     registry().push_back(std::move(info));
 }
 

@@ -78,8 +78,7 @@ const char* kJkrLaw =
     "JKR: F = 4 E* a^3 / (3 R*) - sqrt(8 pi w E* a^3), d = a^2/R* - sqrt(2 pi w a / E*); neck formed on touching "
     "holds down to d_c = -3 a_c^2 / R*; pull-off 1.5 pi w R*; Tsuji damping and Mindlin spring on a; needs "
     "contact_radius - radius >= |d_c| summed over both bodies (a wall adds nothing)";
-const char* kJkrReference =
-    "Johnson, Kendall & Roberts 1971; Thornton & Yin 1991; MUSEN ModelPPJKR / ModelPWJKR";
+const char* kJkrReference = "Johnson, Kendall & Roberts 1971; Thornton & Yin 1991; MUSEN ModelPPJKR / ModelPWJKR";
 const char* kPopovLaw =
     "Popov's JKR approximation F = F_A (-1 + 0.12 (d/d_A + 1)^(5/3)), F_A = 1.5 pi w R*, "
     "d_A = (3 pi^2 w^2 R* / (64 E*^2))^(1/3); neck formed on touching breaks at d < -d_A; Tsuji damping and "
@@ -96,8 +95,9 @@ std::vector<ModelInfo> elastic_adhesive_models() {
         m.name = "hertz";
         m.family = Family::ParticleParticle;
         m.role = Role::Contact;
-        m.law = "Hertz normal force without damping, incremental Mindlin tangential force (8 G* a) with Coulomb cap, "
-                "constant-torque rolling resistance";
+        m.law =
+            "Hertz normal force without damping, incremental Mindlin tangential force (8 G* a) with Coulomb cap, "
+            "constant-torque rolling resistance";
         m.reference = "Hertz 1882; Mindlin 1949; MUSEN ModelPPHertz";
         m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {
             const HertzMindlin::Params hm = hertz_mindlin_params(in);
@@ -172,12 +172,13 @@ std::vector<ModelInfo> elastic_adhesive_models() {
         m.name = "hertz_mindlin_vdw";
         m.family = Family::ParticleParticle;
         m.role = Role::Contact;
-        m.law = "hertz_mindlin + van der Waals attraction A R* / (6 h^2), h = max(gap, minimal_distance), "
-                "within the contact range (set contact_radius for its reach)";
+        m.law =
+            "hertz_mindlin + van der Waals attraction A R* / (6 h^2), h = max(gap, minimal_distance), "
+            "within the contact range (set contact_radius for its reach)";
         m.parameters = {
             {"hamaker_constant", "J", 1e-19, "Hamaker constant A", Constraint::NonNegative},
-            {"minimal_distance", "m", 4e-10,
-             "h_min: the force is A R* / (6 h_min^2) at smaller gaps and in contact", Constraint::Positive},
+            {"minimal_distance", "m", 4e-10, "h_min: the force is A R* / (6 h_min^2) at smaller gaps and in contact",
+             Constraint::Positive},
         };
         m.reference = "Hamaker 1937; Derjaguin 1934; Israelachvili 2011; MUSEN ModelPPHertzMindlinVdW";
         m.build_pair = [](const PairInputs& in, PairLaw::Params& p) {

@@ -14,9 +14,10 @@ std::vector<ModelInfo> hertz_mindlin_models() {
         m.name = "hertz_mindlin";
         m.family = family;
         m.role = Role::Contact;
-        m.law = "Hertz normal + Tsuji damping (exact restitution), Mindlin no-slip tangential with Coulomb cap, "
-                "constant-torque rolling resistance" +
-                builders::wall_note(family);
+        m.law =
+            "Hertz normal + Tsuji damping (exact restitution), Mindlin no-slip tangential with Coulomb cap, "
+            "constant-torque rolling resistance" +
+            builders::wall_note(family);
         m.reference = "Hertz 1882; Mindlin 1949; Tsuji et al. 1992; Chung & Ooi 2011";
         builders::set_family_builder(m, [](const PairInputs& in, auto& p) {
             p.kind = decltype(p.kind)::hertz_mindlin;

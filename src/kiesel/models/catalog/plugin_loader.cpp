@@ -17,9 +17,15 @@ namespace {
 std::string text(const char* s) { return s ? std::string(s) : std::string(); }
 
 kiesel_pair_materials pair_materials(const PairInputs& in) {
-    return {in.a.density,           in.a.youngs_modulus,         in.a.poisson_ratio,
-            in.b.density,           in.b.youngs_modulus,         in.b.poisson_ratio,
-            in.interaction.restitution, in.interaction.sliding_friction, in.interaction.rolling_friction};
+    return {in.a.density,
+            in.a.youngs_modulus,
+            in.a.poisson_ratio,
+            in.b.density,
+            in.b.youngs_modulus,
+            in.b.poisson_ratio,
+            in.interaction.restitution,
+            in.interaction.sliding_friction,
+            in.interaction.rolling_friction};
 }
 
 // Calls the plugin's prepare() for one material pair.
@@ -39,9 +45,7 @@ PluginModel prepare(const kiesel_model& m, const std::vector<std::string>& names
 }
 
 ModelInfo describe(const kiesel_model& m, const std::string& file) {
-    const auto fail = [&](const std::string& why) {
-        throw std::runtime_error(file + ": " + why);
-    };
+    const auto fail = [&](const std::string& why) { throw std::runtime_error(file + ": " + why); };
     if (!m.name || !*m.name) fail("a model has no name");
     if (m.family != KIESEL_PARTICLE_PARTICLE && m.family != KIESEL_PARTICLE_WALL)
         fail("model '" + text(m.name) + "' has an unknown family " + std::to_string(m.family));
@@ -100,7 +104,8 @@ void load_plugin(const std::string& path) {
     if (!handle) throw std::runtime_error(path + ": cannot load plugin: " + text(dlerror()));
     auto entry = reinterpret_cast<kiesel_plugin_entry_fn>(dlsym(handle, "kiesel_plugin_entry"));
     if (!entry)
-        throw std::runtime_error(path + ": not a Kiesel plugin (no function kiesel_plugin_entry; see plugins/template)");
+        throw std::runtime_error(path +
+                                 ": not a Kiesel plugin (no function kiesel_plugin_entry; see plugins/template)");
     const kiesel_plugin* plugin = entry();
     if (!plugin) throw std::runtime_error(path + ": kiesel_plugin_entry returned nothing");
     if (plugin->api_version != KIESEL_PLUGIN_API_VERSION)

@@ -72,8 +72,8 @@ KIESEL_HDI NormalPair box_muller(real u1, real u2) {
 // models (and their uses) that draw, `block` the draws within one step.
 // Counter = (particle id, step low, step high, stream << 16 | block),
 // key = the scene's seed.
-KIESEL_HDI NormalPair
-counter_normals(std::uint64_t seed, std::uint32_t id, std::uint64_t step, std::uint32_t stream, std::uint32_t block) {
+KIESEL_HDI NormalPair counter_normals(std::uint64_t seed, std::uint32_t id, std::uint64_t step, std::uint32_t stream,
+                                      std::uint32_t block) {
     const Words4 ctr{{id, static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
                       (stream << 16) | (block & 0xFFFFu)}};
     const Words4 r = philox4x32_10(ctr, static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32));

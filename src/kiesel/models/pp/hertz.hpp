@@ -35,7 +35,7 @@ struct Hertz {
             return {};
         }
         const Vec3& n = c.normal;
-        const real a = sqrt(c.r_eff * c.overlap);  // Hertz contact radius
+        const real a = sqrt(c.r_eff * c.overlap);                 // Hertz contact radius
         const real f_n = (4.0 / 3.0) * p.e_star * a * c.overlap;  // a d = sqrt(R*) d^(3/2)
         const real k_t = 8 * p.g_star * a;
         const Vec3 v_t = c.rel_velocity - dot(c.rel_velocity, n) * n;

@@ -33,7 +33,7 @@ struct HertzMindlin {
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
-        if (c.overlap <= 0) {  // within contact range but apart: no force, no spring
+        if (c.overlap <= 0) {                       // within contact range but apart: no force, no spring
             h.tangential = Vec3{};
             return {};
         }
@@ -64,7 +64,7 @@ struct HertzMindlin {
 // Effective moduli of two materials (E, nu each) and the pair's interaction
 // coefficients. For a wall the wall's own material is used, as MUSEN does.
 KIESEL_HDI HertzMindlin::Params make_hertz_mindlin_params(real e1, real nu1, real e2, real nu2, real restitution,
-                                                         real mu_s, real mu_r) {
+                                                          real mu_s, real mu_r) {
     HertzMindlin::Params p;
     p.e_star = 1.0 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2);
     const real g1 = e1 / (2 * (1 + nu1)), g2 = e2 / (2 * (1 + nu2));

@@ -60,9 +60,9 @@ struct PopovJkr {
         }
         h.aux = 1;
         const real f_a = 1.5 * kPi * p.w * r;
-        const real x = c.overlap / d_a + 1;  // >= 0
+        const real x = c.overlap / d_a + 1;                        // >= 0
         const real f_popov = f_a * (-1 + 0.12 * x * cbrt(x * x));  // x^(5/3)
-        const real load = f_popov + 2 * f_a;  // >= f_a > 0
+        const real load = f_popov + 2 * f_a;                       // >= f_a > 0
 
         const Vec3& n = c.normal;
         const real a = sqrt(r * (c.overlap + d_a));

@@ -34,9 +34,7 @@ struct Sintering {
 
     // The sintering force for diffusion parameter `delta_param`, shared with
     // SinteringTemperature. Requires c.overlap > 0.
-    KIESEL_HDI static ContactForce neck_force(real surface_energy,
-                                              real delta_param,
-                                              real viscous_parameter,
+    KIESEL_HDI static ContactForce neck_force(real surface_energy, real delta_param, real viscous_parameter,
                                               const ContactState& c) {
         const Vec3& n = c.normal;
         const real r = c.r_eff;

@@ -50,12 +50,12 @@
 #include "kiesel/nsearch/cell_grid.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
-#include "kiesel/sim/law_tables.hpp"
+#include "kiesel/sim/device/device_memory.hpp"
 #include "kiesel/sim/engine.hpp"
+#include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
-#include "kiesel/sim/device/device_memory.hpp"
 
 namespace kiesel::sim {
 void device_synchronize();  // cudaDeviceSynchronize with CUDA, nothing otherwise
@@ -81,7 +81,9 @@ template <class T>
 const T* raw(const dvec<T>& v) {
     return thrust::raw_pointer_cast(v.data());
 }
-thrust::counting_iterator<std::uint32_t> count_from(std::uint32_t i) { return thrust::counting_iterator<std::uint32_t>(i); }
+thrust::counting_iterator<std::uint32_t> count_from(std::uint32_t i) {
+    return thrust::counting_iterator<std::uint32_t>(i);
+}
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 constexpr std::uint32_t kDeepFlag = 0x80000000u;
@@ -267,7 +269,8 @@ struct MatchOldSlots {
     OldKeysView old;
     std::uint32_t* from;
     KIESEL_HDI void operator()(std::uint32_t i) const {
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) from[k] = old.slot_of(pair_key(id[i], id[partner[k]]));
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+            from[k] = old.slot_of(pair_key(id[i], id[partner[k]]));
     }
 };
 // Per-slot values of the old list moved to the new slots; new pairs get T{}.
@@ -436,7 +439,7 @@ struct PairPass {
     real* own_q;               // per particle: heat from its own slots (thermal runs only)
     const typename Law::Params* params;
     std::uint32_t nm;
-    std::uint32_t* pp_count;   // per particle; the top bit flags an overlap past the blow-up limit
+    std::uint32_t* pp_count;  // per particle; the top bit flags an overlap past the blow-up limit
     real dt;
     // The narrowed laws run only without temperatures: thermal code compiled out.
     KIESEL_HDI bool thermal() const { return std::is_same<Law, PPModel>::value && p.thermal; }
@@ -456,11 +459,11 @@ struct PairPass {
                 backend::PairContactResult r;
                 bool in_range = norm2(xi - p.x[j]) < range * range && p.act[j];
                 if (in_range) {
-                    const backend::PairBodies bodies{xi,     p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
-                                                     ri,     p.r[j], p.m[i], p.m[j], ti,     thermal() ? p.temp[j] : 0};
+                    const backend::PairBodies bodies{xi, p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
+                                                     ri, p.r[j], p.m[i], p.m[j], ti,     thermal() ? p.temp[j] : 0};
                     typename Law::History h{tangential[k], aux ? aux[k] : 0};
                     in_range = backend::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
-                                                               bodies, range, dt, r);
+                                                           bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
                 }
@@ -614,8 +617,8 @@ struct GatherIntegrate {
         const real travel = kMaxStepTravelFraction * p.r[i];
         if (norm2(v) * dt * dt > travel * travel) out.flags |= kFast;
         out.max_disp2 = norm2(x - p.x_build[i]);
-        if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z ||
-                               x.x > domain.max.x || x.y > domain.max.y || x.z > domain.max.z)) {
+        if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z || x.x > domain.max.x ||
+                               x.y > domain.max.y || x.z > domain.max.z)) {
             p.act[i] = 0;
             out.lost = 1;
         }
@@ -760,8 +763,7 @@ public:
         upload_walls(true);
         stats_.active_particles = n_;
         const std::size_t free = free_device_bytes();
-        limit_ = options.device_memory_limit ? options.device_memory_limit
-                 : free ? held() + free / 10 * 9 : 0;
+        limit_ = options.device_memory_limit ? options.device_memory_limit : free ? held() + free / 10 * 9 : 0;
     }
 
     void step() override {
@@ -769,8 +771,8 @@ public:
         const auto start = std::chrono::steady_clock::now();
         phase_start_ = start;
         const real half = 0.5 * skin_;
-        const bool rebuilt = force_rebuild_ || max_disp2_ > half * half ||
-                             walls_.max_displacement(time_at_build_, time_) > half;
+        const bool rebuilt =
+            force_rebuild_ || max_disp2_ > half * half || walls_.max_displacement(time_at_build_, time_) > half;
         if (rebuilt) rebuild_or_explain();
         lap(0);
         const real dt = scene_.time_step;
@@ -816,9 +818,7 @@ public:
         return out;
     }
     StepStats current_stats() const override { return stats_; }
-    DeviceMemory device_memory() const override {
-        return {held(), memory_meter().peak - memory_base_};
-    }
+    DeviceMemory device_memory() const override { return {held(), memory_meter().peak - memory_base_}; }
     int thread_count() const override { return threads_; }
 
     Frame snapshot() const override {
@@ -829,8 +829,8 @@ public:
         const thrust::host_vector<Vec3> x = x_, v = v_, w = w_, f = f_, t = t_;
         const thrust::host_vector<Quat> q = q_;
         const thrust::host_vector<std::uint8_t> act = act_;
-        const thrust::host_vector<real> temp = laws_.temperatures ? thrust::host_vector<real>(temp_)
-                                                                  : thrust::host_vector<real>();
+        const thrust::host_vector<real> temp =
+            laws_.temperatures ? thrust::host_vector<real>(temp_) : thrust::host_vector<real>();
         if (laws_.temperatures) fr.temperature.resize(n_);
         fr.position.resize(n_);
         fr.velocity.resize(n_);
@@ -871,9 +871,9 @@ public:
         const dvec<std::uint64_t>& keys = by_key.sorted;
         const dvec<std::uint32_t>& sorted_slot = by_key.slot;
         dvec<std::uint32_t> block_start(blocks + 1);
-        thrust::lower_bound(exec(), keys.begin(), keys.end(), thrust::make_transform_iterator(count_from(0), BlockStartKey{}),
-                            thrust::make_transform_iterator(count_from(blocks + 1), BlockStartKey{}),
-                            block_start.begin());
+        thrust::lower_bound(
+            exec(), keys.begin(), keys.end(), thrust::make_transform_iterator(count_from(0), BlockStartKey{}),
+            thrust::make_transform_iterator(count_from(blocks + 1), BlockStartKey{}), block_start.begin());
         dvec<Vec3> block_f(static_cast<std::size_t>(blocks) * nw), block_t(static_cast<std::size_t>(blocks) * nw);
         thrust::for_each(exec(), count_from(0), count_from(blocks),
                          BlockWallReactions{raw(sorted_slot), raw(block_start), raw(wall_triangle_),
@@ -901,7 +901,8 @@ public:
         std::vector<std::pair<std::uint64_t, PPModel::History>> pairs, walls;
         for (std::uint32_t i = 0; i < n_; ++i)
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-                if (in_contact[k]) pairs.push_back({pair_key(id[i], id[partner[k]]), {tangential[k], laws_.aux ? aux[k] : 0}});
+                if (in_contact[k])
+                    pairs.push_back({pair_key(id[i], id[partner[k]]), {tangential[k], laws_.aux ? aux[k] : 0}});
         for (std::size_t k = 0; k < wk.size(); ++k)
             if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
@@ -1002,18 +1003,37 @@ private:
     void pair_pass(const ParticleView& p, real dt) {
         for_each_particle(exec(), own_launch_, n_,
                           PairPass<Law>{p, raw(offsets_), raw(partner_), raw(tangential_),
-                                       laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_), raw(react_t_),
-                                       raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
+                                        laws_.aux ? raw(aux_) : nullptr, raw(in_contact_), raw(react_f_), raw(react_t_),
+                                        raw(react_q_), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
     }
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {
         for_each_particle(exec(), own_launch_, n_,
-                          GatherIntegrate<WallL>{p, raw(in_offsets_), raw(in_slots_), raw(in_contact_), raw(react_f_),
-                                                raw(react_t_), raw(react_q_), raw(own_q_), raw(pp_count_), wall_view(),
-                                                raw(wall_offsets_), raw(wall_triangle_), raw(wall_history_),
-                                                raw(wall_react_f_), raw(wall_react_t_), raw(pw_params_), laws_.field,
-                                                time_, step_, nm_, scene_.gravity, scene_.domain, dt,
-                                                step_ == 0 ? 0.5 * dt : dt, raw(info_)});
+                          GatherIntegrate<WallL>{p,
+                                                 raw(in_offsets_),
+                                                 raw(in_slots_),
+                                                 raw(in_contact_),
+                                                 raw(react_f_),
+                                                 raw(react_t_),
+                                                 raw(react_q_),
+                                                 raw(own_q_),
+                                                 raw(pp_count_),
+                                                 wall_view(),
+                                                 raw(wall_offsets_),
+                                                 raw(wall_triangle_),
+                                                 raw(wall_history_),
+                                                 raw(wall_react_f_),
+                                                 raw(wall_react_t_),
+                                                 raw(pw_params_),
+                                                 laws_.field,
+                                                 time_,
+                                                 step_,
+                                                 nm_,
+                                                 scene_.gravity,
+                                                 scene_.domain,
+                                                 dt,
+                                                 step_ == 0 ? 0.5 * dt : dt,
+                                                 raw(info_)});
     }
     // Thrust's algorithms on the device system, with temporaries from the pool.
     PoolPolicy exec() const { return thrust::device(pool_); }
@@ -1053,7 +1073,8 @@ private:
         const std::uint64_t k = step_ + 1;
         const Problems sum = find_problems();
         if (sum.wall_overflow_id != kNone)
-            report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, backend::kMaxWallTouches, t, k);
+            report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, backend::kMaxWallTouches, t,
+                           k);
         if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
         const Frame f = snapshot();
         const ParticleState s = make_particle_state(scene_);
@@ -1063,8 +1084,8 @@ private:
             real worst = -1;
             for (std::uint32_t j = 0; j < n_; ++j) {
                 if (j == i || !f.active[j]) continue;
-                const real ratio =
-                    (s.radius[i] + s.radius[j] - norm(f.position[i] - f.position[j])) / std::min(s.radius[i], s.radius[j]);
+                const real ratio = (s.radius[i] + s.radius[j] - norm(f.position[i] - f.position[j])) /
+                                   std::min(s.radius[i], s.radius[j]);
                 if (ratio > worst) {
                     worst = ratio;
                     partner = j;
@@ -1077,13 +1098,14 @@ private:
             real ratio = 0;
             const auto& vx = walls_.vertices();
             for (const auto& tri : walls_.triangles()) {
-                const Vec3 cp = geometry::closest_point_on_triangle(f.position[i], vx[tri[0]], vx[tri[1]], vx[tri[2]]).point;
+                const Vec3 cp =
+                    geometry::closest_point_on_triangle(f.position[i], vx[tri[0]], vx[tri[1]], vx[tri[2]]).point;
                 ratio = std::max(ratio, (s.radius[i] - norm(f.position[i] - cp)) / s.radius[i]);
             }
             report_blow_up(scene_, BlowUp::WallOverlap, i, -1, ratio, t, k);
         }
-        report_blow_up(scene_, BlowUp::Speed, sum.fast_id, -1, norm(f.velocity[sum.fast_id]) * dt / s.radius[sum.fast_id],
-                       t, k);
+        report_blow_up(scene_, BlowUp::Speed, sum.fast_id, -1,
+                       norm(f.velocity[sum.fast_id]) * dt / s.radius[sum.fast_id], t, k);
     }
 
     void set_threads() const {
@@ -1093,13 +1115,13 @@ private:
     }
 
     ParticleView view() {
-        return {raw(id_),    raw(x_),     raw(v_),     raw(w_),   raw(f_),   raw(t_),
-                raw(q_),     raw(x_build_), raw(r_),   raw(cr_),  raw(m_),   raw(inv_m_),
-                raw(inv_i_), raw(mat_),   raw(act_),   raw(temp_), raw(inv_cp_), laws_.temperatures};
+        return {raw(id_),    raw(x_),       raw(v_),   raw(w_),    raw(f_),      raw(t_),
+                raw(q_),     raw(x_build_), raw(r_),   raw(cr_),   raw(m_),      raw(inv_m_),
+                raw(inv_i_), raw(mat_),     raw(act_), raw(temp_), raw(inv_cp_), laws_.temperatures};
     }
 
     backend::WallGeometryView wall_view() const {
-        return {raw(vertices_),      raw(triangles_),      raw(normals_),       raw(plane_offsets_), raw(triangle_wall_),
+        return {raw(vertices_),      raw(triangles_),     raw(normals_),      raw(plane_offsets_), raw(triangle_wall_),
                 raw(wall_material_), raw(wall_velocity_), raw(wall_angular_), raw(wall_centre_)};
     }
 
@@ -1212,8 +1234,8 @@ private:
         } catch (const std::bad_alloc&) {
             std::ostringstream msg;
             msg << "out of device memory in the neighbour-list build at time " << time_ << " s (step " << step_
-                << "): the engine held " << held() / 1e6 << " MB for " << n_ << " particles with a skin of "
-                << skin_ << " m; set --device-memory-limit below the device's free memory, or use a smaller "
+                << "): the engine held " << held() / 1e6 << " MB for " << n_ << " particles with a skin of " << skin_
+                << " m; set --device-memory-limit below the device's free memory, or use a smaller "
                 << "skin or a device with more memory";
             throw DeviceMemoryError(msg.str());
         }
@@ -1221,9 +1243,9 @@ private:
 
     void rebuild() {
         skin_ = tuner_.factor() * min_cr_;
-        const Bounds b = thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
-                                                  Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0},
-                                                  MergeBounds{});
+        const Bounds b =
+            thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
+                                     Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0}, MergeBounds{});
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
         const nsearch::CellGrid grid = nsearch::make_cell_grid(
             lo, hi, 2 * b.max_cr + skin_, std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64));
@@ -1282,10 +1304,9 @@ private:
             thrust::sequence(exec(), in_slots_.begin(), in_slots_.end());
             thrust::sort_by_key(exec(), in_key.begin(), in_key.end(), in_slots_.begin());
             in_offsets_.resize(n_ + 1);
-            thrust::lower_bound(exec(), in_key.begin(), in_key.end(),
-                                thrust::make_transform_iterator(count_from(0), RowStartKey{}),
-                                thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}),
-                                in_offsets_.begin());
+            thrust::lower_bound(
+                exec(), in_key.begin(), in_key.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+                thrust::make_transform_iterator(count_from(n_ + 1), RowStartKey{}), in_offsets_.begin());
         }
         react_f_.resize(slots);
         react_t_.resize(slots);
@@ -1318,8 +1339,8 @@ private:
             if (limit_ == 0 || need <= limit_) return slots;
             if (tuner_.factor() <= tuner_.min_factor()) {
                 std::ostringstream msg;
-                msg << "device memory limit of " << limit_ / 1e6 << " MB is too small for this scene: at time "
-                    << time_ << " s the neighbour-list build needs about " << need / 1e6 << " MB even at the "
+                msg << "device memory limit of " << limit_ / 1e6 << " MB is too small for this scene: at time " << time_
+                    << " s the neighbour-list build needs about " << need / 1e6 << " MB even at the "
                     << "smallest skin (" << skin_ << " m, " << slots << " pairs for " << n_
                     << " particles); raise --device-memory-limit or use a device with more memory";
                 throw DeviceMemoryError(msg.str());
@@ -1366,11 +1387,13 @@ private:
         thrust::for_each(exec(), count_from(0), count_from(nt), CountTriangleCells{tv, grid, reach, raw(tcount)});
         thrust::exclusive_scan(exec(), tcount.begin(), tcount.end(), toffsets.begin());
         dvec<std::uint64_t> entry(toffsets.back());
-        thrust::for_each(exec(), count_from(0), count_from(nt), FillTriangleCells{tv, grid, reach, raw(toffsets), raw(entry)});
+        thrust::for_each(exec(), count_from(0), count_from(nt),
+                         FillTriangleCells{tv, grid, reach, raw(toffsets), raw(entry)});
         thrust::sort(exec(), entry.begin(), entry.end());  // by cell, then triangle
         const auto cells = static_cast<std::uint32_t>(grid.cell_count());
         dvec<std::uint32_t> cell_start(cells + 1);
-        thrust::lower_bound(exec(), entry.begin(), entry.end(), thrust::make_transform_iterator(count_from(0), RowStartKey{}),
+        thrust::lower_bound(exec(), entry.begin(), entry.end(),
+                            thrust::make_transform_iterator(count_from(0), RowStartKey{}),
                             thrust::make_transform_iterator(count_from(cells + 1), RowStartKey{}), cell_start.begin());
         const ParticleView p = view();
         dvec<std::uint32_t> count(n_ + 1, 0);
@@ -1432,7 +1455,7 @@ private:
     double time_ = 0, time_at_build_ = 0;
     std::uint64_t step_ = 0, builds_ = 0;
     bool force_rebuild_ = true;
-    bool resumed_ = false;                   // restore() done, no step since
+    bool resumed_ = false;                  // restore() done, no step since
     std::vector<WallState> resumed_walls_;  // the walls of the frame restored from
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;

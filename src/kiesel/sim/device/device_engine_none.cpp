@@ -10,7 +10,8 @@ std::size_t device_memory_used_bytes() { return 0; }
 void device_synchronize() {}
 
 std::unique_ptr<Engine> make_cuda_engine(const Scene&, const SimulatorOptions&) {
-    throw SimulationError("this Kiesel was built without CUDA (no nvcc found at configure time); run with --device cpu");
+    throw SimulationError(
+        "this Kiesel was built without CUDA (no nvcc found at configure time); run with --device cpu");
 }
 #endif
 
