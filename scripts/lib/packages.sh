@@ -10,6 +10,7 @@
 #   libgtest-dev libgmock-dev            find_package(GTest): tests
 #   libbenchmark-dev                     Google Benchmark: bench/
 #   libomp-dev                           OpenMP runtime for clang (gcc brings libgomp)
+#   clang-format                         the style check of scripts/test.sh (scripts/format.sh --check)
 #   clang libclang-rt-14-dev             libFuzzer targets (fuzz/, scripts/fuzz.sh): clang and its
 #                                        sanitizer/fuzzer runtimes (only recommended by clang, and
 #                                        recommendations are not installed)
@@ -23,7 +24,7 @@ KIESEL_DEBIAN_PACKAGES=(
     libyaml-cpp-dev libhdf5-dev
     libcli11-dev libspdlog-dev libfmt-dev
     libgtest-dev libgmock-dev libbenchmark-dev
-    libomp-dev clang libclang-rt-14-dev
+    libomp-dev clang libclang-rt-14-dev clang-format
     libthrust-dev libcub-dev
     python3-numpy python3-h5py python3-vtk9
 )
