@@ -14,7 +14,7 @@ install(TARGETS kiesel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/kiesel/core ${PROJECT_SOURCE_DIR}/src/kiesel/models
                   ${PROJECT_SOURCE_DIR}/src/kiesel/geometry
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kiesel
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "catalog" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 set(_kiesel_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/Kiesel)
 
 # Build tree: headers straight from the sources.

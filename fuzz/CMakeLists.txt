@@ -17,6 +17,9 @@ target_link_options(kiesel_options INTERFACE -fsanitize=${KIESEL_FUZZ_SANITIZERS
 foreach(target scene_fuzzer stl_fuzzer results_fuzzer)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE kiesel_io)
+  if(target STREQUAL "scene_fuzzer")  # scene_warnings() of the engines' checks
+    target_link_libraries(${target} PRIVATE kiesel_sim)
+  endif()
   target_include_directories(${target} PRIVATE ${HDF5_INCLUDE_DIRS})
   target_link_libraries(${target} PRIVATE ${HDF5_C_LIBRARIES})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -12,8 +12,8 @@
 
 #include "fuzz_util.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_check.hpp"
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_check.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     // Let HDF5 keep and reuse freed "regular" blocks up to 4 MiB each: every open allocates a

@@ -14,8 +14,8 @@
 
 #include "fuzz_util.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/scene_checks.hpp"
-#include "kiesel/io/scene_reader.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 
 namespace {
 
@@ -114,7 +114,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     try {
         const kiesel::Scene scene = kiesel::io::parse_scene(text, "fuzz.yaml", g_base_dir);
-        (void)kiesel::io::scene_warnings(scene);
+        (void)kiesel::sim::scene_warnings(scene);
     } catch (const kiesel::InputError&) {
         // Rejected with a located message: fine.
     }

@@ -5,7 +5,7 @@
 
 #include "fuzz_util.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/stl_reader.hpp"
+#include "kiesel/io/scene/stl_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string path = kiesel::fuzz::write_scratch(data, size, ".stl");

@@ -18,7 +18,7 @@ if(KIESEL_THRUST_INCLUDE_DIR)
     set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
   endif()
 endif()
-target_link_libraries(kiesel_tests PRIVATE kiesel_io GTest::gtest_main)
+target_link_libraries(kiesel_tests PRIVATE kiesel_sim kiesel_io GTest::gtest_main)
 target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -35,7 +35,7 @@ gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # the host (Thrust OpenMP backend) and CUDA (skips without a GPU).
 file(GLOB KIESEL_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
-target_link_libraries(kiesel_validation PRIVATE kiesel_io GTest::gtest)
+target_link_libraries(kiesel_validation PRIVATE kiesel_sim kiesel_io GTest::gtest)
 target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(KIESEL_TEST_BACKENDS cpu device-host)
 if(KIESEL_HAVE_CUDA)

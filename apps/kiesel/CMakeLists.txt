@@ -12,6 +12,6 @@ add_executable(kiesel
   progress.cpp
   signals.cpp
 )
-target_link_libraries(kiesel PRIVATE kiesel_io CLI11::CLI11 spdlog::spdlog fmt::fmt)
+target_link_libraries(kiesel PRIVATE kiesel_sim kiesel_io CLI11::CLI11 spdlog::spdlog fmt::fmt)
 # `kiesel --version` reports the project version (one place to bump: project() in the top CMakeLists).
 target_compile_definitions(kiesel PRIVATE KIESEL_VERSION_STRING="${PROJECT_VERSION}")

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "kiesel/core/frame.hpp"
-#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/results/results_writer.hpp"
 
 namespace kiesel::cli {
 

@@ -7,8 +7,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/vtk_writer.hpp"
+#include "kiesel/io/export/vtk_writer.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 
 namespace kiesel::cli {
 

@@ -7,8 +7,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "kiesel/io/results_check.hpp"
-#include "kiesel/io/results_tools.hpp"
+#include "kiesel/io/results/results_check.hpp"
+#include "kiesel/io/results/results_tools.hpp"
 
 namespace kiesel::cli {
 

@@ -6,8 +6,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/results_summary.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/results/results_summary.hpp"
 
 namespace kiesel::cli {
 

@@ -3,8 +3,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "kiesel/models/catalog.hpp"
-#include "kiesel/models/plugin_loader.hpp"
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/catalog/plugin_loader.hpp"
 
 namespace kiesel::cli {
 

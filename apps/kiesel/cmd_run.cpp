@@ -17,11 +17,11 @@
 #include "disk_check.hpp"
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_writer.hpp"
-#include "kiesel/io/scene_checks.hpp"
-#include "kiesel/io/scene_reader.hpp"
+#include "kiesel/io/results/results_writer.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/sim/initial_checks.hpp"
 #include "kiesel/sim/law_tables.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "progress.hpp"
 #include "resume.hpp"
@@ -139,7 +139,7 @@ int run_scene(const RunOptions& o) {
         spdlog::error("{}", e.what());
         return kExitBadInput;
     }
-    for (const std::string& w : io::scene_warnings(scene)) spdlog::warn("{}", w);
+    for (const std::string& w : sim::scene_warnings(scene)) spdlog::warn("{}", w);
     if (!resume) {  // a resumed state is the run's own, not an initial one
         const sim::InitialCheck check = sim::check_initial_state(scene, o.threads);
         for (const std::string& w : check.warnings) spdlog::warn("{}", w);

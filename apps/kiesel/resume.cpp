@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/scene_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 
 namespace kiesel::cli {
 

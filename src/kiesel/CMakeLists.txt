@@ -1,15 +1,21 @@
-# Libraries, one per module; dependencies point one way:
-# core <- geometry <- models (header-only) <- backend <- sim <- io <- apps.
+# Libraries, one per module. Dependencies point one way, and the target links enforce it:
+#   core <- geometry;  core <- models (header-only) <- catalog
+#   {models, geometry} <- contact (header-only: the host/device contact code both engines share)
+#   {core, geometry} <- nsearch;  core <- integrate (header-only)
+#   {contact, nsearch, integrate, catalog} <- sim (the engines)
+#   {catalog, geometry} <- io/scene;  core <- io/results;  {io/results, geometry} <- io/export
+#   {sim, io} <- apps
 add_library(kiesel_core INTERFACE)
 target_link_libraries(kiesel_core INTERFACE kiesel_options)
 
 add_subdirectory(geometry)
 add_library(kiesel_models INTERFACE)
 target_link_libraries(kiesel_models INTERFACE kiesel_core)
-add_subdirectory(models/catalog)
+add_subdirectory(catalog)
+add_library(kiesel_contact INTERFACE)
+target_link_libraries(kiesel_contact INTERFACE kiesel_models kiesel_geometry)
+add_library(kiesel_integrate INTERFACE)
+target_link_libraries(kiesel_integrate INTERFACE kiesel_core)
 add_subdirectory(nsearch)
 add_subdirectory(sim)
 add_subdirectory(io)
-if(KIESEL_HAVE_CUDA)
-  add_subdirectory(backend/cuda)
-endif()

@@ -8,7 +8,7 @@
 
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
-#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/results/results_writer.hpp"
 
 namespace kiesel::testing {
 

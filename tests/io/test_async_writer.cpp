@@ -13,7 +13,7 @@
 
 #include "../../apps/kiesel/async_writer.cpp"
 #include "../../apps/kiesel/disk_check.cpp"
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 #include "results_test_files.hpp"
 
 namespace {

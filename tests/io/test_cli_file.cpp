@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 #include "results_test_files.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 
 namespace {
 

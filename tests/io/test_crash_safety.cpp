@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "kiesel/io/results_reader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
 
 namespace {
 

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_check.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/scene_checks.hpp"
-#include "kiesel/io/scene_reader.hpp"
-#include "kiesel/io/stl_reader.hpp"
+#include "kiesel/io/results/results_check.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/io/scene/stl_reader.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 
 namespace {
 
@@ -54,7 +54,7 @@ TEST(FuzzCorpus, ScenesParseOrFailWithAnInputError) {
     for (const fs::path& p : files) {
         try {
             const kiesel::Scene scene = kiesel::io::parse_scene(read_bytes(p), "fuzz.yaml", base.string());
-            (void)kiesel::io::scene_warnings(scene);
+            (void)kiesel::sim::scene_warnings(scene);
             ++parsed;
         } catch (const kiesel::InputError&) {
         } catch (const std::exception& e) {

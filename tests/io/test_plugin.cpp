@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/catalog/plugin_loader.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/scene_reader.hpp"
-#include "kiesel/models/catalog.hpp"
-#include "kiesel/models/plugin_loader.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 namespace {

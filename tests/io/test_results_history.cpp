@@ -5,8 +5,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/results/results_writer.hpp"
 
 using namespace kiesel;
 

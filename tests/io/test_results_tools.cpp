@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/frame_interpolation.hpp"
-#include "kiesel/io/results_check.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/results_tools.hpp"
-#include "kiesel/io/results_writer.hpp"
+#include "kiesel/io/results/frame_interpolation.hpp"
+#include "kiesel/io/results/results_check.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/results/results_tools.hpp"
+#include "kiesel/io/results/results_writer.hpp"
 #include "results_test_files.hpp"
 
 namespace {

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/scene_checks.hpp"
-#include "kiesel/io/scene_reader.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/sim/law_tables.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 
 namespace kiesel::io {
 namespace {
@@ -511,26 +511,26 @@ Scene b1_scene(double dt) {
 
 TEST(SceneChecks, RayleighTimeAgainstHandValue) {
     // G = 5e7 / 2.6; T_R = pi 0.5e-3 sqrt(2500 / G) / (0.1631 * 0.3 + 0.8766) = 1.935e-5 s.
-    EXPECT_NEAR(rayleigh_time(b1_scene(1e-6)), 1.935e-5, 1.935e-5 * 1e-3);
-    EXPECT_TRUE(std::isinf(rayleigh_time(Scene{})));
+    EXPECT_NEAR(sim::rayleigh_time(b1_scene(1e-6)), 1.935e-5, 1.935e-5 * 1e-3);
+    EXPECT_TRUE(std::isinf(sim::rayleigh_time(Scene{})));
 }
 
 TEST(SceneChecks, Warnings) {
-    const auto big = scene_warnings(b1_scene(5e-6));
+    const auto big = sim::scene_warnings(b1_scene(5e-6));
     ASSERT_EQ(big.size(), 1u);
     EXPECT_NE(big[0].find("T_R = 1.935e-05 s"), std::string::npos) << big[0];
     EXPECT_NE(big[0].find("recommended time_step <= 3.87e-06 s"), std::string::npos) << big[0];
-    EXPECT_TRUE(scene_warnings(b1_scene(1e-6)).empty());
+    EXPECT_TRUE(sim::scene_warnings(b1_scene(1e-6)).empty());
 
     Scene s = b1_scene(1e-6);
     s.save_interval = 1e-7;
-    const auto w = scene_warnings(s);
+    const auto w = sim::scene_warnings(s);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_NE(w[0].find("save_interval"), std::string::npos);
 
     Scene empty = b1_scene(1e-6);
     empty.particles.clear();
-    const auto e = scene_warnings(empty);
+    const auto e = sim::scene_warnings(empty);
     ASSERT_EQ(e.size(), 1u);
     EXPECT_NE(e[0].find("no particles"), std::string::npos);
 }
@@ -541,18 +541,18 @@ TEST(SceneChecks, DragFieldTimeStepAgainstItsRelaxationTime) {
     // the rotational time is 6/20 of it, 4.167e-5 s, and sets the limit (0.2 of it: 8.33e-6 s).
     Scene s = b1_scene(1e-6);
     s.external_fields = {{"viscous_drag", {{"medium_viscosity", 1.0}, {"medium_density", 1000}}}};
-    EXPECT_TRUE(scene_warnings(s).empty());
+    EXPECT_TRUE(sim::scene_warnings(s).empty());
     s.time_step = 2e-5;  // also above 0.2 T_R: two warnings
-    const auto w = scene_warnings(s);
+    const auto w = sim::scene_warnings(s);
     ASSERT_EQ(w.size(), 2u);
     EXPECT_NE(w[1].find("relaxation time 4.167e-05 s of field 'viscous_drag' for particle 0"), std::string::npos)
         << w[1];
     EXPECT_NE(w[1].find("recommended time_step <= 8.33e-06 s"), std::string::npos) << w[1];
     s.external_fields[0].parameters["rotational_drag"] = 0;  // translational only: 1.389e-4 s
     s.time_step = 1e-6;
-    EXPECT_TRUE(scene_warnings(s).empty());
+    EXPECT_TRUE(sim::scene_warnings(s).empty());
     s.time_step = 5e-5;
-    const auto t = scene_warnings(s);
+    const auto t = sim::scene_warnings(s);
     ASSERT_EQ(t.size(), 2u);
     EXPECT_NE(t[1].find("relaxation time 0.0001389 s"), std::string::npos) << t[1];
 }

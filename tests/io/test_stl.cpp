@@ -14,8 +14,8 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/shapes.hpp"
-#include "kiesel/io/stl_reader.hpp"
-#include "kiesel/io/stl_writer.hpp"
+#include "kiesel/io/export/stl_writer.hpp"
+#include "kiesel/io/scene/stl_reader.hpp"
 
 namespace kiesel::io {
 namespace {

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results_reader.hpp"
-#include "kiesel/io/results_writer.hpp"
-#include "kiesel/io/vtk_writer.hpp"
+#include "kiesel/io/export/vtk_writer.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/results/results_writer.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <map>
 #include <string>
 
-#include "kiesel/backend/cpu/pair_contact.hpp"
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 
 using namespace kiesel;
@@ -96,20 +96,20 @@ TEST(HertzMindlin, RollingResistanceOpposesRelativeRotation) {
 TEST(PairEvaluation, NewtonsThirdLawAndNoForceOutOfRange) {
     const auto p = models::make_hertz_mindlin_params(1e8, 0.25, 1e8, 0.25, 0.6, 0.5, 0.02);
     HertzMindlin::History h;
-    backend::PairContactResult r;
+    contact::PairContactResult r;
     const Vec3 xi{0, 0, 0}, xj{1.5e-3, 0.2e-3, -0.1e-3};
     const Vec3 vi{0.1, 0, 0}, vj{-0.1, 0.05, 0}, wi{0, 10, 3}, wj{5, 0, 0};
-    const backend::PairBodies b{xi, xj, vi, vj, wi, wj, 1e-3, 0.6e-3, 4e-6, 1e-6, 0, 0};
-    ASSERT_TRUE(backend::evaluate_pair<HertzMindlin>(p, h, b, 1.6e-3, 1e-7, r));
+    const contact::PairBodies b{xi, xj, vi, vj, wi, wj, 1e-3, 0.6e-3, 4e-6, 1e-6, 0, 0};
+    ASSERT_TRUE(contact::evaluate_pair<HertzMindlin>(p, h, b, 1.6e-3, 1e-7, r));
     // Linear momentum: j gets -F by construction. Angular momentum about the
     // origin is conserved up to the rolling couple: r_i x F_i + r_j x F_j + T_i + T_j
     // has no contribution from the contact force itself.
     const Vec3 l = cross(xi, r.force_i) + cross(xj, -r.force_i) + r.torque_i + r.torque_j;
     EXPECT_LT(norm(l), 1e-12 * norm(r.force_i) * 1e-3);
     const real gap = 1e-9;
-    backend::PairBodies apart = b;
+    contact::PairBodies apart = b;
     apart.xj = {1.6e-3 + gap, 0, 0};
-    EXPECT_FALSE(backend::evaluate_pair<HertzMindlin>(p, h, apart, 1.6e-3, 1e-7, r));
+    EXPECT_FALSE(contact::evaluate_pair<HertzMindlin>(p, h, apart, 1.6e-3, 1e-7, r));
 }
 
 // The catalogue's hertz_mindlin entries (both families, one builder): the

@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "kiesel/backend/cpu/pair_contact.hpp"
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/models/contact_law.hpp"
 
 using namespace kiesel;
@@ -36,24 +36,24 @@ ContactState state(real overlap, real v_n, real r_eff, real m_eff, const Vec3& v
 template <class Model>
 void check_pair_evaluation(const typename Model::Params& p, real separation, bool expect_force) {
     typename Model::History h;
-    backend::PairContactResult r;
+    contact::PairContactResult r;
     const real ri = 1e-3, rj = 0.6e-3, range = ri + rj + 2e-6;
     const Vec3 dir = Vec3{0.99, 0.12, -0.07} * (1 / norm(Vec3{0.99, 0.12, -0.07}));
     const Vec3 xi{0, 0, 0}, xj = dir * (ri + rj + separation);  // separation < 0: overlap
     const Vec3 vi{0.01, 0, 0}, vj{-0.01, 0.005, 0}, wi{0, 10, 3}, wj{5, 0, 0};
     h.aux = 1;  // adhesive necks formed (ignored by the others)
-    const backend::PairBodies b{xi, xj, vi, vj, wi, wj, ri, rj, 4e-6, 1e-6, 0, 0};
-    ASSERT_TRUE(backend::evaluate_pair<Model>(p, h, b, range, 1e-8, r));
+    const contact::PairBodies b{xi, xj, vi, vj, wi, wj, ri, rj, 4e-6, 1e-6, 0, 0};
+    ASSERT_TRUE(contact::evaluate_pair<Model>(p, h, b, range, 1e-8, r));
     if (expect_force) {
         EXPECT_GT(norm(r.force_i), 0);
     }
     const Vec3 l = cross(xi, r.force_i) + cross(xj, -r.force_i) + r.torque_i + r.torque_j;
     EXPECT_LE(norm(l), 1e-12 * norm(r.force_i) * 1e-3);
-    backend::PairBodies apart = b;
+    contact::PairBodies apart = b;
     apart.xj = dir * (range * (1 + 1e-9));
     typename Model::History h2;
     h2.aux = 1;
-    EXPECT_FALSE(backend::evaluate_pair<Model>(p, h2, apart, range, 1e-8, r));
+    EXPECT_FALSE(contact::evaluate_pair<Model>(p, h2, apart, range, 1e-8, r));
 }
 
 // ---------------------------------------------------------------- hertz

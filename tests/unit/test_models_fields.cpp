@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "kiesel/io/scene_reader.hpp"
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/models/ef/counter_rng.hpp"
 #include "kiesel/models/ef/sphere_drag.hpp"
 #include "kiesel/models/field_law.hpp"

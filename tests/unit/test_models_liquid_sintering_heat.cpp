@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "kiesel/backend/cpu/pair_contact.hpp"
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/scene_reader.hpp"
-#include "kiesel/models/catalog.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/sim/law_tables.hpp"
 
@@ -42,10 +42,10 @@ HertzMindlinLiquid::Params water_bridge() {
 }
 
 // Two bodies of unequal size, apart by `gap` along a skew direction, moving and spinning.
-backend::PairBodies skew_pair(real gap) {
+contact::PairBodies skew_pair(real gap) {
     const real ri = 1e-3, rj = 0.6e-3;
     const Vec3 dir = Vec3{0.8, 0.36, -0.48};  // unit
-    backend::PairBodies b{};
+    contact::PairBodies b{};
     b.xi = {0.1e-3, -0.2e-3, 0.05e-3};
     b.xj = b.xi + dir * (ri + rj + gap);
     b.vi = {0.01, -0.02, 0.005};
@@ -61,19 +61,19 @@ backend::PairBodies skew_pair(real gap) {
     return b;
 }
 
-backend::PairBodies swapped(const backend::PairBodies& b) {
+contact::PairBodies swapped(const contact::PairBodies& b) {
     return {b.xj, b.xi, b.vj, b.vi, b.wj, b.wi, b.rj, b.ri, b.mj, b.mi, b.tj, b.ti};
 }
 
 // Newton's third law of a pair law: j's evaluation (i and j swapped) gives
 // -F and -Q, and the contact forces and couples keep the angular momentum.
 template <class Law>
-void expect_third_law(const typename Law::Params& p, typename Law::History hi, const backend::PairBodies& b,
+void expect_third_law(const typename Law::Params& p, typename Law::History hi, const contact::PairBodies& b,
                       real range) {
     typename Law::History hj = hi;
-    backend::PairContactResult ri{}, rj{};
-    ASSERT_TRUE(backend::evaluate_pair<Law>(p, hi, b, range, 1e-7, ri));
-    ASSERT_TRUE(backend::evaluate_pair<Law>(p, hj, swapped(b), range, 1e-7, rj));
+    contact::PairContactResult ri{}, rj{};
+    ASSERT_TRUE(contact::evaluate_pair<Law>(p, hi, b, range, 1e-7, ri));
+    ASSERT_TRUE(contact::evaluate_pair<Law>(p, hj, swapped(b), range, 1e-7, rj));
     const real scale = norm(ri.force_i);
     ASSERT_GT(scale + std::fabs(ri.heat), 0) << "the state must give a force or a heat flow";
     EXPECT_LE(norm(ri.force_i + rj.force_i), 1e-12 * scale);
@@ -151,9 +151,9 @@ TEST(ModelsLiquidBridge, NewtonsThirdLawAndNothingBeyondRange) {
     expect_third_law<HertzMindlinLiquid>(p, bridge, skew_pair(4e-5), 1.6e-3 + 3e-4);
     expect_third_law<HertzMindlinLiquid>(p, PairHistory{}, skew_pair(-3e-6), 1.6e-3 + 3e-4);
     // Beyond the contact spheres the driver does not call the model.
-    backend::PairContactResult r{};
+    contact::PairContactResult r{};
     PairHistory h = bridge;
-    EXPECT_FALSE(backend::evaluate_pair<HertzMindlinLiquid>(p, h, skew_pair(3.1e-4), 1.6e-3 + 3e-4, 1e-7, r));
+    EXPECT_FALSE(contact::evaluate_pair<HertzMindlinLiquid>(p, h, skew_pair(3.1e-4), 1.6e-3 + 3e-4, 1e-7, r));
 }
 
 TEST(ModelsLiquidBridge, CatalogueComputesLianRuptureDistance) {
@@ -247,11 +247,11 @@ TEST(ModelsLubrication, NewtonsThirdLawAndNothingBeyondRange) {
     p.use_lubrication = true;
     p.lubrication = {0.2, 1e-7, 1e-4};
     expect_third_law<PairLaw>(p, PairHistory{}, skew_pair(3e-5), 1.6e-3 + 2e-4);
-    backend::PairContactResult r{};
+    contact::PairContactResult r{};
     PairHistory h;
-    ASSERT_TRUE(backend::evaluate_pair<PairLaw>(p, h, skew_pair(1.5e-4), 1.6e-3 + 2e-4, 1e-7, r));
+    ASSERT_TRUE(contact::evaluate_pair<PairLaw>(p, h, skew_pair(1.5e-4), 1.6e-3 + 2e-4, 1e-7, r));
     EXPECT_EQ(norm(r.force_i), 0.0) << "beyond max_gap, within contact range";
-    EXPECT_FALSE(backend::evaluate_pair<PairLaw>(p, h, skew_pair(2.1e-4), 1.6e-3 + 2e-4, 1e-7, r));
+    EXPECT_FALSE(contact::evaluate_pair<PairLaw>(p, h, skew_pair(2.1e-4), 1.6e-3 + 2e-4, 1e-7, r));
 }
 
 // ---------------------------------------------------------------- sintering

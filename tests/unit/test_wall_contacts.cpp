@@ -3,7 +3,7 @@
 // corner), checked through the simulator's contact count.
 #include <gtest/gtest.h>
 
-#include "kiesel/backend/cpu/wall_contact.hpp"
+#include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/geometry/shapes.hpp"
 #include "kiesel/geometry/triangle_distance.hpp"
 #include "kiesel/sim/simulator.hpp"

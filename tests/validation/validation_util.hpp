@@ -5,6 +5,7 @@
 
 #include "backend.hpp"
 #include "kiesel/core/scene.hpp"
+#include "kiesel/geometry/triangle_mesh.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 namespace kiesel::testing {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "kiesel/core/mesh.hpp"
 #include "kiesel/core/quat.hpp"
 #include "kiesel/core/vec3.hpp"
-#include "kiesel/geometry/triangle_mesh.hpp"
 
 namespace kiesel {
 
@@ -58,7 +58,7 @@ struct ParticleInit {
 struct WallSpec {
     std::string name;
     int material = 0;
-    geometry::TriangleMesh mesh;
+    TriangleMesh mesh;
     // Prescribed rigid motion (constant): translation velocity and rotation
     // about rotation_center.
     Vec3 velocity;          // m/s

@@ -3,20 +3,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "kiesel/core/mesh.hpp"
 #include "kiesel/core/quat.hpp"
 #include "kiesel/core/vec3.hpp"
 
 namespace kiesel::geometry {
 
-// Indexed triangle mesh. Vertices are welded (shared between triangles), so
-// that triangles touching at an edge or vertex share its indices: the
-// particle-wall uniqueness rule relies on that to recognise shared features.
-struct TriangleMesh {
-    std::vector<Vec3> vertices;
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-
-    std::size_t size() const { return triangles.size(); }
-};
+// The mesh itself is core data (core/mesh.hpp), so that the Scene needs no geometry code.
+using kiesel::TriangleMesh;
 
 // Merges vertices with bit-identical coordinates (-0 and +0 count as equal)
 // and drops degenerate (zero-area or repeated-vertex) triangles. STL files

@@ -1,17 +1,32 @@
-add_library(kiesel_io STATIC
-  results_writer.cpp
-  results_reader.cpp
-  results_summary.cpp
-  results_check.cpp
-  results_format.cpp
-  results_tools.cpp
-  frame_interpolation.cpp
-  vtk_writer.cpp
-  stl_reader.cpp
-  stl_writer.cpp
-  scene_reader.cpp
-  scene_checks.cpp
+# Input and output, three libraries that know nothing of the engines:
+#   kiesel_scene    scene files (YAML) and STL meshes -> Scene
+#   kiesel_results  the HDF5 results file: writer, reader, checker, cut/thin/merge, summary
+#   kiesel_export   ParaView (VTK XML) and STL output
+# kiesel_io is all three.
+add_library(kiesel_scene STATIC
+  scene/scene_reader.cpp
+  scene/stl_reader.cpp
 )
-target_link_libraries(kiesel_io PUBLIC kiesel_sim kiesel_geometry yaml-cpp fmt::fmt)
-target_include_directories(kiesel_io PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(kiesel_io PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(kiesel_scene PUBLIC kiesel_catalog kiesel_geometry yaml-cpp fmt::fmt)
+
+add_library(kiesel_results STATIC
+  results/results_writer.cpp
+  results/results_reader.cpp
+  results/results_summary.cpp
+  results/results_check.cpp
+  results/results_format.cpp
+  results/results_tools.cpp
+  results/frame_interpolation.cpp
+)
+target_link_libraries(kiesel_results PUBLIC kiesel_core fmt::fmt)
+target_include_directories(kiesel_results PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(kiesel_results PRIVATE ${HDF5_C_LIBRARIES})
+
+add_library(kiesel_export STATIC
+  export/vtk_writer.cpp
+  export/stl_writer.cpp
+)
+target_link_libraries(kiesel_export PUBLIC kiesel_results kiesel_geometry fmt::fmt)
+
+add_library(kiesel_io INTERFACE)
+target_link_libraries(kiesel_io INTERFACE kiesel_scene kiesel_results kiesel_export)

@@ -4,4 +4,4 @@ add_library(kiesel_nsearch STATIC
   wall_list.cpp
   skin_tuner.cpp
 )
-target_link_libraries(kiesel_nsearch PUBLIC kiesel_core OpenMP::OpenMP_CXX)
+target_link_libraries(kiesel_nsearch PUBLIC kiesel_core kiesel_geometry OpenMP::OpenMP_CXX)

@@ -8,11 +8,12 @@ add_library(kiesel_sim STATIC
   stability.cpp
   initial_checks.cpp
   wall_set.cpp
-  cpu_engine.cpp
+  cpu/cpu_engine.cpp
+  scene_checks.cpp
   simulator.cpp
   device/device_engine_none.cpp
 )
-target_link_libraries(kiesel_sim PUBLIC kiesel_models kiesel_catalog kiesel_geometry kiesel_nsearch OpenMP::OpenMP_CXX)
+target_link_libraries(kiesel_sim PUBLIC kiesel_contact kiesel_integrate kiesel_catalog kiesel_nsearch OpenMP::OpenMP_CXX)
 
 find_path(KIESEL_THRUST_INCLUDE_DIR thrust/version.h
   HINTS /usr/local/cuda/include/cccl /usr/local/cuda/include

@@ -2,8 +2,8 @@
 
 #include <exception>
 
+#include "kiesel/catalog/catalog.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/models/catalog.hpp"
 
 namespace kiesel::sim {
 namespace {

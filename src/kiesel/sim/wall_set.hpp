@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "kiesel/backend/cpu/wall_contact.hpp"
+#include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
 
@@ -39,7 +39,7 @@ public:
     const Vec3& angular_velocity(std::size_t wall) const { return motion_[wall].angular_velocity; }
 
     // Raw view for the contact routine (valid until the next move_to).
-    backend::WallGeometryView view() const {
+    contact::WallGeometryView view() const {
         return {vertices_.data(),      triangles_.data(),     normals_.data(),       plane_offsets_.data(),
                 triangle_wall_.data(), wall_material_.data(), wall_velocity_.data(), wall_angular_velocity_.data(),
                 wall_centre_.data()};

@@ -40,8 +40,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "kiesel/backend/cpu/pair_contact.hpp"
-#include "kiesel/backend/cpu/wall_contact.hpp"
+#include "kiesel/contact/pair_contact.hpp"
+#include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
 #include "kiesel/models/contact_law.hpp"
@@ -70,7 +70,7 @@ namespace {
 
 using PPModel = models::PairLaw;
 using PWModel = models::WallLaw;
-using WallHistory = backend::WallSlotHistory<PWModel>;
+using WallHistory = contact::WallSlotHistory<PWModel>;
 template <class T>
 using dvec = thrust::device_vector<T, MeteredAllocator<T>>;
 template <class T>
@@ -456,13 +456,13 @@ struct PairPass {
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const std::uint32_t j = partner[k];
                 const real range = rci + p.cr[j];
-                backend::PairContactResult r;
+                contact::PairContactResult r;
                 bool in_range = norm2(xi - p.x[j]) < range * range && p.act[j];
                 if (in_range) {
-                    const backend::PairBodies bodies{xi, p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
+                    const contact::PairBodies bodies{xi, p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
                                                      ri, p.r[j], p.m[i], p.m[j], ti,     thermal() ? p.temp[j] : 0};
                     typename Law::History h{tangential[k], aux ? aux[k] : 0};
-                    in_range = backend::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
+                    in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
                                                            bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
@@ -500,7 +500,7 @@ enum StepFlag : std::uint8_t { kNonFinite = 1, kWallOverflow = 2, kDeepPair = 4,
 struct StepInfo {
     real max_disp2;
     std::uint32_t pair_contacts;
-    std::uint16_t wall_contacts;  // at most backend::kMaxWallTouches
+    std::uint16_t wall_contacts;  // at most contact::kMaxWallTouches
     std::uint8_t lost;
     std::uint8_t flags;  // StepFlag bits
 };
@@ -522,7 +522,7 @@ struct MergeTotals {
     }
 };
 static_assert(sizeof(StepInfo) == 16, "StepInfo is read and written per particle and step");
-static_assert(backend::kMaxWallTouches <= 0xFFFF, "wall contacts per particle must fit StepInfo");
+static_assert(contact::kMaxWallTouches <= 0xFFFF, "wall contacts per particle must fit StepInfo");
 
 struct NoSink {
     KIESEL_HDI void operator()(std::uint32_t, std::uint32_t, const Vec3&, const Vec3&) const {}
@@ -547,7 +547,7 @@ struct GatherIntegrate {
     const real* react_q;
     const real* own_q;
     const std::uint32_t* pp_count;
-    backend::WallGeometryView walls;
+    contact::WallGeometryView walls;
     const std::uint32_t* wall_offsets;
     const std::uint32_t* wall_triangle;
     WallHistory* wall_history;
@@ -583,8 +583,8 @@ struct GatherIntegrate {
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
         const real ti = general() && p.thermal ? p.temp[i] : 0;
         if (wb != we) {
-            const backend::WallBody body{p.x[i], p.v[i], p.w[i], p.r[i], p.cr[i], p.m[i], ti};
-            const backend::WallContactSums c = backend::particle_wall_contacts<WallL>(
+            const contact::WallBody body{p.x[i], p.v[i], p.w[i], p.r[i], p.cr[i], p.m[i], ti};
+            const contact::WallContactSums c = contact::particle_wall_contacts<WallL>(
                 body, static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb, we, wall_triangle, wall_history,
                 dt, f, t, SlotSink{wall_react_f, wall_react_t});
             if (c.max_overlap_ratio > kMaxOverlapFraction) out.flags |= kDeepWall;
@@ -1073,7 +1073,7 @@ private:
         const std::uint64_t k = step_ + 1;
         const Problems sum = find_problems();
         if (sum.wall_overflow_id != kNone)
-            report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, backend::kMaxWallTouches, t,
+            report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, contact::kMaxWallTouches, t,
                            k);
         if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
         const Frame f = snapshot();
@@ -1120,7 +1120,7 @@ private:
                 raw(inv_i_), raw(mat_),     raw(act_), raw(temp_), raw(inv_cp_), laws_.temperatures};
     }
 
-    backend::WallGeometryView wall_view() const {
+    contact::WallGeometryView wall_view() const {
         return {raw(vertices_),      raw(triangles_),     raw(normals_),      raw(plane_offsets_), raw(triangle_wall_),
                 raw(wall_material_), raw(wall_velocity_), raw(wall_angular_), raw(wall_centre_)};
     }
@@ -1128,7 +1128,7 @@ private:
     // Walls live on the host (few triangles, closed-form motion); their
     // current geometry is copied to the device after each move.
     void upload_walls(bool first) {
-        const backend::WallGeometryView h = walls_.view();
+        const contact::WallGeometryView h = walls_.view();
         const std::size_t nt = walls_.triangle_count(), nw = walls_.wall_count();
         const std::size_t nv = walls_.vertices().size();
         if (first) {

@@ -1,0 +1,57 @@
+#pragma once
+#include "kiesel/models/contact_state.hpp"
+
+namespace kiesel::contact {
+
+// Force and torques of one particle-particle contact (i, j), shared by the
+// CPU loop and the CUDA kernel. n points from j to i; each contact arm runs
+// from a centre to the middle of the overlap (or of the gap). Returns false
+// (and leaves the history alone: the driver resets it when a pair leaves
+// range) when the contact spheres (radius sum `range`) do not overlap.
+struct PairContactResult {
+    Vec3 force_i;   // N, on i (j gets -force_i)
+    Vec3 torque_i;  // N m
+    Vec3 torque_j;  // N m
+    real overlap;   // m, of the physical spheres (< 0: apart)
+    real heat;      // W, into i (out of j)
+};
+
+// The two particles of a pair, as the driver loaded them.
+struct PairBodies {
+    Vec3 xi, xj, vi, vj, wi, wj;  // m, m/s, rad/s
+    real ri, rj;                  // m, physical radii
+    real mi, mj;                  // kg
+    real ti, tj;                  // K (0 without temperatures)
+};
+
+template <class Law>
+KIESEL_HDI bool evaluate_pair(const typename Law::Params& params, typename Law::History& history, const PairBodies& b,
+                              real range, real dt, PairContactResult& out) {
+    const Vec3 d = b.xi - b.xj;
+    const real dist2 = norm2(d);
+    if (dist2 >= range * range || dist2 == 0) return false;
+    const real sum_r = b.ri + b.rj;
+    const real dist = sqrt(dist2);
+    models::ContactState c;
+    c.normal = d * (1 / dist);
+    c.overlap = sum_r - dist;
+    const real arm_i = b.ri - 0.5 * c.overlap, arm_j = b.rj - 0.5 * c.overlap;
+    c.rel_velocity = b.vi - b.vj - cross(arm_i * b.wi + arm_j * b.wj, c.normal);
+    c.rel_angular_velocity = b.wi - b.wj;
+    c.r_eff = b.ri * b.rj / sum_r;
+    c.m_eff = b.mi * b.mj / (b.mi + b.mj);
+    c.radius_i = b.ri;
+    c.radius_j = b.rj;
+    c.temperature_i = b.ti;
+    c.temperature_j = b.tj;
+    const models::ContactForce f = Law::evaluate(params, c, history, dt);
+    const Vec3 nxf = cross(c.normal, f.force);
+    out.overlap = c.overlap;
+    out.force_i = f.force;
+    out.torque_i = f.rolling_torque - arm_i * nxf;
+    out.torque_j = -f.rolling_torque - arm_j * nxf;
+    out.heat = f.heat;
+    return true;
+}
+
+}  // namespace kiesel::contact

@@ -1,0 +1,216 @@
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "kiesel/geometry/triangle_distance.hpp"
+#include "kiesel/models/contact_state.hpp"
+
+namespace kiesel::contact {
+
+// One candidate contact of a particle with a wall triangle.
+struct WallTouch {
+    std::uint32_t slot;      // index in the particle's wall list
+    std::uint32_t triangle;  // global triangle id
+    Vec3 point;              // closest point on the triangle
+    real distance;           // from the particle centre to `point`
+    geometry::Feature feature;
+    std::uint32_t feature_vertices[2];  // global vertex ids of the edge / vertex (second unused for a vertex)
+    bool kept;
+};
+
+// Fills `t` if the particle (centre p, radius r) overlaps triangle `tri`.
+KIESEL_HDI bool touch_triangle(const Vec3& p, real r, const Vec3* vertices, const std::array<std::uint32_t, 3>& tri,
+                               WallTouch& t) {
+    const geometry::ClosestPoint cp =
+        geometry::closest_point_on_triangle(p, vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]);
+    const real d2 = norm2(p - cp.point);
+    if (d2 >= r * r) return false;
+    t.point = cp.point;
+    t.distance = sqrt(d2);
+    t.feature = cp.feature;
+    if (cp.feature == geometry::Feature::Edge) {
+        t.feature_vertices[0] = tri[cp.index];
+        t.feature_vertices[1] = tri[(cp.index + 1) % 3];
+    } else {
+        t.feature_vertices[0] = t.feature_vertices[1] = tri[cp.index];
+    }
+    return true;
+}
+
+KIESEL_HDI bool triangle_has_vertex(const std::array<std::uint32_t, 3>& tri, std::uint32_t v) {
+    return tri[0] == v || tri[1] == v || tri[2] == v;
+}
+
+// Uniqueness rule: a sphere touching a flat or convex part of a mesh feels
+// one contact. Face contacts always count. An edge or vertex contact is a
+// true contact only if it is a local minimum of the distance over the
+// surface: it is dropped when a triangle sharing a vertex with that feature
+// reaches closer, and when the same point is seen from several triangles,
+// only a face or else the lowest triangle id keeps it. Distinct points at
+// equal distance (a concave corner) remain distinct contacts.
+KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::array<std::uint32_t, 3>* triangles,
+                                      real tolerance) {
+    for (int a = 0; a < count; ++a) {
+        WallTouch& t = touches[a];
+        t.kept = true;
+        if (t.feature == geometry::Feature::Face) continue;
+        for (int b = 0; b < count && t.kept; ++b) {
+            if (b == a) continue;
+            const WallTouch& o = touches[b];
+            const auto& tri = triangles[o.triangle];
+            if (!triangle_has_vertex(tri, t.feature_vertices[0]) && !triangle_has_vertex(tri, t.feature_vertices[1]))
+                continue;
+            if (o.distance < t.distance - tolerance) {
+                t.kept = false;
+            } else if (norm2(o.point - t.point) <= tolerance * tolerance &&
+                       (o.feature == geometry::Feature::Face || o.triangle < t.triangle)) {
+                t.kept = false;  // the same point seen from another triangle
+            }
+        }
+    }
+}
+
+// Contact state of a particle with a wall point. The arm runs from the
+// centre to the wall surface; overlap = r - distance (< 0 while apart).
+KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec3& p, const Vec3& v, const Vec3& w,
+                                                   real r, real m, const Vec3& wall_velocity,
+                                                   const Vec3& wall_angular_velocity, const Vec3& face_normal) {
+    models::ContactState c;
+    c.normal = t.distance > 1e-12 * r ? (p - t.point) * (1 / t.distance) : face_normal;
+    c.overlap = r - t.distance;
+    c.rel_velocity = v - t.distance * cross(w, c.normal) - wall_velocity;
+    c.rel_angular_velocity = w - wall_angular_velocity;
+    c.r_eff = r;
+    c.m_eff = m;
+    c.radius_i = r;
+    c.radius_j = 0;  // a wall
+    return c;
+}
+
+}  // namespace kiesel::contact
+
+namespace kiesel::contact {
+
+// Raw views of the walls for the per-particle contact routine (host or device memory).
+struct WallGeometryView {
+    const Vec3* vertices;
+    const std::array<std::uint32_t, 3>* triangles;
+    const Vec3* normals;        // unit triangle normals
+    const real* plane_offsets;  // n . x of each triangle's plane
+    const std::uint32_t* triangle_wall;
+    const std::int32_t* wall_material;
+    const Vec3* wall_velocity;
+    const Vec3* wall_angular_velocity;
+    const Vec3* wall_centre;  // rotation centre now
+};
+
+template <class History>
+struct WallSlot {
+    History model;
+    std::uint8_t active = 0;  // 1: a kept contact (within contact range) in the last step
+};
+
+// By the model's history type, so that laws with one history (a composite
+// and its sole-model fast path, sole_contact_law.hpp) share the slots.
+template <class Model>
+using WallSlotHistory = WallSlot<typename Model::History>;
+
+// One particle as the wall routine sees it.
+struct WallBody {
+    Vec3 x, v, w;      // m, m/s, rad/s
+    real r;            // m, physical radius
+    real range;        // m, contact radius (>= r): models act within it
+    real m;            // kg
+    real temperature;  // K (0 without temperatures)
+};
+
+// What the wall contacts of one particle add up to.
+struct WallContactSums {
+    int contacts = 0;            // kept contacts with overlap > 0; -1: too many triangles
+    real max_overlap_ratio = 0;  // largest overlap / r
+    real heat = 0;               // W, into the particle
+};
+
+// Most triangles one particle may touch at once; more means the mesh is far
+// finer than the particles, which the caller reports as an error.
+constexpr int kMaxWallTouches = 32;
+
+// All wall contacts of one particle, written once for the CPU loop and the
+// CUDA kernel: closest points within the contact radius, uniqueness rule,
+// history hand-over between neighbouring triangles, the model, and the
+// reactions on the walls (passed to `sink(slot, wall, force, torque)`). Adds
+// to f and t; returns the counts (contacts -1 if more than kMaxWallTouches
+// triangles are in range).
+template <class Model, class Sink>
+KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t mat_row,
+                                                  const typename Model::Params* params, const WallGeometryView& g,
+                                                  std::uint32_t begin, std::uint32_t end,
+                                                  const std::uint32_t* slot_triangle, WallSlotHistory<Model>* history,
+                                                  real dt, Vec3& f, Vec3& t, Sink&& sink) {
+    WallContactSums sums;
+    WallTouch touches[kMaxWallTouches];
+    int count = 0;
+    bool had_contact = false;
+    for (std::uint32_t s = begin; s < end; ++s) {
+        const std::uint32_t tri = slot_triangle[s];
+        had_contact = had_contact || history[s].active;
+        if (fabs(dot(g.normals[tri], b.x) - g.plane_offsets[tri]) >= b.range) continue;  // beyond the triangle's plane
+        WallTouch wt;
+        wt.slot = s;
+        wt.triangle = tri;
+        if (!touch_triangle(b.x, b.range, g.vertices, g.triangles[tri], wt)) continue;
+        if (count == kMaxWallTouches) {
+            sums.contacts = -1;
+            return sums;
+        }
+        touches[count++] = wt;
+    }
+    if (count == 0 && !had_contact) return sums;
+    apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * b.r);
+
+    for (int a = 0; a < count; ++a) {
+        const WallTouch& wt = touches[a];
+        if (!wt.kept) continue;
+        WallSlotHistory<Model>& h = history[wt.slot];
+        const std::uint32_t wall = g.triangle_wall[wt.triangle];
+        if (!h.active) {
+            // A contact sliding onto a neighbouring triangle of the same wall
+            // keeps its tangential spring: take it from a contact of that
+            // wall which ended in this step.
+            for (std::uint32_t s = begin; s < end; ++s) {
+                WallSlotHistory<Model>& old = history[s];
+                if (old.active != 1 || g.triangle_wall[slot_triangle[s]] != wall) continue;
+                bool still = false;
+                for (int k = 0; k < count; ++k) still = still || (touches[k].kept && touches[k].slot == s);
+                if (still) continue;
+                h.model = old.model;
+                old = WallSlotHistory<Model>{};
+                break;
+            }
+        }
+        h.active = 2;  // in range in this step; becomes 1 below
+        const Vec3 wall_v =
+            g.wall_velocity[wall] + cross(g.wall_angular_velocity[wall], wt.point - g.wall_centre[wall]);
+        models::ContactState c = wall_contact_state(wt, b.x, b.v, b.w, b.r, b.m, wall_v, g.wall_angular_velocity[wall],
+                                                    g.normals[wt.triangle]);
+        c.temperature_i = b.temperature;
+        if (c.overlap > sums.max_overlap_ratio * b.r) sums.max_overlap_ratio = c.overlap / b.r;
+        const models::ContactForce cf =
+            Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
+        f += cf.force;
+        t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
+        sums.heat += cf.heat;
+        sink(wt.slot, wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
+        if (c.overlap > 0) ++sums.contacts;
+    }
+    for (std::uint32_t s = begin; s < end; ++s) {
+        WallSlotHistory<Model>& h = history[s];
+        if (h.active == 2)
+            h.active = 1;
+        else
+            h = WallSlotHistory<Model>{};
+    }
+    return sums;
+}
+
+}  // namespace kiesel::contact

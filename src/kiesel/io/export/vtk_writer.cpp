@@ -1,0 +1,196 @@
+#include "kiesel/io/export/vtk_writer.hpp"
+
+#include <bit>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "kiesel/core/error.hpp"
+
+namespace kiesel::io {
+
+namespace {
+
+constexpr const char* kByteOrder = std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+
+void base64_append(std::string& out, const unsigned char* data, std::size_t n) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::size_t i = 0;
+    for (; i + 3 <= n; i += 3) {
+        const std::uint32_t v = std::uint32_t{data[i]} << 16 | std::uint32_t{data[i + 1]} << 8 | data[i + 2];
+        out += kAlphabet[v >> 18];
+        out += kAlphabet[(v >> 12) & 63];
+        out += kAlphabet[(v >> 6) & 63];
+        out += kAlphabet[v & 63];
+    }
+    if (i < n) {
+        const bool two = i + 1 < n;
+        const std::uint32_t v = std::uint32_t{data[i]} << 16 | (two ? std::uint32_t{data[i + 1]} << 8 : 0);
+        out += kAlphabet[v >> 18];
+        out += kAlphabet[(v >> 12) & 63];
+        out += two ? kAlphabet[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+}
+
+// One inline binary DataArray. VTK expects a byte-count header before the
+// data; the header is base64-encoded on its own, then the data (what VTK's
+// reader and other hand-written writers such as meshio agree on).
+void data_array(std::string& out, const char* type, const char* name, int components, const void* data,
+                std::size_t bytes) {
+    out += fmt::format(R"(        <DataArray type="{}" Name="{}" NumberOfComponents="{}" format="binary">)", type, name,
+                       components);
+    const std::uint64_t header = bytes;
+    base64_append(out, reinterpret_cast<const unsigned char*>(&header), sizeof header);
+    base64_append(out, static_cast<const unsigned char*>(data), bytes);
+    out += "</DataArray>\n";
+}
+
+template <class T>
+void data_array(std::string& out, const char* type, const char* name, int components, const std::vector<T>& v) {
+    data_array(out, type, name, components, v.data(), v.size() * sizeof(T));
+}
+
+std::string file_header() {
+    return fmt::format(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"{}\" "
+        "header_type=\"UInt64\">\n  <PolyData>\n",
+        kByteOrder);
+}
+
+constexpr const char* kFileFooter = "    </Piece>\n  </PolyData>\n</VTKFile>\n";
+
+// Cells whose every cell has `corners` points numbered consecutively from 0.
+void consecutive_cells(std::string& out, const char* section, std::size_t cells, std::size_t corners) {
+    std::vector<std::int64_t> connectivity(cells * corners), offsets(cells);
+    for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
+    for (std::size_t i = 0; i < cells; ++i) offsets[i] = static_cast<std::int64_t>((i + 1) * corners);
+    out += fmt::format("      <{}>\n", section);
+    data_array(out, "Int64", "connectivity", 1, connectivity);
+    data_array(out, "Int64", "offsets", 1, offsets);
+    out += fmt::format("      </{}>\n", section);
+}
+
+// Out of line with `field` a run-time value: gcc 12 otherwise inlines
+// InputError's message building with a constant "" and warns (-Wrestrict,
+// a known false positive).
+[[noreturn]] [[gnu::noinline]] void fail(const std::string& file, const std::string& field, const std::string& why) {
+    throw InputError(file, 0, field, why);
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+    errno = 0;
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    if (f) f.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (f) f.close();
+    if (!f) fail(path.string(), "", std::string("cannot write: ") + std::strerror(errno));
+}
+
+std::string numbered(const char* stem, std::size_t k) { return fmt::format("{}_{:06d}.vtp", stem, k); }
+
+}  // namespace
+
+std::string particles_vtp(const ResultsReader& results, const Frame& frame) {
+    const std::size_t n = frame.position.size();
+    std::vector<std::int64_t> id(n);
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+    std::vector<std::int32_t> material(results.material().begin(), results.material().end());
+
+    std::string out = file_header();
+    out += fmt::format(R"(    <Piece NumberOfPoints="{0}" NumberOfVerts="{0}" NumberOfLines="0" NumberOfStrips="0" )"
+                       R"(NumberOfPolys="0">)"
+                       "\n",
+                       n);
+    out += "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+    data_array(out, "Float64", "radius", 1, results.radius());
+    data_array(out, "Float64", "contact_radius", 1, results.contact_radius());
+    data_array(out, "Float64", "velocity", 3, frame.velocity);
+    data_array(out, "Float64", "angular_velocity", 3, frame.angular_velocity);
+    data_array(out, "Float64", "force", 3, frame.force);
+    data_array(out, "Float64", "torque", 3, frame.torque);
+    data_array(out, "Float64", "orientation", 4, frame.orientation);
+    data_array(out, "Int32", "material", 1, material);
+    data_array(out, "Int64", "id", 1, id);
+    data_array(out, "UInt8", "active", 1, frame.active);
+    // Runs with a thermal model only; unitless names like the other arrays (SI units).
+    if (frame.temperature.size() == n) data_array(out, "Float64", "temperature", 1, frame.temperature);
+    out += "      </PointData>\n      <Points>\n";
+    data_array(out, "Float64", "position", 3, frame.position);
+    out += "      </Points>\n";
+    consecutive_cells(out, "Verts", n, 1);
+    return out + kFileFooter;
+}
+
+std::string walls_vtp(const std::vector<WallSpec>& walls, const Frame& frame) {
+    std::vector<Vec3> points;
+    std::vector<std::int64_t> connectivity, offsets;
+    std::vector<std::int32_t> wall_id;
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+        const WallSpec& spec = walls[w];
+        const WallState state = w < frame.walls.size() ? frame.walls[w] : WallState{};
+        const auto base = static_cast<std::int64_t>(points.size());
+        for (const Vec3& v : spec.mesh.vertices)
+            points.push_back(rotate(state.rotation, v - spec.rotation_center) + spec.rotation_center + state.offset);
+        for (const auto& t : spec.mesh.triangles) {
+            for (std::uint32_t i : t) connectivity.push_back(base + i);
+            offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+            wall_id.push_back(static_cast<std::int32_t>(w));
+        }
+    }
+    std::string out = file_header();
+    out += fmt::format(R"(    <Piece NumberOfPoints="{}" NumberOfVerts="0" NumberOfLines="0" NumberOfStrips="0" )"
+                       R"(NumberOfPolys="{}">)"
+                       "\n",
+                       points.size(), offsets.size());
+    out += "      <CellData Scalars=\"wall_id\">\n";
+    data_array(out, "Int32", "wall_id", 1, wall_id);
+    out += "      </CellData>\n      <Points>\n";
+    data_array(out, "Float64", "position", 3, points);
+    out += "      </Points>\n      <Polys>\n";
+    data_array(out, "Int64", "connectivity", 1, connectivity);
+    data_array(out, "Int64", "offsets", 1, offsets);
+    out += "      </Polys>\n";
+    return out + kFileFooter;
+}
+
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries) {
+    std::string out = fmt::format(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"{}\">\n  <Collection>\n",
+        kByteOrder);
+    // 17 significant digits: the time reads back bit for bit.
+    for (const auto& [time, file] : entries)
+        out += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", time, file);
+    return out + "  </Collection>\n</VTKFile>\n";
+}
+
+void export_vtk(const ResultsReader& results, const std::string& out_dir) {
+    const std::filesystem::path dir(out_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir, ec)) {
+        std::string why = "cannot create output directory";
+        if (ec) why.append(": ").append(ec.message());
+        fail(out_dir, "", why);
+    }
+
+    std::vector<std::pair<double, std::string>> particle_files, wall_files;
+    for (std::size_t k = 0; k < results.frame_count(); ++k) {
+        const Frame frame = results.read_frame(k);
+        particle_files.emplace_back(frame.time, numbered("particles", k));
+        wall_files.emplace_back(frame.time, numbered("walls", k));
+        write_text_file(dir / particle_files.back().second, particles_vtp(results, frame));
+        write_text_file(dir / wall_files.back().second, walls_vtp(results.walls(), frame));
+    }
+    write_text_file(dir / "particles.pvd", pvd_collection(particle_files));
+    write_text_file(dir / "walls.pvd", pvd_collection(wall_files));
+}
+
+}  // namespace kiesel::io

@@ -1,0 +1,32 @@
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kiesel/core/frame.hpp"
+#include "kiesel/core/scene.hpp"
+#include "kiesel/io/results/results_reader.hpp"
+
+namespace kiesel::io {
+
+// ParaView export of a results file, VTK XML written by hand (no VTK library):
+// for every saved frame k, out_dir/particles_<k:06d>.vtp (particles as points
+// with Verts cells) and out_dir/walls_<k:06d>.vtp (all wall triangles moved to
+// that time, CellData wall_id), plus particles.pvd and walls.pvd listing them
+// with timestep = the frame's time. Arrays are inline base64 binary with a
+// UInt64 byte-count header. Creates out_dir if needed; throws InputError if it
+// or a file in it cannot be written.
+void export_vtk(const ResultsReader& results, const std::string& out_dir);
+
+// The pieces of export_vtk, each returning a whole file's text.
+// PointData: radius, contact_radius (m), velocity (m/s), angular_velocity
+// (rad/s), force (N), torque (N m), orientation (w, x, y, z), material
+// (Int32), id (Int64), active (UInt8).
+std::string particles_vtp(const ResultsReader& results, const Frame& frame);
+// All walls' triangles at `frame`: each initial mesh rotated by the wall's
+// rotation about its rotation_center, then shifted by its offset.
+std::string walls_vtp(const std::vector<WallSpec>& walls, const Frame& frame);
+// A .pvd collection of (time in s, file name relative to the .pvd) entries.
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries);
+
+}  // namespace kiesel::io

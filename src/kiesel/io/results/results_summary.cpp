@@ -1,0 +1,105 @@
+#include "kiesel/io/results/results_summary.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace kiesel::io {
+
+namespace {
+
+std::string human_bytes(std::uint64_t bytes) {
+    static constexpr const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+    double value = static_cast<double>(bytes);
+    int unit = 0;
+    while (value >= 1024 && unit < 4) {
+        value /= 1024;
+        ++unit;
+    }
+    return unit == 0 ? fmt::format("{} B", bytes) : fmt::format("{:.1f} {} ({} B)", value, kUnits[unit], bytes);
+}
+
+std::string material_name(const ResultsReader& r, int index) {
+    const auto& m = r.materials();
+    return index >= 0 && static_cast<std::size_t>(index) < m.size() ? m[index].name : fmt::format("#{}", index);
+}
+
+void append_walls(std::string& out, const ResultsReader& r) {
+    out += fmt::format("Walls:          {}\n", r.wall_count());
+    for (std::size_t k = 0; k < r.walls().size(); ++k) {
+        const WallSpec& w = r.walls()[k];
+        out += fmt::format("  {:>3}  {}: {} triangles, {} vertices, material {}\n", k, w.name.empty() ? "-" : w.name,
+                           w.mesh.triangles.size(), w.mesh.vertices.size(), material_name(r, w.material));
+    }
+}
+
+void append_materials(std::string& out, const ResultsReader& r) {
+    out += fmt::format("Materials:      {}\n", r.materials().size());
+    for (std::size_t k = 0; k < r.materials().size(); ++k) {
+        const Material& m = r.materials()[k];
+        const auto used = std::count(r.material().begin(), r.material().end(), static_cast<int>(k));
+        out += fmt::format(
+            "  {:>3}  {}: density {:g} kg/m^3, Young's modulus {:g} Pa, Poisson ratio {:g}, "
+            "{} particles\n",
+            k, m.name, m.density, m.youngs_modulus, m.poisson_ratio, used);
+    }
+}
+
+void append_particles(std::string& out, const ResultsReader& r) {
+    out += fmt::format("Particles:      {}", r.particle_count());
+    if (!r.radius().empty()) {
+        const auto [lo, hi] = std::minmax_element(r.radius().begin(), r.radius().end());
+        out += fmt::format(" (radius {:g} .. {:g} m)", *lo, *hi);
+    }
+    out += "\n";
+}
+
+void append_frames(std::string& out, const ResultsReader& r) {
+    const std::size_t n = r.frame_count();
+    if (n == 0) {
+        out += "Frames:         0 (none saved yet)\n";
+        return;
+    }
+    const auto t = r.times();
+    out += fmt::format("Frames:         {}, t = {:g} .. {:g} s\n", n, t.front(), t.back());
+    const Frame last = r.read_frame(n - 1);
+    const auto active = std::count(last.active.begin(), last.active.end(), std::uint8_t{1});
+    out += fmt::format("Last frame:     t = {:g} s, step {}\n", last.time, last.step);
+    out += fmt::format("  contacts:     {} particle-particle, {} particle-wall\n", last.contacts_pp, last.contacts_pw);
+    out += fmt::format("  active:       {} of {} particles\n", active, last.active.size());
+}
+
+}  // namespace
+
+std::string summarize_results(const ResultsReader& r) {
+    std::string out;
+    out += fmt::format("Results file:   {}\n", r.path());
+    out += fmt::format("File size:      {}\n", human_bytes(r.file_size_bytes()));
+    out += fmt::format("Written by:     kiesel {}, created {}\n", r.kiesel_version(), r.created());
+    out += fmt::format("Scene file:     {}\n", r.source_file().empty() ? "(built in code)" : r.source_file());
+    append_particles(out, r);
+    append_walls(out, r);
+    append_materials(out, r);
+    append_frames(out, r);
+    out += fmt::format("Save interval:  {:g} s\n", r.save_interval());
+    out += fmt::format("Time step:      {:g} s\n", r.time_step());
+    out += fmt::format("End time:       {:g} s\n", r.end_time());
+    out += fmt::format("Models:         particle-particle {}, particle-wall {}\n", r.pp_model(), r.pw_model());
+    const ResultsContents& c = r.contents();
+    if (c.temperature || c.pair_aux || c.wall_aux) {
+        std::string held;
+        for (const auto& [in_file, name] : {std::pair{c.temperature, "temperature"}, std::pair{c.pair_aux, "pair_aux"},
+                                            std::pair{c.wall_aux, "wall_aux"}})
+            if (in_file) held += (held.empty() ? "" : ", ") + std::string(name);
+        out += fmt::format("Optional data:  {}\n", held);
+    }
+    const Vec3 g = r.gravity();
+    out += fmt::format("Gravity:        ({:g}, {:g}, {:g}) m/s^2\n", g.x, g.y, g.z);
+    out += fmt::format("Seed:           {}\n", r.seed());
+    return out;
+}
+
+}  // namespace kiesel::io

@@ -1,0 +1,195 @@
+#include "kiesel/io/results/results_tools.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/results/results_writer.hpp"
+
+namespace kiesel::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec) && !ec;
+}
+
+void refuse_overwriting_input(const std::string& output, const std::string& input) {
+    if (same_file(output, input))
+        throw InputError(output, 0, "", "the output is the input file " + input + "; choose another with -o");
+}
+
+// Writes `frames` (indices into `from`) to `output` with `scene`; a failure removes the half-made output.
+ToolSummary copy_frames(const ResultsReader& from, const std::vector<std::size_t>& frames, const std::string& output,
+                        const Scene& scene, ToolSummary summary) {
+    summary.output = output;
+    ResultsWriter writer(output, scene, from.contents());
+    try {
+        for (std::size_t k : frames) {
+            const Frame f = from.read_frame(k);
+            if (summary.frames_out == 0) summary.first_time = f.time;
+            summary.last_time = f.time;
+            writer.write_frame(f);
+            ++summary.frames_out;
+        }
+        writer.close();
+    } catch (...) {
+        try {
+            writer.close();
+        } catch (...) {
+        }
+        std::error_code ec;
+        fs::remove(output, ec);
+        throw;
+    }
+    return summary;
+}
+
+std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
+    if (a.particle_count() != b.particle_count())
+        return fmt::format("{} particles against {}", a.particle_count(), b.particle_count());
+    for (std::size_t i = 0; i < a.particle_count(); ++i) {
+        if (a.radius()[i] != b.radius()[i] || a.contact_radius()[i] != b.contact_radius()[i])
+            return fmt::format("particle {} has another radius or contact radius", i);
+        if (a.material()[i] != b.material()[i]) return fmt::format("particle {} has another material", i);
+    }
+    if (a.materials().size() != b.materials().size())
+        return fmt::format("{} materials against {}", a.materials().size(), b.materials().size());
+    for (std::size_t k = 0; k < a.materials().size(); ++k) {
+        const Material &x = a.materials()[k], &y = b.materials()[k];
+        if (x.name != y.name || x.density != y.density || x.youngs_modulus != y.youngs_modulus ||
+            x.poisson_ratio != y.poisson_ratio)
+            return fmt::format("material {} ('{}' against '{}') differs", k, x.name, y.name);
+    }
+    if (a.wall_count() != b.wall_count()) return fmt::format("{} walls against {}", a.wall_count(), b.wall_count());
+    for (std::size_t w = 0; w < a.wall_count(); ++w) {
+        const WallSpec &x = a.walls()[w], &y = b.walls()[w];
+        if (x.name != y.name || x.material != y.material || x.rotation_center != y.rotation_center ||
+            x.mesh.vertices != y.mesh.vertices || x.mesh.triangles != y.mesh.triangles)
+            return fmt::format("wall {} ('{}' against '{}') differs", w, x.name, y.name);
+    }
+    // The output holds one set of optional datasets: a part without one would lose data.
+    const ResultsContents &ca = a.contents(), &cb = b.contents();
+    if (ca.temperature != cb.temperature)
+        return fmt::format("temperatures only in the {} file", ca.temperature ? "first" : "second");
+    if (ca.pair_aux != cb.pair_aux || ca.wall_aux != cb.wall_aux)
+        return "the contact history's aux values are not in both files";
+    return {};
+}
+
+}  // namespace
+
+std::string derived_output_path(const std::string& input, const std::string& suffix) {
+    fs::path p(input);
+    return p.replace_filename(p.stem().string() + suffix).string();
+}
+
+Scene scene_of(const ResultsReader& r) {
+    Scene s;
+    s.source_file = r.source_file();
+    s.source_text = r.scene_text();
+    s.materials = r.materials();
+    s.time_step = r.time_step();
+    s.end_time = r.end_time();
+    s.save_interval = r.save_interval();
+    s.gravity = r.gravity();
+    s.seed = r.seed();
+    s.particle_particle = models_from_names(r.pp_model());
+    s.particle_wall = models_from_names(r.pw_model());
+    s.particles.resize(r.particle_count());
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        s.particles[i].radius = r.radius()[i];
+        s.particles[i].contact_radius = r.contact_radius()[i];
+        s.particles[i].material = r.material()[i];
+    }
+    s.walls = r.walls();
+    return s;
+}
+
+ToolSummary cut_results(const std::string& input, const std::string& output, double from, double to) {
+    if (std::isnan(from) || std::isnan(to)) throw InputError(input, 0, "", "--from and --to must be numbers");
+    if (from > to) throw InputError(input, 0, "", fmt::format("--from {:g} s is after --to {:g} s", from, to));
+    refuse_overwriting_input(output, input);
+    const ResultsReader in(input);
+    const std::vector<double> times = in.times();
+    const double dt = in.time_step();
+    const double tol = std::isfinite(dt) && dt > 0 ? 1e-6 * dt : 0.0;
+    std::vector<std::size_t> keep;
+    for (std::size_t k = 0; k < times.size(); ++k)
+        if (times[k] >= from - tol && times[k] <= to + tol) keep.push_back(k);
+    if (keep.empty())
+        throw InputError(input, 0, "",
+                         times.empty()
+                             ? std::string("the file holds no frames")
+                             : fmt::format("no frame between {:g} and {:g} s (the file holds t = {:g} .. {:g} s)", from,
+                                           to, times.front(), times.back()));
+    ToolSummary summary;
+    summary.frames_in = times.size();
+    return copy_frames(in, keep, output, scene_of(in), summary);
+}
+
+ToolSummary thin_results(const std::string& input, const std::string& output, std::size_t every) {
+    if (every == 0) throw InputError(input, 0, "", "--every must be at least 1");
+    refuse_overwriting_input(output, input);
+    const ResultsReader in(input);
+    const std::size_t n = in.frame_count();
+    if (n == 0) throw InputError(input, 0, "", "the file holds no frames");
+    std::vector<std::size_t> keep;
+    for (std::size_t k = 0; k < n; k += every) keep.push_back(k);
+    if (keep.back() != n - 1) keep.push_back(n - 1);
+    ToolSummary summary;
+    summary.frames_in = n;
+    return copy_frames(in, keep, output, scene_of(in), summary);
+}
+
+ToolSummary merge_results(const std::string& first, const std::string& second, const std::string& output) {
+    refuse_overwriting_input(output, first);
+    refuse_overwriting_input(output, second);
+    const ResultsReader a(first), b(second);
+    if (const std::string why = describe_mismatch(a, b); !why.empty())
+        throw InputError(second, 0, "", "not a continuation of " + first + ": the scenes differ (" + why + ")");
+    const std::vector<double> ta = a.times(), tb = b.times();
+    const double last_a = ta.empty() ? -std::numeric_limits<double>::infinity() : ta.back();
+
+    ToolSummary summary;
+    summary.output = output;
+    summary.frames_in = ta.size() + tb.size();
+    ResultsWriter writer(output, scene_of(b), b.contents());
+    try {
+        auto put = [&](const Frame& f) {
+            if (summary.frames_out == 0) summary.first_time = f.time;
+            summary.last_time = f.time;
+            writer.write_frame(f);
+            ++summary.frames_out;
+        };
+        for (std::size_t k = 0; k < ta.size(); ++k) put(a.read_frame(k));
+        for (std::size_t k = 0; k < tb.size(); ++k)
+            if (tb[k] > last_a) put(b.read_frame(k));
+        writer.close();
+    } catch (...) {
+        try {
+            writer.close();
+        } catch (...) {
+        }
+        std::error_code ec;
+        fs::remove(output, ec);
+        throw;
+    }
+    if (summary.frames_out == 0) {
+        std::error_code ec;
+        fs::remove(output, ec);
+        throw InputError(first, 0, "", "neither file holds a frame");
+    }
+    return summary;
+}
+
+}  // namespace kiesel::io

@@ -1,0 +1,72 @@
+#include "kiesel/sim/scene_checks.hpp"
+
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/sim/stability.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+namespace kiesel::sim {
+namespace {
+
+// x rounded down to `digits` significant digits: a recommended step printed
+// this way never exceeds the limit it is derived from.
+double floor_significant(double x, int digits) {
+    if (!(x > 0) || !std::isfinite(x)) return x;
+    const double scale = std::pow(10.0, std::floor(std::log10(x)) - (digits - 1));
+    return std::floor(x / scale) * scale;
+}
+
+}  // namespace
+
+std::vector<std::string> scene_warnings(const Scene& scene) {
+    std::vector<std::string> warnings;
+    if (scene.particles.empty()) warnings.push_back("the scene has no particles");
+    const double tr = rayleigh_time(scene);
+    if (std::isfinite(tr) && scene.time_step > 0.2 * tr) {
+        warnings.push_back(fmt::format(
+            "time_step {:.4g} s is {:.0f} % of the Rayleigh time T_R = {:.4g} s (smallest particle); above 20 % "
+            "the integration may be unstable: recommended time_step <= {:.3g} s (0.2 T_R)",
+            scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(0.2 * tr, 3)));
+    }
+    // Fields with a relaxation time (drag): the smallest over the particles.
+    for (const ModelSpec& spec : scene.external_fields) {
+        const models::ModelInfo* info = models::find_model(models::Family::ExternalField, spec.name);
+        if (!info || !info->time_step_limit || scene.particles.empty()) continue;
+        std::map<std::string, real> values;
+        for (const auto& p : info->parameters) values[p.name] = p.default_value;
+        for (const auto& [k, v] : spec.parameters) values[k] = v;
+        const models::FieldInputs in{values, scene.seed, scene.gravity};
+        double limit = std::numeric_limits<double>::infinity();
+        std::size_t worst = 0;
+        for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+            const ParticleInit& p = scene.particles[i];
+            const real mass = scene.materials.at(static_cast<std::size_t>(p.material)).density * 4.0 / 3.0 *
+                              std::numbers::pi * p.radius * p.radius * p.radius;
+            const double t = info->time_step_limit(in, p.radius, mass);
+            if (t < limit) {
+                limit = t;
+                worst = i;
+            }
+        }
+        if (scene.time_step > 0.2 * limit)
+            warnings.push_back(fmt::format(
+                "time_step {:.4g} s is {:.0f} % of the relaxation time {:.4g} s of field '{}' for particle {} "
+                "(radius {:.4g} m): above 20 % the explicit step under-resolves it (beyond 100 % the drag is capped "
+                "at m/time_step and the particle moves too fast); recommended time_step <= {:.3g} s",
+                scene.time_step, 100 * scene.time_step / limit, limit, spec.name, worst, scene.particles[worst].radius,
+                floor_significant(0.2 * limit, 3)));
+    }
+    if (scene.save_interval > 0 && scene.time_step > 0 && scene.save_interval < scene.time_step) {
+        warnings.push_back(fmt::format(
+            "save_interval {:.4g} s is shorter than time_step {:.4g} s: states are saved at most once per step",
+            scene.save_interval, scene.time_step));
+    }
+    return warnings;
+}
+
+}  // namespace kiesel::sim
