@@ -5,6 +5,10 @@
 # kiesel_io is all three.
 add_library(kiesel_scene STATIC
   scene/scene_reader.cpp
+  scene/yaml_fields.cpp
+  scene/model_specs.cpp
+  scene/particle_blocks.cpp
+  scene/wall_shapes.cpp
   scene/stl_reader.cpp
 )
 target_link_libraries(kiesel_scene PUBLIC kiesel_catalog kiesel_geometry yaml-cpp fmt::fmt)

@@ -1,0 +1,146 @@
+// The `models` section: each family's models by catalogue name, their parameters checked
+// against the catalogue, and (after the particles and walls) the material properties they need.
+#include <fmt/format.h>
+
+#include "kiesel/io/scene/scene_parser.hpp"
+
+namespace kiesel::io::scene_detail {
+
+ModelSpec Parser::read_model(const Field& f, models::Family family) const {
+    ModelSpec spec;
+    Field name_f = f;
+    std::optional<MapView> params;
+    if (f.node.IsMap()) {
+        const MapView m = map(f, {"name", "parameters"});
+        name_f = required(m, "name");
+        if (m.has("parameters")) {
+            const Field p = m.get("parameters");
+            if (!p.node.IsMap()) fail(p, "expected a map of parameter values, got " + describe(p.node));
+            params = MapView{};
+            params->self = p;  // keys are checked below against the model's own list
+        }
+    } else if (!f.node.IsScalar()) {
+        fail(f, "expected a model name or a map {name: ..., parameters: {...}}, got " + describe(f.node));
+    }
+    spec.name = name(name_f);
+    const models::ModelInfo* info = models::find_model(family, spec.name);
+    if (!info) {
+        std::vector<std::string> valid;
+        for (const auto& m : models::model_catalog())
+            if (m.family == family) valid.push_back(m.name);
+        fail(name_f,
+             "unknown " + models::family_name(family) + " model '" + spec.name + "'; valid models: " + join(valid));
+    }
+    // Every parameter gets its catalog default so that the models see a complete set.
+    std::vector<std::string> valid;
+    for (const auto& p : info->parameters) {
+        spec.parameters[p.name] = p.default_value;
+        valid.push_back(p.name);
+    }
+    if (params) {
+        const Field& p = params->self;
+        for (auto it = p.node.begin(); it != p.node.end(); ++it) {
+            const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+            const Field v = map_entry(p, it->first, it->second);
+            bool known = false;
+            for (const auto& n : valid) known = known || n == key;
+            if (!known)
+                fail(v.key_line, v.path,
+                     "unknown parameter '" + key + "' of model '" + spec.name + "'; " +
+                         (valid.empty() ? std::string("this model has no parameters")
+                                        : "valid parameters: " + join(valid)));
+            spec.parameters[key] = number(v);
+            for (const auto& info_p : info->parameters)
+                if (info_p.name == key && !models::satisfies(info_p.constraint, spec.parameters[key]))
+                    fail(v, fmt::format("parameter '{}' of model '{}' must be {}, got {}", key, spec.name,
+                                        models::constraint_text(info_p.constraint), spec.parameters[key]));
+        }
+    }
+    return spec;
+}
+
+// A family's models: one model, or a list of them.
+std::vector<ModelSpec> Parser::read_model_list(const Field& f, models::Family family) const {
+    std::vector<ModelSpec> specs;
+    if (f.node.IsSequence()) {
+        for (const Field& item : list(f)) specs.push_back(read_model(item, family));
+        if (specs.empty()) fail(f, "expected at least one model");
+    } else {
+        specs.push_back(read_model(f, family));
+    }
+    int contact_line = 0;
+    std::string contact_name;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const models::ModelInfo* info = models::find_model(family, specs[i].name);
+        for (std::size_t k = 0; k < i; ++k)
+            if (specs[k].name == specs[i].name) fail(f, "model '" + specs[i].name + "' is named twice");
+        if (family != models::Family::ExternalField && info->role == models::Role::Contact) {
+            if (!contact_name.empty())
+                fail(f, "two contact models, '" + contact_name + "' and '" + specs[i].name +
+                            "': a family has one contact model, plus any number of additive ones");
+            contact_name = specs[i].name;
+            contact_line = f.line;
+        }
+    }
+    if (family != models::Family::ExternalField && contact_name.empty()) {
+        std::vector<std::string> contact;
+        for (const auto& m : models::model_catalog())
+            if (m.family == family && m.role == models::Role::Contact) contact.push_back(m.name);
+        fail(f, "no contact model: name one of " + join(contact) + " besides the additive models");
+    }
+    (void)contact_line;
+    return specs;
+}
+
+void Parser::read_models(const Field& f) {
+    models_line_ = f.line;
+    const MapView m = map(f, {"particle_particle", "particle_wall", "external_fields"});
+    if (m.has("particle_particle"))
+        scene_.particle_particle = read_model_list(m.get("particle_particle"), models::Family::ParticleParticle);
+    if (m.has("particle_wall"))
+        scene_.particle_wall = read_model_list(m.get("particle_wall"), models::Family::ParticleWall);
+    if (m.has("external_fields"))
+        scene_.external_fields = read_model_list(m.get("external_fields"), models::Family::ExternalField);
+}
+
+// Every material a particle or wall uses must carry the properties its
+// models need; a run whose models exchange heat needs heat capacities.
+void Parser::check_model_needs() const {
+    std::vector<bool> particle_material(scene_.materials.size()), wall_material(scene_.materials.size());
+    for (const ParticleInit& p : scene_.particles) particle_material[static_cast<std::size_t>(p.material)] = true;
+    for (const WallSpec& w : scene_.walls) wall_material[static_cast<std::size_t>(w.material)] = true;
+    const auto need = [&](const std::string& model, const std::string& family, const models::PropertyInfo& prop,
+                          const std::vector<bool>& used) {
+        for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
+            if (!used[i] || scene_.materials[i].properties.count(prop.name)) continue;
+            fail(material_lines_[i], "materials." + scene_.materials[i].name + ".properties",
+                 fmt::format("material '{}' lacks property '{}' [{}] ({}), needed by the {} model '{}'",
+                             scene_.materials[i].name, prop.name, prop.unit.empty() ? "-" : prop.unit, prop.description,
+                             family, model));
+        }
+    };
+    bool heat = false;
+    const std::pair<const std::vector<ModelSpec>*, models::Family> families[] = {
+        {&scene_.particle_particle, models::Family::ParticleParticle},
+        {&scene_.particle_wall, models::Family::ParticleWall},
+        {&scene_.external_fields, models::Family::ExternalField}};
+    for (const auto& [specs, family] : families) {
+        for (const ModelSpec& spec : *specs) {
+            const models::ModelInfo* info = models::find_model(family, spec.name);
+            if (!info) continue;
+            heat = heat || info->exchanges_heat;
+            for (const models::PropertyInfo& prop : info->material_properties) {
+                need(spec.name, models::family_name(family), prop, particle_material);
+                // Wall models read the wall's material too.
+                if (family == models::Family::ParticleWall)
+                    need(spec.name, models::family_name(family), prop, wall_material);
+            }
+        }
+    }
+    if (heat) {
+        const models::PropertyInfo cp{"heat_capacity", "J/(kg K)", "specific heat capacity"};
+        need("(temperature update)", "thermal", cp, particle_material);
+    }
+}
+
+}  // namespace kiesel::io::scene_detail

@@ -1,0 +1,134 @@
+#pragma once
+// The scene reader's parser, private to io/scene/ (the public entry points are in
+// scene_reader.hpp): Field and MapView, which carry a YAML node with its dotted path and line so
+// that every error names them, the conversions that check a value's type and range, and the
+// Parser whose methods read the sections.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "kiesel/catalog/catalog.hpp"
+#include "kiesel/core/error.hpp"
+#include "kiesel/core/mesh.hpp"
+#include "kiesel/core/scene.hpp"
+
+namespace kiesel::io::scene_detail {
+
+// A YAML node together with where it is: its dotted path and its line.
+struct Field {
+    YAML::Node node;
+    std::string path;
+    int line = 0;      // 1-based line of the value; the key's line when the value is empty or absent
+    int key_line = 0;  // 1-based line of the key (of the item, for list elements)
+    bool present = false;
+};
+
+// A map whose keys were checked against the allowed ones (no unknown, no duplicate keys).
+struct MapView {
+    Field self;
+    std::vector<std::pair<std::string, Field>> entries;
+
+    const Field* find(const std::string& key) const {
+        for (const auto& [k, f] : entries)
+            if (k == key) return &f;
+        return nullptr;
+    }
+    // The entry, or an absent Field whose line is that of the map's key (for "missing" errors).
+    Field get(const std::string& key) const {
+        if (const Field* f = find(key)) return *f;
+        Field f;
+        f.path = self.path.empty() ? key : self.path + "." + key;
+        f.line = f.key_line = self.key_line;
+        return f;
+    }
+    bool has(const std::string& key) const { return find(key) != nullptr; }
+};
+
+// --- free helpers (yaml_fields.cpp) ------------------------------------------------------
+
+std::string join(const std::vector<std::string>& items);
+// The 1-based line of a node, or `fallback` where it has none.
+int mark_line(const YAML::Node& n, int fallback);
+// What a node holds, for "expected ..., got ..." messages.
+std::string describe(const YAML::Node& n);
+std::string trim(std::string_view s);
+// Locale-independent, whole-string number parsing (strtod depends on the locale).
+std::optional<double> parse_double(std::string_view s);
+std::optional<std::int64_t> parse_int(std::string_view s);
+std::optional<std::uint64_t> parse_uint(std::string_view s);
+// The Field of one entry of the map `parent`: path parent.key, the key's line, the value's line.
+Field map_entry(const Field& parent, const YAML::Node& key, const YAML::Node& value);
+
+// Turns the YAML tree of one scene file into a Scene, section by section. One object per file
+// read; every check that fails throws an InputError naming the file, line and dotted field.
+// Declared here and defined across the .cpp files of io/scene/, one file per role (see below).
+class Parser {
+public:
+    Parser(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+    Scene run(const YAML::Node& root);
+
+private:
+    [[noreturn]] void fail(int line, const std::string& path, const std::string& why) const {
+        throw InputError(file_, line, path, why);
+    }
+    [[noreturn]] void fail(const Field& f, const std::string& why) const { fail(f.line, f.path, why); }
+    [[noreturn]] void missing(const Field& f) const { fail(f.line, f.path, "missing required field"); }
+
+    // --- generic conversions (yaml_fields.cpp) ---------------------------------
+    MapView map(const Field& f, const std::vector<std::string>& allowed) const;
+    std::vector<Field> list(const Field& f) const;
+    Field required(const MapView& m, const std::string& key) const {
+        Field f = m.get(key);
+        if (!f.present) missing(f);
+        return f;
+    }
+    double number(const Field& f) const;
+    double positive(const Field& f) const;
+    double non_negative(const Field& f) const;
+    Vec3 vec3(const Field& f) const;
+    std::string name(const Field& f) const;
+    bool boolean(const Field& f) const;
+    std::int64_t integer(const Field& f, std::int64_t min, std::int64_t max) const;
+    std::uint64_t seed(const Field& f) const;
+    std::string resolve(const std::string& path) const;
+
+    // --- sections (scene_reader.cpp, in the order run() reads them) ----------------
+    void read_simulation(const Field& f);
+    void read_materials(const Field& f);
+    Interaction read_interaction(const MapView& m, const Interaction& defaults) const;
+    void read_interactions(const Field& f);
+    void read_plugins(const Field& f);
+    void read_contact_detection(const Field& f);
+    void read_domain(const Field& f);
+    int material_ref(const Field& f) const;
+
+    // --- models and what they need of the materials (model_specs.cpp) ---------------
+    ModelSpec read_model(const Field& f, models::Family family) const;
+    std::vector<ModelSpec> read_model_list(const Field& f, models::Family family) const;
+    void read_models(const Field& f);
+    void check_model_needs() const;
+
+    // --- particles: the list, csv and lattice generators (particle_blocks.cpp) ------
+    void read_particles(const Field& f);
+    void read_list_block(const Field& f);
+    void read_csv_block(const Field& f);
+    void read_lattice_block(const Field& f);
+
+    // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
+    void read_walls(const Field& f);
+    TriangleMesh read_wall_shape(const std::string& kind, const Field& f) const;
+
+    std::string file_;
+    std::string base_dir_;
+    Scene scene_;
+    std::vector<int> material_lines_;  // line of each material's entry
+    int models_line_ = 0;              // line of the `models` section (0: absent)
+};
+
+}  // namespace kiesel::io::scene_detail
