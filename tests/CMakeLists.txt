@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp)
+file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp reference/*.cpp)
 add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES})
 # Parts of the device engine tested on their own, with Thrust's OpenMP backend.
 if(KIESEL_THRUST_INCLUDE_DIR)

@@ -1,0 +1,177 @@
+# Reference data for the particle-particle contact model linear_spring_dashpot (models::LinearSpringDashpot): its Params, a few
+# states and what one evaluate returns at each (tests/reference/test_reference.cpp).
+# Stiffness 1e4 N/m normal, 8e3 N/m tangential, damping ratio 0.16; R = 1 mm glass.
+# The expected values were written by the code; KIESEL_REGENERATE_REFERENCE=1 rewrites them.
+model: linear_spring_dashpot
+family: pp
+role: contact
+epsilon: 1.0e-12
+dt: 1.0e-07
+params:
+  k_n: 10000
+  k_t: 8000
+  zeta: 0.16
+  mu_s: 0.5
+  mu_r: 0.01
+states:
+  - name: loading
+    contact:
+      normal: [0, 0, 1]
+      overlap: 1.0e-06
+      rel_velocity: [0.01, 0, -0.1]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 350
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [-0.0003580743255653521, 0, 0.01732232986291015]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0.01732232986291015
+      heat: 0
+      history:
+        tangential: [1.0e-09, 0, 0]
+        aux: 0
+  - name: unloading_with_spring
+    contact:
+      normal: [0.6, 0, 0.8]
+      overlap: 2.0e-06
+      rel_velocity: [0.05, -0.02, 0.03]
+      rel_angular_velocity: [1, -2, 0.5]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 900
+      temperature_j: 1000
+    history:
+      tangential: [1.0e-07, 2.0e-07, -7.5e-08]
+      aux: 0
+    expected:
+      force: [0.00819735431142209, -0.0008838513488692957, 0.01390941160896908]
+      rolling_torque: [-3.501511582599869e-08, 7.003023165199738e-08, -1.7507557912999345e-08]
+      normal_force: 0.016045941874028517
+      heat: 0
+      history:
+        tangential: [1.0175999999999999e-07, 1.98e-07, -7.632e-08]
+        aux: 0
+  - name: sliding
+    contact:
+      normal: [0, 0, 1]
+      overlap: 5.0e-07
+      rel_velocity: [0.5, 0.3, -0.01]
+      rel_angular_velocity: [0, 4, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [5.0e-05, 0, 0]
+      aux: 1
+    expected:
+      force: [-0.002866115978274934, -1.7179516353296304e-06, 0.005732232986291015]
+      rolling_torque: [-0, -2.866116493145508e-08, -0]
+      normal_force: 0.005732232986291015
+      heat: 0
+      history:
+        tangential: [3.5826449728436674e-07, 2.147439544162038e-10, 0]
+        aux: 1
+  - name: apart_formed
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-07
+      rel_velocity: [0, 0.01, 0.002]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [1.0e-08, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 1
+  - name: apart_far
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-05
+      rel_velocity: [0, -0.05, 0]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: neck_stretched
+    contact:
+      normal: [0, 0, 1]
+      overlap: -1.0e-09
+      rel_velocity: [0.001, 0, 0.02]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [1.0e-09, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 1
+  - name: deep_oblique_hot
+    contact:
+      normal: [0.48, 0.6, 0.64]
+      overlap: 2.0e-05
+      rel_velocity: [-0.02, -0.03, -0.01]
+      rel_angular_velocity: [0, 3, -1]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 1200
+      temperature_j: 1300
+    history:
+      tangential: [0, 0, 0]
+      aux: 1
+    expected:
+      force: [0.09732677558543498, 0.1218375066445764, 0.1291722435713044]
+      rolling_torque: [-0, -9.604924705249048e-07, 3.2016415684163493e-07]
+      normal_force: 0.20248959215338946
+      heat: 0
+      history:
+        tangential: [-3.679999999999999e-10, -9.599999999999998e-10, 1.176e-09]
+        aux: 1

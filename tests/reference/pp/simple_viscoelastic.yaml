@@ -1,0 +1,174 @@
+# Reference data for the particle-particle contact model simple_viscoelastic (models::SimpleViscoElastic): its Params, a few
+# states and what one evaluate returns at each (tests/reference/test_reference.cpp).
+# k_n = 1e4 N/m, c_n = 0.05 N s/m; R = 1 mm glass.
+# The expected values were written by the code; KIESEL_REGENERATE_REFERENCE=1 rewrites them.
+model: simple_viscoelastic
+family: pp
+role: contact
+epsilon: 1.0e-12
+dt: 1.0e-07
+params:
+  k_n: 10000
+  c_n: 0.05
+states:
+  - name: loading
+    contact:
+      normal: [0, 0, 1]
+      overlap: 1.0e-06
+      rel_velocity: [0.01, 0, -0.1]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 350
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [0, 0, 0.015000000000000001]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0.015000000000000001
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: unloading_with_spring
+    contact:
+      normal: [0.6, 0, 0.8]
+      overlap: 2.0e-06
+      rel_velocity: [0.05, -0.02, 0.03]
+      rel_angular_velocity: [1, -2, 0.5]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 900
+      temperature_j: 1000
+    history:
+      tangential: [1.0e-07, 2.0e-07, -7.5e-08]
+      aux: 0
+    expected:
+      force: [0.010379999999999999, 0, 0.01384]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0.0173
+      heat: 0
+      history:
+        tangential: [1.0e-07, 2.0e-07, -7.5e-08]
+        aux: 0
+  - name: sliding
+    contact:
+      normal: [0, 0, 1]
+      overlap: 5.0e-07
+      rel_velocity: [0.5, 0.3, -0.01]
+      rel_angular_velocity: [0, 4, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [5.0e-05, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0.0055]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0.0055
+      heat: 0
+      history:
+        tangential: [5.0e-05, 0, 0]
+        aux: 1
+  - name: apart_formed
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-07
+      rel_velocity: [0, 0.01, 0.002]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [1.0e-08, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [1.0e-08, 0, 0]
+        aux: 1
+  - name: apart_far
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-05
+      rel_velocity: [0, -0.05, 0]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: neck_stretched
+    contact:
+      normal: [0, 0, 1]
+      overlap: -1.0e-09
+      rel_velocity: [0.001, 0, 0.02]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [1.0e-09, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [1.0e-09, 0, 0]
+        aux: 1
+  - name: deep_oblique_hot
+    contact:
+      normal: [0.48, 0.6, 0.64]
+      overlap: 2.0e-05
+      rel_velocity: [-0.02, -0.03, -0.01]
+      rel_angular_velocity: [0, 3, -1]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 1200
+      temperature_j: 1300
+    history:
+      tangential: [0, 0, 0]
+      aux: 1
+    expected:
+      force: [0.096816, 0.12102, 0.129088]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0.20170000000000002
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 1

@@ -1,0 +1,187 @@
+# Reference data for the particle-particle contact model sintering_temperature (models::SinteringTemperature): its Params, a few
+# states and what one evaluate returns at each (tests/reference/test_reference.cpp).
+# Glass spheres, R = 1 mm (2500 kg/m^3); E = 63 GPa, nu = 0.2, e = 0.6, mu_s = 0.5, mu_r = 0.01,
+# moduli and damping as the catalogue builds them from the two materials.
+# Sinters at T >= 1000 K up to d = 0.1 (2 R*); aux: the overlap frozen in when sintering stopped.
+# The expected values were written by the code; KIESEL_REGENERATE_REFERENCE=1 rewrites them.
+model: sintering_temperature
+family: pp
+role: contact
+epsilon: 1.0e-12
+dt: 1.0e-07
+params:
+  solid:
+    e_star: 32812500000
+    g_star: 7291666666.666666
+    beta: -0.16049304666428385
+    mu_s: 0.5
+    mu_r: 0.01
+  surface_energy: 1.5
+  grain_boundary_diffusion: 1.0e-10
+  atomic_volume: 1.2e-29
+  activation_energy: 300000
+  min_temperature: 1000
+  max_overlap_ratio: 0.1
+  viscous_parameter: 0.01
+states:
+  - name: loading
+    contact:
+      normal: [0, 0, 1]
+      overlap: 1.0e-06
+      rel_velocity: [0.01, 0, -0.1]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 350
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [-0.008962028111535757, 0, 1.0595014381556922]
+      rolling_torque: [0, 0, 0]
+      normal_force: 1.0595014381556922
+      heat: 0
+      history:
+        tangential: [1.0e-09, 0, 0]
+        aux: 0
+  - name: unloading_with_spring
+    contact:
+      normal: [0.6, 0, 0.8]
+      overlap: 2.0e-06
+      rel_velocity: [0.05, -0.02, 0.03]
+      rel_angular_velocity: [1, -2, 0.5]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 900
+      temperature_j: 1000
+    history:
+      tangential: [1.0e-07, 2.0e-07, -7.5e-08]
+      aux: 5.0e-07
+    expected:
+      force: [0.8717262008759842, -0.299360600011708, 1.53205020696247]
+      rolling_torque: [-3.815923625703291e-06, 7.631847251406583e-06, -1.9079618128516456e-06]
+      normal_force: 1.7486758860955665
+      heat: 0
+      history:
+        tangential: [1.0175999999999999e-07, 1.98e-07, -7.632e-08]
+        aux: 5.0e-07
+  - name: sliding
+    contact:
+      normal: [0, 0, 1]
+      overlap: 5.0e-07
+      rel_velocity: [0.5, 0.3, -0.01]
+      rel_angular_velocity: [0, 4, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [5.0e-05, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 1
+  - name: apart_formed
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-07
+      rel_velocity: [0, 0.01, 0.002]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [1.0e-08, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: apart_far
+    contact:
+      normal: [0, 1, 0]
+      overlap: -2.0e-05
+      rel_velocity: [0, -0.05, 0]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 320
+    history:
+      tangential: [0, 0, 0]
+      aux: 0
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: neck_stretched
+    contact:
+      normal: [0, 0, 1]
+      overlap: -1.0e-09
+      rel_velocity: [0.001, 0, 0.02]
+      rel_angular_velocity: [0, 0, 0]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 300
+      temperature_j: 300
+    history:
+      tangential: [1.0e-09, 0, 0]
+      aux: 1
+    expected:
+      force: [0, 0, 0]
+      rolling_torque: [0, 0, 0]
+      normal_force: 0
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 0
+  - name: deep_oblique_hot
+    contact:
+      normal: [0.48, 0.6, 0.64]
+      overlap: 2.0e-05
+      rel_velocity: [-0.02, -0.03, -0.01]
+      rel_angular_velocity: [0, 3, -1]
+      r_eff: 0.0005
+      m_eff: 5.235987755982989e-06
+      radius_i: 0.001
+      radius_j: 0.001
+      temperature_i: 1200
+      temperature_j: 1300
+    history:
+      tangential: [0, 0, 0]
+      aux: 1
+    expected:
+      force: [535300943250866.1, 707938602443140.8, 584359846402627.8]
+      rolling_torque: [0, 0, 0]
+      normal_force: 1055697915923982
+      heat: 0
+      history:
+        tangential: [0, 0, 0]
+        aux: 2.0e-05
