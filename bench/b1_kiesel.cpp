@@ -13,7 +13,6 @@
 #include <string>
 
 #include "kiesel/geometry/shapes.hpp"
-#include "kiesel/sim/engine.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "python_random.hpp"
 

@@ -1,11 +1,14 @@
 # Two test executables keep link time low on 2-core machines:
-#  kiesel_tests      unit and io tests (seconds)
+#  kiesel_tests      unit, io, run-library and CLI tests (seconds)
 #  kiesel_validation physics against ../shared/validation/REFERENCE_CASES.md
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp)
+# unit/ (closed forms), io/ (files), run/ (the run library), cli/ (the `kiesel` program end to end);
+# support/ holds what they share (the temporary-directory fixture, the CLI runner).
+file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp run/*.cpp cli/*.cpp)
 add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES})
+target_include_directories(kiesel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Parts of the device engine tested on their own, with Thrust's OpenMP backend.
 if(KIESEL_THRUST_INCLUDE_DIR)
   target_sources(kiesel_tests PRIVATE device/test_device_memory.cpp)
@@ -18,7 +21,7 @@ if(KIESEL_THRUST_INCLUDE_DIR)
     set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
   endif()
 endif()
-target_link_libraries(kiesel_tests PRIVATE kiesel_sim kiesel_io GTest::gtest_main)
+target_link_libraries(kiesel_tests PRIVATE kiesel_run GTest::gtest_main)
 target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

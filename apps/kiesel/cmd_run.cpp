@@ -1,6 +1,5 @@
-// `kiesel run`: reads a scene, runs it to its end time and writes the results file.
-#include <chrono>
-#include <csignal>
+// `kiesel run`: parses the options, runs the scene with the run library (kiesel/run/run.hpp) and
+// prints what it reports; maps its errors to the exit codes.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,23 +8,16 @@
 #include <string>
 #include <system_error>
 
+#include <csignal>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "async_writer.hpp"
 #include "commands.hpp"
-#include "disk_check.hpp"
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
-#include "kiesel/io/results/results_writer.hpp"
-#include "kiesel/io/scene/scene_reader.hpp"
-#include "kiesel/sim/initial_checks.hpp"
-#include "kiesel/sim/law_tables.hpp"
-#include "kiesel/sim/scene_checks.hpp"
-#include "kiesel/sim/simulator.hpp"
+#include "kiesel/run/run.hpp"
 #include "progress.hpp"
-#include "resume.hpp"
-#include "run_report.hpp"
 #include "signals.hpp"
 
 namespace kiesel::cli {
@@ -33,7 +25,6 @@ namespace kiesel::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct RunOptions {
     std::string scene;
@@ -48,37 +39,6 @@ struct RunOptions {
     std::uint64_t device_memory_limit = 0;  // bytes; 0 = automatic (SimulatorOptions)
 };
 
-sim::SimulatorOptions simulator_options(const RunOptions& o, const std::string& device) {
-    sim::SimulatorOptions options{o.threads, sim::parse_backend(device)};
-    options.device_memory_limit = o.device_memory_limit;
-    return options;
-}
-
-// Says once that the device memory limit holds the skin down (a slower run, same results).
-void warn_if_skin_capped(const sim::Simulator& sim, bool& warned) {
-    if (warned) return;
-    const double cap = sim.stats().skin_memory_cap;
-    if (cap <= 0) return;
-    warned = true;
-    spdlog::warn(
-        "device memory limit: the Verlet skin is held at or below {:.4g} m at t = {:.6g} s, since the lists "
-        "of a larger one would not fit (results do not change; steps may be slower)",
-        cap, sim.time());
-}
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string default_output(const std::string& scene_path) { return fs::path(scene_path).stem().string() + ".h5"; }
-
-bool same_file(const std::string& a, const std::string& b) {
-    std::error_code ec;
-    return fs::equivalent(a, b, ec) && !ec;
-}
-
-ProgressSample sample_of(const sim::Simulator& sim, const Scene& scene, const RunPlan& plan) {
-    return {sim.time(), scene.end_time, sim.step_count(), plan.last_step, sim.stats()};
-}
-
 const char* signal_name(int signal_number) {
     switch (signal_number) {
         case SIGINT:
@@ -90,81 +50,27 @@ const char* signal_name(int signal_number) {
     }
 }
 
-// A file the writer created but that holds no frame is of no use and would look like a result.
-void remove_empty_results(io::ResultsWriter& writer) {
-    const std::string path = writer.path();
-    try {
-        writer.close();
-    } catch (const std::exception&) {
-        // The file goes anyway.
-    }
-    std::error_code ec;
-    fs::remove(path, ec);
-}
-
-// After a blow-up in the step after `failed_at`, the state just before it
-// is recomputed exactly from the last saved frame (a restart is bitwise
-// faithful) and saved, so the file ends on the last good state.
-void save_last_good_state(const Scene& scene, const sim::SimulatorOptions& options, const Frame& last_saved,
-                          std::uint64_t failed_at, io::ResultsWriter& writer) {
-    if (!last_saved.history.valid || failed_at <= last_saved.step) return;
-    try {
-        sim::Simulator replay(scene, options, last_saved);
-        while (replay.step_count() < failed_at) replay.step();
-        writer.write_frame(replay.frame());
-        spdlog::error("saved the last good state, t = {:g} s (step {}), as the last frame", replay.time(),
-                      replay.step_count());
-    } catch (const std::exception& e) {
-        spdlog::error("could not recompute the last good state: {}", e.what());
-    }
-}
-
 int run_scene(const RunOptions& o) {
-    const Clock::time_point command_start = Clock::now();
-
     if (o.resume.empty() == o.scene.empty()) {
         spdlog::error("give either a SCENE or --resume FILE");
         return kExitBadInput;
     }
-    Scene scene;
-    std::optional<ResumePoint> resume;
+    run::RunOptions options;
+    options.output = o.output;
+    options.threads = o.threads;
+    options.device = o.device;
+    options.until = o.until;
+    options.device_memory_limit = o.device_memory_limit;
+    std::optional<run::RunSetup> setup;
     try {
-        if (o.resume.empty()) {
-            scene = io::read_scene(o.scene);
-        } else {
-            resume = load_resume_point(o.resume);
-            scene = resume->scene;
-        }
-    } catch (const InputError& e) {
-        spdlog::error("{}", e.what());
+        setup = o.resume.empty() ? run::setup_run(o.scene, options) : run::setup_resume(o.resume, options);
+    } catch (const run::SetupError& e) {
+        for (const std::string& w : e.warnings()) spdlog::warn("{}", w);
+        for (const std::string& message : e.errors()) spdlog::error("{}", message);
         return kExitBadInput;
     }
-    for (const std::string& w : sim::scene_warnings(scene)) spdlog::warn("{}", w);
-    if (!resume) {  // a resumed state is the run's own, not an initial one
-        const sim::InitialCheck check = sim::check_initial_state(scene, o.threads);
-        for (const std::string& w : check.warnings) spdlog::warn("{}", w);
-        for (const std::string& e : check.errors) spdlog::error("{}: {}", o.scene, e);
-        if (!check.errors.empty()) return kExitBadInput;
-    }
-    if (o.until >= 0) scene.end_time = o.until;
-
-    const std::string input = o.resume.empty() ? o.scene : o.resume;
-    const std::string default_out =
-        o.resume.empty() ? default_output(o.scene) : fs::path(o.resume).stem().string() + "_resumed.h5";
-    const RunPlan plan = make_run_plan(scene, o.threads, o.device.empty() ? scene.device : o.device,
-                                       o.output.empty() ? default_out : o.output);
-    if (resume && plan.last_step <= resume->frame.step) {
-        spdlog::error("{}: the run already reached t = {:g} s; give a later --until", o.resume, resume->frame.time);
-        return kExitBadInput;
-    }
-    if (same_file(plan.output, input)) {
-        spdlog::error("{}: the output file is the input file; choose another with -o", plan.output);
-        return kExitBadInput;
-    }
-    if (const std::string full = disk_space_problem(scene, plan.expected_frames(), plan.output); !full.empty()) {
-        spdlog::error("{}", full);
-        return kExitBadInput;
-    }
+    for (const std::string& w : setup->warnings) spdlog::warn("{}", w);
+    const std::string output = setup->plan.output;
 
     // Everything that can fail because of a path is checked before the (possibly long) run.
     std::ofstream json_file;
@@ -182,136 +88,78 @@ int run_scene(const RunOptions& o) {
         std::error_code ec;
         fs::remove(o.summary_json, ec);
     };
-    std::optional<io::ResultsWriter> writer;
+    std::optional<run::Run> runner;
     try {
-        // The optional data the engines save (temperatures, contact aux values): in SWMR mode the
-        // file gets its datasets now, before the first frame.
-        const sim::LawTables laws = sim::make_law_tables(scene);
-        writer.emplace(plan.output, scene, io::ResultsContents{laws.temperatures, laws.aux, laws.aux});
+        runner.emplace(std::move(*setup));
     } catch (const InputError& e) {
-        discard_summary();
-        spdlog::error("{}", e.what());
-        return kExitBadInput;
-    }
-
-    std::unique_ptr<sim::Simulator> sim;
-    try {
-        const sim::SimulatorOptions options = simulator_options(o, plan.device);
-        sim = resume ? std::make_unique<sim::Simulator>(scene, options, resume->frame)
-                     : std::make_unique<sim::Simulator>(scene, options);
-    } catch (const InputError& e) {
-        remove_empty_results(*writer);
         discard_summary();
         spdlog::error("{}", e.what());
         return kExitBadInput;
     } catch (const std::exception& e) {
-        remove_empty_results(*writer);
         discard_summary();
         spdlog::error("{}", e.what());
         return kExitRuntimeError;
     }
 
     if (!o.quiet) {
-        fmt::print("{}\n", start_line(scene, plan));
+        fmt::print("{}\n", run::start_line(runner->scene(), runner->plan()));
         std::fflush(stdout);
     }
 
     const ProgressMode mode = o.quiet ? ProgressMode::None : progress_mode_from(o.progress, stderr);
-    ProgressReporter progress(mode, stderr, sim->step_count(), plan.last_step);
-    bool interrupted = false;
-    double loop_seconds = 0;
-    Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
-    bool skin_cap_warned = false;
-    install_stop_handlers();
+    ProgressReporter progress(mode, stderr, runner->first_step(), runner->plan().last_step);
+    run::RunCallbacks callbacks;
+    if (progress.enabled()) {
+        callbacks.progress_interval = progress.interval();
+        callbacks.on_progress = [&progress](const run::Progress& p, bool final) {
+            if (final)
+                progress.finish(p);
+            else
+                progress.show(p);
+        };
+    }
+    callbacks.on_warning = [](const std::string& w) { spdlog::warn("{}", w); };
+    run::RunControl control;
+    install_stop_handlers(control);
+    run::RunSummary summary;
     try {
-        // Compression and I/O on a writer thread, overlapping the steps; unwinding an error out of
-        // this block first writes what is queued and joins the thread (async_writer.hpp).
-        AsyncWriter saver(*writer);
-        last_frame = sim->frame();
-        saver.write(last_frame);  // t = 0, or the state resumed from
-        std::uint64_t last_saved = sim->step_count();
-        const Clock::time_point loop_start = Clock::now();
-        while (sim->step_count() < plan.last_step) {
-            // Checked before each step: a stop always ends on a completed step.
-            if (stop_requested()) {
-                interrupted = true;
-                break;
-            }
-            sim->step();
-            const std::uint64_t k = sim->step_count();
-            if (k % plan.save_every == 0 || k == plan.last_step) {
-                last_frame = sim->frame();
-                saver.write(last_frame);
-                last_saved = k;
-                warn_if_skin_capped(*sim, skin_cap_warned);
-            }
-            if (progress.due(k)) progress.show(sample_of(*sim, scene, plan));
-        }
-        loop_seconds = seconds_since(loop_start);
-        progress.finish(sample_of(*sim, scene, plan));
-        if (interrupted && last_saved != sim->step_count()) saver.write(sim->frame());
-        saver.finish();
-        writer->close();
+        summary = runner->execute(control, callbacks);
         remove_stop_handlers();
-    } catch (const std::exception& e) {
-        // SimulationError (the state blew up) or a failed write: the frames already written are
-        // complete on disk (the writer flushes each one), so close and keep the file.
+    } catch (const run::RunFailure& e) {
+        // The frames already written are complete on disk (the writer flushes each one); the run
+        // closed the file.
         remove_stop_handlers();
         discard_summary();
         progress.interrupt_line();
         spdlog::error("{}", e.what());
-        // A blow-up: recompute and save the last good state. Not for a memory error: the state is
-        // sound, and the same lists would not fit again.
-        if (dynamic_cast<const SimulationError*>(&e) != nullptr &&
-            dynamic_cast<const DeviceMemoryError*>(&e) == nullptr)
-            save_last_good_state(scene, simulator_options(o, plan.device), last_frame, sim->step_count(), *writer);
-        try {
-            writer->close();
-        } catch (const std::exception& close_error) {
-            spdlog::error("{}: closing the results file failed: {}", plan.output, close_error.what());
-        }
-        const auto frames = writer->frames_written();
-        spdlog::error("the results file {} holds the {} frame{} saved before the error", plan.output, frames,
+        const run::RunFailure::Outcome& out = e.outcome();
+        if (out.last_good_state)
+            spdlog::error("saved the last good state, t = {:g} s (step {}), as the last frame",
+                          out.last_good_state->time, out.last_good_state->step);
+        else if (!out.recovery_error.empty())
+            spdlog::error("could not recompute the last good state: {}", out.recovery_error);
+        if (!out.close_error.empty()) spdlog::error("{}: closing the results file failed: {}", output, out.close_error);
+        const auto frames = out.frames_written;
+        spdlog::error("the results file {} holds the {} frame{} saved before the error", output, frames,
                       frames == 1 ? "" : "s");
         return kExitRuntimeError;
     }
 
-    if (interrupted)
+    if (!summary.completed)
         spdlog::warn("interrupted by {} at t = {:g} s (step {} of {}); saved the state and closed {}",
-                     signal_name(stop_signal()), sim->time(), sim->step_count(), plan.last_step, plan.output);
+                     signal_name(stop_signal()), summary.simulated_time, summary.steps, runner->plan().last_step,
+                     output);
 
-    const sim::StepStats stats = sim->stats();
-    RunSummary summary;
-    summary.completed = !interrupted;
-    summary.particles = scene.particles.size();
-    summary.steps = sim->step_count();
-    summary.simulated_time = sim->time();
-    summary.frames = writer->frames_written();
-    summary.loop_seconds = loop_seconds;
-    summary.contacts_pp = stats.contacts_pp;
-    summary.contacts_pw = stats.contacts_pw;
-    summary.lost_particles = stats.lost_particles;
-    summary.verlet_rebuilds = stats.verlet_rebuilds;
-    summary.skin = stats.skin;
-    summary.skin_memory_cap = stats.skin_memory_cap;
-    const sim::DeviceMemory memory = sim->device_memory();
-    summary.device_memory_bytes = memory.current_bytes;
-    summary.device_memory_peak_bytes = memory.peak_bytes;
-    summary.threads = plan.threads;
-    summary.device = plan.device;
-    summary.output = plan.output;
-    summary.wall_seconds = seconds_since(command_start);
-
-    if (!o.quiet) fmt::print("{}", summary_text(summary));
+    if (!o.quiet) fmt::print("{}", run::summary_text(summary));
     if (json_file.is_open()) {
-        json_file << summary_json(summary);
+        json_file << run::summary_json(summary);
         json_file.close();
         if (!json_file) {
             spdlog::error("{}: writing the summary failed", o.summary_json);
             return kExitRuntimeError;
         }
     }
-    return interrupted ? kExitInterrupted : kExitOk;
+    return summary.completed ? kExitOk : kExitInterrupted;
 }
 
 }  // namespace

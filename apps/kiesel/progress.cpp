@@ -1,5 +1,7 @@
 #include "progress.hpp"
 
+#include "kiesel/run/run_summary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,8 +19,6 @@ using Seconds = std::chrono::duration<double>;
 // At most ~5 redraws per second on a terminal; a log gets a line every ~10 s.
 constexpr Seconds kBarInterval{0.2};
 constexpr Seconds kPlainInterval{10.0};
-// Target wall time between two clock reads.
-constexpr double kCheckSeconds = 0.02;
 constexpr int kBarWidth = 20;
 
 int terminal_columns(std::FILE* stream) {
@@ -37,15 +37,6 @@ ProgressMode progress_mode_from(const std::string& name, std::FILE* stream) {
     throw std::invalid_argument("unknown progress mode '" + name + "'");
 }
 
-std::string format_duration(double seconds) {
-    if (!std::isfinite(seconds) || seconds < 0) return "--";
-    if (seconds < 10) return fmt::format("{:.1f} s", seconds);
-    const auto total = static_cast<long long>(std::llround(seconds));
-    if (total < 60) return fmt::format("{} s", total);
-    if (total < 3600) return fmt::format("{} min {:02} s", total / 60, total % 60);
-    return fmt::format("{} h {:02} min", total / 3600, (total % 3600) / 60);
-}
-
 ProgressReporter::ProgressReporter(ProgressMode mode, std::FILE* stream, std::uint64_t first_step,
                                    std::uint64_t last_step)
     : mode_(mode),
@@ -53,30 +44,10 @@ ProgressReporter::ProgressReporter(ProgressMode mode, std::FILE* stream, std::ui
       first_step_(first_step),
       last_step_(last_step),
       start_(Clock::now()),
-      last_check_(start_),
       last_show_(start_),
-      steps_at_last_check_(first_step),
       steps_at_last_show_(first_step),
-      next_check_(first_step + 1),
       interval_(
           std::chrono::duration_cast<Clock::duration>(mode == ProgressMode::Bar ? kBarInterval : kPlainInterval)) {}
-
-bool ProgressReporter::due(std::uint64_t step) {
-    if (mode_ == ProgressMode::None || step < next_check_) return false;
-    const Clock::time_point now = Clock::now();
-    const double elapsed = Seconds(now - last_check_).count();
-    if (elapsed > 0) {
-        const double steps = static_cast<double>(step - steps_at_last_check_);
-        // Grow at most 4x per check so that one fast burst (e.g. the first steps before contacts
-        // form) cannot push the next clock read far into a slower phase.
-        const double wanted = std::clamp(steps / elapsed * kCheckSeconds, 1.0, 4.0 * static_cast<double>(check_every_));
-        check_every_ = static_cast<std::uint64_t>(wanted);
-    }
-    last_check_ = now;
-    steps_at_last_check_ = step;
-    next_check_ = step + check_every_;
-    return now - last_show_ >= interval_;
-}
 
 std::string ProgressReporter::line(const ProgressSample& s, bool with_bar) const {
     const double fraction =
@@ -98,7 +69,7 @@ std::string ProgressReporter::line(const ProgressSample& s, bool with_bar) const
     out += fmt::format(
         "t {:.4g} / {:.4g} s  {:5.1f} %  ETA {}  {:.3g} steps/s  contacts pp {} pw {}  active {}  "
         "skin {:.3g} m",
-        s.time, s.end_time, 100 * fraction, format_duration(eta), steps_per_second_, s.stats.contacts_pp,
+        s.time, s.end_time, 100 * fraction, run::format_duration(eta), steps_per_second_, s.stats.contacts_pp,
         s.stats.contacts_pw, s.stats.active_particles, s.stats.skin);
     return out;
 }

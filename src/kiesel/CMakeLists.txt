@@ -4,7 +4,8 @@
 #   {core, geometry} <- nsearch;  core <- integrate (header-only)
 #   {contact, nsearch, integrate, catalog} <- sim (the engines)
 #   {catalog, geometry} <- io/scene;  core <- io/results;  {io/results, geometry} <- io/export
-#   {sim, io} <- apps
+#   {sim, io} <- run (the run protocol: results file, cadence, stop, callbacks)
+#   run <- apps (kiesel_cli, the `kiesel` program)
 add_library(kiesel_core INTERFACE)
 target_link_libraries(kiesel_core INTERFACE kiesel_options)
 
@@ -19,3 +20,4 @@ target_link_libraries(kiesel_integrate INTERFACE kiesel_core)
 add_subdirectory(nsearch)
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(run)

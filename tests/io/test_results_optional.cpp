@@ -22,6 +22,7 @@
 #include "kiesel/io/results/results_tools.hpp"
 #include "kiesel/io/results/results_writer.hpp"
 #include "results_test_files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -65,19 +66,9 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
-class ResultsOptionalTest : public ::testing::Test {
+class ResultsOptionalTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_optional_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    ResultsOptionalTest() : TempDirTest("optional") {}
 
     // Frames 0 .. n-1 of thermal_frame, in a file created with `contents`.
     std::string write(const std::string& name, std::uint64_t n, const ResultsContents& contents = kAll,
@@ -89,8 +80,6 @@ protected:
         w.close();
         return path(name);
     }
-
-    fs::path dir_;
 };
 
 TEST_F(ResultsOptionalTest, RoundTripIsBitExactWhenPresent) {

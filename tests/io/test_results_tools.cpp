@@ -20,6 +20,7 @@
 #include "kiesel/io/results/results_tools.hpp"
 #include "kiesel/io/results/results_writer.hpp"
 #include "results_test_files.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -36,21 +37,9 @@ using kiesel::testing::tool_scene;
 using kiesel::testing::write_frames;
 using kiesel::testing::write_tool_file;
 
-class ResultsToolsTest : public ::testing::Test {
+class ResultsToolsTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_tools_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-    fs::path dir_;
+    ResultsToolsTest() : TempDirTest("tools") {}
 };
 
 void expect_same_frame(const Frame& a, const Frame& b) {

@@ -52,6 +52,11 @@ struct DeviceMemory {
 // never depend on it.
 int effective_threads(std::size_t particles, int requested);
 
+// Bytes of GPU memory in use on the current device (0 without CUDA), and whether a CUDA device can
+// run the device engine: for benchmarks and tests that decide before making a Simulator.
+std::size_t device_memory_used_bytes();
+bool cuda_device_available();
+
 // Soft-sphere DEM simulator: a scene advanced by one of the engines (CPU
 // OpenMP, or the device engine on CUDA or on the host). Owns the state as
 // structure of arrays; the scene is copied at construction.

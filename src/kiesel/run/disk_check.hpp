@@ -1,5 +1,5 @@
 #pragma once
-// `kiesel run`: is there room on the disk for the results file? Checked before the first step.
+// Is there room on the disk for a run's results file? Checked before the file is made (run_setup.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -7,7 +7,7 @@
 
 #include "kiesel/core/scene.hpp"
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
 // Upper bound of the results file's size for `frames` frames of `scene`, in bytes, from the
 // writer's layout (docs/results-format.md) with nothing compressed: per frame 153 B per particle
@@ -31,4 +31,7 @@ std::optional<std::uint64_t> free_bytes_for(const std::string& output);
 // but 1000 B are free; ...".
 std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output);
 
-}  // namespace kiesel::cli
+// The same message without the leading "out.h5: " (for an InputError naming the file).
+std::string disk_space_shortage(const Scene& scene, std::size_t frames, const std::string& output);
+
+}  // namespace kiesel::run

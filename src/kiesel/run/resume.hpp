@@ -4,9 +4,9 @@
 #include "kiesel/core/frame.hpp"
 #include "kiesel/core/scene.hpp"
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
-// What `kiesel run --resume FILE` continues from: the scene stored in the
+// What a resumed run (`kiesel run --resume FILE`, setup_resume) continues from: the scene stored in the
 // results file and its last frame that carries a contact history.
 struct ResumePoint {
     Scene scene;
@@ -19,4 +19,4 @@ struct ResumePoint {
 // matches the file (its CSV or STL files changed or moved).
 ResumePoint load_resume_point(const std::string& results_path);
 
-}  // namespace kiesel::cli
+}  // namespace kiesel::run

@@ -1,4 +1,4 @@
-#include "resume.hpp"
+#include "kiesel/run/resume.hpp"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
 ResumePoint load_resume_point(const std::string& results_path) {
     const io::ResultsReader results(results_path);
@@ -44,4 +44,4 @@ ResumePoint load_resume_point(const std::string& results_path) {
     return r;
 }
 
-}  // namespace kiesel::cli
+}  // namespace kiesel::run

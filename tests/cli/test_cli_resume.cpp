@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include "kiesel/io/results/results_reader.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -39,28 +41,17 @@ walls:
     box: {min: [0, 0, 0], max: [9.6e-3, 9.6e-3, 0.03], open_top: true}
 )";
 
-int run(const fs::path& dir, const std::string& args) {
-    const std::string cmd =
-        "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH + "' " + args + " > out.txt 2> err.txt";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const fs::path& dir, const std::string& args) { return kiesel::testing::run_kiesel(args, dir).code; }
 
-std::string text(const fs::path& p) {
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string text(const fs::path& p) { return kiesel::testing::read_text(p); }
 
-class CliResume : public ::testing::Test {
+class CliResume : public kiesel::testing::TempDirTest {
 protected:
+    CliResume() : TempDirTest("resume") {}
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("kiesel_resume_" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        TempDirTest::SetUp();
         std::ofstream(dir_ / "scene.yaml") << kScene;
     }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path dir_;
 };
 
 // On both engines: the device engine (here compiled for the host) resumes the same way. The

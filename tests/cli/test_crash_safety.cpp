@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "kiesel/io/results/results_reader.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -52,17 +54,12 @@ walls:
 
 bool finite(const kiesel::Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-class CrashSafetyTest : public ::testing::Test {
+class CrashSafetyTest : public kiesel::testing::TempDirTest {
 protected:
+    CrashSafetyTest() : TempDirTest("crash") {}
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("kiesel_crash_" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        TempDirTest::SetUp();
         std::ofstream(dir_ / "scene.yaml") << kScene;
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
     }
 
     pid_t start(const fs::path& output) const {
@@ -96,10 +93,7 @@ protected:
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
 
-    static std::string slurp(const fs::path& p) {
-        std::ifstream in(p);
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    }
+    static std::string slurp(const fs::path& p) { return kiesel::testing::read_text(p); }
 
     // Every frame finite, times strictly increasing; returns the frame count.
     static std::size_t verify(const fs::path& file) {
@@ -119,8 +113,6 @@ protected:
         }
         return r.frame_count();
     }
-
-    fs::path dir_;
 };
 
 TEST_F(CrashSafetyTest, SigkillAtRandomMomentsLeavesReadableFiles) {

@@ -1,7 +1,7 @@
 #pragma once
-// `kiesel run`: saving overlaps computing. The time loop hands each snapshot to a writer thread,
-// which compresses and writes it (ResultsWriter::write_frame: deflate, I/O, flushes) while the
-// simulation goes on.
+// A run's saving overlaps its computing. The time loop (run.hpp) hands each snapshot to a writer
+// thread, which compresses and writes it (ResultsWriter::write_frame: deflate, I/O, flushes) while
+// the simulation goes on.
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -12,7 +12,7 @@
 #include "kiesel/core/frame.hpp"
 #include "kiesel/io/results/results_writer.hpp"
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
 // Owns a thread that writes frames to `writer` in the order they were queued. At most
 // `max_pending` frames (default 2) are in its hands, queued or being written; write() blocks
@@ -21,7 +21,8 @@ namespace kiesel::cli {
 //
 // A write that fails stops the thread: the frames written before stay complete on disk (each is
 // flushed), later ones are dropped, and the error is rethrown by the next write() or finish().
-// SIGINT and SIGTERM are blocked in the writer thread, so the main loop's handlers see them.
+// SIGINT and SIGTERM are blocked in the writer thread, so that a program's stop handlers run in the
+// thread of the time loop.
 class AsyncWriter {
 public:
     explicit AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending = 2);
@@ -55,4 +56,4 @@ private:
     std::thread thread_;
 };
 
-}  // namespace kiesel::cli
+}  // namespace kiesel::run

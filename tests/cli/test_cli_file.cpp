@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "io/results_test_files.hpp"
 #include "kiesel/io/results/results_reader.hpp"
-#include "results_test_files.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -23,47 +25,15 @@ using kiesel::testing::tool_scene;
 using kiesel::testing::write_frames;
 using kiesel::testing::write_tool_file;
 
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
+using Result = kiesel::testing::CliResult;
+using kiesel::testing::contains;
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-class CliFileTest : public ::testing::Test {
+class CliFileTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_cli_file_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    CliFileTest() : TempDirTest("cli_file") {}
 
     // `kiesel ARGS` in the test's directory.
-    Result kiesel(const std::string& args) const {
-        const std::string command = "cd '" + dir_.string() + "' && '" + std::string(KIESEL_CLI_PATH) + "' " + args +
-                                    " > stdout.txt 2> stderr.txt";
-        const int status = std::system(command.c_str());
-        Result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = read_text(dir_ / "stdout.txt");
-        r.err = read_text(dir_ / "stderr.txt");
-        return r;
-    }
-
-    fs::path dir_;
+    Result kiesel(const std::string& args) const { return kiesel::testing::run_kiesel(args, dir_); }
 };
 
 TEST_F(CliFileTest, HelpOfEverySubcommandHasItsOptionsAndAnExample) {

@@ -1,7 +1,7 @@
-// kiesel run's writer thread (apps/kiesel/async_writer.cpp) and disk-space estimate
-// (apps/kiesel/disk_check.cpp), compiled into this test directly: frames arrive complete and in
-// order, a failed write reaches the caller and leaves the frames before it readable, the
-// destructor writes what is queued; the estimate bounds real files from above.
+// The run library's writer thread (kiesel/run/async_writer.hpp) and disk-space estimate
+// (kiesel/run/disk_check.hpp): frames arrive complete and in order, a failed write reaches the
+// caller and leaves the frames before it readable, the destructor writes what is queued; the
+// estimate bounds real files from above.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,35 +11,25 @@
 #include <string>
 #include <vector>
 
-#include "../../apps/kiesel/async_writer.cpp"
-#include "../../apps/kiesel/disk_check.cpp"
+#include "io/results_test_files.hpp"
 #include "kiesel/io/results/results_reader.hpp"
-#include "results_test_files.hpp"
+#include "kiesel/run/async_writer.hpp"
+#include "kiesel/run/disk_check.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using kiesel::Frame;
-using kiesel::cli::AsyncWriter;
 using kiesel::io::ResultsReader;
 using kiesel::io::ResultsWriter;
+using kiesel::run::AsyncWriter;
 using kiesel::testing::tool_frame;
 using kiesel::testing::tool_scene;
 
-class AsyncWriterTest : public ::testing::Test {
+class AsyncWriterTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_async_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-    fs::path dir_;
+    AsyncWriterTest() : TempDirTest("async") {}
 };
 
 TEST_F(AsyncWriterTest, AllFramesArriveInOrder) {
@@ -109,27 +99,27 @@ TEST_F(AsyncWriterTest, DiskEstimateBoundsRealFiles) {
         const std::size_t frames = 20;
         kiesel::testing::write_tool_file(dir_ / "e.h5", scene, frames);
         const auto actual = fs::file_size(dir_ / "e.h5");
-        const auto estimate = kiesel::cli::estimate_results_bytes(scene, frames);
+        const auto estimate = kiesel::run::estimate_results_bytes(scene, frames);
         EXPECT_GE(estimate, actual) << n << " particles";
         // Per frame: 161 B per particle (temperature included), 152 B per wall, 72 B of scalars, 9 x 40 B of
         // contact history per particle (aux values included), 8 KiB of overhead.
-        EXPECT_EQ(kiesel::cli::estimate_results_bytes(scene, frames + 1) - estimate, n * (161 + 360) + 152 + 72 + 8192);
+        EXPECT_EQ(kiesel::run::estimate_results_bytes(scene, frames + 1) - estimate, n * (161 + 360) + 152 + 72 + 8192);
     }
     // Saturates instead of wrapping.
-    EXPECT_EQ(kiesel::cli::estimate_results_bytes(tool_scene(10), std::numeric_limits<std::size_t>::max()),
+    EXPECT_EQ(kiesel::run::estimate_results_bytes(tool_scene(10), std::numeric_limits<std::size_t>::max()),
               std::numeric_limits<std::uint64_t>::max());
 }
 
 TEST_F(AsyncWriterTest, FakeFreeBytesOverrideTheFileSystem) {
     ::setenv("KIESEL_FAKE_FREE_BYTES", "12345", 1);
-    EXPECT_EQ(kiesel::cli::free_bytes_for(path("x.h5")), 12345u);
-    const std::string problem = kiesel::cli::disk_space_problem(tool_scene(10), 100, path("x.h5"));
+    EXPECT_EQ(kiesel::run::free_bytes_for(path("x.h5")), 12345u);
+    const std::string problem = kiesel::run::disk_space_problem(tool_scene(10), 100, path("x.h5"));
     EXPECT_NE(problem.find("not enough disk space"), std::string::npos) << problem;
     EXPECT_NE(problem.find("but 12.1 KiB (12345 B) are free"), std::string::npos) << problem;
     ::setenv("KIESEL_FAKE_FREE_BYTES", "1000000000000", 1);
-    EXPECT_EQ(kiesel::cli::disk_space_problem(tool_scene(10), 100, path("x.h5")), "");
+    EXPECT_EQ(kiesel::run::disk_space_problem(tool_scene(10), 100, path("x.h5")), "");
     ::unsetenv("KIESEL_FAKE_FREE_BYTES");
-    const auto real = kiesel::cli::free_bytes_for(path("x.h5"));
+    const auto real = kiesel::run::free_bytes_for(path("x.h5"));
     ASSERT_TRUE(real.has_value());
     EXPECT_GT(*real, 0u);
 }

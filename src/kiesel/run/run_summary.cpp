@@ -1,14 +1,10 @@
-#include "run_report.hpp"
+#include "kiesel/run/run_summary.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "kiesel/sim/simulator.hpp"
-#include "progress.hpp"
-
-namespace kiesel::cli {
+namespace kiesel::run {
 
 namespace {
 
@@ -35,33 +31,13 @@ const char* plural(std::size_t n, const char* one, const char* many) { return n 
 
 }  // namespace
 
-std::size_t RunPlan::expected_frames() const {
-    return 1 + static_cast<std::size_t>(last_step / save_every) + (last_step % save_every != 0 ? 1 : 0);
-}
-
-RunPlan make_run_plan(const Scene& scene, int requested_threads, std::string device, std::string output) {
-    RunPlan plan;
-    const double dt = scene.time_step;
-    plan.last_step = static_cast<std::uint64_t>(std::max(0LL, std::llround(scene.end_time / dt)));
-    plan.save_every = static_cast<std::uint64_t>(std::max(1LL, std::llround(scene.save_interval / dt)));
-    plan.threads = sim::effective_threads(scene.particles.size(), requested_threads);
-    plan.device = std::move(device);
-    plan.output = std::move(output);
-    return plan;
-}
-
-std::string start_line(const Scene& scene, const RunPlan& plan) {
-    std::size_t triangles = 0;
-    for (const WallSpec& w : scene.walls) triangles += w.mesh.triangles.size();
-    return fmt::format(
-        "Running {}: {} {}, {} {} ({} triangles), {} {}; dt {:g} s, end time {:g} s ({} steps), save interval {:g} s "
-        "(every {} steps, {} frames); device {}, {} {}; output {}",
-        scene.source_file.empty() ? "<scene>" : scene.source_file, scene.particles.size(),
-        plural(scene.particles.size(), "particle", "particles"), scene.walls.size(),
-        plural(scene.walls.size(), "wall", "walls"), triangles, scene.materials.size(),
-        plural(scene.materials.size(), "material", "materials"), scene.time_step, scene.end_time, plan.last_step,
-        scene.save_interval, plan.save_every, plan.expected_frames(), plan.device, plan.threads,
-        plural(static_cast<std::size_t>(plan.threads), "thread", "threads"), plan.output);
+std::string format_duration(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0) return "--";
+    if (seconds < 10) return fmt::format("{:.1f} s", seconds);
+    const auto total = static_cast<long long>(std::llround(seconds));
+    if (total < 60) return fmt::format("{} s", total);
+    if (total < 3600) return fmt::format("{} min {:02} s", total / 60, total % 60);
+    return fmt::format("{} h {:02} min", total / 3600, (total % 3600) / 60);
 }
 
 double RunSummary::particle_steps_per_second() const {
@@ -117,4 +93,4 @@ std::string summary_json(const RunSummary& s) {
     return out + "}\n";
 }
 
-}  // namespace kiesel::cli
+}  // namespace kiesel::run

@@ -1,4 +1,4 @@
-#include "disk_check.hpp"
+#include "kiesel/run/disk_check.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
 namespace {
 
@@ -88,17 +88,22 @@ std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
     return free;
 }
 
-std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output) {
+std::string disk_space_shortage(const Scene& scene, std::size_t frames, const std::string& output) {
     const auto free = free_bytes_for(output);
     if (!free) return {};
     const std::uint64_t need = estimate_results_bytes(scene, frames);
     if (need <= *free) return {};
     return fmt::format(
-        "{}: not enough disk space: the results need up to {} for {} of {} and {} (an upper bound, without "
+        "not enough disk space: the results need up to {} for {} of {} and {} (an upper bound, without "
         "compression), but {} are free; free some space, write elsewhere with -o, or save less often "
         "(simulation.save_interval)",
-        output, human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
+        human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
         plural(scene.walls.size(), "wall"), human(*free));
 }
 
-}  // namespace kiesel::cli
+std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output) {
+    const std::string shortage = disk_space_shortage(scene, frames, output);
+    return shortage.empty() ? shortage : output + ": " + shortage;
+}
+
+}  // namespace kiesel::run

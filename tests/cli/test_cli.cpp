@@ -7,7 +7,6 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include "kiesel/sim/engine.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -21,6 +20,9 @@
 #include <vector>
 
 #include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/sim/simulator.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -70,37 +72,13 @@ walls:
     plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}
 )";
 
-struct Result {
-    int code = -1;
-    std::string out;
-    std::string err;
-};
+using Result = kiesel::testing::CliResult;
+using kiesel::testing::contains;
+using kiesel::testing::read_text;
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_cli_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
+    CliTest() : TempDirTest("cli") {}
 
     fs::path write_file(const std::string& name, const std::string& text) const {
         const fs::path p = dir_ / name;
@@ -108,25 +86,11 @@ protected:
         return p;
     }
 
-    // Runs `kiesel ARGS` through the shell, in `cwd` (default: the test's directory), with one
-    // thread: on shared 2-core machines OpenMP threads that spin-wait slow a tiny scene down 50x.
+    // Runs `kiesel ARGS` in `cwd` (default: the test's directory), output captured in the test's directory.
     Result kiesel(const std::string& args, const fs::path& cwd = {}) const {
-        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-        const std::string command = "cd " + quoted((cwd.empty() ? dir_ : cwd).string()) + " && OMP_NUM_THREADS=1 " +
-                                    quoted(KIESEL_CLI_PATH) + " " + args + " > " + quoted(out.string()) + " 2> " +
-                                    quoted(err.string());
-        const int status = std::system(command.c_str());
-        Result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = read_text(out);
-        r.err = read_text(err);
-        return r;
+        return kiesel::testing::run_kiesel(args, cwd.empty() ? dir_ : cwd, "", dir_);
     }
-
-    fs::path dir_;
 };
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST_F(CliTest, HelpOfEveryCommandExitsZeroAndNamesItsOptions) {
     const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "kiesel/io/results/results_reader.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -31,38 +33,15 @@ walls:
     return s.str();
 }
 
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
+using Result = kiesel::testing::CliResult;
 
-class CliSavingTest : public ::testing::Test {
+class CliSavingTest : public kiesel::testing::TempDirTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("kiesel_cli_saving_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    static std::string slurp(const fs::path& p) {
-        std::ifstream in(p);
-        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    }
+    CliSavingTest() : TempDirTest("cli_saving") {}
+
     Result kiesel(const std::string& args, const std::string& env = "") const {
-        const std::string cmd = "cd '" + dir_.string() + "' && " + env + " OMP_NUM_THREADS=1 '" + KIESEL_CLI_PATH +
-                                "' " + args + " > out.txt 2> err.txt";
-        const int status = std::system(cmd.c_str());
-        Result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = slurp(dir_ / "out.txt");
-        r.err = slurp(dir_ / "err.txt");
-        return r;
+        return kiesel::testing::run_kiesel(args, dir_, env);
     }
-    fs::path dir_;
 };
 
 TEST_F(CliSavingTest, EveryFrameArrivesInOrderWithTheStateOfItsStep) {

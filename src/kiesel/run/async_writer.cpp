@@ -1,4 +1,4 @@
-#include "async_writer.hpp"
+#include "kiesel/run/async_writer.hpp"
 
 #include <pthread.h>
 #include <signal.h>
@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace kiesel::cli {
+namespace kiesel::run {
 
 AsyncWriter::AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending)
     : writer_(writer), max_pending_(std::max<std::size_t>(1, max_pending)) {
@@ -23,7 +23,7 @@ AsyncWriter::~AsyncWriter() {
         try {
             std::rethrow_exception(error_);
         } catch (const std::exception& e) {
-            // fmt, not spdlog: the same "error: " line, and the class stays testable without the app.
+            // fmt, not spdlog: the same "error: " line as the CLI's, without a logger in the library.
             fmt::print(stderr, "error: writing the frames still queued failed: {}\n", e.what());
         } catch (...) {
             fmt::print(stderr, "error: writing the frames still queued failed\n");
@@ -32,7 +32,7 @@ AsyncWriter::~AsyncWriter() {
 }
 
 void AsyncWriter::run() {
-    // Signals for the main thread only: its stop handlers poll a flag between steps.
+    // Signals for the time loop's thread only (a program's stop handlers set its RunControl).
     sigset_t stop_signals;
     sigemptyset(&stop_signals);
     sigaddset(&stop_signals, SIGINT);
@@ -96,4 +96,4 @@ void AsyncWriter::stop_and_join() noexcept {
     if (thread_.joinable()) thread_.join();
 }
 
-}  // namespace kiesel::cli
+}  // namespace kiesel::run

@@ -1,0 +1,217 @@
+#include "kiesel/run/run.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/results/results_writer.hpp"
+#include "kiesel/run/async_writer.hpp"
+#include "kiesel/run/results_contents.hpp"
+
+namespace kiesel::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+sim::SimulatorOptions simulator_options(const RunOptions& o, const std::string& device) {
+    sim::SimulatorOptions options{o.threads, sim::parse_backend(device)};
+    options.device_memory_limit = o.device_memory_limit;
+    return options;
+}
+
+// A file the writer created but that holds no frame is of no use and would look like a result.
+void remove_empty_results(io::ResultsWriter& writer) {
+    const std::string path = writer.path();
+    try {
+        writer.close();
+    } catch (const std::exception&) {
+        // The file goes anyway.
+    }
+    std::error_code ec;
+    fs::remove(path, ec);
+}
+
+}  // namespace
+
+struct Run::Impl {
+    RunSetup setup;
+    std::optional<io::ResultsWriter> writer;
+    std::unique_ptr<sim::Simulator> sim;
+    bool executed = false;
+    bool skin_cap_warned = false;
+
+    Progress progress(std::uint64_t first_step, Clock::time_point loop_start) const {
+        return {sim->time(), setup.scene.end_time, sim->step_count(), first_step, setup.plan.last_step,
+                seconds_since(loop_start), sim->stats()};
+    }
+
+    // Says once that the device memory limit holds the skin down (a slower run, same results).
+    void warn_if_skin_capped(const RunCallbacks& callbacks) {
+        if (skin_cap_warned) return;
+        const double cap = sim->stats().skin_memory_cap;
+        if (cap <= 0) return;
+        skin_cap_warned = true;
+        if (callbacks.on_warning)
+            callbacks.on_warning(fmt::format(
+                "device memory limit: the Verlet skin is held at or below {:.4g} m at t = {:.6g} s, since the lists "
+                "of a larger one would not fit (results do not change; steps may be slower)",
+                cap, sim->time()));
+    }
+
+    // After a blow-up in the step after `failed_at`, the state just before it is recomputed exactly
+    // from the last saved frame (a restart is bitwise faithful) and saved, so the file ends on the
+    // last good state.
+    std::optional<LastGoodState> save_last_good_state(const Frame& last_saved, std::uint64_t failed_at,
+                                                      const RunCallbacks& callbacks, std::string& error) {
+        if (!last_saved.history.valid || failed_at <= last_saved.step) return std::nullopt;
+        try {
+            sim::Simulator replay(setup.scene, simulator_options(setup.options, setup.plan.device), last_saved);
+            while (replay.step_count() < failed_at) replay.step();
+            const Frame good = replay.frame();
+            writer->write_frame(good);
+            const LastGoodState saved{replay.time(), replay.step_count()};
+            if (callbacks.on_frame) callbacks.on_frame(good);
+            return saved;
+        } catch (const std::exception& e) {
+            error = e.what();
+            return std::nullopt;
+        }
+    }
+};
+
+Run::Run(RunSetup setup) : impl_(std::make_unique<Impl>()) {
+    impl_->setup = std::move(setup);
+    const RunSetup& s = impl_->setup;
+    // The results file is at its path before the engine is built, so that path errors come first.
+    impl_->writer.emplace(s.plan.output, s.scene, results_contents_for(s.scene));
+    try {
+        const sim::SimulatorOptions options = simulator_options(s.options, s.plan.device);
+        impl_->sim = s.resume ? std::make_unique<sim::Simulator>(s.scene, options, s.resume->frame)
+                              : std::make_unique<sim::Simulator>(s.scene, options);
+    } catch (...) {
+        remove_empty_results(*impl_->writer);
+        throw;
+    }
+}
+
+Run::~Run() = default;
+Run::Run(Run&&) noexcept = default;
+Run& Run::operator=(Run&&) noexcept = default;
+
+const Scene& Run::scene() const { return impl_->setup.scene; }
+const RunPlan& Run::plan() const { return impl_->setup.plan; }
+const RunSetup& Run::setup() const { return impl_->setup; }
+std::uint64_t Run::first_step() const { return impl_->setup.resume ? impl_->setup.resume->frame.step : 0; }
+
+RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
+    Impl& r = *impl_;
+    if (r.executed) throw std::logic_error("Run::execute: a Run runs once");
+    r.executed = true;
+    sim::Simulator& sim = *r.sim;
+    io::ResultsWriter& writer = *r.writer;
+    const RunPlan& plan = r.setup.plan;
+    const std::uint64_t first_step = sim.step_count();
+
+    bool interrupted = false;
+    double loop_seconds = 0;
+    Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
+    try {
+        // Compression and I/O on a writer thread, overlapping the steps; unwinding an error out of
+        // this block first writes what is queued and joins the thread (async_writer.hpp).
+        AsyncWriter saver(writer);
+        last_frame = sim.frame();
+        saver.write(last_frame);  // t = 0, or the state resumed from
+        if (callbacks.on_frame) callbacks.on_frame(last_frame);
+        std::uint64_t last_saved = sim.step_count();
+        const Clock::time_point loop_start = Clock::now();
+        std::optional<ProgressTimer> timer;
+        if (callbacks.on_progress) timer.emplace(callbacks.progress_interval, first_step);
+        while (sim.step_count() < plan.last_step) {
+            // Checked before each step: a stop always ends on a completed step.
+            if (control.stop_requested()) {
+                interrupted = true;
+                break;
+            }
+            if (control.pause_requested()) {
+                if (callbacks.on_pause) callbacks.on_pause(r.progress(first_step, loop_start));
+                control.wait_while_paused();
+                continue;  // the stop check comes first again
+            }
+            sim.step();
+            const std::uint64_t k = sim.step_count();
+            if (k % plan.save_every == 0 || k == plan.last_step) {
+                last_frame = sim.frame();
+                saver.write(last_frame);
+                last_saved = k;
+                r.warn_if_skin_capped(callbacks);
+                if (callbacks.on_frame) callbacks.on_frame(last_frame);
+            }
+            if (timer && timer->due(k)) callbacks.on_progress(r.progress(first_step, loop_start), false);
+        }
+        loop_seconds = seconds_since(loop_start);
+        if (callbacks.on_progress) callbacks.on_progress(r.progress(first_step, loop_start), true);
+        if (interrupted && last_saved != sim.step_count()) {
+            last_frame = sim.frame();
+            saver.write(last_frame);
+            if (callbacks.on_frame) callbacks.on_frame(last_frame);
+        }
+        saver.finish();
+        writer.close();
+    } catch (const std::exception& e) {
+        // SimulationError (the state blew up) or a failed write: the frames already written are
+        // complete on disk (the writer flushes each one), so close and keep the file.
+        const bool memory = dynamic_cast<const DeviceMemoryError*>(&e) != nullptr;
+        const bool blow_up = dynamic_cast<const SimulationError*>(&e) != nullptr && !memory;
+        RunFailure::Outcome outcome;
+        outcome.output = plan.output;
+        // A blow-up: recompute and save the last good state. Not for a memory error: the state is
+        // sound, and the same lists would not fit again.
+        if (blow_up)
+            outcome.last_good_state =
+                r.save_last_good_state(last_frame, sim.step_count(), callbacks, outcome.recovery_error);
+        try {
+            writer.close();
+        } catch (const std::exception& close_error) {
+            outcome.close_error = close_error.what();
+        }
+        outcome.frames_written = writer.frames_written();
+        throw RunFailure(e.what(),
+                         blow_up  ? RunFailure::Cause::BlowUp
+                         : memory ? RunFailure::Cause::DeviceMemory
+                                  : RunFailure::Cause::Other,
+                         std::move(outcome));
+    }
+
+    const sim::StepStats stats = sim.stats();
+    RunSummary summary;
+    summary.completed = !interrupted;
+    summary.particles = r.setup.scene.particles.size();
+    summary.steps = sim.step_count();
+    summary.simulated_time = sim.time();
+    summary.frames = writer.frames_written();
+    summary.loop_seconds = loop_seconds;
+    summary.contacts_pp = stats.contacts_pp;
+    summary.contacts_pw = stats.contacts_pw;
+    summary.lost_particles = stats.lost_particles;
+    summary.verlet_rebuilds = stats.verlet_rebuilds;
+    summary.skin = stats.skin;
+    summary.skin_memory_cap = stats.skin_memory_cap;
+    const sim::DeviceMemory memory = sim.device_memory();
+    summary.device_memory_bytes = memory.current_bytes;
+    summary.device_memory_peak_bytes = memory.peak_bytes;
+    summary.threads = plan.threads;
+    summary.device = plan.device;
+    summary.output = plan.output;
+    summary.wall_seconds = seconds_since(r.setup.started);
+    return summary;
+}
+
+}  // namespace kiesel::run

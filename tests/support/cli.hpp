@@ -1,0 +1,55 @@
+#pragma once
+// Running the built `kiesel` program (KIESEL_CLI_PATH) from a test, as users do: through the shell,
+// in a directory, with its output captured.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace kiesel::testing {
+
+struct CliResult {
+    int code = -1;  // exit code; -1 when killed by a signal
+    std::string out;
+    std::string err;
+};
+
+inline std::string read_text(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// `s` in single quotes for the shell.
+inline std::string shell_quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// Runs `kiesel ARGS` in `cwd` with one OpenMP thread (on shared 2-core machines OpenMP threads that
+// spin-wait slow a tiny scene down 50x), after the shell assignments in `env` ("" or e.g.
+// "KIESEL_FAKE_FREE_BYTES=1000"). stdout and stderr go to out.txt and err.txt in `capture_dir`
+// (default: `cwd`) and come back in the result.
+inline CliResult run_kiesel(const std::string& args, const std::filesystem::path& cwd, const std::string& env = "",
+                            const std::filesystem::path& capture_dir = {}) {
+    const std::filesystem::path into = capture_dir.empty() ? cwd : capture_dir;
+    const std::filesystem::path out = into / "out.txt", err = into / "err.txt";
+    const std::string command = "cd " + shell_quoted(cwd.string()) + " && " + env + " OMP_NUM_THREADS=1 " +
+                                shell_quoted(KIESEL_CLI_PATH) + " " + args + " > " + shell_quoted(out.string()) +
+                                " 2> " + shell_quoted(err.string());
+    const int status = std::system(command.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+}
+
+}  // namespace kiesel::testing
