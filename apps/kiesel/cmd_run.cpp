@@ -1,5 +1,6 @@
 // `kiesel run`: parses the options, runs the scene with the run library (kiesel/run/run.hpp) and
 // prints what it reports; maps its errors to the exit codes.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +8,6 @@
 #include <optional>
 #include <string>
 #include <system_error>
-
-#include <csignal>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>

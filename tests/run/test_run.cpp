@@ -270,7 +270,8 @@ TEST_F(RunLibraryTest, SetupErrorsSayWhatIsWrongBeforeAnythingIsWritten) {
     }
 
     // Two particles almost on top of each other: the run would blow up at once.
-    const std::string overlap = write_scene("overlap.yaml", R"(simulation: {time_step: 1.0e-6, end_time: 1.0e-3, save_interval: 1.0e-4}
+    const std::string overlap =
+        write_scene("overlap.yaml", R"(simulation: {time_step: 1.0e-6, end_time: 1.0e-3, save_interval: 1.0e-4}
 materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
 particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0]}, {position: [1.0e-4, 0, 0]}]}}]
 )");
@@ -309,7 +310,8 @@ particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0
 // A particle accelerating without bound blows up in step 26; the run saves the last good state,
 // step 25, recomputed from the frame of step 20, and says so.
 TEST_F(RunLibraryTest, ABlowUpEndsOnTheLastGoodState) {
-    const std::string scene = write_scene("blow.yaml", R"(simulation: {time_step: 1.0, end_time: 100.0, save_interval: 10.0}
+    const std::string scene =
+        write_scene("blow.yaml", R"(simulation: {time_step: 1.0, end_time: 100.0, save_interval: 10.0}
 gravity: [0, 0, -1.0e-5]
 materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
 particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0]}]}}]

@@ -49,8 +49,8 @@ struct Run::Impl {
     bool skin_cap_warned = false;
 
     Progress progress(std::uint64_t first_step, Clock::time_point loop_start) const {
-        return {sim->time(), setup.scene.end_time, sim->step_count(), first_step, setup.plan.last_step,
-                seconds_since(loop_start), sim->stats()};
+        return {sim->time(),          setup.scene.end_time,      sim->step_count(), first_step,
+                setup.plan.last_step, seconds_since(loop_start), sim->stats()};
     }
 
     // Says once that the device memory limit holds the skin down (a slower run, same results).

@@ -60,11 +60,11 @@ public:
     enum class Cause { BlowUp, DeviceMemory, Other };
 
     struct Outcome {
-        std::string output;          // the results file
+        std::string output;  // the results file
         std::size_t frames_written = 0;
         std::optional<LastGoodState> last_good_state;  // after a blow-up, when it could be recomputed
-        std::string recovery_error;  // why the last good state could not be recomputed ("" otherwise)
-        std::string close_error;     // why closing the results file failed ("" when it did not)
+        std::string recovery_error;                    // why the last good state could not be recomputed ("" otherwise)
+        std::string close_error;                       // why closing the results file failed ("" when it did not)
     };
 
     RunFailure(const std::string& what, Cause cause, Outcome outcome)

@@ -53,11 +53,11 @@ RunSetup checked(Scene scene, std::optional<ResumePoint> resume, std::string inp
     s.plan = make_run_plan(scene, options.threads, options.device.empty() ? scene.device : options.device,
                            std::move(output));
     if (resume && s.plan.last_step <= resume->frame.step)
-        throw SetupError(SetupProblem::AlreadyDone,
-                         InputError(s.input, 0, "",
-                                    fmt::format("the run already reached t = {:g} s; give a later --until",
-                                                resume->frame.time)),
-                         {}, std::move(s.warnings));
+        throw SetupError(
+            SetupProblem::AlreadyDone,
+            InputError(s.input, 0, "",
+                       fmt::format("the run already reached t = {:g} s; give a later --until", resume->frame.time)),
+            {}, std::move(s.warnings));
     if (!s.input.empty() && same_file(s.plan.output, s.input))
         throw SetupError(SetupProblem::OutputIsInput,
                          InputError(s.plan.output, 0, "", "the output file is the input file; choose another with -o"),
@@ -92,8 +92,8 @@ RunSetup setup_run(const std::string& scene_file, const RunOptions& options) {
 RunSetup setup_run(Scene scene, const RunOptions& options) {
     const Clock::time_point started = Clock::now();
     const std::string source = scene.source_file;
-    return checked(std::move(scene), std::nullopt, source, source, source.empty() ? "" : stem(source) + ".h5",
-                   options, started);
+    return checked(std::move(scene), std::nullopt, source, source, source.empty() ? "" : stem(source) + ".h5", options,
+                   started);
 }
 
 RunSetup setup_resume(const std::string& results_file, const RunOptions& options) {
@@ -105,8 +105,8 @@ RunSetup setup_resume(const std::string& results_file, const RunOptions& options
         throw SetupError(SetupProblem::Input, e, {}, {});
     }
     Scene scene = resume->scene;
-    return checked(std::move(scene), std::move(resume), results_file, results_file,
-                   stem(results_file) + "_resumed.h5", options, started);
+    return checked(std::move(scene), std::move(resume), results_file, results_file, stem(results_file) + "_resumed.h5",
+                   options, started);
 }
 
 }  // namespace kiesel::run

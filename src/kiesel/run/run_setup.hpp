@@ -14,11 +14,11 @@ namespace kiesel::run {
 
 // How to run, besides the scene: what `kiesel run`'s options say.
 struct RunOptions {
-    std::string output;                  // results file (replaced); "" = the input's stem + .h5 (see setup_*)
-    int threads = 0;                     // OpenMP threads; 0 = OpenMP's default
-    std::string device;                  // cpu | gpu | device-host; "" = the scene's simulation.device
-    double until = -1;                   // s; < 0: the scene's end time
-    std::size_t device_memory_limit = 0; // bytes; 0 = automatic (sim::SimulatorOptions)
+    std::string output;                   // results file (replaced); "" = the input's stem + .h5 (see setup_*)
+    int threads = 0;                      // OpenMP threads; 0 = OpenMP's default
+    std::string device;                   // cpu | gpu | device-host; "" = the scene's simulation.device
+    double until = -1;                    // s; < 0: the scene's end time
+    std::size_t device_memory_limit = 0;  // bytes; 0 = automatic (sim::SimulatorOptions)
 };
 
 // A run read, checked and planned, before anything is written: the scene, where it starts, what
@@ -26,21 +26,23 @@ struct RunOptions {
 struct RunSetup {
     Scene scene;  // its end_time is the run's end (RunOptions::until applied)
     std::optional<ResumePoint> resume;
-    std::string input;  // the file the run was read from (scene or results file); "" for a scene from memory
+    // The file the run was read from (scene or results file); for a scene from memory its
+    // source_file ("" if none). The output may not be this file.
+    std::string input;
     RunOptions options;
     RunPlan plan;
-    std::vector<std::string> warnings;  // about the scene and its initial state, in the order found
+    std::vector<std::string> warnings;              // about the scene and its initial state, in the order found
     std::chrono::steady_clock::time_point started;  // when the setup began (RunSummary::wall_seconds)
 };
 
 // Why a setup failed, for a caller that words the problem its own way (a GUI): the messages are
 // the CLI's and name its options (-o, --until) where those are the way out.
 enum class SetupProblem {
-    Input,         // the scene or results file cannot be read or resumed (file, line and field in InputError)
-    InitialState,  // the initial state would blow up at once (errors(): every problem found)
-    AlreadyDone,   // a resumed run is already at or past the end time
-    OutputIsInput, // the results file would replace the file read
-    DiskSpace,     // the results would not fit on the disk (disk_check.hpp)
+    Input,          // the scene or results file cannot be read or resumed (file, line and field in InputError)
+    InitialState,   // the initial state would blow up at once (errors(): every problem found)
+    AlreadyDone,    // a resumed run is already at or past the end time
+    OutputIsInput,  // the results file would replace the file read
+    DiskSpace,      // the results would not fit on the disk (disk_check.hpp)
 };
 
 // A run that cannot start. An InputError (the CLI's exit code 2) naming the first problem, with
