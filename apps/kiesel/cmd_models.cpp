@@ -10,31 +10,31 @@ namespace kiesel::cli {
 
 namespace {
 
-const char* role_name(models::Role r) {
+const char* role_name(catalog::Role r) {
     switch (r) {
-        case models::Role::Contact:
+        case catalog::Role::Contact:
             return "contact model (one per family)";
-        case models::Role::Additive:
+        case catalog::Role::Additive:
             return "additive (any number, added to the contact model)";
-        case models::Role::Field:
+        case catalog::Role::Field:
             return "external field";
     }
     return "";
 }
 
 int list_models(const std::vector<std::string>& plugins) {
-    models::load_plugins_from_environment();
-    for (const std::string& p : plugins) models::load_plugin(p);
-    for (const models::Family family :
-         {models::Family::ParticleParticle, models::Family::ParticleWall, models::Family::ExternalField}) {
-        fmt::print("{} (models.{}):\n", models::family_name(family), models::family_name(family));
-        for (const models::ModelInfo& m : models::model_catalog()) {
+    catalog::load_plugins_from_environment();
+    for (const std::string& p : plugins) catalog::load_plugin(p);
+    for (const catalog::Family family :
+         {catalog::Family::ParticleParticle, catalog::Family::ParticleWall, catalog::Family::ExternalField}) {
+        fmt::print("{} (models.{}):\n", catalog::family_name(family), catalog::family_name(family));
+        for (const catalog::ModelInfo& m : catalog::model_catalog()) {
             if (m.family != family) continue;
             fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m.role), m.device ? "" : "; CPU only", m.law);
             if (!m.reference.empty()) fmt::print("    reference: {}\n", m.reference);
             if (!m.material_properties.empty()) {
                 fmt::print("    material properties:\n");
-                for (const models::PropertyInfo& p : m.material_properties)
+                for (const catalog::PropertyInfo& p : m.material_properties)
                     fmt::print("      {} [{}]: {}\n", p.name, p.unit.empty() ? "-" : p.unit, p.description);
             }
             if (m.exchanges_heat) fmt::print("    thermal: exchanges heat (materials need heat_capacity [J/(kg K)])\n");
@@ -43,10 +43,10 @@ int list_models(const std::vector<std::string>& plugins) {
                 continue;
             }
             fmt::print("    parameters:\n");
-            for (const models::ParameterInfo& p : m.parameters) {
-                const std::string c = p.constraint == models::Constraint::Any
+            for (const catalog::ParameterInfo& p : m.parameters) {
+                const std::string c = p.constraint == catalog::Constraint::Any
                                           ? std::string()
-                                          : ", " + models::constraint_text(p.constraint);
+                                          : ", " + catalog::constraint_text(p.constraint);
                 fmt::print("      {} [{}] default {:g}{}: {}\n", p.name, p.unit.empty() ? "-" : p.unit, p.default_value,
                            c, p.description);
             }

@@ -77,8 +77,8 @@ TEST(Plugin, TemplateBuildsOutOfTreeLoadsAndGivesItsForce) {
     EXPECT_EQ(scene.particle_particle[0].name, "my_linear_spring");
     EXPECT_DOUBLE_EQ(scene.particle_particle[0].parameters.at("damping"), 0.0);  // the plugin's default
 
-    const kiesel::models::ModelInfo* info =
-        kiesel::models::find_model(kiesel::models::Family::ParticleParticle, "my_linear_spring");
+    const kiesel::catalog::ModelInfo* info =
+        kiesel::catalog::find_model(kiesel::catalog::Family::ParticleParticle, "my_linear_spring");
     ASSERT_NE(info, nullptr);
     EXPECT_FALSE(info->device);
     ASSERT_EQ(info->parameters.size(), 2u);
@@ -136,12 +136,12 @@ TEST(Plugin, AFileThatIsNoPluginGivesAClearError) {
     const fs::path bogus = fs::temp_directory_path() / ("kiesel_not_a_plugin_" + std::to_string(::getpid()) + ".so");
     std::ofstream(bogus) << "not a library";
     try {
-        kiesel::models::load_plugin(bogus.string());
+        kiesel::catalog::load_plugin(bogus.string());
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("cannot load plugin"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(kiesel::models::load_plugin("/nonexistent/libnothing.so"), std::runtime_error);
+    EXPECT_THROW(kiesel::catalog::load_plugin("/nonexistent/libnothing.so"), std::runtime_error);
     // Through a scene: file, line and field.
     try {
         kiesel::io::parse_scene(scene_text(bogus.string(), "{stiffness: 1}"), "plugin.yaml", ".");

@@ -118,8 +118,8 @@ TEST(PairEvaluation, NewtonsThirdLawAndNoForceOutOfRange) {
 TEST(HertzMindlinCatalog, BothFamiliesBuildTheSameParameters) {
     const Material a{"a", 2500, 1e8, 0.25, {}}, b{"b", 7800, 2e8, 0.3, {}};
     const std::map<std::string, real> none;
-    const auto* pp = models::find_model(models::Family::ParticleParticle, "hertz_mindlin");
-    const auto* pw = models::find_model(models::Family::ParticleWall, "hertz_mindlin");
+    const auto* pp = catalog::find_model(catalog::Family::ParticleParticle, "hertz_mindlin");
+    const auto* pw = catalog::find_model(catalog::Family::ParticleWall, "hertz_mindlin");
     ASSERT_TRUE(pp && pw);
     const Interaction in{0.5, 0.3, 0.01};
     models::PairLaw::Params p;

@@ -13,6 +13,7 @@
 #include "kiesel/models/contact_law.hpp"
 
 using namespace kiesel;
+using namespace kiesel::catalog;
 using namespace kiesel::models;
 
 namespace {

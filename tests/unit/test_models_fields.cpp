@@ -18,6 +18,7 @@
 #include "kiesel/sim/simulator.hpp"
 
 using namespace kiesel;
+using namespace kiesel::catalog;
 using namespace kiesel::models;
 
 namespace {

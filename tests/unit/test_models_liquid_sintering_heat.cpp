@@ -13,6 +13,7 @@
 #include "kiesel/sim/law_tables.hpp"
 
 using namespace kiesel;
+using namespace kiesel::catalog;
 using namespace kiesel::models;
 
 namespace {

@@ -1,13 +1,14 @@
 #pragma once
-// What the catalogue's tables (catalog/*_models.cpp, the plugin loader)
-// share: a model parameter by name, the Hertz-Mindlin parameters of a
-// material pair (the elastic part of several contact models), and one
-// builder for both families.
+// What the catalogue files of the built-in models (catalog/<pp|pw|ef>/*.cpp)
+// and the plugin loader share: a model parameter by name, the Hertz-Mindlin
+// parameters of a material pair (the elastic part of several contact
+// models), and the helpers of the models that exist in groups (adhesive,
+// sintering, drag fields).
 #include <string>
 
 #include "kiesel/catalog/catalog.hpp"
 
-namespace kiesel::models::builders {
+namespace kiesel::catalog::builders {
 
 inline real value(const PairInputs& in, const char* name) { return in.parameters.at(name); }
 inline real value(const FieldInputs& in, const char* name) { return in.parameters.at(name); }
@@ -15,25 +16,40 @@ inline real value(const FieldInputs& in, const char* name) { return in.parameter
 // Effective moduli, damping and friction of the pair (material a, partner b).
 // Restitution 0 (not from a scene file: the reader wants e > 0) is taken as
 // its limit, critical damping, instead of log(0).
-inline HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
-    HertzMindlin::Params p = make_hertz_mindlin_params(
-        in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus, in.b.poisson_ratio, in.interaction.restitution,
-        in.interaction.sliding_friction, in.interaction.rolling_friction);
-    if (!(in.interaction.restitution > 0)) p.beta = -1;
-    return p;
-}
+models::HertzMindlin::Params hertz_mindlin_params(const PairInputs& in);
 
 // Appended to the law of a particle-wall entry whose wall is a body of the
 // wall's material.
-inline std::string wall_note(Family f) {
-    return f == Family::ParticleWall ? "; wall as a rigid body of its material" : "";
-}
+std::string wall_note(Family f);
+
+// Work of adhesion of the pair (jkr, popov_jkr) from the materials'
+// surface_energy, and that property. With `positive`, w = 0 is an error.
+real work_of_adhesion(const PairInputs& in, bool positive);
+PropertyInfo adhesion_surface_energy();
+
+// Surface energy of a material pair for the sintering driving force
+// (sintering, sintering_temperature), and that property.
+real sintering_surface_energy(const PairInputs& in);
+PropertyInfo sintering_surface_energy_property();
+
+// The 0/1 switches of the fields: declared with Constraint::Fraction, so
+// that only 0 and 1 remain to check.
+ParameterInfo switch_parameter(const char* name, real default_value, const char* description);
+bool flag(const FieldInputs& in, const char* name);
+
+// Said with the laws of the drag fields: the builder sees no masses, so it cannot check dt.
+inline constexpr const char* kStabilityNote =
+    "; exact for dt <= m/k (k = |F|/|v|), drag capped at m/dt beyond: keep dt << m/(6 pi mu R)";
+
+// Time constant of Stokes drag, m / (6 pi mu R), or of the rotational drag,
+// I / (8 pi mu R^3) = m / (20 pi mu R), when that is on: the explicit step
+// resolves the drag only well below it (the drag is capped at m/dt beyond).
+double stokes_relaxation_time(real viscosity, bool rotational, real r, real mass);
 
 // Sets m.build_pair or m.build_wall, by m.family, to `build`: a generic
 // lambda (const PairInputs&, auto& params) that serves both composite laws,
-// which name their models alike (contact_law.hpp), e.g.
-//   p.kind = decltype(p.kind)::jkr; p.jkr = ...;
-// It is compiled for both laws, so only for models that both have.
+// which name their members alike (contact_law.hpp). For the plugin loader,
+// whose models may be of either family.
 template <class Build>
 void set_family_builder(ModelInfo& m, Build build) {
     if (m.family == Family::ParticleWall)
@@ -42,4 +58,4 @@ void set_family_builder(ModelInfo& m, Build build) {
         m.build_pair = build;
 }
 
-}  // namespace kiesel::models::builders
+}  // namespace kiesel::catalog::builders

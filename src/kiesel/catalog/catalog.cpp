@@ -2,20 +2,109 @@
 
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
-namespace kiesel::models {
+#include "kiesel/catalog/entry.hpp"
+
+namespace kiesel::catalog {
 namespace {
 
+using models::FieldLaw;
+using models::PairLaw;
+using models::WallLaw;
+
+// An entry's ModelInfo with what the model list says of it.
+ModelInfo placed(ModelInfo m, const char* name, Family family, Role role) {
+    m.name = name;
+    m.family = family;
+    m.role = role;
+    return m;
+}
+
+template <class Law>
+auto& builder_of(ModelInfo& m) {
+    if constexpr (std::is_same_v<Law, PairLaw>)
+        return m.build_pair;
+    else
+        return m.build_wall;
+}
+
+// A contact model of Law's family: its builder selects it (kind) and sets its member.
+template <class Law, class Model, auto kKind, auto kMember>
+ModelInfo contact_model(Family family) {
+    Entry<Model> e = entry(Tag<Model>{}, family);
+    ModelInfo m = placed(std::move(e.info), Model::kName, family, Role::Contact);
+    builder_of<Law>(m) = [params = e.params](const PairInputs& in, typename Law::Params& p) {
+        p.kind = kKind;
+        p.*kMember = params(in);
+    };
+    return m;
+}
+
+// An additive model of Law's family: its builder switches it on (kUse) and sets its member.
+template <class Law, class Model, auto kUse, auto kMember>
+ModelInfo additive_model(Family family) {
+    Entry<Model> e = entry(Tag<Model>{}, family);
+    ModelInfo m = placed(std::move(e.info), Model::kName, family, Role::Additive);
+    builder_of<Law>(m) = [params = e.params](const PairInputs& in, typename Law::Params& p) {
+        p.*kUse = true;
+        p.*kMember = params(in);
+    };
+    return m;
+}
+
+// An external field: as an additive model, once per scene.
+template <class Model, auto kUse, auto kMember>
+ModelInfo field_model() {
+    Entry<Model, FieldInputs> e = entry(Tag<Model>{});
+    ModelInfo m = placed(std::move(e.info), Model::kName, Family::ExternalField, Role::Field);
+    m.build_field = [params = e.params](const FieldInputs& in, FieldLaw::Params& p) {
+        if (p.*kUse) throw std::invalid_argument(std::string("'") + Model::kName + "' is named twice");
+        p.*kUse = true;
+        p.*kMember = params(in);
+    };
+    return m;
+}
+
+// The lists' ids are the models' scene names.
+#define KIESEL_X_NAME_CHECK(Type, id) \
+    static_assert(std::string_view(#id) == models::Type::kName, "model_list.hpp: " #id " is not " #Type "::kName");
+KIESEL_PP_MODELS(KIESEL_X_NAME_CHECK, KIESEL_X_NAME_CHECK)
+KIESEL_PW_MODELS(KIESEL_X_NAME_CHECK, KIESEL_X_NAME_CHECK)
+KIESEL_FIELD_MODELS(KIESEL_X_NAME_CHECK)
+#undef KIESEL_X_NAME_CHECK
+
+// clang-format off
+#define KIESEL_X_PP_CONTACT(Type, id) \
+    contact_model<PairLaw, models::Type, PairLaw::Kind::id, &PairLaw::Params::id>(Family::ParticleParticle),
+#define KIESEL_X_PP_ADDITIVE(Type, id) \
+    additive_model<PairLaw, models::Type, &PairLaw::Params::use_##id, &PairLaw::Params::id>(Family::ParticleParticle),
+#define KIESEL_X_PW_CONTACT(Type, id) \
+    contact_model<WallLaw, models::Type, WallLaw::Kind::id, &WallLaw::Params::id>(Family::ParticleWall),
+#define KIESEL_X_PW_ADDITIVE(Type, id) \
+    additive_model<WallLaw, models::Type, &WallLaw::Params::use_##id, &WallLaw::Params::id>(Family::ParticleWall),
+#define KIESEL_X_FIELD(Type, id) \
+    field_model<models::Type, &FieldLaw::Params::use_##id, &FieldLaw::Params::id>(),
+// clang-format on
+
+// Every model of the lists, in their order; then the plugins (register_model).
 std::vector<ModelInfo>& registry() {
-    static std::vector<ModelInfo> models = [] {
-        std::vector<ModelInfo> all;
-        for (auto&& list :
-             {hertz_mindlin_models(), elastic_adhesive_models(), liquid_sintering_heat_models(), field_models()})
-            all.insert(all.end(), list.begin(), list.end());
-        return all;
-    }();
+    // clang-format off
+    static std::vector<ModelInfo> models{
+        KIESEL_PP_MODELS(KIESEL_X_PP_CONTACT, KIESEL_X_PP_ADDITIVE)
+        KIESEL_PW_MODELS(KIESEL_X_PW_CONTACT, KIESEL_X_PW_ADDITIVE)
+        KIESEL_FIELD_MODELS(KIESEL_X_FIELD)
+    };
+    // clang-format on
     return models;
 }
+
+#undef KIESEL_X_PP_CONTACT
+#undef KIESEL_X_PP_ADDITIVE
+#undef KIESEL_X_PW_CONTACT
+#undef KIESEL_X_PW_ADDITIVE
+#undef KIESEL_X_FIELD
 
 std::mutex& registry_mutex() {
     static std::mutex m;
@@ -86,4 +175,4 @@ real material_property(const Material& m, const std::string& name) {
     return it->second;
 }
 
-}  // namespace kiesel::models
+}  // namespace kiesel::catalog

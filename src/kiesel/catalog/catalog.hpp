@@ -15,7 +15,7 @@
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
 
-namespace kiesel::models {
+namespace kiesel::catalog {
 
 enum class Family { ParticleParticle, ParticleWall, ExternalField };
 
@@ -57,27 +57,28 @@ struct FieldInputs {
 };
 
 struct ModelInfo {
-    std::string name;
+    std::string name{};
     Family family = Family::ParticleParticle;
     Role role = Role::Contact;
-    std::string law;  // one line
-    std::vector<ParameterInfo> parameters;
-    std::vector<PropertyInfo> material_properties;
+    std::string law{};  // one line
+    std::vector<ParameterInfo> parameters{};
+    std::vector<PropertyInfo> material_properties{};
     bool uses_temperature = false;  // reads particle temperatures
     bool exchanges_heat = false;    // changes them: materials need `heat_capacity`
     bool uses_aux = false;          // keeps PairHistory::aux (saved for restarts)
     bool device = true;             // runs in the device engine (false for plugins)
-    std::string reference;          // for `kiesel models` and docs
-    std::function<void(const PairInputs&, PairLaw::Params&)> build_pair;
-    std::function<void(const PairInputs&, WallLaw::Params&)> build_wall;
-    std::function<void(const FieldInputs&, FieldLaw::Params&)> build_field;
+    std::string reference{};        // for `kiesel models` and docs
+    std::function<void(const PairInputs&, models::PairLaw::Params&)> build_pair{};
+    std::function<void(const PairInputs&, models::WallLaw::Params&)> build_wall{};
+    std::function<void(const FieldInputs&, models::FieldLaw::Params&)> build_field{};
     // Largest time step (s) at which an explicit step resolves this field for a
     // particle of the given radius (m) and mass (kg), e.g. a drag relaxation
     // time; empty or +inf: no limit. The scene checks warn when it is exceeded.
-    std::function<double(const FieldInputs&, real radius, real mass)> time_step_limit;
+    std::function<double(const FieldInputs&, real radius, real mass)> time_step_limit{};
 };
 
-// Built-in models, then the plugins registered so far.
+// Built-in models (in the order of models/model_list.hpp), then the plugins
+// registered so far.
 const std::vector<ModelInfo>& model_catalog();
 const ModelInfo* find_model(Family family, std::string_view name);
 // Adds a model (a plugin's); throws std::runtime_error on a name clash.
@@ -91,11 +92,4 @@ bool satisfies(Constraint c, real value);
 // (the scene reader has checked that it is there).
 real material_property(const Material& m, const std::string& name);
 
-// Tables of the built-in models by group (catalog/*_models.cpp); each
-// entry names its family.
-std::vector<ModelInfo> hertz_mindlin_models();          // particle-particle and particle-wall
-std::vector<ModelInfo> elastic_adhesive_models();       // Hertz, LSD, viscoelastic, JKR, Popov-JKR, vdW
-std::vector<ModelInfo> liquid_sintering_heat_models();  // liquid bridge, lubrication, sintering, heat
-std::vector<ModelInfo> field_models();
-
-}  // namespace kiesel::models
+}  // namespace kiesel::catalog

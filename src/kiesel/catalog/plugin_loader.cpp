@@ -11,7 +11,7 @@
 
 #include "kiesel/catalog/builders.hpp"
 
-namespace kiesel::models {
+namespace kiesel::catalog {
 namespace {
 
 std::string text(const char* s) { return s ? std::string(s) : std::string(); }
@@ -29,10 +29,10 @@ kiesel_pair_materials pair_materials(const PairInputs& in) {
 }
 
 // Calls the plugin's prepare() for one material pair.
-PluginModel prepare(const kiesel_model& m, const std::vector<std::string>& names, const PairInputs& in) {
+models::PluginModel prepare(const kiesel_model& m, const std::vector<std::string>& names, const PairInputs& in) {
     std::vector<double> values;
     for (const std::string& n : names) values.push_back(in.parameters.at(n));
-    PluginModel out;
+    models::PluginModel out;
     out.evaluate = m.evaluate;
     const kiesel_pair_materials mats = pair_materials(in);
     char error[256] = {};
@@ -137,4 +137,4 @@ std::vector<std::string> load_plugins_from_environment() {
     return paths;
 }
 
-}  // namespace kiesel::models
+}  // namespace kiesel::catalog

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-namespace kiesel::models {
+namespace kiesel::catalog {
 
 // Loads a model plugin (a shared library exporting kiesel_plugin_entry, see
 // plugin_api.h) and registers its models in the catalogue. Loading the same
@@ -15,4 +15,4 @@ void load_plugin(const std::string& path);
 // separated by ':'), loaded once per process; returns the paths loaded.
 std::vector<std::string> load_plugins_from_environment();
 
-}  // namespace kiesel::models
+}  // namespace kiesel::catalog

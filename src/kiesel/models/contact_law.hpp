@@ -41,18 +41,19 @@ KIESEL_HDI void add_plugin(bool on, const PluginModel& m, const ContactState& c,
     if (p.use_##id) f += Type::evaluate(p.id, c, dt);
 #define KIESEL_X_ADDITIVE_OFF(Type, id) &&!p.use_##id
 
-// Stamps out the composite law `Name` of a family from its two model lists
-// (model_list.hpp): CONTACTS, of which `kind` picks one, and ADDITIVES, each
-// added where its `use_<id>` is set; a plugin may take either role. The
-// particle-particle and particle-wall laws differ in nothing else.
-#define KIESEL_COMPOSITE_LAW(Name, CONTACTS, ADDITIVES)                                                        \
+// Stamps out the composite law `Name` of a family from its model list
+// (model_list.hpp): its contact models, of which `kind` picks one, and its
+// additive models, each added where its `use_<id>` is set; a plugin may take
+// either role. The particle-particle and particle-wall laws differ in nothing
+// else.
+#define KIESEL_COMPOSITE_LAW(Name, LIST)                                                                       \
     struct Name {                                                                                              \
-        enum class Kind : std::uint8_t { none, CONTACTS(KIESEL_X_ENUM) plugin };                               \
+        enum class Kind : std::uint8_t { none, LIST(KIESEL_X_ENUM, KIESEL_X_SKIP) plugin };                    \
                                                                                                                \
         struct Params {                                                                                        \
             Kind kind = Kind::none;                                                                            \
-            CONTACTS(KIESEL_X_MEMBER)                                                                          \
-            ADDITIVES(KIESEL_X_OPTIONAL_MEMBER)                                                                \
+            LIST(KIESEL_X_MEMBER, KIESEL_X_SKIP)                                                               \
+            LIST(KIESEL_X_SKIP, KIESEL_X_OPTIONAL_MEMBER)                                                      \
             PluginModel plugin; /* when kind == plugin */                                                      \
             bool use_additive_plugin = false;                                                                  \
             PluginModel additive_plugin;                                                                       \
@@ -61,30 +62,30 @@ KIESEL_HDI void add_plugin(bool on, const PluginModel& m, const ContactState& c,
                                                                                                                \
         /* No additive model (built in or plugin) is on: the contact model's force is the law's. */            \
         KIESEL_HDI static bool contact_only(const Params& p) {                                                 \
-            return !p.use_additive_plugin ADDITIVES(KIESEL_X_ADDITIVE_OFF);                                    \
+            return !p.use_additive_plugin LIST(KIESEL_X_SKIP, KIESEL_X_ADDITIVE_OFF);                          \
         }                                                                                                      \
                                                                                                                \
         KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) { \
             ContactForce f;                                                                                    \
             switch (p.kind) {                                                                                  \
-                CONTACTS(KIESEL_X_CONTACT_CASE)                                                                \
+                LIST(KIESEL_X_CONTACT_CASE, KIESEL_X_SKIP)                                                     \
                 case Kind::plugin:                                                                             \
                     plugin_contact(p.plugin, c, h, dt, f);                                                     \
                     break;                                                                                     \
                 case Kind::none:                                                                               \
                     break;                                                                                     \
             }                                                                                                  \
-            ADDITIVES(KIESEL_X_ADDITIVE_CALL)                                                                  \
+            LIST(KIESEL_X_SKIP, KIESEL_X_ADDITIVE_CALL)                                                        \
             add_plugin(p.use_additive_plugin, p.additive_plugin, c, dt, f);                                    \
             return f;                                                                                          \
         }                                                                                                      \
     }
 
 // Particle-particle law; one Params per ordered material pair.
-KIESEL_COMPOSITE_LAW(PairLaw, KIESEL_PP_CONTACT_MODELS, KIESEL_PP_ADDITIVE_MODELS);
+KIESEL_COMPOSITE_LAW(PairLaw, KIESEL_PP_MODELS);
 
 // Particle-wall law; one Params per (particle material, wall material).
-KIESEL_COMPOSITE_LAW(WallLaw, KIESEL_PW_CONTACT_MODELS, KIESEL_PW_ADDITIVE_MODELS);
+KIESEL_COMPOSITE_LAW(WallLaw, KIESEL_PW_MODELS);
 
 #undef KIESEL_COMPOSITE_LAW
 #undef KIESEL_X_ENUM

@@ -8,23 +8,23 @@
 namespace kiesel::sim {
 namespace {
 
-const models::ModelInfo& lookup(const Scene& scene, models::Family family, const ModelSpec& spec) {
-    const models::ModelInfo* info = models::find_model(family, spec.name);
+const catalog::ModelInfo& lookup(const Scene& scene, catalog::Family family, const ModelSpec& spec) {
+    const catalog::ModelInfo* info = catalog::find_model(family, spec.name);
     if (!info)
-        throw InputError(scene.source_file, 0, "models." + models::family_name(family),
+        throw InputError(scene.source_file, 0, "models." + catalog::family_name(family),
                          "unknown model '" + spec.name + "'");
     return *info;
 }
 
 // Complete parameter set: the catalogue's defaults under the scene's values.
-std::map<std::string, real> with_defaults(const models::ModelInfo& info, const ModelSpec& spec) {
+std::map<std::string, real> with_defaults(const catalog::ModelInfo& info, const ModelSpec& spec) {
     std::map<std::string, real> values;
     for (const auto& p : info.parameters) values[p.name] = p.default_value;
     for (const auto& [k, v] : spec.parameters) values[k] = v;
     return values;
 }
 
-void note(LawTables& t, const models::ModelInfo& info) {
+void note(LawTables& t, const catalog::ModelInfo& info) {
     t.temperatures = t.temperatures || info.uses_temperature || info.exchanges_heat;
     t.heat = t.heat || info.exchanges_heat;
     t.aux = t.aux || info.uses_aux;
@@ -32,32 +32,32 @@ void note(LawTables& t, const models::ModelInfo& info) {
 }
 
 template <class Params, class Build>
-void build_family(const Scene& scene, models::Family family, const std::vector<ModelSpec>& specs,
+void build_family(const Scene& scene, catalog::Family family, const std::vector<ModelSpec>& specs,
                   std::vector<Params>& table, LawTables& t, Build build_of) {
     const std::size_t nm = scene.materials.size();
     table.assign(nm * nm, Params{});
     int contact_models = 0;
     for (const ModelSpec& spec : specs) {
-        const models::ModelInfo& info = lookup(scene, family, spec);
-        if (info.role == models::Role::Contact) ++contact_models;
+        const catalog::ModelInfo& info = lookup(scene, family, spec);
+        if (info.role == catalog::Role::Contact) ++contact_models;
         note(t, info);
         const auto values = with_defaults(info, spec);
         const auto& build = build_of(info);
         if (!build) continue;
         for (std::size_t a = 0; a < nm; ++a)
             for (std::size_t b = 0; b < nm; ++b) {
-                const models::PairInputs in{scene.materials[a], scene.materials[b],
-                                            scene.interactions.get(static_cast<int>(a), static_cast<int>(b)), values};
+                const catalog::PairInputs in{scene.materials[a], scene.materials[b],
+                                             scene.interactions.get(static_cast<int>(a), static_cast<int>(b)), values};
                 try {
                     build(in, table[a * nm + b]);
                 } catch (const std::exception& e) {
-                    throw InputError(scene.source_file, 0, "models." + models::family_name(family) + "." + spec.name,
+                    throw InputError(scene.source_file, 0, "models." + catalog::family_name(family) + "." + spec.name,
                                      e.what());
                 }
             }
     }
     if (contact_models != 1)
-        throw InputError(scene.source_file, 0, "models." + models::family_name(family),
+        throw InputError(scene.source_file, 0, "models." + catalog::family_name(family),
                          contact_models == 0 ? "no contact model" : "more than one contact model");
 }
 
@@ -66,18 +66,18 @@ void build_family(const Scene& scene, models::Family family, const std::vector<M
 LawTables make_law_tables(const Scene& scene) {
     LawTables t;
     build_family(
-        scene, models::Family::ParticleParticle, scene.particle_particle, t.pair, t,
-        [](const models::ModelInfo& m) -> const auto& { return m.build_pair; });
+        scene, catalog::Family::ParticleParticle, scene.particle_particle, t.pair, t,
+        [](const catalog::ModelInfo& m) -> const auto& { return m.build_pair; });
     build_family(
-        scene, models::Family::ParticleWall, scene.particle_wall, t.wall, t,
-        [](const models::ModelInfo& m) -> const auto& { return m.build_wall; });
+        scene, catalog::Family::ParticleWall, scene.particle_wall, t.wall, t,
+        [](const catalog::ModelInfo& m) -> const auto& { return m.build_wall; });
     for (const ModelSpec& spec : scene.external_fields) {
-        const models::ModelInfo& info = lookup(scene, models::Family::ExternalField, spec);
+        const catalog::ModelInfo& info = lookup(scene, catalog::Family::ExternalField, spec);
         note(t, info);
         const auto values = with_defaults(info, spec);
         if (!info.build_field) continue;
         try {
-            info.build_field(models::FieldInputs{values, scene.seed, scene.gravity}, t.field);
+            info.build_field(catalog::FieldInputs{values, scene.seed, scene.gravity}, t.field);
         } catch (const std::exception& e) {
             throw InputError(scene.source_file, 0, "models.external_fields." + spec.name, e.what());
         }

@@ -35,12 +35,12 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
     }
     // Fields with a relaxation time (drag): the smallest over the particles.
     for (const ModelSpec& spec : scene.external_fields) {
-        const models::ModelInfo* info = models::find_model(models::Family::ExternalField, spec.name);
+        const catalog::ModelInfo* info = catalog::find_model(catalog::Family::ExternalField, spec.name);
         if (!info || !info->time_step_limit || scene.particles.empty()) continue;
         std::map<std::string, real> values;
         for (const auto& p : info->parameters) values[p.name] = p.default_value;
         for (const auto& [k, v] : spec.parameters) values[k] = v;
-        const models::FieldInputs in{values, scene.seed, scene.gravity};
+        const catalog::FieldInputs in{values, scene.seed, scene.gravity};
         double limit = std::numeric_limits<double>::infinity();
         std::size_t worst = 0;
         for (std::size_t i = 0; i < scene.particles.size(); ++i) {

@@ -163,8 +163,8 @@ private:
     Interaction read_interaction(const MapView& m, const Interaction& defaults) const;
     void read_interactions(const Field& f);
     void read_plugins(const Field& f);
-    ModelSpec read_model(const Field& f, models::Family family) const;
-    std::vector<ModelSpec> read_model_list(const Field& f, models::Family family) const;
+    ModelSpec read_model(const Field& f, catalog::Family family) const;
+    std::vector<ModelSpec> read_model_list(const Field& f, catalog::Family family) const;
     void read_models(const Field& f);
     void check_model_needs() const;
     void read_contact_detection(const Field& f);
@@ -401,7 +401,7 @@ void Parser::read_interactions(const Field& f) {
     }
 }
 
-ModelSpec Parser::read_model(const Field& f, models::Family family) const {
+ModelSpec Parser::read_model(const Field& f, catalog::Family family) const {
     ModelSpec spec;
     Field name_f = f;
     std::optional<MapView> params;
@@ -418,13 +418,13 @@ ModelSpec Parser::read_model(const Field& f, models::Family family) const {
         fail(f, "expected a model name or a map {name: ..., parameters: {...}}, got " + describe(f.node));
     }
     spec.name = name(name_f);
-    const models::ModelInfo* info = models::find_model(family, spec.name);
+    const catalog::ModelInfo* info = catalog::find_model(family, spec.name);
     if (!info) {
         std::vector<std::string> valid;
-        for (const auto& m : models::model_catalog())
+        for (const auto& m : catalog::model_catalog())
             if (m.family == family) valid.push_back(m.name);
         fail(name_f,
-             "unknown " + models::family_name(family) + " model '" + spec.name + "'; valid models: " + join(valid));
+             "unknown " + catalog::family_name(family) + " model '" + spec.name + "'; valid models: " + join(valid));
     }
     // Every parameter gets its catalog default so that the models see a complete set.
     std::vector<std::string> valid;
@@ -451,16 +451,16 @@ ModelSpec Parser::read_model(const Field& f, models::Family family) const {
                                         : "valid parameters: " + join(valid)));
             spec.parameters[key] = number(v);
             for (const auto& info_p : info->parameters)
-                if (info_p.name == key && !models::satisfies(info_p.constraint, spec.parameters[key]))
+                if (info_p.name == key && !catalog::satisfies(info_p.constraint, spec.parameters[key]))
                     fail(v, fmt::format("parameter '{}' of model '{}' must be {}, got {}", key, spec.name,
-                                        models::constraint_text(info_p.constraint), spec.parameters[key]));
+                                        catalog::constraint_text(info_p.constraint), spec.parameters[key]));
         }
     }
     return spec;
 }
 
 // A family's models: one model, or a list of them.
-std::vector<ModelSpec> Parser::read_model_list(const Field& f, models::Family family) const {
+std::vector<ModelSpec> Parser::read_model_list(const Field& f, catalog::Family family) const {
     std::vector<ModelSpec> specs;
     if (f.node.IsSequence()) {
         for (const Field& item : list(f)) specs.push_back(read_model(item, family));
@@ -471,10 +471,10 @@ std::vector<ModelSpec> Parser::read_model_list(const Field& f, models::Family fa
     int contact_line = 0;
     std::string contact_name;
     for (std::size_t i = 0; i < specs.size(); ++i) {
-        const models::ModelInfo* info = models::find_model(family, specs[i].name);
+        const catalog::ModelInfo* info = catalog::find_model(family, specs[i].name);
         for (std::size_t k = 0; k < i; ++k)
             if (specs[k].name == specs[i].name) fail(f, "model '" + specs[i].name + "' is named twice");
-        if (family != models::Family::ExternalField && info->role == models::Role::Contact) {
+        if (family != catalog::Family::ExternalField && info->role == catalog::Role::Contact) {
             if (!contact_name.empty())
                 fail(f, "two contact models, '" + contact_name + "' and '" + specs[i].name +
                             "': a family has one contact model, plus any number of additive ones");
@@ -482,10 +482,10 @@ std::vector<ModelSpec> Parser::read_model_list(const Field& f, models::Family fa
             contact_line = f.line;
         }
     }
-    if (family != models::Family::ExternalField && contact_name.empty()) {
+    if (family != catalog::Family::ExternalField && contact_name.empty()) {
         std::vector<std::string> contact;
-        for (const auto& m : models::model_catalog())
-            if (m.family == family && m.role == models::Role::Contact) contact.push_back(m.name);
+        for (const auto& m : catalog::model_catalog())
+            if (m.family == family && m.role == catalog::Role::Contact) contact.push_back(m.name);
         fail(f, "no contact model: name one of " + join(contact) + " besides the additive models");
     }
     (void)contact_line;
@@ -496,7 +496,7 @@ void Parser::read_plugins(const Field& f) {
     for (const Field& item : list(f)) {
         const std::string path = resolve(name(item));
         try {
-            models::load_plugin(path);
+            catalog::load_plugin(path);
         } catch (const std::exception& e) {
             fail(item, e.what());
         }
@@ -507,11 +507,11 @@ void Parser::read_models(const Field& f) {
     models_line_ = f.line;
     const MapView m = map(f, {"particle_particle", "particle_wall", "external_fields"});
     if (m.has("particle_particle"))
-        scene_.particle_particle = read_model_list(m.get("particle_particle"), models::Family::ParticleParticle);
+        scene_.particle_particle = read_model_list(m.get("particle_particle"), catalog::Family::ParticleParticle);
     if (m.has("particle_wall"))
-        scene_.particle_wall = read_model_list(m.get("particle_wall"), models::Family::ParticleWall);
+        scene_.particle_wall = read_model_list(m.get("particle_wall"), catalog::Family::ParticleWall);
     if (m.has("external_fields"))
-        scene_.external_fields = read_model_list(m.get("external_fields"), models::Family::ExternalField);
+        scene_.external_fields = read_model_list(m.get("external_fields"), catalog::Family::ExternalField);
 }
 
 // Every material a particle or wall uses must carry the properties its
@@ -520,7 +520,7 @@ void Parser::check_model_needs() const {
     std::vector<bool> particle_material(scene_.materials.size()), wall_material(scene_.materials.size());
     for (const ParticleInit& p : scene_.particles) particle_material[static_cast<std::size_t>(p.material)] = true;
     for (const WallSpec& w : scene_.walls) wall_material[static_cast<std::size_t>(w.material)] = true;
-    const auto need = [&](const std::string& model, const std::string& family, const models::PropertyInfo& prop,
+    const auto need = [&](const std::string& model, const std::string& family, const catalog::PropertyInfo& prop,
                           const std::vector<bool>& used) {
         for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
             if (!used[i] || scene_.materials[i].properties.count(prop.name)) continue;
@@ -531,25 +531,25 @@ void Parser::check_model_needs() const {
         }
     };
     bool heat = false;
-    const std::pair<const std::vector<ModelSpec>*, models::Family> families[] = {
-        {&scene_.particle_particle, models::Family::ParticleParticle},
-        {&scene_.particle_wall, models::Family::ParticleWall},
-        {&scene_.external_fields, models::Family::ExternalField}};
+    const std::pair<const std::vector<ModelSpec>*, catalog::Family> families[] = {
+        {&scene_.particle_particle, catalog::Family::ParticleParticle},
+        {&scene_.particle_wall, catalog::Family::ParticleWall},
+        {&scene_.external_fields, catalog::Family::ExternalField}};
     for (const auto& [specs, family] : families) {
         for (const ModelSpec& spec : *specs) {
-            const models::ModelInfo* info = models::find_model(family, spec.name);
+            const catalog::ModelInfo* info = catalog::find_model(family, spec.name);
             if (!info) continue;
             heat = heat || info->exchanges_heat;
-            for (const models::PropertyInfo& prop : info->material_properties) {
-                need(spec.name, models::family_name(family), prop, particle_material);
+            for (const catalog::PropertyInfo& prop : info->material_properties) {
+                need(spec.name, catalog::family_name(family), prop, particle_material);
                 // Wall models read the wall's material too.
-                if (family == models::Family::ParticleWall)
-                    need(spec.name, models::family_name(family), prop, wall_material);
+                if (family == catalog::Family::ParticleWall)
+                    need(spec.name, catalog::family_name(family), prop, wall_material);
             }
         }
     }
     if (heat) {
-        const models::PropertyInfo cp{"heat_capacity", "J/(kg K)", "specific heat capacity"};
+        const catalog::PropertyInfo cp{"heat_capacity", "J/(kg K)", "specific heat capacity"};
         need("(temperature update)", "thermal", cp, particle_material);
     }
 }
@@ -1004,7 +1004,7 @@ Scene Parser::run(const YAML::Node& root) {
     read_materials(required(m, "materials"));
     if (m.has("interactions")) read_interactions(m.get("interactions"));
     try {
-        models::load_plugins_from_environment();
+        catalog::load_plugins_from_environment();
     } catch (const std::exception& e) {
         fail(0, "KIESEL_PLUGIN_PATH", e.what());
     }

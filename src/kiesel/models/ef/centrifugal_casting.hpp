@@ -26,6 +26,7 @@
 // outwards and drags towards Omega x r in the same (lab) frame, which
 // counts the particle's centrifugal force twice: its drift comes out
 // (2 rho_p - rho_f)/(rho_p - rho_f) times too fast. See docs/models.md.
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/ef/sphere_drag.hpp"
 #include "kiesel/models/field_state.hpp"
 
@@ -50,7 +51,7 @@ struct CentrifugalCasting {
         const Vec3 r_perp = r - dot(r, p.axis) * p.axis;
         const Vec3 omega = p.axis * p.omega;
         const real w2 = p.omega * p.omega;
-        const real displaced = p.density * (4.0 / 3.0) * M_PI * s.radius * s.radius * s.radius;  // kg
+        const real displaced = p.density * (4.0 / 3.0) * kPi * s.radius * s.radius * s.radius;  // kg
         FieldResult out;
         if (!p.rotating_frame) {
             // The liquid's velocity where the particle was at t - dt/2, the time

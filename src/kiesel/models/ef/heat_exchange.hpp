@@ -9,6 +9,7 @@
 // accuracy when T is close to T_env.
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/field_state.hpp"
 
 namespace kiesel::models {
@@ -35,7 +36,7 @@ struct HeatExchange {
     KIESEL_HDI static FieldResult evaluate(const Params& p, const FieldState& s, real /*dt*/) {
         const real te = environment(p, s.time);
         const real t = s.temperature;
-        const real area = 4 * M_PI * s.radius * s.radius;
+        const real area = 4 * kPi * s.radius * s.radius;
         const real radiative = p.emissivity * kStefanBoltzmann * (te + t) * (te * te + t * t);  // W/(m^2 K)
         FieldResult r;
         r.heat = area * (te - t) * (p.h + radiative);

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/ef/counter_rng.hpp"
 #include "kiesel/models/field_state.hpp"
 
@@ -50,7 +51,7 @@ struct Langevin {
         const real kt = kBoltzmann * (s.temperature > 0 ? s.temperature : p.temperature);
         FieldResult r;
         {
-            const real gamma = 6 * M_PI * p.viscosity * s.radius;
+            const real gamma = 6 * kPi * p.viscosity * s.radius;
             const rng::NormalPair a = rng::counter_normals(p.seed, s.id, s.step, rng::kStreamLangevinForce, 0);
             const rng::NormalPair b = rng::counter_normals(p.seed, s.id, s.step, rng::kStreamLangevinForce, 1);
             r.force = {thermostat(gamma, s.mass, kt, s.velocity.x, a.z0, dt),
@@ -58,7 +59,7 @@ struct Langevin {
                        thermostat(gamma, s.mass, kt, s.velocity.z, b.z0, dt)};
         }
         if (p.rotational) {
-            const real gamma = 8 * M_PI * p.viscosity * s.radius * s.radius * s.radius;
+            const real gamma = 8 * kPi * p.viscosity * s.radius * s.radius * s.radius;
             const real inertia = 0.4 * s.mass * s.radius * s.radius;
             const rng::NormalPair a = rng::counter_normals(p.seed, s.id, s.step, rng::kStreamLangevinTorque, 0);
             const rng::NormalPair b = rng::counter_normals(p.seed, s.id, s.step, rng::kStreamLangevinTorque, 1);

@@ -18,6 +18,7 @@
 // not accurate; docs/models.md says to keep dt << m/k).
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/core/vec3.hpp"
 
 namespace kiesel::models::drag {
@@ -33,7 +34,7 @@ KIESEL_HDI real correction(real reynolds) {
 // with relative velocity u = u_fluid - v through a fluid of density `rho`
 // and dynamic viscosity `mu`; `stokes_only` keeps f = 1 at every Re.
 KIESEL_HDI Vec3 force(const Vec3& u, real radius, real mass, real rho, real mu, bool stokes_only, real dt) {
-    real k = 6 * M_PI * mu * radius;  // N s/m, Stokes
+    real k = 6 * kPi * mu * radius;  // N s/m, Stokes
     if (!stokes_only) k *= correction(2 * radius * rho * norm(u) / mu);
     const real k_max = mass / dt;
     return u * (k < k_max ? k : k_max);
@@ -43,7 +44,7 @@ KIESEL_HDI Vec3 force(const Vec3& u, real radius, real mass, real rho, real mu, 
 // angular velocity w_rel = w - w_fluid, capped like the force with the
 // moment of inertia of a solid sphere (as the engines use), 2/5 m R^2.
 KIESEL_HDI Vec3 torque(const Vec3& w_rel, real radius, real mass, real mu, real dt) {
-    const real k = 8 * M_PI * mu * radius * radius * radius;
+    const real k = 8 * kPi * mu * radius * radius * radius;
     const real k_max = 0.4 * mass * radius * radius / dt;
     return w_rel * -(k < k_max ? k : k_max);
 }

@@ -4,6 +4,7 @@
 //   M = -8 pi mu R^3 w                                        (rotational Stokes drag, optional)
 //   F_b = -rho_f V g,  V = 4/3 pi R^3                         (buoyancy, optional)
 // with g the scene's gravity (the builder stores -rho_f g).
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/ef/sphere_drag.hpp"
 #include "kiesel/models/field_state.hpp"
 
@@ -24,7 +25,7 @@ struct ViscousDrag {
         FieldResult r;
         r.force = drag::force(-s.velocity, s.radius, s.mass, p.density, p.viscosity, p.stokes_only, dt);
         if (p.rotational) r.torque = drag::torque(s.angular_velocity, s.radius, s.mass, p.viscosity, dt);
-        const real volume = (4.0 / 3.0) * M_PI * s.radius * s.radius * s.radius;
+        const real volume = (4.0 / 3.0) * kPi * s.radius * s.radius * s.radius;
         r.force += p.buoyancy * volume;
         return r;
     }

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
+#include "kiesel/models/parts/rolling_resistance.hpp"
 
 namespace kiesel::models {
 
@@ -57,8 +58,7 @@ struct Hertz {
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        const real w_len = norm(c.rel_angular_velocity);
-        if (p.mu_r > 0 && w_len > 0) out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * f_n * c.r_eff / w_len);
+        out.rolling_torque = rolling_resistance_torque(p, f_n, c);
         return out;
     }
 };

@@ -2,7 +2,9 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
-#include "kiesel/models/pp/tangential_spring.hpp"
+#include "kiesel/models/parts/rolling_resistance.hpp"
+#include "kiesel/models/parts/tangential_spring.hpp"
+#include "kiesel/models/parts/tsuji_damping.hpp"
 
 namespace kiesel::models {
 
@@ -32,8 +34,7 @@ struct HertzMindlin {
     using History = PairHistory;
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
-        constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
-        if (c.overlap <= 0) {                       // within contact range but apart: no force, no spring
+        if (c.overlap <= 0) {  // within contact range but apart: no force, no spring
             h.tangential = Vec3{};
             return {};
         }
@@ -44,19 +45,17 @@ struct HertzMindlin {
 
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_n = (2.0 / 3.0) * s_n * c.overlap + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
+        const real f_n = (2.0 / 3.0) * s_n * c.overlap + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
 
         Vec3 xi = h.tangential;
         const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * fabs(f_n), dt,
-                                                 [&] { return kDamp * p.beta * sqrt(s_t * c.m_eff); });
+                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        const real w_len = norm(c.rel_angular_velocity);
-        if (p.mu_r > 0 && w_len > 0)
-            out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * fabs(f_n) * c.r_eff / w_len);
+        out.rolling_torque = rolling_resistance_torque(p, fabs(f_n), c);
         return out;
     }
 };
@@ -70,7 +69,7 @@ KIESEL_HDI HertzMindlin::Params make_hertz_mindlin_params(real e1, real nu1, rea
     const real g1 = e1 / (2 * (1 + nu1)), g2 = e2 / (2 * (1 + nu2));
     p.g_star = 1.0 / ((2 - nu1) / g1 + (2 - nu2) / g2);
     const real ln_e = log(restitution);
-    p.beta = ln_e / sqrt(M_PI * M_PI + ln_e * ln_e);
+    p.beta = ln_e / sqrt(kPi2 + ln_e * ln_e);
     p.mu_s = mu_s;
     p.mu_r = mu_r;
     return p;

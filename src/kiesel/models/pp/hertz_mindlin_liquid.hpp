@@ -1,6 +1,7 @@
 #pragma once
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 
 namespace kiesel::models {
@@ -53,18 +54,18 @@ struct HertzMindlinLiquid {
         const Vec3& n = c.normal;
         const real r = c.r_eff;
         const real s = gap > 0 ? gap : 0;
-        const real f_cap = 4 * M_PI * r * p.surface_tension * p.cos_contact_angle *
-                           (1 - s / sqrt(s * s + p.bridge_volume / (M_PI * r)));
+        const real f_cap =
+            4 * kPi * r * p.surface_tension * p.cos_contact_angle * (1 - s / sqrt(s * s + p.bridge_volume / (kPi * r)));
 
         const real film = gap > p.min_gap ? gap : p.min_gap;
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_vn = 6 * M_PI * p.viscosity * r * r / film * v_n;
+        const real f_vn = 6 * kPi * p.viscosity * r * r / film * v_n;
         // The Goldman-Cox-Brenner bracket turns negative only for films thicker
         // than ~6 R*, where the tangential drag is no longer a thin-film effect.
         real bracket = (8.0 / 15.0) * log(r / film) + 0.9588;
         if (bracket < 0) bracket = 0;
-        const Vec3 f_vt = (6 * M_PI * p.viscosity * r * bracket) * v_t;
+        const Vec3 f_vt = (6 * kPi * p.viscosity * r * bracket) * v_t;
 
         const real f_n = -f_cap - f_vn;
         out.force += f_n * n - f_vt;

@@ -2,7 +2,9 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
-#include "kiesel/models/pp/tangential_spring.hpp"
+#include "kiesel/models/parts/rolling_resistance.hpp"
+#include "kiesel/models/parts/tangential_spring.hpp"
+#include "kiesel/models/parts/tsuji_damping.hpp"
 
 namespace kiesel::models {
 
@@ -49,8 +51,6 @@ struct Jkr {
 
     using History = PairHistory;
 
-    static constexpr real kPi = 3.14159265358979323846;
-
     // Overlap at which the neck breaks (<= 0).
     KIESEL_HDI static real break_overlap(real w, real e_star, real r_eff) {
         const real a_c = cbrt(kPi * w * r_eff * r_eff / (8 * e_star));
@@ -84,7 +84,6 @@ struct Jkr {
     }
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
-        constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
         const real r = c.r_eff;
         const bool touching = c.overlap > 0;
         if (!touching && (h.aux == 0 || c.overlap < break_overlap(p.w, p.e_star, r))) {
@@ -105,19 +104,17 @@ struct Jkr {
         const real s_t = 8 * p.g_star * a;
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_n = f_jkr + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
+        const real f_n = f_jkr + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
 
         Vec3 xi = h.tangential;
         const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * (load > 0 ? load : 0), dt,
-                                                 [&] { return kDamp * p.beta * sqrt(s_t * c.m_eff); });
+                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        const real w_len = norm(c.rel_angular_velocity);
-        if (p.mu_r > 0 && w_len > 0 && load > 0)
-            out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * load * r / w_len);
+        out.rolling_torque = rolling_resistance_torque(p, load, c, load > 0);
         return out;
     }
 };

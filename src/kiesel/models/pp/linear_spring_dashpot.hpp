@@ -1,8 +1,10 @@
 #pragma once
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/contact_state.hpp"
-#include "kiesel/models/pp/tangential_spring.hpp"
+#include "kiesel/models/parts/rolling_resistance.hpp"
+#include "kiesel/models/parts/tangential_spring.hpp"
 
 namespace kiesel::models {
 
@@ -61,9 +63,7 @@ struct LinearSpringDashpot {
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        const real w_len = norm(c.rel_angular_velocity);
-        if (p.mu_r > 0 && w_len > 0)
-            out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * fabs(f_n) * c.r_eff / w_len);
+        out.rolling_torque = rolling_resistance_torque(p, fabs(f_n), c);
         return out;
     }
 };
@@ -71,7 +71,6 @@ struct LinearSpringDashpot {
 // Damping ratio of the linear oscillator whose rebound is e (0 < e <= 1).
 KIESEL_HDI real linear_damping_ratio(real restitution) {
     const real ln_e = log(restitution);
-    constexpr real kPi2 = 9.869604401089358;  // pi^2
     return -ln_e / sqrt(kPi2 + ln_e * ln_e);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/contact_state.hpp"
 
 namespace kiesel::models {
@@ -37,8 +38,8 @@ struct Lubrication {
         real l = log(sum / (2 * h));
         if (l < 0) l = 0;  // only for h > (a_i + a_j) / 2, far outside the thin-film regime
         const real sum3 = sum * sum * sum;
-        x = 6 * M_PI * (r_eff * r_eff / h + ai * aj * (ai * ai + 7 * ai * aj + aj * aj) / (5 * sum3) * l);
-        y = 6 * M_PI * (4.0 / 15.0) * ai * aj * (2 * ai * ai + ai * aj + 2 * aj * aj) / sum3 * l;
+        x = 6 * kPi * (r_eff * r_eff / h + ai * aj * (ai * ai + 7 * ai * aj + aj * aj) / (5 * sum3) * l);
+        y = 6 * kPi * (4.0 / 15.0) * ai * aj * (2 * ai * ai + ai * aj + 2 * aj * aj) / sum3 * l;
     }
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, real /*dt*/) {

@@ -2,7 +2,9 @@
 #include <cmath>
 
 #include "kiesel/models/contact_state.hpp"
-#include "kiesel/models/pp/tangential_spring.hpp"
+#include "kiesel/models/parts/rolling_resistance.hpp"
+#include "kiesel/models/parts/tangential_spring.hpp"
+#include "kiesel/models/parts/tsuji_damping.hpp"
 
 namespace kiesel::models {
 
@@ -42,15 +44,12 @@ struct PopovJkr {
 
     using History = PairHistory;
 
-    static constexpr real kPi = 3.14159265358979323846;
-
     KIESEL_HDI static real pull_off_overlap(real w, real e_star, real r_eff) {  // d_A > 0
         const real x = w / e_star;
         return cbrt(3 * kPi * kPi * x * x * r_eff / 64);
     }
 
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
-        constexpr real kDamp = 1.8257418583505538;  // 2 sqrt(5/6)
         const real r = c.r_eff;
         const real d_a = pull_off_overlap(p.w, p.e_star, r);
         if (c.overlap <= 0 && (h.aux == 0 || c.overlap < -d_a)) {
@@ -70,18 +69,17 @@ struct PopovJkr {
         const real s_t = 8 * p.g_star * a;
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_n = f_popov + kDamp * p.beta * v_n * sqrt(s_n * c.m_eff);
+        const real f_n = f_popov + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
 
         Vec3 xi = h.tangential;
         const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * load, dt,
-                                                 [&] { return kDamp * p.beta * sqrt(s_t * c.m_eff); });
+                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        const real w_len = norm(c.rel_angular_velocity);
-        if (p.mu_r > 0 && w_len > 0) out.rolling_torque = c.rel_angular_velocity * (-p.mu_r * load * r / w_len);
+        out.rolling_torque = rolling_resistance_torque(p, load, c);
         return out;
     }
 };

@@ -1,6 +1,7 @@
 #pragma once
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/contact_state.hpp"
 
 namespace kiesel::models {
@@ -41,9 +42,9 @@ struct Sintering {
         const real a2 = 4 * r * c.overlap;
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_s = 2.25 * M_PI * r * surface_energy;
-        const real c_n = M_PI * a2 * a2 / (8 * delta_param);
-        const real c_t = viscous_parameter * M_PI * a2 * (4 * r * r) / (8 * delta_param);
+        const real f_s = 2.25 * kPi * r * surface_energy;
+        const real c_n = kPi * a2 * a2 / (8 * delta_param);
+        const real c_t = viscous_parameter * kPi * a2 * (4 * r * r) / (8 * delta_param);
         ContactForce out;
         out.normal_force = -f_s - c_n * v_n;
         out.force = out.normal_force * n - c_t * v_t;

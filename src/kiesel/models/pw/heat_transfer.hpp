@@ -1,6 +1,7 @@
 #pragma once
 #include <cmath>
 
+#include "kiesel/core/constants.hpp"
 #include "kiesel/models/contact_state.hpp"
 
 namespace kiesel::models {
@@ -23,7 +24,7 @@ struct HeatTransfer {
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, real /*dt*/) {
         ContactForce out;
         if (c.overlap <= 0) return out;
-        out.heat = p.coefficient * M_PI * c.r_eff * c.overlap * (p.wall_temperature - c.temperature_i);
+        out.heat = p.coefficient * kPi * c.r_eff * c.overlap * (p.wall_temperature - c.temperature_i);
         return out;
     }
 };
