@@ -143,4 +143,37 @@ TEST(HertzMindlinCatalog, BothFamiliesBuildTheSameParameters) {
     EXPECT_EQ(w.hertz_mindlin.beta, -1.0);
 }
 
+// Every built-in model has its catalogue entry (a law, a reference) and the
+// builder of its family, which the lists of model_list.hpp give it.
+TEST(Catalog, EveryBuiltInModelHasItsEntryAndBuilder) {
+    int built_in = 0;
+    for (const catalog::ModelInfo& m : catalog::model_catalog()) {
+        if (!m.device) continue;  // a plugin's
+        ++built_in;
+        EXPECT_FALSE(m.law.empty()) << m.name;
+        EXPECT_FALSE(m.reference.empty()) << m.name;
+        EXPECT_EQ(bool(m.build_pair), m.family == catalog::Family::ParticleParticle) << m.name;
+        EXPECT_EQ(bool(m.build_wall), m.family == catalog::Family::ParticleWall) << m.name;
+        EXPECT_EQ(bool(m.build_field), m.family == catalog::Family::ExternalField) << m.name;
+        EXPECT_EQ(m.role == catalog::Role::Field, m.family == catalog::Family::ExternalField) << m.name;
+    }
+    EXPECT_EQ(built_in, 23);
+}
+
+// catalog::needs reads the flags of the scene's models.
+TEST(Catalog, NeedsFollowTheModelsFlags) {
+    Scene s;
+    EXPECT_FALSE(catalog::needs(s).temperatures);
+    EXPECT_FALSE(catalog::needs(s).aux);
+    s.particle_particle = {{"jkr", {}}};
+    EXPECT_FALSE(catalog::needs(s).temperatures);
+    EXPECT_TRUE(catalog::needs(s).aux);
+    s.particle_particle = {{"hertz_mindlin", {}}, {"heat_conduction", {}}};
+    EXPECT_TRUE(catalog::needs(s).temperatures);
+    EXPECT_FALSE(catalog::needs(s).aux);
+    s.particle_particle = {{"hertz_mindlin", {}}};
+    s.external_fields = {{"heat_exchange", {}}};
+    EXPECT_TRUE(catalog::needs(s).temperatures);
+}
+
 }  // namespace

@@ -128,6 +128,21 @@ void register_model(ModelInfo info) {
     registry().push_back(std::move(info));
 }
 
+Needs needs(const Scene& scene) {
+    Needs n;
+    const auto note = [&n](Family family, const std::vector<ModelSpec>& specs) {
+        for (const ModelSpec& spec : specs)
+            if (const ModelInfo* m = find_model(family, spec.name)) {
+                n.temperatures = n.temperatures || m->uses_temperature || m->exchanges_heat;
+                n.aux = n.aux || m->uses_aux;
+            }
+    };
+    note(Family::ParticleParticle, scene.particle_particle);
+    note(Family::ParticleWall, scene.particle_wall);
+    note(Family::ExternalField, scene.external_fields);
+    return n;
+}
+
 std::string family_name(Family f) {
     switch (f) {
         case Family::ParticleParticle:

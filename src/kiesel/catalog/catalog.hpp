@@ -84,6 +84,16 @@ const ModelInfo* find_model(Family family, std::string_view name);
 // Adds a model (a plugin's); throws std::runtime_error on a name clash.
 void register_model(ModelInfo info);
 
+// What a scene's models need the particles to carry, from the catalogue's
+// flags (uses_temperature, exchanges_heat, uses_aux): the same as the engines'
+// law tables say, without building them (for the results writer's datasets).
+// Names the catalogue does not know are skipped (the scene reader rejects them).
+struct Needs {
+    bool temperatures = false;  // a model reads or changes particle temperatures
+    bool aux = false;           // a contact model keeps PairHistory::aux (saved for restarts)
+};
+Needs needs(const Scene& scene);
+
 std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields"
 std::string constraint_text(Constraint c);  // "> 0", ...
 bool satisfies(Constraint c, real value);

@@ -117,7 +117,7 @@ struct Scene {
     real save_interval = 0;  // s
     // Models acting in each family, in the scene's order: at most one contact
     // model per contact family plus any number of additive ones (see
-    // models/catalog.hpp); forces, torques and heat flows add up.
+    // catalog/catalog.hpp); forces, torques and heat flows add up.
     std::vector<ModelSpec> particle_particle{{"hertz_mindlin", {}}};
     std::vector<ModelSpec> particle_wall{{"hertz_mindlin", {}}};
     std::vector<ModelSpec> external_fields;
