@@ -343,10 +343,8 @@ std::vector<Case> all_cases() {
 #define KIESEL_X_PW_CONTACT(Type, id) add<models::Type, Role::Contact>(cases, "pw", #id);
 #define KIESEL_X_PW_ADDITIVE(Type, id) add<models::Type, Role::Additive>(cases, "pw", #id);
 #define KIESEL_X_FIELD(Type, id) add<models::Type, Role::Field>(cases, "ef", #id);
-    KIESEL_PP_CONTACT_MODELS(KIESEL_X_PP_CONTACT)
-    KIESEL_PP_ADDITIVE_MODELS(KIESEL_X_PP_ADDITIVE)
-    KIESEL_PW_CONTACT_MODELS(KIESEL_X_PW_CONTACT)
-    KIESEL_PW_ADDITIVE_MODELS(KIESEL_X_PW_ADDITIVE)
+    KIESEL_PP_MODELS(KIESEL_X_PP_CONTACT, KIESEL_X_PP_ADDITIVE)
+    KIESEL_PW_MODELS(KIESEL_X_PW_CONTACT, KIESEL_X_PW_ADDITIVE)
     KIESEL_FIELD_MODELS(KIESEL_X_FIELD)
 #undef KIESEL_X_PP_CONTACT
 #undef KIESEL_X_PP_ADDITIVE

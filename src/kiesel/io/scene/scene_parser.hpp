@@ -109,8 +109,8 @@ private:
     int material_ref(const Field& f) const;
 
     // --- models and what they need of the materials (model_specs.cpp) ---------------
-    ModelSpec read_model(const Field& f, models::Family family) const;
-    std::vector<ModelSpec> read_model_list(const Field& f, models::Family family) const;
+    ModelSpec read_model(const Field& f, catalog::Family family) const;
+    std::vector<ModelSpec> read_model_list(const Field& f, catalog::Family family) const;
     void read_models(const Field& f);
     void check_model_needs() const;
 

@@ -40,7 +40,7 @@ Scene Parser::run(const YAML::Node& root) {
     read_materials(required(m, "materials"));
     if (m.has("interactions")) read_interactions(m.get("interactions"));
     try {
-        models::load_plugins_from_environment();
+        catalog::load_plugins_from_environment();
     } catch (const std::exception& e) {
         fail(0, "KIESEL_PLUGIN_PATH", e.what());
     }
@@ -162,7 +162,7 @@ void Parser::read_plugins(const Field& f) {
     for (const Field& item : list(f)) {
         const std::string path = resolve(name(item));
         try {
-            models::load_plugin(path);
+            catalog::load_plugin(path);
         } catch (const std::exception& e) {
             fail(item, e.what());
         }
