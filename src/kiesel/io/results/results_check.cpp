@@ -17,6 +17,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/results_format.hpp"
+#include "kiesel/io/results/results_schema.hpp"
 
 namespace kiesel::io {
 
@@ -84,14 +85,14 @@ std::optional<std::string> string_attribute(hid_t loc, const char* name) {
 }
 
 // Name and row count (first extent) of every dataset directly in /frames.
-struct Rows {
+struct ListedDataset {
     std::string name;
     hsize_t rows = 0;
     bool readable = false;
 };
 
-std::vector<Rows> frame_dataset_rows(hid_t file, bool& frames_group_ok) {
-    std::vector<Rows> out;
+std::vector<ListedDataset> frame_dataset_rows(hid_t file, bool& frames_group_ok) {
+    std::vector<ListedDataset> out;
     frames_group_ok = false;
     if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) return out;
     Handle g = group_handle(H5Gopen2(file, "frames", H5P_DEFAULT));
@@ -104,7 +105,7 @@ std::vector<Rows> frame_dataset_rows(hid_t file, bool& frames_group_ok) {
     if (H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names) < 0) return out;
     frames_group_ok = true;
     for (const std::string& name : names) {
-        Rows r;
+        ListedDataset r;
         r.name = name;
         Handle d = dataset_handle(H5Dopen2(g.get(), name.c_str(), H5P_DEFAULT));
         if (d.valid()) {
@@ -125,56 +126,68 @@ std::vector<Rows> frame_dataset_rows(hid_t file, bool& frames_group_ok) {
 
 std::string plural(std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); }
 
+// Whether one value meets `check` (results_schema.hpp allows each check
+// only for the element types it fits).
+bool passes(Check, const Vec3& v) { return finite(v); }
+bool passes(Check, const Quat& q) { return finite(q); }
+bool passes(Check check, double x) { return std::isfinite(x) && (check != Check::Absolute || x >= 0); }
+bool passes(Check check, std::uint8_t x) { return check != Check::Flag || x <= 1; }
+
+// The values of one per-particle dataset of a frame: how many fail its check,
+// reported as one problem of the dataset's kind.
+template <class T>
+void check_particles(const FrameDataset& d, const std::vector<T>& values, const std::string& where,
+                     Problems& problems) {
+    std::size_t bad = 0, first = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!passes(d.check, values[i]) && bad++ == 0) first = i;
+    if (bad == 0) return;
+    const char* s = bad == 1 ? "" : "s";
+    if constexpr (std::is_arithmetic_v<T>) {
+        const auto value = +values[first];  // a number, also for uint8_t
+        if (d.check == Check::Flag)
+            return problems.add(fmt::format("{} flag", d.name),
+                                fmt::format("{}: {} {} flag{} neither 0 nor 1 (first: particle {}, value {})", where,
+                                            bad, d.name, s, first, value));
+        if (d.check == Check::Absolute)
+            return problems.add(d.name, fmt::format("{}: {} {}{} not finite or below 0 {} (first: particle {}, {} {})",
+                                                    where, bad, d.name, s, d.unit, first, value, d.unit));
+    }
+    problems.add(fmt::format("non-finite {}", d.name),
+                 fmt::format("{}: {} non-finite {} value{} (first: particle {})", where, bad, d.name, s, first));
+}
+
+// Whether every checked value of one wall's state passes.
+bool wall_ok(const WallState& w) {
+    for (const FrameDataset& d : kFrameDatasets)
+        if (d.rows == Rows::Walls && d.check != Check::None) {
+            const bool ok = std::visit(
+                [&](auto m) {
+                    if constexpr (std::is_same_v<typename MemberOf<decltype(m)>::Class, WallState>)
+                        return passes(d.check, w.*m);
+                    else
+                        return true;
+                },
+                d.member);
+            if (!ok) return false;
+        }
+    return true;
+}
+
 // Checks one frame's values; `where` names it ("frame 3 (t = 0.1 s)").
 void check_frame(const Frame& f, const std::string& where, Problems& problems) {
-    auto vectors = [&](const std::vector<Vec3>& v, const char* what) {
-        std::size_t bad = 0, first = 0;
-        for (std::size_t i = 0; i < v.size(); ++i)
-            if (!finite(v[i]) && bad++ == 0) first = i;
-        if (bad > 0)
-            problems.add(std::string("non-finite ") + what,
-                         fmt::format("{}: {} non-finite {} value{} (first: particle {})", where, bad, what,
-                                     bad == 1 ? "" : "s", first));
-    };
-    vectors(f.position, "position");
-    vectors(f.velocity, "velocity");
-    vectors(f.angular_velocity, "angular_velocity");
-    vectors(f.force, "force");
-    vectors(f.torque, "torque");
-    {
-        std::size_t bad = 0, first = 0;
-        for (std::size_t i = 0; i < f.orientation.size(); ++i)
-            if (!finite(f.orientation[i]) && bad++ == 0) first = i;
-        if (bad > 0)
-            problems.add("non-finite orientation",
-                         fmt::format("{}: {} non-finite orientation value{} (first: particle {})", where, bad,
-                                     bad == 1 ? "" : "s", first));
-    }
-    {
-        std::size_t bad = 0, first = 0;
-        for (std::size_t i = 0; i < f.active.size(); ++i)
-            if (f.active[i] > 1 && bad++ == 0) first = i;
-        if (bad > 0)
-            problems.add("active flag",
-                         fmt::format("{}: {} active flag{} neither 0 nor 1 (first: particle {}, value {})", where, bad,
-                                     bad == 1 ? "" : "s", first, int{f.active[first]}));
-    }
-    {
-        // Absolute temperatures: finite and not below 0 K.
-        std::size_t bad = 0, first = 0;
-        for (std::size_t i = 0; i < f.temperature.size(); ++i)
-            if (!(std::isfinite(f.temperature[i]) && f.temperature[i] >= 0) && bad++ == 0) first = i;
-        if (bad > 0)
-            problems.add("temperature",
-                         fmt::format("{}: {} temperature{} not finite or below 0 K (first: particle {}, {} K)", where,
-                                     bad, bad == 1 ? "" : "s", first, f.temperature[first]));
-    }
-    for (std::size_t w = 0; w < f.walls.size(); ++w) {
-        const WallState& s = f.walls[w];
-        if (!finite(s.offset) || !finite(s.rotation) || !finite(s.velocity) || !finite(s.angular_velocity) ||
-            !finite(s.force) || !finite(s.torque))
+    for (const FrameDataset& d : kFrameDatasets)
+        if (d.rows == Rows::Particles && d.check != Check::None)
+            std::visit(
+                [&](auto m) {
+                    using M = MemberOf<decltype(m)>;
+                    if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>)
+                        check_particles(d, f.*m, where, problems);
+                },
+                d.member);
+    for (std::size_t w = 0; w < f.walls.size(); ++w)
+        if (!wall_ok(f.walls[w]))
             problems.add("non-finite wall state", fmt::format("{}: wall {} has a non-finite state", where, w));
-    }
 }
 
 void check_static(const ResultsReader& r, Problems& problems) {
@@ -253,7 +266,7 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
     const auto size = fs::file_size(path, ec);
     report.facts.push_back(ec ? "size        unknown" : fmt::format("size        {} B", size));
 
-    std::vector<Rows> rows;
+    std::vector<ListedDataset> rows;
     bool frames_group_ok = false;
     {
         ErrorSilencer quiet;
@@ -302,10 +315,8 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
     }
     const ResultsReader& r = *reader;
     std::string optional_data;
-    for (const auto& [held, name] :
-         {std::pair{r.contents().temperature, "temperature"}, std::pair{r.contents().pair_aux, "pair_aux"},
-          std::pair{r.contents().wall_aux, "wall_aux"}})
-        if (held) optional_data += (optional_data.empty() ? "; with " : ", ") + std::string(name);
+    for (const std::string& name : optional_datasets(r.contents()))
+        optional_data += (optional_data.empty() ? "; with " : ", ") + name;
     report.facts.push_back(fmt::format("contents    {}, {}, {}{}", plural(r.particle_count(), "particle"),
                                        plural(r.wall_count(), "wall"), plural(r.materials().size(), "material"),
                                        optional_data));
@@ -313,10 +324,10 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
     // Row counts: /frames/time's length is the number of complete frames; the others may hold
     // one more row (a frame a kill interrupted), never fewer.
     hsize_t time_rows = 0;
-    for (const Rows& d : rows)
+    for (const ListedDataset& d : rows)
         if (d.name == "time") time_rows = d.rows;
     std::size_t extra = 0;
-    for (const Rows& d : rows) {
+    for (const ListedDataset& d : rows) {
         if (!d.readable) {
             problems.add("dataset", "/frames/" + d.name + ": cannot be read");
         } else if (d.rows < time_rows) {

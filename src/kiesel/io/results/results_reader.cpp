@@ -12,6 +12,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/results_format.hpp"
+#include "kiesel/io/results/results_schema.hpp"
 
 namespace kiesel::io {
 
@@ -156,15 +157,17 @@ private:
     std::string path_;
 };
 
-// One per-frame dataset: shape (F), (F, rows) or (F, rows, cols).
-struct Series {
-    Handle dset;
-    std::string field;
-    int rank = 1;
-    hsize_t rows = 0;
-    hsize_t cols = 0;
-    hsize_t frames = 0;
-};
+// Calls f(i) for the index of every row of `table`, first the rows of the
+// datasets every file holds, then those of optional data: the order in which
+// the reader opens (and refreshes) them, so the first problem of a damaged
+// file found is that of a dataset every file has.
+template <class Table, class F>
+void required_then_optional(const Table& table, F f) {
+    for (std::size_t i = 0; i < table.size(); ++i)
+        if (!table[i].optional) f(i);
+    for (std::size_t i = 0; i < table.size(); ++i)
+        if (table[i].optional) f(i);
+}
 
 }  // namespace
 
@@ -183,57 +186,15 @@ struct ResultsReader::Impl {
     std::vector<Material> materials;
     std::vector<WallSpec> walls;
     std::size_t frame_count = 0;
-    Series time, step, contacts_pp, contacts_pw;
-    Series position, velocity, angular_velocity, force, torque, orientation, active;
-    Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
-    // Contact history (restarts).
-    Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
-    Handle pair_ids, pair_tangential, wall_ids, wall_tangential;
-    // Optional data (results_contents.hpp): open only where contents says so.
+    // One per row of kFrameDatasets (kHistoryDatasets); optional data
+    // (results_contents.hpp) is open only where contents says so.
+    std::array<FrameSeries, kFrameDatasets.size()> series;
+    std::array<HistoryTable, kHistoryDatasets.size()> tables;
     ResultsContents contents;
-    Series temperature;
-    Handle pair_aux, wall_aux;
 
     explicit Impl(const std::string& path) : h5(path) {}
 
-    std::vector<Series*> all_series() {
-        return {&time,
-                &step,
-                &contacts_pp,
-                &contacts_pw,
-                &position,
-                &velocity,
-                &angular_velocity,
-                &force,
-                &torque,
-                &orientation,
-                &active,
-                &wall_offset,
-                &wall_velocity,
-                &wall_angular_velocity,
-                &wall_force,
-                &wall_torque,
-                &wall_rotation,
-                &history_pair_first,
-                &history_pair_count,
-                &history_wall_first,
-                &history_wall_count,
-                &history_skin_factor};
-    }
-
-    // Every per-frame dataset the file holds, the optional ones included.
-    std::vector<Series*> open_series_list() {
-        std::vector<Series*> all = all_series();
-        if (contents.temperature) all.push_back(&temperature);
-        return all;
-    }
-
-    std::vector<const Handle*> history_tables() const {
-        std::vector<const Handle*> all = {&pair_ids, &pair_tangential, &wall_ids, &wall_tangential};
-        if (contents.pair_aux) all.push_back(&pair_aux);
-        if (contents.wall_aux) all.push_back(&wall_aux);
-        return all;
-    }
+    const FrameSeries& time() const { return series.front(); }
 
     void open(const std::string& path, const ResultsReadOptions& options) {
         std::error_code ec;
@@ -344,64 +305,42 @@ struct ResultsReader::Impl {
         }
     }
 
-    void open_series(hid_t frames_group, Series& s, const char* name, int rank, hsize_t rows, hsize_t cols) {
-        s.field = std::string("/frames/") + name;
-        s.dset = h5.dataset(frames_group, name, s.field);
-        s.rank = rank;
-        s.rows = rows;
-        s.cols = cols;
+    void open_series(hid_t frames_group, FrameSeries& s, const FrameDataset& d) {
+        s.dataset = &d;
+        s.rows = rows_in_file(d.rows, n_particles, n_walls);
+        s.dset = h5.dataset(frames_group, d.name, s.field());
         update_extent(s);
     }
 
     // Reads the current frame count of `s` and checks the other extents.
-    void update_extent(Series& s) {
+    void update_extent(FrameSeries& s) {
         Handle space = space_handle(H5Dget_space(s.dset.get()));
         hsize_t dims[3] = {0, 0, 0};
-        if (H5Sget_simple_extent_ndims(space.get()) != s.rank)
-            h5.fail(s.field, "expected rank " + std::to_string(s.rank));
+        const int rank = s.dataset->rank();
+        if (H5Sget_simple_extent_ndims(space.get()) != rank)
+            h5.fail(s.field(), "expected rank " + std::to_string(rank));
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-        if ((s.rank > 1 && dims[1] != s.rows) || (s.rank > 2 && dims[2] != s.cols))
-            h5.fail(s.field, "shape does not match the scene's particle or wall count");
+        if ((rank > 1 && dims[1] != s.rows) || (rank > 2 && dims[2] != s.dataset->cols))
+            h5.fail(s.field(), "shape does not match the scene's particle or wall count");
         s.frames = dims[0];
     }
 
+    // Opens every dataset the file holds and sets `contents` by the optional ones it has.
     void open_frames() {
         Handle g = h5.group(file.get(), "frames", "/frames");
-        const hid_t f = g.get();
-        const hsize_t n = n_particles, w = n_walls;
-        open_series(f, time, "time", 1, 0, 0);
-        open_series(f, step, "step", 1, 0, 0);
-        open_series(f, contacts_pp, "contacts_pp", 1, 0, 0);
-        open_series(f, contacts_pw, "contacts_pw", 1, 0, 0);
-        open_series(f, position, "position", 3, n, 3);
-        open_series(f, velocity, "velocity", 3, n, 3);
-        open_series(f, angular_velocity, "angular_velocity", 3, n, 3);
-        open_series(f, force, "force", 3, n, 3);
-        open_series(f, torque, "torque", 3, n, 3);
-        open_series(f, orientation, "orientation", 3, n, 4);
-        open_series(f, active, "active", 2, n, 0);
-        open_series(f, wall_offset, "wall_offset", 3, w, 3);
-        open_series(f, wall_velocity, "wall_velocity", 3, w, 3);
-        open_series(f, wall_angular_velocity, "wall_angular_velocity", 3, w, 3);
-        open_series(f, wall_force, "wall_force", 3, w, 3);
-        open_series(f, wall_torque, "wall_torque", 3, w, 3);
-        open_series(f, wall_rotation, "wall_rotation", 3, w, 4);
-        open_series(f, history_pair_first, "history_pair_first", 1, 0, 0);
-        open_series(f, history_pair_count, "history_pair_count", 1, 0, 0);
-        open_series(f, history_wall_first, "history_wall_first", 1, 0, 0);
-        open_series(f, history_wall_count, "history_wall_count", 1, 0, 0);
-        open_series(f, history_skin_factor, "history_skin_factor", 1, 0, 0);
-        contents.temperature = optional_link(f, "temperature", "/frames/temperature");
-        if (contents.temperature) open_series(f, temperature, "temperature", 2, n, 0);
+        required_then_optional(kFrameDatasets, [&](std::size_t i) {
+            const FrameDataset& d = kFrameDatasets[i];
+            if (d.optional) contents.*d.optional = optional_link(g.get(), d.name, std::string("/frames/") + d.name);
+            if (held(d, contents)) open_series(g.get(), series[i], d);
+        });
         Handle hg = h5.group(file.get(), "history", "/history");
-        pair_ids = h5.dataset(hg.get(), "pair_ids", "/history/pair_ids");
-        pair_tangential = h5.dataset(hg.get(), "pair_tangential", "/history/pair_tangential");
-        wall_ids = h5.dataset(hg.get(), "wall_ids", "/history/wall_ids");
-        wall_tangential = h5.dataset(hg.get(), "wall_tangential", "/history/wall_tangential");
-        contents.pair_aux = optional_link(hg.get(), "pair_aux", "/history/pair_aux");
-        if (contents.pair_aux) pair_aux = h5.dataset(hg.get(), "pair_aux", "/history/pair_aux");
-        contents.wall_aux = optional_link(hg.get(), "wall_aux", "/history/wall_aux");
-        if (contents.wall_aux) wall_aux = h5.dataset(hg.get(), "wall_aux", "/history/wall_aux");
+        required_then_optional(kHistoryDatasets, [&](std::size_t i) {
+            const HistoryDataset& d = kHistoryDatasets[i];
+            HistoryTable& t = tables[i];
+            t.dataset = &d;
+            if (d.optional) contents.*d.optional = optional_link(hg.get(), d.name, t.field());
+            if (held(d, contents)) t.dset = h5.dataset(hg.get(), d.name, t.field());
+        });
         count_frames();
     }
 
@@ -416,144 +355,127 @@ struct ResultsReader::Impl {
     // The writer grows /frames/time last; the minimum also guards against a
     // file whose datasets were cut short some other way.
     void count_frames() {
-        hsize_t count = time.frames;
-        for (Series* s : open_series_list()) count = std::min(count, s->frames);
+        hsize_t count = time().frames;
+        for (const FrameSeries& s : series)
+            if (s.open()) count = std::min(count, s.frames);
         frame_count = static_cast<std::size_t>(count);
     }
 
     void refresh() {
-        for (Series* s : open_series_list()) {
-            if (swmr && H5Drefresh(s->dset.get()) < 0) h5.fail_hdf5(s->field, "cannot refresh");
-            update_extent(*s);
-        }
+        required_then_optional(kFrameDatasets, [&](std::size_t i) {
+            FrameSeries& s = series[i];
+            if (!s.open()) return;
+            if (swmr && H5Drefresh(s.dset.get()) < 0) h5.fail_hdf5(s.field(), "cannot refresh");
+            update_extent(s);
+        });
         if (swmr)
-            for (const Handle* d : history_tables()) H5Drefresh(d->get());
+            for (const HistoryTable& t : tables)
+                if (t.open()) H5Drefresh(t.dset.get());
         count_frames();
     }
 
-    void read_row(const Series& s, hsize_t k, hid_t mem_type, void* out) const {
-        const hsize_t start[3] = {k, 0, 0};
-        const hsize_t count[3] = {1, s.rows, s.cols};
-        hsize_t elements = 1;
-        for (int i = 1; i < s.rank; ++i) elements *= count[i];
+    void read_row(const FrameSeries& s, hsize_t k, void* out) const {
+        const hsize_t elements = s.values_per_frame();
         if (elements == 0) return;
         Handle file_space = space_handle(H5Dget_space(s.dset.get()));
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
-        if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
-            H5Dread(s.dset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, out) < 0)
-            h5.fail_hdf5(s.field, "cannot read frame " + std::to_string(k));
+        if (s.select_frame(file_space.get(), k) < 0 || H5Dread(s.dset.get(), mem_type(s.dataset->element),
+                                                               mem_space.get(), file_space.get(), H5P_DEFAULT, out) < 0)
+            h5.fail_hdf5(s.field(), "cannot read frame " + std::to_string(k));
     }
 
-    template <class T, class Set>
-    void read_walls(const Series& s, hsize_t k, Frame& frame, Set set) const {
-        std::vector<T> rows(n_walls);
-        read_row(s, k, H5T_NATIVE_DOUBLE, rows.data());
-        for (std::size_t i = 0; i < n_walls; ++i) set(frame.walls[i], rows[i]);
+    // Reads frame k of `s` into `frame` (the /history index into `ranges`).
+    void read_values(const FrameSeries& s, hsize_t k, Frame& frame, HistoryRanges& ranges) const {
+        std::visit(Overloaded{[&](HistoryIndex i) { read_row(s, k, &value_of(ranges, i)); },
+                              [&](auto m) {
+                                  using C = typename MemberOf<decltype(m)>::Class;
+                                  using V = typename MemberOf<decltype(m)>::Value;
+                                  if constexpr (std::is_same_v<C, WallState>) {
+                                      std::vector<V> rows(n_walls);
+                                      read_row(s, k, rows.data());
+                                      for (std::size_t i = 0; i < n_walls; ++i) frame.walls[i].*m = rows[i];
+                                  } else if constexpr (std::is_same_v<C, ContactHistory>) {
+                                      read_row(s, k, &(frame.history.*m));
+                                  } else if constexpr (kIsVector<V>) {
+                                      (frame.*m).resize(n_particles);
+                                      read_row(s, k, (frame.*m).data());
+                                  } else {
+                                      read_row(s, k, &(frame.*m));
+                                  }
+                              }},
+                   s.dataset->member);
     }
 
     Frame read_frame(std::size_t index) const {
         const hsize_t k = index;
         Frame f;
-        read_row(time, k, H5T_NATIVE_DOUBLE, &f.time);
-        read_row(step, k, H5T_NATIVE_UINT64, &f.step);
-        read_row(contacts_pp, k, H5T_NATIVE_UINT64, &f.contacts_pp);
-        read_row(contacts_pw, k, H5T_NATIVE_UINT64, &f.contacts_pw);
-        f.position.resize(n_particles);
-        f.velocity.resize(n_particles);
-        f.angular_velocity.resize(n_particles);
-        f.force.resize(n_particles);
-        f.torque.resize(n_particles);
-        f.orientation.resize(n_particles);
-        f.active.resize(n_particles);
-        read_row(position, k, H5T_NATIVE_DOUBLE, f.position.data());
-        read_row(velocity, k, H5T_NATIVE_DOUBLE, f.velocity.data());
-        read_row(angular_velocity, k, H5T_NATIVE_DOUBLE, f.angular_velocity.data());
-        read_row(force, k, H5T_NATIVE_DOUBLE, f.force.data());
-        read_row(torque, k, H5T_NATIVE_DOUBLE, f.torque.data());
-        read_row(orientation, k, H5T_NATIVE_DOUBLE, f.orientation.data());
-        read_row(active, k, H5T_NATIVE_UINT8, f.active.data());
-        if (contents.temperature) {
-            f.temperature.resize(n_particles);
-            read_row(temperature, k, H5T_NATIVE_DOUBLE, f.temperature.data());
-        }
         f.walls.resize(n_walls);
-        read_walls<Vec3>(wall_offset, k, f, [](WallState& w, const Vec3& v) { w.offset = v; });
-        read_walls<Vec3>(wall_velocity, k, f, [](WallState& w, const Vec3& v) { w.velocity = v; });
-        read_walls<Vec3>(wall_angular_velocity, k, f, [](WallState& w, const Vec3& v) { w.angular_velocity = v; });
-        read_walls<Vec3>(wall_force, k, f, [](WallState& w, const Vec3& v) { w.force = v; });
-        read_walls<Vec3>(wall_torque, k, f, [](WallState& w, const Vec3& v) { w.torque = v; });
-        read_walls<Quat>(wall_rotation, k, f, [](WallState& w, const Quat& q) { w.rotation = q; });
-        read_history(k, f.history);
+        HistoryRanges ranges;
+        for (const FrameSeries& s : series)
+            if (s.open()) read_values(s, k, f, ranges);
+        read_history(ranges, f.history);
         return f;
     }
 
-    // Rank of a history table: (R, cols), or (R) for cols == 0.
-    static int table_rank(hsize_t cols) { return cols == 0 ? 1 : 2; }
-
     // Rows of a history table, 0 when it has not the expected shape (then
     // read_table names the problem).
-    static std::uint64_t table_rows(const Handle& d, hsize_t cols) {
-        Handle space = space_handle(H5Dget_space(d.get()));
+    static std::uint64_t table_rows(const HistoryTable& t) {
+        Handle space = space_handle(H5Dget_space(t.dset.get()));
         hsize_t dims[2] = {0, 0};
-        if (H5Sget_simple_extent_ndims(space.get()) != table_rank(cols)) return 0;
+        if (H5Sget_simple_extent_ndims(space.get()) != t.dataset->rank()) return 0;
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
         return static_cast<std::uint64_t>(dims[0]);
     }
 
     // Rows [first, first + count) of a history table, with bounds checked
     // against the table so a damaged index cannot read out of range.
-    void read_table(const Handle& d, const char* field, hsize_t first, hsize_t count, hsize_t cols, hid_t mem_type,
-                    void* out) const {
+    void read_table(const HistoryTable& t, hsize_t first, hsize_t count, void* out) const {
         if (count == 0) return;
-        const int rank = table_rank(cols);
-        Handle space = space_handle(H5Dget_space(d.get()));
+        const hsize_t cols = t.dataset->cols;
+        const int rank = t.dataset->rank();
+        Handle space = space_handle(H5Dget_space(t.dset.get()));
         hsize_t dims[2] = {0, 0};
-        if (H5Sget_simple_extent_ndims(space.get()) != rank) h5.fail(field, "expected rank " + std::to_string(rank));
+        if (H5Sget_simple_extent_ndims(space.get()) != rank)
+            h5.fail(t.field(), "expected rank " + std::to_string(rank));
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
         if ((rank == 2 && dims[1] != cols) || first > dims[0] || count > dims[0] - first)
-            h5.fail(field, "the contact history index points outside the table");
+            h5.fail(t.field(), "the contact history index points outside the table");
         const hsize_t start[2] = {first, 0}, block[2] = {count, cols};
         const hsize_t elements = count * std::max<hsize_t>(cols, 1);
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
         if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr) < 0 ||
-            H5Dread(d.get(), mem_type, mem_space.get(), space.get(), H5P_DEFAULT, out) < 0)
-            h5.fail_hdf5(field, "cannot read the contact history");
+            H5Dread(t.dset.get(), mem_type(t.dataset->element), mem_space.get(), space.get(), H5P_DEFAULT, out) < 0)
+            h5.fail_hdf5(t.field(), "cannot read the contact history");
     }
 
-    void read_history(hsize_t k, ContactHistory& h) const {
-        std::uint64_t pf = 0, pc = 0, wf = 0, wc = 0;
-        read_row(history_pair_first, k, H5T_NATIVE_UINT64, &pf);
-        read_row(history_pair_count, k, H5T_NATIVE_UINT64, &pc);
-        read_row(history_wall_first, k, H5T_NATIVE_UINT64, &wf);
-        read_row(history_wall_count, k, H5T_NATIVE_UINT64, &wc);
-        read_row(history_skin_factor, k, H5T_NATIVE_DOUBLE, &h.skin_factor);
-        if (pf == UINT64_MAX || wf == UINT64_MAX) return;  // saved without history
+    // The frame's contacts, at `ranges` of the /history tables.
+    void read_history(const HistoryRanges& ranges, ContactHistory& h) const {
+        const HistoryRange &pairs = ranges[index_of(Contacts::Pair)], &walls = ranges[index_of(Contacts::Wall)];
+        if (pairs.first == UINT64_MAX || walls.first == UINT64_MAX) return;  // saved without history
         // Check the index against the tables before allocating: a damaged
         // count must give an error, not an enormous allocation.
         auto inside = [](std::uint64_t first, std::uint64_t count, std::uint64_t rows) {
             return first <= rows && count <= rows - first;
         };
-        bool pair_ok = inside(pf, pc, table_rows(pair_ids, 2)) && inside(pf, pc, table_rows(pair_tangential, 3));
-        bool wall_ok = inside(wf, wc, table_rows(wall_ids, 2)) && inside(wf, wc, table_rows(wall_tangential, 3));
-        if (contents.pair_aux) pair_ok = pair_ok && inside(pf, pc, table_rows(pair_aux, 0));
-        if (contents.wall_aux) wall_ok = wall_ok && inside(wf, wc, table_rows(wall_aux, 0));
-        if (!pair_ok) h5.fail("/frames/history_pair_count", "the contact history index points outside /history");
-        if (!wall_ok) h5.fail("/frames/history_wall_count", "the contact history index points outside /history");
-        h.pair_ids.resize(2 * pc);
-        h.pair_tangential.resize(pc);
-        h.wall_ids.resize(2 * wc);
-        h.wall_tangential.resize(wc);
-        read_table(pair_ids, "/history/pair_ids", pf, pc, 2, H5T_NATIVE_UINT32, h.pair_ids.data());
-        read_table(pair_tangential, "/history/pair_tangential", pf, pc, 3, H5T_NATIVE_DOUBLE, h.pair_tangential.data());
-        read_table(wall_ids, "/history/wall_ids", wf, wc, 2, H5T_NATIVE_UINT32, h.wall_ids.data());
-        read_table(wall_tangential, "/history/wall_tangential", wf, wc, 3, H5T_NATIVE_DOUBLE, h.wall_tangential.data());
-        if (contents.pair_aux) {
-            h.pair_aux.resize(pc);
-            read_table(pair_aux, "/history/pair_aux", pf, pc, 0, H5T_NATIVE_DOUBLE, h.pair_aux.data());
+        std::array<bool, kContactKinds> ok = {true, true};
+        for (const HistoryTable& t : tables) {
+            const std::size_t c = index_of(t.dataset->contacts);
+            if (t.open()) ok[c] = ok[c] && inside(ranges[c].first, ranges[c].count, table_rows(t));
         }
-        if (contents.wall_aux) {
-            h.wall_aux.resize(wc);
-            read_table(wall_aux, "/history/wall_aux", wf, wc, 0, H5T_NATIVE_DOUBLE, h.wall_aux.data());
+        for (Contacts c : {Contacts::Pair, Contacts::Wall})
+            if (!ok[index_of(c)])
+                h5.fail(std::string("/frames/") + history_index_dataset(c, HistoryIndex::Of::Count).name,
+                        "the contact history index points outside /history");
+        for (const HistoryTable& t : tables) {
+            if (!t.open()) continue;
+            const HistoryRange& r = ranges[index_of(t.dataset->contacts)];
+            std::visit(
+                [&](auto m) {
+                    using T = typename MemberOf<decltype(m)>::Value::value_type;
+                    (h.*m).resize(r.count * values_per_row<T>(t.dataset->cols));
+                    read_table(t, r.first, r.count, (h.*m).data());
+                },
+                t.dataset->member);
         }
         h.valid = true;
     }
@@ -590,10 +512,10 @@ std::vector<double> ResultsReader::times() const {
     if (t.empty()) return t;
     const hsize_t count = t.size();
     const hsize_t start = 0;
-    Handle file_space = space_handle(H5Dget_space(impl_->time.dset.get()));
+    Handle file_space = space_handle(H5Dget_space(impl_->time().dset.get()));
     Handle mem_space = space_handle(H5Screate_simple(1, &count, nullptr));
     if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr) < 0 ||
-        H5Dread(impl_->time.dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, t.data()) <
+        H5Dread(impl_->time().dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, t.data()) <
             0)
         impl_->h5.fail_hdf5("/frames/time", "cannot read");
     return t;

@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "kiesel/io/results/results_schema.hpp"
 
 namespace kiesel::io {
 
@@ -88,14 +91,9 @@ std::string summarize_results(const ResultsReader& r) {
     out += fmt::format("Time step:      {:g} s\n", r.time_step());
     out += fmt::format("End time:       {:g} s\n", r.end_time());
     out += fmt::format("Models:         particle-particle {}, particle-wall {}\n", r.pp_model(), r.pw_model());
-    const ResultsContents& c = r.contents();
-    if (c.temperature || c.pair_aux || c.wall_aux) {
-        std::string held;
-        for (const auto& [in_file, name] : {std::pair{c.temperature, "temperature"}, std::pair{c.pair_aux, "pair_aux"},
-                                            std::pair{c.wall_aux, "wall_aux"}})
-            if (in_file) held += (held.empty() ? "" : ", ") + std::string(name);
-        out += fmt::format("Optional data:  {}\n", held);
-    }
+    std::string held;
+    for (const std::string& name : detail::optional_datasets(r.contents())) held += (held.empty() ? "" : ", ") + name;
+    if (!held.empty()) out += fmt::format("Optional data:  {}\n", held);
     const Vec3 g = r.gravity();
     out += fmt::format("Gravity:        ({:g}, {:g}, {:g}) m/s^2\n", g.x, g.y, g.z);
     out += fmt::format("Seed:           {}\n", r.seed());

@@ -16,6 +16,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/results_format.hpp"
+#include "kiesel/io/results/results_schema.hpp"
 
 // The build does not (yet) pass the project version down; keep in step with
 // project(VERSION) in the top-level CMakeLists.txt until it does.
@@ -27,8 +28,6 @@ namespace kiesel::io {
 
 using namespace detail;
 
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are written as N x 3 doubles");
-static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat arrays are written as N x 4 doubles (w, x, y, z)");
 static_assert(sizeof(std::array<std::uint32_t, 3>) == 3 * sizeof(std::uint32_t), "triangles are T x 3 uint32");
 
 namespace {
@@ -59,17 +58,6 @@ std::string utc_now_iso8601() {
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
     return buf;
 }
-
-// One extensible dataset along the frame axis: shape (F), (F, rows) or
-// (F, rows, cols).
-struct Series {
-    Handle dset;
-    std::string name;
-    int rank = 1;
-    hsize_t rows = 0;
-    hsize_t cols = 0;
-    hid_t mem_type = H5I_INVALID_HID;
-};
 
 class Hdf5Writer {
 public:
@@ -179,16 +167,14 @@ public:
               std::string("cannot write dataset ") + name);
     }
 
-    // Extensible series with zero frames. A zero-sized particle or wall axis
-    // is made unlimited too: a chunk needs extent >= 1 on every axis.
-    Series series(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, int rank, hsize_t rows, hsize_t cols,
-                  bool compressed) const {
-        Series s;
-        s.name = name;
-        s.rank = rank;
+    // /frames/<name> of `d` with zero frames, `rows` particles or walls.
+    FrameSeries series(hid_t loc, const FrameDataset& d, hsize_t rows) const {
+        FrameSeries s;
+        s.dataset = &d;
         s.rows = rows;
-        s.cols = cols;
-        s.mem_type = mem_type;
+        const int rank = d.rank();
+        const hsize_t cols = d.cols;
+        const hid_t mem_type = detail::mem_type(d.element);
         const hsize_t dims[3] = {0, rows, cols};
         // A zero-sized particle (wall) axis is declared unlimited: a chunk
         // needs extent >= 1 on every axis. Otherwise only the frame axis is:
@@ -205,68 +191,66 @@ public:
         Handle space = space_handle(H5Screate_simple(rank, dims, maxdims));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
         check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
-        if (compressed) compress(dcpl.get());
-        s.dset =
-            dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                                    std::string("cannot create dataset /frames/") + name));
+        if (rank > 1) compress(dcpl.get());  // the per-frame scalars stay uncompressed (kScalarChunk)
+        s.dset = dataset_handle(
+            check_id(H5Dcreate2(loc, d.name, file_type(d.element), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     "cannot create dataset " + s.field()));
         return s;
     }
 
     // Grows `s` to `frame + 1` frames and writes row `frame` from `data`.
-    void append(Series& s, hsize_t frame, const void* data) const {
-        const hsize_t extent[3] = {frame + 1, s.rows, s.cols};
-        check(H5Dset_extent(s.dset.get(), extent), "cannot extend /frames/" + s.name);
-        const hsize_t start[3] = {frame, 0, 0};
-        const hsize_t count[3] = {1, s.rows, s.cols};
-        hsize_t elements = 1;
-        for (int i = 1; i < s.rank; ++i) elements *= count[i];
+    void append(FrameSeries& s, hsize_t frame, const void* data) const {
+        const hsize_t extent[3] = {frame + 1, s.rows, s.dataset->cols};
+        check(H5Dset_extent(s.dset.get(), extent), "cannot extend " + s.field());
+        const hsize_t elements = s.values_per_frame();
         if (elements == 0) return;
         Handle file_space = space_handle(H5Dget_space(s.dset.get()));
-        check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "selection");
+        check(s.select_frame(file_space.get(), frame), "selection");
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
-        check(H5Dwrite(s.dset.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
-              "cannot write /frames/" + s.name);
+        check(
+            H5Dwrite(s.dset.get(), mem_type(s.dataset->element), mem_space.get(), file_space.get(), H5P_DEFAULT, data),
+            "cannot write " + s.field());
     }
 
-    // Table growing by rows (contact history of all frames, concatenated):
-    // shape (R, cols), or (R) for cols == 0, chunked by about `frame_rows`
-    // (the rows one frame is expected to add), at least 256 rows and at most
-    // a quarter of kChunkBytes. Reading one frame's rows decompresses whole
-    // chunks: a chunk far larger than a frame's rows (e.g. 256 KiB for the
-    // four contacts of a small scene) would be decompressed for every read.
-    Series rows_table(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, hsize_t cols,
-                      hsize_t frame_rows) const {
-        Series s;
-        s.name = name;
-        s.rank = cols == 0 ? 1 : 2;
-        s.rows = cols;  // `rows` holds the column count for a table
-        s.mem_type = mem_type;
+    // Table /history/<name> of `d` growing by rows (contact history of all
+    // frames, concatenated): shape (R, cols), or (R) for cols == 0, chunked by
+    // about `frame_rows` (the rows one frame is expected to add), at least 256
+    // rows and at most a quarter of kChunkBytes. Reading one frame's rows
+    // decompresses whole chunks: a chunk far larger than a frame's rows (e.g.
+    // 256 KiB for the four contacts of a small scene) would be decompressed
+    // for every read.
+    HistoryTable table(hid_t loc, const HistoryDataset& d, hsize_t frame_rows) const {
+        HistoryTable t;
+        t.dataset = &d;
+        const hsize_t cols = d.cols;
         const hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
         const hsize_t max_rows =
-            std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type) * std::max<hsize_t>(cols, 1)) / 4);
+            std::max<hsize_t>(1, kChunkBytes / (H5Tget_size(mem_type(d.element)) * std::max<hsize_t>(cols, 1)) / 4);
         const hsize_t chunk[2] = {std::min(max_rows, std::bit_ceil(std::max<hsize_t>(frame_rows, 256))), cols};
-        Handle space = space_handle(H5Screate_simple(s.rank, dims, maxdims));
+        Handle space = space_handle(H5Screate_simple(d.rank(), dims, maxdims));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
-        check(H5Pset_chunk(dcpl.get(), s.rank, chunk), "chunking");
+        check(H5Pset_chunk(dcpl.get(), d.rank(), chunk), "chunking");
         compress(dcpl.get());
-        s.dset =
-            dataset_handle(check_id(H5Dcreate2(loc, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                                    std::string("cannot create dataset /history/") + name));
-        return s;
+        t.dset = dataset_handle(
+            check_id(H5Dcreate2(loc, d.name, file_type(d.element), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     "cannot create dataset " + t.field()));
+        return t;
     }
 
     // Appends `count` rows at row `first` of a table.
-    void append_rows(Series& s, hsize_t first, hsize_t count, const void* data) const {
+    void append_rows(HistoryTable& t, hsize_t first, hsize_t count, const void* data) const {
         if (count == 0) return;
-        const hsize_t extent[2] = {first + count, s.rows};
-        check(H5Dset_extent(s.dset.get(), extent), "cannot extend /history/" + s.name);
-        const hsize_t start[2] = {first, 0}, block[2] = {count, s.rows};
-        Handle file_space = space_handle(H5Dget_space(s.dset.get()));
+        const hsize_t cols = t.dataset->cols;
+        const hsize_t extent[2] = {first + count, cols};
+        check(H5Dset_extent(t.dset.get(), extent), "cannot extend " + t.field());
+        const hsize_t start[2] = {first, 0}, block[2] = {count, cols};
+        Handle file_space = space_handle(H5Dget_space(t.dset.get()));
         check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr), "selection");
-        const hsize_t elements = count * std::max<hsize_t>(s.rows, 1);
+        const hsize_t elements = count * std::max<hsize_t>(cols, 1);
         Handle mem_space = space_handle(H5Screate_simple(1, &elements, nullptr));
-        check(H5Dwrite(s.dset.get(), s.mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
-              "cannot write /history/" + s.name);
+        check(
+            H5Dwrite(t.dset.get(), mem_type(t.dataset->element), mem_space.get(), file_space.get(), H5P_DEFAULT, data),
+            "cannot write " + t.field());
     }
 
     const std::string& path() const { return path_; }
@@ -303,16 +287,13 @@ struct ResultsWriter::Impl {
     std::size_t n_walls = 0;
     std::size_t frames = 0;
     ResultsContents contents;
-    Series time, step, contacts_pp, contacts_pw;
-    Series position, velocity, angular_velocity, force, torque, orientation, active;
-    Series temperature;  // only with contents.temperature
-    Series wall_offset, wall_velocity, wall_angular_velocity, wall_force, wall_torque, wall_rotation;
-    // Contact history for restarts: per frame the first row and row count in
-    // the /history tables, which hold all frames' contacts one after another.
-    Series history_pair_first, history_pair_count, history_wall_first, history_wall_count, history_skin_factor;
-    Series pair_ids, pair_tangential, wall_ids, wall_tangential;
-    Series pair_aux, wall_aux;  // only with contents.pair_aux, contents.wall_aux
-    std::uint64_t pair_rows = 0, wall_rows = 0;
+    // One per row of kFrameDatasets (kHistoryDatasets); those of optional
+    // data the file is created without stay closed.
+    std::array<FrameSeries, kFrameDatasets.size()> series;
+    std::array<HistoryTable, kHistoryDatasets.size()> tables;
+    // Rows in the /history tables so far, per kind of contact: they hold all
+    // frames' contacts one after another.
+    std::array<std::uint64_t, kContactKinds> history_rows{};
 
     explicit Impl(const std::string& path) : h5(path) {}
 
@@ -384,71 +365,59 @@ struct ResultsWriter::Impl {
 
     void create_frames() {
         Handle g = h5.create_group(file.get(), "frames");
-        const hid_t f = g.get();
-        const hsize_t n = n_particles, w = n_walls;
-        time = h5.series(f, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, 0, 0, false);
-        step = h5.series(f, "step", H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false);
-        contacts_pp = h5.series(f, "contacts_pp", H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false);
-        contacts_pw = h5.series(f, "contacts_pw", H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false);
-        auto vec = [&](const char* name, hsize_t rows, hsize_t cols) {
-            return h5.series(f, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, rows, cols, true);
-        };
-        position = vec("position", n, 3);
-        velocity = vec("velocity", n, 3);
-        angular_velocity = vec("angular_velocity", n, 3);
-        force = vec("force", n, 3);
-        torque = vec("torque", n, 3);
-        orientation = vec("orientation", n, 4);
-        active = h5.series(f, "active", H5T_STD_U8LE, H5T_NATIVE_UINT8, 2, n, 0, true);
-        if (contents.temperature)
-            temperature = h5.series(f, "temperature", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 2, n, 0, true);
-        wall_offset = vec("wall_offset", w, 3);
-        wall_velocity = vec("wall_velocity", w, 3);
-        wall_angular_velocity = vec("wall_angular_velocity", w, 3);
-        wall_force = vec("wall_force", w, 3);
-        wall_torque = vec("wall_torque", w, 3);
-        wall_rotation = vec("wall_rotation", w, 4);
-        auto counter = [&](const char* name) {
-            return h5.series(f, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, 1, 0, 0, false);
-        };
-        history_pair_first = counter("history_pair_first");
-        history_pair_count = counter("history_pair_count");
-        history_wall_first = counter("history_wall_first");
-        history_wall_count = counter("history_wall_count");
-        history_skin_factor = h5.series(f, "history_skin_factor", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, 0, 0, false);
+        for (std::size_t i = 0; i < kFrameDatasets.size(); ++i) {
+            const FrameDataset& d = kFrameDatasets[i];
+            if (held(d, contents)) series[i] = h5.series(g.get(), d, rows_in_file(d.rows, n_particles, n_walls));
+        }
         Handle hg = h5.create_group(file.get(), "history");
         // Contacts per frame: about 6 per particle in a dense packing (half its
         // 12 neighbours), up to 3 walls (a corner).
-        const hsize_t pair_rows_hint = 6 * n, wall_rows_hint = 3 * n;
-        pair_ids = h5.rows_table(hg.get(), "pair_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2, pair_rows_hint);
-        pair_tangential =
-            h5.rows_table(hg.get(), "pair_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, pair_rows_hint);
-        wall_ids = h5.rows_table(hg.get(), "wall_ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, 2, wall_rows_hint);
-        wall_tangential =
-            h5.rows_table(hg.get(), "wall_tangential", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, wall_rows_hint);
-        if (contents.pair_aux)
-            pair_aux = h5.rows_table(hg.get(), "pair_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, pair_rows_hint);
-        if (contents.wall_aux)
-            wall_aux = h5.rows_table(hg.get(), "wall_aux", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, wall_rows_hint);
+        const std::array<hsize_t, kContactKinds> rows_hint = {6 * n_particles, 3 * n_particles};
+        for (std::size_t i = 0; i < kHistoryDatasets.size(); ++i) {
+            const HistoryDataset& d = kHistoryDatasets[i];
+            if (held(d, contents)) tables[i] = h5.table(hg.get(), d, rows_hint[index_of(d.contacts)]);
+        }
     }
 
-    void write_history(hsize_t k, const ContactHistory& h) {
-        const std::uint64_t np = h.valid ? h.pair_count() : 0, nw = h.valid ? h.wall_count() : 0;
-        h5.append_rows(pair_ids, pair_rows, np, h.pair_ids.data());
-        h5.append_rows(pair_tangential, pair_rows, np, h.pair_tangential.data());
-        h5.append_rows(wall_ids, wall_rows, nw, h.wall_ids.data());
-        h5.append_rows(wall_tangential, wall_rows, nw, h.wall_tangential.data());
-        if (contents.pair_aux) h5.append_rows(pair_aux, pair_rows, np, h.pair_aux.data());
-        if (contents.wall_aux) h5.append_rows(wall_aux, wall_rows, nw, h.wall_aux.data());
-        // A frame without history is marked by first = UINT64_MAX.
-        const std::uint64_t pf = h.valid ? pair_rows : UINT64_MAX, wf = h.valid ? wall_rows : UINT64_MAX;
-        h5.append(history_pair_first, k, &pf);
-        h5.append(history_pair_count, k, &np);
-        h5.append(history_wall_first, k, &wf);
-        h5.append(history_wall_count, k, &nw);
-        h5.append(history_skin_factor, k, &h.skin_factor);
-        pair_rows += np;
-        wall_rows += nw;
+    // Appends this frame's contacts to the /history tables; returns where
+    // they are, first = UINT64_MAX for a frame without history.
+    HistoryRanges write_history(const ContactHistory& h) {
+        HistoryRanges ranges;
+        for (Contacts c : {Contacts::Pair, Contacts::Wall}) {
+            ranges[index_of(c)].first = h.valid ? history_rows[index_of(c)] : UINT64_MAX;
+            ranges[index_of(c)].count = h.valid ? contact_count(h, c) : 0;
+        }
+        for (HistoryTable& t : tables) {
+            if (!t.open()) continue;
+            const std::uint64_t count = ranges[index_of(t.dataset->contacts)].count;
+            std::visit(
+                [&](auto m) { h5.append_rows(t, history_rows[index_of(t.dataset->contacts)], count, (h.*m).data()); },
+                t.dataset->member);
+        }
+        for (Contacts c : {Contacts::Pair, Contacts::Wall}) history_rows[index_of(c)] += ranges[index_of(c)].count;
+        return ranges;
+    }
+
+    // Writes frame k of `s` from `frame` (`ranges`: its /history rows).
+    void append_values(FrameSeries& s, hsize_t k, const Frame& frame, HistoryRanges ranges) {
+        std::visit(Overloaded{[&](HistoryIndex i) { h5.append(s, k, &value_of(ranges, i)); },
+                              [&](auto m) {
+                                  using C = typename MemberOf<decltype(m)>::Class;
+                                  using V = typename MemberOf<decltype(m)>::Value;
+                                  if constexpr (std::is_same_v<C, WallState>) {
+                                      std::vector<V> rows;
+                                      rows.reserve(frame.walls.size());
+                                      for (const WallState& w : frame.walls) rows.push_back(w.*m);
+                                      h5.append(s, k, rows.data());
+                                  } else if constexpr (std::is_same_v<C, ContactHistory>) {
+                                      h5.append(s, k, &(frame.history.*m));
+                                  } else if constexpr (kIsVector<V>) {
+                                      h5.append(s, k, (frame.*m).data());
+                                  } else {
+                                      h5.append(s, k, &(frame.*m));
+                                  }
+                              }},
+                   s.dataset->member);
     }
 
     void require_open() const {
@@ -458,22 +427,14 @@ struct ResultsWriter::Impl {
     void flush() const { h5.check(H5Fflush(file.get(), H5F_SCOPE_LOCAL), "cannot flush"); }
 
     void check_sizes(const Frame& frame) const {
-        auto need = [&](std::size_t got, std::size_t want, const char* field) {
+        auto need = [&](std::size_t got, std::size_t want, const std::string& field) {
             if (got != want)
                 throw std::invalid_argument(h5.path() + ": frame field '" + field + "' has " + std::to_string(got) +
                                             " entries, the scene has " + std::to_string(want));
         };
-        need(frame.position.size(), n_particles, "position");
-        need(frame.velocity.size(), n_particles, "velocity");
-        need(frame.angular_velocity.size(), n_particles, "angular_velocity");
-        need(frame.orientation.size(), n_particles, "orientation");
-        need(frame.force.size(), n_particles, "force");
-        need(frame.torque.size(), n_particles, "torque");
-        need(frame.active.size(), n_particles, "active");
-        need(frame.walls.size(), n_walls, "walls");
         // Optional data: exactly what the file was created for. Data the file
         // has no dataset for is refused, not dropped: nothing is lost silently.
-        auto optional_field = [&](bool in_file, std::size_t got, std::size_t want, const char* field) {
+        auto optional_field = [&](bool in_file, std::size_t got, std::size_t want, const std::string& field) {
             if (in_file) {
                 need(got, want, field);
             } else if (got != 0) {
@@ -481,85 +442,69 @@ struct ResultsWriter::Impl {
                                             "' is given, but the file was created without it (ResultsContents)");
             }
         };
-        optional_field(contents.temperature, frame.temperature.size(), n_particles, "temperature");
+        // The per-particle arrays: the required ones, the walls, then the optional ones.
+        auto particle_arrays = [&](bool optional) {
+            for (const FrameDataset& d : kFrameDatasets)
+                if (d.rows == Rows::Particles && (d.optional != nullptr) == optional)
+                    std::visit(
+                        [&](auto m) {
+                            using M = MemberOf<decltype(m)>;
+                            if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>) {
+                                if (optional)
+                                    optional_field(contents.*d.optional, (frame.*m).size(), n_particles, d.name);
+                                else
+                                    need((frame.*m).size(), n_particles, d.name);
+                            }
+                        },
+                        d.member);
+        };
+        particle_arrays(false);
+        need(frame.walls.size(), n_walls, "walls");
+        particle_arrays(true);
         const ContactHistory& h = frame.history;
-        if (h.valid && (h.pair_ids.size() != 2 * h.pair_count() || h.wall_ids.size() != 2 * h.wall_count()))
-            throw std::invalid_argument(h5.path() + ": inconsistent contact history");
         // A frame saved without history (valid == false) writes none of it.
-        if (h.valid) {
-            optional_field(contents.pair_aux, h.pair_aux.size(), h.pair_count(), "history.pair_aux");
-            optional_field(contents.wall_aux, h.wall_aux.size(), h.wall_count(), "history.wall_aux");
-        }
-    }
-
-    template <class T, class Get>
-    void append_walls(Series& s, hsize_t k, const Frame& frame, Get get) {
-        std::vector<T> rows;
-        rows.reserve(frame.walls.size());
-        for (const auto& w : frame.walls) rows.push_back(get(w));
-        h5.append(s, k, rows.data());
+        if (!h.valid) return;
+        auto expected = [&](const HistoryDataset& d) {
+            return std::visit(
+                [&](auto m) {
+                    using T = typename MemberOf<decltype(m)>::Value::value_type;
+                    return contact_count(h, d.contacts) * values_per_row<T>(d.cols);
+                },
+                d.member);
+        };
+        auto size = [&](const HistoryDataset& d) {
+            return std::visit([&](auto m) { return (h.*m).size(); }, d.member);
+        };
+        for (const HistoryDataset& d : kHistoryDatasets)
+            if (!d.optional && size(d) != expected(d))
+                throw std::invalid_argument(h5.path() + ": inconsistent contact history");
+        for (const HistoryDataset& d : kHistoryDatasets)
+            if (d.optional)
+                optional_field(contents.*d.optional, size(d), expected(d), std::string("history.") + d.name);
     }
 
     void write_frame(const Frame& frame) {
         const hsize_t k = frames;
-        h5.append(step, k, &frame.step);
-        h5.append(contacts_pp, k, &frame.contacts_pp);
-        h5.append(contacts_pw, k, &frame.contacts_pw);
-        h5.append(position, k, frame.position.data());
-        h5.append(velocity, k, frame.velocity.data());
-        h5.append(angular_velocity, k, frame.angular_velocity.data());
-        h5.append(force, k, frame.force.data());
-        h5.append(torque, k, frame.torque.data());
-        h5.append(orientation, k, frame.orientation.data());
-        h5.append(active, k, frame.active.data());
-        if (contents.temperature) h5.append(temperature, k, frame.temperature.data());
-        append_walls<Vec3>(wall_offset, k, frame, [](const WallState& w) { return w.offset; });
-        append_walls<Vec3>(wall_velocity, k, frame, [](const WallState& w) { return w.velocity; });
-        append_walls<Vec3>(wall_angular_velocity, k, frame, [](const WallState& w) { return w.angular_velocity; });
-        append_walls<Vec3>(wall_force, k, frame, [](const WallState& w) { return w.force; });
-        append_walls<Vec3>(wall_torque, k, frame, [](const WallState& w) { return w.torque; });
-        append_walls<Quat>(wall_rotation, k, frame, [](const WallState& w) { return w.rotation; });
-        write_history(k, frame.history);
+        FrameSeries& time = series.front();
+        // The particle and wall state, then the contact history: the /history
+        // tables before the /frames rows that index them.
+        for (FrameSeries& s : series)
+            if (s.open() && &s != &time && !s.dataset->of_history()) append_values(s, k, frame, {});
+        const HistoryRanges ranges = write_history(frame.history);
+        for (FrameSeries& s : series)
+            if (s.open() && s.dataset->of_history()) append_values(s, k, frame, ranges);
         // Everything else reaches the disk before /frames/time grows, so a
         // reader that trusts time's length never sees a half-written frame.
         flush();
-        h5.append(time, k, &frame.time);
+        append_values(time, k, frame, ranges);
         flush();
         ++frames;
     }
 
     void close() {
         if (!file.valid()) return;
-        Series* all[] = {&time,
-                         &step,
-                         &contacts_pp,
-                         &contacts_pw,
-                         &position,
-                         &velocity,
-                         &angular_velocity,
-                         &force,
-                         &torque,
-                         &orientation,
-                         &active,
-                         &temperature,
-                         &wall_offset,
-                         &wall_velocity,
-                         &wall_angular_velocity,
-                         &wall_force,
-                         &wall_torque,
-                         &wall_rotation,
-                         &history_pair_first,
-                         &history_pair_count,
-                         &history_wall_first,
-                         &history_wall_count,
-                         &history_skin_factor,
-                         &pair_ids,
-                         &pair_tangential,
-                         &wall_ids,
-                         &wall_tangential,
-                         &pair_aux,
-                         &wall_aux};
-        for (Series* s : all) s->dset.reset();
+        for (FrameSeries& s : series) s.dset.reset();
+        for (HistoryTable& t : tables) t.dset.reset();
         if (!file.reset()) h5.fail("cannot close");
     }
 };
