@@ -67,10 +67,10 @@ enum class Check {
 };
 
 // Where a /frames dataset's values live in a Frame.
-using FrameMember = std::variant<double Frame::*, std::uint64_t Frame::*,            // Rows::One
+using FrameMember = std::variant<double Frame::*, std::uint64_t Frame::*,                 // Rows::One
                                  std::vector<Vec3> Frame::*, std::vector<Quat> Frame::*,  // Rows::Particles
-                                 std::vector<double> Frame::*, std::vector<std::uint8_t> Frame::*,
-                                 Vec3 WallState::*, Quat WallState::*,  // Rows::Walls: one per Frame::walls
+                                 std::vector<double> Frame::*, std::vector<std::uint8_t> Frame::*, Vec3 WallState::*,
+                                 Quat WallState::*,                        // Rows::Walls: one per Frame::walls
                                  double ContactHistory::*, HistoryIndex>;  // Rows::One, of Frame::history
 
 // One dataset /frames/<name>.
@@ -139,7 +139,7 @@ inline constexpr std::array kFrameDatasets = [] {
         FrameDataset{"active", U8, Particles, 0, &Frame::active, always, Flag, "-",
                      "1 = in the simulation, 0 = left the domain (keeps its last state)"},
         FrameDataset{"temperature", F64, Particles, 0, &Frame::temperature, &ResultsContents::temperature, Absolute,
-                     "K", "particle temperature; only in files of runs with a thermal model"},
+                     "K", "particle temperature, only in files of runs with a thermal model"},
         FrameDataset{"wall_offset", F64, Walls, 3, &WallState::offset, always, Finite, "m", "translation since t = 0"},
         FrameDataset{"wall_velocity", F64, Walls, 3, &WallState::velocity, always, Finite, "m/s",
                      "translational velocity"},
@@ -316,14 +316,41 @@ inline std::vector<std::string> optional_datasets(const ResultsContents& content
 // The /frames dataset that holds one index value of the contact history.
 inline const FrameDataset& history_index_dataset(Contacts contacts, HistoryIndex::Of of) {
     for (const FrameDataset& d : kFrameDatasets)
-        if (const auto* i = std::get_if<HistoryIndex>(&d.member); i && i->contacts == contacts && i->of == of)
-            return d;
+        if (const auto* i = std::get_if<HistoryIndex>(&d.member); i && i->contacts == contacts && i->of == of) return d;
     throw std::logic_error("results_schema: no /frames row for this history index");
 }
 
 // The contacts of one kind in `h`.
 inline std::size_t contact_count(const ContactHistory& h, Contacts c) {
     return c == Contacts::Pair ? h.pair_count() : h.wall_count();
+}
+
+// The length of the Frame array that a per-particle dataset maps to (0 for
+// other rows).
+inline std::size_t array_size(const FrameDataset& d, const Frame& f) {
+    return std::visit(
+        [&](auto m) -> std::size_t {
+            using M = MemberOf<decltype(m)>;
+            if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>)
+                return (f.*m).size();
+            else
+                return 0;
+        },
+        d.member);
+}
+
+// The length of the ContactHistory array that a /history table maps to, and
+// the length it must have for the contacts of `h`.
+inline std::size_t array_size(const HistoryDataset& d, const ContactHistory& h) {
+    return std::visit([&](auto m) { return (h.*m).size(); }, d.member);
+}
+inline std::size_t expected_size(const HistoryDataset& d, const ContactHistory& h) {
+    return std::visit(
+        [&](auto m) {
+            using T = typename MemberOf<decltype(m)>::Value::value_type;
+            return contact_count(h, d.contacts) * values_per_row<T>(d.cols);
+        },
+        d.member);
 }
 
 // One frame's rows in the /history tables: [first, first + count) of each

@@ -28,14 +28,26 @@ void refuse_overwriting_input(const std::string& output, const std::string& inpu
         throw InputError(output, 0, "", "the output is the input file " + input + "; choose another with -o");
 }
 
-// Writes `frames` (indices into `from`) to `output` with `scene`; a failure removes the half-made output.
-ToolSummary copy_frames(const ResultsReader& from, const std::vector<std::size_t>& frames, const std::string& output,
-                        const Scene& scene, ToolSummary summary) {
+// Frame `index` of `from`.
+struct FrameRef {
+    const ResultsReader* from;
+    std::size_t index;
+};
+
+std::vector<FrameRef> frames_of(const ResultsReader& from, const std::vector<std::size_t>& indices) {
+    std::vector<FrameRef> refs;
+    for (std::size_t k : indices) refs.push_back({&from, k});
+    return refs;
+}
+
+// Writes `frames` to `output` with `scene` and `contents`; a failure removes the half-made output.
+ToolSummary copy_frames(const std::vector<FrameRef>& frames, const std::string& output, const Scene& scene,
+                        const ResultsContents& contents, ToolSummary summary) {
     summary.output = output;
-    ResultsWriter writer(output, scene, from.contents());
+    ResultsWriter writer(output, scene, contents);
     try {
-        for (std::size_t k : frames) {
-            const Frame f = from.read_frame(k);
+        for (const FrameRef& ref : frames) {
+            const Frame f = ref.from->read_frame(ref.index);
             if (summary.frames_out == 0) summary.first_time = f.time;
             summary.last_time = f.time;
             writer.write_frame(f);
@@ -134,7 +146,7 @@ ToolSummary cut_results(const std::string& input, const std::string& output, dou
                                            to, times.front(), times.back()));
     ToolSummary summary;
     summary.frames_in = times.size();
-    return copy_frames(in, keep, output, scene_of(in), summary);
+    return copy_frames(frames_of(in, keep), output, scene_of(in), in.contents(), summary);
 }
 
 ToolSummary thin_results(const std::string& input, const std::string& output, std::size_t every) {
@@ -148,7 +160,7 @@ ToolSummary thin_results(const std::string& input, const std::string& output, st
     if (keep.back() != n - 1) keep.push_back(n - 1);
     ToolSummary summary;
     summary.frames_in = n;
-    return copy_frames(in, keep, output, scene_of(in), summary);
+    return copy_frames(frames_of(in, keep), output, scene_of(in), in.contents(), summary);
 }
 
 ToolSummary merge_results(const std::string& first, const std::string& second, const std::string& output) {
@@ -160,30 +172,13 @@ ToolSummary merge_results(const std::string& first, const std::string& second, c
     const std::vector<double> ta = a.times(), tb = b.times();
     const double last_a = ta.empty() ? -std::numeric_limits<double>::infinity() : ta.back();
 
+    std::vector<FrameRef> frames;
+    for (std::size_t k = 0; k < ta.size(); ++k) frames.push_back({&a, k});
+    for (std::size_t k = 0; k < tb.size(); ++k)
+        if (tb[k] > last_a) frames.push_back({&b, k});
     ToolSummary summary;
-    summary.output = output;
     summary.frames_in = ta.size() + tb.size();
-    ResultsWriter writer(output, scene_of(b), b.contents());
-    try {
-        auto put = [&](const Frame& f) {
-            if (summary.frames_out == 0) summary.first_time = f.time;
-            summary.last_time = f.time;
-            writer.write_frame(f);
-            ++summary.frames_out;
-        };
-        for (std::size_t k = 0; k < ta.size(); ++k) put(a.read_frame(k));
-        for (std::size_t k = 0; k < tb.size(); ++k)
-            if (tb[k] > last_a) put(b.read_frame(k));
-        writer.close();
-    } catch (...) {
-        try {
-            writer.close();
-        } catch (...) {
-        }
-        std::error_code ec;
-        fs::remove(output, ec);
-        throw;
-    }
+    summary = copy_frames(frames, output, scene_of(b), b.contents(), summary);
     if (summary.frames_out == 0) {
         std::error_code ec;
         fs::remove(output, ec);

@@ -442,45 +442,22 @@ struct ResultsWriter::Impl {
                                             "' is given, but the file was created without it (ResultsContents)");
             }
         };
-        // The per-particle arrays: the required ones, the walls, then the optional ones.
-        auto particle_arrays = [&](bool optional) {
-            for (const FrameDataset& d : kFrameDatasets)
-                if (d.rows == Rows::Particles && (d.optional != nullptr) == optional)
-                    std::visit(
-                        [&](auto m) {
-                            using M = MemberOf<decltype(m)>;
-                            if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>) {
-                                if (optional)
-                                    optional_field(contents.*d.optional, (frame.*m).size(), n_particles, d.name);
-                                else
-                                    need((frame.*m).size(), n_particles, d.name);
-                            }
-                        },
-                        d.member);
-        };
-        particle_arrays(false);
+        for (const FrameDataset& d : kFrameDatasets)
+            if (d.rows == Rows::Particles && !d.optional) need(array_size(d, frame), n_particles, d.name);
         need(frame.walls.size(), n_walls, "walls");
-        particle_arrays(true);
+        for (const FrameDataset& d : kFrameDatasets)
+            if (d.rows == Rows::Particles && d.optional)
+                optional_field(contents.*d.optional, array_size(d, frame), n_particles, d.name);
         const ContactHistory& h = frame.history;
         // A frame saved without history (valid == false) writes none of it.
         if (!h.valid) return;
-        auto expected = [&](const HistoryDataset& d) {
-            return std::visit(
-                [&](auto m) {
-                    using T = typename MemberOf<decltype(m)>::Value::value_type;
-                    return contact_count(h, d.contacts) * values_per_row<T>(d.cols);
-                },
-                d.member);
-        };
-        auto size = [&](const HistoryDataset& d) {
-            return std::visit([&](auto m) { return (h.*m).size(); }, d.member);
-        };
         for (const HistoryDataset& d : kHistoryDatasets)
-            if (!d.optional && size(d) != expected(d))
+            if (!d.optional && array_size(d, h) != expected_size(d, h))
                 throw std::invalid_argument(h5.path() + ": inconsistent contact history");
         for (const HistoryDataset& d : kHistoryDatasets)
             if (d.optional)
-                optional_field(contents.*d.optional, size(d), expected(d), std::string("history.") + d.name);
+                optional_field(contents.*d.optional, array_size(d, h), expected_size(d, h),
+                               std::string("history.") + d.name);
     }
 
     void write_frame(const Frame& frame) {
