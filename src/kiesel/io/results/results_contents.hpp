@@ -6,6 +6,7 @@ namespace kiesel::io {
 // In SWMR mode a writer can create datasets only before the first frame, so a
 // run says up front which of these it saves; the file then holds a dataset for
 // each (and none for the others), and a reader reports what the file holds.
+// Each flag is the `optional` of its dataset's row in results_schema.hpp.
 struct ResultsContents {
     bool temperature = false;  // /frames/temperature: Frame::temperature, K, one per particle
     bool pair_aux = false;     // /history/pair_aux: ContactHistory::pair_aux, one per pair contact

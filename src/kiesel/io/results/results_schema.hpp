@@ -219,6 +219,8 @@ template <class... F>
 struct Overloaded : F... {
     using F::operator()...;
 };
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;  // clang 14 does not deduce it for an aggregate
 
 // The class and value type of a member pointer (no class for a HistoryIndex).
 template <class M>
