@@ -101,7 +101,9 @@ protected:
         const std::vector<double> t = r.times();
         EXPECT_EQ(t.size(), r.frame_count());
         for (std::size_t k = 0; k < r.frame_count(); ++k) {
-            if (k > 0) EXPECT_GT(t[k], t[k - 1]) << file << " frame " << k;
+            if (k > 0) {
+                EXPECT_GT(t[k], t[k - 1]) << file << " frame " << k;
+            }
             const kiesel::Frame f = r.read_frame(k);
             EXPECT_EQ(f.time, t[k]);
             bool ok = std::isfinite(f.time);

@@ -15,9 +15,7 @@ models::HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
     return p;
 }
 
-std::string wall_note(Family f) {
-    return f == Family::ParticleWall ? "; wall as a rigid body of its material" : "";
-}
+std::string wall_note(Family f) { return f == Family::ParticleWall ? "; wall as a rigid body of its material" : ""; }
 
 // As MUSEN combines it: w = sqrt(gamma_a gamma_b), which is each material's
 // own value for a like pair and puts it where JKR has w (so the pull-off

@@ -29,17 +29,18 @@ Entry<models::HeatExchange, FieldInputs> entry(Tag<models::HeatExchange>) {
                  .exchanges_heat = true,
                  .reference = "Incropera & DeWitt, Fundamentals of Heat and Mass Transfer; MUSEN ModelEFHeatTransfer "
                               "(which uses the cross-section pi R^2 and sigma in CGS units; corrected here)"},
-        .params = [](const FieldInputs& in) {
-            models::HeatExchange::Params h;
-            h.h = value(in, "heat_transfer_coefficient");
-            h.emissivity = value(in, "emissivity");
-            h.t_start_env = value(in, "temperature_start");
-            h.t_end_env = value(in, "temperature_end");
-            h.time_start = value(in, "time_start");
-            h.time_end = value(in, "time_end");
-            if (h.time_end < h.time_start) throw std::invalid_argument("time_end must not be before time_start");
-            return h;
-        },
+        .params =
+            [](const FieldInputs& in) {
+                models::HeatExchange::Params h;
+                h.h = value(in, "heat_transfer_coefficient");
+                h.emissivity = value(in, "emissivity");
+                h.t_start_env = value(in, "temperature_start");
+                h.t_end_env = value(in, "temperature_end");
+                h.time_start = value(in, "time_start");
+                h.time_end = value(in, "time_end");
+                if (h.time_end < h.time_start) throw std::invalid_argument("time_end must not be before time_start");
+                return h;
+            },
     };
 }
 

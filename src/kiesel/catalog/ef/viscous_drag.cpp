@@ -30,15 +30,16 @@ Entry<models::ViscousDrag, FieldInputs> entry(Tag<models::ViscousDrag>) {
                          return builders::stokes_relaxation_time(value(in, "medium_viscosity"),
                                                                  flag(in, "rotational_drag"), r, mass);
                      }},
-        .params = [](const FieldInputs& in) {
-            models::ViscousDrag::Params d;
-            d.density = value(in, "medium_density");
-            d.viscosity = value(in, "medium_viscosity");
-            d.stokes_only = flag(in, "stokes_only");
-            d.rotational = flag(in, "rotational_drag");
-            d.buoyancy = flag(in, "include_buoyancy") ? in.gravity * -d.density : Vec3{};
-            return d;
-        },
+        .params =
+            [](const FieldInputs& in) {
+                models::ViscousDrag::Params d;
+                d.density = value(in, "medium_density");
+                d.viscosity = value(in, "medium_viscosity");
+                d.stokes_only = flag(in, "stokes_only");
+                d.rotational = flag(in, "rotational_drag");
+                d.buoyancy = flag(in, "include_buoyancy") ? in.gravity * -d.density : Vec3{};
+                return d;
+            },
     };
 }
 

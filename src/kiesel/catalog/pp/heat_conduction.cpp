@@ -16,13 +16,14 @@ Entry<models::HeatConduction> entry(Tag<models::HeatConduction>, Family) {
                  .uses_temperature = true,
                  .exchanges_heat = true,
                  .reference = "Batchelor & O'Brien 1977; MUSEN ModelPPHeatConduction"},
-        .params = [](const PairInputs& in) {
-            const real ka = material_property(in.a, "thermal_conductivity");
-            const real kb = material_property(in.b, "thermal_conductivity");
-            models::HeatConduction::Params p;
-            p.conductivity = builders::value(in, "scaling_factor") * (ka + kb > 0 ? 2 * ka * kb / (ka + kb) : 0);
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                const real ka = material_property(in.a, "thermal_conductivity");
+                const real kb = material_property(in.b, "thermal_conductivity");
+                models::HeatConduction::Params p;
+                p.conductivity = builders::value(in, "scaling_factor") * (ka + kb > 0 ? 2 * ka * kb / (ka + kb) : 0);
+                return p;
+            },
     };
 }
 

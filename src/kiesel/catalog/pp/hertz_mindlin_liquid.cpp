@@ -34,20 +34,21 @@ Entry<models::HertzMindlinLiquid> entry(Tag<models::HertzMindlinLiquid>, Family 
                  .reference = std::string("Rabinovich et al. 2005; Lian, Thornton & Adams 1993; Goldman, Cox & "
                                           "Brenner 1967; MUSEN ModelPPHertzMindlinLiquid") +
                               (pw ? ", ModelPWHertzMindlinLiquid" : "")},
-        .params = [](const PairInputs& in) {
-            models::HertzMindlinLiquid::Params p;
-            p.solid = builders::hertz_mindlin_params(in);
-            const real theta_deg = builders::value(in, "contact_angle");
-            if (theta_deg > 180) throw std::invalid_argument("contact_angle must be in [0, 180] degrees");
-            const real theta = theta_deg * kPi / 180;
-            p.bridge_volume = builders::value(in, "bridge_volume");
-            p.surface_tension = builders::value(in, "surface_tension");
-            p.cos_contact_angle = std::cos(theta);
-            p.rupture_distance = (1 + 0.5 * theta) * std::cbrt(p.bridge_volume);  // Lian et al. 1993
-            p.viscosity = builders::value(in, "viscosity");
-            p.min_gap = builders::value(in, "min_gap");
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::HertzMindlinLiquid::Params p;
+                p.solid = builders::hertz_mindlin_params(in);
+                const real theta_deg = builders::value(in, "contact_angle");
+                if (theta_deg > 180) throw std::invalid_argument("contact_angle must be in [0, 180] degrees");
+                const real theta = theta_deg * kPi / 180;
+                p.bridge_volume = builders::value(in, "bridge_volume");
+                p.surface_tension = builders::value(in, "surface_tension");
+                p.cos_contact_angle = std::cos(theta);
+                p.rupture_distance = (1 + 0.5 * theta) * std::cbrt(p.bridge_volume);  // Lian et al. 1993
+                p.viscosity = builders::value(in, "viscosity");
+                p.min_gap = builders::value(in, "min_gap");
+                return p;
+            },
     };
 }
 

@@ -15,15 +15,16 @@ Entry<models::LinearSpringDashpot> entry(Tag<models::LinearSpringDashpot>, Famil
                                  "k_t / k_n (2/7: tangential and normal periods equal for solid spheres)",
                                  Constraint::NonNegative}},
                  .reference = "Cundall & Strack 1979; Schaefer, Dippel & Wolf 1996 (k_t = 2/7 k_n)"},
-        .params = [](const PairInputs& in) {
-            models::LinearSpringDashpot::Params p;
-            p.k_n = builders::value(in, "normal_stiffness");
-            p.k_t = builders::value(in, "tangential_stiffness_ratio") * p.k_n;
-            p.zeta = in.interaction.restitution > 0 ? models::linear_damping_ratio(in.interaction.restitution) : 1;
-            p.mu_s = in.interaction.sliding_friction;
-            p.mu_r = in.interaction.rolling_friction;
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::LinearSpringDashpot::Params p;
+                p.k_n = builders::value(in, "normal_stiffness");
+                p.k_t = builders::value(in, "tangential_stiffness_ratio") * p.k_n;
+                p.zeta = in.interaction.restitution > 0 ? models::linear_damping_ratio(in.interaction.restitution) : 1;
+                p.mu_s = in.interaction.sliding_friction;
+                p.mu_r = in.interaction.rolling_friction;
+                return p;
+            },
     };
 }
 

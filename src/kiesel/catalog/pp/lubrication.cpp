@@ -20,14 +20,15 @@ Entry<models::Lubrication> entry(Tag<models::Lubrication>, Family) {
                          {"max_gap", "m", 1e-4, "outer cutoff: no force at larger gaps", Constraint::Positive},
                      },
                  .reference = "Jeffrey & Onishi 1984; Cheal & Ness 2018; MUSEN ModelPPChealNess"},
-        .params = [](const PairInputs& in) {
-            models::Lubrication::Params p;
-            p.viscosity = builders::value(in, "viscosity");
-            p.min_gap = builders::value(in, "min_gap");
-            p.max_gap = builders::value(in, "max_gap");
-            if (p.max_gap < p.min_gap) throw std::invalid_argument("max_gap must not be smaller than min_gap");
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::Lubrication::Params p;
+                p.viscosity = builders::value(in, "viscosity");
+                p.min_gap = builders::value(in, "min_gap");
+                p.max_gap = builders::value(in, "max_gap");
+                if (p.max_gap < p.min_gap) throw std::invalid_argument("max_gap must not be smaller than min_gap");
+                return p;
+            },
     };
 }
 

@@ -15,13 +15,14 @@ Entry<models::Sintering> entry(Tag<models::Sintering>, Family) {
                                  Constraint::NonNegative}},
                  .material_properties = {builders::sintering_surface_energy_property()},
                  .reference = "Bouvard & McMeeking 1996; MUSEN ModelPPSintering"},
-        .params = [](const PairInputs& in) {
-            models::Sintering::Params p;
-            p.surface_energy = builders::sintering_surface_energy(in);
-            p.diffusion = builders::value(in, "diffusion");
-            p.viscous_parameter = builders::value(in, "viscous_parameter");
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::Sintering::Params p;
+                p.surface_energy = builders::sintering_surface_energy(in);
+                p.diffusion = builders::value(in, "diffusion");
+                p.viscous_parameter = builders::value(in, "viscous_parameter");
+                return p;
+            },
     };
 }
 

@@ -16,8 +16,7 @@ Entry<models::SinteringTemperature> entry(Tag<models::SinteringTemperature>, Fam
                          {"atomic_volume", "m^3", 8.47e-30, "atomic volume Omega", Constraint::Positive},
                          {"activation_energy", "J/mol", 475000, "activation energy Q of grain-boundary diffusion",
                           Constraint::NonNegative},
-                         {"min_temperature", "K", 1000, "no sintering below this temperature",
-                          Constraint::NonNegative},
+                         {"min_temperature", "K", 1000, "no sintering below this temperature", Constraint::NonNegative},
                          {"max_overlap_ratio", "", 0.2,
                           "sintering stops at overlap max_overlap_ratio 2 R* (below the blow-up check's 25 % of the "
                           "radius)",
@@ -28,18 +27,19 @@ Entry<models::SinteringTemperature> entry(Tag<models::SinteringTemperature>, Fam
                  .uses_temperature = true,
                  .uses_aux = true,
                  .reference = "Bouvard & McMeeking 1996; MUSEN ModelPPSinteringTemperature"},
-        .params = [](const PairInputs& in) {
-            models::SinteringTemperature::Params s;
-            s.solid = builders::hertz_mindlin_params(in);
-            s.surface_energy = builders::sintering_surface_energy(in);
-            s.grain_boundary_diffusion = builders::value(in, "grain_boundary_diffusion");
-            s.atomic_volume = builders::value(in, "atomic_volume");
-            s.activation_energy = builders::value(in, "activation_energy");
-            s.min_temperature = builders::value(in, "min_temperature");
-            s.max_overlap_ratio = builders::value(in, "max_overlap_ratio");
-            s.viscous_parameter = builders::value(in, "viscous_parameter");
-            return s;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::SinteringTemperature::Params s;
+                s.solid = builders::hertz_mindlin_params(in);
+                s.surface_energy = builders::sintering_surface_energy(in);
+                s.grain_boundary_diffusion = builders::value(in, "grain_boundary_diffusion");
+                s.atomic_volume = builders::value(in, "atomic_volume");
+                s.activation_energy = builders::value(in, "activation_energy");
+                s.min_temperature = builders::value(in, "min_temperature");
+                s.max_overlap_ratio = builders::value(in, "max_overlap_ratio");
+                s.viscous_parameter = builders::value(in, "viscous_parameter");
+                return s;
+            },
     };
 }
 

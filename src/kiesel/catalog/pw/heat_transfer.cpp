@@ -19,13 +19,14 @@ Entry<models::HeatTransfer> entry(Tag<models::HeatTransfer>, Family) {
                  .uses_temperature = true,
                  .exchanges_heat = true,
                  .reference = "MUSEN ModelPWHeatTransfer"},
-        .params = [](const PairInputs& in) {
-            models::HeatTransfer::Params p;
-            p.wall_temperature = builders::value(in, "wall_temperature");
-            p.coefficient =
-                builders::value(in, "heat_transfer_coefficient") * builders::value(in, "resistivity_factor");
-            return p;
-        },
+        .params =
+            [](const PairInputs& in) {
+                models::HeatTransfer::Params p;
+                p.wall_temperature = builders::value(in, "wall_temperature");
+                p.coefficient =
+                    builders::value(in, "heat_transfer_coefficient") * builders::value(in, "resistivity_factor");
+                return p;
+            },
     };
 }
 
