@@ -59,6 +59,19 @@ struct Frame {
     std::uint64_t contacts_pp = 0;  // particle-particle contacts
     std::uint64_t contacts_pw = 0;  // particle-wall contacts
     ContactHistory history;         // for restarts
+
+    // Sizes the per-particle arrays for n particles; temperature only with
+    // `temperatures` (else empty). Walls and history stay as they are.
+    void resize(std::size_t n, bool temperatures) {
+        position.resize(n);
+        velocity.resize(n);
+        angular_velocity.resize(n);
+        orientation.resize(n);
+        force.resize(n);
+        torque.resize(n);
+        active.resize(n);
+        temperature.resize(temperatures ? n : 0);
+    }
 };
 
 }  // namespace kiesel

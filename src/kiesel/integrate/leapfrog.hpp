@@ -1,11 +1,16 @@
 #pragma once
+#include <cstdint>
+
 #include "kiesel/core/quat.hpp"
 
 namespace kiesel::integrate {
 
 // Leap-frog as MUSEN does it: velocities live at half steps. The first step
 // kicks by dt/2 (v(0) -> v(dt/2)), every later step by dt; positions then
-// drift with the new velocity: v += a dt, x += v dt.
+// drift with the new velocity: v += a dt, x += v dt. kick_dt(step, dt) is
+// the kick of step `step` (counted from 0).
+KIESEL_HDI real kick_dt(std::uint64_t step, real dt) { return step == 0 ? 0.5 * dt : dt; }
+
 KIESEL_HDI void kick_drift(Vec3& x, Vec3& v, const Vec3& accel, real kick_dt, real dt) {
     v += accel * kick_dt;
     x += v * dt;

@@ -4,36 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kiesel/nsearch/candidates.hpp"
+
 namespace kiesel::nsearch {
-namespace {
-
-// Visits the candidates j > i of particle i in the 27 cells around it.
-template <class Visit>
-inline void for_each_candidate(const CellList& cells, const PairListInput& in, std::uint32_t i, Visit&& visit) {
-    const CellGrid& g = cells.grid;
-    const Vec3 xi = in.position[i];
-    const real ri = in.contact_radius[i] + in.skin;
-    int cx, cy, cz;
-    g.cell_coords(xi, cx, cy, cz);
-    for (int z = cz - 1; z <= cz + 1; ++z) {
-        if (z < 0 || z >= g.dims[2]) continue;
-        for (int y = cy - 1; y <= cy + 1; ++y) {
-            if (y < 0 || y >= g.dims[1]) continue;
-            const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < g.dims[0] ? cx + 1 : g.dims[0] - 1;
-            // Cells x0..x1 in a row are contiguous: one range of items.
-            const std::uint32_t begin = cells.cell_start[g.index(x0, y, z)];
-            const std::uint32_t end = cells.cell_start[g.index(x1, y, z) + 1];
-            for (std::uint32_t k = begin; k < end; ++k) {
-                const std::uint32_t j = cells.items[k];
-                if (j <= i) continue;
-                const real cut = ri + in.contact_radius[j];
-                if (norm2(in.position[j] - xi) < cut * cut) visit(j);
-            }
-        }
-    }
-}
-
-}  // namespace
 
 void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     const std::size_t n = in.count;
@@ -57,6 +30,8 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
 #pragma omp parallel for schedule(static) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) cell[i] = in.active[i] ? cells.grid.cell_of(in.position[i]) : UINT32_MAX;
     bin_items(cells, cell);
+    const CellsView cv{cells.grid, cells.cell_start.data(), cells.items.data()};
+    const CandidateView pv{in.position, in.contact_radius};
 
     // Count, prefix sum, fill: two scans avoid per-thread buffers.
     list.offsets.assign(n + 1, 0);
@@ -64,7 +39,8 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     for (std::size_t i = 0; i < n; ++i) {
         if (!in.active[i]) continue;
         std::uint32_t c = 0;
-        for_each_candidate(cells, in, static_cast<std::uint32_t>(i), [&](std::uint32_t) { ++c; });
+        for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, static_cast<std::uint32_t>(i),
+                                [&](std::uint32_t) { ++c; });
         list.offsets[i + 1] = c;
     }
     std::uint64_t total = 0;
@@ -79,7 +55,8 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
         std::uint32_t* out = list.partner.data() + list.offsets[i];
         std::uint32_t c = 0;
         if (in.active[i])
-            for_each_candidate(cells, in, static_cast<std::uint32_t>(i), [&](std::uint32_t j) { out[c++] = j; });
+            for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, static_cast<std::uint32_t>(i),
+                                    [&](std::uint32_t j) { out[c++] = j; });
         std::sort(out, out + c);
     }
 

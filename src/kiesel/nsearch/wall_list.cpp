@@ -3,16 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kiesel/geometry/triangle_distance.hpp"
+#include "kiesel/nsearch/candidates.hpp"
 
 namespace kiesel::nsearch {
-namespace {
-
-real distance2_to_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    return norm2(p - geometry::closest_point_on_triangle(p, a, b, c).point);
-}
-
-}  // namespace
 
 void build_wall_list(WallList& list, const CellList& particle_cells, const WallListInput& in) {
     const std::size_t n = in.count;
@@ -25,37 +18,17 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
     for (std::size_t i = 0; i < n; ++i)
         if (in.active[i]) max_cr = std::max(max_cr, in.contact_radius[i]);
     const real reach = max_cr + in.skin;
-    const real half_diag = 0.5 * std::sqrt(3.0) * g.cell_size;
 
     // (cell, triangle) entries: a cell gets a triangle if some point of the
-    // cell may be within `reach` of it (centre distance <= half diagonal + reach).
+    // cell may be within `reach` of it.
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> per_tri(in.triangle_count);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(in.threads)
     for (std::size_t t = 0; t < in.triangle_count; ++t) {
         const auto& tri = in.triangles[t];
-        const Vec3 a = in.vertices[tri[0]], b = in.vertices[tri[1]], c = in.vertices[tri[2]];
-        const Vec3 lo = vmin(vmin(a, b), c) - Vec3{reach, reach, reach};
-        const Vec3 hi = vmax(vmax(a, b), c) + Vec3{reach, reach, reach};
-        int l[3], h[3];
-        bool outside = false;
-        for (int d = 0; d < 3; ++d) {
-            const real grid_hi = g.origin[d] + g.dims[d] * g.cell_size;
-            if (hi[d] < g.origin[d] - g.cell_size || lo[d] > grid_hi + g.cell_size) outside = true;
-            l[d] = g.coord(lo[d], g.origin[d], g.dims[d]);
-            h[d] = g.coord(hi[d], g.origin[d], g.dims[d]);
-        }
-        if (outside) continue;
-        const real lim = half_diag + reach;
-        for (int z = l[2]; z <= h[2]; ++z)
-            for (int y = l[1]; y <= h[1]; ++y)
-                for (int x = l[0]; x <= h[0]; ++x) {
-                    const Vec3 centre =
-                        g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size, (z + 0.5) * g.cell_size};
-                    // The grid spans every active particle, so no point is clamped
-                    // into a cell from outside and the test is exact enough.
-                    if (distance2_to_triangle(centre, a, b, c) <= lim * lim)
-                        per_tri[t].push_back({g.index(x, y, z), static_cast<std::uint32_t>(t)});
-                }
+        for_each_triangle_cell(g, in.vertices[tri[0]], in.vertices[tri[1]], in.vertices[tri[2]], reach,
+                               [&](std::uint32_t cell) {
+                                   per_tri[t].push_back({cell, static_cast<std::uint32_t>(t)});
+                               });
     }
     CellList tri_cells;
     tri_cells.grid = g;
@@ -72,13 +45,9 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
         if (!in.active[i]) return;
         const Vec3 p = in.position[i];
         const std::uint32_t cell = g.cell_of(p);
-        const real cut = in.contact_radius[i] + in.skin;
-        for (std::uint32_t k = tri_cells.cell_start[cell]; k < tri_cells.cell_start[cell + 1]; ++k) {
-            const std::uint32_t t = entry_tri[tri_cells.items[k]];
-            const auto& tri = in.triangles[t];
-            if (distance2_to_triangle(p, in.vertices[tri[0]], in.vertices[tri[1]], in.vertices[tri[2]]) < cut * cut)
-                visit(t);
-        }
+        for_each_near_triangle(
+            p, in.contact_radius[i] + in.skin, tri_cells.cell_start[cell], tri_cells.cell_start[cell + 1],
+            [&](std::uint32_t k) { return entry_tri[tri_cells.items[k]]; }, in.vertices, in.triangles, visit);
     };
 #pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
     for (std::size_t i = 0; i < n; ++i) {

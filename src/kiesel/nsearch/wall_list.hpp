@@ -34,4 +34,24 @@ struct WallListInput {
 // the triangles of its own cell exactly.
 void build_wall_list(WallList& list, const CellList& particle_cells, const WallListInput& in);
 
+// Copies per-slot values (contact history) from an old list to a new one for
+// the (particle, triangle) contacts present in both; other new slots get T{}.
+// The rule of nsearch::carry_over for pair lists, on triangle rows.
+template <class T>
+void carry_over(const WallList& old_list, const std::vector<T>& old_values, const WallList& new_list,
+                std::vector<T>& new_values, int threads) {
+    new_values.assign(new_list.slots(), T{});
+    if (old_list.offsets.size() != new_list.offsets.size()) return;
+    const std::size_t n = new_list.offsets.size() - 1;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t a = old_list.offsets[i];
+        for (std::uint32_t b = new_list.offsets[i]; b < new_list.offsets[i + 1]; ++b) {
+            while (a < old_list.offsets[i + 1] && old_list.triangle[a] < new_list.triangle[b]) ++a;
+            if (a < old_list.offsets[i + 1] && old_list.triangle[a] == new_list.triangle[b])
+                new_values[b] = old_values[a];
+        }
+    }
+}
+
 }  // namespace kiesel::nsearch

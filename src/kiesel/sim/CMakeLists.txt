@@ -4,6 +4,7 @@
 # Thrust headers exist) and by nvcc for CUDA (when nvcc exists).
 add_library(kiesel_sim STATIC
   particle_state.cpp
+  frame_state.cpp
   law_tables.cpp
   stability.cpp
   initial_checks.cpp

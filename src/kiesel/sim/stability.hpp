@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <string>
 
+#include "kiesel/contact/limits.hpp"
 #include "kiesel/core/scene.hpp"
 
 namespace kiesel::sim {
@@ -13,12 +14,9 @@ namespace kiesel::sim {
 // +infinity when the scene has no particles.
 double rayleigh_time(const Scene& scene);
 
-// Limits past which a run is stopped as blown up. Hertz contacts are
-// meant for overlaps of a few per cent of the radius; a quarter of the
-// radius means the contact has been run through. A particle moving more
-// than a quarter of its radius per step skips through contacts.
-constexpr double kMaxOverlapFraction = 0.25;     // of the smaller radius
-constexpr double kMaxStepTravelFraction = 0.25;  // |v| dt / R
+// The blow-up limits (contact/limits.hpp), as the reports name them.
+using contact::kMaxOverlapFraction;
+using contact::kMaxStepTravelFraction;
 
 enum class BlowUp { NonFinite, Overlap, WallOverlap, Speed, TooManyWallTriangles };
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "kiesel/contact/pair_contact.hpp"
+#include "kiesel/contact/particle_step.hpp"
 #include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/triangle_distance.hpp"
@@ -19,6 +20,7 @@
 #include "kiesel/nsearch/pair_list.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
 #include "kiesel/nsearch/wall_list.hpp"
+#include "kiesel/sim/frame_state.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
@@ -60,6 +62,13 @@ using WallHistory = contact::WallSlotHistory<PWModel>;
                                                    real dt) {
     return models::FieldLaw::evaluate(field, s, dt);
 }
+// The fields as contact::end_particle_step calls them (memory order = id order here).
+struct OutOfLineFields {
+    const models::FieldLaw::Params& field;
+    bool on() const { return true; }
+    std::uint32_t id_of(std::size_t i) const { return static_cast<std::uint32_t>(i); }
+    models::FieldResult operator()(const models::FieldState& s, real dt) const { return field_action(field, s, dt); }
+};
 
 }  // namespace
 
@@ -143,18 +152,8 @@ public:
         nsearch::build_wall_list(new_walls, cells,
                                  {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin,
                                   walls.vertices().data(), walls.triangles().data(), walls.triangle_count(), threads});
-        std::vector<WallHistory> new_wall_history(new_walls.slots());
-        if (wall_list.offsets.size() == new_walls.offsets.size()) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                std::uint32_t a = wall_list.offsets[i];
-                for (std::uint32_t b = new_walls.offsets[i]; b < new_walls.offsets[i + 1]; ++b) {
-                    while (a < wall_list.offsets[i + 1] && wall_list.triangle[a] < new_walls.triangle[b]) ++a;
-                    if (a < wall_list.offsets[i + 1] && wall_list.triangle[a] == new_walls.triangle[b])
-                        new_wall_history[b] = wall_history[a];
-                }
-            }
-        }
+        std::vector<WallHistory> new_wall_history;
+        nsearch::carry_over(wall_list, wall_history, new_walls, new_wall_history, threads);
         wall_list = std::move(new_walls);
         wall_history = std::move(new_wall_history);
 
@@ -311,8 +310,6 @@ public:
     void gather_and_integrate_as(real dt, real kick_dt) {
         const std::size_t n = p.size();
         const std::size_t nw = walls.wall_count();
-        const Vec3 g = scene.gravity;
-        const Domain dom = scene.domain;
         std::uint64_t wall_contacts_total = 0, lost = 0;
         real disp2 = 0;
         std::size_t first_bad = std::numeric_limits<std::size_t>::max();
@@ -338,9 +335,6 @@ public:
         real* __restrict temp = laws.temperatures ? p.temperature.data() : nullptr;
         const real* __restrict inv_cp = laws.temperatures ? p.inv_heat_capacity.data() : nullptr;
         const real* __restrict heat_i = laws.temperatures ? heat.data() : nullptr;
-        const models::FieldLaw::Params& field = laws.field;
-        const double now = time;
-        const std::uint64_t step_now = step_index;
         const std::uint32_t* __restrict wall_offsets = wall_list.offsets.data();
         const std::uint32_t* __restrict wall_triangle = wall_list.triangle.data();
         WallHistory* __restrict wall_hist = wall_history.data();
@@ -350,6 +344,38 @@ public:
 #pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
     reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
+            // Built inside the parallel region: thread-private, so that the compiler keeps them in
+            // registers rather than reloading them from the shared frame.
+            const contact::ParticleArrays pa{.position = x,
+                                             .velocity = v,
+                                             .angular_velocity = w,
+                                             .orientation = q,
+                                             .force = force,
+                                             .torque = torque,
+                                             .radius = radius,
+                                             .contact_radius = crad,
+                                             .mass = mass,
+                                             .inv_mass = inv_mass,
+                                             .inv_inertia = inv_inertia,
+                                             .material = mat,
+                                             .active = act,
+                                             .temperature = temp,
+                                             .inv_heat_capacity = inv_cp,
+                                             .position_at_build = x_build};
+            const contact::StepConstants sc{.gravity = scene.gravity,
+                                            .dt = dt,
+                                            .kick_dt = kick_dt,
+                                            .time = time,
+                                            .step = step_index,
+                                            .bounded = scene.domain.enabled,
+                                            .domain_min = scene.domain.min,
+                                            .domain_max = scene.domain.max};
+            const auto fields = [&] {
+                if constexpr (kFields)
+                    return OutOfLineFields{laws.field};
+                else
+                    return contact::NoFields{};
+            }();
 #pragma omp for schedule(dynamic, 1)
             for (std::size_t b = 0; b < blocks; ++b) {
                 Vec3* wf = block_wall_force.data() + b * nw;
@@ -388,37 +414,15 @@ public:
                         qh += c.heat;
                     }
                     if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
-                    force[i] = f;  // contact forces only, as saved
-                    torque[i] = t;
-                    if constexpr (kFields) {
-                        const models::FieldState fs{x[i],      v[i],     w[i],
-                                                    radius[i], mass[i],  kThermal ? temp[i] : 0,
-                                                    now,       step_now, static_cast<std::uint32_t>(i)};
-                        const models::FieldResult fr = field_action(field, fs, dt);
-                        f += fr.force;
-                        t += fr.torque;
-                        qh += fr.heat;
-                    }
-                    if constexpr (kThermal) temp[i] += dt * qh * inv_cp[i];
-                    Vec3& xi = x[i];
-                    Vec3& vi = v[i];
-                    integrate::kick_drift(xi, vi, f * inv_mass[i] + g, kick_dt, dt);
-                    integrate::kick(w[i], t * inv_inertia[i], kick_dt);
-                    integrate::rotate_orientation(q[i], w[i], dt);
-                    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0.
-                    const real sum = xi.x + xi.y + xi.z + vi.x + vi.y + vi.z;
-                    if (!(sum - sum == 0)) {
+                    const contact::ParticleStepOutcome o =
+                        contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
+                    if (o.non_finite) {
                         first_bad = std::min(first_bad, i);
                         continue;
                     }
-                    const real travel = kMaxStepTravelFraction * radius[i];
-                    if (norm2(vi) * dt * dt > travel * travel) too_fast = std::min(too_fast, i);
-                    disp2 = std::max(disp2, norm2(xi - x_build[i]));
-                    if (dom.enabled && (xi.x < dom.min.x || xi.y < dom.min.y || xi.z < dom.min.z || xi.x > dom.max.x ||
-                                        xi.y > dom.max.y || xi.z > dom.max.z)) {
-                        act[i] = 0;
-                        ++lost;
-                    }
+                    if (o.too_fast) too_fast = std::min(too_fast, i);
+                    disp2 = std::max(disp2, o.disp2);
+                    if (o.left_domain) ++lost;
                 }
             }
         }
@@ -466,7 +470,7 @@ public:
         if (rebuilt) rebuild();
         const real dt = scene.time_step;
         pair_pass(dt);
-        gather_and_integrate(dt, step_index == 0 ? 0.5 * dt : dt);
+        gather_and_integrate(dt, integrate::kick_dt(step_index, dt));
         ++step_index;
         time = static_cast<double>(step_index) * dt;
         walls.move_to(time);
@@ -506,20 +510,13 @@ public:
         h.skin_factor = tuner.factor();
         for (std::size_t i = 0; i + 1 < pairs.offsets.size(); ++i)
             for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k)
-                if (pair_result[k] != kNoResult) {
-                    h.pair_ids.push_back(static_cast<std::uint32_t>(i));
-                    h.pair_ids.push_back(pairs.partner[k]);
-                    h.pair_tangential.push_back(pair_history[k].tangential);
-                    if (laws.aux) h.pair_aux.push_back(pair_history[k].aux);
-                }
+                if (pair_result[k] != kNoResult)
+                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs.partner[k], pair_history[k], laws.aux);
         for (std::size_t i = 0; i + 1 < wall_list.offsets.size(); ++i)
             for (std::uint32_t s = wall_list.offsets[i]; s < wall_list.offsets[i + 1]; ++s)
-                if (wall_history[s].active == 1) {
-                    h.wall_ids.push_back(static_cast<std::uint32_t>(i));
-                    h.wall_ids.push_back(wall_list.triangle[s]);
-                    h.wall_tangential.push_back(wall_history[s].model.tangential);
-                    if (laws.aux) h.wall_aux.push_back(wall_history[s].model.aux);
-                }
+                if (wall_history[s].active == 1)
+                    add_wall_contact(h, static_cast<std::uint32_t>(i), wall_list.triangle[s], wall_history[s].model,
+                                     laws.aux);
         return h;
     }
 
@@ -543,35 +540,18 @@ public:
         copy_reactions(f.walls, walls.mutable_states());
         stats.contacts_pp = f.contacts_pp;
         stats.contacts_pw = f.contacts_pw;
-        const std::size_t n = p.size();
+        SavedContacts saved = saved_contacts(f.history, p.size());
         pairs = nsearch::PairList{};
-        pairs.offsets.assign(n + 1, 0);
-        for (std::size_t k = 0; k < f.history.pair_count(); ++k) ++pairs.offsets[f.history.pair_ids[2 * k] + 1];
-        for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] += pairs.offsets[i];
-        pairs.partner.resize(f.history.pair_count());
-        pair_history.resize(f.history.pair_count());
-        for (std::size_t k = 0; k < f.history.pair_count(); ++k) {  // sorted input: rows fill in order
-            pairs.partner[k] = f.history.pair_ids[2 * k + 1];
-            pair_history[k].tangential = f.history.pair_tangential[k];
-            if (k < f.history.pair_aux.size()) pair_history[k].aux = f.history.pair_aux[k];
-        }
+        pairs.offsets = std::move(saved.pair_offsets);
+        pairs.partner = std::move(saved.partner);
+        pair_history = std::move(saved.pair_history);
         pair_result.assign(pairs.slots(), kWasInContact);
         wall_list = nsearch::WallList{};
-        wall_list.offsets.assign(n + 1, 0);
-        for (std::size_t k = 0; k < f.history.wall_count(); ++k) ++wall_list.offsets[f.history.wall_ids[2 * k] + 1];
-        for (std::size_t i = 0; i < n; ++i) wall_list.offsets[i + 1] += wall_list.offsets[i];
-        wall_list.triangle.resize(f.history.wall_count());
-        wall_history.assign(f.history.wall_count(), WallHistory{});
-        for (std::size_t k = 0; k < f.history.wall_count(); ++k) {
-            wall_list.triangle[k] = f.history.wall_ids[2 * k + 1];
-            wall_history[k].model.tangential = f.history.wall_tangential[k];
-            if (k < f.history.wall_aux.size()) wall_history[k].model.aux = f.history.wall_aux[k];
-            wall_history[k].active = 1;
-        }
-        std::uint64_t inactive = 0;
-        for (const std::uint8_t a : p.active) inactive += a ? 0 : 1;
-        stats.lost_particles = inactive;
-        stats.active_particles = n - inactive;
+        wall_list.offsets = std::move(saved.wall_offsets);
+        wall_list.triangle = std::move(saved.triangle);
+        wall_history = std::move(saved.wall_history);
+        stats.lost_particles = inactive_count(f);
+        stats.active_particles = p.size() - stats.lost_particles;
         if (f.history.skin_factor > 0) tuner.resume_at(f.history.skin_factor);
         force_rebuild = true;
     }

@@ -41,17 +41,20 @@
 #include <vector>
 
 #include "kiesel/contact/pair_contact.hpp"
+#include "kiesel/contact/particle_step.hpp"
 #include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/integrate/leapfrog.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
 #include "kiesel/models/sole_contact_law.hpp"
+#include "kiesel/nsearch/candidates.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
 #include "kiesel/sim/device/device_memory.hpp"
 #include "kiesel/sim/engine.hpp"
+#include "kiesel/sim/frame_state.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
 #include "kiesel/sim/stability.hpp"
@@ -119,17 +122,11 @@ struct OldKeysView {
 
 // ---- views -----------------------------------------------------------------
 
-struct ParticleView {
+// The particle arrays (contact::ParticleArrays, named as in ParticleState) with the ids of the
+// memory slots: the device engine re-sorts particles along a Morton curve.
+struct ParticleView : contact::ParticleArrays {
     const std::uint32_t* id;
-    Vec3 *x, *v, *w, *f, *t;
-    Quat* q;
-    const Vec3* x_build;
-    const real *r, *cr, *m, *inv_m, *inv_i;
-    const std::int32_t* mat;
-    std::uint8_t* act;
-    real* temp;          // K; thermal runs only
-    const real* inv_cp;  // 1 / (m c_p); thermal runs only
-    bool thermal;
+    bool thermal;  // the run has temperatures (temperature, inv_heat_capacity set)
 };
 
 struct Bounds {
@@ -140,8 +137,8 @@ struct Bounds {
 struct BoundsOf {
     ParticleView p;
     KIESEL_HDI Bounds operator()(std::uint32_t i) const {
-        if (!p.act[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0};
-        return {p.x[i], p.x[i], p.cr[i], 1};
+        if (!p.active[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0};
+        return {p.position[i], p.position[i], p.contact_radius[i], 1};
     }
 };
 struct MergeBounds {
@@ -153,52 +150,33 @@ struct MergeBounds {
 struct CellOf {
     ParticleView p;
     nsearch::CellGrid grid;
-    KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const { return p.act[i] ? grid.cell_of(p.x[i]) : kNone; }
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const {
+        return p.active[i] ? grid.cell_of(p.position[i]) : kNone;
+    }
 };
 
 struct MortonOf {
     ParticleView p;
     nsearch::CellGrid grid;
     KIESEL_HDI std::uint64_t operator()(std::uint32_t i) const {
-        if (!p.act[i]) return ~std::uint64_t{0};
+        if (!p.active[i]) return ~std::uint64_t{0};
         int cx, cy, cz;
-        grid.cell_coords(p.x[i], cx, cy, cz);
+        grid.cell_coords(p.position[i], cx, cy, cz);
         return nsearch::morton_code(cx, cy, cz);
     }
 };
 
 // ---- particle-particle list ------------------------------------------------
 
-struct CellsView {
-    nsearch::CellGrid grid;
-    const std::uint32_t* start;  // cells + 1
-    const std::uint32_t* items;  // particle indices by cell
+// Candidates in the id order (the particles are re-sorted in memory).
+struct IdKey {
+    const std::uint32_t* id;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return id[j]; }
 };
-
-// Partners j of particle i with id_j > id_i within cr_i + cr_j + skin, from
-// the 27 cells around it; `emit` receives each. Same criterion as the CPU
-// list, but on ids, so that memory order does not matter.
 template <class Emit>
-KIESEL_HDI void scan_candidates(const ParticleView& p, const CellsView& c, real skin, std::uint32_t i, Emit& emit) {
-    const Vec3 xi = p.x[i];
-    const real ri = p.cr[i] + skin;
-    const std::uint32_t idi = p.id[i];
-    int cx, cy, cz;
-    c.grid.cell_coords(xi, cx, cy, cz);
-    for (int z = cz - 1; z <= cz + 1; ++z) {
-        if (z < 0 || z >= c.grid.dims[2]) continue;
-        for (int y = cy - 1; y <= cy + 1; ++y) {
-            if (y < 0 || y >= c.grid.dims[1]) continue;
-            const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < c.grid.dims[0] ? cx + 1 : c.grid.dims[0] - 1;
-            const std::uint32_t b = c.start[c.grid.index(x0, y, z)], e = c.start[c.grid.index(x1, y, z) + 1];
-            for (std::uint32_t k = b; k < e; ++k) {
-                const std::uint32_t j = c.items[k];
-                if (p.id[j] <= idi) continue;
-                const real cut = ri + p.cr[j];
-                if (norm2(p.x[j] - xi) < cut * cut) emit(j);
-            }
-        }
-    }
+KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::CellsView& c, real skin, std::uint32_t i,
+                                Emit& emit) {
+    nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i, emit);
 }
 
 struct Counter {
@@ -213,12 +191,12 @@ struct Writer {
 
 struct CountPairs {
     ParticleView p;
-    CellsView c;
+    nsearch::CellsView c;
     real skin;
     std::uint32_t* count;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Counter k;
-        if (p.act[i]) scan_candidates(p, c, skin, i, k);
+        if (p.active[i]) scan_candidates(p, c, skin, i, k);
         count[i] = k.n;
     }
 };
@@ -226,13 +204,13 @@ struct CountPairs {
 // Writes i's partners and sorts them by id (insertion sort: rows are short).
 struct FillPairs {
     ParticleView p;
-    CellsView c;
+    nsearch::CellsView c;
     real skin;
     const std::uint32_t* offsets;
     std::uint32_t* partner;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Writer wr{partner + offsets[i]};
-        if (p.act[i]) scan_candidates(p, c, skin, i, wr);
+        if (p.active[i]) scan_candidates(p, c, skin, i, wr);
         std::uint32_t* row = partner + offsets[i];
         for (std::uint32_t a = 1; a < wr.n; ++a) {
             const std::uint32_t j = row[a];
@@ -323,25 +301,7 @@ template <class Emit>
 KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::CellGrid& g, real reach, std::uint32_t t,
                                Emit& emit) {
     const auto& tri = tv.triangles[t];
-    const Vec3 a = tv.vertices[tri[0]], b = tv.vertices[tri[1]], c = tv.vertices[tri[2]];
-    const Vec3 lo = vmin(vmin(a, b), c) - Vec3{reach, reach, reach};
-    const Vec3 hi = vmax(vmax(a, b), c) + Vec3{reach, reach, reach};
-    int l[3], h[3];
-    for (int d = 0; d < 3; ++d) {
-        const real grid_hi = g.origin[d] + g.dims[d] * g.cell_size;
-        if (hi[d] < g.origin[d] - g.cell_size || lo[d] > grid_hi + g.cell_size) return;
-        l[d] = g.coord(lo[d], g.origin[d], g.dims[d]);
-        h[d] = g.coord(hi[d], g.origin[d], g.dims[d]);
-    }
-    const real lim = 0.8660254037844386 * g.cell_size + reach;  // half diagonal + reach
-    for (int z = l[2]; z <= h[2]; ++z)
-        for (int y = l[1]; y <= h[1]; ++y)
-            for (int x = l[0]; x <= h[0]; ++x) {
-                const Vec3 centre =
-                    g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size, (z + 0.5) * g.cell_size};
-                if (norm2(centre - geometry::closest_point_on_triangle(centre, a, b, c).point) <= lim * lim)
-                    emit(g.index(x, y, z));
-            }
+    nsearch::for_each_triangle_cell(g, tv.vertices[tri[0]], tv.vertices[tri[1]], tv.vertices[tri[2]], reach, emit);
 }
 
 struct CountTriangleCells {
@@ -373,22 +333,23 @@ struct FillTriangleCells {
     }
 };
 
+// The triangle of a (cell, triangle) entry.
+struct EntryTriangle {
+    const std::uint64_t* entry;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t k) const {
+        return static_cast<std::uint32_t>(entry[k] & 0xFFFFFFFFu);
+    }
+};
 // Triangles of particle i's cell closer than cr_i + skin, ascending.
 template <class Emit>
 KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, const nsearch::CellGrid& g,
                                const std::uint32_t* cell_start, const std::uint64_t* entry, real skin, std::uint32_t i,
                                Emit& emit) {
-    if (!p.act[i]) return;
-    const Vec3 x = p.x[i];
+    if (!p.active[i]) return;
+    const Vec3 x = p.position[i];
     const std::uint32_t cell = g.cell_of(x);
-    const real cut = p.cr[i] + skin;
-    for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
-        const std::uint32_t t = static_cast<std::uint32_t>(entry[k] & 0xFFFFFFFFu);
-        const auto& tri = tv.triangles[t];
-        const Vec3 cp =
-            geometry::closest_point_on_triangle(x, tv.vertices[tri[0]], tv.vertices[tri[1]], tv.vertices[tri[2]]).point;
-        if (norm2(x - cp) < cut * cut) emit(t);
-    }
+    nsearch::for_each_near_triangle(x, p.contact_radius[i] + skin, cell_start[cell], cell_start[cell + 1],
+                                    EntryTriangle{entry}, tv.vertices, tv.triangles, emit);
 }
 struct CountWallSlots {
     ParticleView p;
@@ -448,21 +409,31 @@ struct PairPass {
         real q = 0;
         std::uint32_t n = 0;
         bool deep = false;
-        if (p.act[i]) {
-            const Vec3 xi = p.x[i];
-            const real ri = p.r[i], rci = p.cr[i];
-            const real ti = thermal() ? p.temp[i] : 0;
-            const std::uint32_t row = static_cast<std::uint32_t>(p.mat[i]) * nm;
+        if (p.active[i]) {
+            const Vec3 xi = p.position[i];
+            const real ri = p.radius[i], rci = p.contact_radius[i];
+            const real ti = thermal() ? p.temperature[i] : 0;
+            const std::uint32_t row = static_cast<std::uint32_t>(p.material[i]) * nm;
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const std::uint32_t j = partner[k];
-                const real range = rci + p.cr[j];
+                const real range = rci + p.contact_radius[j];
                 contact::PairContactResult r;
-                bool in_range = norm2(xi - p.x[j]) < range * range && p.act[j];
+                bool in_range = norm2(xi - p.position[j]) < range * range && p.active[j];
                 if (in_range) {
-                    const contact::PairBodies bodies{xi, p.x[j], p.v[i], p.v[j], p.w[i], p.w[j],
-                                                     ri, p.r[j], p.m[i], p.m[j], ti,     thermal() ? p.temp[j] : 0};
+                    const contact::PairBodies bodies{xi,
+                                                     p.position[j],
+                                                     p.velocity[i],
+                                                     p.velocity[j],
+                                                     p.angular_velocity[i],
+                                                     p.angular_velocity[j],
+                                                     ri,
+                                                     p.radius[j],
+                                                     p.mass[i],
+                                                     p.mass[j],
+                                                     ti,
+                                                     thermal() ? p.temperature[j] : 0};
                     typename Law::History h{tangential[k], aux ? aux[k] : 0};
-                    in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.mat[j])], h,
+                    in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.material[j])], h,
                                                            bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
@@ -478,7 +449,7 @@ struct PairPass {
                 f += r.force_i;
                 t += r.torque_i;
                 q += r.heat;
-                deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.r[j] ? ri : p.r[j]);
+                deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.radius[j] ? ri : p.radius[j]);
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
                 if (thermal()) react_q[k] = -r.heat;
@@ -486,8 +457,8 @@ struct PairPass {
                 if (r.overlap > 0) ++n;
             }
         }
-        p.f[i] = f;
-        p.t[i] = t;
+        p.force[i] = f;
+        p.torque[i] = t;
         if (thermal()) own_q[i] = q;
         pp_count[i] = n | (deep ? kDeepFlag : 0u);
     }
@@ -536,6 +507,19 @@ struct SlotSink {
     }
 };
 
+// The fields as contact::end_particle_step calls them: inlined here (the device has no cheap
+// calls), off for the narrowed wall laws, whose runs have no fields.
+struct InlineFields {
+    const models::FieldLaw::Params& field;
+    const std::uint32_t* id;
+    bool allowed;
+    KIESEL_HDI bool on() const { return allowed && field.any; }
+    KIESEL_HDI std::uint32_t id_of(std::uint32_t i) const { return id[i]; }
+    KIESEL_HDI models::FieldResult operator()(const models::FieldState& s, real dt) const {
+        return models::FieldLaw::evaluate(field, s, dt);
+    }
+};
+
 template <class WallL>  // models::WallLaw, or a narrowed one as for PairPass
 struct GatherIntegrate {
     ParticleView p;
@@ -555,23 +539,19 @@ struct GatherIntegrate {
     Vec3* wall_react_t;
     const typename WallL::Params* pw_params;
     models::FieldLaw::Params field;
-    double time;
-    std::uint64_t step;
     std::uint32_t nm;
-    Vec3 gravity;
-    Domain domain;
-    real dt, kick_dt;
+    contact::StepConstants step;
     StepInfo* info;
     // The narrowed wall law runs only without temperatures and fields: their code compiled out.
     KIESEL_HDI static constexpr bool general() { return std::is_same<WallL, PWModel>::value; }
     KIESEL_HDI void operator()(std::uint32_t i) const {
         StepInfo out{0, pp_count[i] & ~kDeepFlag, 0, 0,
                      static_cast<std::uint8_t>((pp_count[i] & kDeepFlag) ? kDeepPair : 0)};
-        if (!p.act[i]) {
+        if (!p.active[i]) {
             info[i] = out;
             return;
         }
-        Vec3 f = p.f[i], t = p.t[i];
+        Vec3 f = p.force[i], t = p.torque[i];
         real q = general() && p.thermal ? own_q[i] : 0;
         for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
             const std::uint32_t k = in_slots[s];
@@ -581,12 +561,13 @@ struct GatherIntegrate {
             if (general() && p.thermal) q += react_q[k];
         }
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
-        const real ti = general() && p.thermal ? p.temp[i] : 0;
+        const real ti = general() && p.thermal ? p.temperature[i] : 0;
         if (wb != we) {
-            const contact::WallBody body{p.x[i], p.v[i], p.w[i], p.r[i], p.cr[i], p.m[i], ti};
+            const contact::WallBody body{
+                p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.contact_radius[i], p.mass[i], ti};
             const contact::WallContactSums c = contact::particle_wall_contacts<WallL>(
-                body, static_cast<std::size_t>(p.mat[i]) * nm, pw_params, walls, wb, we, wall_triangle, wall_history,
-                dt, f, t, SlotSink{wall_react_f, wall_react_t});
+                body, static_cast<std::size_t>(p.material[i]) * nm, pw_params, walls, wb, we, wall_triangle,
+                wall_history, step.dt, f, t, SlotSink{wall_react_f, wall_react_t});
             if (c.max_overlap_ratio > kMaxOverlapFraction) out.flags |= kDeepWall;
             if (c.contacts < 0)
                 out.flags |= kWallOverflow;
@@ -594,34 +575,11 @@ struct GatherIntegrate {
                 out.wall_contacts = static_cast<std::uint16_t>(c.contacts);
             q += c.heat;
         }
-        p.f[i] = f;  // contact forces only, as saved
-        p.t[i] = t;
-        if (general() && field.any) {
-            const models::FieldState fs{p.x[i], p.v[i], p.w[i], p.r[i], p.m[i], ti, time, step, p.id[i]};
-            const models::FieldResult fr = models::FieldLaw::evaluate(field, fs, dt);
-            f += fr.force;
-            t += fr.torque;
-            q += fr.heat;
-        }
-        if (general() && p.thermal) p.temp[i] += dt * q * p.inv_cp[i];
-        integrate::kick_drift(p.x[i], p.v[i], f * p.inv_m[i] + gravity, kick_dt, dt);
-        integrate::kick(p.w[i], t * p.inv_i[i], kick_dt);
-        integrate::rotate_orientation(p.q[i], p.w[i], dt);
-        const Vec3 x = p.x[i], v = p.v[i];
-        const real sum = x.x + x.y + x.z + v.x + v.y + v.z;
-        if (!(sum - sum == 0)) {
-            out.flags |= kNonFinite;
-            info[i] = out;
-            return;
-        }
-        const real travel = kMaxStepTravelFraction * p.r[i];
-        if (norm2(v) * dt * dt > travel * travel) out.flags |= kFast;
-        out.max_disp2 = norm2(x - p.x_build[i]);
-        if (domain.enabled && (x.x < domain.min.x || x.y < domain.min.y || x.z < domain.min.z || x.x > domain.max.x ||
-                               x.y > domain.max.y || x.z > domain.max.z)) {
-            p.act[i] = 0;
-            out.lost = 1;
-        }
+        const contact::ParticleStepOutcome o = contact::end_particle_step(p, i, f, t, q, ti, general() && p.thermal,
+                                                                          InlineFields{field, p.id, general()}, step);
+        out.flags |= (o.non_finite ? kNonFinite : 0) | (o.too_fast ? kFast : 0);
+        out.max_disp2 = o.disp2;
+        out.lost = o.left_domain ? 1 : 0;
         info[i] = out;
     }
 };
@@ -831,14 +789,7 @@ public:
         const thrust::host_vector<std::uint8_t> act = act_;
         const thrust::host_vector<real> temp =
             laws_.temperatures ? thrust::host_vector<real>(temp_) : thrust::host_vector<real>();
-        if (laws_.temperatures) fr.temperature.resize(n_);
-        fr.position.resize(n_);
-        fr.velocity.resize(n_);
-        fr.angular_velocity.resize(n_);
-        fr.force.resize(n_);
-        fr.torque.resize(n_);
-        fr.orientation.resize(n_);
-        fr.active.resize(n_);
+        fr.resize(n_, laws_.temperatures);
         for (std::uint32_t i = 0; i < n_; ++i) {  // back into id order
             const std::uint32_t k = id[i];
             fr.position[k] = x[i];
@@ -908,18 +859,12 @@ public:
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
         std::sort(pairs.begin(), pairs.end(), by_key);
         std::sort(walls.begin(), walls.end(), by_key);
-        for (const auto& [key, xi] : pairs) {
-            h.pair_ids.push_back(static_cast<std::uint32_t>(key >> 32));
-            h.pair_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
-            h.pair_tangential.push_back(xi.tangential);
-            if (laws_.aux) h.pair_aux.push_back(xi.aux);
-        }
-        for (const auto& [key, xi] : walls) {
-            h.wall_ids.push_back(static_cast<std::uint32_t>(key >> 32));
-            h.wall_ids.push_back(static_cast<std::uint32_t>(key & 0xFFFFFFFFu));
-            h.wall_tangential.push_back(xi.tangential);
-            if (laws_.aux) h.wall_aux.push_back(xi.aux);
-        }
+        for (const auto& [key, xi] : pairs)
+            add_pair_contact(h, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xFFFFFFFFu),
+                             xi, laws_.aux);
+        for (const auto& [key, xi] : walls)
+            add_wall_contact(h, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xFFFFFFFFu),
+                             xi, laws_.aux);
         return h;
     }
 
@@ -962,35 +907,25 @@ public:
         walls_.move_to(time_);
         upload_walls(true);
         // The saved pairs as rows of a list (ids are indices now: the state arrives in id order).
-        thrust::host_vector<std::uint32_t> offsets(n_ + 1, 0), partner(f.history.pair_count());
-        thrust::host_vector<std::uint64_t> wk(f.history.wall_count());
-        thrust::host_vector<Vec3> tangential(f.history.pair_count());
-        thrust::host_vector<real> aux(laws_.aux ? f.history.pair_count() : 0);
-        thrust::host_vector<WallHistory> wh(f.history.wall_count());
-        for (std::size_t k = 0; k < f.history.pair_count(); ++k) ++offsets[f.history.pair_ids[2 * k] + 1];
-        for (std::uint32_t i = 0; i < n_; ++i) offsets[i + 1] += offsets[i];
-        for (std::size_t k = 0; k < f.history.pair_count(); ++k) {  // sorted by (id, id): rows fill in order
-            partner[k] = f.history.pair_ids[2 * k + 1];
-            tangential[k] = f.history.pair_tangential[k];
-            if (laws_.aux && k < f.history.pair_aux.size()) aux[k] = f.history.pair_aux[k];
+        const SavedContacts saved = saved_contacts(f.history, n_);
+        thrust::host_vector<Vec3> tangential(saved.pair_history.size());
+        thrust::host_vector<real> aux(laws_.aux ? saved.pair_history.size() : 0);
+        for (std::size_t k = 0; k < saved.pair_history.size(); ++k) {
+            tangential[k] = saved.pair_history[k].tangential;
+            if (laws_.aux) aux[k] = saved.pair_history[k].aux;
         }
-        for (std::size_t k = 0; k < wk.size(); ++k) {
+        thrust::host_vector<std::uint64_t> wk(saved.triangle.size());
+        for (std::size_t k = 0; k < wk.size(); ++k)
             wk[k] = pair_key(f.history.wall_ids[2 * k], f.history.wall_ids[2 * k + 1]);
-            wh[k].model.tangential = f.history.wall_tangential[k];
-            if (k < f.history.wall_aux.size()) wh[k].model.aux = f.history.wall_aux[k];
-            wh[k].active = 1;
-        }
-        offsets_ = offsets;
-        partner_ = partner;
+        offsets_ = saved.pair_offsets;
+        partner_ = saved.partner;
         tangential_ = tangential;
         if (laws_.aux) aux_ = aux;
-        in_contact_.assign(partner.size(), 1);
+        in_contact_.assign(saved.partner.size(), 1);
         wall_key_ = wk;
-        wall_history_ = wh;
-        std::uint64_t inactive = 0;
-        for (const std::uint8_t a : f.active) inactive += a ? 0 : 1;
-        stats_.lost_particles = inactive;
-        stats_.active_particles = n_ - inactive;
+        wall_history_ = saved.wall_history;
+        stats_.lost_particles = inactive_count(f);
+        stats_.active_particles = n_ - stats_.lost_particles;
         if (f.history.skin_factor > 0) tuner_.resume_at(f.history.skin_factor);
         builds_ = 0;
         force_rebuild_ = true;
@@ -1009,31 +944,33 @@ private:
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {
         for_each_particle(exec(), own_launch_, n_,
-                          GatherIntegrate<WallL>{p,
-                                                 raw(in_offsets_),
-                                                 raw(in_slots_),
-                                                 raw(in_contact_),
-                                                 raw(react_f_),
-                                                 raw(react_t_),
-                                                 raw(react_q_),
-                                                 raw(own_q_),
-                                                 raw(pp_count_),
-                                                 wall_view(),
-                                                 raw(wall_offsets_),
-                                                 raw(wall_triangle_),
-                                                 raw(wall_history_),
-                                                 raw(wall_react_f_),
-                                                 raw(wall_react_t_),
-                                                 raw(pw_params_),
-                                                 laws_.field,
-                                                 time_,
-                                                 step_,
-                                                 nm_,
-                                                 scene_.gravity,
-                                                 scene_.domain,
-                                                 dt,
-                                                 step_ == 0 ? 0.5 * dt : dt,
-                                                 raw(info_)});
+                          GatherIntegrate<WallL>{.p = p,
+                                                 .in_offsets = raw(in_offsets_),
+                                                 .in_slots = raw(in_slots_),
+                                                 .in_contact = raw(in_contact_),
+                                                 .react_f = raw(react_f_),
+                                                 .react_t = raw(react_t_),
+                                                 .react_q = raw(react_q_),
+                                                 .own_q = raw(own_q_),
+                                                 .pp_count = raw(pp_count_),
+                                                 .walls = wall_view(),
+                                                 .wall_offsets = raw(wall_offsets_),
+                                                 .wall_triangle = raw(wall_triangle_),
+                                                 .wall_history = raw(wall_history_),
+                                                 .wall_react_f = raw(wall_react_f_),
+                                                 .wall_react_t = raw(wall_react_t_),
+                                                 .pw_params = raw(pw_params_),
+                                                 .field = laws_.field,
+                                                 .nm = nm_,
+                                                 .step = {.gravity = scene_.gravity,
+                                                          .dt = dt,
+                                                          .kick_dt = integrate::kick_dt(step_, dt),
+                                                          .time = time_,
+                                                          .step = step_,
+                                                          .bounded = scene_.domain.enabled,
+                                                          .domain_min = scene_.domain.min,
+                                                          .domain_max = scene_.domain.max},
+                                                 .info = raw(info_)});
     }
     // Thrust's algorithms on the device system, with temporaries from the pool.
     PoolPolicy exec() const { return thrust::device(pool_); }
@@ -1115,9 +1052,24 @@ private:
     }
 
     ParticleView view() {
-        return {raw(id_),    raw(x_),       raw(v_),   raw(w_),    raw(f_),      raw(t_),
-                raw(q_),     raw(x_build_), raw(r_),   raw(cr_),   raw(m_),      raw(inv_m_),
-                raw(inv_i_), raw(mat_),     raw(act_), raw(temp_), raw(inv_cp_), laws_.temperatures};
+        return {{.position = raw(x_),
+                 .velocity = raw(v_),
+                 .angular_velocity = raw(w_),
+                 .orientation = raw(q_),
+                 .force = raw(f_),
+                 .torque = raw(t_),
+                 .radius = raw(r_),
+                 .contact_radius = raw(cr_),
+                 .mass = raw(m_),
+                 .inv_mass = raw(inv_m_),
+                 .inv_inertia = raw(inv_i_),
+                 .material = raw(mat_),
+                 .active = raw(act_),
+                 .temperature = raw(temp_),
+                 .inv_heat_capacity = raw(inv_cp_),
+                 .position_at_build = raw(x_build_)},
+                raw(id_),
+                laws_.temperatures};
     }
 
     contact::WallGeometryView wall_view() const {
@@ -1276,7 +1228,7 @@ private:
             thrust::stable_sort_by_key(exec(), cell.begin(), cell.end(), items.begin());
             thrust::lower_bound(exec(), cell.begin(), cell.end(), count_from(0), count_from(cells + 1),
                                 cell_start.begin());
-            const CellsView cv{grid, raw(cell_start), raw(items)};
+            const nsearch::CellsView cv{grid, raw(cell_start), raw(items)};
             // Pair list: count, scan, fill (rows sorted by partner id).
             dvec<std::uint32_t> count(n_ + 1, 0);
             slots = count_pairs(view(), cv, count, old_pairs.sorted.size());
@@ -1328,7 +1280,7 @@ private:
     // Counts the new pair list (row sizes into `count`, offsets_ scanned) and returns its slots.
     // Lowers the skin, and caps the tuner, while the build would take more device memory than
     // the limit: the lists of a larger skin hold more pairs, and results do not depend on it.
-    std::uint32_t count_pairs(const ParticleView& p, const CellsView& cv, dvec<std::uint32_t>& count,
+    std::uint32_t count_pairs(const ParticleView& p, const nsearch::CellsView& cv, dvec<std::uint32_t>& count,
                               std::size_t old_slots) {
         for (;;) {
             thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});

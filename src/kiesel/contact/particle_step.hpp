@@ -1,0 +1,110 @@
+#pragma once
+// The per-particle end of a time step, written once for both engines: with
+// the particle's contact sums in hand, store them as saved, add the fields,
+// the heat, kick, drift and rotate, then check the new state. The CPU engine
+// calls it from its OpenMP loop, the device engine from its GatherIntegrate
+// functor; both keep their own loops, reductions and reports.
+#include <cstdint>
+
+#include "kiesel/contact/limits.hpp"
+#include "kiesel/core/hd.hpp"
+#include "kiesel/core/quat.hpp"
+#include "kiesel/core/vec3.hpp"
+#include "kiesel/integrate/leapfrog.hpp"
+#include "kiesel/models/field_state.hpp"
+
+namespace kiesel::contact {
+
+// The particle arrays of an engine as raw pointers, named as in
+// sim::ParticleState (structure of arrays, one entry per particle in the
+// engine's memory order). Arrays a caller does not need may be null: the
+// thermal pair without temperatures, position_at_build outside the step.
+struct ParticleArrays {
+    Vec3 *position, *velocity, *angular_velocity;  // m, m/s, rad/s
+    Quat* orientation;
+    Vec3 *force, *torque;  // N, N m: contact forces and torques of the last step
+    const real *radius, *contact_radius, *mass, *inv_mass, *inv_inertia;
+    const std::int32_t* material;
+    std::uint8_t* active;
+    real* temperature;               // K; runs with temperatures only
+    const real* inv_heat_capacity;   // 1 / (m c_p) in K/J; runs with temperatures only
+    const Vec3* position_at_build;  // m, at the last neighbour-list build
+};
+
+// What one step is for every particle.
+struct StepConstants {
+    Vec3 gravity;  // m/s^2
+    real dt;       // s
+    real kick_dt;  // s: dt, or dt / 2 in the first step (integrate::kick_dt)
+    double time;   // s, at the start of the step (for the fields)
+    std::uint64_t step;
+    bool bounded;    // particles leaving [domain_min, domain_max] become inactive
+    Vec3 domain_min;  // m
+    Vec3 domain_max;  // m
+};
+
+// What the end of the step found for one particle.
+struct ParticleStepOutcome {
+    real disp2 = 0;            // m^2, squared displacement since the list build
+    bool non_finite = false;   // position or velocity not finite; nothing else was checked
+    bool too_fast = false;     // |v| dt above kMaxStepTravelFraction of the radius
+    bool left_domain = false;  // and made inactive
+};
+
+// Fields as the step calls them: `on()` says whether any acts, `id_of(i)` is
+// the particle id of memory slot i, `(state, dt)` the action. NoFields
+// compiles the field code out; an engine passes its own callable otherwise
+// (the CPU engine's calls an out-of-line function, see cpu_engine.cpp).
+struct NoFields {
+    KIESEL_HDI bool on() const { return false; }
+    template <class Index>
+    KIESEL_HDI std::uint32_t id_of(Index i) const {
+        return static_cast<std::uint32_t>(i);
+    }
+    KIESEL_HDI models::FieldResult operator()(const models::FieldState&, real) const { return {}; }
+};
+
+// Particle i (active) after its contacts: f and t are the sums of its
+// contact forces and torques, q its contact heat (W; used with `thermal`),
+// ti its temperature at the start of the step (0 without temperatures).
+// `thermal` is a compile-time constant where the caller can make it one;
+// Index is the caller's loop index type (the CPU's size_t, the device's
+// 32-bit thread index), so that the address arithmetic stays as it was.
+template <class Index, class Fields>
+KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index i, Vec3 f, Vec3 t, real q,
+                                                 real ti, bool thermal, const Fields& fields,
+                                                 const StepConstants& c) {
+    p.force[i] = f;  // contact forces only, as saved
+    p.torque[i] = t;
+    if (fields.on()) {
+        const models::FieldState fs{p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.mass[i],
+                                    ti,            c.time,        c.step,              fields.id_of(i)};
+        const models::FieldResult fr = fields(fs, c.dt);
+        f += fr.force;
+        t += fr.torque;
+        q += fr.heat;
+    }
+    if (thermal) p.temperature[i] += c.dt * q * p.inv_heat_capacity[i];
+    integrate::kick_drift(p.position[i], p.velocity[i], f * p.inv_mass[i] + c.gravity, c.kick_dt, c.dt);
+    integrate::kick(p.angular_velocity[i], t * p.inv_inertia[i], c.kick_dt);
+    integrate::rotate_orientation(p.orientation[i], p.angular_velocity[i], c.dt);
+    ParticleStepOutcome out;
+    const Vec3 x = p.position[i], v = p.velocity[i];
+    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0.
+    const real sum = x.x + x.y + x.z + v.x + v.y + v.z;
+    if (!(sum - sum == 0)) {
+        out.non_finite = true;
+        return out;
+    }
+    const real travel = kMaxStepTravelFraction * p.radius[i];
+    out.too_fast = norm2(v) * c.dt * c.dt > travel * travel;
+    out.disp2 = norm2(x - p.position_at_build[i]);
+    if (c.bounded && (x.x < c.domain_min.x || x.y < c.domain_min.y || x.z < c.domain_min.z || x.x > c.domain_max.x ||
+                      x.y > c.domain_max.y || x.z > c.domain_max.z)) {
+        p.active[i] = 0;
+        out.left_domain = true;
+    }
+    return out;
+}
+
+}  // namespace kiesel::contact

@@ -1,0 +1,108 @@
+#pragma once
+// The candidate scans of the neighbour lists, written once for the CPU
+// builders (pair_list.cpp, wall_list.cpp) and the device engine's list
+// functors. The engines differ only in how they order particles: the CPU
+// engine keeps them in id order, the device engine re-sorts them in memory
+// and compares ids. A `key` callable gives that order (key(j) > key(i): j is
+// a candidate of i); `emit` receives each candidate found.
+#include <array>
+#include <cstdint>
+
+#include "kiesel/core/hd.hpp"
+#include "kiesel/core/vec3.hpp"
+#include "kiesel/geometry/triangle_distance.hpp"
+#include "kiesel/nsearch/cell_grid.hpp"
+
+namespace kiesel::nsearch {
+
+// Particles binned by cell: items[cell_start[c], cell_start[c + 1]) are the
+// particles (memory indices) of cell c.
+struct CellsView {
+    CellGrid grid;
+    const std::uint32_t* cell_start;  // cells + 1
+    const std::uint32_t* items;
+};
+
+// What the pair scan reads of the particles.
+struct CandidateView {
+    const Vec3* position;        // m
+    const real* contact_radius;  // m
+};
+
+// The order of the CPU engine: memory index = id.
+struct IndexKey {
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return j; }
+};
+
+// Partners j of particle i with key(j) > key(i) within cr_i + cr_j + skin,
+// from the 27 cells around i, in the order of the cells' items.
+template <class Key, class Emit>
+KIESEL_HDI void for_each_pair_candidate(const CellsView& c, const CandidateView& p, const Key& key, real skin,
+                                        std::uint32_t i, Emit&& emit) {
+    const CellGrid& g = c.grid;
+    const Vec3 xi = p.position[i];
+    const real ri = p.contact_radius[i] + skin;
+    const std::uint32_t ki = key(i);
+    int cx, cy, cz;
+    g.cell_coords(xi, cx, cy, cz);
+    for (int z = cz - 1; z <= cz + 1; ++z) {
+        if (z < 0 || z >= g.dims[2]) continue;
+        for (int y = cy - 1; y <= cy + 1; ++y) {
+            if (y < 0 || y >= g.dims[1]) continue;
+            const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < g.dims[0] ? cx + 1 : g.dims[0] - 1;
+            // Cells x0..x1 in a row are contiguous: one range of items.
+            const std::uint32_t begin = c.cell_start[g.index(x0, y, z)];
+            const std::uint32_t end = c.cell_start[g.index(x1, y, z) + 1];
+            for (std::uint32_t k = begin; k < end; ++k) {
+                const std::uint32_t j = c.items[k];
+                if (key(j) <= ki) continue;
+                const real cut = ri + p.contact_radius[j];
+                if (norm2(p.position[j] - xi) < cut * cut) emit(j);
+            }
+        }
+    }
+}
+
+// Cells of grid g that triangle (a, b, c) may reach within `reach`: those
+// whose centre is within half a cell diagonal + reach of it. emit(cell), in
+// ascending cell index. The grid spans every active particle, so no point is
+// clamped into a cell from outside and the test is exact enough.
+template <class Emit>
+KIESEL_HDI void for_each_triangle_cell(const CellGrid& g, const Vec3& a, const Vec3& b, const Vec3& c, real reach,
+                                       Emit&& emit) {
+    const Vec3 lo = vmin(vmin(a, b), c) - Vec3{reach, reach, reach};
+    const Vec3 hi = vmax(vmax(a, b), c) + Vec3{reach, reach, reach};
+    int l[3], h[3];
+    for (int d = 0; d < 3; ++d) {
+        const real grid_hi = g.origin[d] + g.dims[d] * g.cell_size;
+        if (hi[d] < g.origin[d] - g.cell_size || lo[d] > grid_hi + g.cell_size) return;
+        l[d] = g.coord(lo[d], g.origin[d], g.dims[d]);
+        h[d] = g.coord(hi[d], g.origin[d], g.dims[d]);
+    }
+    const real lim = 0.8660254037844386 * g.cell_size + reach;  // half diagonal (sqrt(3) / 2 h) + reach
+    for (int z = l[2]; z <= h[2]; ++z)
+        for (int y = l[1]; y <= h[1]; ++y)
+            for (int x = l[0]; x <= h[0]; ++x) {
+                const Vec3 centre =
+                    g.origin + Vec3{(x + 0.5) * g.cell_size, (y + 0.5) * g.cell_size, (z + 0.5) * g.cell_size};
+                if (norm2(centre - geometry::closest_point_on_triangle(centre, a, b, c).point) <= lim * lim)
+                    emit(g.index(x, y, z));
+            }
+}
+
+// Triangles triangle_of(k), k in [begin, end) (the entries of a particle's
+// cell), closer than `cut` to x; emit(triangle) in entry order.
+template <class TriangleOf, class Emit>
+KIESEL_HDI void for_each_near_triangle(const Vec3& x, real cut, std::uint32_t begin, std::uint32_t end,
+                                       const TriangleOf& triangle_of, const Vec3* vertices,
+                                       const std::array<std::uint32_t, 3>* triangles, Emit&& emit) {
+    for (std::uint32_t k = begin; k < end; ++k) {
+        const std::uint32_t t = triangle_of(k);
+        const auto& tri = triangles[t];
+        const Vec3 cp =
+            geometry::closest_point_on_triangle(x, vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]).point;
+        if (norm2(x - cp) < cut * cut) emit(t);
+    }
+}
+
+}  // namespace kiesel::nsearch
