@@ -13,7 +13,7 @@ nvcc=${NVCC:-/usr/local/cuda/bin/nvcc}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # The flags of src/kiesel/sim/CMakeLists.txt for this file, for one architecture.
-"$nvcc" -DKIESEL_HAVE_CUDA -DKIESEL_HAVE_THRUST -Isrc -O3 -DNDEBUG -std=c++17 --expt-relaxed-constexpr \
+"$nvcc" -DKIESEL_HAVE_CUDA -DKIESEL_HAVE_THRUST -Isrc -O3 -DNDEBUG -std=c++20 --expt-relaxed-constexpr \
   -Xcudafe=--diag_suppress=esa_on_defaulted_function_ignored "--generate-code=arch=compute_$arch,code=[sm_$arch]" \
   -Xptxas -v -x cu -c src/kiesel/sim/device/device_engine_cuda.cu -o "$work/engine.o" >"$work/ptxas.log" 2>&1 ||
   { tail -30 "$work/ptxas.log"; exit 1; }
