@@ -26,8 +26,8 @@ struct ParticleArrays {
     const real *radius, *contact_radius, *mass, *inv_mass, *inv_inertia;
     const std::int32_t* material;
     std::uint8_t* active;
-    real* temperature;               // K; runs with temperatures only
-    const real* inv_heat_capacity;   // 1 / (m c_p) in K/J; runs with temperatures only
+    real* temperature;              // K; runs with temperatures only
+    const real* inv_heat_capacity;  // 1 / (m c_p) in K/J; runs with temperatures only
     const Vec3* position_at_build;  // m, at the last neighbour-list build
 };
 
@@ -38,7 +38,7 @@ struct StepConstants {
     real kick_dt;  // s: dt, or dt / 2 in the first step (integrate::kick_dt)
     double time;   // s, at the start of the step (for the fields)
     std::uint64_t step;
-    bool bounded;    // particles leaving [domain_min, domain_max] become inactive
+    bool bounded;     // particles leaving [domain_min, domain_max] become inactive
     Vec3 domain_min;  // m
     Vec3 domain_max;  // m
 };
@@ -71,14 +71,13 @@ struct NoFields {
 // Index is the caller's loop index type (the CPU's size_t, the device's
 // 32-bit thread index), so that the address arithmetic stays as it was.
 template <class Index, class Fields>
-KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index i, Vec3 f, Vec3 t, real q,
-                                                 real ti, bool thermal, const Fields& fields,
-                                                 const StepConstants& c) {
+KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index i, Vec3 f, Vec3 t, real q, real ti,
+                                                 bool thermal, const Fields& fields, const StepConstants& c) {
     p.force[i] = f;  // contact forces only, as saved
     p.torque[i] = t;
     if (fields.on()) {
-        const models::FieldState fs{p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.mass[i],
-                                    ti,            c.time,        c.step,              fields.id_of(i)};
+        const models::FieldState fs{p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.mass[i], ti,
+                                    c.time,        c.step,        fields.id_of(i)};
         const models::FieldResult fr = fields(fs, c.dt);
         f += fr.force;
         t += fr.torque;

@@ -66,10 +66,11 @@ KIESEL_HDI void for_each_pair_candidate(const CellsView& c, const CandidateView&
 // Cells of grid g that triangle (a, b, c) may reach within `reach`: those
 // whose centre is within half a cell diagonal + reach of it. emit(cell), in
 // ascending cell index. The grid spans every active particle, so no point is
-// clamped into a cell from outside and the test is exact enough.
+// clamped into a cell from outside and the test is exact enough. The
+// vertices by value: emit's stores cannot alias them, so they stay in
+// registers.
 template <class Emit>
-KIESEL_HDI void for_each_triangle_cell(const CellGrid& g, const Vec3& a, const Vec3& b, const Vec3& c, real reach,
-                                       Emit&& emit) {
+KIESEL_HDI void for_each_triangle_cell(const CellGrid& g, Vec3 a, Vec3 b, Vec3 c, real reach, Emit&& emit) {
     const Vec3 lo = vmin(vmin(a, b), c) - Vec3{reach, reach, reach};
     const Vec3 hi = vmax(vmax(a, b), c) + Vec3{reach, reach, reach};
     int l[3], h[3];

@@ -20,8 +20,8 @@ struct SavedContacts {
     std::vector<std::uint32_t> pair_offsets;  // n + 1
     std::vector<std::uint32_t> partner;       // ascending within a row (the history is sorted)
     std::vector<models::PairHistory> pair_history;
-    std::vector<std::uint32_t> wall_offsets;  // n + 1
-    std::vector<std::uint32_t> triangle;      // ascending within a row
+    std::vector<std::uint32_t> wall_offsets;                           // n + 1
+    std::vector<std::uint32_t> triangle;                               // ascending within a row
     std::vector<contact::WallSlot<models::PairHistory>> wall_history;  // active = 1
 };
 SavedContacts saved_contacts(const ContactHistory& h, std::size_t n);

@@ -29,8 +29,8 @@
 namespace kiesel::sim {
 namespace {
 
-using PPModel = models::PairLaw;
-using PWModel = models::WallLaw;
+using models::PairLaw;
+using models::WallLaw;
 // Fast paths for tables that hold Hertz-Mindlin alone, the default model:
 // the passes run with its evaluate inlined (sole_contact_law.hpp), B1 needs
 // 2 % fewer instructions. Only in runs without temperatures: with them the
@@ -53,7 +53,7 @@ constexpr int kThreadBits = 6;                        // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
 constexpr std::size_t kBlock = 4096;  // particles per reduction block (thread-count independent)
 
-using WallHistory = contact::WallSlotHistory<PWModel>;
+using WallHistory = contact::WallSlotHistory<WallLaw>;
 
 // Out of line on purpose: inlined, the field models' code (random streams,
 // drag correlations) raised the register pressure of the whole integration
@@ -85,7 +85,7 @@ public:
 
     nsearch::CellList cells;
     nsearch::PairList pairs;
-    std::vector<PPModel::History> pair_history;
+    std::vector<PairLaw::History> pair_history;
     std::vector<std::uint32_t> pair_result;  // per slot: (thread, index) into reactions, or kNoResult
     // One buffer per thread, each on its own cache line: push_back updates
     // the vector's end pointer, which must not be shared between cores.
@@ -136,8 +136,8 @@ public:
         nsearch::PairList new_pairs;
         nsearch::build_pair_list(
             new_pairs, cells, {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
-        std::vector<PPModel::History> new_history;
-        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PPModel::History{}, threads);
+        std::vector<PairLaw::History> new_history;
+        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PairLaw::History{}, threads);
         // Remember which carried slots were in contact: if one opens in the
         // next step, its history must be cleared (see pair_pass).
         std::vector<std::uint32_t> new_result;
@@ -175,11 +175,11 @@ public:
     // partners.
     void pair_pass(real dt) {
         if (laws.temperatures)
-            pair_pass_as<true, PPModel>(dt);
+            pair_pass_as<true, PairLaw>(dt);
         else if (pair_hertz_mindlin_only)
             pair_pass_as<false, PPHertzMindlin>(dt);
         else
-            pair_pass_as<false, PPModel>(dt);
+            pair_pass_as<false, PairLaw>(dt);
     }
 
     template <bool kThermal, class PPLaw>
@@ -202,8 +202,8 @@ public:
         const std::uint32_t* __restrict offsets = pairs.offsets.data();
         const std::uint32_t* __restrict partner = pairs.partner.data();
         std::uint32_t* __restrict result = pair_result.data();
-        PPModel::History* __restrict history = pair_history.data();
-        const PPModel::Params* __restrict params = laws.pair.data();
+        PairLaw::History* __restrict history = pair_history.data();
+        const PairLaw::Params* __restrict params = laws.pair.data();
         Vec3* __restrict force = p.force.data();
         Vec3* __restrict torque = p.torque.data();
         bool deep = false;  // an overlap beyond the blow-up limit
@@ -228,7 +228,7 @@ public:
                         if (norm2(xi - x[j]) >= range * range || !act[j]) {
                             if (result[k] != kNoResult) {  // the contact opened in this step
                                 result[k] = kNoResult;
-                                history[k] = PPModel::History{};
+                                history[k] = PairLaw::History{};
                             }
                             continue;
                         }
@@ -248,7 +248,7 @@ public:
                         if (!contact::evaluate_pair<PPLaw>(params[mat_row + static_cast<std::size_t>(mat[j])],
                                                            history[k], bodies, range, dt, r)) {
                             result[k] = kNoResult;
-                            history[k] = PPModel::History{};
+                            history[k] = PairLaw::History{};
                             continue;
                         }
                         f += r.force_i;
@@ -296,14 +296,14 @@ public:
     // branches they cost runs without them ~8 % more instructions (B1).
     void gather_and_integrate(real dt, real kick_dt) {
         if (laws.temperatures)
-            laws.field.any ? gather_and_integrate_as<true, true, PWModel>(dt, kick_dt)
-                           : gather_and_integrate_as<true, false, PWModel>(dt, kick_dt);
+            laws.field.any ? gather_and_integrate_as<true, true, WallLaw>(dt, kick_dt)
+                           : gather_and_integrate_as<true, false, WallLaw>(dt, kick_dt);
         else if (wall_hertz_mindlin_only)
             laws.field.any ? gather_and_integrate_as<false, true, PWHertzMindlin>(dt, kick_dt)
                            : gather_and_integrate_as<false, false, PWHertzMindlin>(dt, kick_dt);
         else
-            laws.field.any ? gather_and_integrate_as<false, true, PWModel>(dt, kick_dt)
-                           : gather_and_integrate_as<false, false, PWModel>(dt, kick_dt);
+            laws.field.any ? gather_and_integrate_as<false, true, WallLaw>(dt, kick_dt)
+                           : gather_and_integrate_as<false, false, WallLaw>(dt, kick_dt);
     }
 
     template <bool kThermal, bool kFields, class PWLaw>

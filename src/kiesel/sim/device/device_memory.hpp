@@ -7,7 +7,13 @@
 // on the host. cudaMemGetInfo adds the CUDA context and the allocator's
 // rounding, which do not grow with the particle count.
 //
-// Included by device_engine.inl, with KIESEL_DEVICE_NS defined.
+// Part of the one device-engine source (the contract is at the top of
+// device_engine.inl): it needs KIESEL_DEVICE_NS defined to the namespace of
+// its compilation (CUDA, host, or a test's own), and apart from that only
+// Thrust and the standard library.
+#ifndef KIESEL_DEVICE_NS
+#error "include kiesel/sim/device/device_engine.inl with KIESEL_DEVICE_NS defined (see there)"
+#endif
 #include <thrust/device_allocator.h>
 #include <thrust/device_free.h>
 #include <thrust/device_malloc.h>

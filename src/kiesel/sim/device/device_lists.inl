@@ -1,0 +1,261 @@
+#pragma once
+// The neighbour-list functors of the device engine: the bounds and cells of
+// the particles, the Morton codes of the re-sort, the pair list (count,
+// fill, the keys that carry values over a rebuild, the transposed view) and
+// the wall list (the cells each triangle reaches, each particle's
+// triangles). The candidate scans are nsearch/candidates.hpp, the CPU
+// builders' own. Part of the one device-engine source (device_engine.inl).
+#include "kiesel/sim/device/device_views.hpp"
+
+namespace kiesel::sim::KIESEL_DEVICE_NS {
+namespace {
+
+struct Bounds {
+    Vec3 lo, hi;
+    real max_cr;
+    std::uint32_t active;
+};
+struct BoundsOf {
+    ParticleView p;
+    KIESEL_HDI Bounds operator()(std::uint32_t i) const {
+        if (!p.active[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0};
+        return {p.position[i], p.position[i], p.contact_radius[i], 1};
+    }
+};
+struct MergeBounds {
+    KIESEL_HDI Bounds operator()(const Bounds& a, const Bounds& b) const {
+        return {vmin(a.lo, b.lo), vmax(a.hi, b.hi), a.max_cr > b.max_cr ? a.max_cr : b.max_cr, a.active + b.active};
+    }
+};
+
+struct CellOf {
+    ParticleView p;
+    nsearch::CellGrid grid;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const {
+        return p.active[i] ? grid.cell_of(p.position[i]) : kNone;
+    }
+};
+
+struct MortonOf {
+    ParticleView p;
+    nsearch::CellGrid grid;
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t i) const {
+        if (!p.active[i]) return ~std::uint64_t{0};
+        int cx, cy, cz;
+        grid.cell_coords(p.position[i], cx, cy, cz);
+        return nsearch::morton_code(cx, cy, cz);
+    }
+};
+
+// ---- particle-particle list ------------------------------------------------
+
+// Candidates in the id order (the particles are re-sorted in memory).
+struct IdKey {
+    const std::uint32_t* id;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return id[j]; }
+};
+template <class Emit>
+KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::CellsView& c, real skin, std::uint32_t i,
+                                Emit& emit) {
+    nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i, emit);
+}
+
+struct Counter {
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t) { ++n; }
+};
+struct Writer {
+    std::uint32_t* out;
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t j) { out[n++] = j; }
+};
+
+struct CountPairs {
+    ParticleView p;
+    nsearch::CellsView c;
+    real skin;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Counter k;
+        if (p.active[i]) scan_candidates(p, c, skin, i, k);
+        count[i] = k.n;
+    }
+};
+
+// Writes i's partners and sorts them by id (insertion sort: rows are short).
+struct FillPairs {
+    ParticleView p;
+    nsearch::CellsView c;
+    real skin;
+    const std::uint32_t* offsets;
+    std::uint32_t* partner;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Writer wr{partner + offsets[i]};
+        if (p.active[i]) scan_candidates(p, c, skin, i, wr);
+        std::uint32_t* row = partner + offsets[i];
+        for (std::uint32_t a = 1; a < wr.n; ++a) {
+            const std::uint32_t j = row[a];
+            std::uint32_t b = a;
+            while (b > 0 && p.id[row[b - 1]] > p.id[j]) {
+                row[b] = row[b - 1];
+                --b;
+            }
+            row[b] = j;
+        }
+    }
+};
+
+// The pair list keeps no keys: a slot's key (owner id, partner id) comes from the row it is in.
+// Keys of every slot with the slot index, for sorting (the old list at a rebuild).
+struct SlotKeys {
+    const std::uint32_t* id;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    std::uint64_t* key;
+    std::uint32_t* slot;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            key[k] = pair_key(id[i], id[partner[k]]);
+            slot[k] = k;
+        }
+    }
+};
+// For each slot of the new list, the old slot of the same pair, or kNone.
+struct MatchOldSlots {
+    const std::uint32_t* id;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    OldKeysView old;
+    std::uint32_t* from;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+            from[k] = old.slot_of(pair_key(id[i], id[partner[k]]));
+    }
+};
+// Per-slot values of the old list moved to the new slots; new pairs get T{}.
+template <class T>
+struct TakeFrom {
+    const std::uint32_t* from;
+    const T* old_value;
+    T* new_value;
+    KIESEL_HDI void operator()(std::uint32_t k) const { new_value[k] = from[k] == kNone ? T{} : old_value[from[k]]; }
+};
+
+// For the transposed view: sort slots by (partner index, owner id).
+struct IncomingKey {
+    ParticleView p;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    std::uint64_t* in_key;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) in_key[k] = pair_key(partner[k], p.id[i]);
+    }
+};
+struct RowStartKey {
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t j) const { return std::uint64_t{j} << 32; }
+};
+
+// Copies per-slot values of pairs present before the rebuild, matched by key.
+template <class T>
+struct CarryOver {
+    const std::uint64_t* new_key;
+    OldKeysView old;
+    const T* old_value;
+    T* new_value;
+    KIESEL_HDI void operator()(std::uint32_t k) const {
+        const std::uint32_t s = old.slot_of(new_key[k]);
+        new_value[k] = s == kNone ? T{} : old_value[s];
+    }
+};
+
+// ---- particle-wall list ----------------------------------------------------
+
+
+// Cells (of the particle grid) that triangle t may reach; emit(cell).
+template <class Emit>
+KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::CellGrid& g, real reach, std::uint32_t t,
+                               Emit& emit) {
+    const auto& tri = tv.triangles[t];
+    nsearch::for_each_triangle_cell(g, tv.vertices[tri[0]], tv.vertices[tri[1]], tv.vertices[tri[2]], reach, emit);
+}
+
+struct CountTriangleCells {
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    real reach;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t t) const {
+        Counter k;
+        triangle_cells(tv, grid, reach, t, k);
+        count[t] = k.n;
+    }
+};
+struct KeyWriter {
+    std::uint64_t* out;
+    std::uint32_t tri;
+    std::uint32_t n = 0;
+    KIESEL_HDI void operator()(std::uint32_t cell) { out[n++] = pair_key(cell, tri); }
+};
+struct FillTriangleCells {
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    real reach;
+    const std::uint32_t* offsets;
+    std::uint64_t* key;
+    KIESEL_HDI void operator()(std::uint32_t t) const {
+        KeyWriter w{key + offsets[t], t};
+        triangle_cells(tv, grid, reach, t, w);
+    }
+};
+
+// The triangle of a (cell, triangle) entry.
+struct EntryTriangle {
+    const std::uint64_t* entry;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t k) const {
+        return static_cast<std::uint32_t>(entry[k] & 0xFFFFFFFFu);
+    }
+};
+// Triangles of particle i's cell closer than cr_i + skin, ascending.
+template <class Emit>
+KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, const nsearch::CellGrid& g,
+                               const std::uint32_t* cell_start, const std::uint64_t* entry, real skin, std::uint32_t i,
+                               Emit& emit) {
+    if (!p.active[i]) return;
+    const Vec3 x = p.position[i];
+    const std::uint32_t cell = g.cell_of(x);
+    nsearch::for_each_near_triangle(x, p.contact_radius[i] + skin, cell_start[cell], cell_start[cell + 1],
+                                    EntryTriangle{entry}, tv.vertices, tv.triangles, emit);
+}
+struct CountWallSlots {
+    ParticleView p;
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    const std::uint32_t* cell_start;
+    const std::uint64_t* entry;
+    real skin;
+    std::uint32_t* count;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Counter k;
+        scan_triangles(p, tv, grid, cell_start, entry, skin, i, k);
+        count[i] = k.n;
+    }
+};
+struct FillWallSlots {
+    ParticleView p;
+    TriangleView tv;
+    nsearch::CellGrid grid;
+    const std::uint32_t* cell_start;
+    const std::uint64_t* entry;
+    real skin;
+    const std::uint32_t* offsets;
+    std::uint32_t* triangle;
+    std::uint64_t* key;
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Writer w{triangle + offsets[i]};
+        scan_triangles(p, tv, grid, cell_start, entry, skin, i, w);
+        for (std::uint32_t a = 0; a < w.n; ++a) key[offsets[i] + a] = pair_key(p.id[i], triangle[offsets[i] + a]);
+    }
+};
+
+}  // namespace
+}  // namespace kiesel::sim::KIESEL_DEVICE_NS

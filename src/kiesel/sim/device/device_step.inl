@@ -1,0 +1,290 @@
+#pragma once
+// The step functors of the device engine and their launch: PairPass (each
+// particle's own contacts), GatherIntegrate (incoming reactions, walls, then
+// contact::end_particle_step), the per-particle StepInfo and its sum, and the
+// wall reactions summed in a fixed order. Part of the one device-engine
+// source (device_engine.inl).
+#include "kiesel/sim/device/device_views.hpp"
+
+namespace kiesel::sim::KIESEL_DEVICE_NS {
+namespace {
+
+// ---- the step --------------------------------------------------------------
+
+// Law: models::PairLaw, or a narrowed law (sole_contact_law.hpp) when every
+// material pair uses one model alone: a smaller kernel, fewer registers.
+template <class Law>
+struct PairPass {
+    ParticleView p;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    Vec3* tangential;          // per slot: the tangential spring
+    real* aux;                 // per slot: the model's state (runs with such a model only, else null)
+    std::uint8_t* in_contact;  // per slot: overlapping in this step
+    Vec3* react_f;             // per slot: force on the partner
+    Vec3* react_t;             // per slot: torque on the partner
+    real* react_q;             // per slot: heat into the partner (thermal runs only)
+    real* own_q;               // per particle: heat from its own slots (thermal runs only)
+    const typename Law::Params* params;
+    std::uint32_t nm;
+    std::uint32_t* pp_count;  // per particle; the top bit flags an overlap past the blow-up limit
+    real dt;
+    // The narrowed laws run only without temperatures: thermal code compiled out.
+    KIESEL_HDI bool thermal() const { return std::is_same<Law, PairLaw>::value && p.thermal; }
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        Vec3 f{}, t{};
+        real q = 0;
+        std::uint32_t n = 0;
+        bool deep = false;
+        if (p.active[i]) {
+            const Vec3 xi = p.position[i];
+            const real ri = p.radius[i], rci = p.contact_radius[i];
+            const real ti = thermal() ? p.temperature[i] : 0;
+            const std::uint32_t row = static_cast<std::uint32_t>(p.material[i]) * nm;
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const std::uint32_t j = partner[k];
+                const real range = rci + p.contact_radius[j];
+                contact::PairContactResult r;
+                bool in_range = norm2(xi - p.position[j]) < range * range && p.active[j];
+                if (in_range) {
+                    const contact::PairBodies bodies{xi,
+                                                     p.position[j],
+                                                     p.velocity[i],
+                                                     p.velocity[j],
+                                                     p.angular_velocity[i],
+                                                     p.angular_velocity[j],
+                                                     ri,
+                                                     p.radius[j],
+                                                     p.mass[i],
+                                                     p.mass[j],
+                                                     ti,
+                                                     thermal() ? p.temperature[j] : 0};
+                    typename Law::History h{tangential[k], aux ? aux[k] : 0};
+                    in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.material[j])], h,
+                                                           bodies, range, dt, r);
+                    tangential[k] = h.tangential;
+                    if (aux) aux[k] = h.aux;
+                }
+                if (!in_range) {
+                    if (in_contact[k]) {  // the contact opened in this step
+                        in_contact[k] = 0;
+                        tangential[k] = Vec3{};
+                        if (aux) aux[k] = 0;
+                    }
+                    continue;
+                }
+                f += r.force_i;
+                t += r.torque_i;
+                q += r.heat;
+                deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.radius[j] ? ri : p.radius[j]);
+                react_f[k] = -r.force_i;
+                react_t[k] = r.torque_j;
+                if (thermal()) react_q[k] = -r.heat;
+                in_contact[k] = 1;
+                if (r.overlap > 0) ++n;
+            }
+        }
+        p.force[i] = f;
+        p.torque[i] = t;
+        if (thermal()) own_q[i] = q;
+        pp_count[i] = n | (deep ? kDeepFlag : 0u);
+    }
+};
+
+// Per-particle outcome of a step (16 B: it is written and read every step),
+// and its sum over the particles. Problems are flags here; the rare report
+// finds the particles from a host copy.
+enum StepFlag : std::uint8_t { kNonFinite = 1, kWallOverflow = 2, kDeepPair = 4, kDeepWall = 8, kFast = 16 };
+struct StepInfo {
+    real max_disp2;
+    std::uint32_t pair_contacts;
+    std::uint16_t wall_contacts;  // at most contact::kMaxWallTouches
+    std::uint8_t lost;
+    std::uint8_t flags;  // StepFlag bits
+};
+struct StepTotals {
+    real max_disp2;
+    std::uint64_t pair_contacts, wall_contacts;
+    std::uint32_t lost;
+    std::uint8_t flags;
+};
+struct TotalOf {
+    KIESEL_HDI StepTotals operator()(const StepInfo& a) const {
+        return {a.max_disp2, a.pair_contacts, a.wall_contacts, a.lost, a.flags};
+    }
+};
+struct MergeTotals {
+    KIESEL_HDI StepTotals operator()(const StepTotals& a, const StepTotals& b) const {
+        return {a.max_disp2 > b.max_disp2 ? a.max_disp2 : b.max_disp2, a.pair_contacts + b.pair_contacts,
+                a.wall_contacts + b.wall_contacts, a.lost + b.lost, static_cast<std::uint8_t>(a.flags | b.flags)};
+    }
+};
+static_assert(sizeof(StepInfo) == 16, "StepInfo is read and written per particle and step");
+static_assert(contact::kMaxWallTouches <= 0xFFFF, "wall contacts per particle must fit StepInfo");
+
+struct NoSink {
+    KIESEL_HDI void operator()(std::uint32_t, std::uint32_t, const Vec3&, const Vec3&) const {}
+};
+struct SlotSink {
+    Vec3* force;
+    Vec3* torque;
+    KIESEL_HDI void operator()(std::uint32_t slot, std::uint32_t, const Vec3& f, const Vec3& t) const {
+        force[slot] = f;
+        torque[slot] = t;
+    }
+};
+
+// The fields as contact::end_particle_step calls them: inlined here (the device has no cheap
+// calls), off for the narrowed wall laws, whose runs have no fields.
+struct InlineFields {
+    const models::FieldLaw::Params& field;
+    const std::uint32_t* id;
+    bool allowed;
+    KIESEL_HDI bool on() const { return allowed && field.any; }
+    KIESEL_HDI std::uint32_t id_of(std::uint32_t i) const { return id[i]; }
+    KIESEL_HDI models::FieldResult operator()(const models::FieldState& s, real dt) const {
+        return models::FieldLaw::evaluate(field, s, dt);
+    }
+};
+
+template <class WallL>  // models::WallLaw, or a narrowed one as for PairPass
+struct GatherIntegrate {
+    ParticleView p;
+    const std::uint32_t* in_offsets;
+    const std::uint32_t* in_slots;
+    const std::uint8_t* in_contact;
+    const Vec3* react_f;
+    const Vec3* react_t;
+    const real* react_q;
+    const real* own_q;
+    const std::uint32_t* pp_count;
+    contact::WallGeometryView walls;
+    const std::uint32_t* wall_offsets;
+    const std::uint32_t* wall_triangle;
+    WallHistory* wall_history;
+    Vec3* wall_react_f;
+    Vec3* wall_react_t;
+    const typename WallL::Params* pw_params;
+    models::FieldLaw::Params field;
+    std::uint32_t nm;
+    contact::StepConstants step;
+    StepInfo* info;
+    // The narrowed wall law runs only without temperatures and fields: their code compiled out.
+    KIESEL_HDI static constexpr bool general() { return std::is_same<WallL, WallLaw>::value; }
+    KIESEL_HDI void operator()(std::uint32_t i) const {
+        StepInfo out{0, pp_count[i] & ~kDeepFlag, 0, 0,
+                     static_cast<std::uint8_t>((pp_count[i] & kDeepFlag) ? kDeepPair : 0)};
+        if (!p.active[i]) {
+            info[i] = out;
+            return;
+        }
+        Vec3 f = p.force[i], t = p.torque[i];
+        real q = general() && p.thermal ? own_q[i] : 0;
+        for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
+            const std::uint32_t k = in_slots[s];
+            if (!in_contact[k]) continue;
+            f += react_f[k];
+            t += react_t[k];
+            if (general() && p.thermal) q += react_q[k];
+        }
+        const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+        const real ti = general() && p.thermal ? p.temperature[i] : 0;
+        if (wb != we) {
+            const contact::WallBody body{
+                p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i], p.contact_radius[i], p.mass[i], ti};
+            const contact::WallContactSums c = contact::particle_wall_contacts<WallL>(
+                body, static_cast<std::size_t>(p.material[i]) * nm, pw_params, walls, wb, we, wall_triangle,
+                wall_history, step.dt, f, t, SlotSink{wall_react_f, wall_react_t});
+            if (c.max_overlap_ratio > kMaxOverlapFraction) out.flags |= kDeepWall;
+            if (c.contacts < 0)
+                out.flags |= kWallOverflow;
+            else
+                out.wall_contacts = static_cast<std::uint16_t>(c.contacts);
+            q += c.heat;
+        }
+        const contact::ParticleStepOutcome o = contact::end_particle_step(p, i, f, t, q, ti, general() && p.thermal,
+                                                                          InlineFields{field, p.id, general()}, step);
+        out.flags |= (o.non_finite ? kNonFinite : 0) | (o.too_fast ? kFast : 0);
+        out.max_disp2 = o.disp2;
+        out.lost = o.left_domain ? 1 : 0;
+        info[i] = out;
+    }
+};
+
+// Wall reactions summed per block of 4096 particle ids, serially in (id,
+// triangle) order within a block: the CPU engine's order, whatever the
+// thread count, the skin or the particles' order in memory.
+constexpr std::uint32_t kReactionBlock = 4096;
+struct BlockWallReactions {
+    const std::uint32_t* sorted_slot;  // wall slots in ascending (id, triangle)
+    const std::uint32_t* block_start;  // first sorted slot of each id block (blocks + 1)
+    const std::uint32_t* wall_triangle;
+    const std::uint32_t* triangle_wall;
+    const WallHistory* history;
+    const Vec3* react_f;
+    const Vec3* react_t;
+    std::uint32_t walls;
+    Vec3* block_f;  // blocks x walls
+    Vec3* block_t;
+    KIESEL_HDI void operator()(std::uint32_t b) const {
+        Vec3* f = block_f + static_cast<std::size_t>(b) * walls;
+        Vec3* t = block_t + static_cast<std::size_t>(b) * walls;
+        for (std::uint32_t w = 0; w < walls; ++w) f[w] = t[w] = Vec3{};
+        for (std::uint32_t k = block_start[b]; k < block_start[b + 1]; ++k) {
+            const std::uint32_t s = sorted_slot[k];
+            if (history[s].active != 1) continue;
+            const std::uint32_t w = triangle_wall[wall_triangle[s]];
+            f[w] += react_f[s];
+            t[w] += react_t[s];
+        }
+    }
+};
+struct BlockStartKey {
+    KIESEL_HDI std::uint64_t operator()(std::uint32_t b) const { return std::uint64_t{b} * kReactionBlock << 32; }
+};
+
+// ---- launching the step kernels ------------------------------------------------
+// One thread per particle. On CUDA the two step kernels are launched here, with launch bounds of
+// their own: Thrust's for_each caps them at 128 registers and they spill there, while this launch
+// compiles them without a spill, the Hertz-Mindlin ones in fewer registers (110 and 120 against
+// 118 and 128 on sm_90; scripts/ptxas-report.sh). KIESEL_CUDA_LAUNCH=thrust goes back to
+// thrust::for_each, for the comparison in scripts/gpu-check.sh. The functor is the same one, so
+// the host build tests it through thrust::for_each: this is the portable twin.
+#ifdef __CUDACC__
+// 128 threads a block: at the 110-142 registers these kernels take, blocks of 4 warps waste
+// less of an SM's 64k registers than blocks of 8 (at 142: 12 warps resident against 8).
+constexpr int kOwnBlock = 128;
+template <class F>
+__global__ void __launch_bounds__(kOwnBlock) each_particle(F f, std::uint32_t n) {
+    const std::uint32_t i = blockIdx.x * kOwnBlock + threadIdx.x;
+    if (i < n) f(i);
+}
+#endif
+
+template <class F>
+void for_each_particle(const PoolPolicy& policy, bool own_launch, std::uint32_t n, const F& f) {
+#ifdef __CUDACC__
+    if (own_launch) {
+        if (n == 0) return;
+        each_particle<<<(n + kOwnBlock - 1) / kOwnBlock, kOwnBlock>>>(f, n);  // default stream, as Thrust's
+        const cudaError_t e = cudaGetLastError();
+        if (e != cudaSuccess)
+            throw SimulationError(std::string("CUDA launch of a step kernel failed: ") + cudaGetErrorString(e));
+        return;
+    }
+#else
+    (void)own_launch;
+#endif
+    thrust::for_each(policy, count_from(0), count_from(n), f);
+}
+
+// KIESEL_CUDA_LAUNCH: own (the default) or thrust. CUDA only; elsewhere it changes nothing.
+inline bool own_launch_requested() {
+    const char* v = std::getenv("KIESEL_CUDA_LAUNCH");
+    if (v == nullptr || std::string(v) == "own") return true;
+    if (std::string(v) == "thrust") return false;
+    throw SimulationError("KIESEL_CUDA_LAUNCH is '" + std::string(v) + "': use own or thrust");
+}
+
+}  // namespace
+}  // namespace kiesel::sim::KIESEL_DEVICE_NS
