@@ -32,8 +32,8 @@ namespace {
 using models::PairLaw;
 using models::WallLaw;
 // Fast paths for tables that hold Hertz-Mindlin alone, the default model:
-// the passes run with its evaluate inlined (sole_contact_law.hpp), B1 needs
-// 2 % fewer instructions. Only in runs without temperatures: with them the
+// the passes run with its evaluate inlined (sole_contact_law.hpp), fewer
+// instructions per contact. Only in runs without temperatures: with them the
 // contact heat comes from additive models, which these paths exclude, so
 // more instantiations of the passes would buy nothing.
 using PPHertzMindlin = models::SolePairHertzMindlin;
@@ -57,7 +57,7 @@ using WallHistory = contact::WallSlotHistory<WallLaw>;
 
 // Out of line on purpose: inlined, the field models' code (random streams,
 // drag correlations) raised the register pressure of the whole integration
-// loop and cost runs without fields ~10 % (B1).
+// loop and slowed runs without fields.
 [[gnu::noinline]] models::FieldResult field_action(const models::FieldLaw::Params& field, const models::FieldState& s,
                                                    real dt) {
     return models::FieldLaw::evaluate(field, s, dt);
@@ -74,109 +74,136 @@ struct OutOfLineFields {
 
 class CpuEngine final : public Engine {
 public:
-    Scene scene;
-    int threads;
-    LawTables laws;
-    ParticleState p;
-    WallSet walls;
-    std::size_t nm;          // materials
-    std::vector<real> heat;  // W per particle, this step's contact heat flows (thermal runs only)
-    bool pair_hertz_mindlin_only, wall_hertz_mindlin_only;  // the fast paths apply
-
-    nsearch::CellList cells;
-    nsearch::PairList pairs;
-    std::vector<PairLaw::History> pair_history;
-    std::vector<std::uint32_t> pair_result;  // per slot: (thread, index) into reactions, or kNoResult
-    // One buffer per thread, each on its own cache line: push_back updates
-    // the vector's end pointer, which must not be shared between cores.
-    struct alignas(64) ReactionBuffer {
-        std::vector<PairReaction> items;
-    };
-    std::vector<ReactionBuffer> reactions;
-    nsearch::WallList wall_list;
-    std::vector<WallHistory> wall_history;
-
-    nsearch::SkinTuner tuner;
-    real min_contact_radius = 0;
-    real skin = 0;  // skin of the current lists
-    std::vector<Vec3> position_at_build;
-    double time_at_build = 0;
-    real max_disp2 = 0;  // largest squared particle displacement since the build
-    bool force_rebuild = true;
-
-    double time = 0;
-    std::uint64_t step_index = 0;
-    StepStats stats;
-    std::size_t blocks = 0;
-    std::vector<Vec3> block_wall_force, block_wall_torque;  // blocks x walls
-
     CpuEngine(const Scene& s, const SimulatorOptions& o)
-        : scene(s),
-          threads(effective_threads(s.particles.size(), o.threads)),
-          laws(make_law_tables(s)),
-          p(make_particle_state(s, laws.temperatures, laws.heat)),
-          walls(s.walls),
-          nm(s.materials.size()),
-          pair_hertz_mindlin_only(models::covers_all<PPHertzMindlin>(laws.pair)),
-          wall_hertz_mindlin_only(models::covers_all<PWHertzMindlin>(laws.wall)),
-          tuner(s.detection.skin_factor, s.detection.auto_skin) {
-        if (laws.temperatures) heat.assign(p.size(), 0);
-        min_contact_radius = std::numeric_limits<real>::max();
-        for (const real r : p.contact_radius) min_contact_radius = std::min(min_contact_radius, r);
-        if (p.size() == 0) min_contact_radius = 1;
-        reactions.resize(static_cast<std::size_t>(threads));
-        blocks = (p.size() + kBlock - 1) / kBlock;
-        block_wall_force.assign(blocks * walls.wall_count(), Vec3{});
-        block_wall_torque.assign(blocks * walls.wall_count(), Vec3{});
-        stats.active_particles = p.size();
+        : scene_(s),
+          threads_(effective_threads(s.particles.size(), o.threads)),
+          laws_(make_law_tables(s)),
+          p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
+          walls_(s.walls),
+          nm_(s.materials.size()),
+          pair_hertz_mindlin_only_(models::covers_all<PPHertzMindlin>(laws_.pair)),
+          wall_hertz_mindlin_only_(models::covers_all<PWHertzMindlin>(laws_.wall)),
+          tuner_(s.detection.skin_factor, s.detection.auto_skin) {
+        if (laws_.temperatures) heat_.assign(p_.size(), 0);
+        min_contact_radius_ = std::numeric_limits<real>::max();
+        for (const real r : p_.contact_radius) min_contact_radius_ = std::min(min_contact_radius_, r);
+        if (p_.size() == 0) min_contact_radius_ = 1;
+        reactions_.resize(static_cast<std::size_t>(threads_));
+        blocks_ = (p_.size() + kBlock - 1) / kBlock;
+        block_wall_force_.assign(blocks_ * walls_.wall_count(), Vec3{});
+        block_wall_torque_.assign(blocks_ * walls_.wall_count(), Vec3{});
+        stats_.active_particles = p_.size();
     }
 
+    void step() override { do_step(); }
+    double current_time() const override { return time_; }
+    std::uint64_t steps() const override { return step_index_; }
+    StepStats current_stats() const override { return stats_; }
+    int thread_count() const override { return threads_; }
+    Frame snapshot() const override {
+        Frame f;
+        f.time = time_;
+        f.step = step_index_;
+        f.position = p_.position;
+        f.velocity = p_.velocity;
+        f.angular_velocity = p_.angular_velocity;
+        f.orientation = p_.orientation;
+        f.force = p_.force;
+        f.torque = p_.torque;
+        f.active = p_.active;
+        f.walls = walls_.states();
+        if (laws_.temperatures) f.temperature.assign(p_.temperature.begin(), p_.temperature.end());
+        f.contacts_pp = stats_.contacts_pp;
+        f.contacts_pw = stats_.contacts_pw;
+        f.history = contact_history();
+        return f;
+    }
+
+    // The saved contacts become the "previous" lists; the first step's
+    // rebuild carries them over like any other rebuild does.
+    void restore(const Frame& f) override {
+        p_.position = f.position;
+        p_.velocity = f.velocity;
+        p_.angular_velocity = f.angular_velocity;
+        p_.orientation = f.orientation;
+        p_.active = f.active;
+        // Forces are recomputed by the next step; restored so that the state at the resume
+        // (which `kiesel run --resume` saves first) is the saved one, forces included.
+        p_.force = f.force;
+        p_.torque = f.torque;
+        if (laws_.temperatures && f.temperature.size() == p_.size())
+            p_.temperature.assign(f.temperature.begin(), f.temperature.end());
+        step_index_ = f.step;
+        time_ = static_cast<double>(step_index_) * scene_.time_step;
+        walls_.move_to(time_);
+        copy_reactions(f.walls, walls_.mutable_states());
+        stats_.contacts_pp = f.contacts_pp;
+        stats_.contacts_pw = f.contacts_pw;
+        SavedContacts saved = saved_contacts(f.history, p_.size());
+        pairs_ = nsearch::PairList{};
+        pairs_.offsets = std::move(saved.pair_offsets);
+        pairs_.partner = std::move(saved.partner);
+        pair_history_ = std::move(saved.pair_history);
+        pair_result_.assign(pairs_.slots(), kWasInContact);
+        wall_list_ = nsearch::WallList{};
+        wall_list_.offsets = std::move(saved.wall_offsets);
+        wall_list_.triangle = std::move(saved.triangle);
+        wall_history_ = std::move(saved.wall_history);
+        stats_.lost_particles = inactive_count(f);
+        stats_.active_particles = p_.size() - stats_.lost_particles;
+        if (f.history.skin_factor > 0) tuner_.resume_at(f.history.skin_factor);
+        force_rebuild_ = true;
+    }
+
+private:
     void rebuild() {
-        skin = tuner.factor() * min_contact_radius;
+        skin_ = tuner_.factor() * min_contact_radius_;
         nsearch::PairList new_pairs;
         nsearch::build_pair_list(
-            new_pairs, cells, {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin, threads});
+            new_pairs, cells_,
+            {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_, threads_});
         std::vector<PairLaw::History> new_history;
-        nsearch::carry_over(pairs, pair_history, new_pairs, new_history, PairLaw::History{}, threads);
+        nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_);
         // Remember which carried slots were in contact: if one opens in the
         // next step, its history must be cleared (see pair_pass).
         std::vector<std::uint32_t> new_result;
-        nsearch::carry_over(pairs, pair_result, new_pairs, new_result, kNoResult, threads);
+        nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, kNoResult, threads_);
         for (std::uint32_t& r : new_result)
             if (r != kNoResult) r = kWasInContact;
-        pairs = std::move(new_pairs);
-        pair_history = std::move(new_history);
-        pair_result = std::move(new_result);
+        pairs_ = std::move(new_pairs);
+        pair_history_ = std::move(new_history);
+        pair_result_ = std::move(new_result);
 
         nsearch::WallList new_walls;
-        nsearch::build_wall_list(new_walls, cells,
-                                 {p.position.data(), p.contact_radius.data(), p.active.data(), p.size(), skin,
-                                  walls.vertices().data(), walls.triangles().data(), walls.triangle_count(), threads});
+        nsearch::build_wall_list(
+            new_walls, cells_,
+            {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_, walls_.vertices().data(),
+             walls_.triangles().data(), walls_.triangle_count(), threads_});
         std::vector<WallHistory> new_wall_history;
-        nsearch::carry_over(wall_list, wall_history, new_walls, new_wall_history, threads);
-        wall_list = std::move(new_walls);
-        wall_history = std::move(new_wall_history);
+        nsearch::carry_over(wall_list_, wall_history_, new_walls, new_wall_history, threads_);
+        wall_list_ = std::move(new_walls);
+        wall_history_ = std::move(new_wall_history);
 
-        position_at_build = p.position;
-        time_at_build = time;
-        max_disp2 = 0;
-        force_rebuild = false;
-        ++stats.verlet_rebuilds;
-        stats.skin = skin;
+        position_at_build_ = p_.position;
+        time_at_build_ = time_;
+        max_disp2_ = 0;
+        force_rebuild_ = false;
+        ++stats_.verlet_rebuilds;
+        stats_.skin = skin_;
     }
 
     bool needs_rebuild() const {
-        const real half = 0.5 * skin;
-        return force_rebuild || max_disp2 > half * half || walls.max_displacement(time_at_build, time) > half;
+        const real half = 0.5 * skin_;
+        return force_rebuild_ || max_disp2_ > half * half || walls_.max_displacement(time_at_build_, time_) > half;
     }
 
     // Pass 1: every particle evaluates its own half-list contacts, sums the
     // forces on itself in partner order and leaves the reactions for the
     // partners.
     void pair_pass(real dt) {
-        if (laws.temperatures)
+        if (laws_.temperatures)
             pair_pass_as<true, PairLaw>(dt);
-        else if (pair_hertz_mindlin_only)
+        else if (pair_hertz_mindlin_only_)
             pair_pass_as<false, PPHertzMindlin>(dt);
         else
             pair_pass_as<false, PairLaw>(dt);
@@ -186,31 +213,31 @@ public:
     void pair_pass_as(real dt) {
         std::uint64_t contacts = 0;
         bool overflow = false;
-        const std::size_t n = p.size();
+        const std::size_t n = p_.size();
         // Raw pointers: the compiler cannot prove that stores to the history
         // do not alias the particle arrays, and would reload them per slot.
-        const Vec3* __restrict x = p.position.data();
-        const Vec3* __restrict v = p.velocity.data();
-        const Vec3* __restrict w = p.angular_velocity.data();
-        const real* __restrict rad = p.radius.data();
-        const real* __restrict crad = p.contact_radius.data();
-        const real* __restrict mass = p.mass.data();
-        const real* __restrict temp = laws.temperatures ? p.temperature.data() : nullptr;
-        real* __restrict heat_i = laws.temperatures ? heat.data() : nullptr;
-        const std::int32_t* __restrict mat = p.material.data();
-        const std::uint8_t* __restrict act = p.active.data();
-        const std::uint32_t* __restrict offsets = pairs.offsets.data();
-        const std::uint32_t* __restrict partner = pairs.partner.data();
-        std::uint32_t* __restrict result = pair_result.data();
-        PairLaw::History* __restrict history = pair_history.data();
-        const PairLaw::Params* __restrict params = laws.pair.data();
-        Vec3* __restrict force = p.force.data();
-        Vec3* __restrict torque = p.torque.data();
+        const Vec3* __restrict x = p_.position.data();
+        const Vec3* __restrict v = p_.velocity.data();
+        const Vec3* __restrict w = p_.angular_velocity.data();
+        const real* __restrict rad = p_.radius.data();
+        const real* __restrict crad = p_.contact_radius.data();
+        const real* __restrict mass = p_.mass.data();
+        const real* __restrict temp = laws_.temperatures ? p_.temperature.data() : nullptr;
+        real* __restrict heat_i = laws_.temperatures ? heat_.data() : nullptr;
+        const std::int32_t* __restrict mat = p_.material.data();
+        const std::uint8_t* __restrict act = p_.active.data();
+        const std::uint32_t* __restrict offsets = pairs_.offsets.data();
+        const std::uint32_t* __restrict partner = pairs_.partner.data();
+        std::uint32_t* __restrict result = pair_result_.data();
+        PairLaw::History* __restrict history = pair_history_.data();
+        const PairLaw::Params* __restrict params = laws_.pair.data();
+        Vec3* __restrict force = p_.force.data();
+        Vec3* __restrict torque = p_.torque.data();
         bool deep = false;  // an overlap beyond the blow-up limit
-#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(|| : overflow, deep)
+#pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(|| : overflow, deep)
         {
             const int tid = omp_get_thread_num();
-            std::vector<PairReaction>& out = reactions[static_cast<std::size_t>(tid)].items;
+            std::vector<PairReaction>& out = reactions_[static_cast<std::size_t>(tid)].items;
             out.clear();
             const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
 #pragma omp for schedule(dynamic, 512)
@@ -220,7 +247,7 @@ public:
                 if (act[i]) {
                     const Vec3 xi = x[i];
                     const real ri = rad[i], rci = crad[i];
-                    const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm;
+                    const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm_;
                     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                         const std::uint32_t j = partner[k];
                         const real range = rci + crad[j];
@@ -268,80 +295,81 @@ public:
         }
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         if (deep) report_deepest_pair();
-        stats.contacts_pp = contacts;
+        stats_.contacts_pp = contacts;
     }
 
     // Rare path: find the pair that overlaps most (lowest ids first) and stop.
     [[noreturn]] void report_deepest_pair() const {
         std::size_t bi = 0, bj = 0;
         real worst = -1;
-        for (std::size_t i = 0; i + 1 < pairs.offsets.size(); ++i)
-            for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
-                const std::uint32_t j = pairs.partner[k];
-                if (!p.active[i] || !p.active[j]) continue;
-                const real ratio = (p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j])) /
-                                   std::min(p.radius[i], p.radius[j]);
+        for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
+            for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
+                const std::uint32_t j = pairs_.partner[k];
+                if (!p_.active[i] || !p_.active[j]) continue;
+                const real ratio = (p_.radius[i] + p_.radius[j] - norm(p_.position[i] - p_.position[j])) /
+                                   std::min(p_.radius[i], p_.radius[j]);
                 if (ratio > worst) {
                     worst = ratio;
                     bi = i;
                     bj = j;
                 }
             }
-        report_blow_up(scene, BlowUp::Overlap, bi, static_cast<std::int64_t>(bj), worst, time + scene.time_step,
-                       step_index + 1);
+        report_blow_up(scene_, BlowUp::Overlap, bi, static_cast<std::int64_t>(bj), worst, time_ + scene_.time_step,
+                       step_index_ + 1);
     }
 
     // Pass 2: gather reactions in partner order, add wall contacts, integrate.
     // The thermal and field parts are compile-time switches: as run-time
-    // branches they cost runs without them ~8 % more instructions (B1).
+    // branches they cost runs without them instructions in every particle's
+    // update.
     void gather_and_integrate(real dt, real kick_dt) {
-        if (laws.temperatures)
-            laws.field.any ? gather_and_integrate_as<true, true, WallLaw>(dt, kick_dt)
-                           : gather_and_integrate_as<true, false, WallLaw>(dt, kick_dt);
-        else if (wall_hertz_mindlin_only)
-            laws.field.any ? gather_and_integrate_as<false, true, PWHertzMindlin>(dt, kick_dt)
-                           : gather_and_integrate_as<false, false, PWHertzMindlin>(dt, kick_dt);
+        if (laws_.temperatures)
+            laws_.field.any ? gather_and_integrate_as<true, true, WallLaw>(dt, kick_dt)
+                            : gather_and_integrate_as<true, false, WallLaw>(dt, kick_dt);
+        else if (wall_hertz_mindlin_only_)
+            laws_.field.any ? gather_and_integrate_as<false, true, PWHertzMindlin>(dt, kick_dt)
+                            : gather_and_integrate_as<false, false, PWHertzMindlin>(dt, kick_dt);
         else
-            laws.field.any ? gather_and_integrate_as<false, true, WallLaw>(dt, kick_dt)
-                           : gather_and_integrate_as<false, false, WallLaw>(dt, kick_dt);
+            laws_.field.any ? gather_and_integrate_as<false, true, WallLaw>(dt, kick_dt)
+                            : gather_and_integrate_as<false, false, WallLaw>(dt, kick_dt);
     }
 
     template <bool kThermal, bool kFields, class PWLaw>
     void gather_and_integrate_as(real dt, real kick_dt) {
-        const std::size_t n = p.size();
-        const std::size_t nw = walls.wall_count();
+        const std::size_t n = p_.size();
+        const std::size_t nw = walls_.wall_count();
         std::uint64_t wall_contacts_total = 0, lost = 0;
         real disp2 = 0;
         std::size_t first_bad = std::numeric_limits<std::size_t>::max();
-        std::fill(block_wall_force.begin(), block_wall_force.end(), Vec3{});
-        std::fill(block_wall_torque.begin(), block_wall_torque.end(), Vec3{});
-        Vec3* __restrict x = p.position.data();
-        Vec3* __restrict v = p.velocity.data();
-        Vec3* __restrict w = p.angular_velocity.data();
-        Quat* __restrict q = p.orientation.data();
-        Vec3* __restrict force = p.force.data();
-        Vec3* __restrict torque = p.torque.data();
-        const real* __restrict inv_mass = p.inv_mass.data();
-        const real* __restrict inv_inertia = p.inv_inertia.data();
-        const Vec3* __restrict x_build = position_at_build.data();
-        std::uint8_t* __restrict act = p.active.data();
-        const std::uint32_t* __restrict in_offsets = pairs.in_offsets.data();
-        const std::uint32_t* __restrict in_slots = pairs.in_slots.data();
-        const std::uint32_t* __restrict result = pair_result.data();
-        const real* __restrict radius = p.radius.data();
-        const real* __restrict mass = p.mass.data();
-        const std::int32_t* __restrict mat = p.material.data();
-        const real* __restrict crad = p.contact_radius.data();
-        real* __restrict temp = laws.temperatures ? p.temperature.data() : nullptr;
-        const real* __restrict inv_cp = laws.temperatures ? p.inv_heat_capacity.data() : nullptr;
-        const real* __restrict heat_i = laws.temperatures ? heat.data() : nullptr;
-        const std::uint32_t* __restrict wall_offsets = wall_list.offsets.data();
-        const std::uint32_t* __restrict wall_triangle = wall_list.triangle.data();
-        WallHistory* __restrict wall_hist = wall_history.data();
-        const contact::WallGeometryView wall_view = walls.view();
+        std::fill(block_wall_force_.begin(), block_wall_force_.end(), Vec3{});
+        std::fill(block_wall_torque_.begin(), block_wall_torque_.end(), Vec3{});
+        Vec3* __restrict x = p_.position.data();
+        Vec3* __restrict v = p_.velocity.data();
+        Vec3* __restrict w = p_.angular_velocity.data();
+        Quat* __restrict q = p_.orientation.data();
+        Vec3* __restrict force = p_.force.data();
+        Vec3* __restrict torque = p_.torque.data();
+        const real* __restrict inv_mass = p_.inv_mass.data();
+        const real* __restrict inv_inertia = p_.inv_inertia.data();
+        const Vec3* __restrict x_build = position_at_build_.data();
+        std::uint8_t* __restrict act = p_.active.data();
+        const std::uint32_t* __restrict in_offsets = pairs_.in_offsets.data();
+        const std::uint32_t* __restrict in_slots = pairs_.in_slots.data();
+        const std::uint32_t* __restrict result = pair_result_.data();
+        const real* __restrict radius = p_.radius.data();
+        const real* __restrict mass = p_.mass.data();
+        const std::int32_t* __restrict mat = p_.material.data();
+        const real* __restrict crad = p_.contact_radius.data();
+        real* __restrict temp = laws_.temperatures ? p_.temperature.data() : nullptr;
+        const real* __restrict inv_cp = laws_.temperatures ? p_.inv_heat_capacity.data() : nullptr;
+        const real* __restrict heat_i = laws_.temperatures ? heat_.data() : nullptr;
+        const std::uint32_t* __restrict wall_offsets = wall_list_.offsets.data();
+        const std::uint32_t* __restrict wall_triangle = wall_list_.triangle.data();
+        WallHistory* __restrict wall_hist = wall_history_.data();
+        const contact::WallGeometryView wall_view = walls_.view();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
         std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
-#pragma omp parallel num_threads(threads) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
+#pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
     reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
             // Built inside the parallel region: thread-private, so that the compiler keeps them in
@@ -362,24 +390,24 @@ public:
                                              .temperature = temp,
                                              .inv_heat_capacity = inv_cp,
                                              .position_at_build = x_build};
-            const contact::StepConstants sc{.gravity = scene.gravity,
+            const contact::StepConstants sc{.gravity = scene_.gravity,
                                             .dt = dt,
                                             .kick_dt = kick_dt,
-                                            .time = time,
-                                            .step = step_index,
-                                            .bounded = scene.domain.enabled,
-                                            .domain_min = scene.domain.min,
-                                            .domain_max = scene.domain.max};
+                                            .time = time_,
+                                            .step = step_index_,
+                                            .bounded = scene_.domain.enabled,
+                                            .domain_min = scene_.domain.min,
+                                            .domain_max = scene_.domain.max};
             const auto fields = [&] {
                 if constexpr (kFields)
-                    return OutOfLineFields{laws.field};
+                    return OutOfLineFields{laws_.field};
                 else
                     return contact::NoFields{};
             }();
 #pragma omp for schedule(dynamic, 1)
-            for (std::size_t b = 0; b < blocks; ++b) {
-                Vec3* wf = block_wall_force.data() + b * nw;
-                Vec3* wt = block_wall_torque.data() + b * nw;
+            for (std::size_t b = 0; b < blocks_; ++b) {
+                Vec3* wf = block_wall_force_.data() + b * nw;
+                Vec3* wt = block_wall_torque_.data() + b * nw;
                 const std::size_t end = std::min(n, (b + 1) * kBlock);
                 for (std::size_t i = b * kBlock; i < end; ++i) {
                     if (!act[i]) continue;
@@ -388,7 +416,7 @@ public:
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
                         if (ref >= kWasInContact) continue;
-                        const PairReaction& r = reactions[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
+                        const PairReaction& r = reactions_[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
                         if constexpr (kThermal) qh += r.heat;
@@ -399,7 +427,7 @@ public:
                         const contact::WallBody body{
                             x[i], v[i], w[i], radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
                         const contact::WallContactSums c = contact::particle_wall_contacts<PWLaw>(
-                            body, static_cast<std::size_t>(mat[i]) * nm, laws.wall.data(), wall_view, wb, we,
+                            body, static_cast<std::size_t>(mat[i]) * nm_, laws_.wall.data(), wall_view, wb, we,
                             wall_triangle, wall_hist, dt, f, t,
                             [&](std::uint32_t, std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
                                 wf[wall] += rf;
@@ -427,37 +455,38 @@ public:
             }
         }
         constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-        const double t_next = time + dt;
+        const double t_next = time_ + dt;
         if (too_many_touches != kNone)
-            report_blow_up(scene, BlowUp::TooManyWallTriangles, too_many_touches, -1, contact::kMaxWallTouches, t_next,
-                           step_index + 1);
-        if (first_bad != kNone) report_blow_up(scene, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index + 1);
+            report_blow_up(scene_, BlowUp::TooManyWallTriangles, too_many_touches, -1, contact::kMaxWallTouches, t_next,
+                           step_index_ + 1);
+        if (first_bad != kNone) report_blow_up(scene_, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index_ + 1);
         if (deep_wall != kNone) {
             // The ratio of that particle, recomputed on the rare path.
             real ratio = 0;
-            for (std::uint32_t s = wall_list.offsets[deep_wall]; s < wall_list.offsets[deep_wall + 1]; ++s) {
-                const auto& tri = walls.triangles()[wall_list.triangle[s]];
-                const auto& vx = walls.vertices();
+            for (std::uint32_t s = wall_list_.offsets[deep_wall]; s < wall_list_.offsets[deep_wall + 1]; ++s) {
+                const auto& tri = walls_.triangles()[wall_list_.triangle[s]];
+                const auto& vx = walls_.vertices();
                 const Vec3 cp =
-                    geometry::closest_point_on_triangle(p.position[deep_wall], vx[tri[0]], vx[tri[1]], vx[tri[2]])
+                    geometry::closest_point_on_triangle(p_.position[deep_wall], vx[tri[0]], vx[tri[1]], vx[tri[2]])
                         .point;
-                ratio = std::max(ratio, (p.radius[deep_wall] - norm(p.position[deep_wall] - cp)) / p.radius[deep_wall]);
+                ratio =
+                    std::max(ratio, (p_.radius[deep_wall] - norm(p_.position[deep_wall] - cp)) / p_.radius[deep_wall]);
             }
-            report_blow_up(scene, BlowUp::WallOverlap, deep_wall, -1, ratio, t_next, step_index + 1);
+            report_blow_up(scene_, BlowUp::WallOverlap, deep_wall, -1, ratio, t_next, step_index_ + 1);
         }
         if (too_fast != kNone)
-            report_blow_up(scene, BlowUp::Speed, too_fast, -1, norm(p.velocity[too_fast]) * dt / p.radius[too_fast],
-                           t_next, step_index + 1);
-        max_disp2 = std::max(max_disp2, disp2);
-        stats.contacts_pw = wall_contacts_total;
-        stats.lost_particles += lost;
-        stats.active_particles -= lost;
-        auto& states = walls.mutable_states();
+            report_blow_up(scene_, BlowUp::Speed, too_fast, -1, norm(p_.velocity[too_fast]) * dt / p_.radius[too_fast],
+                           t_next, step_index_ + 1);
+        max_disp2_ = std::max(max_disp2_, disp2);
+        stats_.contacts_pw = wall_contacts_total;
+        stats_.lost_particles += lost;
+        stats_.active_particles -= lost;
+        auto& states = walls_.mutable_states();
         for (std::size_t w = 0; w < nw; ++w) {
             Vec3 f{}, t{};
-            for (std::size_t b = 0; b < blocks; ++b) {
-                f += block_wall_force[b * nw + w];
-                t += block_wall_torque[b * nw + w];
+            for (std::size_t b = 0; b < blocks_; ++b) {
+                f += block_wall_force_[b * nw + w];
+                t += block_wall_torque_[b * nw + w];
             }
             states[w].force = f;
             states[w].torque = t;
@@ -468,38 +497,14 @@ public:
         const auto start = std::chrono::steady_clock::now();
         const bool rebuilt = needs_rebuild();
         if (rebuilt) rebuild();
-        const real dt = scene.time_step;
+        const real dt = scene_.time_step;
         pair_pass(dt);
-        gather_and_integrate(dt, integrate::kick_dt(step_index, dt));
-        ++step_index;
-        time = static_cast<double>(step_index) * dt;
-        walls.move_to(time);
+        gather_and_integrate(dt, integrate::kick_dt(step_index_, dt));
+        ++step_index_;
+        time_ = static_cast<double>(step_index_) * dt;
+        walls_.move_to(time_);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (tuner.record_step(seconds, rebuilt)) force_rebuild = true;
-    }
-
-    void step() override { do_step(); }
-    double current_time() const override { return time; }
-    std::uint64_t steps() const override { return step_index; }
-    StepStats current_stats() const override { return stats; }
-    int thread_count() const override { return threads; }
-    Frame snapshot() const override {
-        Frame f;
-        f.time = time;
-        f.step = step_index;
-        f.position = p.position;
-        f.velocity = p.velocity;
-        f.angular_velocity = p.angular_velocity;
-        f.orientation = p.orientation;
-        f.force = p.force;
-        f.torque = p.torque;
-        f.active = p.active;
-        f.walls = walls.states();
-        if (laws.temperatures) f.temperature.assign(p.temperature.begin(), p.temperature.end());
-        f.contacts_pp = stats.contacts_pp;
-        f.contacts_pw = stats.contacts_pw;
-        f.history = contact_history();
-        return f;
+        if (tuner_.record_step(seconds, rebuilt)) force_rebuild_ = true;
     }
 
     // Contacts of the last step with their springs, in (id, id) order: row
@@ -507,54 +512,54 @@ public:
     ContactHistory contact_history() const {
         ContactHistory h;
         h.valid = true;
-        h.skin_factor = tuner.factor();
-        for (std::size_t i = 0; i + 1 < pairs.offsets.size(); ++i)
-            for (std::uint32_t k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k)
-                if (pair_result[k] != kNoResult)
-                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs.partner[k], pair_history[k], laws.aux);
-        for (std::size_t i = 0; i + 1 < wall_list.offsets.size(); ++i)
-            for (std::uint32_t s = wall_list.offsets[i]; s < wall_list.offsets[i + 1]; ++s)
-                if (wall_history[s].active == 1)
-                    add_wall_contact(h, static_cast<std::uint32_t>(i), wall_list.triangle[s], wall_history[s].model,
-                                     laws.aux);
+        h.skin_factor = tuner_.factor();
+        for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
+            for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
+                if (pair_result_[k] != kNoResult)
+                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs_.partner[k], pair_history_[k], laws_.aux);
+        for (std::size_t i = 0; i + 1 < wall_list_.offsets.size(); ++i)
+            for (std::uint32_t s = wall_list_.offsets[i]; s < wall_list_.offsets[i + 1]; ++s)
+                if (wall_history_[s].active == 1)
+                    add_wall_contact(h, static_cast<std::uint32_t>(i), wall_list_.triangle[s], wall_history_[s].model,
+                                     laws_.aux);
         return h;
     }
 
-    // The saved contacts become the "previous" lists; the first step's
-    // rebuild carries them over like any other rebuild does.
-    void restore(const Frame& f) override {
-        p.position = f.position;
-        p.velocity = f.velocity;
-        p.angular_velocity = f.angular_velocity;
-        p.orientation = f.orientation;
-        p.active = f.active;
-        // Forces are recomputed by the next step; restored so that the state at the resume
-        // (which `kiesel run --resume` saves first) is the saved one, forces included.
-        p.force = f.force;
-        p.torque = f.torque;
-        if (laws.temperatures && f.temperature.size() == p.size())
-            p.temperature.assign(f.temperature.begin(), f.temperature.end());
-        step_index = f.step;
-        time = static_cast<double>(step_index) * scene.time_step;
-        walls.move_to(time);
-        copy_reactions(f.walls, walls.mutable_states());
-        stats.contacts_pp = f.contacts_pp;
-        stats.contacts_pw = f.contacts_pw;
-        SavedContacts saved = saved_contacts(f.history, p.size());
-        pairs = nsearch::PairList{};
-        pairs.offsets = std::move(saved.pair_offsets);
-        pairs.partner = std::move(saved.partner);
-        pair_history = std::move(saved.pair_history);
-        pair_result.assign(pairs.slots(), kWasInContact);
-        wall_list = nsearch::WallList{};
-        wall_list.offsets = std::move(saved.wall_offsets);
-        wall_list.triangle = std::move(saved.triangle);
-        wall_history = std::move(saved.wall_history);
-        stats.lost_particles = inactive_count(f);
-        stats.active_particles = p.size() - stats.lost_particles;
-        if (f.history.skin_factor > 0) tuner.resume_at(f.history.skin_factor);
-        force_rebuild = true;
-    }
+    Scene scene_;
+    int threads_;
+    LawTables laws_;
+    ParticleState p_;
+    WallSet walls_;
+    std::size_t nm_;          // materials
+    std::vector<real> heat_;  // W per particle, this step's contact heat flows (thermal runs only)
+    bool pair_hertz_mindlin_only_, wall_hertz_mindlin_only_;  // the fast paths apply
+
+    nsearch::CellList cells_;
+    nsearch::PairList pairs_;
+    std::vector<PairLaw::History> pair_history_;
+    std::vector<std::uint32_t> pair_result_;  // per slot: (thread, index) into reactions, or kNoResult
+    // One buffer per thread, each on its own cache line: push_back updates
+    // the vector's end pointer, which must not be shared between cores.
+    struct alignas(64) ReactionBuffer {
+        std::vector<PairReaction> items;
+    };
+    std::vector<ReactionBuffer> reactions_;
+    nsearch::WallList wall_list_;
+    std::vector<WallHistory> wall_history_;
+
+    nsearch::SkinTuner tuner_;
+    real min_contact_radius_ = 0;
+    real skin_ = 0;  // skin of the current lists
+    std::vector<Vec3> position_at_build_;
+    double time_at_build_ = 0;
+    real max_disp2_ = 0;  // largest squared particle displacement since the build
+    bool force_rebuild_ = true;
+
+    double time_ = 0;
+    std::uint64_t step_index_ = 0;
+    StepStats stats_;
+    std::size_t blocks_ = 0;
+    std::vector<Vec3> block_wall_force_, block_wall_torque_;  // blocks x walls
 };
 
 std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options) {

@@ -170,7 +170,6 @@ struct CarryOver {
 
 // ---- particle-wall list ----------------------------------------------------
 
-
 // Cells (of the particle grid) that triangle t may reach; emit(cell).
 template <class Emit>
 KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::CellGrid& g, real reach, std::uint32_t t,

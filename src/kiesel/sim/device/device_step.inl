@@ -246,13 +246,13 @@ struct BlockStartKey {
 // ---- launching the step kernels ------------------------------------------------
 // One thread per particle. On CUDA the two step kernels are launched here, with launch bounds of
 // their own: Thrust's for_each caps them at 128 registers and they spill there, while this launch
-// compiles them without a spill, the Hertz-Mindlin ones in fewer registers (110 and 120 against
-// 118 and 128 on sm_90; scripts/ptxas-report.sh). KIESEL_CUDA_LAUNCH=thrust goes back to
+// compiles them without a spill, the Hertz-Mindlin ones in fewer registers (the figures are in
+// docs/gpu.md, from scripts/ptxas-report.sh). KIESEL_CUDA_LAUNCH=thrust goes back to
 // thrust::for_each, for the comparison in scripts/gpu-check.sh. The functor is the same one, so
 // the host build tests it through thrust::for_each: this is the portable twin.
 #ifdef __CUDACC__
-// 128 threads a block: at the 110-142 registers these kernels take, blocks of 4 warps waste
-// less of an SM's 64k registers than blocks of 8 (at 142: 12 warps resident against 8).
+// 128 threads a block: at the register counts these kernels take (above 100), blocks of 4 warps
+// waste less of an SM's 64k registers than blocks of 8 (docs/gpu.md).
 constexpr int kOwnBlock = 128;
 template <class F>
 __global__ void __launch_bounds__(kOwnBlock) each_particle(F f, std::uint32_t n) {
