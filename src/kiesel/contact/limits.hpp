@@ -1,4 +1,6 @@
 #pragma once
+#include "kiesel/core/hd.hpp"
+#include "kiesel/core/real.hpp"
 
 namespace kiesel::contact {
 
@@ -9,5 +11,10 @@ namespace kiesel::contact {
 // quarter of its radius per step skips through contacts.
 constexpr double kMaxOverlapFraction = 0.25;     // of the smaller radius
 constexpr double kMaxStepTravelFraction = 0.25;  // |v| dt / R
+
+// A pair contact of overlap `overlap` between spheres of radii ri, rj is past the limit.
+KIESEL_HDI bool past_overlap_limit(real overlap, real ri, real rj) {
+    return overlap > kMaxOverlapFraction * (ri < rj ? ri : rj);
+}
 
 }  // namespace kiesel::contact

@@ -281,7 +281,7 @@ private:
                         f += r.force_i;
                         t += r.torque_i;
                         if constexpr (kThermal) q += r.heat;
-                        deep = deep || r.overlap > kMaxOverlapFraction * std::min(ri, rad[j]);
+                        deep = deep || contact::past_overlap_limit(r.overlap, ri, rad[j]);
                         overflow = overflow || out.size() >= kIndexMask - 1;
                         result[k] = tag | static_cast<std::uint32_t>(out.size());
                         out.push_back({-r.force_i, r.torque_j, -r.heat});

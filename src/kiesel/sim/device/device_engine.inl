@@ -198,7 +198,7 @@ public:
     void add_wall_reactions(std::vector<WallState>& walls) const {
         const auto nw = static_cast<std::uint32_t>(walls.size());
         const std::uint32_t blocks = (n_ + kReactionBlock - 1) / kReactionBlock;
-        const OldKeys by_key = sort_keys(wall_list_.key);
+        const OldKeys by_key = sort_keys(exec(), wall_list_.key);
         const dvec<std::uint64_t>& keys = by_key.sorted;
         const dvec<std::uint32_t>& sorted_slot = by_key.slot;
         dvec<std::uint32_t> block_start(blocks + 1);
@@ -492,48 +492,7 @@ private:
         thrust::sequence(exec(), perm.begin(), perm.end());
         thrust::stable_sort_by_key(exec(), code.begin(), code.end(), perm.begin());
         release(code);
-        permute(particles_.id, perm);
-        permute(particles_.position, perm);
-        permute(particles_.velocity, perm);
-        permute(particles_.angular_velocity, perm);
-        permute(particles_.orientation, perm);
-        permute(particles_.force, perm);
-        permute(particles_.torque, perm);
-        permute(particles_.radius, perm);
-        permute(particles_.contact_radius, perm);
-        permute(particles_.mass, perm);
-        permute(particles_.inv_mass, perm);
-        permute(particles_.inv_inertia, perm);
-        permute(particles_.material, perm);
-        permute(particles_.active, perm);
-        if (laws_.temperatures) {
-            permute(particles_.temperature, perm);
-            permute(particles_.inv_heat_capacity, perm);
-        }
-    }
-    template <class T>
-    static void release(dvec<T>& v) {
-        dvec<T>().swap(v);
-    }
-    template <class T>
-    void permute(dvec<T>& v, const dvec<std::uint32_t>& perm) const {
-        dvec<T> out(v.size());
-        thrust::gather(exec(), perm.begin(), perm.end(), v.begin(), out.begin());
-        v.swap(out);
-    }
-
-    // A list's keys sorted, with the slot each came from: the lookup table
-    // that carries per-slot values over a rebuild.
-    struct OldKeys {
-        dvec<std::uint64_t> sorted;
-        dvec<std::uint32_t> slot;
-        OldKeysView view() const { return {raw(sorted), raw(slot), static_cast<std::uint32_t>(sorted.size())}; }
-    };
-    OldKeys sort_keys(const dvec<std::uint64_t>& keys) const {
-        OldKeys out{keys, dvec<std::uint32_t>(keys.size())};
-        thrust::sequence(exec(), out.slot.begin(), out.slot.end());
-        thrust::sort_by_key(exec(), out.sorted.begin(), out.sorted.end(), out.slot.begin());
-        return out;
+        permute(exec(), particles_, perm, laws_.temperatures);
     }
     // The pair list's keys sorted, with their slots.
     OldKeys sorted_pair_keys() const {
@@ -545,23 +504,6 @@ private:
         thrust::sort_by_key(exec(), out.sorted.begin(), out.sorted.end(), out.slot.begin());
         return out;
     }
-    // values (per old slot) become values per new slot: from[k] is slot k's old slot or kNone.
-    template <class T>
-    void take(const dvec<std::uint32_t>& from, dvec<T>& values) const {
-        dvec<T> out(from.size());
-        thrust::for_each(exec(), count_from(0), count_from(static_cast<std::uint32_t>(from.size())),
-                         TakeFrom<T>{raw(from), raw(values), raw(out)});
-        values.swap(out);
-    }
-    // values (per old slot) become values per new slot, matched by key; new pairs get T{}.
-    template <class T>
-    void carry(const OldKeys& old, const dvec<std::uint64_t>& new_keys, dvec<T>& values) const {
-        dvec<T> out(new_keys.size());
-        thrust::for_each(exec(), count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
-                         CarryOver<T>{raw(new_keys), old.view(), raw(values), raw(out)});
-        values.swap(out);
-    }
-
     // A list build is where the engine allocates; running out of device memory there (the
     // limit above the memory really free, or bins and sort buffers beyond the estimate) ends
     // the run with the numbers, not an exception from deep inside Thrust.
@@ -629,9 +571,9 @@ private:
                                            old_pairs.view(), raw(from)});
             release(old_pairs.sorted);
             release(old_pairs.slot);
-            take(from, pairs_.tangential);
-            if (laws_.aux) take(from, pairs_.aux);
-            take(from, pairs_.in_contact);
+            take(exec(), from, pairs_.tangential);
+            if (laws_.aux) take(exec(), from, pairs_.aux);
+            take(exec(), from, pairs_.in_contact);
         }
         // Transposed view: slots grouped by partner, owners by ascending id.
         {
@@ -746,7 +688,7 @@ private:
         thrust::for_each(exec(), count_from(0), count_from(n_),
                          FillWallSlots{p, tv, grid, raw(cell_start), raw(entry), skin_, raw(wall_list_.offsets),
                                        raw(wall_list_.triangle), raw(key)});
-        carry(sort_keys(wall_list_.key), key, wall_list_.history);
+        carry(exec(), sort_keys(exec(), wall_list_.key), key, wall_list_.history);
         wall_list_.key.swap(key);
         wall_list_.react_f.resize(slots);
         wall_list_.react_t.resize(slots);

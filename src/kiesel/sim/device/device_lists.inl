@@ -256,5 +256,71 @@ struct FillWallSlots {
     }
 };
 
+// ---- rebuild helpers -----------------------------------------------------------
+// Whole-array steps of a rebuild, on the device system with temporaries from the engine's pool.
+
+template <class T>
+void release(dvec<T>& v) {
+    dvec<T>().swap(v);
+}
+template <class T>
+void permute(const PoolPolicy& policy, dvec<T>& v, const dvec<std::uint32_t>& perm) {
+    dvec<T> out(v.size());
+    thrust::gather(policy, perm.begin(), perm.end(), v.begin(), out.begin());
+    v.swap(out);
+}
+// Every per-particle array moved to the order `perm` (the Morton re-sort); the thermal ones
+// only with temperatures.
+inline void permute(const PoolPolicy& policy, DeviceParticles& p, const dvec<std::uint32_t>& perm, bool thermal) {
+    permute(policy, p.id, perm);
+    permute(policy, p.position, perm);
+    permute(policy, p.velocity, perm);
+    permute(policy, p.angular_velocity, perm);
+    permute(policy, p.orientation, perm);
+    permute(policy, p.force, perm);
+    permute(policy, p.torque, perm);
+    permute(policy, p.radius, perm);
+    permute(policy, p.contact_radius, perm);
+    permute(policy, p.mass, perm);
+    permute(policy, p.inv_mass, perm);
+    permute(policy, p.inv_inertia, perm);
+    permute(policy, p.material, perm);
+    permute(policy, p.active, perm);
+    if (thermal) {
+        permute(policy, p.temperature, perm);
+        permute(policy, p.inv_heat_capacity, perm);
+    }
+}
+
+// A list's keys sorted, with the slot each came from: the lookup table
+// that carries per-slot values over a rebuild.
+struct OldKeys {
+    dvec<std::uint64_t> sorted;
+    dvec<std::uint32_t> slot;
+    OldKeysView view() const { return {raw(sorted), raw(slot), static_cast<std::uint32_t>(sorted.size())}; }
+};
+inline OldKeys sort_keys(const PoolPolicy& policy, const dvec<std::uint64_t>& keys) {
+    OldKeys out{keys, dvec<std::uint32_t>(keys.size())};
+    thrust::sequence(policy, out.slot.begin(), out.slot.end());
+    thrust::sort_by_key(policy, out.sorted.begin(), out.sorted.end(), out.slot.begin());
+    return out;
+}
+// values (per old slot) become values per new slot: from[k] is slot k's old slot or kNone.
+template <class T>
+void take(const PoolPolicy& policy, const dvec<std::uint32_t>& from, dvec<T>& values) {
+    dvec<T> out(from.size());
+    thrust::for_each(policy, count_from(0), count_from(static_cast<std::uint32_t>(from.size())),
+                     TakeFrom<T>{raw(from), raw(values), raw(out)});
+    values.swap(out);
+}
+// values (per old slot) become values per new slot, matched by key; new pairs get T{}.
+template <class T>
+void carry(const PoolPolicy& policy, const OldKeys& old, const dvec<std::uint64_t>& new_keys, dvec<T>& values) {
+    dvec<T> out(new_keys.size());
+    thrust::for_each(policy, count_from(0), count_from(static_cast<std::uint32_t>(new_keys.size())),
+                     CarryOver<T>{raw(new_keys), old.view(), raw(values), raw(out)});
+    values.swap(out);
+}
+
 }  // namespace
 }  // namespace kiesel::sim::KIESEL_DEVICE_NS

@@ -76,7 +76,7 @@ struct PairPass {
                 f += r.force_i;
                 t += r.torque_i;
                 q += r.heat;
-                deep = deep || r.overlap > kMaxOverlapFraction * (ri < p.radius[j] ? ri : p.radius[j]);
+                deep = deep || contact::past_overlap_limit(r.overlap, ri, p.radius[j]);
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
                 if (thermal()) react_q[k] = -r.heat;
