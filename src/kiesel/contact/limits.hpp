@@ -1,0 +1,20 @@
+#pragma once
+#include "kiesel/core/hd.hpp"
+#include "kiesel/core/real.hpp"
+
+namespace kiesel::contact {
+
+// Limits past which a run is stopped as blown up, checked in the step of
+// both engines (sim/stability.hpp reports them). Hertz contacts are meant
+// for overlaps of a few per cent of the radius; a quarter of the radius
+// means the contact has been run through. A particle moving more than a
+// quarter of its radius per step skips through contacts.
+constexpr double kMaxOverlapFraction = 0.25;     // of the smaller radius
+constexpr double kMaxStepTravelFraction = 0.25;  // |v| dt / R
+
+// A pair contact of overlap `overlap` between spheres of radii ri, rj is past the limit.
+KIESEL_HDI bool past_overlap_limit(real overlap, real ri, real rj) {
+    return overlap > kMaxOverlapFraction * (ri < rj ? ri : rj);
+}
+
+}  // namespace kiesel::contact
