@@ -29,9 +29,6 @@ public:
     virtual DeviceMemory device_memory() const { return {}; }
 };
 
-// Bytes of GPU memory in use on the current device (0 without CUDA).
-std::size_t device_memory_used_bytes();
-
 // Checks a restart frame against the scene; throws InputError naming the problem.
 void check_restart_frame(const Scene& scene, const Frame& frame);
 
@@ -41,6 +38,6 @@ std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const Simula
 // Thrust's CUDA backend; throws SimulationError when built without CUDA or
 // when no GPU is present.
 std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options);
-bool cuda_device_available();
+// device_memory_used_bytes() and cuda_device_available() are public: simulator.hpp.
 
 }  // namespace kiesel::sim
