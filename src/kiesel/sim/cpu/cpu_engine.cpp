@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "kiesel/contact/contact_slots.hpp"
 #include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/contact/particle_step.hpp"
 #include "kiesel/contact/wall_contact.hpp"
@@ -47,9 +48,10 @@ struct PairReaction {
     real heat;  // W, into the partner
 };
 
-constexpr std::uint32_t kNoResult = 0xFFFFFFFFu;
-constexpr std::uint32_t kWasInContact = 0xFFFFFFFEu;  // after a rebuild, until the next pair pass
-constexpr int kThreadBits = 6;                        // up to 64 threads
+// Per pair slot, the result word (contact/contact_slots.hpp): open, was in
+// contact, or the (thread, index) of the reaction it left in this step.
+using SlotState = contact::SlotStates<std::uint32_t>;
+constexpr int kThreadBits = 6;  // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
 constexpr std::size_t kBlock = 4096;  // particles per reduction block (thread-count independent)
 
@@ -144,7 +146,7 @@ public:
         pairs_.offsets = std::move(saved.pair_offsets);
         pairs_.partner = std::move(saved.partner);
         pair_history_ = std::move(saved.pair_history);
-        pair_result_.assign(pairs_.slots(), kWasInContact);
+        pair_result_.assign(pairs_.slots(), contact::restored_slot<std::uint32_t>());
         wall_list_ = nsearch::WallList{};
         wall_list_.offsets = std::move(saved.wall_offsets);
         wall_list_.triangle = std::move(saved.triangle);
@@ -167,9 +169,8 @@ private:
         // Remember which carried slots were in contact: if one opens in the
         // next step, its history must be cleared (see pair_pass).
         std::vector<std::uint32_t> new_result;
-        nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, kNoResult, threads_);
-        for (std::uint32_t& r : new_result)
-            if (r != kNoResult) r = kWasInContact;
+        nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, contact::new_slot<std::uint32_t>(), threads_);
+        for (std::uint32_t& r : new_result) r = contact::carried_slot(r);
         pairs_ = std::move(new_pairs);
         pair_history_ = std::move(new_history);
         pair_result_ = std::move(new_result);
@@ -253,10 +254,8 @@ private:
                         const real range = rci + crad[j];
                         // Cheap rejection first: most list entries are out of contact range.
                         if (norm2(xi - x[j]) >= range * range || !act[j]) {
-                            if (result[k] != kNoResult) {  // the contact opened in this step
-                                result[k] = kNoResult;
-                                history[k] = PairLaw::History{};
-                            }
+                            if (contact::was_in_contact(result[k]))  // the contact opened in this step
+                                contact::open_slot<PairLaw::History>(result[k], history[k]);
                             continue;
                         }
                         contact::PairContactResult r;
@@ -274,8 +273,7 @@ private:
                                                          kThermal ? temp[j] : 0};
                         if (!contact::evaluate_pair<PPLaw>(params[mat_row + static_cast<std::size_t>(mat[j])],
                                                            history[k], bodies, range, dt, r)) {
-                            result[k] = kNoResult;
-                            history[k] = PairLaw::History{};
+                            contact::open_slot<PairLaw::History>(result[k], history[k]);
                             continue;
                         }
                         f += r.force_i;
@@ -415,7 +413,7 @@ private:
                     real qh = kThermal ? heat_i[i] : 0;
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
-                        if (ref >= kWasInContact) continue;
+                        if (!SlotState::holds_reaction(ref)) continue;
                         const PairReaction& r = reactions_[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
@@ -515,7 +513,7 @@ private:
         h.skin_factor = tuner_.factor();
         for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
             for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
-                if (pair_result_[k] != kNoResult)
+                if (contact::was_in_contact(pair_result_[k]))
                     add_pair_contact(h, static_cast<std::uint32_t>(i), pairs_.partner[k], pair_history_[k], laws_.aux);
         for (std::size_t i = 0; i + 1 < wall_list_.offsets.size(); ++i)
             for (std::uint32_t s = wall_list_.offsets[i]; s < wall_list_.offsets[i + 1]; ++s)
@@ -537,7 +535,7 @@ private:
     nsearch::CellList cells_;
     nsearch::PairList pairs_;
     std::vector<PairLaw::History> pair_history_;
-    std::vector<std::uint32_t> pair_result_;  // per slot: (thread, index) into reactions, or kNoResult
+    std::vector<std::uint32_t> pair_result_;  // per slot: its state, a contact::SlotStates<std::uint32_t> word
     // One buffer per thread, each on its own cache line: push_back updates
     // the vector's end pointer, which must not be shared between cores.
     struct alignas(64) ReactionBuffer {

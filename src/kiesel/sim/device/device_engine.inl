@@ -234,7 +234,7 @@ public:
         std::vector<std::pair<std::uint64_t, PairLaw::History>> pairs, walls;
         for (std::uint32_t i = 0; i < n_; ++i)
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-                if (in_contact[k])
+                if (contact::was_in_contact(in_contact[k]))
                     pairs.push_back({pair_key(id[i], id[partner[k]]), {tangential[k], laws_.aux ? aux[k] : 0}});
         for (std::size_t k = 0; k < wk.size(); ++k)
             if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
@@ -303,7 +303,7 @@ public:
         pairs_.partner = saved.partner;
         pairs_.tangential = tangential;
         if (laws_.aux) pairs_.aux = aux;
-        pairs_.in_contact.assign(saved.partner.size(), 1);
+        pairs_.in_contact.assign(saved.partner.size(), contact::restored_slot<std::uint8_t>());
         wall_list_.key = wk;
         wall_list_.history = saved.wall_history;
         stats_.lost_particles = inactive_count(f);
@@ -573,7 +573,7 @@ private:
             release(old_pairs.slot);
             take(exec(), from, pairs_.tangential);
             if (laws_.aux) take(exec(), from, pairs_.aux);
-            take(exec(), from, pairs_.in_contact);
+            take_slot_states(exec(), from, pairs_.in_contact);
         }
         // Transposed view: slots grouped by partner, owners by ascending id.
         {

@@ -132,13 +132,22 @@ struct MatchOldSlots {
             from[k] = old.slot_of(pair_key(id[i], id[partner[k]]));
     }
 };
-// Per-slot values of the old list moved to the new slots; new pairs get T{}.
+// Per-slot values of the old list moved to the new slots; new pairs get T{} (a history: History{}).
 template <class T>
 struct TakeFrom {
     const std::uint32_t* from;
     const T* old_value;
     T* new_value;
     KIESEL_HDI void operator()(std::uint32_t k) const { new_value[k] = from[k] == kNone ? T{} : old_value[from[k]]; }
+};
+// The slot states by the same match, by the rules of contact/contact_slots.hpp.
+struct TakeSlotState {
+    const std::uint32_t* from;
+    const std::uint8_t* old_state;
+    std::uint8_t* new_state;
+    KIESEL_HDI void operator()(std::uint32_t k) const {
+        new_state[k] = from[k] == kNone ? contact::new_slot<std::uint8_t>() : contact::carried_slot(old_state[from[k]]);
+    }
 };
 
 // For the transposed view: sort slots by (partner index, owner id).
@@ -312,6 +321,13 @@ void take(const PoolPolicy& policy, const dvec<std::uint32_t>& from, dvec<T>& va
     thrust::for_each(policy, count_from(0), count_from(static_cast<std::uint32_t>(from.size())),
                      TakeFrom<T>{raw(from), raw(values), raw(out)});
     values.swap(out);
+}
+// The slot states (per old slot) become states per new slot, as take does.
+inline void take_slot_states(const PoolPolicy& policy, const dvec<std::uint32_t>& from, dvec<std::uint8_t>& states) {
+    dvec<std::uint8_t> out(from.size());
+    thrust::for_each(policy, count_from(0), count_from(static_cast<std::uint32_t>(from.size())),
+                     TakeSlotState{raw(from), raw(states), raw(out)});
+    states.swap(out);
 }
 // values (per old slot) become values per new slot, matched by key; new pairs get T{}.
 template <class T>

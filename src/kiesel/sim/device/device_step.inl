@@ -11,6 +11,18 @@ namespace {
 
 // ---- the step --------------------------------------------------------------
 
+// A pair slot's history in the split per-slot arrays (the spring; the model's
+// state where a run has such a model), as contact::open_slot writes it.
+template <class History>
+struct SplitHistoryRef {
+    Vec3* tangential;
+    real* aux;  // null in runs without such a model
+    KIESEL_HDI void operator=(const History& h) const {
+        *tangential = h.tangential;
+        if (aux) *aux = h.aux;
+    }
+};
+
 // Law: models::PairLaw, or a narrowed law (sole_contact_law.hpp) when every
 // material pair uses one model alone: a smaller kernel, fewer registers.
 template <class Law>
@@ -20,7 +32,7 @@ struct PairPass {
     const std::uint32_t* partner;
     Vec3* tangential;          // per slot: the tangential spring
     real* aux;                 // per slot: the model's state (runs with such a model only, else null)
-    std::uint8_t* in_contact;  // per slot: overlapping in this step
+    std::uint8_t* in_contact;  // per slot: its state, a contact::SlotStates<std::uint8_t> byte
     Vec3* react_f;             // per slot: force on the partner
     Vec3* react_t;             // per slot: torque on the partner
     real* react_q;             // per slot: heat into the partner (thermal runs only)
@@ -66,11 +78,10 @@ struct PairPass {
                     if (aux) aux[k] = h.aux;
                 }
                 if (!in_range) {
-                    if (in_contact[k]) {  // the contact opened in this step
-                        in_contact[k] = 0;
-                        tangential[k] = Vec3{};
-                        if (aux) aux[k] = 0;
-                    }
+                    if (contact::was_in_contact(in_contact[k]))  // the contact opened in this step
+                        contact::open_slot<typename Law::History>(
+                            in_contact[k],
+                            SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr});
                     continue;
                 }
                 f += r.force_i;
@@ -80,7 +91,7 @@ struct PairPass {
                 react_f[k] = -r.force_i;
                 react_t[k] = r.torque_j;
                 if (thermal()) react_q[k] = -r.heat;
-                in_contact[k] = 1;
+                in_contact[k] = contact::SlotStates<std::uint8_t>::kInContact;
                 if (r.overlap > 0) ++n;
             }
         }
@@ -182,7 +193,7 @@ struct GatherIntegrate {
         real q = general() && p.thermal ? own_q[i] : 0;
         for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
             const std::uint32_t k = in_slots[s];
-            if (!in_contact[k]) continue;
+            if (!contact::was_in_contact(in_contact[k])) continue;
             f += react_f[k];
             t += react_t[k];
             if (general() && p.thermal) q += react_q[k];
