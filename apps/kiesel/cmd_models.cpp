@@ -44,6 +44,11 @@ int list_models(const std::vector<std::string>& plugins) {
             }
             fmt::print("    parameters:\n");
             for (const catalog::ParameterInfo& p : m.parameters) {
+                if (!p.choices.empty()) {
+                    fmt::print("      {} [one of: {}] default {}: {}\n", p.name, fmt::join(p.choices, ", "),
+                               p.choices[static_cast<std::size_t>(p.default_value)], p.description);
+                    continue;
+                }
                 const std::string c = p.constraint == catalog::Constraint::Any
                                           ? std::string()
                                           : ", " + catalog::constraint_text(p.constraint);

@@ -154,9 +154,17 @@ TEST(ModelsLinearSpringDashpot, TangentialSpringDashpotAndCoulombCap) {
     ContactForce f = LinearSpringDashpot::evaluate(p, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
     EXPECT_NEAR(f.force.x, -1.2597358e-3, 1e-10);
     EXPECT_NEAR(h.tangential.x, 1e-9, 1e-22);
-    // Sliding on: capped at mu_s F_n = 0.3 * 1 N, spring held at 0.3 / k_t = 1.05e-5 m.
+    // Sliding on: spring + dashpot capped at mu_s F_n = 0.3 * 1 N, the spring
+    // held where the two give the cap: (0.3 - 1.2311644e-3) / k_t = 1.0456909e-5 m.
     for (int k = 0; k < 20000; ++k)
         f = LinearSpringDashpot::evaluate(p, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
+    EXPECT_NEAR(f.force.x, -0.3, 1e-12);
+    EXPECT_NEAR(h.tangential.x, (0.3 - 1.2311644e-3) / (1e5 * 2 / 7), 1e-13);
+    // MUSEN's law caps the spring alone: held at 0.3 / k_t = 1.05e-5 m.
+    LinearSpringDashpot::Params musen = p;
+    musen.tangential_law = TangentialLaw::Musen;
+    for (int k = 0; k < 20000; ++k)
+        f = LinearSpringDashpot::evaluate(musen, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
     EXPECT_NEAR(f.force.x, -0.3, 1e-12);
     EXPECT_NEAR(h.tangential.x, 1.05e-5, 1e-15);
 }

@@ -12,7 +12,26 @@ models::HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
         in.a.youngs_modulus, in.a.poisson_ratio, in.b.youngs_modulus, in.b.poisson_ratio, in.interaction.restitution,
         in.interaction.sliding_friction, in.interaction.rolling_friction);
     if (!(in.interaction.restitution > 0)) p.beta = -1;
+    set_friction_options(in, p);
     return p;
+}
+
+std::vector<ParameterInfo> with_friction_parameters(std::vector<ParameterInfo> out, bool tangential) {
+    if (tangential)
+        out.push_back({.name = "tangential_law",
+                       .description = "coulomb: Coulomb's law on the whole tangential force (spring + dashpot), "
+                                      "non-tensile load; musen: MUSEN's (cap on the spring alone, dashpot added "
+                                      "while sticking, load |F_n| with damping), to reproduce MUSEN results",
+                       .choices = {"coulomb", "musen"}});
+    out.push_back({.name = "rolling_model",
+                   .description = "constant_torque: |M_r| = mu_r L R* against the relative spin, never reversing "
+                                  "it within a step (Ai et al. 2011 model A); epsd: elastic-plastic spring-dashpot "
+                                  "(Ai et al. 2011 model C), its spring moment kept as contact history",
+                   .choices = {"constant_torque", "epsd"}});
+    out.push_back({"rolling_damping_ratio", "", kDefaultRollingDamping,
+                   "viscous damping ratio eta_r of the epsd rolling dashpot (unused by constant_torque)",
+                   Constraint::NonNegative});
+    return out;
 }
 
 std::string wall_note(Family f) { return f == Family::ParticleWall ? "; wall as a rigid body of its material" : ""; }

@@ -5,6 +5,7 @@
 // models), and the helpers of the models that exist in groups (adhesive,
 // sintering, drag fields).
 #include <string>
+#include <vector>
 
 #include "kiesel/catalog/catalog.hpp"
 
@@ -17,6 +18,31 @@ inline real value(const FieldInputs& in, const char* name) { return in.parameter
 // Restitution 0 (not from a scene file: the reader wants e > 0) is taken as
 // its limit, critical damping, instead of log(0).
 models::HertzMindlin::Params hertz_mindlin_params(const PairInputs& in);
+
+// Ai et al. (2011)'s viscous damping ratio of the EPSD rolling model.
+inline constexpr real kDefaultRollingDamping = 0.3;
+
+// The friction options of the models with a tangential spring and rolling
+// resistance: tangential_law (coulomb | musen), rolling_model
+// (constant_torque | epsd) and rolling_damping_ratio. Without `tangential`
+// only the rolling ones (hertz, which has no dashpot to cap). Appended to
+// a model's own parameters.
+std::vector<ParameterInfo> with_friction_parameters(std::vector<ParameterInfo> own = {}, bool tangential = true);
+
+// Sets those options of a model's parameters p from the scene's values;
+// a model that does not declare them (its parameters lack the names) keeps
+// the defaults.
+template <class P>
+void set_friction_options(const PairInputs& in, P& p) {
+    const auto get = [&](const char* name, real fallback) {
+        const auto it = in.parameters.find(name);
+        return it == in.parameters.end() ? fallback : it->second;
+    };
+    if constexpr (requires { p.tangential_law; })
+        p.tangential_law = static_cast<models::TangentialLaw>(get("tangential_law", 0));
+    p.rolling_model = static_cast<models::RollingModel>(get("rolling_model", 0));
+    p.rolling_damping = get("rolling_damping_ratio", kDefaultRollingDamping);
+}
 
 // Appended to the law of a particle-wall entry whose wall is a body of the
 // wall's material.

@@ -169,6 +169,12 @@ std::string constraint_text(Constraint c) {
     return "any value";
 }
 
+int choice_index(const ParameterInfo& p, std::string_view option) {
+    for (std::size_t k = 0; k < p.choices.size(); ++k)
+        if (p.choices[k] == option) return static_cast<int>(k);
+    return -1;
+}
+
 bool satisfies(Constraint c, real v) {
     switch (c) {
         case Constraint::Positive:

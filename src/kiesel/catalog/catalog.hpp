@@ -31,6 +31,10 @@ struct ParameterInfo {
     real default_value = 0;
     std::string description;
     Constraint constraint = Constraint::Any;
+    // A choice among named options (e.g. rolling_model: constant_torque | epsd):
+    // a scene names one, and the model sees its index here as the value (the
+    // default is an index too). Empty for a number.
+    std::vector<std::string> choices{};
 };
 
 // A named material property (`materials[].properties`) that a model needs.
@@ -96,6 +100,8 @@ Needs needs(const Scene& scene);
 
 std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields"
 std::string constraint_text(Constraint c);  // "> 0", ...
+// The index of `option` among a choice parameter's options; -1 if it is not one.
+int choice_index(const ParameterInfo& p, std::string_view option);
 bool satisfies(Constraint c, real value);
 
 // The value of a material property a model declared in material_properties

@@ -35,21 +35,24 @@ KIESEL_HDI bool evaluate_pair(const typename Law::Params& params, typename Law::
     models::ContactState c;
     c.normal = d * (1 / dist);
     c.overlap = sum_r - dist;
-    const real arm_i = b.ri - 0.5 * c.overlap, arm_j = b.rj - 0.5 * c.overlap;
-    c.rel_velocity = b.vi - b.vj - cross(arm_i * b.wi + arm_j * b.wj, c.normal);
+    c.arm_i = b.ri - 0.5 * c.overlap;
+    c.arm_j = b.rj - 0.5 * c.overlap;
+    c.rel_velocity = b.vi - b.vj - cross(c.arm_i * b.wi + c.arm_j * b.wj, c.normal);
     c.rel_angular_velocity = b.wi - b.wj;
     c.r_eff = b.ri * b.rj / sum_r;
     c.m_eff = b.mi * b.mj / (b.mi + b.mj);
     c.radius_i = b.ri;
     c.radius_j = b.rj;
+    c.mass_i = b.mi;
+    c.mass_j = b.mj;
     c.temperature_i = b.ti;
     c.temperature_j = b.tj;
     const models::ContactForce f = Law::evaluate(params, c, history, dt);
     const Vec3 nxf = cross(c.normal, f.force);
     out.overlap = c.overlap;
     out.force_i = f.force;
-    out.torque_i = f.rolling_torque - arm_i * nxf;
-    out.torque_j = -f.rolling_torque - arm_j * nxf;
+    out.torque_i = f.rolling_torque - c.arm_i * nxf;
+    out.torque_j = -f.rolling_torque - c.arm_j * nxf;
     out.heat = f.heat;
     return true;
 }

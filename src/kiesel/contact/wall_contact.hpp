@@ -78,12 +78,14 @@ KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec
     models::ContactState c;
     c.normal = t.distance > 1e-12 * r ? (p - t.point) * (1 / t.distance) : face_normal;
     c.overlap = r - t.distance;
-    c.rel_velocity = v - t.distance * cross(w, c.normal) - wall_velocity;
+    c.arm_i = t.distance;
+    c.rel_velocity = v - c.arm_i * cross(w, c.normal) - wall_velocity;
     c.rel_angular_velocity = w - wall_angular_velocity;
     c.r_eff = r;
     c.m_eff = m;
     c.radius_i = r;
-    c.radius_j = 0;  // a wall
+    c.radius_j = 0;  // a wall: arm_j and mass_j stay 0
+    c.mass_i = m;
     return c;
 }
 
@@ -198,7 +200,7 @@ KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t
         const models::ContactForce cf =
             Model::evaluate(params[mat_row + static_cast<std::size_t>(g.wall_material[wall])], c, h.model, dt);
         f += cf.force;
-        t += cf.rolling_torque - wt.distance * cross(c.normal, cf.force);
+        t += cf.rolling_torque - c.arm_i * cross(c.normal, cf.force);
         sums.heat += cf.heat;
         sink(wt.slot, wall, -cf.force, cross(wt.point - g.wall_centre[wall], -cf.force) - cf.rolling_torque);
         if (c.overlap > 0) ++sums.contacts;

@@ -22,12 +22,17 @@ struct ContactState {
     real m_eff = 0;             // kg, m* = m_i m_j / (m_i + m_j)
     real radius_i = 0;          // m, physical radius of i
     real radius_j = 0;          // m, of the partner; 0 for a wall
+    real arm_i = 0;             // m, from i's centre to the contact point (R_i - overlap/2; R - overlap for a wall)
+    real arm_j = 0;             // m, from the partner's centre (R_j - overlap/2); 0 for a wall
+    real mass_i = 0;            // kg, of i (solid sphere: moment of inertia 0.4 m R^2)
+    real mass_j = 0;            // kg, of the partner; 0 for a wall (infinitely heavy)
     real temperature_i = 0;     // K (0 when the run carries no temperatures)
     real temperature_j = 0;     // K; for a wall, 0 (wall models take the wall's from their parameters)
 };
 
 // Per-contact memory, kept while the pair stays within contact range and
-// reset to zero when it leaves: the tangential spring, and one scalar for
+// reset to zero when it leaves: the tangential spring, the rolling spring
+// (rolling_model: epsd), and one scalar for
 // models that remember more (a formed neck or liquid bridge, the largest
 // overlap reached, ...). Each model documents its use of `aux`; at most one
 // contact model acts per pair, so they never share it.
@@ -35,6 +40,7 @@ struct PairHistory {
     Vec3 tangential;  // the tangential state: a spring displacement xi in m for most models; `hertz`
                       // accumulates the tangential force itself, in N (each model documents its use)
     real aux = 0;
+    Vec3 rolling;  // N m, the rolling spring moment of the EPSD rolling model (zero for the others)
 };
 
 // What a model returns for particle i. The partner gets -force,

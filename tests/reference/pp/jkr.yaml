@@ -79,12 +79,12 @@ states:
       tangential: [5.0e-05, 0, 0]
       aux: 1
     expected:
-      force: [-0.17301540869654644, -0.00010370553967824958, 0.3526670513214607]
+      force: [-0.17301350775605823, -0.0008176400285796005, 0.3526670513214607]
       rolling_torque: [-0, -1.7301543977712498e-06, -0]
       normal_force: 0.3526670513214607
       heat: 0
       history:
-        tangential: [1.853050281796454e-07, 1.1107194496282437e-10, 0]
+        tangential: [-1.6164639118817883e-07, -2.0729391145693547e-07, 0]
         aux: 1
   - name: apart_formed
     contact:
@@ -148,12 +148,12 @@ states:
       tangential: [1.0e-09, 0, 0]
       aux: 1
     expected:
-      force: [-5.9379854267304324e-05, -0, -0.003615245033885645]
+      force: [-5.937985426730433e-05, -0, -0.003615245033885645]
       rolling_torque: [0, 0, 0]
       normal_force: -0.003615245033885645
       heat: 0
       history:
-        tangential: [9.815358674654753e-10, 0, 0]
+        tangential: [-1.7444803089925535e-09, 0, 0]
         aux: 1
   - name: deep_oblique_hot
     contact:

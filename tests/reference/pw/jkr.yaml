@@ -80,12 +80,12 @@ states:
       tangential: [5.0e-05, 0, 0]
       aux: 1
     expected:
-      force: [-0.2447265918221497, -0.00014668926582746234, 0.5005522419578694]
+      force: [-0.24472294154997704, -0.0013446716150414485, 0.5005522419578694]
       rolling_torque: [-0, -4.894532715699253e-06, -0]
       normal_force: 0.5005522419578694
       heat: 0
       history:
-        tangential: [1.8491453987771633e-07, 1.1083788604058919e-10, 0]
+        tangential: [-2.272093245190813e-07, -2.4625663468241527e-07, 0]
         aux: 1
   - name: apart_formed
     contact:
@@ -149,12 +149,12 @@ states:
       tangential: [1.0e-09, 0, 0]
       aux: 1
     expected:
-      force: [-0.0004172304202072825, -0, -0.006686452919181716]
+      force: [-0.00011781887615710584, -0, -0.006686452919181716]
       rolling_torque: [0, 0, 0]
       normal_force: -0.006686452919181716
       heat: 0
       history:
-        tangential: [1.1000000000000001e-09, 0, 0]
+        tangential: [-1.811164422105543e-09, 0, 0]
         aux: 1
   - name: deep_oblique_hot
     contact:

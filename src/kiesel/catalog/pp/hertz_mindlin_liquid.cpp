@@ -19,17 +19,16 @@ Entry<models::HertzMindlinLiquid> entry(Tag<models::HertzMindlinLiquid>, Family 
                                     "rupture at s > (1 + theta/2) V^(1/3)") +
                         (pw ? " (R* = R against the wall); needs contact_radius >= radius + rupture distance"
                             : "; needs contact_radius >= radius + rupture distance / 2"),
-                 .parameters =
-                     {
-                         {"bridge_volume", "m^3", 1e-12, "liquid volume V of one bridge", Constraint::Positive},
-                         {"surface_tension", "N/m", 0.072, "surface tension of the liquid (default: water)",
-                          Constraint::NonNegative},
-                         {"contact_angle", "deg", 20, "contact angle theta, in [0, 180]", Constraint::NonNegative},
-                         {"viscosity", "Pa s", 1e-3, "dynamic viscosity of the liquid (default: water)",
-                          Constraint::NonNegative},
-                         {"min_gap", "m", 1e-6, "smallest film thickness of the viscous terms (also while touching)",
-                          Constraint::Positive},
-                     },
+                 .parameters = builders::with_friction_parameters({
+                     {"bridge_volume", "m^3", 1e-12, "liquid volume V of one bridge", Constraint::Positive},
+                     {"surface_tension", "N/m", 0.072, "surface tension of the liquid (default: water)",
+                      Constraint::NonNegative},
+                     {"contact_angle", "deg", 20, "contact angle theta, in [0, 180]", Constraint::NonNegative},
+                     {"viscosity", "Pa s", 1e-3, "dynamic viscosity of the liquid (default: water)",
+                      Constraint::NonNegative},
+                     {"min_gap", "m", 1e-6, "smallest film thickness of the viscous terms (also while touching)",
+                      Constraint::Positive},
+                 }),
                  .uses_aux = true,
                  .reference = std::string("Rabinovich et al. 2005; Lian, Thornton & Adams 1993; Goldman, Cox & "
                                           "Brenner 1967; MUSEN ModelPPHertzMindlinLiquid") +

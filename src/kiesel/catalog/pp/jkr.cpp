@@ -11,12 +11,16 @@ Entry<models::Jkr> entry(Tag<models::Jkr>, Family family) {
                         "and Mindlin spring on a; needs contact_radius - radius >= |d_c| summed over both bodies (a "
                         "wall adds nothing)" +
                         builders::wall_note(family),
+                 .parameters = builders::with_friction_parameters(),
                  .material_properties = {builders::adhesion_surface_energy()},
                  .uses_aux = true,
                  .reference = "Johnson, Kendall & Roberts 1971; Thornton & Yin 1991; MUSEN ModelPPJKR / ModelPWJKR"},
         .params = [](const PairInputs& in) -> models::Jkr::Params {
             const models::HertzMindlin::Params hm = builders::hertz_mindlin_params(in);
-            return {hm.e_star, hm.g_star, hm.beta, hm.mu_s, hm.mu_r, builders::work_of_adhesion(in, false)};
+            models::Jkr::Params p{hm.e_star, hm.g_star, hm.beta,
+                                  hm.mu_s,   hm.mu_r,   builders::work_of_adhesion(in, false)};
+            builders::set_friction_options(in, p);
+            return p;
         },
     };
 }

@@ -8,12 +8,14 @@ namespace kiesel::catalog {
 Entry<models::LinearSpringDashpot> entry(Tag<models::LinearSpringDashpot>, Family family) {
     return {
         .info = {.law = "linear spring k_n + dashpot with the damping ratio of e (rebound exactly e, force not "
-                        "clipped), tangential spring k_t with Coulomb cap, constant-torque rolling resistance" +
+                        "clipped), tangential spring k_t with Coulomb cap on the whole tangential force, rolling "
+                        "resistance (constant torque or EPSD)" +
                         builders::wall_note(family),
-                 .parameters = {{"normal_stiffness", "N/m", 1e5, "normal spring constant k_n", Constraint::Positive},
-                                {"tangential_stiffness_ratio", "", 2.0 / 7.0,
-                                 "k_t / k_n (2/7: tangential and normal periods equal for solid spheres)",
-                                 Constraint::NonNegative}},
+                 .parameters = builders::with_friction_parameters(
+                     {{"normal_stiffness", "N/m", 1e5, "normal spring constant k_n", Constraint::Positive},
+                      {"tangential_stiffness_ratio", "", 2.0 / 7.0,
+                       "k_t / k_n (2/7: tangential and normal periods equal for solid spheres)",
+                       Constraint::NonNegative}}),
                  .reference = "Cundall & Strack 1979; Schaefer, Dippel & Wolf 1996 (k_t = 2/7 k_n)"},
         .params =
             [](const PairInputs& in) {
@@ -23,6 +25,7 @@ Entry<models::LinearSpringDashpot> entry(Tag<models::LinearSpringDashpot>, Famil
                 p.zeta = in.interaction.restitution > 0 ? models::linear_damping_ratio(in.interaction.restitution) : 1;
                 p.mu_s = in.interaction.sliding_friction;
                 p.mu_r = in.interaction.rolling_friction;
+                builders::set_friction_options(in, p);
                 return p;
             },
     };

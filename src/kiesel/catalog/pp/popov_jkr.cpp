@@ -11,12 +11,16 @@ Entry<models::PopovJkr> entry(Tag<models::PopovJkr>, Family family) {
                         "damping and Mindlin spring on sqrt(R* (d + d_A)); needs contact_radius - radius >= d_A "
                         "summed over both bodies (a wall adds nothing)" +
                         builders::wall_note(family),
+                 .parameters = builders::with_friction_parameters(),
                  .material_properties = {builders::adhesion_surface_energy()},
                  .uses_aux = true,
                  .reference = "Popov & Hess 2015 (MDR); MUSEN ModelPPPopovJKR / ModelPWPopovJKR"},
         .params = [](const PairInputs& in) -> models::PopovJkr::Params {
             const models::HertzMindlin::Params hm = builders::hertz_mindlin_params(in);
-            return {hm.e_star, hm.g_star, hm.beta, hm.mu_s, hm.mu_r, builders::work_of_adhesion(in, true)};
+            models::PopovJkr::Params p{hm.e_star, hm.g_star, hm.beta,
+                                       hm.mu_s,   hm.mu_r,   builders::work_of_adhesion(in, true)};
+            builders::set_friction_options(in, p);
+            return p;
         },
     };
 }

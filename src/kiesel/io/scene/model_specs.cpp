@@ -49,11 +49,22 @@ ModelSpec Parser::read_model(const Field& f, catalog::Family family) const {
                      "unknown parameter '" + key + "' of model '" + spec.name + "'; " +
                          (valid.empty() ? std::string("this model has no parameters")
                                         : "valid parameters: " + join(valid)));
+            const catalog::ParameterInfo* info_p = nullptr;
+            for (const auto& q : info->parameters)
+                if (q.name == key) info_p = &q;
+            if (!info_p->choices.empty()) {  // one of named options: stored as its index
+                const std::string option = v.node.IsScalar() ? v.node.Scalar() : std::string();
+                const int k = catalog::choice_index(*info_p, option);
+                if (k < 0)
+                    fail(v, fmt::format("parameter '{}' of model '{}' must be one of {}, got {}", key, spec.name,
+                                        join(info_p->choices), describe(v.node)));
+                spec.parameters[key] = k;
+                continue;
+            }
             spec.parameters[key] = number(v);
-            for (const auto& info_p : info->parameters)
-                if (info_p.name == key && !catalog::satisfies(info_p.constraint, spec.parameters[key]))
-                    fail(v, fmt::format("parameter '{}' of model '{}' must be {}, got {}", key, spec.name,
-                                        catalog::constraint_text(info_p.constraint), spec.parameters[key]));
+            if (!catalog::satisfies(info_p->constraint, spec.parameters[key]))
+                fail(v, fmt::format("parameter '{}' of model '{}' must be {}, got {}", key, spec.name,
+                                    catalog::constraint_text(info_p->constraint), spec.parameters[key]));
         }
     }
     return spec;

@@ -1,18 +1,50 @@
 #pragma once
+#include <cstdint>
+
 #include "kiesel/core/vec3.hpp"
 
 namespace kiesel::models {
 
+// Which tangential law a contact model with a tangential spring follows
+// (model parameter `tangential_law`).
+//   Coulomb: Coulomb's law on the whole tangential force. The spring
+//     -k_t xi and the dashpot c_t v_t are added first; where the sum exceeds
+//     the cap mu_s L, the force is the cap along the sum and the spring is
+//     shortened so that spring plus dashpot give exactly that (as LAMMPS'
+//     granular styles do). The load L is the model's non-tensile friction
+//     load (friction_load below).
+//   Musen: MUSEN's law, kept to reproduce its results. The cap applies to the
+//     spring alone and the dashpot is added afterwards while sticking, so at
+//     contact onset (short spring, fast v_t) the force exceeds mu_s |F_n|; and
+//     the load is |F_n| with the damped normal force, which is tensile near
+//     separation, so friction acts while the contact pulls. In an oblique
+//     impact in gross sliding with e = 0.5, mu_s = 0.4 the tangential impulse
+//     comes out about 17 % above mu_s times the normal impulse.
+enum class TangentialLaw : std::uint8_t { Coulomb = 0, Musen = 1 };
+
+// The load in the Coulomb cap mu_s L of a non-adhesive model: the elastic
+// normal force (never tensile) under the Coulomb law, |F_n| with the damped
+// force under MUSEN's. Why the elastic force: the normal dashpot force
+// c(d) v_n = c(d) dd/dt integrates to zero over a contact that starts and
+// ends at d = 0 (for any stiffness law c(d)), so the impulse of the elastic
+// force is the whole normal impulse, and a contact in gross sliding gets the
+// tangential impulse mu_s times the normal impulse exactly, at every e. The
+// damped force clipped at zero would not: its impulse exceeds the normal
+// impulse by the tensile part (10 % at e = 0.2 for Hertz with Tsuji damping).
+KIESEL_HDI real friction_load(TangentialLaw law, real elastic_normal_force, real normal_force) {
+    if (law == TangentialLaw::Musen) return fabs(normal_force);
+    return elastic_normal_force > 0 ? elastic_normal_force : 0;
+}
+
 // The tangential spring of the contact models that keep a displacement xi
 // (hertz_mindlin, jkr, popov_jkr, linear_spring_dashpot), written once:
 // the old xi is rotated into the current tangent plane keeping its length,
-// this step's tangential motion v_t dt is added, and the spring force
-// -k_t xi is capped at f_t_max (Coulomb). While sticking, the viscous term
-// damping() * v_t is added; damping() is called only then (it costs a sqrt).
-// In gross sliding the spring is shortened to match the capped force.
+// this step's tangential motion v_t dt is added, and the force is spring
+// -k_t xi plus dashpot damping() v_t (damping() <= 0, in N s/m), capped at
+// f_t_max by `law` (above).
 template <class Damping>
 KIESEL_HDI Vec3 tangential_spring_force(Vec3& xi, const Vec3& n, const Vec3& v_t, real k_t, real f_t_max, real dt,
-                                        Damping damping) {
+                                        Damping damping, TangentialLaw law) {
     const real len2 = norm2(xi);
     if (len2 > 0) {
         xi = xi - dot(xi, n) * n;
@@ -20,13 +52,23 @@ KIESEL_HDI Vec3 tangential_spring_force(Vec3& xi, const Vec3& n, const Vec3& v_t
         if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
     }
     xi += v_t * dt;
-    Vec3 f_t = -k_t * xi;
+    if (law == TangentialLaw::Musen) {
+        Vec3 f_t = -k_t * xi;
+        const real f_len2 = norm2(f_t);
+        if (f_len2 > f_t_max * f_t_max) {
+            f_t = f_t * (f_t_max / sqrt(f_len2));
+            xi = k_t > 0 ? f_t * (-1.0 / k_t) : Vec3{};
+        } else {
+            f_t += damping() * v_t;
+        }
+        return f_t;
+    }
+    const Vec3 f_d = damping() * v_t;
+    Vec3 f_t = f_d - k_t * xi;
     const real f_len2 = norm2(f_t);
     if (f_len2 > f_t_max * f_t_max) {
         f_t = f_t * (f_t_max / sqrt(f_len2));
-        xi = k_t > 0 ? f_t * (-1.0 / k_t) : Vec3{};
-    } else {
-        f_t += damping() * v_t;
+        xi = k_t > 0 ? (f_d - f_t) * (1.0 / k_t) : Vec3{};  // spring + dashpot = the capped force
     }
     return f_t;
 }

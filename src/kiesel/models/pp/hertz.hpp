@@ -11,7 +11,9 @@ namespace kiesel::models {
 //   F_n = (4/3) E* sqrt(R*) d^(3/2)            (no damping: restitution 1)
 //   k_t = 8 G* a,  a = sqrt(R* d)
 //   F_t <- rotate(F_t) - k_t v_t dt,  |F_t| <= mu_s F_n
-//   M_r = -mu_r F_n R* w_rel / |w_rel|
+//   |M_r| <= mu_r F_n R*   (rolling_resistance.hpp)
+// With no damping F_n is elastic and never tensile, and there is no
+// dashpot to cap: the Coulomb law holds for the whole tangential force.
 // The tangential force is built up in increments of the current stiffness
 // rather than as -k_t xi from a total displacement: with k_t growing with d,
 // the total form would change F_t (and do work) when only the normal overlap
@@ -22,10 +24,12 @@ struct Hertz {
     static constexpr const char* kName = "hertz";
 
     struct Params {
-        real e_star = 0;  // Pa, effective Young's modulus
-        real g_star = 0;  // Pa, effective shear modulus
-        real mu_s = 0;    // -, sliding friction
-        real mu_r = 0;    // -, rolling friction
+        real e_star = 0;                                            // Pa, effective Young's modulus
+        real g_star = 0;                                            // Pa, effective shear modulus
+        real mu_s = 0;                                              // -, sliding friction
+        real mu_r = 0;                                              // -, rolling friction
+        RollingModel rolling_model = RollingModel::ConstantTorque;  // parts/rolling_resistance.hpp
+        real rolling_damping = 0;                                   // -, eta_r of rolling_model epsd
     };
 
     using History = PairHistory;
@@ -33,6 +37,7 @@ struct Hertz {
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         if (c.overlap <= 0) {  // in range but apart: no force, no tangential memory
             h.tangential = Vec3{};
+            h.rolling = Vec3{};
             return {};
         }
         const Vec3& n = c.normal;
@@ -58,7 +63,7 @@ struct Hertz {
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        out.rolling_torque = rolling_resistance_torque(p, f_n, c);
+        out.rolling_torque = rolling_resistance_torque(p, f_n, 2 * p.e_star * a, c, f_t, h.rolling, dt);
         return out;
     }
 };

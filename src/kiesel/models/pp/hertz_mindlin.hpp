@@ -11,8 +11,11 @@ namespace kiesel::models {
 // Hertz-Mindlin (no-slip) contact with Tsuji-form viscous damping, as in
 // MUSEN and Chung & Ooi (2011):
 //   S_n = 2 E* sqrt(R* d),  F_n = (2/3) S_n d + 2 sqrt(5/6) beta v_n sqrt(S_n m*)
-//   S_t = 8 G* sqrt(R* d),  F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu_s |F_n|
-//   M_r = -mu_r |F_n| R* w_rel / |w_rel|                      (constant-torque rolling resistance)
+//   S_t = 8 G* sqrt(R* d),  F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu_s F_el
+//   |M_r| <= mu_r F_el R*                                      (rolling resistance, rolling_resistance.hpp)
+// with F_el = (2/3) S_n d the elastic normal force: Coulomb's law on the
+// whole tangential force, spring and dashpot (tangential_spring.hpp; MUSEN's
+// law, which caps the spring alone at mu_s |F_n|, is tangential_law musen).
 // with beta = ln e / sqrt(pi^2 + ln^2 e) (< 0), v_n, v_t the normal and
 // tangential parts of the contact-point relative velocity, and xi the
 // tangential displacement, kept as history, rotated into the current tangent
@@ -28,6 +31,9 @@ struct HertzMindlin {
         real beta = 0;    // -, damping factor from the restitution coefficient (<= 0)
         real mu_s = 0;    // -, sliding friction
         real mu_r = 0;    // -, rolling friction
+        TangentialLaw tangential_law = TangentialLaw::Coulomb;      // parts/tangential_spring.hpp
+        RollingModel rolling_model = RollingModel::ConstantTorque;  // parts/rolling_resistance.hpp
+        real rolling_damping = 0;                                   // -, eta_r of rolling_model epsd
     };
 
     // Uses the tangential spring; not `aux`.
@@ -36,6 +42,7 @@ struct HertzMindlin {
     KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
         if (c.overlap <= 0) {  // within contact range but apart: no force, no spring
             h.tangential = Vec3{};
+            h.rolling = Vec3{};
             return {};
         }
         const Vec3& n = c.normal;
@@ -45,17 +52,20 @@ struct HertzMindlin {
 
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_n = (2.0 / 3.0) * s_n * c.overlap + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
+        const real f_elastic = (2.0 / 3.0) * s_n * c.overlap;
+        const real f_n = f_elastic + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
+        const real load = friction_load(p.tangential_law, f_elastic, f_n);
 
         Vec3 xi = h.tangential;
-        const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * fabs(f_n), dt,
-                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
+        const Vec3 f_t = tangential_spring_force(
+            xi, n, v_t, s_t, p.mu_s * load, dt, [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); },
+            p.tangential_law);
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        out.rolling_torque = rolling_resistance_torque(p, fabs(f_n), c);
+        out.rolling_torque = rolling_resistance_torque(p, load, s_n, c, f_t, h.rolling, dt);
         return out;
     }
 };

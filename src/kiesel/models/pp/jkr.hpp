@@ -32,7 +32,9 @@ namespace kiesel::models {
 //   S_t = 8 G* a, F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t
 //   |F_t| <= mu_s (F_jkr + 2 F_c)   (Thornton & Yin 1991: the load that
 //                                    presses the surfaces together includes the adhesion)
-//   M_r = -mu_r (F_jkr + 2 F_c) R* w_rel / |w_rel|
+//   |M_r| <= mu_r (F_jkr + 2 F_c) R*
+// (Coulomb's law on the whole F_t, spring and dashpot: tangential_spring.hpp;
+// tangential_law musen adds the dashpot after the cap instead).
 // History: the tangential spring xi [m]; aux = 1 while the neck exists
 // (formed on touching), 0 before and after. The pair must stay within
 // contact range down to d_c (contact_radius - radius >= |d_c| summed over
@@ -47,6 +49,9 @@ struct Jkr {
         real mu_s = 0;    // -, sliding friction
         real mu_r = 0;    // -, rolling friction
         real w = 0;       // J/m^2, work of adhesion of the pair
+        TangentialLaw tangential_law = TangentialLaw::Coulomb;      // parts/tangential_spring.hpp
+        RollingModel rolling_model = RollingModel::ConstantTorque;  // parts/rolling_resistance.hpp
+        real rolling_damping = 0;                                   // -, eta_r of rolling_model epsd
     };
 
     using History = PairHistory;
@@ -89,6 +94,7 @@ struct Jkr {
         if (!touching && (h.aux == 0 || c.overlap < break_overlap(p.w, p.e_star, r))) {
             // Approaching before the first touch, or the neck has broken.
             h.tangential = Vec3{};
+            h.rolling = Vec3{};
             h.aux = 0;
             return {};
         }
@@ -107,14 +113,15 @@ struct Jkr {
         const real f_n = f_jkr + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
 
         Vec3 xi = h.tangential;
-        const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * (load > 0 ? load : 0), dt,
-                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
+        const Vec3 f_t = tangential_spring_force(
+            xi, n, v_t, s_t, p.mu_s * (load > 0 ? load : 0), dt,
+            [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); }, p.tangential_law);
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        out.rolling_torque = rolling_resistance_torque(p, load, c, load > 0);
+        out.rolling_torque = rolling_resistance_torque(p, load, s_n, c, f_t, h.rolling, dt, load > 0);
         return out;
     }
 };

@@ -27,19 +27,22 @@ namespace kiesel::models {
 //   a = sqrt(R* (d + d_A)), S_n = 2 E* a, S_t = 8 G* a
 //   F_n = F_popov + 2 sqrt(5/6) beta v_n sqrt(S_n m*)
 //   F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu_s (F_popov + 2 F_A)
-//   M_r = -mu_r (F_popov + 2 F_A) R* w_rel / |w_rel|
+//   |M_r| <= mu_r (F_popov + 2 F_A) R*   (Coulomb on the whole F_t: tangential_spring.hpp)
 // History: xi [m]; aux = 1 while the neck exists. Needs contact range down
 // to -d_A (contact_radius - radius >= d_A summed over the pair).
 struct PopovJkr {
     static constexpr const char* kName = "popov_jkr";
 
     struct Params {
-        real e_star = 0;  // Pa
-        real g_star = 0;  // Pa
-        real beta = 0;    // -, damping factor (<= 0)
-        real mu_s = 0;    // -
-        real mu_r = 0;    // -
-        real w = 0;       // J/m^2, work of adhesion of the pair (> 0)
+        real e_star = 0;                                            // Pa
+        real g_star = 0;                                            // Pa
+        real beta = 0;                                              // -, damping factor (<= 0)
+        real mu_s = 0;                                              // -
+        real mu_r = 0;                                              // -
+        real w = 0;                                                 // J/m^2, work of adhesion of the pair (> 0)
+        TangentialLaw tangential_law = TangentialLaw::Coulomb;      // parts/tangential_spring.hpp
+        RollingModel rolling_model = RollingModel::ConstantTorque;  // parts/rolling_resistance.hpp
+        real rolling_damping = 0;                                   // -, eta_r of rolling_model epsd
     };
 
     using History = PairHistory;
@@ -54,6 +57,7 @@ struct PopovJkr {
         const real d_a = pull_off_overlap(p.w, p.e_star, r);
         if (c.overlap <= 0 && (h.aux == 0 || c.overlap < -d_a)) {
             h.tangential = Vec3{};
+            h.rolling = Vec3{};
             h.aux = 0;
             return {};
         }
@@ -72,14 +76,15 @@ struct PopovJkr {
         const real f_n = f_popov + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
 
         Vec3 xi = h.tangential;
-        const Vec3 f_t = tangential_spring_force(xi, n, v_t, s_t, p.mu_s * load, dt,
-                                                 [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); });
+        const Vec3 f_t = tangential_spring_force(
+            xi, n, v_t, s_t, p.mu_s * load, dt, [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); },
+            p.tangential_law);
         h.tangential = xi;
 
         ContactForce out;
         out.normal_force = f_n;
         out.force = f_n * n + f_t;
-        out.rolling_torque = rolling_resistance_torque(p, load, c);
+        out.rolling_torque = rolling_resistance_torque(p, load, s_n, c, f_t, h.rolling, dt);
         return out;
     }
 };
