@@ -2,17 +2,12 @@
 // particle file written by gen_lattice.py, runs the scene for a number of
 // steps without output and prints timings, memory and the physics checks
 // (contacts, kinetic energies, centre of mass) as one JSON line.
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 #include <string>
 
-#include "kiesel/geometry/shapes.hpp"
+#include "b1_scene.hpp"
 #include "kiesel/sim/simulator.hpp"
 #include "python_random.hpp"
 
@@ -20,50 +15,8 @@ using namespace kiesel;
 
 namespace {
 
-// The B1 scene around a particle list: material, contact law, walls, gravity.
-Scene b1_scene(std::vector<ParticleInit> particles, real lx, real ly, real lz, real rho, bool auto_skin,
-               real skin_factor) {
-    Scene s;
-    s.time_step = 1e-6;
-    s.end_time = 0.02;
-    s.save_interval = 0.02;
-    s.gravity = {0, 0, -9.81};
-    s.materials.push_back({"b1", rho, 5.0e7, 0.3, {}});
-    s.interactions.fallback = {0.5, 0.5, 0.0};
-    s.detection.auto_skin = auto_skin;
-    s.detection.skin_factor = skin_factor;
-    s.particles = std::move(particles);
-    WallSpec w;
-    w.name = "container";
-    w.mesh = geometry::make_box({0, 0, 0}, {lx, ly, 4 * lz}, true);
-    s.walls.push_back(w);
-    return s;
-}
-
-// Reads the particle file of gen_lattice.py: "# B1 settle lattice NX NY NZ seed S box LX LY LZ d D rho RHO".
-Scene read_b1(const std::string& txt, bool auto_skin, real skin_factor) {
-    std::ifstream in(txt);
-    if (!in) throw std::runtime_error("cannot open " + txt);
-    std::string header;
-    std::getline(in, header);
-    std::istringstream hs(header);
-    std::string tok;
-    real lx = 0, ly = 0, lz = 0, d = 1e-3, rho = 2500;
-    while (hs >> tok) {
-        if (tok == "box") hs >> lx >> ly >> lz;
-        if (tok == "d") hs >> d;
-        if (tok == "rho") hs >> rho;
-    }
-    std::vector<ParticleInit> ps;
-    ParticleInit p;
-    p.radius = p.contact_radius = d / 2;
-    while (in >> p.position.x >> p.position.y >> p.position.z >> p.velocity.x >> p.velocity.y >> p.velocity.z)
-        ps.push_back(p);
-    return b1_scene(std::move(ps), lx, ly, lz, rho, auto_skin, skin_factor);
-}
-
 // The same lattice built in memory, as gen_lattice.py does (seed 12345).
-Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
+Scene make_b1(int nx, int ny, int nz, bench::Skin skin) {
     const real d = 1.0e-3, rho = 2500, s = 1.2 * d;
     bench::PythonRandom rng(12345);
     std::vector<ParticleInit> ps;
@@ -79,7 +32,7 @@ Scene make_b1(int nx, int ny, int nz, bool auto_skin, real skin_factor) {
                 p.position = {(i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s};
                 ps.push_back(p);
             }
-    return b1_scene(std::move(ps), nx * s, ny * s, (nz + 2) * s, rho, auto_skin, skin_factor);
+    return bench::b1_scene(std::move(ps), nx * s, ny * s, (nz + 2) * s, rho, skin);
 }
 
 }  // namespace
@@ -98,13 +51,12 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t steps = argc > 2 ? std::stoull(argv[2]) : 20000;
     const int threads = argc > 3 ? std::stoi(argv[3]) : 1;
-    const std::string skin = argc > 4 ? argv[4] : "auto";
-    const bool auto_skin = skin == "auto";
+    const bench::Skin skin = bench::parse_skin(argc > 4 ? argv[4] : "auto");
     const std::string input = argv[1];
     int nx = 0, ny = 0, nz = 0;
     const Scene scene = std::sscanf(input.c_str(), "%dx%dx%d", &nx, &ny, &nz) == 3
-                            ? make_b1(nx, ny, nz, auto_skin, auto_skin ? 0.2 : std::stod(skin))
-                            : read_b1(input, auto_skin, auto_skin ? 0.2 : std::stod(skin));
+                            ? make_b1(nx, ny, nz, skin)
+                            : bench::read_particle_file(input, false, skin);
     const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
     const char* profile_env = std::getenv("KIESEL_PROFILE");
     const bool profile = profile_env != nullptr && std::string(profile_env) != "0";
@@ -122,19 +74,9 @@ int main(int argc, char** argv) {
     const std::size_t gpu_after = sim::device_memory_used_bytes();  // after the last list build, before the copy
     const sim::DeviceMemory memory = sim.device_memory();           // the engine's own count (device engines)
     const Frame f = sim.frame();
-    real ke_t = 0, ke_r = 0, zsum = 0, zmax = -1e300;
-    const real r = scene.particles[0].radius;
-    const real m = scene.materials[0].density * 4.0 / 3.0 * M_PI * r * r * r;
-    for (std::size_t i = 0; i < f.position.size(); ++i) {
-        ke_t += 0.5 * m * norm2(f.velocity[i]);
-        ke_r += 0.5 * 0.4 * m * r * r * norm2(f.angular_velocity[i]);
-        zsum += f.position[i].z;
-        zmax = std::max(zmax, f.position[i].z);
-    }
+    const bench::StateFigures end = bench::state_figures(scene, f);
     const double loop = std::chrono::duration<double>(t2 - t1).count();
     const double wall = std::chrono::duration<double>(t2 - t0).count();
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
     const auto st = sim.stats();
     std::printf(
         "{\"code\": \"kiesel\", \"device\": \"%s\", \"particles\": %zu, \"steps\": %llu, \"threads\": %d, \"loop_s\": "
@@ -144,9 +86,9 @@ int main(int argc, char** argv) {
         "\"rebuilds\": %llu, \"gpu_bytes_per_particle\": %.0f, \"device_bytes_per_particle\": %.0f, "
         "\"device_peak_bytes_per_particle\": %.0f, \"skin_memory_cap_m\": %.4g, \"launch\": \"%s\"",
         sim::backend_name(backend), f.position.size(), static_cast<unsigned long long>(steps), threads, loop, wall,
-        f.position.size() * static_cast<double>(steps) / loop, ru.ru_maxrss / 1024.0,
-        static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), ke_t, ke_r,
-        1e3 * zsum / f.position.size(), 1e3 * zmax, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
+        f.position.size() * static_cast<double>(steps) / loop, bench::peak_rss_mb(),
+        static_cast<unsigned long long>(f.contacts_pp), static_cast<unsigned long long>(f.contacts_pw), end.ke_trans,
+        end.ke_rot, 1e3 * end.centre.z, 1e3 * end.z_max, st.skin, static_cast<unsigned long long>(st.verlet_rebuilds),
         static_cast<double>(gpu_after - gpu_before) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap,
