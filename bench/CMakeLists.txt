@@ -1,3 +1,5 @@
 # Benchmarks (not tests): see bench/README.md.
 add_executable(kiesel_b1 b1_kiesel.cpp)
 target_link_libraries(kiesel_b1 PRIVATE kiesel_sim)
+add_executable(kiesel_b2 b2_kiesel.cpp)
+target_link_libraries(kiesel_b2 PRIVATE kiesel_sim)
