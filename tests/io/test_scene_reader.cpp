@@ -173,6 +173,19 @@ TEST(SceneReader, DefaultsAndNumericSkin) {
     EXPECT_EQ(model_names(s.particle_particle), "hertz_mindlin");
     EXPECT_EQ(s.source_file, "s.yaml");
 
+    // Choice parameters are stored as the index of the option; unnamed ones take the default.
+    const Scene d = parse_scene(kHead + "models:\n  particle_particle: hertz_mindlin\n", "d.yaml", "");
+    EXPECT_EQ(d.particle_particle[0].parameters.at("tangential_law"), 0);
+    EXPECT_EQ(d.particle_particle[0].parameters.at("rolling_model"), 0);
+    EXPECT_DOUBLE_EQ(d.particle_particle[0].parameters.at("rolling_damping_ratio"), 0.3);
+    const Scene c = parse_scene(kHead +
+                                    "models:\n  particle_particle: {name: hertz_mindlin, parameters: "
+                                    "{tangential_law: musen, rolling_model: epsd, rolling_damping_ratio: 0.5}}\n",
+                                "c.yaml", "");
+    EXPECT_EQ(c.particle_particle[0].parameters.at("tangential_law"), 1);
+    EXPECT_EQ(c.particle_particle[0].parameters.at("rolling_model"), 1);
+    EXPECT_DOUBLE_EQ(c.particle_particle[0].parameters.at("rolling_damping_ratio"), 0.5);
+
     const Scene a = parse_scene(kHead, "a.yaml", "");
     EXPECT_TRUE(a.detection.auto_skin);
     EXPECT_DOUBLE_EQ(a.detection.skin_factor, 0.2);
@@ -332,6 +345,12 @@ TEST(SceneReader, BadInputGivesInputErrorWithFileLineAndField) {
          kHead + "models:\n  particle_wall:\n    name: hertz_mindlin\n    parameters:\n"
                  "      stiffness: 3\n",
          14, "models.particle_wall.parameters.stiffness", "unknown parameter 'stiffness'"},
+        {"unknown option of a choice parameter",
+         kHead + "models:\n  particle_wall: {name: hertz_mindlin, parameters: {rolling_model: spring}}\n", 11,
+         "models.particle_wall.parameters.rolling_model", "must be one of constant_torque, epsd, got 'spring'"},
+        {"number for a choice parameter",
+         kHead + "models:\n  particle_particle: {name: jkr, parameters: {tangential_law: 1}}\n", 11,
+         "models.particle_particle.parameters.tangential_law", "must be one of coulomb, musen"},
         {"skin negative", kHead + "contact_detection: {skin: -0.1}\n", 10, "contact_detection.skin", "must be > 0"},
         {"skin word", kHead + "contact_detection: {skin: big}\n", 10, "contact_detection.skin",
          "expected 'auto' or a number > 0"},
