@@ -73,7 +73,7 @@ TEST(HertzMindlin, HistoryIsRotatedIntoTheTangentPlaneKeepingItsLength) {
     c.overlap = 1e-6;
     c.r_eff = 1e-3;
     c.m_eff = 1e-6;
-    HertzMindlin::History h{{1e-7, 0, 0}};
+    HertzMindlin::History h{{1e-7, 0, 0}, 0, {}};
     HertzMindlin::evaluate(p, c, h, 1e-7);
     EXPECT_NEAR(norm(h.tangential), 1e-7, 1e-20);
     EXPECT_NEAR(dot(h.tangential, c.normal), 0.0, 1e-22);

@@ -71,7 +71,7 @@ TEST(ModelsHertz, ElasticNormalForceWithoutDamping) {
     EXPECT_EQ(Hertz::evaluate(p, state(1e-6, +0.7, 1e-3, 1e-6), h2, 1e-8).normal_force, f.normal_force);
     EXPECT_EQ(f.force.z, f.normal_force);
     // Apart (in range): nothing, and no tangential memory.
-    Hertz::History h3{{1e-4, 0, 0}, 0};
+    Hertz::History h3{{1e-4, 0, 0}, 0, {}};
     const ContactForce g = Hertz::evaluate(p, state(-1e-9, -0.5, 1e-3, 1e-6), h3, 1e-8);
     EXPECT_EQ(g.force, Vec3{});
     EXPECT_EQ(h3.tangential, Vec3{});

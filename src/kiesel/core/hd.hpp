@@ -8,3 +8,21 @@
 #define KIESEL_HD
 #endif
 #define KIESEL_HDI KIESEL_HD inline
+
+// KIESEL_NOINLINE keeps a rarely taken branch (an optional law) out of the
+// contact loops, where its code would stop the compiler from inlining the
+// common path.
+#if defined(__CUDACC__)
+#define KIESEL_NOINLINE __noinline__
+#else
+#define KIESEL_NOINLINE __attribute__((noinline))
+#endif
+
+// KIESEL_FORCEINLINE: for the default contact model, whose evaluate the
+// compiler would otherwise call out of line in the contact loops (a call
+// per contact costs the dense benchmark B2 ~15 % more instructions).
+#if defined(__CUDACC__)
+#define KIESEL_FORCEINLINE __forceinline__
+#else
+#define KIESEL_FORCEINLINE inline __attribute__((always_inline))
+#endif

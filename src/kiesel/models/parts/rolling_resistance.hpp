@@ -34,18 +34,13 @@ enum class RollingModel : std::uint8_t {
     Epsd = 1,
 };
 
-// The rolling torque on particle i (the partner gets its opposite) for
-// the model's parameters p (mu_r, rolling_model, rolling_damping), the
-// friction load `load`, the normal contact stiffness k_n (EPSD), the
-// contact c, this contact's tangential force f_t on i and the rolling
-// spring (history; cleared where the torque is off). Zero while mu_r is
-// zero and where `pressed` is false. Forced inline: as a plain inline call
-// the compiler orders the contact models' code differently (slower).
+namespace detail {
+
+// The torque while mu_r > 0 (rolling_resistance_torque below).
 template <class Params>
-KIESEL_HDI __attribute__((always_inline)) Vec3 rolling_resistance_torque(const Params& p, real load, real k_n,
-                                                                         const ContactState& c, const Vec3& f_t,
-                                                                         Vec3& spring, real dt, bool pressed = true) {
-    if (!(p.mu_r > 0) || !pressed || !(load > 0)) {
+KIESEL_HD KIESEL_NOINLINE Vec3 rolling_torque(const Params& p, real load, real k_n, const ContactState& c,
+                                              const Vec3& f_t, Vec3& spring, real dt, bool pressed) {
+    if (!pressed || !(load > 0)) {
         spring = Vec3{};
         return Vec3{};
     }
@@ -79,6 +74,24 @@ KIESEL_HDI __attribute__((always_inline)) Vec3 rolling_resistance_torque(const P
     const real inv_sum = inv_i + inv_j;
     if (inv_sum > 0 && w_len < m_max * dt * inv_sum) return w_end * (-1 / (dt * inv_sum));  // stops the spin
     return w_end * (-m_max / w_len);
+}
+
+}  // namespace detail
+
+// The rolling torque on particle i (the partner gets its opposite) for
+// the model's parameters p (mu_r, rolling_model, rolling_damping), the
+// friction load `load`, the normal contact stiffness k_n (EPSD), the
+// contact c, this contact's tangential force f_t on i and the rolling
+// spring (history; cleared where the torque is off). Zero while mu_r is
+// zero (the spring then stays as it is, zero) and where `pressed` is false.
+// The law itself is out of line: most runs have mu_r = 0, and its code
+// inlined into every contact model would keep the compiler from inlining
+// the models into the contact loops.
+template <class Params>
+KIESEL_HDI Vec3 rolling_resistance_torque(const Params& p, real load, real k_n, const ContactState& c, const Vec3& f_t,
+                                          Vec3& spring, real dt, bool pressed = true) {
+    if (!(p.mu_r > 0)) return Vec3{};
+    return detail::rolling_torque(p, load, k_n, c, f_t, spring, dt, pressed);
 }
 
 }  // namespace kiesel::models

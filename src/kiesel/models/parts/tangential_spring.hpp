@@ -36,6 +36,26 @@ KIESEL_HDI real friction_load(TangentialLaw law, real elastic_normal_force, real
     return elastic_normal_force > 0 ? elastic_normal_force : 0;
 }
 
+namespace detail {
+
+// MUSEN's cap on the spring alone, the dashpot c_t v_t added while sticking
+// (xi already advanced). Out of line, to keep the default law's contact
+// models small enough to inline into the contact loops.
+KIESEL_HD KIESEL_NOINLINE inline Vec3 musen_tangential_force(Vec3& xi, const Vec3& v_t, real k_t, real f_t_max,
+                                                             real c_t) {
+    Vec3 f_t = -k_t * xi;
+    const real f_len2 = norm2(f_t);
+    if (f_len2 > f_t_max * f_t_max) {
+        f_t = f_t * (f_t_max / sqrt(f_len2));
+        xi = k_t > 0 ? f_t * (-1.0 / k_t) : Vec3{};
+    } else {
+        f_t += c_t * v_t;
+    }
+    return f_t;
+}
+
+}  // namespace detail
+
 // The tangential spring of the contact models that keep a displacement xi
 // (hertz_mindlin, jkr, popov_jkr, linear_spring_dashpot), written once:
 // the old xi is rotated into the current tangent plane keeping its length,
@@ -52,17 +72,7 @@ KIESEL_HDI Vec3 tangential_spring_force(Vec3& xi, const Vec3& n, const Vec3& v_t
         if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
     }
     xi += v_t * dt;
-    if (law == TangentialLaw::Musen) {
-        Vec3 f_t = -k_t * xi;
-        const real f_len2 = norm2(f_t);
-        if (f_len2 > f_t_max * f_t_max) {
-            f_t = f_t * (f_t_max / sqrt(f_len2));
-            xi = k_t > 0 ? f_t * (-1.0 / k_t) : Vec3{};
-        } else {
-            f_t += damping() * v_t;
-        }
-        return f_t;
-    }
+    if (law == TangentialLaw::Musen) return detail::musen_tangential_force(xi, v_t, k_t, f_t_max, damping());
     const Vec3 f_d = damping() * v_t;
     Vec3 f_t = f_d - k_t * xi;
     const real f_len2 = norm2(f_t);

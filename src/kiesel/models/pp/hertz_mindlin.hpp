@@ -39,7 +39,9 @@ struct HertzMindlin {
     // Uses the tangential spring; not `aux`.
     using History = PairHistory;
 
-    KIESEL_HDI static ContactForce evaluate(const Params& p, const ContactState& c, History& h, real dt) {
+    // Forced inline: the default model, worth its place in the contact loops.
+    KIESEL_HD KIESEL_FORCEINLINE static ContactForce evaluate(const Params& p, const ContactState& c, History& h,
+                                                              real dt) {
         if (c.overlap <= 0) {  // within contact range but apart: no force, no spring
             h.tangential = Vec3{};
             h.rolling = Vec3{};
