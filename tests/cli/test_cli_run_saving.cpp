@@ -1,5 +1,6 @@
 // kiesel run's saving end to end: with the writer thread every frame arrives, in order, with the
-// state of its own step; a disk too small for the estimated output stops the run before any step.
+// state of its own step; frame 0 holds the contacts the run starts from; a disk too small for the
+// estimated output stops the run before any step.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,6 +63,32 @@ TEST_F(CliSavingTest, EveryFrameArrivesInOrderWithTheStateOfItsStep) {
         EXPECT_EQ(a.position, b.position) << "step " << 100 * j;
         EXPECT_EQ(a.velocity, b.velocity) << "step " << 100 * j;
         EXPECT_EQ(a.force, b.force) << "step " << 100 * j;
+    }
+}
+
+// A 3 x 3 layer of particles (radius R) pressed 0.01 R into each other (spacing 1.99 R) and
+// into the floor: 12 touching neighbour pairs (2 x 3 along x, 3 x 2 along y; the diagonals are
+// 2.8 R apart) and 9 floor contacts, one each although the plane's two triangles share the
+// diagonal some of them sit on. Frame 0 of the file must say so, not 0.
+TEST_F(CliSavingTest, FrameZeroHoldsTheStartingContacts) {
+    std::ofstream(dir_ / "pressed.yaml") <<
+        R"(simulation: {time_step: 5.0e-6, end_time: 1.0e-4, save_interval: 5.0e-5}
+materials: [{name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}]
+particles:
+  - lattice: {material: glass, radius: 1.0e-3, origin: [0, 0, 0.99e-3], spacing: 1.99e-3, count: [3, 3, 1]}
+walls:
+  - {name: floor, material: glass, plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}}
+)";
+    for (const char* device : {"cpu", "device-host"}) {
+        const std::string out = std::string("pressed_") + device + ".h5";
+        const Result r = kiesel("run pressed.yaml -o " + out + " --device " + device + " -q");
+        ASSERT_EQ(r.code, 0) << r.out << r.err;
+        const ResultsReader results((dir_ / out).string());
+        ASSERT_EQ(results.frame_count(), 3u);
+        const kiesel::Frame f0 = results.read_frame(0);
+        EXPECT_EQ(f0.step, 0u);
+        EXPECT_EQ(f0.contacts_pp, 12u) << device;
+        EXPECT_EQ(f0.contacts_pw, 9u) << device;
     }
 }
 

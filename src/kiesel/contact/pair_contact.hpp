@@ -24,12 +24,25 @@ struct PairBodies {
     real ti, tj;                  // K (0 without temperatures)
 };
 
+// Whether a pair at squared centre distance dist2 is outside contact range
+// (the contact spheres' radius sum `range`) or coincident: no contact then.
+KIESEL_HDI bool out_of_contact_range(real dist2, real range) { return dist2 >= range * range || dist2 == 0; }
+
+// Whether a pair counts as a contact, as the pair passes count it: in contact
+// range and overlapping as physical spheres (radii ri, rj), the test of
+// evaluate_pair and its overlap, without evaluating a model; for the counts of
+// a state that no step has evaluated yet.
+KIESEL_HDI bool counts_as_contact(const Vec3& xi, const Vec3& xj, real ri, real rj, real range) {
+    const real dist2 = norm2(xi - xj);
+    return !out_of_contact_range(dist2, range) && ri + rj - sqrt(dist2) > 0;
+}
+
 template <class Law>
 KIESEL_HDI bool evaluate_pair(const typename Law::Params& params, typename Law::History& history, const PairBodies& b,
                               real range, real dt, PairContactResult& out) {
     const Vec3 d = b.xi - b.xj;
     const real dist2 = norm2(d);
-    if (dist2 >= range * range || dist2 == 0) return false;
+    if (out_of_contact_range(dist2, range)) return false;
     const real sum_r = b.ri + b.rj;
     const real dist = sqrt(dist2);
     models::ContactState c;

@@ -70,6 +70,9 @@ KIESEL_HDI void apply_uniqueness_rule(WallTouch* touches, int count, const std::
     }
 }
 
+// Overlap of the physical sphere (radius r) with the wall at a touch (< 0: apart).
+KIESEL_HDI real wall_overlap(const WallTouch& t, real r) { return r - t.distance; }
+
 // Contact state of a particle with a wall point. The arm runs from the
 // centre to the wall surface; overlap = r - distance (< 0 while apart).
 KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec3& p, const Vec3& v, const Vec3& w,
@@ -77,7 +80,7 @@ KIESEL_HDI models::ContactState wall_contact_state(const WallTouch& t, const Vec
                                                    const Vec3& wall_angular_velocity, const Vec3& face_normal) {
     models::ContactState c;
     c.normal = t.distance > 1e-12 * r ? (p - t.point) * (1 / t.distance) : face_normal;
-    c.overlap = r - t.distance;
+    c.overlap = wall_overlap(t, r);
     c.rel_velocity = v - t.distance * cross(w, c.normal) - wall_velocity;
     c.rel_angular_velocity = w - wall_angular_velocity;
     c.r_eff = r;
@@ -135,6 +138,42 @@ struct WallContactSums {
 // finer than the particles, which the caller reports as an error.
 constexpr int kMaxWallTouches = 32;
 
+// The triangles of slots [begin, end) of a particle's wall list that its
+// contact sphere (centre x, radius `range`) reaches, in slot order: the
+// candidates of the uniqueness rule. Returns their number, -1 if more than
+// kMaxWallTouches.
+KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryView& g, std::uint32_t begin,
+                                 std::uint32_t end, const std::uint32_t* slot_triangle, WallTouch* touches) {
+    int count = 0;
+    for (std::uint32_t s = begin; s < end; ++s) {
+        const std::uint32_t tri = slot_triangle[s];
+        if (fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= range) continue;  // beyond the triangle's plane
+        WallTouch wt;
+        wt.slot = s;
+        wt.triangle = tri;
+        if (!touch_triangle(x, range, g.vertices, g.triangles[tri], wt)) continue;
+        if (count == kMaxWallTouches) return -1;
+        touches[count++] = wt;
+    }
+    return count;
+}
+
+// The wall contacts of one particle (physical radius r, contact radius
+// `range`) as particle_wall_contacts counts them (kept by the uniqueness rule,
+// overlap > 0), without evaluating a model or touching a history: for the
+// counts of a state that no step has evaluated yet. -1: too many triangles.
+KIESEL_HDI int count_wall_contacts(const Vec3& x, real r, real range, const WallGeometryView& g, std::uint32_t begin,
+                                   std::uint32_t end, const std::uint32_t* slot_triangle) {
+    WallTouch touches[kMaxWallTouches];
+    const int count = find_wall_touches(x, range, g, begin, end, slot_triangle, touches);
+    if (count <= 0) return count;
+    apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * r);
+    int contacts = 0;
+    for (int a = 0; a < count; ++a)
+        if (touches[a].kept && wall_overlap(touches[a], r) > 0) ++contacts;
+    return contacts;
+}
+
 // All wall contacts of one particle, written once for the CPU loop and the
 // CUDA kernel: closest points within the contact radius, uniqueness rule,
 // history hand-over between neighbouring triangles, the model, and the
@@ -149,23 +188,16 @@ KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t
                                                   real dt, Vec3& f, Vec3& t, Sink&& sink) {
     WallContactSums sums;
     WallTouch touches[kMaxWallTouches];
-    int count = 0;
-    bool had_contact = false;
-    for (std::uint32_t s = begin; s < end; ++s) {
-        const std::uint32_t tri = slot_triangle[s];
-        had_contact = had_contact || history[s].active;
-        if (fabs(dot(g.normals[tri], b.x) - g.plane_offsets[tri]) >= b.range) continue;  // beyond the triangle's plane
-        WallTouch wt;
-        wt.slot = s;
-        wt.triangle = tri;
-        if (!touch_triangle(b.x, b.range, g.vertices, g.triangles[tri], wt)) continue;
-        if (count == kMaxWallTouches) {
-            sums.contacts = -1;
-            return sums;
-        }
-        touches[count++] = wt;
+    const int count = find_wall_touches(b.x, b.range, g, begin, end, slot_triangle, touches);
+    if (count < 0) {
+        sums.contacts = -1;
+        return sums;
     }
-    if (count == 0 && !had_contact) return sums;
+    if (count == 0) {  // nothing in range: done, unless a contact of the last step must end
+        bool had_contact = false;
+        for (std::uint32_t s = begin; s < end; ++s) had_contact = had_contact || history[s].active;
+        if (!had_contact) return sums;
+    }
     apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * b.r);
 
     for (int a = 0; a < count; ++a) {

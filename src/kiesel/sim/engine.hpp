@@ -20,6 +20,13 @@ public:
     virtual Frame snapshot() const = 0;
     virtual StepStats current_stats() const = 0;
     virtual int thread_count() const = 0;
+    // Builds the neighbour lists of a state that no step has evaluated (the
+    // one the engine was made with) and sets the stats' contact counts from
+    // them, with the pair passes' tests (physical overlap > 0, the walls'
+    // uniqueness rule), so that frames before the first step report the
+    // contacts the run starts from. Changes no particle, wall or contact
+    // state; the first step uses these lists instead of building its own.
+    virtual void count_initial_contacts() = 0;
     // Replaces the state with a saved one (positions, half-step velocities,
     // spins, orientations, activity, step counter, contact history).
     virtual void restore(const Frame& frame) = 0;

@@ -12,6 +12,18 @@ namespace kiesel::sim {
 struct Simulator::Impl {
     std::unique_ptr<Engine> engine;
     double dt;
+    // The initial state's contacts are still to be counted: until the first
+    // step or the first look at the state, whichever comes first. Counted on
+    // that look, not at construction, so that a run that only steps builds
+    // its first lists in its first step as before (and a device memory error
+    // of that build comes from step()). Not after a restore: the saved counts hold.
+    bool initial_counts_due = false;
+
+    void count_initial_contacts_if_due() {
+        if (!initial_counts_due) return;
+        initial_counts_due = false;
+        engine->count_initial_contacts();
+    }
 };
 
 const char* backend_name(Backend b) {
@@ -46,10 +58,12 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::
             break;
     }
     impl_->dt = scene.time_step;
+    impl_->initial_counts_due = true;
 }
 Simulator::Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart) : Simulator(scene, options) {
     check_restart_frame(scene, restart);
     impl_->engine->restore(restart);
+    impl_->initial_counts_due = false;
 }
 
 void check_restart_frame(const Scene& scene, const Frame& f) {
@@ -84,18 +98,27 @@ void check_restart_frame(const Scene& scene, const Frame& f) {
 
 Simulator::~Simulator() = default;
 
-void Simulator::step() { impl_->engine->step(); }
+void Simulator::step() {
+    impl_->initial_counts_due = false;  // the step's own pass counts them
+    impl_->engine->step();
+}
 
 void Simulator::advance_to(double t) {
-    while (impl_->engine->current_time() < t - 0.5 * impl_->dt) impl_->engine->step();
+    while (impl_->engine->current_time() < t - 0.5 * impl_->dt) step();
 }
 
 double Simulator::time() const { return impl_->engine->current_time(); }
 std::uint64_t Simulator::step_count() const { return impl_->engine->steps(); }
 double Simulator::time_step() const { return impl_->dt; }
-StepStats Simulator::stats() const { return impl_->engine->current_stats(); }
+StepStats Simulator::stats() const {
+    impl_->count_initial_contacts_if_due();
+    return impl_->engine->current_stats();
+}
 int Simulator::threads() const { return impl_->engine->thread_count(); }
-Frame Simulator::frame() const { return impl_->engine->snapshot(); }
+Frame Simulator::frame() const {
+    impl_->count_initial_contacts_if_due();
+    return impl_->engine->snapshot();
+}
 std::vector<std::pair<std::string, double>> Simulator::phase_seconds() const { return impl_->engine->phase_seconds(); }
 DeviceMemory Simulator::device_memory() const { return impl_->engine->device_memory(); }
 

@@ -75,7 +75,10 @@ public:
     double time() const;           // s
     std::uint64_t step_count() const;
     double time_step() const;  // s
-    Frame frame() const;       // state now; velocities are the half-step ones, v(time - dt/2)
+    // State now; velocities are the half-step ones, v(time - dt/2). Before the
+    // first step, frame() and stats() count the initial state's contacts (on
+    // the first call; the first step then uses the lists built for it).
+    Frame frame() const;
     StepStats stats() const;
     int threads() const;  // OpenMP threads in use (see effective_threads)
     // Seconds per phase of the step with SimulatorOptions::profile (device engine).

@@ -98,6 +98,11 @@ public:
     }
 
     void step() override { do_step(); }
+    void count_initial_contacts() override {
+        if (needs_rebuild()) rebuild();
+        lists_for_first_step_ = true;
+        count_contacts();
+    }
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_index_; }
     StepStats current_stats() const override { return stats_; }
@@ -294,6 +299,31 @@ private:
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         if (deep) report_deepest_pair();
         stats_.contacts_pp = contacts;
+    }
+
+    // The contacts of the present state, counted as the passes count them
+    // (pair_pass_as, particle_wall_contacts) but without evaluating a model.
+    void count_contacts() {
+        const std::size_t n = p_.size();
+        const contact::WallGeometryView wall_view = walls_.view();
+        std::uint64_t pairs = 0, walls = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : pairs, walls)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!p_.active[i]) continue;
+            const Vec3 xi = p_.position[i];
+            const real ri = p_.radius[i], rci = p_.contact_radius[i];
+            for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
+                const std::uint32_t j = pairs_.partner[k];
+                if (p_.active[j] &&
+                    contact::counts_as_contact(xi, p_.position[j], ri, p_.radius[j], rci + p_.contact_radius[j]))
+                    ++pairs;
+            }
+            const int c = contact::count_wall_contacts(xi, ri, rci, wall_view, wall_list_.offsets[i],
+                                                       wall_list_.offsets[i + 1], wall_list_.triangle.data());
+            if (c > 0) walls += static_cast<std::uint64_t>(c);  // -1 (too many triangles): the first step reports it
+        }
+        stats_.contacts_pp = pairs;
+        stats_.contacts_pw = walls;
     }
 
     // Rare path: find the pair that overlaps most (lowest ids first) and stop.
@@ -502,7 +532,9 @@ private:
         time_ = static_cast<double>(step_index_) * dt;
         walls_.move_to(time_);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (tuner_.record_step(seconds, rebuilt)) force_rebuild_ = true;
+        // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
+        if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
+        lists_for_first_step_ = false;
     }
 
     // Contacts of the last step with their springs, in (id, id) order: row
@@ -552,6 +584,7 @@ private:
     double time_at_build_ = 0;
     real max_disp2_ = 0;  // largest squared particle displacement since the build
     bool force_rebuild_ = true;
+    bool lists_for_first_step_ = false;  // count_initial_contacts built the lists the next step uses
 
     double time_ = 0;
     std::uint64_t step_index_ = 0;

@@ -107,9 +107,7 @@ public:
         set_threads();
         const auto start = std::chrono::steady_clock::now();
         phase_start_ = start;
-        const real half = 0.5 * skin_;
-        const bool rebuilt =
-            force_rebuild_ || max_disp2_ > half * half || walls_.max_displacement(time_at_build_, time_) > half;
+        const bool rebuilt = needs_rebuild();
         if (rebuilt) rebuild_or_explain();
         lap(0);
         const real dt = scene_.time_step;
@@ -140,7 +138,22 @@ public:
         upload_walls(false);
         lap(4);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (tuner_.record_step(seconds, rebuilt)) force_rebuild_ = true;
+        // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
+        if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
+        lists_for_first_step_ = false;
+    }
+
+    void count_initial_contacts() override {
+        set_threads();
+        if (needs_rebuild()) rebuild_or_explain();
+        lists_for_first_step_ = true;
+        const ContactCounts c =
+            thrust::transform_reduce(exec(), count_from(0), count_from(n_),
+                                     CountContacts{view(), raw(pairs_.offsets), raw(pairs_.partner), wall_view(),
+                                                   raw(wall_list_.offsets), raw(wall_list_.triangle)},
+                                     ContactCounts{0, 0}, MergeContactCounts{});
+        stats_.contacts_pp = c.pairs;
+        stats_.contacts_pw = c.walls;
     }
 
     double current_time() const override { return time_; }
@@ -315,6 +328,11 @@ public:
 
 private:
     static constexpr int kPhases = 5;
+
+    bool needs_rebuild() const {
+        const real half = 0.5 * skin_;
+        return force_rebuild_ || max_disp2_ > half * half || walls_.max_displacement(time_at_build_, time_) > half;
+    }
 
     template <class Law>
     void pair_pass(const ParticleView& p, real dt) {
@@ -717,6 +735,7 @@ private:
     double time_ = 0, time_at_build_ = 0;
     std::uint64_t step_ = 0, builds_ = 0;
     bool force_rebuild_ = true;
+    bool lists_for_first_step_ = false;     // count_initial_contacts built the lists the next step uses
     bool resumed_ = false;                  // restore() done, no step since
     std::vector<WallState> resumed_walls_;  // the walls of the frame restored from
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;

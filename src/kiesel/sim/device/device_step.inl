@@ -133,6 +133,41 @@ struct MergeTotals {
 static_assert(sizeof(StepInfo) == 16, "StepInfo is read and written per particle and step");
 static_assert(contact::kMaxWallTouches <= 0xFFFF, "wall contacts per particle must fit StepInfo");
 
+// The contacts of a state that no step has evaluated, per particle as PairPass and
+// GatherIntegrate count them (own pair slots, wall slots) but without a model, and their sum.
+struct ContactCounts {
+    std::uint64_t pairs, walls;
+};
+struct CountContacts {
+    ParticleView p;
+    const std::uint32_t* offsets;
+    const std::uint32_t* partner;
+    contact::WallGeometryView walls;
+    const std::uint32_t* wall_offsets;
+    const std::uint32_t* wall_triangle;
+    KIESEL_HDI ContactCounts operator()(std::uint32_t i) const {
+        ContactCounts c{0, 0};
+        if (!p.active[i]) return c;
+        const Vec3 xi = p.position[i];
+        const real ri = p.radius[i], rci = p.contact_radius[i];
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const std::uint32_t j = partner[k];
+            if (p.active[j] &&
+                contact::counts_as_contact(xi, p.position[j], ri, p.radius[j], rci + p.contact_radius[j]))
+                ++c.pairs;
+        }
+        const int w =
+            contact::count_wall_contacts(xi, ri, rci, walls, wall_offsets[i], wall_offsets[i + 1], wall_triangle);
+        if (w > 0) c.walls = static_cast<std::uint64_t>(w);  // -1 (too many triangles): the first step reports it
+        return c;
+    }
+};
+struct MergeContactCounts {
+    KIESEL_HDI ContactCounts operator()(const ContactCounts& a, const ContactCounts& b) const {
+        return {a.pairs + b.pairs, a.walls + b.walls};
+    }
+};
+
 struct NoSink {
     KIESEL_HDI void operator()(std::uint32_t, std::uint32_t, const Vec3&, const Vec3&) const {}
 };
