@@ -13,9 +13,9 @@ using namespace kiesel::testing;
 
 namespace {
 
-constexpr real kR = 1e-3;             // m, every particle's radius
-constexpr real kDelta = 0.01 * kR;    // m, every starting overlap (1 %: below the overlap warning at 2 %)
-constexpr real kSit = kR - kDelta;    // m, centre height of a particle pressed into the floor
+constexpr real kR = 1e-3;                 // m, every particle's radius
+constexpr real kDelta = 0.01 * kR;        // m, every starting overlap (1 %: below the overlap warning at 2 %)
+constexpr real kSit = kR - kDelta;        // m, centre height of a particle pressed into the floor
 constexpr real kTouch = 2 * kR - kDelta;  // m, centre distance of a pressed pair
 
 // On the fan plane z = 0 (4 triangles around a centre vertex, their diagonals
@@ -42,13 +42,13 @@ Scene pressed_scene() {
         p.contact_radius = contact_radius;
         s.particles.push_back(p);
     };
-    add({0, 0, kSit});                     // A
-    add({5 * kR, 0, kSit});                // B
-    add({5 * kR, 5 * kR, kSit});           // C
-    add({0, 0, kSit + kTouch});            // D
-    add({-kTouch, 0, kSit});               // E
-    add({10 * kR, -5 * kR, 5 * kR}, 1.2 * kR);        // F
-    add({10 * kR, -2.9 * kR, 5 * kR}, 1.2 * kR);      // G: 2.1 R from F
+    add({0, 0, kSit});                               // A
+    add({5 * kR, 0, kSit});                          // B
+    add({5 * kR, 5 * kR, kSit});                     // C
+    add({0, 0, kSit + kTouch});                      // D
+    add({-kTouch, 0, kSit});                         // E
+    add({10 * kR, -5 * kR, 5 * kR}, 1.2 * kR);       // F
+    add({10 * kR, -2.9 * kR, 5 * kR}, 1.2 * kR);     // G: 2.1 R from F
     add({-10 * kR, -10 * kR, 1.05 * kR}, 1.2 * kR);  // H
     return s;
 }

@@ -141,12 +141,17 @@ constexpr int kMaxWallTouches = 32;
 // The triangles of slots [begin, end) of a particle's wall list that its
 // contact sphere (centre x, radius `range`) reaches, in slot order: the
 // candidates of the uniqueness rule. Returns their number, -1 if more than
-// kMaxWallTouches.
+// kMaxWallTouches. `visit(slot)` sees every slot on the way (the force pass
+// reads the slots' histories in the same loop: a second loop cost the
+// general CUDA wall kernel registers).
+template <class Visit>
 KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryView& g, std::uint32_t begin,
-                                 std::uint32_t end, const std::uint32_t* slot_triangle, WallTouch* touches) {
+                                 std::uint32_t end, const std::uint32_t* slot_triangle, WallTouch* touches,
+                                 Visit&& visit) {
     int count = 0;
     for (std::uint32_t s = begin; s < end; ++s) {
         const std::uint32_t tri = slot_triangle[s];
+        visit(s);
         if (fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= range) continue;  // beyond the triangle's plane
         WallTouch wt;
         wt.slot = s;
@@ -165,7 +170,7 @@ KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryVi
 KIESEL_HDI int count_wall_contacts(const Vec3& x, real r, real range, const WallGeometryView& g, std::uint32_t begin,
                                    std::uint32_t end, const std::uint32_t* slot_triangle) {
     WallTouch touches[kMaxWallTouches];
-    const int count = find_wall_touches(x, range, g, begin, end, slot_triangle, touches);
+    const int count = find_wall_touches(x, range, g, begin, end, slot_triangle, touches, [](std::uint32_t) {});
     if (count <= 0) return count;
     apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * r);
     int contacts = 0;
@@ -188,16 +193,14 @@ KIESEL_HDI WallContactSums particle_wall_contacts(const WallBody& b, std::size_t
                                                   real dt, Vec3& f, Vec3& t, Sink&& sink) {
     WallContactSums sums;
     WallTouch touches[kMaxWallTouches];
-    const int count = find_wall_touches(b.x, b.range, g, begin, end, slot_triangle, touches);
+    bool had_contact = false;
+    const int count = find_wall_touches(b.x, b.range, g, begin, end, slot_triangle, touches,
+                                        [&](std::uint32_t s) { had_contact = had_contact || history[s].active; });
     if (count < 0) {
         sums.contacts = -1;
         return sums;
     }
-    if (count == 0) {  // nothing in range: done, unless a contact of the last step must end
-        bool had_contact = false;
-        for (std::uint32_t s = begin; s < end; ++s) had_contact = had_contact || history[s].active;
-        if (!had_contact) return sums;
-    }
+    if (count == 0 && !had_contact) return sums;
     apply_uniqueness_rule(touches, count, g.triangles, 1e-9 * b.r);
 
     for (int a = 0; a < count; ++a) {
