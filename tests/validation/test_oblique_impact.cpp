@@ -27,9 +27,7 @@
 //
 // MUSEN's law (tangential_law: musen) adds the dashpot after the cap and
 // caps with the damped normal force: MusenLawExceedsMuTimesNormalImpulse
-// shows the excess the issue found (about 17 % at e = 0.5, mu = 0.4).
-// The damped cases (e = 0.2, 0.5) fail with the Coulomb law of f22acd4 and
-// are disabled for now: see DISABLED_GrossSlidingDamped below.
+// shows the excess the issue found (15 % here at e = 0.5, mu = 0.4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -224,27 +222,15 @@ std::vector<ImpactCase> cases(std::initializer_list<real> restitutions) {
     return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(GrossSliding, ObliqueImpact, ::testing::ValuesIn(cases({1.0})),
-                         [](const auto& info) { return case_name(info.param); });
-
-// KNOWN FAILURE of the Coulomb law of f22acd4, disabled so that the suite
-// stays green; run with --gtest_also_run_disabled_tests. With damping the
-// tangential impulse falls SHORT of mu J_n, by the same fraction at every mu
-// and on the wall and the pair alike (dt = t_c / 200; in brackets dt -> 0):
-//   e = 0.2: |J_t| / (mu J_n) = 0.951 (0.958),  e = 0.5: 0.987 (0.991),  e = 1: 1.00000.
-// Why: where the cap acts the spring is set to xi = (F_d - F_cap) / k_t, so
-// that spring plus dashpot give the cap (as LAMMPS). At contact onset the
-// Tsuji dashpot (~ delta^(1/4)) far exceeds the cap (~ delta^(3/2)), so xi
-// points against the slip; as delta grows k_t (~ delta^(1/2)) outgrows the
-// dashpot coefficient and the reversed spring pulls the total below the cap:
-// at e = 0.2 the contact "sticks" for steps 16-26 of 259 and the force
-// passes through zero there, while the contact point slides at full speed.
-// Setting the spring to carry the capped force alone, xi = -F_cap / k_t,
-// while still capping spring + dashpot, gives 0.993 (e = 0.2) and 0.996
-// (e = 0.5) at t_c / 200, 0.9991 and 0.9996 at t_c / 1600, and passes every
-// case here (the rest is the dashpot's impulse, zero only as dt -> 0).
-// Rename to GrossSlidingDamped once the law is fixed.
-INSTANTIATE_TEST_SUITE_P(DISABLED_GrossSlidingDamped, ObliqueImpact, ::testing::ValuesIn(cases({0.2, 0.5})),
+// Every restitution, damped or not. With damping the ratio |J_t| / (mu J_n)
+// is 0.993 (e = 0.2) and 0.996 (e = 0.5) at dt = t_c / 200 (0.9991, 0.9996
+// at t_c / 1600: the rest is the time step). The spring must carry the
+// capped force alone where the cap acts: LAMMPS' rule, spring plus dashpot
+// give the cap, turns the spring against the slip at contact onset (the
+// Tsuji dashpot ~ delta^(1/4) far exceeds the cap ~ delta^(3/2)) and the
+// force falls below the cap while the contact slides: 0.951 and 0.987, which
+// these cases catch.
+INSTANTIATE_TEST_SUITE_P(GrossSliding, ObliqueImpact, ::testing::ValuesIn(cases({0.2, 0.5, 1.0})),
                          [](const auto& info) { return case_name(info.param); });
 
 // MUSEN's law at the issue's case, e = 0.5 and mu = 0.4: the tangential

@@ -81,7 +81,7 @@ states:
       normal_force: 0.005732232986291015
       heat: 0
       history:
-        tangential: [-1.8755677256548139e-06, -1.304748549872762e-06, 0]
+        tangential: [3.123968091286369e-07, 8.030170997308395e-09, 0]
         aux: 1
   - name: apart_formed
     contact:

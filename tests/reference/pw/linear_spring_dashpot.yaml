@@ -82,7 +82,7 @@ states:
       normal_force: 0.0060355338200297065
       heat: 0
       history:
-        tangential: [-2.7819458323487224e-06, -1.8454631241909013e-06, 0]
+        tangential: [3.123032867333726e-07, 1.1086347258355732e-08, 0]
         aux: 1
   - name: apart_formed
     contact:
