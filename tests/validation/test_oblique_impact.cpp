@@ -65,15 +65,15 @@ std::string case_name(const ImpactCase& c) {
 
 // What one impact gives, for sphere 0.
 struct ImpactResult {
-    real j_n = 0;        // kg m/s, normal impulse, sum of (F . n_k) dt
-    Vec3 j_t;            // kg m/s, tangential impulse, sum of the tangential parts of F dt
-    Vec3 j_n_vec;        // kg m/s, sum of (F . n_k) n_k dt: along the mean normal
-    Vec3 impulse;        // kg m/s, sum of F dt
-    Vec3 momentum;       // kg m/s, m Delta v (= impulse: leap-frog kicks by F dt / m)
-    Vec3 dw;             // rad/s, Delta w
-    Vec3 d_cross_jt;     // sum of d_k x F_t dt: the closed form's d x J_t per step
-    Vec3 slip0;          // m/s, initial tangential slip of the contact point
-    real slip_change;    // m/s, 3.5 mu (1 + e) v_n: the slip's change over the impact
+    real j_n = 0;      // kg m/s, normal impulse, sum of (F . n_k) dt
+    Vec3 j_t;          // kg m/s, tangential impulse, sum of the tangential parts of F dt
+    Vec3 j_n_vec;      // kg m/s, sum of (F . n_k) n_k dt: along the mean normal
+    Vec3 impulse;      // kg m/s, sum of F dt
+    Vec3 momentum;     // kg m/s, m Delta v (= impulse: leap-frog kicks by F dt / m)
+    Vec3 dw;           // rad/s, Delta w
+    Vec3 d_cross_jt;   // sum of d_k x F_t dt: the closed form's d x J_t per step
+    Vec3 slip0;        // m/s, initial tangential slip of the contact point
+    real slip_change;  // m/s, 3.5 mu (1 + e) v_n: the slip's change over the impact
     real max_overlap = 0;
     real l_drift = 0;  // pair: largest |L - L_0| / |L_0| over the steps
     int steps = 0;     // steps in contact
@@ -149,15 +149,15 @@ ImpactResult run_impact(const ImpactCase& c) {
     for (int k = 0; k < 100000; ++k) {
         sim.step();
         const Frame f = sim.frame();
-        if (!wall_case)
-            r.l_drift = std::max(r.l_drift, norm(angular_momentum(f, m, inertia) - l0) / norm(l0));
+        if (!wall_case) r.l_drift = std::max(r.l_drift, norm(angular_momentum(f, m, inertia) - l0) / norm(l0));
         // The force of this step acted at the positions of the previous frame.
         const Vec3 force = f.force[0];
         if (norm(force) > 0) {
             started = true;
             ++r.steps;
             const Vec3 n = wall_case ? Vec3{0, 0, 1} : unit(prev.position[0] - prev.position[1]);
-            const real overlap = wall_case ? kR - prev.position[0].z : 2 * kR - norm(prev.position[0] - prev.position[1]);
+            const real overlap =
+                wall_case ? kR - prev.position[0].z : 2 * kR - norm(prev.position[0] - prev.position[1]);
             r.max_overlap = std::max(r.max_overlap, overlap);
             const real f_n = dot(force, n);
             const Vec3 f_t = force - f_n * n;
@@ -189,10 +189,11 @@ TEST_P(ObliqueImpact, TangentialImpulseIsMuTimesNormalImpulse) {
     // For the record: m Delta v split along one normal, the mean one.
     const Vec3 n_mean = unit(r.j_n_vec);
     const real ratio_fixed = norm(r.momentum - dot(r.momentum, n_mean) * n_mean) / (c.mu * dot(r.momentum, n_mean));
-    std::printf("%-18s steps %3d  delta/R %.2e  J_n/(m*(1+e)v_n) %.5f  |J_t|/(mu J_n) %.5f (one normal %.5f)  "
-                "|Dw - 5/2 d x Dv_t / R|/|Dw| %.2e  L drift %.1e\n",
-                case_name(c).c_str(), r.steps, r.max_overlap / kR, r.j_n / (m_star * (1 + c.e) * kVn), ratio,
-                ratio_fixed, norm(r.dw - spin_closed_form) / norm(r.dw), r.l_drift);
+    std::printf(
+        "%-18s steps %3d  delta/R %.2e  J_n/(m*(1+e)v_n) %.5f  |J_t|/(mu J_n) %.5f (one normal %.5f)  "
+        "|Dw - 5/2 d x Dv_t / R|/|Dw| %.2e  L drift %.1e\n",
+        case_name(c).c_str(), r.steps, r.max_overlap / kR, r.j_n / (m_star * (1 + c.e) * kVn), ratio, ratio_fixed,
+        norm(r.dw - spin_closed_form) / norm(r.dw), r.l_drift);
     // Gross sliding throughout: the slip is twice its change over the impact.
     ASSERT_GE(norm(r.slip0), 1.99 * r.slip_change);
     // The force of the frames is what changed the velocity: sum F dt = m Delta v.

@@ -111,11 +111,11 @@ TEST_P(RollingResistance, StopsAfterTheClosedFormDistanceAndStaysStopped) {
     // 2e-8 m/s). Once that has died out (10 ms, 40 ms) it must stay put.
     const double settle = model == kEpsd ? 0.04 : 0.01;
     const Rest rest = watch_rest(sim, stop.time + settle, stop.time + settle + 0.02);
-    std::printf("%-16s from t1: dist/closed %.5f time/closed %.5f; from 0: dist/closed %.5f time/closed %.5f; "
-                "rest over 20 ms: |v| < %.2e m/s, |w| < %.2e rad/s, |dx| %.2e m\n",
-                model_name(model), (stop.position[0].x - f1.position[0].x) / s1,
-                (stop.time - f1.time) / (v1 / decel), (stop.position[0].x - x0.x) / s0, stop.time / (v0 / decel),
-                rest.max_speed, rest.max_spin, rest.displacement);
+    std::printf(
+        "%-16s from t1: dist/closed %.5f time/closed %.5f; from 0: dist/closed %.5f time/closed %.5f; "
+        "rest over 20 ms: |v| < %.2e m/s, |w| < %.2e rad/s, |dx| %.2e m\n",
+        model_name(model), (stop.position[0].x - f1.position[0].x) / s1, (stop.time - f1.time) / (v1 / decel),
+        (stop.position[0].x - x0.x) / s0, stop.time / (v0 / decel), rest.max_speed, rest.max_spin, rest.displacement);
     EXPECT_NEAR(stop.position[0].x - f1.position[0].x, s1, 0.01 * s1);
     EXPECT_NEAR(stop.time - f1.time, v1 / decel, 0.01 * v1 / decel + kDt);
     if (model == kConstantTorque) {

@@ -100,10 +100,11 @@ void check_wall(const LeverResult& r, const char* what) {
     const real delta_max = hertz_impact(e_star, kR, m, kVn).delta_max;
     const real lever = inertia * norm(r.dw) / norm(r.j_t);
     const real closed_form = norm(r.dw) * kR / (2.5 * norm(r.j_t) / m);  // Delta w R / ((5/2) Delta v_t)
-    std::printf("%-16s delta_max/R %.3e (closed form %.3e)  (R - I|Dw|/|J_t|)/(kappa delta_max) %.4f  "
-                "Dw R/(5/2 Dv_t) - 1 %.3e  torque vs arm R-delta %.1e (vs arm R %.1e)\n",
-                what, r.max_overlap / kR, delta_max / kR, (kR - lever) / (kappa() * delta_max), closed_form - 1,
-                r.torque_error, r.torque_error_r);
+    std::printf(
+        "%-16s delta_max/R %.3e (closed form %.3e)  (R - I|Dw|/|J_t|)/(kappa delta_max) %.4f  "
+        "Dw R/(5/2 Dv_t) - 1 %.3e  torque vs arm R-delta %.1e (vs arm R %.1e)\n",
+        what, r.max_overlap / kR, delta_max / kR, (kR - lever) / (kappa() * delta_max), closed_form - 1, r.torque_error,
+        r.torque_error_r);
     EXPECT_NEAR(r.max_overlap, delta_max, 5e-3 * delta_max);  // Hertz (Chung & Ooi test 2 checks it too)
     EXPECT_LE(r.torque_error, 1e-9);
     // The integrated arm is R - kappa delta_max (1 % of the difference).
@@ -142,9 +143,10 @@ TEST(TorqueLever, TwoSpinningSpheres) {
     b.angular_velocity = {0, 0, 0.4 * slip / kR};
     const LeverResult r = run({a, b}, true, mu);
     const real lever = r.sum_torque / r.sum_ft;
-    std::printf("pair spin        delta_max/R %.3e  (R - sum|tau|/sum|F_t|)/(kappa delta_max/2) %.4f  "
-                "torque vs arm R-delta/2 %.1e (vs arm R %.1e)\n",
-                r.max_overlap / kR, (kR - lever) / (kappa() * r.max_overlap / 2), r.torque_error, r.torque_error_r);
+    std::printf(
+        "pair spin        delta_max/R %.3e  (R - sum|tau|/sum|F_t|)/(kappa delta_max/2) %.4f  "
+        "torque vs arm R-delta/2 %.1e (vs arm R %.1e)\n",
+        r.max_overlap / kR, (kR - lever) / (kappa() * r.max_overlap / 2), r.torque_error, r.torque_error_r);
     EXPECT_LE(r.torque_error, 1e-9);
     EXPECT_NEAR(kR - lever, kappa() * r.max_overlap / 2, 0.01 * kappa() * r.max_overlap / 2);
 }
