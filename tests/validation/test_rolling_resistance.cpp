@@ -83,11 +83,12 @@ Rest watch_rest(sim::Simulator& sim, double t0, double t1) {
 class RollingResistance : public ::testing::TestWithParam<int> {};
 
 // (a) Rolling at v0 = 0.02 m/s: stops after 7 v^2 / (10 mu_r g) = 0.285 mm.
-// The closed form is checked from t1 = 2 ms, when the EPSD spring is fully
-// mobilised: while it builds up (its first ~20 us) its dashpot C_r w adds
-// up to 24 M_max at w = 20 rad/s (Ai et al.'s model C caps the spring, not
-// the dashpot), so from t = 0 an EPSD sphere stops 2.8 % short (measured);
-// the constant torque is checked from t = 0 as well.
+// The closed form is checked from t = 0 and from t1 = 2 ms. From a standing
+// start the EPSD spring builds up over its first ~20 us; the cap holds for
+// spring plus dashpot (rolling_resistance.hpp), so the torque never exceeds
+// M_max meanwhile. (With Ai et al.'s cap on the spring alone the dashpot
+// C_r w brakes up to 24 M_max at w = 20 rad/s and the sphere stops 2.8 %
+// short: this test caught that.)
 TEST_P(RollingResistance, StopsAfterTheClosedFormDistanceAndStaysStopped) {
     const int model = GetParam();
     const real v0 = 0.02, decel = 5.0 / 7.0 * kMuR * kG;
@@ -118,10 +119,8 @@ TEST_P(RollingResistance, StopsAfterTheClosedFormDistanceAndStaysStopped) {
         (stop.position[0].x - x0.x) / s0, stop.time / (v0 / decel), rest.max_speed, rest.max_spin, rest.displacement);
     EXPECT_NEAR(stop.position[0].x - f1.position[0].x, s1, 0.01 * s1);
     EXPECT_NEAR(stop.time - f1.time, v1 / decel, 0.01 * v1 / decel + kDt);
-    if (model == kConstantTorque) {
-        EXPECT_NEAR(stop.position[0].x - x0.x, s0, 0.01 * s0);
-        EXPECT_NEAR(stop.time, v0 / decel, 0.01 * v0 / decel);
-    }
+    EXPECT_NEAR(stop.position[0].x - x0.x, s0, 0.01 * s0);
+    EXPECT_NEAR(stop.time, v0 / decel, 0.01 * v0 / decel);
     EXPECT_LT(rest.max_speed, 1e-9);
     EXPECT_LT(rest.displacement, 1e-11);
 }

@@ -26,11 +26,16 @@ enum class RollingModel : std::uint8_t {
     ConstantTorque = 0,
     // Ai et al. 2011, model C, the elastic-plastic spring-dashpot ("EPSD"):
     // a rolling spring M_k <- M_k - k_r w dt, k_r = 2.25 mu_r^2 R*^2 k_n
-    // (k_n the model's normal contact stiffness), capped at M_max (full
-    // mobilisation), plus while below the cap the dashpot -C_r w,
+    // (k_n the model's normal contact stiffness), plus the dashpot -C_r w,
     // C_r = eta_r 2 sqrt(I_r k_r), I_r = [sum 1/(I + m R^2)]^-1 over the
     // two bodies (a wall adds nothing) and eta_r = `rolling_damping_ratio`.
-    // The spring moment is kept as history (PairHistory::rolling).
+    // As the tangential law, the cap M_max holds for the sum: beyond it the
+    // torque is M_max along the sum and the spring carries it (full
+    // mobilisation). Ai et al. cap the spring alone and drop the dashpot
+    // there; from a standing start their dashpot, unbounded while the spring
+    // builds up, brakes up to 24 M_max and a rolling sphere stops 2.7 % short
+    // of the closed-form distance. The spring moment is kept as history
+    // (PairHistory::rolling).
     Epsd = 1,
 };
 
@@ -51,17 +56,18 @@ KIESEL_HD KIESEL_NOINLINE Vec3 rolling_torque(const Params& p, real load, real k
     const real inertia_j = 0.4 * c.mass_j * c.radius_j * c.radius_j;
     if (p.rolling_model == RollingModel::Epsd) {
         const real k_r = 2.25 * p.mu_r * p.mu_r * c.r_eff * c.r_eff * k_n;
-        spring -= (k_r * dt) * w;
-        const real len2 = norm2(spring);
-        if (len2 > m_max * m_max) {
-            spring = spring * (m_max / sqrt(len2));
-            return spring;  // fully mobilised: no damping
-        }
         const real rolling_i = inertia_i + c.mass_i * c.radius_i * c.radius_i;  // about the contact point
         const real rolling_j = inertia_j + c.mass_j * c.radius_j * c.radius_j;
         const real inv_i_r = (rolling_i > 0 ? 1 / rolling_i : 0) + (rolling_j > 0 ? 1 / rolling_j : 0);
         const real c_r = inv_i_r > 0 ? p.rolling_damping * 2 * sqrt(k_r / inv_i_r) : 0;
-        return spring - c_r * w;
+        spring -= (k_r * dt) * w;
+        Vec3 m = spring - c_r * w;
+        const real len2 = norm2(m);
+        if (len2 > m_max * m_max) {  // fully mobilised: the cap, carried by the spring
+            m = m * (m_max / sqrt(len2));
+            spring = m;
+        }
+        return m;
     }
     spring = Vec3{};
     const real inv_i = inertia_i > 0 ? 1 / inertia_i : 0;
