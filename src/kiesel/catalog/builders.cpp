@@ -23,11 +23,11 @@ std::vector<ParameterInfo> with_friction_parameters(std::vector<ParameterInfo> o
                                       "non-tensile load; musen: MUSEN's (cap on the spring alone, dashpot added "
                                       "while sticking, load |F_n| with damping), to reproduce MUSEN results",
                        .choices = {"coulomb", "musen"}});
-    out.push_back({.name = "rolling_model",
+    out.push_back({.name = kRollingModelParameter,
                    .description = "constant_torque: |M_r| = mu_r L R* against the relative spin, never reversing "
                                   "it within a step (Ai et al. 2011 model A); epsd: elastic-plastic spring-dashpot "
                                   "(Ai et al. 2011 model C), its spring moment kept as contact history",
-                   .choices = {"constant_torque", "epsd"}});
+                   .choices = {"constant_torque", kRollingSpringOption}});
     out.push_back({"rolling_damping_ratio", "", kDefaultRollingDamping,
                    "viscous damping ratio eta_r of the epsd rolling dashpot (unused by constant_torque)",
                    Constraint::NonNegative});

@@ -40,7 +40,7 @@ void set_friction_options(const PairInputs& in, P& p) {
     };
     if constexpr (requires { p.tangential_law; })
         p.tangential_law = static_cast<models::TangentialLaw>(get("tangential_law", 0));
-    p.rolling_model = static_cast<models::RollingModel>(get("rolling_model", 0));
+    p.rolling_model = static_cast<models::RollingModel>(get(kRollingModelParameter, 0));
     p.rolling_damping = get("rolling_damping_ratio", kDefaultRollingDamping);
 }
 

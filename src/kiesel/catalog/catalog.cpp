@@ -135,12 +135,24 @@ Needs needs(const Scene& scene) {
             if (const ModelInfo* m = find_model(family, spec.name)) {
                 n.temperatures = n.temperatures || m->uses_temperature || m->exchanges_heat;
                 n.aux = n.aux || m->uses_aux;
+                n.rolling = n.rolling || keeps_rolling_history(*m, spec);
             }
     };
     note(Family::ParticleParticle, scene.particle_particle);
     note(Family::ParticleWall, scene.particle_wall);
     note(Family::ExternalField, scene.external_fields);
     return n;
+}
+
+bool keeps_rolling_history(const ModelInfo& info, const ModelSpec& spec) {
+    for (const ParameterInfo& p : info.parameters) {
+        if (p.name != kRollingModelParameter) continue;
+        const int spring = choice_index(p, kRollingSpringOption);
+        const auto it = spec.parameters.find(p.name);
+        const real value = it == spec.parameters.end() ? p.default_value : it->second;
+        return spring >= 0 && value == spring;
+    }
+    return false;
 }
 
 std::string family_name(Family f) {

@@ -89,14 +89,27 @@ const ModelInfo* find_model(Family family, std::string_view name);
 void register_model(ModelInfo info);
 
 // What a scene's models need the particles to carry, from the catalogue's
-// flags (uses_temperature, exchanges_heat, uses_aux): the same as the engines'
-// law tables say, without building them (for the results writer's datasets).
-// Names the catalogue does not know are skipped (the scene reader rejects them).
+// flags (uses_temperature, exchanges_heat, uses_aux) and the rolling model
+// chosen (keeps_rolling_history): the same as the engines' law tables say,
+// without building them (for the results writer's datasets). Names the
+// catalogue does not know are skipped (the scene reader rejects them).
 struct Needs {
     bool temperatures = false;  // a model reads or changes particle temperatures
     bool aux = false;           // a contact model keeps PairHistory::aux (saved for restarts)
+    bool rolling = false;       // a contact model keeps PairHistory::rolling (saved for restarts)
 };
 Needs needs(const Scene& scene);
+
+// The choice parameter of the rolling resistance and its option with a rolling
+// spring (catalog/builders.hpp `with_friction_parameters`).
+inline constexpr const char* kRollingModelParameter = "rolling_model";
+inline constexpr const char* kRollingSpringOption = "epsd";
+
+// Whether a model named by `spec` keeps PairHistory::rolling: it has the
+// choice parameter `rolling_model` and the scene chose `epsd` (or that is its
+// default). A rule on the parameter, not a per-model flag: every model with the
+// shared friction parameters follows it.
+bool keeps_rolling_history(const ModelInfo& info, const ModelSpec& spec);
 
 std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields"
 std::string constraint_text(Constraint c);  // "> 0", ...

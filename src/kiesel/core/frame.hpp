@@ -33,6 +33,11 @@ struct ContactHistory {
     // model of the run keeps one, else one per contact like the springs.
     std::vector<double> pair_aux;
     std::vector<double> wall_aux;
+    // The rolling spring moment (N m) of the EPSD rolling model
+    // (rolling_model: epsd); empty when no model of the run uses it, else one
+    // per contact like the springs.
+    std::vector<Vec3> pair_rolling;
+    std::vector<Vec3> wall_rolling;
     double skin_factor = 0;  // the skin tuner's factor, to resume without re-tuning
     bool valid = false;      // false: the file holds no history for this frame
 

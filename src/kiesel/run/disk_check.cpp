@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "kiesel/run/results_contents.hpp"
+
 namespace kiesel::run {
 
 namespace {
@@ -27,6 +29,9 @@ constexpr std::uint64_t kFrameScalarBytes = 4 * 8 + 5 * 8;
 // Contact history rows: two uint32 ids, a tangential spring of 3 doubles and an aux value (saved
 // by runs whose models keep one only; counted always).
 constexpr std::uint64_t kHistoryRowBytes = 2 * 4 + 3 * 8 + 8;
+// The rolling spring of a row, 3 doubles: only in runs that save it (rolling_model: epsd), counted
+// only there (it would add 60 % to the history of every other run).
+constexpr std::uint64_t kRollingSpringBytes = 3 * 8;
 constexpr std::uint64_t kPairContactsPerParticle = 6;  // half of a dense packing's 12 neighbours
 constexpr std::uint64_t kWallContactsPerParticle = 3;  // a particle in a corner of three walls
 constexpr std::uint64_t kFrameOverhead = 8 * 1024;     // chunk index entries, page rounding
@@ -57,7 +62,8 @@ std::string human(std::uint64_t bytes) {
 
 std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames) {
     const std::uint64_t n = scene.particles.size(), w = scene.walls.size();
-    const std::uint64_t history = kHistoryRowBytes * (kPairContactsPerParticle + kWallContactsPerParticle);
+    const std::uint64_t row = kHistoryRowBytes + (results_contents_for(scene).pair_rolling ? kRollingSpringBytes : 0);
+    const std::uint64_t history = row * (kPairContactsPerParticle + kWallContactsPerParticle);
     std::uint64_t per_frame = mul_add(n, kParticleBytes + history, mul_add(w, kWallBytes, kFrameScalarBytes));
     per_frame = mul_add(1, per_frame, kFrameOverhead);
     std::uint64_t fixed = kFixedOverhead + scene.source_text.size() + scene.source_file.size();

@@ -10,13 +10,15 @@
 namespace kiesel::run {
 
 // Upper bound of the results file's size for `frames` frames of `scene`, in bytes, from the
-// writer's layout (docs/results-format.md) with nothing compressed: per frame 153 B per particle
+// writer's layout (docs/results-format.md) with nothing compressed: per frame 161 B per particle
 // (position, velocity, angular velocity, force, torque as 3 doubles, orientation as 4, active as
-// 1 byte), 152 B per wall, the per-frame scalars and contact-history index, the contact history
-// for up to 6 particle-particle and 3 particle-wall contacts per particle (32 B each: two ids and
-// a tangential spring), and 8 KiB of file-format overhead (chunk index, page rounding); plus the
+// 1 byte, a temperature), 152 B per wall, the per-frame scalars and contact-history index, the
+// contact history for up to 6 particle-particle and 3 particle-wall contacts per particle (40 B
+// each: two ids, a tangential spring and an aux value; 64 B with the rolling spring of runs with
+// rolling_model: epsd), and 8 KiB of file-format overhead (chunk index, page rounding); plus the
 // static part (scene text, particles, materials, wall meshes) and 128 KiB of fixed structure.
-// Compression (shuffle + deflate) usually makes the file smaller.
+// Compression (shuffle + deflate) usually makes the file smaller. Throws InputError for a model
+// list the engines cannot run (results_contents_for).
 std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames);
 
 // Bytes free for an unprivileged writer in the directory of `output` (std::filesystem::space's

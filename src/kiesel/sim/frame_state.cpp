@@ -13,6 +13,7 @@ SavedContacts saved_contacts(const ContactHistory& h, std::size_t n) {
         s.partner[k] = h.pair_ids[2 * k + 1];
         s.pair_history[k].tangential = h.pair_tangential[k];
         if (k < h.pair_aux.size()) s.pair_history[k].aux = h.pair_aux[k];
+        if (k < h.pair_rolling.size()) s.pair_history[k].rolling = h.pair_rolling[k];
     }
     s.wall_offsets.assign(n + 1, 0);
     for (std::size_t k = 0; k < h.wall_count(); ++k) ++s.wall_offsets[h.wall_ids[2 * k] + 1];
@@ -23,24 +24,28 @@ SavedContacts saved_contacts(const ContactHistory& h, std::size_t n) {
         s.triangle[k] = h.wall_ids[2 * k + 1];
         s.wall_history[k].model.tangential = h.wall_tangential[k];
         if (k < h.wall_aux.size()) s.wall_history[k].model.aux = h.wall_aux[k];
+        if (k < h.wall_rolling.size()) s.wall_history[k].model.rolling = h.wall_rolling[k];
         s.wall_history[k].active = 1;
     }
     return s;
 }
 
-void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s, bool aux) {
+void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s,
+                      KeptHistory kept) {
     h.pair_ids.push_back(i);
     h.pair_ids.push_back(j);
     h.pair_tangential.push_back(s.tangential);
-    if (aux) h.pair_aux.push_back(s.aux);
+    if (kept.aux) h.pair_aux.push_back(s.aux);
+    if (kept.rolling) h.pair_rolling.push_back(s.rolling);
 }
 
 void add_wall_contact(ContactHistory& h, std::uint32_t i, std::uint32_t triangle, const models::PairHistory& s,
-                      bool aux) {
+                      KeptHistory kept) {
     h.wall_ids.push_back(i);
     h.wall_ids.push_back(triangle);
     h.wall_tangential.push_back(s.tangential);
-    if (aux) h.wall_aux.push_back(s.aux);
+    if (kept.aux) h.wall_aux.push_back(s.aux);
+    if (kept.rolling) h.wall_rolling.push_back(s.rolling);
 }
 
 std::uint64_t inactive_count(const Frame& f) {

@@ -26,11 +26,19 @@ struct SavedContacts {
 };
 SavedContacts saved_contacts(const ContactHistory& h, std::size_t n);
 
+// What a run keeps of PairHistory beyond the tangential spring (LawTables'
+// flags): the parts a snapshot saves.
+struct KeptHistory {
+    bool aux = false;      // the model state
+    bool rolling = false;  // the rolling spring (rolling_model: epsd)
+};
+
 // Appends one contact of the last step to a history being saved (in (id, id)
-// order); the model state only when the run keeps one (`aux`).
-void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s, bool aux);
+// order); the model state and the rolling spring only when the run keeps them.
+void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s,
+                      KeptHistory kept);
 void add_wall_contact(ContactHistory& h, std::uint32_t i, std::uint32_t triangle, const models::PairHistory& s,
-                      bool aux);
+                      KeptHistory kept);
 
 // Particles of a frame that left the domain.
 std::uint64_t inactive_count(const Frame& f);

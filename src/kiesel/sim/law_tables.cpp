@@ -41,6 +41,7 @@ void build_family(const Scene& scene, catalog::Family family, const std::vector<
         const catalog::ModelInfo& info = lookup(scene, family, spec);
         if (info.role == catalog::Role::Contact) ++contact_models;
         note(t, info);
+        t.rolling = t.rolling || catalog::keeps_rolling_history(info, spec);
         const auto values = with_defaults(info, spec);
         const auto& build = build_of(info);
         if (!build) continue;

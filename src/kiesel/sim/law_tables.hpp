@@ -20,6 +20,7 @@ struct LawTables {
     bool temperatures = false;           // particles carry temperatures (a model reads or changes them)
     bool heat = false;                   // a model exchanges heat: temperatures are integrated
     bool aux = false;                    // a contact model keeps PairHistory::aux (saved for restarts)
+    bool rolling = false;                // a contact model keeps PairHistory::rolling (rolling_model: epsd)
     std::vector<std::string> host_only;  // models that cannot run on a GPU (plugins)
 };
 

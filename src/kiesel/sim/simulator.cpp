@@ -65,6 +65,9 @@ void check_restart_frame(const Scene& scene, const Frame& f) {
     if ((!f.history.pair_aux.empty() && f.history.pair_aux.size() != f.history.pair_count()) ||
         (!f.history.wall_aux.empty() && f.history.wall_aux.size() != f.history.wall_count()))
         fail("the contact history's model states do not match its contacts");
+    if ((!f.history.pair_rolling.empty() && f.history.pair_rolling.size() != f.history.pair_count()) ||
+        (!f.history.wall_rolling.empty() && f.history.wall_rolling.size() != f.history.wall_count()))
+        fail("the contact history's rolling springs do not match its contacts");
     if (!f.temperature.empty() && f.temperature.size() != n)
         fail("the saved frame has " + std::to_string(f.temperature.size()) + " temperatures for " + std::to_string(n) +
              " particles");

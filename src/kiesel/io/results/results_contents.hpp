@@ -8,9 +8,11 @@ namespace kiesel::io {
 // each (and none for the others), and a reader reports what the file holds.
 // Each flag is the `optional` of its dataset's row in results_schema.hpp.
 struct ResultsContents {
-    bool temperature = false;  // /frames/temperature: Frame::temperature, K, one per particle
-    bool pair_aux = false;     // /history/pair_aux: ContactHistory::pair_aux, one per pair contact
-    bool wall_aux = false;     // /history/wall_aux: ContactHistory::wall_aux, one per wall contact
+    bool temperature = false;   // /frames/temperature: Frame::temperature, K, one per particle
+    bool pair_aux = false;      // /history/pair_aux: ContactHistory::pair_aux, one per pair contact
+    bool wall_aux = false;      // /history/wall_aux: ContactHistory::wall_aux, one per wall contact
+    bool pair_rolling = false;  // /history/pair_rolling: ContactHistory::pair_rolling, one per pair contact
+    bool wall_rolling = false;  // /history/wall_rolling: ContactHistory::wall_rolling, one per wall contact
 
     bool operator==(const ResultsContents&) const = default;
 };

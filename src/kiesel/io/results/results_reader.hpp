@@ -49,8 +49,9 @@ public:
     std::size_t frame_count() const;
     std::vector<double> times() const;  // s, one per frame
     // Throws std::out_of_range for k >= frame_count(). The optional data
-    // (temperature, the history's pair_aux and wall_aux) is filled where the
-    // file holds it (contents()) and left empty otherwise.
+    // (temperature, the history's pair_aux, wall_aux, pair_rolling and
+    // wall_rolling) is filled where the file holds it (contents()) and left
+    // empty otherwise.
     Frame read_frame(std::size_t k) const;
     const ResultsContents& contents() const;  // the optional data the file holds
 

@@ -187,6 +187,12 @@ inline constexpr std::array kHistoryDatasets = [] {
                        "only in files of runs whose particle-particle models keep one"},
         HistoryDataset{"wall_aux", F64, Wall, 0, &ContactHistory::wall_aux, &ResultsContents::wall_aux, "",
                        "the same for particle-wall contacts"},
+        HistoryDataset{"pair_rolling", F64, Pair, 3, &ContactHistory::pair_rolling, &ResultsContents::pair_rolling,
+                       "N·m",
+                       "rolling spring moment M_k of that contact (on the first particle), only in files of runs "
+                       "whose particle-particle or particle-wall models use `rolling_model: epsd`"},
+        HistoryDataset{"wall_rolling", F64, Wall, 3, &ContactHistory::wall_rolling, &ResultsContents::wall_rolling,
+                       "N·m", "the same for particle-wall contacts (on the particle)"},
     };
 }();
 

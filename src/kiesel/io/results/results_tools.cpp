@@ -95,6 +95,8 @@ std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
         return fmt::format("temperatures only in the {} file", ca.temperature ? "first" : "second");
     if (ca.pair_aux != cb.pair_aux || ca.wall_aux != cb.wall_aux)
         return "the contact history's aux values are not in both files";
+    if (ca.pair_rolling != cb.pair_rolling || ca.wall_rolling != cb.wall_rolling)
+        return "the contact history's rolling springs are not in both files";
     return {};
 }
 

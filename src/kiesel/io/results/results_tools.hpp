@@ -10,8 +10,8 @@ namespace kiesel::io {
 // Tools that make a new results file from existing ones (`kiesel file cut`,
 // `thin`, `merge`). Each copies frames through ResultsReader and
 // ResultsWriter, so the output is an ordinary results file (same format,
-// static data, scene text and optional data (temperature, contact aux values)
-// as the input, crash-safe while it is written).
+// static data, scene text and optional data (temperature, contact aux values,
+// rolling springs) as the input, crash-safe while it is written).
 // Inputs may be files of runs that were killed or are still going: only
 // complete frames are copied. An output that exists is replaced; an output
 // that is one of the inputs is refused (InputError).

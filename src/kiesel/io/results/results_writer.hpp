@@ -32,8 +32,8 @@ public:
 
     // Appends one frame and flushes it to disk. The frame's arrays must hold
     // one entry per scene particle and `walls` one per scene wall; the optional
-    // ones (temperature, the history's pair_aux and wall_aux) that much where
-    // `contents` has them, else nothing: otherwise std::invalid_argument
+    // ones (temperature, the history's aux values and rolling springs) that
+    // much where `contents` has them, else nothing: otherwise std::invalid_argument
     // (nothing is written). I/O failure and use after close() throw
     // std::runtime_error.
     void write_frame(const Frame& frame);

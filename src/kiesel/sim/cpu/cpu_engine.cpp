@@ -511,15 +511,16 @@ private:
         ContactHistory h;
         h.valid = true;
         h.skin_factor = tuner_.factor();
+        const KeptHistory kept{laws_.aux, laws_.rolling};
         for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
             for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
                 if (contact::was_in_contact(pair_result_[k]))
-                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs_.partner[k], pair_history_[k], laws_.aux);
+                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs_.partner[k], pair_history_[k], kept);
         for (std::size_t i = 0; i + 1 < wall_list_.offsets.size(); ++i)
             for (std::uint32_t s = wall_list_.offsets[i]; s < wall_list_.offsets[i + 1]; ++s)
                 if (wall_history_[s].active == 1)
                     add_wall_contact(h, static_cast<std::uint32_t>(i), wall_list_.triangle[s], wall_history_[s].model,
-                                     laws_.aux);
+                                     kept);
         return h;
     }
 

@@ -230,23 +230,27 @@ public:
         const thrust::host_vector<Vec3> tangential = pairs_.tangential;
         const thrust::host_vector<real> aux =
             laws_.aux ? thrust::host_vector<real>(pairs_.aux) : thrust::host_vector<real>();
+        const thrust::host_vector<Vec3> rolling =
+            laws_.rolling ? thrust::host_vector<Vec3>(pairs_.rolling) : thrust::host_vector<Vec3>();
         const thrust::host_vector<WallHistory> wh = wall_list_.history;
         std::vector<std::pair<std::uint64_t, PairLaw::History>> pairs, walls;
         for (std::uint32_t i = 0; i < n_; ++i)
             for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
                 if (contact::was_in_contact(in_contact[k]))
-                    pairs.push_back({pair_key(id[i], id[partner[k]]), {tangential[k], laws_.aux ? aux[k] : 0}});
+                    pairs.push_back({pair_key(id[i], id[partner[k]]),
+                                     {tangential[k], laws_.aux ? aux[k] : 0, laws_.rolling ? rolling[k] : Vec3{}}});
         for (std::size_t k = 0; k < wk.size(); ++k)
             if (wh[k].active == 1) walls.push_back({wk[k], wh[k].model});
         auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
         std::sort(pairs.begin(), pairs.end(), by_key);
         std::sort(walls.begin(), walls.end(), by_key);
+        const KeptHistory kept{laws_.aux, laws_.rolling};
         for (const auto& [key, xi] : pairs)
             add_pair_contact(h, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xFFFFFFFFu),
-                             xi, laws_.aux);
+                             xi, kept);
         for (const auto& [key, xi] : walls)
             add_wall_contact(h, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xFFFFFFFFu),
-                             xi, laws_.aux);
+                             xi, kept);
         return h;
     }
 
@@ -292,9 +296,11 @@ public:
         const SavedContacts saved = saved_contacts(f.history, n_);
         thrust::host_vector<Vec3> tangential(saved.pair_history.size());
         thrust::host_vector<real> aux(laws_.aux ? saved.pair_history.size() : 0);
+        thrust::host_vector<Vec3> rolling(laws_.rolling ? saved.pair_history.size() : 0);
         for (std::size_t k = 0; k < saved.pair_history.size(); ++k) {
             tangential[k] = saved.pair_history[k].tangential;
             if (laws_.aux) aux[k] = saved.pair_history[k].aux;
+            if (laws_.rolling) rolling[k] = saved.pair_history[k].rolling;
         }
         thrust::host_vector<std::uint64_t> wk(saved.triangle.size());
         for (std::size_t k = 0; k < wk.size(); ++k)
@@ -303,6 +309,7 @@ public:
         pairs_.partner = saved.partner;
         pairs_.tangential = tangential;
         if (laws_.aux) pairs_.aux = aux;
+        if (laws_.rolling) pairs_.rolling = rolling;
         pairs_.in_contact.assign(saved.partner.size(), contact::restored_slot<std::uint8_t>());
         wall_list_.key = wk;
         wall_list_.history = saved.wall_history;
@@ -318,11 +325,12 @@ private:
 
     template <class Law>
     void pair_pass(const ParticleView& p, real dt) {
-        for_each_particle(exec(), own_launch_, n_,
-                          PairPass<Law>{p, raw(pairs_.offsets), raw(pairs_.partner), raw(pairs_.tangential),
-                                        laws_.aux ? raw(pairs_.aux) : nullptr, raw(pairs_.in_contact),
-                                        raw(pairs_.react_f), raw(pairs_.react_t), raw(pairs_.react_q), raw(own_q_),
-                                        raw(pp_params_), nm_, raw(pp_count_), dt});
+        for_each_particle(
+            exec(), own_launch_, n_,
+            PairPass<Law>{p, raw(pairs_.offsets), raw(pairs_.partner), raw(pairs_.tangential),
+                          laws_.aux ? raw(pairs_.aux) : nullptr, laws_.rolling ? raw(pairs_.rolling) : nullptr,
+                          raw(pairs_.in_contact), raw(pairs_.react_f), raw(pairs_.react_t), raw(pairs_.react_q),
+                          raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
     }
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {
@@ -573,6 +581,7 @@ private:
             release(old_pairs.slot);
             take(exec(), from, pairs_.tangential);
             if (laws_.aux) take(exec(), from, pairs_.aux);
+            if (laws_.rolling) take(exec(), from, pairs_.rolling);
             take_slot_states(exec(), from, pairs_.in_contact);
         }
         // Transposed view: slots grouped by partner, owners by ascending id.
@@ -638,18 +647,20 @@ private:
     // list had O, from what is held now (H: the particles, this build's bins and counts, the
     // old keys sorted with their slots (12 B a slot) and the sort's buffers, the old springs,
     // the pool's other cached buffers). Per slot, the list keeps partner 4 + spring 24 +
-    // flag 1 (+ aux 8) = k B, the reactions 48 (+ heat 8) B, the transposed index 4 B. The
-    // peak is the larger of
+    // flag 1 (+ aux 8, + rolling spring 24) = k B, the reactions 48 (+ heat 8) B, the
+    // transposed index 4 B. The peak is the larger of
     //   carrying the springs: H + 32 S (partners, the old slot of each new one, new springs),
     //   the finished lists:   H - (8 + k) O + (k + 4 + reactions + 12) S (the transposed sort's
     //                         buffers, if the pool cannot reuse the old sort's),
     // the latter with the wall list's build, taken as 120 B per wall slot now (48 B a particle
     // at the first build, which has no wall list yet); then a margin of 1/16 and 16 KiB for the
-    // small arrays (cell starts, wall entries). An upper bound: Backends.DeviceMemoryLimit*
-    // check it against the meter.
+    // small arrays (cell starts, wall entries). Carrying the aux values and rolling springs after
+    // the springs (each old array freed as its new one is made) stays below the larger of the
+    // two. An upper bound: Backends.DeviceMemoryLimit* check it against the meter.
     std::size_t pair_build_peak(std::uint32_t slots, std::size_t old_slots) const {
         const std::size_t s = slots, o = old_slots, w = wall_list_.key.size();
-        const std::size_t k = 29 + (laws_.aux ? 8 : 0), react = 48 + (laws_.temperatures ? 8 : 0);
+        const std::size_t k = 29 + (laws_.aux ? 8 : 0) + (laws_.rolling ? 24 : 0);
+        const std::size_t react = 48 + (laws_.temperatures ? 8 : 0);
         const std::size_t carrying = held() + 32 * s;
         const std::size_t walls = builds_ == 0 ? 48 * std::size_t{n_} : 120 * w;
         const std::size_t finished = held() + (k + 16 + react) * s + walls - std::min(held(), (8 + k) * o);

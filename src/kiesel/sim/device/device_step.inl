@@ -12,14 +12,17 @@ namespace {
 // ---- the step --------------------------------------------------------------
 
 // A pair slot's history in the split per-slot arrays (the spring; the model's
-// state where a run has such a model), as contact::open_slot writes it.
+// state and the rolling spring where a run has such a model), as
+// contact::open_slot writes it.
 template <class History>
 struct SplitHistoryRef {
     Vec3* tangential;
-    real* aux;  // null in runs without such a model
+    real* aux;      // null in runs without such a model
+    Vec3* rolling;  // null in runs without rolling_model: epsd
     KIESEL_HDI void operator=(const History& h) const {
         *tangential = h.tangential;
         if (aux) *aux = h.aux;
+        if (rolling) *rolling = h.rolling;
     }
 };
 
@@ -32,6 +35,7 @@ struct PairPass {
     const std::uint32_t* partner;
     Vec3* tangential;          // per slot: the tangential spring
     real* aux;                 // per slot: the model's state (runs with such a model only, else null)
+    Vec3* rolling;             // per slot: the rolling spring (runs with rolling_model: epsd only, else null)
     std::uint8_t* in_contact;  // per slot: its state, a contact::SlotStates<std::uint8_t> byte
     Vec3* react_f;             // per slot: force on the partner
     Vec3* react_t;             // per slot: torque on the partner
@@ -71,17 +75,19 @@ struct PairPass {
                                                      p.mass[j],
                                                      ti,
                                                      thermal() ? p.temperature[j] : 0};
-                    typename Law::History h{tangential[k], aux ? aux[k] : 0};
+                    typename Law::History h{tangential[k], aux ? aux[k] : 0, rolling ? rolling[k] : Vec3{}};
                     in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.material[j])], h,
                                                            bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
+                    if (rolling) rolling[k] = h.rolling;
                 }
                 if (!in_range) {
                     if (contact::was_in_contact(in_contact[k]))  // the contact opened in this step
                         contact::open_slot<typename Law::History>(
                             in_contact[k],
-                            SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr});
+                            SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr,
+                                                                   rolling ? rolling + k : nullptr});
                     continue;
                 }
                 f += r.force_i;

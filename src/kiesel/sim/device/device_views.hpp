@@ -138,6 +138,7 @@ struct DevicePairList {
     dvec<std::uint32_t> in_offsets, in_slots;  // transposed: slots by partner, owners by ascending id
     dvec<Vec3> tangential;                     // the tangential spring
     dvec<real> aux;                            // the model's state (LawTables::aux runs only)
+    dvec<Vec3> rolling;                        // the rolling spring (LawTables::rolling runs only)
     dvec<std::uint8_t> in_contact;             // per slot: contact::SlotStates<std::uint8_t>
     dvec<Vec3> react_f, react_t;               // force and torque on the partner
     dvec<real> react_q;                        // heat into the partner (thermal runs only)
