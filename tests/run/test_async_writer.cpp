@@ -105,6 +105,11 @@ TEST_F(AsyncWriterTest, DiskEstimateBoundsRealFiles) {
         // contact history per particle (aux values included), 8 KiB of overhead.
         EXPECT_EQ(kiesel::run::estimate_results_bytes(scene, frames + 1) - estimate, n * (161 + 360) + 152 + 72 + 8192);
     }
+    // A run with rolling_model: epsd saves a rolling spring (3 doubles) per contact too: 9 x 64 B.
+    auto epsd = tool_scene(200);
+    epsd.particle_wall = {{"hertz_mindlin", {{"rolling_model", 1}}}};
+    EXPECT_EQ(kiesel::run::estimate_results_bytes(epsd, 21) - kiesel::run::estimate_results_bytes(epsd, 20),
+              200 * (161 + 576) + 152 + 72 + 8192);
     // Saturates instead of wrapping.
     EXPECT_EQ(kiesel::run::estimate_results_bytes(tool_scene(10), std::numeric_limits<std::size_t>::max()),
               std::numeric_limits<std::uint64_t>::max());

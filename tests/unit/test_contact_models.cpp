@@ -3,6 +3,7 @@
 // catalogue's builder of its parameters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -10,6 +11,7 @@
 #include "kiesel/catalog/catalog.hpp"
 #include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
+#include "kiesel/sim/law_tables.hpp"
 
 using namespace kiesel;
 using models::HertzMindlin;
@@ -174,6 +176,44 @@ TEST(Catalog, NeedsFollowTheModelsFlags) {
     s.particle_particle = {{"hertz_mindlin", {}}};
     s.external_fields = {{"heat_exchange", {}}};
     EXPECT_TRUE(catalog::needs(s).temperatures);
+}
+
+// The rolling spring is kept (and saved) exactly where a contact model's rolling_model is epsd
+// (index 1): a rule on the shared parameter, so every model that has it follows, in both families;
+// the engines' law tables say the same as catalog::needs.
+TEST(Catalog, RollingHistoryKeptExactlyWhereAModelChoosesEpsd) {
+    int with_parameter = 0;
+    for (const catalog::ModelInfo& m : catalog::model_catalog()) {
+        if (m.family == catalog::Family::ExternalField) continue;
+        const auto p = std::find_if(m.parameters.begin(), m.parameters.end(),
+                                    [](const catalog::ParameterInfo& q) { return q.name == "rolling_model"; });
+        const bool has = p != m.parameters.end();
+        with_parameter += has ? 1 : 0;
+        if (has) EXPECT_EQ(catalog::choice_index(*p, "epsd"), 1) << m.name;
+        EXPECT_FALSE(catalog::keeps_rolling_history(m, {m.name, {}})) << m.name;  // the default: constant_torque
+        EXPECT_FALSE(catalog::keeps_rolling_history(m, {m.name, {{"rolling_model", 0}}})) << m.name;
+        EXPECT_EQ(catalog::keeps_rolling_history(m, {m.name, {{"rolling_model", 1}}}), has) << m.name;
+    }
+    // hertz, hertz_mindlin, linear_spring_dashpot, jkr, popov_jkr, hertz_mindlin_vdw,
+    // hertz_mindlin_liquid: 7 particle-particle, and their particle-wall twins.
+    EXPECT_GE(with_parameter, 7);
+
+    Scene s;
+    s.materials.push_back({"glass", 2500, 5e7, 0.3, {}});
+    s.particle_particle = {{"hertz_mindlin", {}}};
+    s.particle_wall = {{"hertz_mindlin", {{"rolling_model", 0}}}};
+    EXPECT_FALSE(catalog::needs(s).rolling);
+    EXPECT_FALSE(sim::make_law_tables(s).rolling);
+    s.particle_wall = {{"hertz_mindlin", {{"rolling_model", 1}}}};  // one family is enough
+    EXPECT_TRUE(catalog::needs(s).rolling);
+    EXPECT_TRUE(sim::make_law_tables(s).rolling);
+    EXPECT_FALSE(sim::make_law_tables(s).aux);
+    s.particle_wall = {{"hertz_mindlin", {}}};
+    s.particle_particle = {{"jkr", {{"rolling_model", 1}}}};
+    s.materials[0].properties["surface_energy"] = 0.05;
+    EXPECT_TRUE(catalog::needs(s).rolling);
+    EXPECT_TRUE(catalog::needs(s).aux);
+    EXPECT_TRUE(sim::make_law_tables(s).rolling);
 }
 
 }  // namespace

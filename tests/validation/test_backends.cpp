@@ -4,6 +4,7 @@
 // partner is the device engine compiled for the host.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -75,6 +76,23 @@ Scene bulk() {
     return s;
 }
 
+// The bulk case with the EPSD rolling model in both families (rolling_model: epsd, mu_r 0.05):
+// every contact keeps a rolling spring, the device engine's optional per-slot array.
+Scene bulk_epsd() {
+    Scene s = bulk();
+    s.interactions.fallback.rolling_friction = 0.05;
+    s.particle_particle = {{"hertz_mindlin", {{"rolling_model", 1}}}};
+    s.particle_wall = {{"hertz_mindlin", {{"rolling_model", 1}}}};
+    return s;
+}
+
+// Largest |M_k| among rolling springs, N m.
+real largest(const std::vector<Vec3>& springs) {
+    real m = 0;
+    for (const Vec3& v : springs) m = std::max(m, norm(v));
+    return m;
+}
+
 struct BulkState {
     real z_cm, ke;
     std::uint64_t contacts;
@@ -139,6 +157,31 @@ TEST(Backends, DeviceOnHostMatchesTheCpuEngineBitwise) {
     EXPECT_EQ(a.contacts_pw, b.contacts_pw);
 }
 
+// The same with rolling springs: the device engine keeps them in a per-slot array of its own,
+// carried over at every list rebuild; with the springs lost or reset the spins would differ.
+TEST(Backends, DeviceOnHostMatchesTheCpuEngineBitwiseWithRollingSprings) {
+    if (test_backend() == sim::Backend::Cuda) GTEST_SKIP() << "CUDA contracts to FMA: compared to 1e-9 above";
+    const Scene s = bulk_epsd();
+    const Frame a = run(s, sim::Backend::Cpu, 6000, 2);
+    const Frame b = run(s, sim::Backend::DeviceHost, 6000, 1);
+    ASSERT_GT(a.history.pair_count(), 300u);
+    ASSERT_EQ(a.history.pair_rolling.size(), a.history.pair_count());
+    ASSERT_EQ(a.history.wall_rolling.size(), a.history.wall_count());
+    // The cap M_max = mu_r F_n R* is 0.05 x 1.3e-5 N x 2.5e-4 m = 1.6e-10 N m for one particle's
+    // weight at a pair (R* = R/2 = 0.25 mm; twice that at a wall); the impacts of the falling bed
+    // load the springs more (1e-8 N m seen).
+    EXPECT_GT(largest(a.history.pair_rolling), 1e-10);
+    EXPECT_GT(largest(a.history.wall_rolling), 1e-10);
+    EXPECT_TRUE(same_bits(a.position, b.position));
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+    EXPECT_TRUE(same_bits(a.torque, b.torque));
+    EXPECT_EQ(a.history.pair_ids, b.history.pair_ids);
+    EXPECT_EQ(a.history.wall_ids, b.history.wall_ids);
+    EXPECT_TRUE(same_bits(a.history.pair_rolling, b.history.pair_rolling));
+    EXPECT_TRUE(same_bits(a.history.wall_rolling, b.history.wall_rolling));
+}
+
 }  // namespace
 
 namespace {
@@ -165,9 +208,9 @@ TEST(Backends, DeviceEngineMemoryPerParticleIsWithinBudget) {
 // A device memory limit lowers the skin instead of failing: the lists of a
 // large skin would not fit, so the engine caps the skin, stays within the
 // limit, and gives the same bits (results never depend on the skin).
-TEST(Backends, DeviceMemoryLimitLowersTheSkinAndKeepsTheResults) {
+void expect_memory_limit_lowers_the_skin(Scene (*scene)()) {
     const sim::Backend b = other_backend();
-    Scene wide_scene = bulk(), narrow_scene = bulk();
+    Scene wide_scene = scene(), narrow_scene = scene();
     wide_scene.detection.auto_skin = narrow_scene.detection.auto_skin = false;
     wide_scene.detection.skin_factor = 1.0;  // every face neighbour of the lattice is in the list
     narrow_scene.detection.skin_factor = 0.1;
@@ -198,6 +241,11 @@ TEST(Backends, DeviceMemoryLimitLowersTheSkinAndKeepsTheResults) {
     EXPECT_TRUE(same_bits(a.velocity, c.velocity));
     EXPECT_TRUE(same_bits(a.angular_velocity, c.angular_velocity));
     EXPECT_EQ(a.contacts_pp, c.contacts_pp);
+}
+TEST(Backends, DeviceMemoryLimitLowersTheSkinAndKeepsTheResults) { expect_memory_limit_lowers_the_skin(bulk); }
+// With rolling springs the pair slots are 24 B larger (DeviceEngine::pair_build_peak counts them).
+TEST(Backends, DeviceMemoryLimitLowersTheSkinAndKeepsTheResultsWithRollingSprings) {
+    expect_memory_limit_lowers_the_skin(bulk_epsd);
 }
 
 // No skin fits a limit below what the particles alone need: a clear error at
