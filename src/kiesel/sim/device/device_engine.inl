@@ -325,12 +325,19 @@ private:
 
     template <class Law>
     void pair_pass(const ParticleView& p, real dt) {
+        if (laws_.rolling)
+            pair_pass_as<Law, true>(p, dt);
+        else
+            pair_pass_as<Law, false>(p, dt);
+    }
+    template <class Law, bool kRolling>
+    void pair_pass_as(const ParticleView& p, real dt) {
         for_each_particle(
             exec(), own_launch_, n_,
-            PairPass<Law>{p, raw(pairs_.offsets), raw(pairs_.partner), raw(pairs_.tangential),
-                          laws_.aux ? raw(pairs_.aux) : nullptr, laws_.rolling ? raw(pairs_.rolling) : nullptr,
-                          raw(pairs_.in_contact), raw(pairs_.react_f), raw(pairs_.react_t), raw(pairs_.react_q),
-                          raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
+            PairPass<Law, kRolling>{p, raw(pairs_.offsets), raw(pairs_.partner), raw(pairs_.tangential),
+                                    laws_.aux ? raw(pairs_.aux) : nullptr, kRolling ? raw(pairs_.rolling) : nullptr,
+                                    raw(pairs_.in_contact), raw(pairs_.react_f), raw(pairs_.react_t),
+                                    raw(pairs_.react_q), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
     }
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {

@@ -28,14 +28,18 @@ struct SplitHistoryRef {
 
 // Law: models::PairLaw, or a narrowed law (sole_contact_law.hpp) when every
 // material pair uses one model alone: a smaller kernel, fewer registers.
-template <class Law>
+// kRolling: the run keeps rolling springs (rolling_model: epsd). A template
+// argument, not only a null pointer, so that the other runs' kernels neither
+// load nor keep a spring: with a runtime check alone they took 8 to 10 more
+// registers on sm_90 (docs/gpu.md).
+template <class Law, bool kRolling>
 struct PairPass {
     ParticleView p;
     const std::uint32_t* offsets;
     const std::uint32_t* partner;
     Vec3* tangential;          // per slot: the tangential spring
     real* aux;                 // per slot: the model's state (runs with such a model only, else null)
-    Vec3* rolling;             // per slot: the rolling spring (runs with rolling_model: epsd only, else null)
+    Vec3* rolling;             // per slot: the rolling spring (kRolling runs only, else null)
     std::uint8_t* in_contact;  // per slot: its state, a contact::SlotStates<std::uint8_t> byte
     Vec3* react_f;             // per slot: force on the partner
     Vec3* react_t;             // per slot: torque on the partner
@@ -75,19 +79,19 @@ struct PairPass {
                                                      p.mass[j],
                                                      ti,
                                                      thermal() ? p.temperature[j] : 0};
-                    typename Law::History h{tangential[k], aux ? aux[k] : 0, rolling ? rolling[k] : Vec3{}};
+                    typename Law::History h{tangential[k], aux ? aux[k] : 0, kRolling ? rolling[k] : Vec3{}};
                     in_range = contact::evaluate_pair<Law>(params[row + static_cast<std::uint32_t>(p.material[j])], h,
                                                            bodies, range, dt, r);
                     tangential[k] = h.tangential;
                     if (aux) aux[k] = h.aux;
-                    if (rolling) rolling[k] = h.rolling;
+                    if (kRolling) rolling[k] = h.rolling;
                 }
                 if (!in_range) {
                     if (contact::was_in_contact(in_contact[k]))  // the contact opened in this step
                         contact::open_slot<typename Law::History>(
                             in_contact[k],
                             SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr,
-                                                                   rolling ? rolling + k : nullptr});
+                                                                   kRolling ? rolling + k : nullptr});
                     continue;
                 }
                 f += r.force_i;
