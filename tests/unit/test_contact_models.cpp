@@ -189,7 +189,9 @@ TEST(Catalog, RollingHistoryKeptExactlyWhereAModelChoosesEpsd) {
                                     [](const catalog::ParameterInfo& q) { return q.name == "rolling_model"; });
         const bool has = p != m.parameters.end();
         with_parameter += has ? 1 : 0;
-        if (has) EXPECT_EQ(catalog::choice_index(*p, "epsd"), 1) << m.name;
+        if (has) {
+            EXPECT_EQ(catalog::choice_index(*p, "epsd"), 1) << m.name;
+        }
         EXPECT_FALSE(catalog::keeps_rolling_history(m, {m.name, {}})) << m.name;  // the default: constant_torque
         EXPECT_FALSE(catalog::keeps_rolling_history(m, {m.name, {{"rolling_model", 0}}})) << m.name;
         EXPECT_EQ(catalog::keeps_rolling_history(m, {m.name, {{"rolling_model", 1}}}), has) << m.name;

@@ -19,11 +19,13 @@ models::HertzMindlin::Params hertz_mindlin_params(const PairInputs& in) {
 std::vector<ParameterInfo> with_friction_parameters(std::vector<ParameterInfo> out, bool tangential) {
     if (tangential)
         out.push_back({.name = "tangential_law",
+                       .unit = "",
                        .description = "coulomb: Coulomb's law on the whole tangential force (spring + dashpot), "
                                       "non-tensile load; musen: MUSEN's (cap on the spring alone, dashpot added "
                                       "while sticking, load |F_n| with damping), to reproduce MUSEN results",
                        .choices = {"coulomb", "musen"}});
     out.push_back({.name = kRollingModelParameter,
+                   .unit = "",
                    .description = "constant_torque: |M_r| = mu_r L R* against the relative spin, never reversing "
                                   "it within a step (Ai et al. 2011 model A); epsd: elastic-plastic spring-dashpot "
                                   "(Ai et al. 2011 model C), its spring moment kept as contact history",
