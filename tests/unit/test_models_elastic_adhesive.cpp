@@ -155,18 +155,19 @@ TEST(ModelsLinearSpringDashpot, TangentialSpringDashpotAndCoulombCap) {
     EXPECT_NEAR(f.force.x, -1.2597358e-3, 1e-10);
     EXPECT_NEAR(h.tangential.x, 1e-9, 1e-22);
     // Sliding on: spring + dashpot capped at mu_s F_n = 0.3 * 1 N, the spring
-    // carrying the capped force alone: held at 0.3 / k_t = 1.05e-5 m.
+    // held where the two give the cap: (0.3 - 1.2311644e-3) / k_t = 1.0456909e-5 m.
     for (int k = 0; k < 20000; ++k)
         f = LinearSpringDashpot::evaluate(p, state(1e-5, 0, 1e-3, 1e-5, {0.01, 0, 0}), h, dt);
     EXPECT_NEAR(f.force.x, -0.3, 1e-12);
-    EXPECT_NEAR(h.tangential.x, 1.05e-5, 1e-15);
-    // Onset of sliding: spring -k_t v dt plus dashpot c_t v exceed a small cap
-    // (F_n = 1e5 * 1e-8 = 1e-3 N, cap 3e-4 N): the force is the cap, and the
-    // spring carries it (3e-4 / k_t = 1.05e-8 m), not spring + dashpot = cap.
+    EXPECT_NEAR(h.tangential.x, (0.3 - 1.2311644e-3) / (1e5 * 2 / 7), 1e-13);
+    // Onset of sliding: the dashpot alone (1.23e-3 N) exceeds a small cap
+    // (F_n = 1e5 * 1e-8 = 1e-3 N, cap 3e-4 N): the force is the cap and the
+    // spring relaxes to zero rather than turning against the slip (LAMMPS'
+    // rule would give (-1.2311644e-3 + 3e-4) / k_t < 0).
     LinearSpringDashpot::History onset;
     f = LinearSpringDashpot::evaluate(p, state(1e-8, 0, 1e-3, 1e-5, {0.01, 0, 0}), onset, dt);
     EXPECT_NEAR(f.force.x, -3e-4, 1e-15);
-    EXPECT_NEAR(onset.tangential.x, 1.05e-8, 1e-20);
+    EXPECT_EQ(onset.tangential, Vec3{});
     // MUSEN's law caps the spring alone: also held at 0.3 / k_t = 1.05e-5 m.
     LinearSpringDashpot::Params musen = p;
     musen.tangential_law = TangentialLaw::Musen;

@@ -225,12 +225,12 @@ std::vector<ImpactCase> cases(std::initializer_list<real> restitutions) {
 
 // Every restitution, damped or not. With damping the ratio |J_t| / (mu J_n)
 // is 0.993 (e = 0.2) and 0.996 (e = 0.5) at dt = t_c / 200 (0.9991, 0.9996
-// at t_c / 1600: the rest is the time step). The spring must carry the
-// capped force alone where the cap acts: LAMMPS' rule, spring plus dashpot
-// give the cap, turns the spring against the slip at contact onset (the
-// Tsuji dashpot ~ delta^(1/4) far exceeds the cap ~ delta^(3/2)) and the
-// force falls below the cap while the contact slides: 0.951 and 0.987, which
-// these cases catch.
+// at t_c / 1600: the rest is the time step). Where the cap acts the spring
+// is set so that spring plus dashpot give the cap (as LAMMPS), but it must
+// not turn against the slip: at contact onset the Tsuji dashpot
+// ~ delta^(1/4) alone far exceeds the cap ~ delta^(3/2), LAMMPS' rule then
+// reverses the spring and the force falls below the cap while the contact
+// slides: 0.951 and 0.987, which these cases catch.
 INSTANTIATE_TEST_SUITE_P(GrossSliding, ObliqueImpact, ::testing::ValuesIn(cases({0.2, 0.5, 1.0})),
                          [](const auto& info) { return case_name(info.param); });
 

@@ -86,7 +86,7 @@ states:
       normal_force: 0.3526701683831126
       heat: 0
       history:
-        tangential: [1.8749788390512734e-07, 8.908036256067831e-10, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:

@@ -84,7 +84,7 @@ states:
       normal_force: 0.3526670513214607
       heat: 0
       history:
-        tangential: [1.8530299221167359e-07, 8.757185829759756e-10, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:
@@ -153,7 +153,7 @@ states:
       normal_force: -0.003615245033885645
       heat: 0
       history:
-        tangential: [9.815358674654755e-10, 0, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: deep_oblique_hot
     contact:

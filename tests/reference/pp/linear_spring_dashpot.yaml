@@ -81,7 +81,7 @@ states:
       normal_force: 0.005732232986291015
       heat: 0
       history:
-        tangential: [3.123968091286369e-07, 8.030170997308395e-09, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:

@@ -84,7 +84,7 @@ states:
       normal_force: 0.637354570486608
       heat: 0
       history:
-        tangential: [3.416551715491522e-07, 1.6226339425116388e-09, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:

@@ -83,7 +83,7 @@ states:
       normal_force: 0.5006263527650703
       heat: 0
       history:
-        tangential: [1.8749713304623533e-07, 1.0368700219075886e-09, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:

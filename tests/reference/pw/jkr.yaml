@@ -85,7 +85,7 @@ states:
       normal_force: 0.5005522419578694
       heat: 0
       history:
-        tangential: [1.8491178174508264e-07, 1.016029076083061e-09, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:
@@ -154,7 +154,7 @@ states:
       normal_force: -0.006686452919181716
       heat: 0
       history:
-        tangential: [1.1455474157120203e-09, 0, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: deep_oblique_hot
     contact:

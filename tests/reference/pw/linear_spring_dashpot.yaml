@@ -82,7 +82,7 @@ states:
       normal_force: 0.0060355338200297065
       heat: 0
       history:
-        tangential: [3.123032867333726e-07, 1.1086347258355732e-08, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:

@@ -85,7 +85,7 @@ states:
       normal_force: 0.8700284347295935
       heat: 0
       history:
-        tangential: [3.289380421845261e-07, 1.8182238033224825e-09, 0]
+        tangential: [0, 0, 0]
         aux: 1
   - name: apart_formed
     contact:
