@@ -28,7 +28,7 @@ namespace kiesel::models {
 //     the load is |F_n| with the damped normal force, which is tensile near
 //     separation, so friction acts while the contact pulls. In an oblique
 //     impact in gross sliding with e = 0.5, mu_s = 0.4 the tangential impulse
-//     comes out about 17 % above mu_s times the normal impulse.
+//     comes out 15 % above mu_s times the normal impulse (71 % at e = 0.2).
 enum class TangentialLaw : std::uint8_t { Coulomb = 0, Musen = 1 };
 
 // The load in the Coulomb cap mu_s L of a non-adhesive model: the elastic
