@@ -97,7 +97,12 @@ template <class Params>
 KIESEL_HDI Vec3 rolling_resistance_torque(const Params& p, real load, real k_n, const ContactState& c, const Vec3& f_t,
                                           Vec3& spring, real dt, bool pressed = true) {
     if (!(p.mu_r > 0)) return Vec3{};
-    return detail::rolling_torque(p, load, k_n, c, f_t, spring, dt, pressed);
+    // Copies, made only here: the out-of-line call must not take the
+    // address of the caller's contact state and force, which would make
+    // the compiler keep them in memory on every contact's path.
+    const ContactState c_here = c;
+    const Vec3 f_t_here = f_t;
+    return detail::rolling_torque(p, load, k_n, c_here, f_t_here, spring, dt, pressed);
 }
 
 }  // namespace kiesel::models

@@ -47,11 +47,18 @@ KIESEL_HDI real friction_load(TangentialLaw law, real elastic_normal_force, real
 
 namespace detail {
 
+struct SpringForce {
+    Vec3 force;   // N
+    Vec3 spring;  // m, the spring afterwards
+};
+
 // MUSEN's cap on the spring alone, the dashpot c_t v_t added while sticking
 // (xi already advanced). Out of line, to keep the default law's contact
-// models small enough to inline into the contact loops.
-KIESEL_HD KIESEL_NOINLINE inline Vec3 musen_tangential_force(Vec3& xi, const Vec3& v_t, real k_t, real f_t_max,
-                                                             real c_t) {
+// models small enough to inline into the contact loops; its arguments and
+// result go by value, so that the caller's locals need no address (and no
+// stack copy) on the common path.
+KIESEL_HD KIESEL_NOINLINE inline SpringForce musen_tangential_force(Vec3 xi, Vec3 v_t, real k_t, real f_t_max,
+                                                                    real c_t) {
     Vec3 f_t = -k_t * xi;
     const real f_len2 = norm2(f_t);
     if (f_len2 > f_t_max * f_t_max) {
@@ -60,7 +67,7 @@ KIESEL_HD KIESEL_NOINLINE inline Vec3 musen_tangential_force(Vec3& xi, const Vec
     } else {
         f_t += c_t * v_t;
     }
-    return f_t;
+    return {f_t, xi};
 }
 
 }  // namespace detail
@@ -81,7 +88,11 @@ KIESEL_HDI Vec3 tangential_spring_force(Vec3& xi, const Vec3& n, const Vec3& v_t
         if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
     }
     xi += v_t * dt;
-    if (law == TangentialLaw::Musen) return detail::musen_tangential_force(xi, v_t, k_t, f_t_max, damping());
+    if (law == TangentialLaw::Musen) {
+        const detail::SpringForce r = detail::musen_tangential_force(xi, v_t, k_t, f_t_max, damping());
+        xi = r.spring;
+        return r.force;
+    }
     const Vec3 f_d = damping() * v_t;
     Vec3 f_t = f_d - k_t * xi;
     const real f_len2 = norm2(f_t);
