@@ -33,7 +33,7 @@ enum class RollingModel : std::uint8_t {
     // torque is M_max along the sum and the spring carries it (full
     // mobilisation). Ai et al. cap the spring alone and drop the dashpot
     // there; from a standing start their dashpot, unbounded while the spring
-    // builds up, brakes up to 24 M_max and a rolling sphere stops 2.7 % short
+    // builds up, brakes up to 24 M_max and a rolling sphere stops 2.8 % short
     // of the closed-form distance. The spring moment is kept as history
     // (PairHistory::rolling).
     Epsd = 1,
