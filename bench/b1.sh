@@ -80,10 +80,14 @@ for size in "${sizes[@]}"; do
   for threads in $kiesel_threads; do
     k=$(eval echo "\${kiesel_pss_${size}_${threads}:-}")
     l=$(eval echo "\${lammps_pss_${size}_1:-}")
-    [ -n "$k" ] && [ -n "$l" ] && awk -v k="$k" -v l="$l" -v s="$size" -v t="$threads" \
-      'BEGIN {printf "%s: Kiesel %s thread(s) / LAMMPS 1 rank = %.2f\n", s, t, k/l}'
+    if [ -n "$k" ] && [ -n "$l" ]; then
+      awk -v k="$k" -v l="$l" -v s="$size" -v t="$threads" \
+        'BEGIN {printf "%s: Kiesel %s thread(s) / LAMMPS 1 rank = %.2f\n", s, t, k/l}'
+    fi
   done
   k1=$(eval echo "\${kiesel_pss_${size}_1:-}"); k2=$(eval echo "\${kiesel_pss_${size}_2:-}")
-  [ -n "$k1" ] && [ -n "$k2" ] && awk -v a="$k1" -v b="$k2" -v s="$size" \
-    'BEGIN {printf "%s: Kiesel 2-thread speed-up = %.2f\n", s, b/a}'
+  if [ -n "$k1" ] && [ -n "$k2" ]; then
+    awk -v a="$k1" -v b="$k2" -v s="$size" \
+      'BEGIN {printf "%s: Kiesel 2-thread speed-up = %.2f\n", s, b/a}'
+  fi
 done

@@ -134,8 +134,10 @@ for size in "${sizes[@]}"; do
     for threads in $kiesel_threads; do
       k=$(eval echo "\${kiesel_pss_${size}_${threads}_${round}:-}")
       l=$(eval echo "\${lammps_pss_${size}_1_${round}:-}")
-      [ -n "$k" ] && [ -n "$l" ] && awk -v k="$k" -v l="$l" -v s="$size" -v t="$threads" -v r="$round" \
-        'BEGIN {printf "%s (round %d): Kiesel %s thread(s) / LAMMPS 1 rank = %.2f (particle-steps/s)\n", s, r, t, k/l}'
+      if [ -n "$k" ] && [ -n "$l" ]; then
+        awk -v k="$k" -v l="$l" -v s="$size" -v t="$threads" -v r="$round" \
+          'BEGIN {printf "%s (round %d): Kiesel %s thread(s) / LAMMPS 1 rank = %.2f (particle-steps/s)\n", s, r, t, k/l}'
+      fi
     done
   done
 done
