@@ -178,7 +178,7 @@ struct ResultsReader::Impl {
     Handle file;
     bool swmr = false;
     std::string kiesel_version, created;
-    std::string scene_text, source_file, pp_model, pw_model;
+    std::string scene_text, source_file, source_file_absolute, pp_model, pw_model;
     double time_step = 0, end_time = 0, save_interval = 0;
     Vec3 gravity;
     std::uint64_t seed = 0;
@@ -230,6 +230,11 @@ struct ResultsReader::Impl {
         Handle g = h5.group(file.get(), "scene", "/scene");
         const hid_t s = g.get();
         source_file = h5.attr_string(s, "source_file", "/scene/source_file");
+        // Optional: files written before it existed hold only the path as typed.
+        const htri_t has_absolute = H5Aexists(s, "source_file_absolute");
+        if (has_absolute < 0) h5.fail_hdf5("/scene/source_file_absolute", "cannot read the attributes (damaged file?)");
+        if (has_absolute > 0)
+            source_file_absolute = h5.attr_string(s, "source_file_absolute", "/scene/source_file_absolute");
         time_step = h5.attr_double(s, "time_step", "/scene/time_step");
         end_time = h5.attr_double(s, "end_time", "/scene/end_time");
         save_interval = h5.attr_double(s, "save_interval", "/scene/save_interval");
@@ -543,6 +548,7 @@ const std::string& ResultsReader::kiesel_version() const { return impl_->kiesel_
 const std::string& ResultsReader::created() const { return impl_->created; }
 const std::string& ResultsReader::scene_text() const { return impl_->scene_text; }
 const std::string& ResultsReader::source_file() const { return impl_->source_file; }
+const std::string& ResultsReader::source_file_absolute() const { return impl_->source_file_absolute; }
 double ResultsReader::time_step() const { return impl_->time_step; }
 double ResultsReader::end_time() const { return impl_->end_time; }
 double ResultsReader::save_interval() const { return impl_->save_interval; }

@@ -61,7 +61,10 @@ public:
     const std::string& created() const;         // UTC, ISO 8601
 
     const std::string& scene_text() const;
-    const std::string& source_file() const;
+    const std::string& source_file() const;  // as typed: relative to the directory the run started in
+    // The same made absolute when the run started; "" for a scene built in code and for files
+    // written before this attribute existed (then only source_file() is known).
+    const std::string& source_file_absolute() const;
     double time_step() const;      // s
     double end_time() const;       // s
     double save_interval() const;  // s

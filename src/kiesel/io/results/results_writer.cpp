@@ -61,6 +61,15 @@ std::string utc_now_iso8601() {
     return buf;
 }
 
+// `path` made absolute against the current directory, "" for "" (a scene built in code) or when
+// the current directory cannot be read.
+std::string absolute_path(const std::string& path) {
+    if (path.empty()) return "";
+    std::error_code ec;
+    const std::filesystem::path p = std::filesystem::absolute(path, ec);
+    return ec ? std::string() : p.lexically_normal().string();
+}
+
 class Hdf5Writer {
 public:
     explicit Hdf5Writer(std::string path) : path_(std::move(path)) {}
@@ -310,6 +319,9 @@ struct ResultsWriter::Impl {
     void write_scene(const Scene& scene) {
         Handle g = h5.create_group(file.get(), "scene");
         h5.attr(g.get(), "source_file", scene.source_file);
+        // The path as typed is relative to the directory the run started in; the absolute one lets
+        // a resume from another directory find the scene's CSV and STL files (resume.hpp).
+        h5.attr(g.get(), "source_file_absolute", absolute_path(scene.source_file));
         h5.attr(g.get(), "time_step", double{scene.time_step});
         h5.attr(g.get(), "end_time", double{scene.end_time});
         h5.attr(g.get(), "save_interval", double{scene.save_interval});
