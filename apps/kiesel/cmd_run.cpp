@@ -146,7 +146,7 @@ int run_scene(const RunOptions& o) {
 
     if (!summary.completed)
         spdlog::warn("interrupted by {} at t = {:g} s (step {} of {}); saved the state and closed {}",
-                     signal_name(stop_signal()), summary.simulated_time, summary.steps, runner->plan().last_step,
+                     signal_name(stop_signal()), summary.simulated_time, summary.final_step, runner->plan().last_step,
                      output);
 
     if (!o.quiet) fmt::print("{}", run::summary_text(summary));
@@ -169,7 +169,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
     cmd->add_option("SCENE", o->scene, "Scene file (YAML); not with --resume");
     cmd->add_option("--resume", o->resume,
                     "Continue the run saved in this results file from its last frame, bit for bit as if it had "
-                    "not stopped; writes a new file (default: FILE's stem + _resumed.h5)")
+                    "not stopped; writes a new file (default: FILE's stem + _resumed.h5, next to FILE)")
         ->type_name("FILE");
     cmd->add_option("--until", o->until, "Stop at this time instead of the scene's end time")
         ->type_name("T")

@@ -6,12 +6,16 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "kiesel/core/error.hpp"
 #include "kiesel/io/results/results_reader.hpp"
+#include "kiesel/io/results/results_writer.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/run/results_contents.hpp"
 #include "kiesel/run/run.hpp"
 #include "support/temp_dir.hpp"
@@ -334,6 +338,161 @@ particles: [{list: {material: glass, radius: 1.0e-3, items: [{position: [0, 0, 0
     }
     EXPECT_EQ(steps, (std::vector<std::uint64_t>{0, 10, 20, 25}));
     EXPECT_EQ(ResultsReader(path("blow.h5")).times(), (std::vector<double>{0.0, 10.0, 20.0, 25.0}));
+}
+
+// The schedule in steps, checked before rounding (D7): llround(end_time / dt) beyond 2^63 gave
+// LLONG_MIN, which max(0, ...) turned into a run of 0 steps, and llround(save_interval / dt) into
+// a frame every step.
+TEST(RunPlan, RefusesStepCountsThatDoNotFitAndEmptyRuns) {
+    kiesel::Scene scene;
+    scene.source_file = "s.yaml";
+    scene.time_step = 1.0e-5;
+    scene.end_time = 0.02;
+    scene.save_interval = 1.0e14;  // "only at the end"
+    run::RunPlan plan = run::make_run_plan(scene, 1, "cpu", "x.h5");
+    EXPECT_EQ(plan.last_step, 2000u);
+    EXPECT_EQ(plan.save_every, 2000u);
+    EXPECT_EQ(plan.expected_frames(), 2u);  // t = 0 and the end
+    scene.save_interval = 1.0e300;
+    EXPECT_EQ(run::make_run_plan(scene, 1, "cpu", "x.h5").save_every, 2000u);
+
+    // A resumed run's frames: the one resumed from, the multiples of 300 after step 550 (600 ...
+    // 1800) and the last step, 2000: 1 + 6 - 1 + 1 = 7 frames and 1450 steps.
+    scene.save_interval = 3.0e-3;
+    plan = run::make_run_plan(scene, 1, "cpu", "x.h5", 550);
+    EXPECT_EQ(plan.first_step, 550u);
+    EXPECT_EQ(plan.steps(), 1450u);
+    EXPECT_EQ(plan.expected_frames(), 7u);
+    EXPECT_EQ(run::make_run_plan(scene, 1, "cpu", "x.h5").expected_frames(), 8u);  // 0, 300 ... 1800, 2000
+
+    auto refused = [&](run::EndTimeSource end) -> std::string {
+        try {
+            run::make_run_plan(scene, 1, "cpu", "x.h5", 0, end);
+        } catch (const kiesel::InputError& e) {
+            EXPECT_EQ(e.file(), "s.yaml");
+            return e.field() + ": " + e.why();
+        }
+        return "no error";
+    };
+    scene.end_time = 1.0e15;
+    EXPECT_EQ(refused(run::EndTimeSource::Scene),
+              "simulation.end_time: end_time 1e+15 s is 1e+20 time steps of 1e-05 s (simulation.time_step), more "
+              "than a run can count (2^53 = 9007199254740992); give a larger time_step or a shorter end_time");
+    EXPECT_EQ(refused(run::EndTimeSource::Until).rfind("--until: --until 1e+15 s is 1e+20 time steps", 0), 0u);
+    scene.end_time = 0.02;
+    scene.time_step = 4.0e-324;  // end_time / dt = inf
+    EXPECT_EQ(refused(run::EndTimeSource::Scene).rfind("simulation.end_time: end_time 0.02 s is over 1e308 time", 0),
+              0u);
+    // 2^53 steps and one more double: the first count that does not fit.
+    scene.time_step = 1.0;
+    scene.end_time = 9007199254740992.0;
+    EXPECT_NE(refused(run::EndTimeSource::Scene), "no error");
+    scene.end_time = 9007199254740990.0;
+    EXPECT_EQ(run::make_run_plan(scene, 1, "cpu", "x.h5").last_step, 9007199254740990u);
+    // Below half a step rounds to 0 steps: a run that would do nothing (exit 0, "0 steps" before).
+    scene.time_step = 1.0e-5;
+    scene.end_time = 1.0e-6;
+    EXPECT_EQ(refused(run::EndTimeSource::Scene),
+              "simulation.end_time: end_time 1e-06 s is less than one time step 1e-05 s: the run would do nothing");
+    scene.end_time = 0.6e-5;  // rounds to 1 step
+    EXPECT_EQ(run::make_run_plan(scene, 1, "cpu", "x.h5").last_step, 1u);
+}
+
+// Through the setup, a schedule that cannot run is a SetupError (the CLI's exit code 2) naming
+// the file and the field: the scene's end_time, or --until for a resumed run.
+TEST_F(RunLibraryTest, AScheduleThatCannotRunIsASetupError) {
+    std::string text = kFallingScene;
+    text.replace(text.find("end_time: 5.0e-3"), 16, "end_time: 1.0e15");
+    const std::string scene = write_scene("long.yaml", text);
+    try {
+        run::setup_run(scene, options("x.h5"));
+        ADD_FAILURE() << "no SetupError";
+    } catch (const run::SetupError& e) {
+        EXPECT_EQ(e.problem(), run::SetupProblem::Input);
+        EXPECT_EQ(e.file(), scene);
+        EXPECT_EQ(e.field(), "simulation.end_time");
+    }
+    {
+        run::Run job(run::setup_run(write_scene("fall.yaml", kFallingScene), options("done.h5")));
+        run::RunControl control;
+        ASSERT_TRUE(job.execute(control).completed);
+    }
+    run::RunOptions far = options("far.h5");
+    far.until = 1.0e15;
+    try {
+        run::setup_resume(path("done.h5"), far);
+        ADD_FAILURE() << "no SetupError";
+    } catch (const run::SetupError& e) {
+        EXPECT_EQ(e.problem(), run::SetupProblem::Input);  // before: AlreadyDone, "give a later --until"
+        EXPECT_EQ(e.file(), path("done.h5"));
+        EXPECT_EQ(e.field(), "--until");
+    }
+    EXPECT_FALSE(fs::exists(path("x.h5")));
+    EXPECT_FALSE(fs::exists(path("far.h5")));
+}
+
+// Two materials, so that a particle's material can differ from what the scene's text gives.
+constexpr const char* kTwoMaterialScene = R"(simulation: {time_step: 5.0e-6, end_time: 5.0e-4, save_interval: 2.5e-4}
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+  - {name: steel, density: 7800, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+particles:
+  - lattice: {material: glass, radius: 1.0e-3, origin: [0, 0, 1.05e-3], spacing: 2.5e-3, count: [2, 2, 1]}
+walls:
+  - {name: floor, material: glass, plane: {center: [0, 0, 0], normal: [0, 0, 1], size: 0.05}}
+)";
+
+// What load_resume_point says when the file's particles are not what its scene text gives, and
+// when it has no frame: the field that differs with both values (D15: a material mismatch named
+// '/particles/radius'; contact radii were not compared at all; a file without frames "held no
+// contact history").
+TEST_F(RunLibraryTest, AResumeSaysWhichParticleFieldDiffersAndWhenTheFileHasNoFrame) {
+    auto resume_error = [&](const std::string& file) -> std::string {
+        try {
+            run::setup_resume(path(file), options(file + ".resumed.h5"));
+        } catch (const run::SetupError& e) {
+            EXPECT_EQ(e.problem(), run::SetupProblem::Input);
+            EXPECT_EQ(e.file(), path(file));
+            return e.field() + ": " + e.why();
+        }
+        return "no error";
+    };
+    // Results of a scene whose particles were changed in memory after reading: the file stores
+    // the changed particles and the unchanged text.
+    auto run_changed = [&](const std::string& file, const std::function<void(kiesel::Scene&)>& change) {
+        kiesel::Scene scene = kiesel::io::read_scene(write_scene("two.yaml", kTwoMaterialScene));
+        change(scene);
+        run::Run job(run::setup_run(std::move(scene), options(file)));
+        run::RunControl control;
+        ASSERT_TRUE(job.execute(control).completed);
+    };
+    run_changed("material.h5", [](kiesel::Scene& s) { s.particles[3].material = 1; });
+    EXPECT_EQ(resume_error("material.h5"),
+              "/particles/material: particle 3: the stored scene now gives material 0 ('glass'), the file has 1 "
+              "('steel'); restore the scene's CSV file or start a new run");
+    run_changed("contact.h5", [](kiesel::Scene& s) { s.particles[2].contact_radius = 1.1e-3; });
+    EXPECT_EQ(resume_error("contact.h5"),
+              "/particles/contact_radius: particle 2: the stored scene now gives contact radius 0.001 m, the file "
+              "has 0.0011 m (did its CSV file change?); restore the file or start a new run");
+
+    // A material index beyond the file's materials (a damaged file): said as such.
+    {
+        kiesel::Scene scene = kiesel::io::read_scene(path("two.yaml"));
+        const Frame first = kiesel::sim::Simulator(scene).frame();
+        scene.particles[1].material = 7;
+        kiesel::io::ResultsWriter writer(path("index.h5"), scene);
+        writer.write_frame(first);
+        writer.close();
+    }
+    EXPECT_EQ(resume_error("index.h5"),
+              "/particles/material: particle 1 has material index 7, but the file holds 2 materials: the file is "
+              "damaged (kiesel file check FILE says where)");
+
+    // A run that stopped before its first frame.
+    kiesel::io::ResultsWriter(path("empty.h5"), kiesel::io::read_scene(path("two.yaml"))).close();
+    EXPECT_EQ(resume_error("empty.h5"),
+              "/frames: the file has no complete frame to resume from (its run stopped before saving the first "
+              "one); start a new run");
 }
 
 TEST_F(RunLibraryTest, ASceneFromMemoryRunsLikeItsFile) {

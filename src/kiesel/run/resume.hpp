@@ -14,9 +14,16 @@ struct ResumePoint {
     std::size_t frame_index = 0;
 };
 
-// Throws InputError (file, field, why) when the file cannot be resumed:
-// not a results file, no frame with history, or a scene that no longer
-// matches the file (its CSV or STL files changed or moved).
+// The scene's relative CSV and STL paths resolve against the folder the scene file was in when the
+// run started (/scene/source_file_absolute; in older files the stored path, from the current
+// directory), else the same relative path from the results file's folder, else that folder. The
+// scene's source_file becomes the absolute path where its files were found.
+//
+// Throws InputError (file, field, why) when the file cannot be resumed: not a results file, no
+// complete frame or none with a contact history, the scene's files found in none of those folders
+// (the message lists them), or a scene that no longer gives what the run used: the particles'
+// count, radius, contact radius and material, and each wall's name, material, rotation center,
+// vertices (bit for bit) and triangles (the message says what differs, e.g. which vertex moved).
 ResumePoint load_resume_point(const std::string& results_path);
 
 }  // namespace kiesel::run

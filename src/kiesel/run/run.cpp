@@ -194,7 +194,9 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     RunSummary summary;
     summary.completed = !interrupted;
     summary.particles = r.setup.scene.particles.size();
-    summary.steps = sim.step_count();
+    summary.first_step = first_step;
+    summary.final_step = sim.step_count();
+    summary.steps = summary.final_step - first_step;  // this run's, not from t = 0 after a resume
     summary.simulated_time = sim.time();
     summary.frames = writer.frames_written();
     summary.loop_seconds = loop_seconds;

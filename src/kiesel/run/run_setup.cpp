@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "kiesel/io/results/results_tools.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/run/disk_check.hpp"
 #include "kiesel/sim/initial_checks.hpp"
@@ -50,8 +51,13 @@ RunSetup checked(Scene scene, std::optional<ResumePoint> resume, std::string inp
     if (output.empty())
         throw SetupError(SetupProblem::Input, InputError(label, 0, "", "the run needs an output file"), {},
                          std::move(s.warnings));
-    s.plan = make_run_plan(scene, options.threads, options.device.empty() ? scene.device : options.device,
-                           std::move(output));
+    try {
+        s.plan = make_run_plan(scene, options.threads, options.device.empty() ? scene.device : options.device,
+                               std::move(output), resume ? resume->frame.step : 0,
+                               options.until >= 0 ? EndTimeSource::Until : EndTimeSource::Scene);
+    } catch (const InputError& e) {
+        throw SetupError(SetupProblem::Input, InputError(label, 0, e.field(), e.why()), {}, std::move(s.warnings));
+    }
     if (resume && s.plan.last_step <= resume->frame.step)
         throw SetupError(
             SetupProblem::AlreadyDone,
@@ -105,8 +111,9 @@ RunSetup setup_resume(const std::string& results_file, const RunOptions& options
         throw SetupError(SetupProblem::Input, e, {}, {});
     }
     Scene scene = resume->scene;
-    return checked(std::move(scene), std::move(resume), results_file, results_file, stem(results_file) + "_resumed.h5",
-                   options, started);
+    // Next to the file resumed, as `kiesel file cut` and `thin` write theirs.
+    return checked(std::move(scene), std::move(resume), results_file, results_file,
+                   io::derived_output_path(results_file, "_resumed.h5"), options, started);
 }
 
 }  // namespace kiesel::run

@@ -38,7 +38,8 @@ struct RunSetup {
 // Why a setup failed, for a caller that words the problem its own way (a GUI): the messages are
 // the CLI's and name its options (-o, --until) where those are the way out.
 enum class SetupProblem {
-    Input,          // the scene or results file cannot be read or resumed (file, line and field in InputError)
+    Input,          // the scene or results file cannot be read or resumed, or its schedule cannot run (InputError:
+                    // file, line and field)
     InitialState,   // the initial state would blow up at once (errors(): every problem found)
     AlreadyDone,    // a resumed run is already at or past the end time
     OutputIsInput,  // the results file would replace the file read
@@ -61,9 +62,10 @@ private:
     std::vector<std::string> warnings_;
 };
 
-// Reads the scene file, checks it and its initial state, plans the run and checks its output (not
-// the input file, room on the disk). Default output: the scene's stem + .h5 in the current
-// directory. Throws SetupError; writes nothing.
+// Reads the scene file, checks it and its initial state, plans the run (a schedule that cannot run,
+// make_run_plan, is SetupProblem::Input) and checks its output (not the input file, room on the
+// disk). Default output: the scene's stem + .h5 in the current directory. Throws SetupError;
+// writes nothing.
 RunSetup setup_run(const std::string& scene_file, const RunOptions& options);
 
 // The same for a scene made in memory (a GUI's editor, a script). The initial state is checked as
@@ -71,8 +73,9 @@ RunSetup setup_run(const std::string& scene_file, const RunOptions& options);
 RunSetup setup_run(Scene scene, const RunOptions& options);
 
 // Continues the run saved in a results file from its last frame with a contact history, bit for
-// bit as if it had not stopped (resume.hpp). Default output: its stem + _resumed.h5. An end time
-// at or before that frame is a SetupError (SetupProblem::AlreadyDone).
+// bit as if it had not stopped (resume.hpp). Default output: its stem + _resumed.h5 in its folder
+// ("out/run.h5" -> "out/run_resumed.h5"). An end time at or before that frame is a SetupError
+// (SetupProblem::AlreadyDone).
 RunSetup setup_resume(const std::string& results_file, const RunOptions& options);
 
 }  // namespace kiesel::run

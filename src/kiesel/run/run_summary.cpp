@@ -46,9 +46,12 @@ double RunSummary::particle_steps_per_second() const {
 }
 
 std::string summary_text(const RunSummary& s) {
+    const std::string reached =
+        s.first_step == 0 ? fmt::format("t = {:g} s", s.simulated_time)
+                          : fmt::format("from step {} to {}, t = {:g} s", s.first_step, s.final_step, s.simulated_time);
     std::string out =
-        fmt::format("{}: {} steps (t = {:g} s), {} {} saved to {}\n", s.completed ? "Finished" : "Interrupted", s.steps,
-                    s.simulated_time, s.frames, plural(s.frames, "frame", "frames"), s.output);
+        fmt::format("{}: {} {} ({}), {} {} saved to {}\n", s.completed ? "Finished" : "Interrupted", s.steps,
+                    plural(s.steps, "step", "steps"), reached, s.frames, plural(s.frames, "frame", "frames"), s.output);
     const double steps_per_second = s.loop_seconds > 0 ? static_cast<double>(s.steps) / s.loop_seconds : 0;
     out += fmt::format("  wall time        {:.3f} s (time loop {:.3f} s){}\n", s.wall_seconds, s.loop_seconds,
                        s.wall_seconds >= 60 ? " = " + format_duration(s.wall_seconds) : std::string());
@@ -74,6 +77,8 @@ std::string summary_json(const RunSummary& s) {
     out += fmt::format("  \"completed\": {},\n", s.completed ? "true" : "false");
     out += fmt::format("  \"particles\": {},\n", s.particles);
     out += fmt::format("  \"steps\": {},\n", s.steps);
+    out += fmt::format("  \"first_step\": {},\n", s.first_step);
+    out += fmt::format("  \"final_step\": {},\n", s.final_step);
     out += fmt::format("  \"simulated_time_s\": {},\n", json_number(s.simulated_time));
     out += fmt::format("  \"frames\": {},\n", s.frames);
     out += fmt::format("  \"loop_seconds\": {},\n", json_number(s.loop_seconds));

@@ -11,8 +11,10 @@ namespace kiesel::run {
 struct RunSummary {
     bool completed = false;  // false: stopped by RunControl::request_stop (the CLI: a signal)
     std::uint64_t particles = 0;
-    std::uint64_t steps = 0;
-    double simulated_time = 0;  // s, reached
+    std::uint64_t steps = 0;       // steps done by this run: final_step - first_step
+    std::uint64_t first_step = 0;  // 0, or the step a resumed run continued from
+    std::uint64_t final_step = 0;  // the step reached
+    double simulated_time = 0;     // s, reached
     std::size_t frames = 0;
     double loop_seconds = 0;  // wall time of the time loop
     double wall_seconds = 0;  // wall time from the start of the setup to the closed file (reading, setup, loop)
@@ -28,7 +30,7 @@ struct RunSummary {
     std::string device = "cpu";
     std::string output;
 
-    // N * steps / loop_seconds; 0 when the loop took no measurable time.
+    // N * steps / loop_seconds (this run's steps); 0 when the loop took no measurable time.
     double particle_steps_per_second() const;
 };
 
