@@ -292,6 +292,22 @@ TEST_F(CliResumeStl, FindsTheScenesFilesNextToAMovedResultsFileOrSaysWhereItLook
         << err;
 }
 
+// A file written before /scene/source_file_absolute existed (the attribute deleted with h5py): the
+// reader gives "", and a resume takes the stored relative path from the current directory, then
+// from the results file's folder, so it works both where the run started and elsewhere.
+TEST_F(CliResumeStl, FilesWithoutTheAbsolutePathResumeByTheRelativeOne) {
+    if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0)
+        GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+    const fs::path proj = dir_ / "proj";
+    ASSERT_EQ(run(proj, "run sub/scene.yaml -o part.h5 -q --until 0.005"), 0) << text(proj / "err.txt");
+    const std::string drop = "/usr/bin/python3 -c \"import h5py; del h5py.File('" + (proj / "part.h5").string() +
+                             "', 'r+')['scene'].attrs['source_file_absolute']\"";
+    ASSERT_EQ(std::system(drop.c_str()), 0);
+    EXPECT_EQ(kiesel::io::ResultsReader((proj / "part.h5").string()).source_file_absolute(), "");
+    EXPECT_EQ(run(proj, "run --resume part.h5 -o here.h5 -q"), 0) << text(proj / "err.txt");
+    EXPECT_EQ(run(dir_ / "other", "run --resume ../proj/part.h5 -o there.h5 -q"), 0) << text(dir_ / "other/err.txt");
+}
+
 // An STL file changed after the run (one corner of the plate 0.8 mm further out): the mesh is no
 // longer the run's own, so a resume would continue another simulation. Refused with exit 2, naming
 // the wall, the file and the vertex; before, it resumed with exit 0.
