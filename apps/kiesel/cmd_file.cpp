@@ -1,4 +1,5 @@
 // `kiesel file`: tools for results files: cut, thin, merge, check.
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -9,10 +10,14 @@
 #include "exit_codes.hpp"
 #include "kiesel/io/results/results_check.hpp"
 #include "kiesel/io/results/results_tools.hpp"
+#include "option_values.hpp"
 
 namespace kiesel::cli {
 
 namespace {
+
+// thin --every: a larger K keeps only the first and last frame of any file a run can write.
+constexpr std::uint64_t kMaxEvery = 1'000'000'000;
 
 struct FileOptions {
     std::string input;
@@ -72,8 +77,12 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     auto o = std::make_shared<FileOptions>();
 
     CLI::App* c = add_input(cmd->add_subcommand("cut", "Keep the frames between two times"), o);
-    c->add_option("--from", o->from, "First time to keep, s (default: the first frame)")->type_name("T1");
-    c->add_option("--to", o->to, "Last time to keep, s (default: the last frame)")->type_name("T2");
+    c->add_option("--from", o->from, "First time to keep, s (default: the first frame)")
+        ->type_name("T1")
+        ->check(finite_number("a time in s", false));
+    c->add_option("--to", o->to, "Last time to keep, s (default: the last frame)")
+        ->type_name("T2")
+        ->check(finite_number("a time in s", false));
     c->add_option("-o,--output", o->output,
                   "Output file (replaced if it exists); default: FILE's stem + _cut.h5 "
                   "next to FILE")
@@ -89,7 +98,7 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     t->add_option("--every", o->every, "Keep frames 0, K, 2K, ... (and the last one)")
         ->type_name("K")
         ->required()
-        ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()));
+        ->check(whole_number(1, kMaxEvery));
     t->add_option("-o,--output", o->output,
                   "Output file (replaced if it exists); default: FILE's stem + _thin.h5 "
                   "next to FILE")

@@ -1,6 +1,7 @@
 // `kiesel run`: parses the options, runs the scene with the run library (kiesel/run/run.hpp) and
 // prints what it reports; maps its errors to the exit codes.
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/run/run.hpp"
+#include "option_values.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
 
@@ -24,6 +26,8 @@ namespace kiesel::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr std::uint64_t kMaxThreads = 4096;  // --threads: far above any machine's cores, far below INT_MAX
 
 struct RunOptions {
     std::string scene;
@@ -171,15 +175,15 @@ void add_run_command(CLI::App& app, CommandAction& action) {
                     "Continue the run saved in this results file from its last frame, bit for bit as if it had "
                     "not stopped; writes a new file (default: FILE's stem + _resumed.h5)")
         ->type_name("FILE");
-    cmd->add_option("--until", o->until, "Stop at this time instead of the scene's end time")
+    cmd->add_option("--until", o->until, "Stop at this time (s) instead of the scene's end time")
         ->type_name("T")
-        ->check(CLI::PositiveNumber);
+        ->check(finite_number("a time in s", true));
     cmd->add_option("-o,--output", o->output,
                     "Results file (replaced if it exists); default: SCENE's stem + .h5 in the current directory")
         ->type_name("FILE");
     cmd->add_option("-t,--threads", o->threads, "OpenMP threads; 0 = OpenMP's default (OMP_NUM_THREADS or all cores)")
         ->type_name("N")
-        ->check(CLI::Range(0, 4096))
+        ->check(whole_number(0, kMaxThreads))
         ->capture_default_str();
     cmd->add_option("-d,--device", o->device,
                     "Engine: cpu (OpenMP), gpu (CUDA), device-host (the GPU engine on the CPU, for testing); "
@@ -191,7 +195,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
                     "Verlet skin is lowered when a larger one's lists would not fit. Default: 90 % of the GPU "
                     "memory free at the start (none for device-host)")
         ->type_name("SIZE")
-        ->transform(CLI::AsSizeValue(true));
+        ->transform(size_value());
     cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors (no start line, progress or summary)");
     cmd->add_option("--progress", o->progress,
                     "Progress on stderr: bar (redrawn line), plain (a line per 10 s), none; auto: bar on a terminal")

@@ -4,6 +4,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -13,6 +14,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/core/user_text.hpp"
 
 #ifndef KIESEL_VERSION_STRING
 #define KIESEL_VERSION_STRING "unknown"
@@ -26,6 +28,41 @@ void setup_logging() {
     auto logger = spdlog::stderr_color_mt("kiesel");
     logger->set_pattern("%^%l%$: %v");
     spdlog::set_default_logger(logger);
+}
+
+// The one "error: " line for a command line CLI11 rejected (main() prints it through spdlog, so it
+// reads like every other diagnostic; docs/cli.md). It names the command whose options were being
+// read and ends with where to look. An unknown command is said as such: CLI11 would answer
+// "A subcommand is required", as it takes the unknown word for an extra argument.
+std::string usage_error_message(const CLI::App& app, const CLI::ParseError& e) {
+    std::string path = app.get_name();
+    const CLI::App* cmd = &app;
+    while (!cmd->get_subcommands().empty()) {
+        cmd = cmd->get_subcommands().front();
+        path += " " + cmd->get_name();
+    }
+    const std::string see = " (see '" + path + " --help')";
+    if (cmd->get_require_subcommand_min() > 0 && cmd->get_subcommands().empty()) {
+        std::string names;
+        for (const CLI::App* sub : cmd->get_subcommands([](const CLI::App* a) { return !a->get_name().empty(); }))
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+        const std::string what = cmd == &app ? "command" : "subcommand", of = cmd == &app ? "" : " of '" + path + "'";
+        const std::vector<std::string> rest = cmd->remaining();
+        for (const std::string& arg : rest)
+            if (arg.empty() || arg.front() != '-')
+                return "unknown " + what + " '" + kiesel::printable(arg) + "'" + of + "; the " + what + "s are " +
+                       names + see;
+        if (!rest.empty())
+            return "'" + kiesel::printable(rest.front()) + "' is not an option of '" + path + "'; give a " + what +
+                   " first: " + names + see;
+        return "missing " + what + of + ": give one of " + names + see;
+    }
+    std::string message = e.what();
+    // CLI11 says "--threads: 1 required N:0..4096 missing" for an option without its value.
+    if (const auto colon = message.find(": "); e.get_name() == "ArgumentMismatch" && colon != std::string::npos &&
+                                               message.size() > 8 && message.ends_with(" missing"))
+        message = message.substr(0, colon) + ": the value is missing";
+    return kiesel::printable(message) + see;
 }
 
 }  // namespace
@@ -58,9 +95,14 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // --help and --version are "errors" with code 0; every real parse error is a usage error.
-        const int code = app.exit(e);
-        return code == 0 ? kExitOk : kExitBadInput;
+        // --help and --version are "errors" with code 0, printed by CLI11 to stdout; every real
+        // parse error is a usage error.
+        if (e.get_exit_code() == 0) {
+            app.exit(e);
+            return kExitOk;
+        }
+        spdlog::error("{}", usage_error_message(app, e));
+        return kExitBadInput;
     }
 
     try {

@@ -123,6 +123,81 @@ TEST_F(CliTest, UsageErrorsExitTwo) {
     }
 }
 
+// Every line on stderr is a diagnostic: "error: " or "warning: " first (docs/cli.md).
+void expect_error_lines(const std::string& args, const Result& r) {
+    std::istringstream lines(r.err);
+    std::string line;
+    int n = 0;
+    while (std::getline(lines, line)) {
+        ++n;
+        EXPECT_EQ(line.rfind("error: ", 0), 0u) << "kiesel " << args << ": stderr line " << n << ": " << line;
+    }
+    EXPECT_GT(n, 0) << "kiesel " << args << ": nothing on stderr";
+}
+
+// D12: CLI11's messages lacked the "error: " prefix, an unknown command was "A subcommand is
+// required", numeric values wrapped ("--every -3") or passed unchecked ("--until nan"), and the
+// --until range was printed with DBL_MAX in 309 digits.
+TEST_F(CliTest, UsageErrorsAreOneErrorLineNamingOptionValueAndRange) {
+    write_file("fall.yaml", kFallingScene);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"frobnicate",
+         "error: unknown command 'frobnicate'; the commands are run, info, export, models, file (see 'kiesel --help')"},
+        {"frobnicate --threads 2", "error: unknown command 'frobnicate'"},
+        {"", "error: missing command: give one of run, info, export, models, file"},
+        {"export pdf x.h5", "error: unknown subcommand 'pdf' of 'kiesel export'; the subcommands are vtk"},
+        {"file", "error: missing subcommand of 'kiesel file': give one of cut, thin, merge, check"},
+        {"run fall.yaml --threads 5000",
+         "error: --threads: got '5000'; expected a whole number from 0 to 4096 (see 'kiesel run --help')"},
+        {"run fall.yaml --threads -1", "error: --threads: got '-1'; expected a whole number from 0 to 4096"},
+        {"run fall.yaml --threads 2.5", "error: --threads: got '2.5'; expected a whole number from 0 to 4096"},
+        {"run fall.yaml --threads 4294967297", "error: --threads: got '4294967297'"},
+        {"run fall.yaml --until -1", "error: --until: got '-1'; expected a time in s, a finite number > 0"},
+        {"run fall.yaml --until 0", "error: --until: got '0'; expected a time in s, a finite number > 0"},
+        {"run fall.yaml --until nan", "error: --until: got 'nan'"},
+        {"run fall.yaml --until inf", "error: --until: got 'inf'"},
+        {"run fall.yaml --until 1e400", "error: --until: got '1e400'"},
+        {"run fall.yaml --until soon", "error: --until: got 'soon'"},
+        {"run fall.yaml --device-memory-limit -5GB",
+         "error: --device-memory-limit: got '-5GB'; expected a size from 0 to 1 PiB such as 20GB or 512MiB"},
+        {"run fall.yaml --device-memory-limit 1e30", "error: --device-memory-limit: got '1e30'"},
+        {"run fall.yaml --device-memory-limit 2PiB", "error: --device-memory-limit: got '2PiB'"},
+        {"run fall.yaml --device-memory-limit 5XB", "error: --device-memory-limit: got '5XB'"},
+        {"run fall.yaml --progress fancy", "error: --progress: fancy not in {auto,bar,plain,none}"},
+        {"run fall.yaml --no-such-option", "error: The following argument was not expected: --no-such-option"},
+        {"run fall.yaml other.yaml", "error: The following argument was not expected: other.yaml"},
+        {"run fall.yaml --threads", "error: --threads: the value is missing (see 'kiesel run --help')"},
+        {"--frobnicate", "error: '--frobnicate' is not an option of 'kiesel'; give a command first: run, info"},
+        {"export vtk only_one_arg", "error: DIR is required (see 'kiesel export vtk --help')"},
+    };
+    for (const auto& [args, message] : cases) {
+        const Result r = kiesel(args);
+        EXPECT_EQ(r.code, 2) << "kiesel " << args << "\n" << r.err;
+        EXPECT_TRUE(contains(r.err, message)) << "kiesel " << args << "\nexpected: " << message << "\ngot: " << r.err;
+        EXPECT_LT(r.err.size(), 300u) << "kiesel " << args << ": " << r.err;  // no 309-digit numbers
+        expect_error_lines(args, r);
+        EXPECT_TRUE(r.out.empty()) << "kiesel " << args << ": " << r.out;
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "fall.h5")) << "a rejected command line ran";
+}
+
+// The values at the ends of the ranges are taken, in the spellings users type.
+TEST_F(CliTest, NumericOptionsTakeTheirWholeRange) {
+    write_file("fall.yaml", kFallingScene);
+    const Result r = kiesel("run fall.yaml -o a.h5 -q --threads 1 --until 1.5e-3 --device-memory-limit 1.5GiB");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ResultsReader results((dir_ / "a.h5").string());
+    EXPECT_NEAR(results.times().back(), 1.5e-3, 1e-12);  // stopped at --until, step 300
+    for (const std::string args :
+         {"--threads 0", "--threads 4096", "--threads +1", "--until +2e-3", "--device-memory-limit 0",
+          "--device-memory-limit 1PiB", "--device-memory-limit 512mib", "--device-memory-limit 2000"}) {
+        // --help after the options: CLI11 checks the values, then prints the help instead of running.
+        const Result h = kiesel("run fall.yaml " + args + " --help");
+        EXPECT_EQ(h.code, 0) << args << "\n" << h.err;
+    }
+    EXPECT_EQ(kiesel("run fall.yaml --threads 5000 --help").code, 2) << "--help did not check the values";
+}
+
 TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
     write_file("fall.yaml", kFallingScene);
     const Result r = kiesel("run fall.yaml -o out.h5 --summary-json summary.json");

@@ -125,4 +125,37 @@ TEST_F(CliFileTest, BadArgumentsExitTwo) {
     EXPECT_EQ(ResultsReader(path("run.h5")).frame_count(), 3u);
 }
 
+// D12: "--every -3" and "--every 18446744073709551617" were taken (they wrap to a huge K and to
+// 1) and wrote a file; "--from nan" reached the tool. Each is now a usage error naming the option,
+// the value and the range, and writes nothing.
+TEST_F(CliFileTest, NumericOptionsAreCheckedAsTyped) {
+    write_tool_file(path("run.h5"), tool_scene(), 3);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"file thin run.h5 --every -3",
+         "error: --every: got '-3'; expected a whole number from 1 to 1000000000 (see 'kiesel file thin --help')"},
+        {"file thin run.h5 --every 18446744073709551617", "error: --every: got '18446744073709551617'"},
+        {"file thin run.h5 --every 1000000001", "error: --every: got '1000000001'"},
+        {"file thin run.h5 --every 0", "error: --every: got '0'"},
+        {"file thin run.h5 --every 2.5", "error: --every: got '2.5'"},
+        {"file thin run.h5 --every 1e3", "error: --every: got '1e3'"},
+        {"file thin run.h5", "error: --every is required (see 'kiesel file thin --help')"},
+        {"file cut run.h5 --from nan", "error: --from: got 'nan'; expected a time in s, a finite number >= 0"},
+        {"file cut run.h5 --to inf", "error: --to: got 'inf'"},
+        {"file cut run.h5 --to -1", "error: --to: got '-1'"},
+        {"file cut run.h5 --from 1x", "error: --from: got '1x'"},
+    };
+    for (const auto& [args, message] : cases) {
+        const Result r = kiesel(args);
+        EXPECT_EQ(r.code, 2) << "kiesel " << args << "\n" << r.out << r.err;
+        EXPECT_EQ(r.err.rfind(message, 0), 0u) << "kiesel " << args << "\nexpected: " << message << "\ngot: " << r.err;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(path("run_thin.h5")));
+    EXPECT_FALSE(fs::exists(path("run_cut.h5")));
+    // The largest K keeps the first and the last frame.
+    const Result big = kiesel("file thin run.h5 --every 1000000000");
+    ASSERT_EQ(big.code, 0) << big.err;
+    EXPECT_EQ(ResultsReader(path("run_thin.h5")).frame_count(), 2u);
+}
+
 }  // namespace
