@@ -11,9 +11,12 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/core/limits.hpp"
+#include "kiesel/core/user_text.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/scene_checks.hpp"
+#include "support/temp_dir.hpp"
 
 namespace kiesel::io {
 namespace {
@@ -332,9 +335,14 @@ TEST(SceneReader, BadInputGivesInputErrorWithFileLineAndField) {
         {"unknown model in a list", kHead + "models:\n  particle_particle: [hertz_mindlin, {name: hooke}]\n", 11,
          "models.particle_particle[1].name", "unknown particle_particle model 'hooke'"},
         {"model named twice", kHead + "models:\n  particle_particle: [hertz_mindlin, hertz_mindlin]\n", 11,
-         "models.particle_particle", "model 'hertz_mindlin' is named twice"},
-        {"two contact models", kHead + "models:\n  particle_particle: [hertz_mindlin, sintering]\n", 11,
-         "models.particle_particle", "two contact models, 'hertz_mindlin' and 'sintering'"},
+         "models.particle_particle[1]", "model 'hertz_mindlin' is named twice (first as models.particle_particle[0])"},
+        {"two contact models", kHead + "models:\n  particle_particle:\n    - hertz_mindlin\n    - sintering\n", 13,
+         "models.particle_particle[1]", "two contact models, 'hertz_mindlin' and 'sintering'"},
+        // The property a model needs is missing from the material's entry (line 6), by its list path.
+        {"material lacks a property",
+         kHead + "models:\n  particle_particle: jkr\n"
+                 "particles:\n  - list: {material: glass, radius: 1e-3, items: [{position: [0, 0, 0]}]}\n",
+         6, "materials[0].properties", "material 'glass' lacks property 'surface_energy'"},
         {"no contact model", kHead + "models:\n  particle_particle: [heat_conduction]\n", 11,
          "models.particle_particle", "no contact model: name one of hertz_mindlin"},
         {"external field in the wrong family", kHead + "models:\n  external_fields: hertz_mindlin\n", 11,
@@ -480,6 +488,230 @@ TEST(SceneReader, MalformedStlNamesStlFileAndWall) {
         EXPECT_EQ(e.line(), 5) << what;
         EXPECT_EQ(e.field(), "walls[0].stl.file") << what;
         EXPECT_NE(what.find("bad.yaml:12"), std::string::npos) << what;
+    }
+}
+
+// A wall whose STL coordinates overflow when scaled: the scale is the field to change, not the file.
+TEST(SceneReader, StlScaleOverflowNamesTheScale) {
+    const std::string text = kHead + "walls:\n  - material: glass\n    stl: {file: tetra.stl, scale: 1e308}\n";
+    try {
+        parse_scene(text, "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "walls[0].stl.scale") << e.what();
+        EXPECT_NE(std::string(e.what()).find("overflows after scaling"), std::string::npos) << e.what();
+    }
+}
+
+// No byte below 0x20 (but for none at all: messages are one line) and no DEL reaches the terminal.
+void expect_printable(const std::string& what) {
+    for (char c : what)
+        EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 && c != 0x7f)
+            << "control byte " << +static_cast<unsigned char>(c) << " in: " << printable(what);
+}
+
+TEST(UserText, PrintableEscapesControlBytesAndKeepsUtf8) {
+    using namespace std::string_literals;
+    EXPECT_EQ(printable("\x7f"
+                        "ELF\x02\x01\x01"),
+              "\\x7fELF\\x02\\x01\\x01");
+    EXPECT_EQ(printable("a\0b"s), "a\\x00b");  // the NUL does not end the text
+    EXPECT_EQ(printable("tab\there\nnew\r"), "tab\\there\\nnew\\r");
+    EXPECT_EQ(printable("Gr\xc3\xb6\xc3\x9f"
+                        "e \xe6\xb0\xb4 \xf0\x9f\x98\x80"),
+              "Gr\xc3\xb6\xc3\x9f"
+              "e \xe6\xb0\xb4 \xf0\x9f\x98\x80");  // UTF-8 stays: ö ß 水 😀
+    // Bytes that are no UTF-8: Latin-1 é, a lone continuation byte, an overlong '/', a surrogate, a cut sequence.
+    EXPECT_EQ(printable("caf\xe9"), "caf\\xe9");
+    EXPECT_EQ(printable("\x80"), "\\x80");
+    EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");
+    EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");
+    EXPECT_EQ(printable("\xe6\xb0"), "\\xe6\\xb0");
+    EXPECT_EQ(printable("\xff\xfex\0"s), "\\xff\\xfex\\x00");
+    // Escaping twice changes nothing (InputError escapes a message that may quote another), and
+    // backslashes of Windows paths stay.
+    EXPECT_EQ(printable(printable("\x01 C:\\dir")), "\\x01 C:\\dir");
+}
+
+TEST(UserText, TextFileProblemNamesBinaryAndUtf16) {
+    using namespace std::string_literals;
+    EXPECT_EQ(text_file_problem("x, y, z\n1, 2, 3\n"), "");
+    EXPECT_EQ(text_file_problem("\xef\xbb\xbfx,y,z\n"), "");  // UTF-8 with a byte-order mark is text
+    EXPECT_EQ(text_file_problem("name: Stra\xc3\x9f"
+                                "e\n"),
+              "");
+    EXPECT_EQ(text_file_problem(""), "");
+    EXPECT_NE(text_file_problem("\xff\xfex\0,\0y\0"s).find("UTF-16"), std::string::npos);
+    EXPECT_NE(text_file_problem("\xfe\xff\0x\0,"s).find("UTF-16"), std::string::npos);
+    EXPECT_NE(text_file_problem("x\0,\0y\0,\0z\0\n\0"s).find("UTF-16"), std::string::npos);  // no mark
+    EXPECT_EQ(text_file_problem("x,y\n1,2\n3,\0"s), "not a text file (a NUL byte on line 3)");
+    // Binary without a NUL: 200 of 256 bytes are no text (>10 %).
+    std::string noise;
+    for (int i = 0; i < 256; ++i) noise += static_cast<char>(i < 200 ? 0x80 + i % 64 : 'a');
+    EXPECT_EQ(text_file_problem(noise), "not a text file (200 of the first 256 bytes are binary)");
+    // A few stray Latin-1 bytes in a long text are text (their escapes then show in messages).
+    EXPECT_EQ(text_file_problem("columns: x, y, z, caf\xe9, th\xe9, and some more text to be long\n"), "");
+}
+
+class SceneReaderFiles : public kiesel::testing::TempDirTest {
+protected:
+    SceneReaderFiles() : TempDirTest("scene_reader") {}
+
+    std::string write(const std::string& name, const std::string& bytes) const {
+        std::ofstream(path(name), std::ios::binary) << bytes;
+        return path(name);
+    }
+    // The InputError of the scene kHead + a CSV block of `csv`, read from the test's directory.
+    InputError csv_error(const std::string& csv) const {
+        write("p.csv", csv);
+        const std::string text = kHead + "particles:\n  - csv: {file: p.csv, material: glass, radius: 1e-3}\n";
+        try {
+            parse_scene(text, "s.yaml", dir_.string());
+        } catch (const InputError& e) {
+            return e;
+        }
+        ADD_FAILURE() << "no error";
+        return InputError("", 0, "", "");
+    }
+};
+
+// D14: a CSV that is an ELF binary gave "header: unknown column '^?ELF^B^A^A..." with the raw
+// control bytes; it is now "not a text file", in one line without control bytes.
+TEST_F(SceneReaderFiles, BinaryCsvIsNotATextFile) {
+    using namespace std::string_literals;
+    const InputError e = csv_error(
+        "\x7f"
+        "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0"s);
+    const std::string what = e.what();
+    EXPECT_EQ(e.file(), path("p.csv"));
+    EXPECT_EQ(e.field(), "particles[0].csv");
+    EXPECT_NE(what.find("not a text file (a NUL byte on line 1)"), std::string::npos) << what;
+    expect_printable(what);
+}
+
+TEST_F(SceneReaderFiles, Utf16CsvSaysSaveAsUtf8) {
+    using namespace std::string_literals;
+    const std::string what = csv_error("\xff\xfex\0,\0y\0,\0z\0\n\0"s).what();
+    EXPECT_NE(what.find("UTF-16"), std::string::npos) << what;
+    EXPECT_NE(what.find("save it as UTF-8"), std::string::npos) << what;
+    expect_printable(what);
+}
+
+// A NUL inside a value cut the message at the NUL ("got '0.01" and nothing after).
+TEST_F(SceneReaderFiles, NulInACsvValueIsNamedWithItsLine) {
+    using namespace std::string_literals;
+    const std::string what = csv_error("x,y,z\n0,0,0\n0,0.01\0,0\n"s).what();
+    EXPECT_NE(what.find("p.csv: 'particles[0].csv': not a text file (a NUL byte on line 3)"), std::string::npos)
+        << what;
+    expect_printable(what);
+}
+
+// Stray bytes that are no UTF-8 (too few for "not a text file") are quoted as escapes.
+TEST_F(SceneReaderFiles, NonUtf8BytesInACsvHeaderAreEscaped) {
+    const std::string what = csv_error("x, y, z, temp\xe9rature_in_kelvin_of_the_particle\n0, 0, 0, 300\n").what();
+    EXPECT_NE(what.find("header: unknown column 'temp\\xe9rature_in_kelvin_of_the_particle'"), std::string::npos)
+        << what;
+    expect_printable(what);
+}
+
+// "CSV UTF-8" as spreadsheets save it: the byte-order mark is not part of the first column's name.
+TEST_F(SceneReaderFiles, Utf8ByteOrderMarkInACsvIsSkipped) {
+    write("p.csv", "\xef\xbb\xbfx,y,z\n0.001,0.002,0.003\n");
+    const Scene s = parse_scene(kHead + "particles:\n  - csv: {file: p.csv, material: glass, radius: 1e-3}\n", "s.yaml",
+                                dir_.string());
+    ASSERT_EQ(s.particles.size(), 1u);
+    EXPECT_EQ(s.particles[0].position, (Vec3{0.001, 0.002, 0.003}));
+}
+
+TEST_F(SceneReaderFiles, BinaryOrUtf16SceneIsNamed) {
+    using namespace std::string_literals;
+    for (const auto& [bytes, why] : {std::pair{"\x7f"
+                                               "ELF\x02\x01\x01\0\0\0"s,
+                                               "not a text file (a NUL byte on line 1)"s},
+                                     std::pair{"\xff\xfes\0i\0m\0:\0"s, "UTF-16"s}}) {
+        try {
+            read_scene(write("s.yaml", bytes));
+            ADD_FAILURE() << "no error";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.find(path("s.yaml") + ": "), 0u) << what;
+            EXPECT_NE(what.find(why), std::string::npos) << what;
+            expect_printable(what);
+        }
+    }
+}
+
+// A value with control bytes (a YAML escape) is quoted escaped.
+TEST(SceneReader, ControlBytesOfAValueAreEscaped) {
+    const std::string text = head_with("time_step: 1.0e-6", "time_step: \"\\x01\\x1b[31mfast\"");
+    try {
+        parse_scene(text, "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("expected a number, got '\\x01\\x1b[31mfast'"), std::string::npos) << what;
+        expect_printable(what);
+    }
+}
+
+// D15: yaml-cpp takes keys of at most 1024 characters and said only "illegal map value".
+TEST(SceneReader, OverlongKeyIsNamedWithItsLine) {
+    const std::string text = kHead + "gravity: [0, 0, -9.81]\n" + std::string(100'000, 'k') + ": 1\n";
+    try {
+        parse_scene(text, "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.line(), 11) << what;
+        EXPECT_NE(what.find("a key of 100000 characters: the YAML reader takes keys of at most 1024 characters"),
+                  std::string::npos)
+            << what.substr(0, 300);
+    }
+    // 1024 characters are still a key (here an unknown one).
+    try {
+        parse_scene(kHead + std::string(1024, 'k') + ": 1\n", "bad.yaml", kScenes);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << std::string(e.what()).substr(0, 300);
+    }
+}
+
+// D15: a scene larger than a results file stores (64 MiB of /scene/text) was refused by the
+// writer, naming the output; it is refused when read, naming the scene and its size.
+TEST_F(SceneReaderFiles, SceneLargerThanAResultsFileStoresIsRefusedNamingIt) {
+    const std::size_t bytes = kMaxStoredTextBytes + 1;
+    std::string text = kHead + "# ";
+    text += std::string(bytes - text.size() - 1, 'c') + "\n";
+    ASSERT_EQ(text.size(), bytes);
+    // The file reader goes by the file's size, before reading: a sparse file of that size will do.
+    const std::string scene = write("big.yaml", kHead);
+    std::filesystem::resize_file(scene, bytes);
+    for (const bool from_file : {true, false}) {
+        try {
+            if (from_file)
+                read_scene(scene);
+            else
+                parse_scene(text, scene, dir_.string());
+            ADD_FAILURE() << "no error";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(e.file(), scene);
+            EXPECT_NE(
+                what.find("the scene is 64.0 MiB (67108865 B), more than a results file stores of a scene (64 MiB)"),
+                std::string::npos)
+                << what;
+        }
+    }
+    // At the limit the size passes; the NUL put last then stops the reading at once (parsing 64 MiB of
+    // comment would take seconds).
+    text.erase(text.size() - 2, 1);
+    text.back() = '\0';
+    ASSERT_EQ(text.size(), kMaxStoredTextBytes);
+    try {
+        parse_scene(text, scene, dir_.string());
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("not a text file (a NUL byte on line 10)"), std::string::npos) << e.what();
     }
 }
 

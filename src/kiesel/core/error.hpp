@@ -2,10 +2,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "kiesel/core/user_text.hpp"
+
 namespace kiesel {
 
 // Error in user input (scene file, STL, CSV, results file). Carries where it
 // happened so the CLI can print "file:line: field: why" and exit with code 2.
+// The message (what()) shows the file, field and why through printable(), so that
+// bytes of a binary input quoted in it reach the terminal as \xNN escapes and a NUL
+// cannot cut it short; the accessors return them as given.
 class InputError : public std::runtime_error {
 public:
     InputError(std::string file, int line, std::string field, const std::string& why)
@@ -22,7 +27,7 @@ public:
 
 private:
     static std::string format(const std::string& file, int line, const std::string& field, const std::string& why) {
-        std::string s = file.empty() ? std::string("<input>") : file;
+        std::string s = file.empty() ? std::string("<input>") : printable(file);
         if (line > 0) {
             s += ':';
             s += std::to_string(line);
@@ -30,10 +35,10 @@ private:
         s += ": ";
         if (!field.empty()) {
             s += '\'';
-            s += field;
+            s += printable(field);
             s += "': ";
         }
-        s += why;
+        s += printable(why);
         return s;
     }
     std::string file_;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "kiesel/core/limits.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 
 namespace kiesel::io::detail {
@@ -24,8 +25,9 @@ inline constexpr std::int64_t kResultsFormatVersion = 2;
 
 // The most bytes one string attribute or dataset (all its strings together)
 // may hold, written or read: a damaged type size or extent must give an error,
-// not a huge allocation. Only the scene text can come near it.
-inline constexpr std::size_t kMaxStringBytes = std::size_t{64} << 20;
+// not a huge allocation. Only the scene text can come near it (the scene reader
+// refuses larger scene files, core/limits.hpp).
+inline constexpr std::size_t kMaxStringBytes = kMaxStoredTextBytes;
 
 // Fixed-length, nul-padded UTF-8 string type of `size` bytes; at least 1, as
 // HDF5 has no zero-sized type ("" is stored as one nul byte).

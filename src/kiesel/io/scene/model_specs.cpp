@@ -73,24 +73,26 @@ ModelSpec Parser::read_model(const Field& f, catalog::Family family) const {
 // A family's models: one model, or a list of them.
 std::vector<ModelSpec> Parser::read_model_list(const Field& f, catalog::Family family) const {
     std::vector<ModelSpec> specs;
+    std::vector<Field> items;  // where each model is named: the errors below point at the second one
     if (f.node.IsSequence()) {
-        for (const Field& item : list(f)) specs.push_back(read_model(item, family));
+        items = list(f);
+        for (const Field& item : items) specs.push_back(read_model(item, family));
         if (specs.empty()) fail(f, "expected at least one model");
     } else {
         specs.push_back(read_model(f, family));
+        items.push_back(f);
     }
-    int contact_line = 0;
     std::string contact_name;
     for (std::size_t i = 0; i < specs.size(); ++i) {
         const catalog::ModelInfo* info = catalog::find_model(family, specs[i].name);
         for (std::size_t k = 0; k < i; ++k)
-            if (specs[k].name == specs[i].name) fail(f, "model '" + specs[i].name + "' is named twice");
+            if (specs[k].name == specs[i].name)
+                fail(items[i], fmt::format("model '{}' is named twice (first as {})", specs[i].name, items[k].path));
         if (family != catalog::Family::ExternalField && info->role == catalog::Role::Contact) {
             if (!contact_name.empty())
-                fail(f, "two contact models, '" + contact_name + "' and '" + specs[i].name +
-                            "': a family has one contact model, plus any number of additive ones");
+                fail(items[i], "two contact models, '" + contact_name + "' and '" + specs[i].name +
+                                   "': a family has one contact model, plus any number of additive ones");
             contact_name = specs[i].name;
-            contact_line = f.line;
         }
     }
     if (family != catalog::Family::ExternalField && contact_name.empty()) {
@@ -99,7 +101,6 @@ std::vector<ModelSpec> Parser::read_model_list(const Field& f, catalog::Family f
             if (m.family == family && m.role == catalog::Role::Contact) contact.push_back(m.name);
         fail(f, "no contact model: name one of " + join(contact) + " besides the additive models");
     }
-    (void)contact_line;
     return specs;
 }
 
@@ -124,7 +125,7 @@ void Parser::check_model_needs() const {
                           const std::vector<bool>& used) {
         for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
             if (!used[i] || scene_.materials[i].properties.count(prop.name)) continue;
-            fail(material_lines_[i], "materials." + scene_.materials[i].name + ".properties",
+            fail(material_lines_[i], fmt::format("materials[{}].properties", i),
                  fmt::format("material '{}' lacks property '{}' [{}] ({}), needed by the {} model '{}'",
                              scene_.materials[i].name, prop.name, prop.unit.empty() ? "-" : prop.unit, prop.description,
                              family, model));

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "kiesel/core/user_text.hpp"
 #include "kiesel/io/scene/scene_parser.hpp"
 
 namespace kiesel::io::scene_detail {
@@ -130,7 +131,13 @@ void Parser::read_csv_block(const Field& f) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     if (in.bad()) fail(file_f, "cannot read CSV file '" + path + "'");
-    const std::string text = buffer.str();
+    std::string text = buffer.str();
+    // A binary or UTF-16 file would fail at its "header" with its bytes quoted: say what it is.
+    if (const std::string problem = text_file_problem(text); !problem.empty())
+        throw InputError(path, 0, f.path, problem);
+    // Spreadsheets save "CSV UTF-8" with a byte-order mark, which would otherwise be part of the
+    // first column's name and, being invisible, make "unknown column 'x'" read as nonsense.
+    if (text.compare(0, 3, "\xef\xbb\xbf") == 0) text.erase(0, 3);
 
     // Columns: given in the scene (file without header) or the file's first row.
     std::vector<std::string> columns;

@@ -9,15 +9,20 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include "kiesel/catalog/plugin_loader.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/core/limits.hpp"
+#include "kiesel/core/user_text.hpp"
 #include "kiesel/io/scene/scene_parser.hpp"
 
 namespace kiesel::io {
@@ -205,12 +210,63 @@ void Parser::read_domain(const Field& f) {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// yaml-cpp takes a plain key of at most 1024 characters on one line (the YAML spec's limit for
+// implicit keys) and says only "illegal map value" after a longer one.
+constexpr std::size_t kMaxYamlKeyChars = 1024;
+
+// The first line, up to `last_line` (1-based), that starts with a plain key longer than yaml-cpp
+// takes, with that key's length; {0, 0} when there is none. A key is what comes before the
+// first ": " (or a ':' at the end of the line), after the indentation and any "- " of a list
+// item; comment lines are skipped.
+std::pair<int, std::size_t> overlong_key(std::string_view text, int last_line) {
+    int line = 0;
+    for (std::size_t begin = 0; begin < text.size() && line < last_line;) {
+        ++line;
+        const std::size_t end = std::min(text.find('\n', begin), text.size());
+        std::string_view l = text.substr(begin, end - begin);
+        begin = end + 1;
+        std::size_t k = 0;
+        while (k < l.size() && (l[k] == ' ' || l[k] == '-' || l[k] == '\t')) ++k;
+        if (k < l.size() && l[k] == '#') continue;
+        for (std::size_t c = l.find(':', k); c != std::string_view::npos; c = l.find(':', c + 1)) {
+            if (c + 1 < l.size() && l[c + 1] != ' ' && l[c + 1] != '\t' && l[c + 1] != '\r') continue;
+            if (c - k > kMaxYamlKeyChars) return {line, c - k};
+            break;
+        }
+    }
+    return {0, 0};
+}
+
+// A scene is stored whole in its results file (/scene/text), which holds at most
+// kMaxStoredTextBytes: refuse a larger one here, naming the scene rather than the output.
+void check_scene_size(const std::string& name, std::uintmax_t bytes) {
+    if (bytes <= kMaxStoredTextBytes) return;
+    throw InputError(name, 0, "",
+                     fmt::format("the scene is {:.1f} MiB ({} B), more than a results file stores of a scene "
+                                 "({} MiB); keep long particle lists in a CSV file (particles: - csv: ...) and "
+                                 "meshes in STL files",
+                                 static_cast<double>(bytes) / (1 << 20), bytes, kMaxStoredTextBytes >> 20));
+}
+
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
+    check_scene_size(name, text.size());
+    // yaml-cpp would stop at a NUL or quote binary bytes in its messages: say what the file is instead.
+    if (const std::string problem = text_file_problem(text); !problem.empty()) throw InputError(name, 0, "", problem);
     YAML::Node root;
     try {
         root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+        const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+        if (const auto [key_line, length] = overlong_key(text, line > 0 ? line : INT_MAX); key_line > 0)
+            throw InputError(name, key_line, "",
+                             fmt::format("a key of {} characters: the YAML reader takes keys of at most {} "
+                                         "characters",
+                                         length, kMaxYamlKeyChars));
+        throw InputError(name, line, "", "YAML syntax error: " + e.msg);
     }
     Scene scene;
     try {
@@ -228,6 +284,7 @@ Scene read_scene(const std::string& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path, 0, "", "scene file does not exist");
     if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "", "scene file is not a regular file");
+    if (const std::uintmax_t size = fs::file_size(path, ec); !ec) check_scene_size(path, size);  // before reading it
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "", std::string("cannot open scene file: ") + std::strerror(errno));
     std::ostringstream buffer;

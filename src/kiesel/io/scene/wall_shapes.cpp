@@ -88,8 +88,10 @@ TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) co
     try {
         mesh = read_stl(path, scale);
     } catch (const InputError& e) {
-        // Keep the STL file and line (where the problem is); the field says which wall refers to it.
-        throw InputError(e.file(), e.line(), file_f.path,
+        // Keep the STL file and line (where the problem is); the field says which wall refers to it,
+        // or is its scale when the scaled vertices overflow.
+        const std::string field = e.field() == "scale" ? m.get("scale").path : file_f.path;
+        throw InputError(e.file(), e.line(), field,
                          e.why() + fmt::format(" (STL of {}, {}:{})", file_f.path, file_, file_f.line));
     } catch (const std::exception& e) {
         fail(file_f, "cannot read STL file '" + path + "': " + e.what());
