@@ -4,6 +4,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -24,6 +25,7 @@ struct FileOptions {
 };
 
 int print_written(const io::ToolSummary& s) {
+    for (const std::string& w : s.warnings) spdlog::warn("{}", w);
     fmt::print("Wrote {}: {} of {} frames, t = {:g} .. {:g} s\n", s.output, s.frames_out, s.frames_in, s.first_time,
                s.last_time);
     return kExitOk;
@@ -105,9 +107,11 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     m->add_option("B", o->second, "Results file of the part that continues A (a resumed run)")->required();
     m->add_option("-o,--output", o->output, "Output file (replaced if it exists)")->type_name("C")->required();
     m->footer(
-        "Writes all frames of A, then the frames of B after A's last time (B's frames at or before it, such as\n"
-        "the state a resumed run starts from, are dropped). A and B must hold the same scene (particles, radii,\n"
-        "materials, walls), else exits with 2. The output takes B's run parameters and scene text.\n"
+        "B must continue A, as `kiesel run --resume A` does: the same scene (particles, radii, materials, walls),\n"
+        "time step, seed, models and gravity, and B's first frame one of A's frames (same step, time and state,\n"
+        "bit for bit), else exits with 2 saying why. Writes A's frames up to that one, then the rest of B; A's\n"
+        "frames after it (B resumed from an earlier frame) are dropped with a warning. The output takes B's run\n"
+        "parameters and scene text.\n"
         "\n"
         "Example:\n  kiesel run hopper.yaml -o part1.h5   # stopped with Ctrl-C, then resumed into part2.h5\n"
         "  kiesel file merge part1.h5 part2.h5 -o hopper.h5");

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "kiesel/io/results/results_check.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/io/results/results_summary.hpp"
 
@@ -15,6 +16,9 @@ namespace {
 
 int show_info(const std::string& path) {
     const io::ResultsReader results(path);  // InputError (exit 2) is reported by main()
+    // An overview of bad static data would mislead (a particle of material 7 of 1 counted in no
+    // material): refused, as `kiesel export vtk` refuses it.
+    io::require_valid_static_data(results);
     fmt::print("{}", io::summarize_results(results));
     return kExitOk;
 }
@@ -27,7 +31,8 @@ void add_info_command(CLI::App& app, CommandAction& action) {
     cmd->footer(
         "Prints an overview of a results file written by `kiesel run`: file size, scene source, particles, walls,\n"
         "materials, frames and their time range, time step, models, gravity, seed, and the contacts and active\n"
-        "particles at the last frame. Works on the file of a run that is still going or was killed.\n"
+        "particles at the last frame. Works on the file of a run that is still going or was killed. A file whose\n"
+        "static data is damaged (radii, material indices) is refused with exit code 2: see `kiesel file check`.\n"
         "\n"
         "Example:\n  kiesel info hopper.h5");
     cmd->add_option("FILE", *path, "Results file (.h5)")->required();

@@ -91,6 +91,137 @@ TEST_F(CliFileTest, MergeJoinsAndRefusesOtherScenes) {
     EXPECT_EQ(kiesel("file merge a.h5 b.h5").code, 2);  // -o is required
 }
 
+// A few beads dropped into a box: contacts with springs by 2 ms.
+constexpr const char* kSmallScene = R"(simulation:
+  time_step: 5.0e-6
+  end_time: 0.004
+  save_interval: 1.0e-3
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+interactions:
+  default: {restitution: 0.5, sliding_friction: 0.5}
+particles:
+  - lattice:
+      material: glass
+      radius: 1.0e-3
+      origin: [1.2e-3, 1.2e-3, 1.05e-3]
+      spacing: 2.05e-3
+      count: [2, 2, 2]
+      jitter: 0.05e-3
+      seed: 3
+walls:
+  - material: glass
+    box: {min: [0, 0, 0], max: [4.5e-3, 4.5e-3, 0.01], open_top: true}
+)";
+
+// D8: the valid case end to end (a run, its resumption, the merge), and what is no continuation.
+TEST_F(CliFileTest, MergeJoinsAResumedRunAndRefusesAnotherRun) {
+    std::ofstream(path("small.yaml")) << kSmallScene;
+    ASSERT_EQ(kiesel("run small.yaml -o whole.h5 -q -t 1").code, 0);
+    ASSERT_EQ(kiesel("run small.yaml -o part.h5 -q -t 1 --until 0.002").code, 0);
+    ASSERT_EQ(kiesel("run --resume part.h5 -o rest.h5 -q -t 1").code, 0);
+    const Result r = kiesel("file merge part.h5 rest.h5 -o merged.h5");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "merged.h5: 5 of 6 frames")) << r.out;  // 0 .. 2 ms, then 2 .. 4 ms
+    EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+    const ResultsReader whole(path("whole.h5")), merged(path("merged.h5"));
+    ASSERT_EQ(merged.frame_count(), whole.frame_count());
+    for (std::size_t k = 0; k < whole.frame_count(); ++k) {
+        EXPECT_EQ(merged.read_frame(k).step, whole.read_frame(k).step);
+        EXPECT_EQ(merged.read_frame(k).position, whole.read_frame(k).position) << "frame " << k;
+    }
+
+    // Another seed: the same scene, but the jitter differs from frame 0 on.
+    std::string text = kSmallScene;
+    text.replace(text.find("seed: 3"), 7, "seed: 4");
+    std::ofstream(path("other.yaml")) << text;
+    ASSERT_EQ(kiesel("run other.yaml -o other.h5 -q -t 1").code, 0);
+    const Result other = kiesel("file merge part.h5 other.h5 -o x.h5");
+    EXPECT_EQ(other.code, 2) << other.out << other.err;
+    EXPECT_TRUE(contains(other.err, "not a continuation of part.h5")) << other.err;
+    EXPECT_TRUE(contains(other.err, "it starts at t = 0 s (step 0), as part.h5's frame 0, but not in its state"))
+        << other.err;
+    // The two parts swapped.
+    const Result swapped = kiesel("file merge rest.h5 part.h5 -o x.h5");
+    EXPECT_EQ(swapped.code, 2) << swapped.out << swapped.err;
+    EXPECT_TRUE(contains(swapped.err, "before rest.h5 starts (t = 0.002 s)")) << swapped.err;
+    EXPECT_FALSE(fs::exists(path("x.h5")));
+}
+
+// A continuation that starts at an earlier frame of A than its last: A's later frames are
+// dropped with a warning on stderr.
+TEST_F(CliFileTest, MergeWarnsOfDroppedFrames) {
+    const auto scene = tool_scene();
+    std::vector<kiesel::Frame> a, b;
+    for (std::uint64_t k = 0; k <= 5; ++k) a.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 3; k <= 6; ++k) b.push_back(tool_frame(scene, k));
+    write_frames(path("a.h5"), scene, a);
+    write_frames(path("b.h5"), scene, b);
+    const Result r = kiesel("file merge a.h5 b.h5 -o ab.h5");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "ab.h5: 7 of 10 frames")) << r.out;
+    EXPECT_TRUE(contains(r.err,
+                         "warning: b.h5 resumes from frame 3 (t = 0.0045 s), not from the last, of a.h5: its "
+                         "frames 4 .. 5 (t = 0.006 .. 0.0075 s) are dropped"))
+        << r.err;
+}
+
+// D9: a flipped bit in /frames/history_pair_count (frame 4's 7 contacts read as 3) is caught by
+// `file check` and refused by `run --resume`, which would otherwise continue without 4 springs.
+TEST_F(CliFileTest, AFlippedBitIsCaughtByCheckAndResume) {
+    const auto scene = tool_scene();
+    std::vector<kiesel::Frame> frames;
+    for (std::uint64_t k = 0; k < 5; ++k) frames.push_back(kiesel::testing::history_frame(scene, k));
+    write_frames(path("t.h5"), scene, frames);
+    ASSERT_TRUE(kiesel::testing::flip_stored_bits(path("t.h5"), {3, 4, 5, 6, 7}, 4, 0, 0x04));
+    const Result check = kiesel("file check t.h5");
+    EXPECT_EQ(check.code, 1) << check.out << check.err;
+    EXPECT_TRUE(contains(check.out, "checksum mismatch")) << check.out;
+    const Result resume = kiesel("run --resume t.h5 -o t_res.h5 -q");
+    EXPECT_EQ(resume.code, 2) << resume.out << resume.err;
+    EXPECT_TRUE(contains(resume.err, "'/frames/history_pair_count': cannot read frame 4: checksum mismatch"))
+        << resume.err;
+    EXPECT_FALSE(fs::exists(path("t_res.h5")));
+}
+
+// D15: `info` and `export vtk` refuse what `file check` calls damaged.
+TEST_F(CliFileTest, InfoAndExportRefuseDamagedFiles) {
+    auto scene = tool_scene(4);
+    scene.particles[3].material = 7;  // of 2
+    write_tool_file(path("material.h5"), scene, 2);
+    for (const std::string cmd : {"info material.h5", "export vtk material.h5 vtk_material"}) {
+        const Result r = kiesel(cmd);
+        EXPECT_EQ(r.code, 2) << cmd << "\n" << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, "'/particles/material': particle 3 has material 7 (the file has 2 materials)"))
+            << cmd << "\n"
+            << r.err;
+        EXPECT_TRUE(contains(r.err, "kiesel file check")) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(path("vtk_material")));
+
+    auto radius = tool_scene(4);
+    radius.particles[2].radius = -1;
+    write_tool_file(path("radius.h5"), radius, 2);
+    const Result info_radius = kiesel("info radius.h5");
+    EXPECT_EQ(info_radius.code, 2) << info_radius.out;
+    EXPECT_TRUE(contains(info_radius.err, "particle 2 has radius -1")) << info_radius.err;
+
+    // A NaN position in frame 2: frames 0 and 1 are exported, then the export stops naming it.
+    const auto good = tool_scene(4);
+    std::vector<kiesel::Frame> frames;
+    for (std::uint64_t k = 0; k < 4; ++k) frames.push_back(tool_frame(good, k));
+    frames[2].position[1].y = std::numeric_limits<double>::quiet_NaN();
+    write_frames(path("nan.h5"), good, frames);
+    const Result e = kiesel("export vtk nan.h5 vtk_nan");
+    EXPECT_EQ(e.code, 2) << e.out << e.err;
+    EXPECT_TRUE(contains(e.err, "frame 2 (t = 0.003 s): 1 non-finite position value (first: particle 1)")) << e.err;
+    EXPECT_TRUE(contains(e.err, "frames 0 .. 1 are in vtk_nan")) << e.err;
+    EXPECT_TRUE(fs::exists(path("vtk_nan/particles_000001.vtp")));
+    EXPECT_FALSE(fs::exists(path("vtk_nan/particles_000002.vtp")));
+    EXPECT_TRUE(contains(kiesel::testing::read_text(path("vtk_nan/particles.pvd")), "particles_000001.vtp"));
+    EXPECT_EQ(kiesel("info nan.h5").code, 0);  // its static data is fine: the overview is right
+}
+
 TEST_F(CliFileTest, CheckExitCodesZeroOneTwo) {
     write_tool_file(path("good.h5"), tool_scene(), 3);
     const Result good = kiesel("file check good.h5");

@@ -3,6 +3,8 @@
 // a scene with a few particles and one wall, and frames with distinct, exactly known values.
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -72,6 +74,46 @@ inline void write_tool_file(const std::filesystem::path& path, const Scene& scen
     io::ResultsWriter w(path.string(), scene);
     for (std::uint64_t k = 0; k < n; ++k) w.write_frame(tool_frame(scene, k));
     w.close();
+}
+
+// tool_frame with a contact history: k + 3 pair contacts (particles 0-1, then 1-2, repeated) and
+// one wall contact, so /frames/history_pair_count holds 3, 4, 5, ... (no other column holds that
+// run of values: contacts_pp is kept below it, history_pair_first grows faster).
+inline Frame history_frame(const Scene& scene, std::uint64_t k) {
+    Frame f = tool_frame(scene, k);
+    f.history.valid = true;
+    f.history.skin_factor = 0.5;
+    for (std::uint64_t c = 0; c < k + 3; ++c) {
+        const std::uint32_t i = static_cast<std::uint32_t>(c % 2);
+        f.history.pair_ids.insert(f.history.pair_ids.end(), {i, i + 1});
+        f.history.pair_tangential.push_back({1e-6 * static_cast<double>(c), 0, 0});
+    }
+    f.history.wall_ids = {0, 0};
+    f.history.wall_tangential = {{0, 1e-6, 0}};
+    f.contacts_pp = k + 1;
+    f.contacts_pw = 1;
+    return f;
+}
+
+// Flips the bits `mask` in byte `byte` of the stored uint64 that holds values[index], where
+// `values` is a run of consecutive little-endian uint64 values stored once in the file (a column
+// of an uncompressed /frames dataset); returns false when the run is not found exactly once.
+inline bool flip_stored_bits(const std::filesystem::path& path, const std::vector<std::uint64_t>& values,
+                             std::size_t index, std::size_t byte, unsigned char mask) {
+    std::string bytes;
+    {
+        std::ifstream in(path, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    std::string pattern;
+    for (std::uint64_t v : values)
+        for (int b = 0; b < 8; ++b) pattern += static_cast<char>((v >> (8 * b)) & 0xff);
+    const std::size_t at = bytes.find(pattern);
+    if (at == std::string::npos || bytes.find(pattern, at + 1) != std::string::npos) return false;
+    bytes[at + 8 * index + byte] = static_cast<char>(bytes[at + 8 * index + byte] ^ mask);
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return true;
 }
 
 inline void write_frames(const std::filesystem::path& path, const Scene& scene, const std::vector<Frame>& frames) {

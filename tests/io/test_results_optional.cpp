@@ -58,6 +58,9 @@ Frame thermal_frame(const Scene& scene, std::uint64_t k, const ResultsContents& 
         f.history.pair_tangential = {{1e-7, 0, 0}, {0, -2e-8, 0}};
         f.history.wall_ids = {2, 0};
         f.history.wall_tangential = {{0, 0, 3e-9}};
+        // Touching contacts: at most those with a history (`kiesel file check` holds files to that).
+        f.contacts_pp = 2;
+        f.contacts_pw = 1;
         std::uint64_t flags = 0x7ff8000000000abcULL + k;
         double nan_with_payload = 0;
         std::memcpy(&nan_with_payload, &flags, sizeof flags);

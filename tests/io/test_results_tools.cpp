@@ -127,25 +127,112 @@ TEST_F(ResultsToolsTest, ThinKeepsEveryKthFrameAndTheLast) {
     expect_same_frame(out.read_frame(2), in.read_frame(8));
 }
 
-TEST_F(ResultsToolsTest, MergeAppendsTheContinuationAfterTheFirstPartsLastTime) {
+// A resumed run's file starts with the frame it resumed from, bit for bit: A's last frame.
+TEST_F(ResultsToolsTest, MergeAppendsTheContinuationAfterTheFrameItStartsAt) {
     const Scene scene = tool_scene(3, "# first\n");
     const Scene resumed = tool_scene(3, "# resumed\n");
     std::vector<Frame> a, b;
     for (std::uint64_t k = 0; k <= 4; ++k) a.push_back(tool_frame(scene, k));
-    for (std::uint64_t k = 3; k <= 8; ++k)  // overlaps: frames 3 and 4 are at or before a's last time
-        b.push_back(tool_frame(scene, k));
-    b[1].position[0].x = 123;  // b's copy of frame 4 must be the one dropped
+    for (std::uint64_t k = 4; k <= 8; ++k) b.push_back(tool_frame(scene, k));
+    b[0].force[0].x = 123;  // only the state must agree: A's copy of the shared frame is kept
     write_frames(path("a.h5"), scene, a);
     write_frames(path("b.h5"), resumed, b);
     const auto s = kiesel::io::merge_results(path("a.h5"), path("b.h5"), path("ab.h5"));
-    EXPECT_EQ(s.frames_in, 11u);
+    EXPECT_EQ(s.frames_in, 10u);
     EXPECT_EQ(s.frames_out, 9u);
+    EXPECT_TRUE(s.warnings.empty());
     const ResultsReader out(path("ab.h5"));
     ASSERT_EQ(out.frame_count(), 9u);
     for (std::uint64_t k = 0; k <= 8; ++k) expect_same_frame(out.read_frame(k), tool_frame(scene, k));
     EXPECT_EQ(out.scene_text(), "# resumed\n");
-    const std::vector<double> t = out.times();
-    for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]);
+}
+
+// A run resumes from its last frame with a contact history, an earlier one when the last frames
+// were saved without: B starts at A's frame 3, and A's frame 4 (after it) gives way to B's.
+TEST_F(ResultsToolsTest, MergeFromAnEarlierFrameDropsTheFramesOfAAfterItAndWarns) {
+    const Scene scene = tool_scene();
+    std::vector<Frame> a, b;
+    for (std::uint64_t k = 0; k <= 4; ++k) a.push_back(tool_frame(scene, k));
+    for (std::uint64_t k = 3; k <= 8; ++k) b.push_back(tool_frame(scene, k));
+    b[1].force[0].x = 123;  // B's frame 4 is the one kept
+    write_frames(path("a.h5"), scene, a);
+    write_frames(path("b.h5"), scene, b);
+    const auto s = kiesel::io::merge_results(path("a.h5"), path("b.h5"), path("ab.h5"));
+    EXPECT_EQ(s.frames_out, 9u);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("resumes from frame 3 (t = 0.0045 s), not from the last"), std::string::npos)
+        << s.warnings[0];
+    EXPECT_NE(s.warnings[0].find("frame 4 (t = 0.006 s) is dropped"), std::string::npos) << s.warnings[0];
+    const ResultsReader out(path("ab.h5"));
+    ASSERT_EQ(out.frame_count(), 9u);
+    EXPECT_EQ(out.read_frame(4).force[0].x, 123);
+    for (std::uint64_t k : {0, 3, 5, 8}) expect_same_frame(out.read_frame(k), tool_frame(scene, k));
+}
+
+// D8: files that are not a run and its continuation are refused, each with why, and no output.
+TEST_F(ResultsToolsTest, MergeRefusesWhatIsNotAContinuation) {
+    const Scene scene = tool_scene();
+    auto frames = [&](const Scene& s, std::uint64_t from, std::uint64_t to) {
+        std::vector<Frame> f;
+        for (std::uint64_t k = from; k <= to; ++k) f.push_back(tool_frame(s, k));
+        return f;
+    };
+    write_frames(path("a.h5"), scene, frames(scene, 0, 4));     // steps 0 .. 1200
+    write_frames(path("rest.h5"), scene, frames(scene, 4, 8));  // its continuation
+    write_frames(path("gap.h5"), scene, frames(scene, 6, 8));
+    Scene seed = scene;
+    seed.seed = 43;
+    write_frames(path("seed.h5"), seed, frames(seed, 4, 8));
+    Scene dt = scene;
+    dt.time_step = 2.5e-6;
+    write_frames(path("dt.h5"), dt, frames(dt, 8, 12));
+    Scene models = scene;
+    models.particle_particle = kiesel::models_from_names("hertz");
+    write_frames(path("models.h5"), models, frames(models, 4, 8));
+    Scene gravity = scene;
+    gravity.gravity = {0, 0, -1.62};
+    write_frames(path("gravity.h5"), gravity, frames(gravity, 4, 8));
+    std::vector<Frame> other_state = frames(scene, 4, 8);
+    other_state[0].velocity[2].z = std::nextafter(other_state[0].velocity[2].z, 2.0);  // one bit
+    write_frames(path("state.h5"), scene, other_state);
+    std::vector<Frame> between = frames(scene, 4, 6);
+    between[0].step = 1050;  // between A's frames 3 and 4
+    between[0].time = 1050 * scene.time_step;
+    write_frames(path("between.h5"), scene, between);
+    write_frames(path("empty.h5"), scene, {});
+
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"gap.h5", {"it starts at t = 0.009 s (step 1800), but", "a.h5 ends at t = 0.006 s (step 1200): a gap"}},
+        {"seed.h5", {"another seed (43 against 42)"}},
+        {"dt.h5", {"another time step (2.5e-06 s against 5e-06 s)"}},
+        {"models.h5", {"other particle-particle models"}},
+        {"gravity.h5", {"another gravity ((0, 0, -1.62) against (0, 0, -9.81) m/s^2)"}},
+        {"state.h5", {"as", "a.h5's frame 4, but not in its state: particle 2's velocity differs"}},
+        {"between.h5", {"it starts at t = 0.00525 s (step 1050), the time of no frame of"}},
+        {"empty.h5", {"holds no frames"}},
+    };
+    for (const auto& [b, words] : cases) {
+        try {
+            kiesel::io::merge_results(path("a.h5"), path(b), path("ab.h5"));
+            ADD_FAILURE() << b << " merged";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), path(b));
+            EXPECT_NE(e.why().find("not a continuation of " + path("a.h5")), std::string::npos) << e.what();
+            for (const std::string& w : words) EXPECT_NE(e.why().find(w), std::string::npos) << b << ": " << e.what();
+        }
+        EXPECT_FALSE(fs::exists(path("ab.h5"))) << b;
+    }
+    // The two swapped: A's continuation given first.
+    try {
+        kiesel::io::merge_results(path("rest.h5"), path("a.h5"), path("ab.h5"));
+        ADD_FAILURE() << "merged B before A";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.why().find("it starts at t = 0 s (step 0), before"), std::string::npos) << e.what();
+        EXPECT_NE(e.why().find("swap the two"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(path("ab.h5")));
+    kiesel::io::merge_results(path("a.h5"), path("rest.h5"), path("ab.h5"));  // the valid case still merges
+    EXPECT_EQ(ResultsReader(path("ab.h5")).frame_count(), 9u);
 }
 
 TEST_F(ResultsToolsTest, MergeRefusesDifferentScenes) {
@@ -216,6 +303,92 @@ TEST_F(ResultsToolsTest, CheckReportsBadValues) {
     for (const char* what : {"frame 1", "non-finite position", "particle 2", "active flag", "value 7",
                              "does not come after frame 2", "wall 0", "Result: DAMAGED"})
         EXPECT_NE(text.find(what), std::string::npos) << "no '" << what << "' in\n" << text;
+}
+
+// The scalars of a frame against the run and the history they index: time = step x dt (the
+// engines round the product once; the check allows 4 ulps), contacts counted <= contacts with a
+// history (the history also holds pairs only within their contact radius), except at step 0
+// (counted before any contact has a history).
+TEST_F(ResultsToolsTest, CheckCrossChecksTheScalarsOfEachFrame) {
+    const Scene scene = tool_scene();
+    std::vector<Frame> frames;
+    for (std::uint64_t k = 0; k < 5; ++k) frames.push_back(kiesel::testing::history_frame(scene, k));
+    frames[0].contacts_pp = 64;                              // step 0: allowed
+    frames[4].contacts_pp = frames[4].history.pair_count();  // equal: allowed
+    write_frames(path("good.h5"), scene, frames);
+    const auto good = kiesel::io::check_results(path("good.h5"));
+    EXPECT_EQ(good.status, CheckStatus::Ok) << good.text();
+    EXPECT_NE(good.text().find("checksums   Fletcher-32 on 26 of 26 datasets"), std::string::npos) << good.text();
+
+    frames[1].step += 1;        // still after step 0 and before step 600, but not t / dt
+    frames[2].contacts_pp = 6;  // 5 with a history
+    frames[3].contacts_pw = 2;  // 1 with a history
+    frames[3].history.skin_factor = std::numeric_limits<double>::quiet_NaN();
+    write_frames(path("bad.h5"), scene, frames);
+    const auto bad = kiesel::io::check_results(path("bad.h5"));
+    EXPECT_EQ(bad.status, CheckStatus::Damaged) << bad.text();
+    for (const char* what :
+         {"frame 1 (t = 0.0015 s) is step 301, which at a time step of 5e-06 s is t = 0.001505 s, not 0.0015 s",
+          "frame 2 (t = 0.003 s) counts 6 particle-particle contacts but holds the history of 5",
+          "frame 3 (t = 0.0045 s) counts 2 particle-wall contacts but holds the history of 1",
+          "history_skin_factor: frame 3 (t = 0.0045 s) has skin factor nan"})
+        EXPECT_NE(bad.text().find(what), std::string::npos) << "no '" << what << "' in\n" << bad.text();
+    EXPECT_EQ(bad.problems.size(), 4u) << bad.text();
+}
+
+// D9: a flipped bit in an uncompressed per-frame scalar (here frame 4's history_pair_count, 7 ->
+// 3: four contact springs lost on a resume) fails the chunk's Fletcher-32 checksum: `file check`
+// reports it, and the reader refuses the frame naming the dataset.
+TEST_F(ResultsToolsTest, AFlippedBitInAScalarFailsItsChecksum) {
+    const Scene scene = tool_scene();
+    std::vector<Frame> frames;
+    for (std::uint64_t k = 0; k < 6; ++k) frames.push_back(kiesel::testing::history_frame(scene, k));
+    write_frames(path("run.h5"), scene, frames);
+    ASSERT_TRUE(kiesel::testing::flip_stored_bits(path("run.h5"), {3, 4, 5, 6, 7, 8}, 4, 0, 0x04));
+    const auto r = kiesel::io::check_results(path("run.h5"));
+    EXPECT_EQ(r.status, CheckStatus::Damaged) << r.text();
+    EXPECT_NE(r.text().find("'/frames/history_pair_count': cannot read frame 4: checksum mismatch"), std::string::npos)
+        << r.text();
+    const ResultsReader reader(path("run.h5"));
+    try {
+        (void)reader.read_frame(4);
+        ADD_FAILURE() << "read a frame whose chunk fails its checksum";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "/frames/history_pair_count");
+        EXPECT_NE(e.why().find("checksum mismatch"), std::string::npos) << e.what();
+    }
+}
+
+// The history index as stored, edited with h5py (which rewrites the chunks with their checksums):
+// frames whose contacts do not follow the previous frame's, reach past the tables, or leave rows
+// of a closed file's tables to no frame.
+TEST_F(ResultsToolsTest, CheckFollowsTheHistoryIndex) {
+    if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "no h5py";
+    const Scene scene = tool_scene();
+    std::vector<Frame> frames;
+    for (std::uint64_t k = 0; k < 5; ++k) frames.push_back(kiesel::testing::history_frame(scene, k));
+    for (const char* name : {"first.h5", "short.h5", "past.h5"}) write_frames(path(name), scene, frames);
+    const std::string script =
+        "import h5py, sys\n"
+        "d = sys.argv[1]\n"
+        "with h5py.File(d + '/first.h5', 'a') as f: f['frames/history_pair_first'][2] += 1\n"
+        "with h5py.File(d + '/short.h5', 'a') as f: f['frames/history_pair_count'][4] -= 2\n"
+        "with h5py.File(d + '/past.h5', 'a') as f: f['frames/history_wall_count'][4] = 3\n";
+    std::ofstream(path("edit.py")) << script;
+    ASSERT_EQ(std::system(("/usr/bin/python3 " + path("edit.py") + " " + dir_.string()).c_str()), 0);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        // Frame k holds k + 3 pair contacts: frame 2's start at row 3 + 4 = 7.
+        {"first.h5", "/frames/history_pair_first: frame 2's contacts start at row 8, not at row 7 where the previous"},
+        {"short.h5", "/history/pair_*: 25 rows, but the frames' contacts end at row 23"},
+        {"past.h5",
+         "/frames/history_wall_count: frame 4's 3 contacts from row 4 reach past the end of the "
+         "/history/wall_* tables (5 rows)"},
+    };
+    for (const auto& [file, what] : cases) {
+        const auto r = kiesel::io::check_results(path(file));
+        EXPECT_EQ(r.status, CheckStatus::Damaged) << r.text();
+        EXPECT_NE(r.text().find(what), std::string::npos) << "no '" << what << "' in\n" << r.text();
+    }
 }
 
 TEST_F(ResultsToolsTest, CheckLimitsTheLinesPerKind) {

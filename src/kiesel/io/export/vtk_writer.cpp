@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results/results_check.hpp"
 
 namespace kiesel::io {
 
@@ -172,6 +173,7 @@ std::string pvd_collection(const std::vector<std::pair<double, std::string>>& en
 }
 
 void export_vtk(const ResultsReader& results, const std::string& out_dir) {
+    require_valid_static_data(results);  // before anything is written
     const std::filesystem::path dir(out_dir);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
@@ -184,6 +186,19 @@ void export_vtk(const ResultsReader& results, const std::string& out_dir) {
     std::vector<std::pair<double, std::string>> particle_files, wall_files;
     for (std::size_t k = 0; k < results.frame_count(); ++k) {
         const Frame frame = results.read_frame(k);
+        // The frames before a damaged one are exported, with series files that list them.
+        const std::string where = fmt::format("frame {} (t = {:g} s)", k, frame.time);
+        if (const std::vector<std::string> bad = frame_problems(frame, where, 1); !bad.empty()) {
+            write_text_file(dir / "particles.pvd", pvd_collection(particle_files));
+            write_text_file(dir / "walls.pvd", pvd_collection(wall_files));
+            fail(results.path(), "",
+                 fmt::format("{}: not exported, nor the frames after it (the file is damaged: `kiesel file check` "
+                             "lists every problem); {}",
+                             bad.front(),
+                             k == 0
+                                 ? std::string("no frame was exported")
+                                 : fmt::format("frames 0 .. {} are in {} (the .pvd files list them)", k - 1, out_dir)));
+        }
         particle_files.emplace_back(frame.time, numbered("particles", k));
         wall_files.emplace_back(frame.time, numbered("walls", k));
         write_text_file(dir / particle_files.back().second, particles_vtp(results, frame));

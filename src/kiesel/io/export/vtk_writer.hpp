@@ -15,7 +15,12 @@ namespace kiesel::io {
 // that time, CellData wall_id), plus particles.pvd and walls.pvd listing them
 // with timestep = the frame's time. Arrays are inline base64 binary with a
 // UInt64 byte-count header. Creates out_dir if needed; throws InputError if it
-// or a file in it cannot be written.
+// or a file in it cannot be written. Refuses (InputError, nothing written) a
+// file whose static data `kiesel file check` calls damaged (radii, material
+// indices: require_valid_static_data), and stops at the first frame with a
+// value it calls damaged (a non-finite position, ...: frame_problems): the
+// InputError names the frame and the first bad particle; the frames before it
+// are written, and the .pvd files list them.
 void export_vtk(const ResultsReader& results, const std::string& out_dir);
 
 // The pieces of export_vtk, each returning a whole file's text.

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,6 +45,11 @@ public:
     }
 
     bool empty() const { return order_.empty(); }
+    std::size_t count() const {  // problems added, listed or not
+        std::size_t n = 0;
+        for (const auto& [kind, k] : kinds_) n += k.count;
+        return n;
+    }
 
     std::vector<std::string> lines() const {
         std::vector<std::string> out;
@@ -124,6 +132,32 @@ std::vector<ListedDataset> frame_dataset_rows(hid_t file, bool& frames_group_ok)
         out.push_back(std::move(r));
     }
     return out;
+}
+
+// Of the datasets directly in `group`, how many there are and how many carry the Fletcher-32
+// checksum filter (files written before the writer added it have none).
+std::pair<std::size_t, std::size_t> checksummed_datasets(hid_t file, const char* group) {
+    std::pair<std::size_t, std::size_t> n{0, 0};
+    if (!link_exists(file, group)) return n;
+    Handle g = group_handle(H5Gopen2(file, group, H5P_DEFAULT));
+    std::vector<std::string> names;
+    auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+        static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+        return 0;
+    };
+    if (!g.valid() || H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names) < 0) return n;
+    for (const std::string& name : names) {
+        Handle d = dataset_handle(H5Dopen2(g.get(), name.c_str(), H5P_DEFAULT));
+        if (!d.valid()) continue;
+        Handle dcpl = plist_handle(H5Dget_create_plist(d.get()));
+        unsigned flags = 0;
+        std::size_t nelmts = 0;
+        ++n.first;
+        if (dcpl.valid() &&
+            H5Pget_filter_by_id2(dcpl.get(), H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr, 0, nullptr, nullptr) >= 0)
+            ++n.second;
+    }
+    return n;
 }
 
 std::string plural(std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); }
@@ -225,6 +259,153 @@ void check_static(const ResultsReader& r, Problems& problems) {
     }
 }
 
+// The /frames/history_* columns and the row counts of the /history tables, read as stored: the
+// reader resolves them into each frame's contacts and does not give them out.
+struct HistoryIndexColumns {
+    std::array<std::vector<std::uint64_t>, kContactKinds> first, count;
+    // Rows of the shortest table of each kind: the rows every table of that kind has.
+    std::array<std::uint64_t, kContactKinds> table_rows{};
+    bool read = false;  // false: a column or table could not be read (reported elsewhere)
+};
+
+std::vector<std::uint64_t> read_column(hid_t group, const char* name, hsize_t rows, bool& ok) {
+    std::vector<std::uint64_t> out;
+    Handle d = dataset_handle(H5Dopen2(group, name, H5P_DEFAULT));
+    Handle space = d.valid() ? space_handle(H5Dget_space(d.get())) : Handle{};
+    hsize_t dims[1] = {0};
+    if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) != 1 ||
+        H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 || dims[0] < rows) {
+        ok = false;
+        return out;
+    }
+    out.resize(rows);
+    const hsize_t start = 0;
+    Handle mem = space_handle(H5Screate_simple(1, &rows, nullptr));
+    if (rows > 0 && (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &start, nullptr, &rows, nullptr) < 0 ||
+                     H5Dread(d.get(), H5T_NATIVE_UINT64, mem.get(), space.get(), H5P_DEFAULT, out.data()) < 0))
+        ok = false;
+    return out;
+}
+
+HistoryIndexColumns read_history_index(hid_t file, hsize_t frames) {
+    HistoryIndexColumns c;
+    bool ok = link_exists(file, "frames") && link_exists(file, "history");
+    if (!ok) return c;
+    Handle g = group_handle(H5Gopen2(file, "frames", H5P_DEFAULT));
+    Handle hg = group_handle(H5Gopen2(file, "history", H5P_DEFAULT));
+    if (!g.valid() || !hg.valid()) return c;
+    for (Contacts k : {Contacts::Pair, Contacts::Wall}) {
+        const std::size_t i = index_of(k);
+        c.first[i] = read_column(g.get(), history_index_dataset(k, HistoryIndex::Of::First).name, frames, ok);
+        c.count[i] = read_column(g.get(), history_index_dataset(k, HistoryIndex::Of::Count).name, frames, ok);
+        c.table_rows[i] = UINT64_MAX;
+    }
+    for (const HistoryDataset& d : kHistoryDatasets) {
+        if (!link_exists(hg.get(), d.name)) {
+            ok = ok && d.optional;  // a missing table every file has: the reader names it
+            continue;
+        }
+        Handle t = dataset_handle(H5Dopen2(hg.get(), d.name, H5P_DEFAULT));
+        Handle space = t.valid() ? space_handle(H5Dget_space(t.get())) : Handle{};
+        hsize_t dims[2] = {0, 0};
+        if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) != d.rank() ||
+            H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0) {
+            ok = false;
+            continue;
+        }
+        std::uint64_t& rows = c.table_rows[index_of(d.contacts)];
+        rows = std::min<std::uint64_t>(rows, dims[0]);
+    }
+    c.read = ok;
+    return c;
+}
+
+// Frames that hold a contact history index it consecutively: frame k's contacts start where the
+// previous such frame's end, and lie inside every table of their kind. A frame without history
+// has first = 2^64 - 1 and count 0 for both kinds. In a file its writer closed, the tables end
+// where the last frame's contacts do; one a run was killed writing may hold the rows of the frame
+// cut short after them.
+void check_history_index(const HistoryIndexColumns& c, std::size_t frames, bool closed, Problems& problems) {
+    std::array<std::uint64_t, kContactKinds> next{};
+    for (std::size_t k = 0; k < frames; ++k) {
+        const bool pairs_saved = c.first[0][k] != UINT64_MAX, walls_saved = c.first[1][k] != UINT64_MAX;
+        if (pairs_saved != walls_saved) {
+            problems.add("history index", fmt::format("/frames/history_pair_first, history_wall_first: frame {} holds "
+                                                      "the history of one kind of contact only",
+                                                      k));
+            continue;
+        }
+        for (Contacts kind : {Contacts::Pair, Contacts::Wall}) {
+            const std::size_t i = index_of(kind);
+            const char* first_name = history_index_dataset(kind, HistoryIndex::Of::First).name;
+            const char* count_name = history_index_dataset(kind, HistoryIndex::Of::Count).name;
+            const std::uint64_t first = c.first[i][k], count = c.count[i][k], rows = c.table_rows[i];
+            const char* table = kind == Contacts::Pair ? "pair" : "wall";
+            if (!pairs_saved) {
+                if (count != 0)
+                    problems.add("history index", fmt::format("/frames/{}: frame {} is saved without history but "
+                                                              "counts {} contacts",
+                                                              count_name, k, count));
+                continue;
+            }
+            if (first != next[i])
+                problems.add("history index",
+                             fmt::format("/frames/{}: frame {}'s contacts start at row {}, not at row {} where the "
+                                         "previous frames' end",
+                                         first_name, k, first, next[i]));
+            if (first > rows || count > rows - first)
+                problems.add("history index", fmt::format("/frames/{}: frame {}'s {} contacts from row {} reach past "
+                                                          "the end of the /history/{}_* tables ({} rows)",
+                                                          count_name, k, count, first, table, rows));
+            next[i] = first + count;
+        }
+    }
+    if (!closed) return;
+    for (Contacts kind : {Contacts::Pair, Contacts::Wall}) {
+        const std::size_t i = index_of(kind);
+        if (c.table_rows[i] != UINT64_MAX && c.table_rows[i] > next[i])
+            problems.add("history index",
+                         fmt::format("/history/{}_*: {} rows, but the frames' contacts end at row {} (a count in "
+                                     "/frames/{} too small?)",
+                                     kind == Contacts::Pair ? "pair" : "wall", c.table_rows[i], next[i],
+                                     history_index_dataset(kind, HistoryIndex::Of::Count).name));
+    }
+}
+
+// The values of a frame that must agree with the run: time = step x time_step and, where history
+// was saved, the contact counts against it.
+void check_frame_against_run(const Frame& f, double dt, const std::string& where, Problems& problems) {
+    // The engines compute time = double(step) * dt, one rounding: within half an ulp of the
+    // exact product. 4 ulps leave room for a writer that rounds once more (a fused or extended-
+    // precision product), and still catch a flipped bit anywhere in `step` (a change of at least
+    // 1 in 2^52 of it, for steps below 2^50) and in all but the lowest two bits of `time`'s
+    // mantissa (the checksum catches those).
+    if (std::isfinite(dt) && dt > 0 && std::isfinite(f.time)) {
+        const double expected = static_cast<double>(f.step) * dt;
+        if (std::abs(f.time - expected) > 4 * std::numeric_limits<double>::epsilon() * std::abs(expected))
+            problems.add("time and step",
+                         fmt::format("/frames/time, step: {} is step {}, which at a time step of {:g} s is t = {:.17g} "
+                                     "s, not {:.17g} s",
+                                     where, f.step, dt, expected, f.time));
+    }
+    // contacts_pp (_pw) counts the touching pairs (particle-wall contacts) after the frame's step;
+    // the history holds them and also pairs only within their contact radius (contact_radius >
+    // radius) and pairs with a particle that left: so contacts <= history contacts, equal only in
+    // some runs. The state at step 0 is counted before any contact has a history.
+    if (!f.history.valid || f.step == 0) return;
+    if (f.contacts_pp > f.history.pair_count())
+        problems.add("contact count", fmt::format("/frames/contacts_pp, history_pair_count: {} counts {} "
+                                                  "particle-particle contacts but holds the history of {}",
+                                                  where, f.contacts_pp, f.history.pair_count()));
+    if (f.contacts_pw > f.history.wall_count())
+        problems.add("contact count", fmt::format("/frames/contacts_pw, history_wall_count: {} counts {} "
+                                                  "particle-wall contacts but holds the history of {}",
+                                                  where, f.contacts_pw, f.history.wall_count()));
+    if (!std::isfinite(f.history.skin_factor) || f.history.skin_factor < 0)
+        problems.add("skin factor",
+                     fmt::format("/frames/history_skin_factor: {} has skin factor {}", where, f.history.skin_factor));
+}
+
 }  // namespace
 
 std::string CheckReport::text() const {
@@ -270,6 +451,7 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
 
     std::vector<ListedDataset> rows;
     bool frames_group_ok = false;
+    HistoryIndexColumns index;
     {
         ErrorSilencer quiet;
         if (H5Fis_hdf5(path.c_str()) <= 0) return not_results("not an HDF5 file");
@@ -306,6 +488,18 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
                                    : std::string("writer      did not close the file (a run killed or still going); "
                                                  "read in SWMR mode"));
         rows = frame_dataset_rows(file.get(), frames_group_ok);
+        hsize_t time_rows = 0;
+        for (const ListedDataset& d : rows)
+            if (d.name == "time") time_rows = d.rows;
+        index = read_history_index(file.get(), time_rows);
+        const auto [nf, cf] = checksummed_datasets(file.get(), "frames");
+        const auto [nh, ch] = checksummed_datasets(file.get(), "history");
+        report.facts.push_back(cf + ch == 0
+                                   ? std::string("checksums   none (a file of an older Kiesel: flipped bits in the "
+                                                 "uncompressed values go unnoticed)")
+                                   : fmt::format("checksums   Fletcher-32 on {} of {} datasets in /frames and /history "
+                                                 "(every chunk read is verified)",
+                                                 cf + ch, nf + nh));
     }
 
     std::optional<ResultsReader> reader;
@@ -349,6 +543,8 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
         extra == 0 ? std::string() : fmt::format(" ({} with one more: a frame cut short by a kill, ignored)", extra)));
 
     check_static(r, problems);
+    const double dt = r.time_step();
+    if (!std::isfinite(dt) || !(dt > 0)) problems.add("time step", fmt::format("/scene/time_step: {} s", dt));
 
     report.frames = r.frame_count();
     std::vector<double> times;
@@ -381,13 +577,45 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
                                                    f.step, *previous_step));
         previous_step = f.step;
         check_frame(f, where, problems);
+        check_frame_against_run(f, dt, where, problems);
     }
+    if (index.read) check_history_index(index, report.frames, report.closed_cleanly, problems);
     if (times.empty())
         report.facts.push_back("frames      0 complete");
     else
         report.facts.push_back(
             fmt::format("frames      {} complete, t = {:g} .. {:g} s", report.frames, times.front(), times.back()));
     return finish(CheckStatus::Ok);
+}
+
+std::vector<std::string> static_data_problems(const ResultsReader& results, std::size_t max_per_kind) {
+    Problems problems(std::max<std::size_t>(1, max_per_kind));
+    check_static(results, problems);
+    return problems.lines();
+}
+
+std::vector<std::string> frame_problems(const Frame& frame, const std::string& where, std::size_t max_per_kind) {
+    Problems problems(std::max<std::size_t>(1, max_per_kind));
+    check_frame(frame, where, problems);
+    return problems.lines();
+}
+
+void require_valid_static_data(const ResultsReader& results) {
+    Problems problems(1);
+    check_static(results, problems);
+    if (problems.empty()) return;
+    const std::vector<std::string> lines = problems.lines();
+    const std::size_t more = problems.count() - 1;
+    // The lines start with the dataset: "/particles/material: particle 3 has ...".
+    const std::string& first = lines.front();
+    const std::size_t colon = first.find(": ");
+    const std::string field = colon == std::string::npos ? std::string() : first.substr(0, colon);
+    const std::string what = colon == std::string::npos ? first : first.substr(colon + 2);
+    throw InputError(
+        results.path(), 0, field,
+        fmt::format("{}{}: the file is damaged (`kiesel file check {}` lists every problem)", what,
+                    more == 0 ? std::string() : fmt::format(", and {} more problem{}", more, more == 1 ? "" : "s"),
+                    results.path()));
 }
 
 }  // namespace kiesel::io

@@ -31,7 +31,12 @@ public:
         throw InputError(path_, 0, field, why);
     }
     [[noreturn]] void fail_hdf5(const std::string& field, const std::string& what) const {
-        const std::string why = last_error_message();
+        std::string why = last_error_message();
+        // HDF5's "data error detected by Fletcher32 checksum": say what it means.
+        if (why.find("Fletcher32") != std::string::npos)
+            why =
+                "checksum mismatch: its stored bytes changed after they were written (a damaged file; `kiesel "
+                "file check` lists the damage)";
         fail(field, what + (why.empty() ? "" : ": " + why));
     }
 

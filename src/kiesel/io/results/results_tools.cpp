@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "kiesel/core/error.hpp"
@@ -100,6 +102,88 @@ std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
     return {};
 }
 
+// The run parameters a resumed run keeps (it re-reads them from the stored scene): another value
+// means B is another simulation.
+std::string describe_run_mismatch(const ResultsReader& a, const ResultsReader& b) {
+    if (a.time_step() != b.time_step())
+        return fmt::format("another time step ({:g} s against {:g} s)", b.time_step(), a.time_step());
+    if (a.seed() != b.seed()) return fmt::format("another seed ({} against {})", b.seed(), a.seed());
+    if (a.pp_model() != b.pp_model())
+        return fmt::format("other particle-particle models ('{}' against '{}')", b.pp_model(), a.pp_model());
+    if (a.pw_model() != b.pw_model())
+        return fmt::format("other particle-wall models ('{}' against '{}')", b.pw_model(), a.pw_model());
+    if (a.gravity() != b.gravity()) {
+        const Vec3 ga = a.gravity(), gb = b.gravity();
+        return fmt::format("another gravity (({:g}, {:g}, {:g}) against ({:g}, {:g}, {:g}) m/s^2)", gb.x, gb.y, gb.z,
+                           ga.x, ga.y, ga.z);
+    }
+    return {};
+}
+
+// The first particle (wall) whose state in `x` is not bit for bit that in `y`, as "particle i's
+// position differs: ..." (empty when all agree). A resumed run writes the state it starts from
+// unchanged, so a difference in any bit means another run.
+std::string state_difference(const Frame& x, const Frame& y) {
+    const std::pair<const char*, const std::vector<Vec3> Frame::*> vectors[] = {
+        {"position", &Frame::position}, {"velocity", &Frame::velocity}, {"angular velocity", &Frame::angular_velocity}};
+    for (const auto& [name, m] : vectors) {
+        const std::vector<Vec3>&u = x.*m, &v = y.*m;
+        for (std::size_t i = 0; i < std::min(u.size(), v.size()); ++i)
+            if (std::memcmp(&u[i], &v[i], sizeof(Vec3)) != 0)
+                return fmt::format(
+                    "particle {}'s {} differs: ({:.17g}, {:.17g}, {:.17g}) against ({:.17g}, {:.17g}, "
+                    "{:.17g})",
+                    i, name, u[i].x, u[i].y, u[i].z, v[i].x, v[i].y, v[i].z);
+    }
+    for (std::size_t i = 0; i < std::min(x.orientation.size(), y.orientation.size()); ++i)
+        if (std::memcmp(&x.orientation[i], &y.orientation[i], sizeof(Quat)) != 0)
+            return fmt::format("particle {}'s orientation differs", i);
+    for (std::size_t w = 0; w < std::min(x.walls.size(), y.walls.size()); ++w)
+        if (std::memcmp(&x.walls[w].offset, &y.walls[w].offset, sizeof(Vec3)) != 0 ||
+            std::memcmp(&x.walls[w].rotation, &y.walls[w].rotation, sizeof(Quat)) != 0)
+            return fmt::format("wall {}'s offset or rotation differs", w);
+    return {};
+}
+
+// Out of line with `why` a run-time value (gcc 12 warns -Wrestrict, a false positive, when
+// InputError's message building is inlined with constant parts).
+[[noreturn]] [[gnu::noinline]] void refuse_merge(const std::string& first, const std::string& second,
+                                                 const std::string& why) {
+    throw InputError(second, 0, "", "not a continuation of " + first + ": " + why);
+}
+
+// The index of A's frame that `start` (B's first frame) is: same time, step and state. Else
+// InputError says why B is not A's continuation. Found by its time (bit for bit: a resumed run
+// carries the time it resumes from), so only that frame of A is read.
+std::size_t find_start(const ResultsReader& a, const ResultsReader& b, const Frame& start) {
+    auto refuse = [&](const std::string& why) { refuse_merge(a.path(), b.path(), why); };
+    const std::vector<double> ta = a.times();
+    const std::string b_starts = fmt::format("it starts at t = {:g} s (step {})", start.time, start.step);
+    for (std::size_t k = ta.size(); k-- > 0;) {
+        if (ta[k] != start.time) continue;
+        const Frame f = a.read_frame(k);
+        if (f.step != start.step)
+            refuse(fmt::format("{}, but {}'s frame {} at that time is step {}", b_starts, a.path(), k, f.step));
+        if (const std::string diff = state_difference(start, f); !diff.empty())
+            refuse(
+                fmt::format("{}, as {}'s frame {}, but not in its state: {}; another run "
+                            "(another seed or initial state?)",
+                            b_starts, a.path(), k, diff));
+        return k;
+    }
+    if (start.time > ta.back())
+        refuse_merge(a.path(), b.path(),
+                     fmt::format("{}, but {} ends at t = {:g} s (step {}): a gap between them", b_starts, a.path(),
+                                 ta.back(), a.read_frame(ta.size() - 1).step));
+    if (start.time < ta.front())
+        refuse_merge(a.path(), b.path(),
+                     fmt::format("{}, before {} starts (t = {:g} s): does it come before it? Then swap the two",
+                                 b_starts, a.path(), ta.front()));
+    refuse_merge(a.path(), b.path(),
+                 fmt::format("{}, the time of no frame of {} (t = {:g} .. {:g} s, every {:g} s)", b_starts, a.path(),
+                             ta.front(), ta.back(), a.save_interval()));
+}
+
 }  // namespace
 
 std::string derived_output_path(const std::string& input, const std::string& suffix) {
@@ -169,24 +253,34 @@ ToolSummary merge_results(const std::string& first, const std::string& second, c
     refuse_overwriting_input(output, first);
     refuse_overwriting_input(output, second);
     const ResultsReader a(first), b(second);
-    if (const std::string why = describe_mismatch(a, b); !why.empty())
-        throw InputError(second, 0, "", "not a continuation of " + first + ": the scenes differ (" + why + ")");
-    const std::vector<double> ta = a.times(), tb = b.times();
-    const double last_a = ta.empty() ? -std::numeric_limits<double>::infinity() : ta.back();
+    auto refuse = [&](const std::string& why) { refuse_merge(first, second, why); };
+    if (const std::string why = describe_mismatch(a, b); !why.empty()) refuse("the scenes differ (" + why + ")");
+    if (const std::string why = describe_run_mismatch(a, b); !why.empty()) refuse(why);
+    if (a.frame_count() == 0 && b.frame_count() == 0) throw InputError(first, 0, "", "neither file holds a frame");
+    if (a.frame_count() == 0) throw InputError(first, 0, "", "the file holds no frames: nothing to continue");
+    if (b.frame_count() == 0) refuse("the file holds no frames (a resumed run writes the state it resumed from first)");
 
+    // A resumed run's file starts with the state it resumed from, one of A's frames (the last one
+    // holding a contact history): find it.
+    const Frame start = b.read_frame(0);
+    const std::size_t join = find_start(a, b, start);
+    const std::size_t na = a.frame_count(), nb = b.frame_count();
     std::vector<FrameRef> frames;
-    for (std::size_t k = 0; k < ta.size(); ++k) frames.push_back({&a, k});
-    for (std::size_t k = 0; k < tb.size(); ++k)
-        if (tb[k] > last_a) frames.push_back({&b, k});
+    for (std::size_t k = 0; k <= join; ++k) frames.push_back({&a, k});
+    for (std::size_t k = 1; k < nb; ++k) frames.push_back({&b, k});
     ToolSummary summary;
-    summary.frames_in = ta.size() + tb.size();
-    summary = copy_frames(frames, output, scene_of(b), b.contents(), summary);
-    if (summary.frames_out == 0) {
-        std::error_code ec;
-        fs::remove(output, ec);
-        throw InputError(first, 0, "", "neither file holds a frame");
+    summary.frames_in = na + nb;
+    if (join + 1 < na) {
+        const std::vector<double> ta = a.times();
+        const std::string dropped = join + 2 == na ? fmt::format("frame {} (t = {:g} s) is", join + 1, ta[join + 1])
+                                                   : fmt::format("frames {} .. {} (t = {:g} .. {:g} s) are", join + 1,
+                                                                 na - 1, ta[join + 1], ta.back());
+        summary.warnings.push_back(
+            fmt::format("{} resumes from frame {} (t = {:g} s), not from the last, of {}: its {} "
+                        "dropped, {}'s frames replace them",
+                        second, join, ta[join], first, dropped, second));
     }
-    return summary;
+    return copy_frames(frames, output, scene_of(b), b.contents(), summary);
 }
 
 }  // namespace kiesel::io

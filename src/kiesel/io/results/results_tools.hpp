@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "kiesel/core/scene.hpp"
 #include "kiesel/io/results/results_reader.hpp"
@@ -18,10 +19,11 @@ namespace kiesel::io {
 
 struct ToolSummary {
     std::string output;
-    std::size_t frames_in = 0;   // complete frames read (both inputs for merge)
-    std::size_t frames_out = 0;  // frames written
-    double first_time = 0;       // s, of the first written frame
-    double last_time = 0;        // s, of the last written frame
+    std::size_t frames_in = 0;          // complete frames read (both inputs for merge)
+    std::size_t frames_out = 0;         // frames written
+    double first_time = 0;              // s, of the first written frame
+    double last_time = 0;               // s, of the last written frame
+    std::vector<std::string> warnings;  // for the user: e.g. frames merge dropped
 };
 
 // FILE's name with its stem + `suffix` (e.g. "_cut.h5"), in FILE's directory:
@@ -39,13 +41,20 @@ ToolSummary cut_results(const std::string& input, const std::string& output, dou
 // every == 0 or an input without frames.
 ToolSummary thin_results(const std::string& input, const std::string& output, std::size_t every);
 
-// One file from a run and its continuation: all frames of `first`, then the
-// frames of `second` after first's last time (frames of `second` at or before
-// it are dropped: a resumed run starts with the state it resumed from). The
-// two must hold the same scene: particle count, radii, contact radii,
-// materials and walls, and the same optional data; else InputError naming the
-// difference. The output
-// takes `second`'s run parameters and scene text (the continued run's).
+// One file from a run and its continuation (a run resumed from `first`):
+// the frames of `first` up to the one `second` starts at, then the rest of
+// `second`. A resumed run's file starts with the state it resumed from, one of
+// first's frames (its last one holding a contact history; an earlier one when
+// the last frames were saved without history): `second`'s first frame must be
+// a frame of `first` with the same step, time and bit-identical positions,
+// velocities, angular velocities, orientations and wall positions. Frames of
+// `first` after it are dropped, with a warning in ToolSummary::warnings.
+// Throws InputError, saying why, when `second` is not such a continuation:
+// another scene (particle count, radii, contact radii, materials, walls),
+// other optional data, another time step, seed, models or gravity, no frames,
+// a first frame after first's last (a gap), before its first (the files
+// swapped) or at no frame of it, or in another state. The output takes
+// `second`'s run parameters and scene text (the continued run's).
 ToolSummary merge_results(const std::string& first, const std::string& second, const std::string& output);
 
 // The Scene a ResultsWriter needs to write a file with `results`' static data

@@ -39,8 +39,11 @@ namespace {
 // once, so the file never rewrites (and reallocates) filtered data in place.
 constexpr hsize_t kChunkBytes = 1 << 20;
 // Per-frame scalars (time, step, contacts) are tiny: many frames per chunk,
-// uncompressed so that rewriting the growing chunk keeps its size.
-constexpr hsize_t kScalarChunk = 1024;
+// uncompressed so that rewriting the growing chunk keeps its size (HDF5 then
+// rewrites it in place). 511 doubles and the 4-byte Fletcher-32 checksum are
+// 4092 bytes: the chunk fits in one file page (kFilePage), so a SIGKILL
+// cannot tear its rewrite, which would fail the checksum of every frame in it.
+constexpr hsize_t kScalarChunk = 511;
 // Paged file-space allocation: no metadata object smaller than a page
 // straddles a page boundary. Linux checks for a fatal signal between the pages
 // of a write(), so SIGKILL can tear a multi-page write but not a write within
@@ -193,7 +196,10 @@ public:
         Handle space = space_handle(H5Screate_simple(rank, dims, maxdims));
         Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE));
         check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
-        if (rank > 1) compress(dcpl.get());  // the per-frame scalars stay uncompressed (kScalarChunk)
+        if (rank > 1)
+            compress(dcpl.get());
+        else
+            checksum(dcpl.get());  // the per-frame scalars stay uncompressed (kScalarChunk)
         s.dset = dataset_handle(
             check_id(H5Dcreate2(loc, d.name, file_type(d.element), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                      "cannot create dataset " + s.field()));
@@ -258,11 +264,18 @@ public:
     const std::string& path() const { return path_; }
 
 private:
+    // Compression, then the checksum: every chunked dataset gets both, but the per-frame scalars
+    // only the checksum.
     void compress(hid_t dcpl) const {
         // Shuffle groups the bytes of equal significance: doubles then deflate far better.
         check(H5Pset_shuffle(dcpl), "shuffle filter");
         check(H5Pset_deflate(dcpl, kDeflateLevel), "deflate filter");
+        checksum(dcpl);
     }
+    // Fletcher-32 over each stored chunk, last in the pipeline: HDF5 checks it on every read and
+    // fails the read of a chunk whose bytes changed (a flipped bit in uncompressed data would
+    // otherwise read as a wrong value; zlib's own check covers only compressed data).
+    void checksum(hid_t dcpl) const { check(H5Pset_fletcher32(dcpl), "Fletcher-32 filter"); }
 
     std::string path_;
 };
