@@ -494,6 +494,18 @@ TEST_F(ResultsTest, ReaderFollowsLiveWriter) {
     EXPECT_EQ(after, 3u);
 }
 
+// Files written before the Fletcher-32 filter (the fuzz seeds written by kiesel run) read and pass
+// the check as before; the check says they have no checksums.
+TEST_F(ResultsTest, FilesWithoutChecksumsStillRead) {
+    const std::string p = std::string(KIESEL_SOURCE_DIR) + "/fuzz/corpus/results/two_particles_floor.h5";
+    const ResultsReader r(p);
+    ASSERT_GT(r.frame_count(), 1u);
+    for (std::size_t k = 0; k < r.frame_count(); ++k) EXPECT_EQ(r.read_frame(k).position.size(), 2u);
+    const auto report = kiesel::io::check_results(p);
+    EXPECT_EQ(report.status, kiesel::io::CheckStatus::Ok) << report.text();
+    EXPECT_NE(report.text().find("checksums   none"), std::string::npos) << report.text();
+}
+
 TEST_F(ResultsTest, ReadableByH5py) {
     if (!have_h5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
     const fs::path p = write_file(make_scene(), 3);

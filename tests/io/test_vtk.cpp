@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -327,6 +328,44 @@ TEST_F(VtkTest, EmptySceneExports) {
     EXPECT_EQ(attribute(xml, "NumberOfPoints"), "0");
     EXPECT_TRUE(data_array<double>(xml, "position").empty());
     EXPECT_EQ(xml_problem(slurp(dir_ / "vtk" / "walls_000000.vtp")), "");
+}
+
+// What `kiesel file check` calls damaged is not exported: bad static data before anything is
+// written, a frame with a non-finite position at that frame (the frames before it are written).
+TEST_F(VtkTest, DamagedFilesAreRefused) {
+    Scene bad = vtk_scene();
+    bad.particles[1].material = 7;
+    const kiesel::io::ResultsReader material(results_file(bad, 2));
+    try {
+        kiesel::io::export_vtk(material, (dir_ / "m").string());
+        FAIL() << "exported a particle of material 7";
+    } catch (const kiesel::InputError& e) {
+        EXPECT_EQ(e.field(), "/particles/material");
+        EXPECT_NE(e.why().find("particle 1 has material 7"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "m"));
+
+    const Scene scene = vtk_scene();
+    const std::string p = (dir_ / "nan.h5").string();
+    {
+        kiesel::io::ResultsWriter w(p, scene);
+        for (int k = 0; k < 3; ++k) {
+            Frame f = vtk_frame(scene, k);
+            if (k == 1) f.position[3].z = std::numeric_limits<double>::infinity();
+            w.write_frame(f);
+        }
+    }
+    const kiesel::io::ResultsReader nan(p);
+    try {
+        kiesel::io::export_vtk(nan, (dir_ / "n").string());
+        FAIL() << "exported an infinite position";
+    } catch (const kiesel::InputError& e) {
+        EXPECT_NE(e.why().find("frame 1 (t = "), std::string::npos) << e.what();
+        EXPECT_NE(e.why().find("non-finite position value (first: particle 3)"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::exists(dir_ / "n" / "particles_000000.vtp"));
+    EXPECT_FALSE(fs::exists(dir_ / "n" / "particles_000001.vtp"));
+    EXPECT_NE(slurp(dir_ / "n" / "particles.pvd").find("particles_000000.vtp"), std::string::npos);
 }
 
 TEST_F(VtkTest, UnwritableDirectoryIsInputError) {
