@@ -360,8 +360,8 @@ TEST_F(ResultsToolsTest, AFlippedBitInAScalarFailsItsChecksum) {
 }
 
 // The history index as stored, edited with h5py (which rewrites the chunks with their checksums):
-// frames whose contacts do not follow the previous frame's, reach past the tables, or leave rows
-// of a closed file's tables to no frame.
+// frames whose contacts do not follow the previous frame's, reach past the tables, or are fewer
+// than the frame counts touching.
 TEST_F(ResultsToolsTest, CheckFollowsTheHistoryIndex) {
     if (std::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "no h5py";
     const Scene scene = tool_scene();
@@ -372,14 +372,15 @@ TEST_F(ResultsToolsTest, CheckFollowsTheHistoryIndex) {
         "import h5py, sys\n"
         "d = sys.argv[1]\n"
         "with h5py.File(d + '/first.h5', 'a') as f: f['frames/history_pair_first'][2] += 1\n"
-        "with h5py.File(d + '/short.h5', 'a') as f: f['frames/history_pair_count'][4] -= 2\n"
+        "with h5py.File(d + '/short.h5', 'a') as f: f['frames/history_pair_count'][4] = 2\n"
         "with h5py.File(d + '/past.h5', 'a') as f: f['frames/history_wall_count'][4] = 3\n";
     std::ofstream(path("edit.py")) << script;
     ASSERT_EQ(std::system(("/usr/bin/python3 " + path("edit.py") + " " + dir_.string()).c_str()), 0);
     const std::vector<std::pair<std::string, std::string>> cases = {
         // Frame k holds k + 3 pair contacts: frame 2's start at row 3 + 4 = 7.
         {"first.h5", "/frames/history_pair_first: frame 2's contacts start at row 8, not at row 7 where the previous"},
-        {"short.h5", "/history/pair_*: 25 rows, but the frames' contacts end at row 23"},
+        // The last frame's 7 contacts read as 2: fewer than the 5 it counts touching.
+        {"short.h5", "frame 4 (t = 0.006 s) counts 5 particle-particle contacts but holds the history of 2"},
         {"past.h5",
          "/frames/history_wall_count: frame 4's 3 contacts from row 4 reach past the end of the "
          "/history/wall_* tables (5 rows)"},

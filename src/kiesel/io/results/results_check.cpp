@@ -322,10 +322,10 @@ HistoryIndexColumns read_history_index(hid_t file, hsize_t frames) {
 
 // Frames that hold a contact history index it consecutively: frame k's contacts start where the
 // previous such frame's end, and lie inside every table of their kind. A frame without history
-// has first = 2^64 - 1 and count 0 for both kinds. In a file its writer closed, the tables end
-// where the last frame's contacts do; one a run was killed writing may hold the rows of the frame
-// cut short after them.
-void check_history_index(const HistoryIndexColumns& c, std::size_t frames, bool closed, Problems& problems) {
+// has first = 2^64 - 1 and count 0 for both kinds. The tables may hold more rows than the frames
+// index (those of a frame a kill, or a failed write, cut short), so a last count too small is
+// caught only by the contact counts (check_frame_against_run) or the checksum.
+void check_history_index(const HistoryIndexColumns& c, std::size_t frames, Problems& problems) {
     std::array<std::uint64_t, kContactKinds> next{};
     for (std::size_t k = 0; k < frames; ++k) {
         const bool pairs_saved = c.first[0][k] != UINT64_MAX, walls_saved = c.first[1][k] != UINT64_MAX;
@@ -360,16 +360,6 @@ void check_history_index(const HistoryIndexColumns& c, std::size_t frames, bool 
             next[i] = first + count;
         }
     }
-    if (!closed) return;
-    for (Contacts kind : {Contacts::Pair, Contacts::Wall}) {
-        const std::size_t i = index_of(kind);
-        if (c.table_rows[i] != UINT64_MAX && c.table_rows[i] > next[i])
-            problems.add("history index",
-                         fmt::format("/history/{}_*: {} rows, but the frames' contacts end at row {} (a count in "
-                                     "/frames/{} too small?)",
-                                     kind == Contacts::Pair ? "pair" : "wall", c.table_rows[i], next[i],
-                                     history_index_dataset(kind, HistoryIndex::Of::Count).name));
-    }
 }
 
 // The values of a frame that must agree with the run: time = step x time_step and, where history
@@ -378,7 +368,7 @@ void check_frame_against_run(const Frame& f, double dt, const std::string& where
     // The engines compute time = double(step) * dt, one rounding: within half an ulp of the
     // exact product. 4 ulps leave room for a writer that rounds once more (a fused or extended-
     // precision product), and still catch a flipped bit anywhere in `step` (a change of at least
-    // 1 in 2^52 of it, for steps below 2^50) and in all but the lowest two bits of `time`'s
+    // 1 in 2^50 of it, for steps below 2^50) and in all but the lowest three bits of `time`'s
     // mantissa (the checksum catches those).
     if (std::isfinite(dt) && dt > 0 && std::isfinite(f.time)) {
         const double expected = static_cast<double>(f.step) * dt;
@@ -579,7 +569,7 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
         check_frame(f, where, problems);
         check_frame_against_run(f, dt, where, problems);
     }
-    if (index.read) check_history_index(index, report.frames, report.closed_cleanly, problems);
+    if (index.read) check_history_index(index, report.frames, problems);
     if (times.empty())
         report.facts.push_back("frames      0 complete");
     else

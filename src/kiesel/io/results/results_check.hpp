@@ -41,7 +41,7 @@ struct CheckReport {
 // many contacts of each kind as contacts_pp and contacts_pw count (steps > 0)
 // and a finite skin factor >= 0; the history index is consecutive (frame k's
 // contacts start where the previous history frame's end) and inside the
-// /history tables, which a cleanly closed file fills exactly. Also says
+// /history tables. Also says
 // whether the datasets carry checksums (files written before they were added
 // do not). Never throws for a bad file: everything wrong goes into the
 // report. At most `max_problems_per_kind` lines per kind of problem are listed
