@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -37,6 +38,19 @@ struct RunOptions {
     double until = -1;                      // s; < 0: the scene's end time
     std::uint64_t device_memory_limit = 0;  // bytes; 0 = automatic (SimulatorOptions)
 };
+
+// Whether `a` and `b` name the same file: the same file on disk, or, for a file not made yet, the
+// same path once the symbolic links of its existing part are followed and "." and ".." dropped
+// (`-o d.h5 --summary-json ./d.h5` before d.h5 exists).
+bool same_path(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (fs::equivalent(a, b, ec) && !ec) return true;
+    // Absolute first: weakly_canonical leaves a relative path none of whose parts exists relative.
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a), ec);
+    if (ec) return false;
+    const fs::path cb = fs::weakly_canonical(fs::absolute(b), ec);
+    return !ec && ca == cb;
+}
 
 const char* signal_name(int signal_number) {
     switch (signal_number) {
@@ -74,6 +88,16 @@ int run_scene(const RunOptions& o) {
     // Everything that can fail because of a path is checked before the (possibly long) run.
     std::ofstream json_file;
     if (!o.summary_json.empty()) {
+        // Checked before the summary file is created (and truncated): it must not be an input or the output.
+        const std::pair<std::string, const char*> taken[] = {
+            {setup->input, o.resume.empty() ? "the scene file" : "the --resume input"}, {output, "the results file"}};
+        for (const auto& [path, what] : taken) {
+            if (!path.empty() && same_path(o.summary_json, path)) {
+                spdlog::error("{}: --summary-json is {} ({}); choose another file for the summary", o.summary_json,
+                              what, path);
+                return kExitBadInput;
+            }
+        }
         json_file.open(o.summary_json, std::ios::out | std::ios::trunc);
         if (!json_file) {
             spdlog::error("{}: cannot create the summary file", o.summary_json);
@@ -85,7 +109,8 @@ int run_scene(const RunOptions& o) {
         if (!json_file.is_open()) return;
         json_file.close();
         std::error_code ec;
-        fs::remove(o.summary_json, ec);
+        // Only a regular file the summary made: never a device such as /dev/stdout, nor a link.
+        if (fs::is_regular_file(fs::symlink_status(o.summary_json, ec))) fs::remove(o.summary_json, ec);
     };
     std::optional<run::Run> runner;
     try {

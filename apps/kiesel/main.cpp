@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results/hdf5_exit.hpp"
 
 #ifndef KIESEL_VERSION_STRING
 #define KIESEL_VERSION_STRING "unknown"
@@ -32,6 +33,8 @@ void setup_logging() {
 
 int main(int argc, char** argv) {
     using namespace kiesel::cli;
+    // Before anything touches HDF5: no library noise at exit after damaged files or failed writes.
+    kiesel::io::skip_hdf5_exit_handler();
     setup_logging();
 
     CLI::App app("Kiesel: discrete element method (DEM) simulations of granular materials.", "kiesel");

@@ -240,9 +240,10 @@ TEST_F(CliTest, MissingSceneExitsTwo) {
 
 TEST_F(CliTest, UnwritableOutputExitsTwoBeforeRunning) {
     write_file("fall.yaml", kFallingScene);
-    const Result r = kiesel("run fall.yaml -o /nonexistent/dir/x.h5");
+    // A directory cannot be made under a regular file (missing directories are created).
+    const Result r = kiesel("run fall.yaml -o fall.yaml/dir/x.h5");
     EXPECT_EQ(r.code, 2);
-    EXPECT_TRUE(contains(r.err, "/nonexistent/dir/x.h5")) << r.err;
+    EXPECT_TRUE(contains(r.err, "fall.yaml/dir/x.h5")) << r.err;
     EXPECT_FALSE(contains(r.out, "Running")) << r.out;
     const Result json = kiesel("run fall.yaml --summary-json /nonexistent/dir/s.json");
     EXPECT_EQ(json.code, 2);

@@ -15,6 +15,9 @@ target_link_libraries(kiesel_scene PUBLIC kiesel_catalog kiesel_geometry yaml-cp
 
 add_library(kiesel_results STATIC
   results/results_writer.cpp
+  results/fail_stop_driver.cpp
+  results/output_lock.cpp
+  results/hdf5_exit.cpp
   results/results_reader.cpp
   results/results_summary.cpp
   results/results_check.cpp

@@ -1,5 +1,7 @@
 #include "kiesel/run/disk_check.hpp"
 
+#include <sys/resource.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -83,9 +85,10 @@ std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
         if (ec == std::errc() && end == s.data() + s.size()) return v;
     }
-    fs::path dir = fs::path(output).parent_path();
-    if (dir.empty()) dir = ".";
+    // The writer creates missing directories: the space is that of the nearest one that exists.
+    fs::path dir = fs::absolute(fs::path(output)).parent_path();
     std::error_code ec;
+    while (!fs::exists(dir, ec) && dir.has_relative_path()) dir = dir.parent_path();
     const fs::space_info info = fs::space(dir, ec);
     if (ec || info.available == static_cast<std::uintmax_t>(-1)) return std::nullopt;
     std::uint64_t free = info.available;
@@ -94,10 +97,23 @@ std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
     return free;
 }
 
+std::optional<std::uint64_t> file_size_limit() {
+    struct rlimit limit {};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
+    return static_cast<std::uint64_t>(limit.rlim_cur);
+}
+
 std::string disk_space_shortage(const Scene& scene, std::size_t frames, const std::string& output) {
+    const std::uint64_t need = estimate_results_bytes(scene, frames);
+    if (const auto limit = file_size_limit(); limit && need > *limit)
+        return fmt::format(
+            "file-size limit too low: the results need up to {} for {} of {} and {} (an upper bound, without "
+            "compression), but this process may write files of at most {} (RLIMIT_FSIZE, `ulimit -f`); raise the "
+            "limit (`ulimit -f unlimited`), or save less often (simulation.save_interval)",
+            human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
+            plural(scene.walls.size(), "wall"), human(*limit));
     const auto free = free_bytes_for(output);
     if (!free) return {};
-    const std::uint64_t need = estimate_results_bytes(scene, frames);
     if (need <= *free) return {};
     return fmt::format(
         "not enough disk space: the results need up to {} for {} of {} and {} (an upper bound, without "

@@ -22,15 +22,20 @@ namespace kiesel::run {
 std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames);
 
 // Bytes free for an unprivileged writer in the directory of `output` (std::filesystem::space's
-// `available`), plus the size of `output` itself if it exists (it is replaced). nullopt when it
-// cannot be determined (e.g. the directory does not exist: creating the file then fails anyway).
+// `available`; for a directory not made yet, that of the nearest one above it that exists: the
+// writer creates the rest), plus the size of `output` itself if it exists (it is replaced).
+// nullopt when it cannot be determined.
 // Testing hook: the environment variable KIESEL_FAKE_FREE_BYTES=N makes the free space N bytes.
 std::optional<std::uint64_t> free_bytes_for(const std::string& output);
 
-// "" when the estimate fits in the free space (or the free space is unknown); otherwise the error
-// message, naming both numbers: "out.h5: not enough disk space: the results need up to 1.1 GiB
-// (1126558922 B) for 50001 frames of 32 particles and 1 wall (an upper bound, without compression),
-// but 1000 B are free; ...".
+// The largest file this process may write (RLIMIT_FSIZE's soft limit, `ulimit -f`), in bytes;
+// nullopt when unlimited. A write past it fails with EFBIG (or SIGXFSZ kills the process).
+std::optional<std::uint64_t> file_size_limit();
+
+// "" when the estimate fits in the free space (or the free space is unknown) and under the
+// file-size limit (file_size_limit()); otherwise the error message, naming both numbers: "out.h5: not enough disk
+// space: the results need up to 1.1 GiB (1126558922 B) for 50001 frames of 32 particles and 1 wall (an upper bound,
+// without compression), but 1000 B are free; ...".
 std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output);
 
 // The same message without the leading "out.h5: " (for an InputError naming the file).

@@ -28,16 +28,8 @@ sim::SimulatorOptions simulator_options(const RunOptions& o, const std::string& 
 }
 
 // A file the writer created but that holds no frame is of no use and would look like a result.
-void remove_empty_results(io::ResultsWriter& writer) {
-    const std::string path = writer.path();
-    try {
-        writer.close();
-    } catch (const std::exception&) {
-        // The file goes anyway.
-    }
-    std::error_code ec;
-    fs::remove(path, ec);
-}
+// (The writer removes the file it wrote: a symbolic link's target, not the link.)
+void remove_empty_results(io::ResultsWriter& writer) { writer.discard(); }
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -16,7 +17,9 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results/fail_stop_driver.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
+#include "kiesel/io/results/output_lock.hpp"
 #include "kiesel/io/results/results_format.hpp"
 #include "kiesel/io/results/results_schema.hpp"
 
@@ -63,7 +66,7 @@ std::string utc_now_iso8601() {
 
 class Hdf5Writer {
 public:
-    explicit Hdf5Writer(std::string path) : path_(std::move(path)) {}
+    Hdf5Writer(std::string path, const FailStopStatus* status) : path_(std::move(path)), status_(status) {}
 
     void check(herr_t status, const std::string& what) const {
         if (status < 0) fail(what);
@@ -73,6 +76,10 @@ public:
         return id;
     }
     [[noreturn]] void fail(const std::string& what) const {
+        // A failed write says so in one line with the operating system's reason, naming the
+        // output (not the staging name, nor HDF5's many fields): "out.h5: write failed: No space
+        // left on device (errno 28)".
+        if (status_ && status_->error != 0) throw std::runtime_error(write_failed_message(path_, status_->error));
         const std::string why = last_error_message();
         throw std::runtime_error(path_ + ": " + what + (why.empty() ? "" : ": " + why));
     }
@@ -265,6 +272,7 @@ private:
     }
 
     std::string path_;
+    const FailStopStatus* status_;
 };
 
 std::vector<std::string> material_names(const Scene& scene) {
@@ -283,6 +291,11 @@ std::vector<double> material_column(const Scene& scene, Get get) {
 }  // namespace
 
 struct ResultsWriter::Impl {
+    // First, so that it goes last: the lock outlives the file it guards.
+    std::optional<OutputLock> lock;
+    // Filled in by the file driver (fail_stop_driver.hpp); read after the file is closed too.
+    FailStopStatus status;
+    std::filesystem::path target;  // the file written: `path` with its symbolic links followed
     Hdf5Writer h5;
     Handle file;
     std::size_t n_particles = 0;
@@ -297,7 +310,7 @@ struct ResultsWriter::Impl {
     // frames' contacts one after another.
     std::array<std::uint64_t, kContactKinds> history_rows{};
 
-    explicit Impl(const std::string& path) : h5(path) {}
+    explicit Impl(const std::string& path) : h5(path, &status) {}
 
     void write_root() {
         const hid_t root = file.get();
@@ -463,6 +476,8 @@ struct ResultsWriter::Impl {
     }
 
     void write_frame(const Frame& frame) {
+        // After a failed write the driver writes nothing more: the file keeps the frames before it.
+        if (status.error != 0) throw std::runtime_error(write_failed_message(h5.path(), status.error));
         const hsize_t k = frames;
         FrameSeries& time = series.front();
         // The particle and wall state, then the contact history: the /history
@@ -482,11 +497,90 @@ struct ResultsWriter::Impl {
 
     void close() {
         if (!file.valid()) return;
+        const bool failed_before = status.error != 0;  // reported by the write that failed
         for (FrameSeries& s : series) s.dset.reset();
         for (HistoryTable& t : tables) t.dset.reset();
-        if (!file.reset()) h5.fail("cannot close");
+        const bool closed = file.reset();
+        if (status.error != 0 && !failed_before)
+            throw std::runtime_error(write_failed_message(h5.path(), status.error));
+        if (!closed && status.error == 0) h5.fail("cannot close");
+    }
+
+    // After a failure while creating the file: closed before its staging file is removed.
+    void close_quietly() noexcept {
+        try {
+            close();
+        } catch (...) {
+            // The file goes anyway.
+        }
     }
 };
+
+std::string write_failed_message(const std::string& output, int error) {
+    return output + ": write failed: " + std::strerror(error) + " (errno " + std::to_string(error) + ")";
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What an existing non-regular file is, for the message that refuses it.
+std::string kind_of(fs::file_type type) {
+    switch (type) {
+        case fs::file_type::directory:
+            return "a directory";
+        case fs::file_type::character:
+            return "a character device";
+        case fs::file_type::block:
+            return "a block device";
+        case fs::file_type::fifo:
+            return "a FIFO (named pipe)";
+        case fs::file_type::socket:
+            return "a socket";
+        default:
+            return "not a regular file";
+    }
+}
+
+// The file `path` names, symbolic links followed (as the kernel does, at most 40; a relative
+// target is relative to the link's directory): the results are written through a link, and the
+// link stays.
+fs::path resolve_links(const std::string& path) {
+    fs::path p = path;
+    for (int hops = 0; hops < 40; ++hops) {
+        std::error_code ec;
+        if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) return p;
+        const fs::path target = fs::read_symlink(p, ec);
+        if (ec) throw InputError(path, 0, "", "cannot read the symbolic link " + p.string() + ": " + ec.message());
+        p = target.is_absolute() ? target : p.parent_path() / target;
+    }
+    throw InputError(path, 0, "", "too many levels of symbolic links");
+}
+
+// The path the results file goes to: `path` with its links followed, checked to be a regular file
+// or nothing (the file is renamed over it: a device node, FIFO or directory would be replaced),
+// with its directory created.
+fs::path results_target(const std::string& path) {
+    const fs::path target = resolve_links(path);
+    std::error_code ec;
+    const fs::file_status st = fs::status(target, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+        const std::string named =
+            target.string() == path ? "" : " (the symbolic link's target " + target.string() + ")";
+        throw InputError(path, 0, "",
+                         "the output exists and is " + kind_of(st.type()) + named +
+                             ", not a regular file: refused, since writing the results replaces it; choose "
+                             "another output with -o");
+    }
+    const fs::path dir = target.parent_path();
+    if (!dir.empty()) {
+        fs::create_directories(dir, ec);
+        if (ec) throw InputError(path, 0, "", "cannot create the directory " + dir.string() + ": " + ec.message());
+    }
+    return target;
+}
+
+}  // namespace
 
 ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const ResultsContents& contents)
     : impl_(std::make_unique<Impl>(path)) {
@@ -496,14 +590,21 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
     m.n_particles = scene.particles.size();
     m.n_walls = scene.walls.size();
 
-    // The file is built under a temporary name and renamed into place once it
-    // is in SWMR mode: a run killed while creating it leaves no half-made
-    // file at `path` (HDF5 cannot open one that never reached SWMR mode).
-    const std::string staging = path + ".partial-" + std::to_string(::getpid());
+    m.target = results_target(path);
+    const fs::path& target = m.target;
+    // One writer per output: a second one is refused while this one lives (output_lock.hpp).
+    m.lock.emplace(target.string(), path);
+
+    // The file is built under a temporary name next to its target and renamed into place once it
+    // is in SWMR mode: a run killed while creating it leaves no half-made file at `path` (HDF5
+    // cannot open one that never reached SWMR mode).
+    const std::string staging = target.string() + ".partial-" + std::to_string(::getpid());
 
     // SWMR needs the latest file format (superblock v3, append-friendly chunk indices).
     Handle fapl = plist_handle(H5Pcreate(H5P_FILE_ACCESS));
     H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    if (set_fail_stop_driver(fapl.get(), &m.status) < 0)
+        throw std::runtime_error(path + ": cannot set up the HDF5 file driver: " + last_error_message());
     Handle fcpl = plist_handle(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_file_space_strategy(fcpl.get(), H5F_FSPACE_STRATEGY_PAGE, 0, 1);
     H5Pset_file_space_page_size(fcpl.get(), kFilePage);
@@ -527,11 +628,12 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
         m.h5.check(H5Fstart_swmr_write(m.file.get()), "cannot start SWMR write mode");
         m.flush();
         std::error_code ec;
-        std::filesystem::rename(staging, path, ec);
+        fs::rename(staging, target, ec);
         if (ec) throw InputError(path, 0, "", "cannot create results file: " + ec.message());
     } catch (...) {
+        m.close_quietly();
         std::error_code ignored;
-        std::filesystem::remove(staging, ignored);
+        fs::remove(staging, ignored);
         throw;
     }
 }
@@ -564,6 +666,13 @@ void ResultsWriter::flush() {
 void ResultsWriter::close() {
     ErrorSilencer quiet;
     impl_->close();
+}
+
+void ResultsWriter::discard() noexcept {
+    ErrorSilencer quiet;
+    impl_->close_quietly();
+    std::error_code ignored;
+    std::filesystem::remove(impl_->target, ignored);
 }
 
 std::size_t ResultsWriter::frames_written() const { return impl_->frames; }

@@ -19,10 +19,19 @@ namespace kiesel::io {
 // complete frames.
 class ResultsWriter {
 public:
-    // Creates (or truncates) `path` and stores the scene's static data, with
+    // Creates (or replaces) `path` and stores the scene's static data, with
     // datasets for the optional per-frame data in `contents` (and none for the
-    // rest). Throws InputError(path, 0, field, reason) if the file cannot be
-    // created, or a string (e.g. the scene text) is over 64 MiB.
+    // rest). A symbolic link at `path` is followed: the file is written at its
+    // target and the link stays. The directories above the file are created.
+    // Throws InputError(path, 0, field, reason) if the file cannot be created,
+    // if `path` exists and is not a regular file (a device node, FIFO,
+    // directory or socket would be replaced), if another process holds the
+    // output's lock (output_lock.hpp; held until this writer is destroyed), or
+    // if a string (e.g. the scene text) is over 64 MiB.
+    //
+    // A failed write stops all writing to the file (fail_stop_driver.hpp): it
+    // keeps the frames written before, readable as a killed run's file, and the
+    // error says "<path>: write failed: <reason> (errno N)".
     ResultsWriter(const std::string& path, const Scene& scene, const ResultsContents& contents = {});
     ResultsWriter(const ResultsWriter&) = delete;
     ResultsWriter& operator=(const ResultsWriter&) = delete;
@@ -45,6 +54,11 @@ public:
     // HDF5 reports a failure.
     void close();
 
+    // Closes (errors swallowed) and removes the file: for a run that failed
+    // before its first frame. Removes the file written, i.e. a symbolic link's
+    // target, not the link.
+    void discard() noexcept;
+
     std::size_t frames_written() const;
     const ResultsContents& contents() const;
     const std::string& path() const;
@@ -53,5 +67,9 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The one-line message of a failed write of `output` with errno `error`:
+// "out.h5: write failed: No space left on device (errno 28)".
+std::string write_failed_message(const std::string& output, int error);
 
 }  // namespace kiesel::io
