@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -109,9 +110,7 @@ protected:
         r.err = read_text(dir_ / "err.txt");
         return r;
     }
-    std::size_t frames_in(const std::string& name) const {
-        return kiesel::io::ResultsReader(path(name)).frame_count();
-    }
+    std::size_t frames_in(const std::string& name) const { return kiesel::io::ResultsReader(path(name)).frame_count(); }
 };
 
 // HDF5's exit message after damaged files and failed writes (fuzz/hdf5_issues/README.md).
@@ -302,6 +301,28 @@ TEST_F(CliOutputTest, ResultsWriterStoppedByAFileSizeLimitKeepsItsFrames) {
     EXPECT_TRUE(contains(check.out, "Result: OK (" + std::to_string(written) + " complete frame")) << check.out;
 }
 
+// A full disk: a 256 KiB tmpfs, which only root may mount (skipped elsewhere). The free-space
+// check is told there is room (KIESEL_FAKE_FREE_BYTES) so that the write itself fails: the error
+// is one line with the operating system's reason (was HDF5's multi-field text naming the staging
+// file), exit 1, and the file keeps its frames.
+TEST_F(CliOutputTest, FullDiskIsOneLineAndKeepsTheFrames) {
+    const fs::path tiny = dir_ / "tiny";
+    fs::create_directory(tiny);
+    if (::mount("tmpfs", tiny.c_str(), "tmpfs", 0, "size=256k") != 0)
+        GTEST_SKIP() << "cannot mount a small tmpfs here (not root): " << std::strerror(errno);
+    const Result r = kiesel("run small.yaml -o tiny/r.h5 -q", "KIESEL_FAKE_FREE_BYTES=100000000");
+    const bool file_there = fs::exists(tiny / "r.h5");
+    const std::size_t frames = file_there ? frames_in("tiny/r.h5") : 0;
+    ::umount2(tiny.c_str(), MNT_DETACH);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "error: tiny/r.h5: write failed: No space left on device (errno 28)\n")) << r.err;
+    EXPECT_FALSE(contains(r.err, ".partial-")) << r.err;
+    EXPECT_FALSE(has_hdf5_noise(r.err)) << r.err;
+    ASSERT_TRUE(file_there);
+    EXPECT_GE(frames, 5u);  // 256 KiB hold about 13 of the 21 frames
+    EXPECT_LT(frames, 21u);
+}
+
 // --- D5: one writer per output ------------------------------------------------------------------
 
 // The test holds the output's lock as a running kiesel does, with a pid in it.
@@ -344,7 +365,8 @@ TEST_F(CliOutputTest, SecondResultsWriterInOneProcessIsRefused) {
 // --- D13 ------------------------------------------------------------------------------------------
 
 TEST_F(CliOutputTest, NoHdf5NoiseAtExitAfterADamagedFile) {
-    const Result r = kiesel(std::string("info ") + shell_quoted(KIESEL_SOURCE_DIR "/fuzz/hdf5_issues/checksum_leak.h5"));
+    const Result r =
+        kiesel(std::string("info ") + shell_quoted(KIESEL_SOURCE_DIR "/fuzz/hdf5_issues/checksum_leak.h5"));
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "error: ")) << r.err;
     EXPECT_FALSE(has_hdf5_noise(r.err)) << r.err;

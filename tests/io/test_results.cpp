@@ -266,7 +266,9 @@ TEST_F(ResultsTest, WriterRejectsMismatchedFrame) {
 }
 
 TEST_F(ResultsTest, CannotCreateFile) {
-    const std::string p = (dir_ / "no_such_dir" / "run.h5").string();
+    // Missing directories are created; none can be made under a regular file.
+    std::ofstream(dir_ / "plain") << "x";
+    const std::string p = (dir_ / "plain" / "no_such_dir" / "run.h5").string();
     try {
         ResultsWriter w(p, make_scene());
         FAIL() << "expected InputError";

@@ -55,7 +55,8 @@ OutputLock::OutputLock(const std::string& target, const std::string& shown) : pa
                                      "; wait for it to finish, or choose another output with -o");
             throw InputError(shown, 0, "", "cannot lock " + path_ + ": " + std::strerror(err));
         }
-        struct stat held {}, at_path {};
+        struct stat held {
+        }, at_path{};
         if (::fstat(fd, &held) == 0 && ::lstat(path_.c_str(), &at_path) == 0 && held.st_dev == at_path.st_dev &&
             held.st_ino == at_path.st_ino) {
             const std::string pid = std::to_string(::getpid()) + "\n";

@@ -3,8 +3,8 @@
 // whole life, so that a second run (or `kiesel file cut/thin/merge`) writing the same output is
 // refused instead of both reporting success while the second one's rename unlinks the first one's
 // file (RELIABILITY-2 D5).
-#include <string>
 #include <sys/types.h>
+#include <string>
 
 namespace kiesel::io {
 
