@@ -349,6 +349,51 @@ TEST_F(CliOutputTest, SecondWriterOfTheSameOutputIsRefused) {
     EXPECT_FALSE(fs::exists(lock));  // removed by the writer that held it
 }
 
+// Two real runs: the first (10 s of simulated time, never done within the test) holds the lock
+// while it runs; the second, with the same output, is refused naming the first's pid, and the
+// first one's file is untouched (before, the second's rename unlinked it and both exited 0).
+TEST_F(CliOutputTest, SecondRunWhileTheFirstRunsIsRefused) {
+    std::string scene = kTinyScene;
+    scene.replace(scene.find("end_time: 1.0e-4"), 16, "end_time: 10.0");
+    std::ofstream(dir_ / "long.yaml") << scene;
+    const std::string long_scene = path("long.yaml"), out = path("same.h5");
+    const pid_t first = ::fork();
+    ASSERT_GE(first, 0);
+    if (first == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+        ::setenv("OMP_NUM_THREADS", "1", 1);
+        const char* argv[] = {KIESEL_CLI_PATH, "run", long_scene.c_str(), "-o", out.c_str(), "-q", nullptr};
+        ::execv(KIESEL_CLI_PATH, const_cast<char* const*>(argv));
+        ::_exit(127);
+    }
+    // The file appears (renamed into place) once the first run's writer holds the lock.
+    for (int i = 0; i < 500 && !fs::exists(out); ++i) ::usleep(10000);
+    ASSERT_TRUE(fs::exists(out));
+    const Result second = kiesel("run tiny.yaml -o same.h5 -q");
+    // A frame is written only in the time loop, after the stop handlers are installed.
+    for (int i = 0; i < 500; ++i) {
+        try {
+            if (kiesel::io::ResultsReader(out).frame_count() > 0) break;
+        } catch (const std::exception&) {
+        }
+        ::usleep(10000);
+    }
+    ::kill(first, SIGINT);  // a graceful stop: saves and closes
+    int status = 0;
+    ::waitpid(first, &status, 0);
+    EXPECT_EQ(second.code, 2) << second.err;
+    EXPECT_TRUE(
+        contains(second.err, "same.h5 is being written by another kiesel run (pid " + std::to_string(first) + ")"))
+        << second.err;
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    kiesel::io::ResultsReader reader(out);
+    EXPECT_GE(reader.frame_count(), 1u);
+    EXPECT_EQ(reader.particle_count(), 4u);
+}
+
 // In-process: a second ResultsWriter of the same file, while the first lives, names this pid.
 TEST_F(CliOutputTest, SecondResultsWriterInOneProcessIsRefused) {
     const kiesel::Scene scene = kiesel::io::read_scene(path("tiny.yaml"));

@@ -46,6 +46,12 @@ OutputLock::OutputLock(const std::string& target, const std::string& shown) : pa
                                  " (a results file is written with a lock file next to it)");
         if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
             const int err = errno;
+            if (err == ENOLCK || err == ENOSYS || err == EOPNOTSUPP) {
+                // A file system without locks (some network mounts): write unguarded rather than
+                // not at all, as before there were locks.
+                fd_ = fd;
+                return;
+            }
             const std::string pid = err == EWOULDBLOCK ? holder_pid(fd) : "";
             ::close(fd);
             if (err == EWOULDBLOCK)

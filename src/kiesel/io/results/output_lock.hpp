@@ -15,7 +15,8 @@ public:
     // written in it. flock dies with its process, so a lock file left by a killed run is simply
     // taken over. Throws InputError(shown, 0, "", "... is being written by another kiesel run
     // (pid N) ...") when another process holds it, and InputError for a lock file that cannot be
-    // created (with the operating system's reason).
+    // created (with the operating system's reason). On a file system without locks (flock fails
+    // with ENOLCK, ENOSYS or EOPNOTSUPP) the writer goes on unguarded.
     OutputLock(const std::string& target, const std::string& shown);
     OutputLock(const OutputLock&) = delete;
     OutputLock& operator=(const OutputLock&) = delete;
