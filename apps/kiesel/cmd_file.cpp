@@ -86,7 +86,7 @@ void add_file_command(CLI::App& app, CommandAction& action) {
         ->type_name("T2")
         ->check(finite_number("a time in s", false));
     c->add_option("-o,--output", o->output,
-                  "Output file (replaced if it exists); default: FILE's stem + _cut.h5 "
+                  "Output file (a regular file there is replaced; as for run -o); default: FILE's stem + _cut.h5 "
                   "next to FILE")
         ->type_name("OUT");
     c->footer(
@@ -102,7 +102,7 @@ void add_file_command(CLI::App& app, CommandAction& action) {
         ->required()
         ->check(whole_number(1, kMaxEvery));
     t->add_option("-o,--output", o->output,
-                  "Output file (replaced if it exists); default: FILE's stem + _thin.h5 "
+                  "Output file (a regular file there is replaced; as for run -o); default: FILE's stem + _thin.h5 "
                   "next to FILE")
         ->type_name("OUT");
     t->footer(
@@ -114,7 +114,7 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     CLI::App* m = cmd->add_subcommand("merge", "Join a run and its continuation into one file");
     m->add_option("A", o->input, "Results file of the first part")->required();
     m->add_option("B", o->second, "Results file of the part that continues A (a resumed run)")->required();
-    m->add_option("-o,--output", o->output, "Output file (replaced if it exists)")->type_name("C")->required();
+    m->add_option("-o,--output", o->output, "Output file (a regular file there is replaced; as for run -o)")->type_name("C")->required();
     m->footer(
         "B must continue A, as `kiesel run --resume A` does: the same scene (particles, radii, materials, walls),\n"
         "time step, seed, models and gravity, and B's first frame one of A's frames (same step, time and state,\n"

@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "signals.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/user_text.hpp"
 #include "kiesel/io/results/hdf5_exit.hpp"
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     using namespace kiesel::cli;
     // Before anything touches HDF5: no library noise at exit after damaged files or failed writes.
     kiesel::io::skip_hdf5_exit_handler();
+    ignore_file_size_signal();
     setup_logging();
 
     CLI::App app("Kiesel: discrete element method (DEM) simulations of granular materials.", "kiesel");

@@ -44,4 +44,6 @@ void remove_stop_handlers() {
 
 int stop_signal() { return g_stop_signal.load(std::memory_order_relaxed); }
 
+void ignore_file_size_signal() { set_handler(SIGXFSZ, SIG_IGN, 0); }
+
 }  // namespace kiesel::cli

@@ -16,4 +16,9 @@ void remove_stop_handlers();
 
 int stop_signal();  // the signal that asked to stop, 0 if none
 
+// SIGXFSZ (a write past the file-size limit, `ulimit -f`) is ignored, so that the write fails with
+// EFBIG and the writer reports it (exit 1, the results file keeps its frames) instead of the
+// process being killed with a core dump (exit 153) mid-frame.
+void ignore_file_size_signal();
+
 }  // namespace kiesel::cli

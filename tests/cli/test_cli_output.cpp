@@ -98,8 +98,11 @@ protected:
     }
     // `kiesel ARGS` under a file-size limit of `blocks` 512-byte blocks with SIGXFSZ ignored (as
     // batch systems and some shells set it), so that a write past the limit fails with EFBIG.
-    Result kiesel_limited(int blocks, const std::string& args) const {
-        const std::string inner = "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " +
+    // `kiesel ARGS` under `ulimit -f BLOCKS`; with `trap_xfsz` the shell ignores SIGXFSZ first (as
+    // batch systems do), else kiesel gets the default action (a kill) and must ignore it itself.
+    Result kiesel_limited(int blocks, const std::string& args, bool trap_xfsz = true) const {
+        const std::string inner = std::string(trap_xfsz ? "trap '' XFSZ; " : "") + "ulimit -f " +
+                                  std::to_string(blocks) + "; exec " +
                                   shell_quoted(KIESEL_CLI_PATH) + " " + args;
         const std::string command = "cd " + shell_quoted(dir_.string()) + " && OMP_NUM_THREADS=1 sh -c " +
                                     shell_quoted(inner) + " > out.txt 2> err.txt";
@@ -240,6 +243,15 @@ TEST_F(CliOutputTest, WriteFailingUnderAFileSizeLimitIsOneLineAndExitOne) {
     EXPECT_FALSE(fs::exists(dir_ / "t.h5"));
 }
 
+// Where the shell leaves SIGXFSZ at its default action (a kill with a core dump, exit 153 from the
+// shell), kiesel ignores it itself: the write fails with EFBIG and is reported as above.
+TEST_F(CliOutputTest, FileSizeSignalDoesNotKill) {
+    ASSERT_EQ(kiesel("run small.yaml -o full.h5 -q").code, 0);
+    const Result r = kiesel_limited(200, "file thin full.h5 --every 1 -o t.h5", false);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "error: t.h5: write failed: File too large (errno 27)\n")) << r.err;
+}
+
 // The library's path: a ResultsWriter in a child process under a 200 KiB limit writes frames
 // until one fails, then closes and exits normally (HDF5's exit handler runs: it crashed before).
 // The file must read up to the last complete frame, and `kiesel file check` call it OK.
@@ -334,7 +346,7 @@ TEST_F(CliOutputTest, SecondWriterOfTheSameOutputIsRefused) {
     ASSERT_EQ(::write(fd, "4242\n", 5), 5);
     const Result r = kiesel("run tiny.yaml -o same.h5 -q");
     EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "same.h5 is being written by another kiesel run (pid 4242)")) << r.err;
+    EXPECT_TRUE(contains(r.err, "same.h5: this output is being written by another kiesel run (pid 4242)")) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "same.h5"));
     ASSERT_EQ(kiesel("run tiny.yaml -o a.h5 -q").code, 0);
     const Result thin = kiesel("file thin a.h5 --every 1 -o same.h5");
@@ -385,7 +397,7 @@ TEST_F(CliOutputTest, SecondRunWhileTheFirstRunsIsRefused) {
     ::waitpid(first, &status, 0);
     EXPECT_EQ(second.code, 2) << second.err;
     EXPECT_TRUE(
-        contains(second.err, "same.h5 is being written by another kiesel run (pid " + std::to_string(first) + ")"))
+        contains(second.err, "same.h5: this output is being written by another kiesel run (pid " + std::to_string(first) + ")"))
         << second.err;
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);

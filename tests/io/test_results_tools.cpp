@@ -61,7 +61,9 @@ void expect_same_frame(const Frame& a, const Frame& b) {
 
 void expect_same_static_data(const ResultsReader& a, const ResultsReader& b) {
     EXPECT_EQ(a.scene_text(), b.scene_text());
-    EXPECT_EQ(a.source_file(), b.source_file());
+    // The tools store where the scene file was, absolute (a resume from their output finds its files).
+    EXPECT_EQ(a.source_file_absolute(), b.source_file_absolute());
+    EXPECT_EQ(b.source_file(), b.source_file_absolute().empty() ? a.source_file() : b.source_file_absolute());
     EXPECT_EQ(a.time_step(), b.time_step());
     EXPECT_EQ(a.seed(), b.seed());
     EXPECT_EQ(a.radius(), b.radius());

@@ -56,7 +56,7 @@ OutputLock::OutputLock(const std::string& target, const std::string& shown) : pa
             ::close(fd);
             if (err == EWOULDBLOCK)
                 throw InputError(shown, 0, "",
-                                 shown + " is being written by another kiesel run" +
+                                 "this output is being written by another kiesel run" +
                                      (pid.empty() ? std::string() : " (pid " + pid + ")") +
                                      "; wait for it to finish, or choose another output with -o");
             throw InputError(shown, 0, "", "cannot lock " + path_ + ": " + std::strerror(err));

@@ -57,12 +57,7 @@ ToolSummary copy_frames(const std::vector<FrameRef>& frames, const std::string& 
         }
         writer.close();
     } catch (...) {
-        try {
-            writer.close();
-        } catch (...) {
-        }
-        std::error_code ec;
-        fs::remove(output, ec);
+        writer.discard();  // closes; a half-made output is of no use (a symlink's target goes, not the link)
         throw;
     }
     return summary;
@@ -193,7 +188,9 @@ std::string derived_output_path(const std::string& input, const std::string& suf
 
 Scene scene_of(const ResultsReader& r) {
     Scene s;
-    s.source_file = r.source_file();
+    // The absolute path where the input has one: the tool may run in another directory than the
+    // run did, and a resume from the output looks for the scene's files by this path.
+    s.source_file = r.source_file_absolute().empty() ? r.source_file() : r.source_file_absolute();
     s.source_text = r.scene_text();
     s.materials = r.materials();
     s.time_step = r.time_step();
