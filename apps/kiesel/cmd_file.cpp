@@ -114,7 +114,9 @@ void add_file_command(CLI::App& app, CommandAction& action) {
     CLI::App* m = cmd->add_subcommand("merge", "Join a run and its continuation into one file");
     m->add_option("A", o->input, "Results file of the first part")->required();
     m->add_option("B", o->second, "Results file of the part that continues A (a resumed run)")->required();
-    m->add_option("-o,--output", o->output, "Output file (a regular file there is replaced; as for run -o)")->type_name("C")->required();
+    m->add_option("-o,--output", o->output, "Output file (a regular file there is replaced; as for run -o)")
+        ->type_name("C")
+        ->required();
     m->footer(
         "B must continue A, as `kiesel run --resume A` does: the same scene (particles, radii, materials, walls),\n"
         "time step, seed, models and gravity, and B's first frame one of A's frames (same step, time and state,\n"

@@ -203,9 +203,10 @@ void add_run_command(CLI::App& app, CommandAction& action) {
     cmd->add_option("--until", o->until, "Stop at this time (s) instead of the scene's end time")
         ->type_name("T")
         ->check(finite_number("a time in s", true));
-    cmd->add_option("-o,--output", o->output,
-                    "Results file; a regular file there is replaced, a symlink written through, missing directories made; "
-                    "refused while another run writes it. Default: SCENE's stem + .h5 in the current directory")
+    cmd->add_option(
+           "-o,--output", o->output,
+           "Results file; a regular file there is replaced, a symlink written through, missing directories made; "
+           "refused while another run writes it. Default: SCENE's stem + .h5 in the current directory")
         ->type_name("FILE");
     cmd->add_option("-t,--threads", o->threads, "OpenMP threads; 0 = OpenMP's default (OMP_NUM_THREADS or all cores)")
         ->type_name("N")

@@ -13,10 +13,10 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "signals.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/user_text.hpp"
 #include "kiesel/io/results/hdf5_exit.hpp"
+#include "signals.hpp"
 
 #ifndef KIESEL_VERSION_STRING
 #define KIESEL_VERSION_STRING "unknown"

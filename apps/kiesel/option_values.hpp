@@ -81,9 +81,9 @@ inline CLI::Validator size_value() {
             if (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
             double factor = 0;
             const std::pair<const char*, double> units[] = {
-                {"", 1},       {"b", 1},        {"kb", 1e3},      {"mb", 1e6},      {"gb", 1e9},
-                {"tb", 1e12},  {"kib", 0x1p10}, {"mib", 0x1p20},  {"gib", 0x1p30},  {"tib", 0x1p40},
-                {"pb", 1e15},  {"pib", 0x1p50}, {"k", 1e3},       {"m", 1e6},       {"g", 1e9}};
+                {"", 1},      {"b", 1},        {"kb", 1e3},     {"mb", 1e6},     {"gb", 1e9},
+                {"tb", 1e12}, {"kib", 0x1p10}, {"mib", 0x1p20}, {"gib", 0x1p30}, {"tib", 0x1p40},
+                {"pb", 1e15}, {"pib", 0x1p50}, {"k", 1e3},      {"m", 1e6},      {"g", 1e9}};
             for (const auto& [name, f] : units)
                 if (unit == name) factor = f;
             const double bytes = number * factor;

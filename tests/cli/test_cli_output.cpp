@@ -102,8 +102,7 @@ protected:
     // batch systems do), else kiesel gets the default action (a kill) and must ignore it itself.
     Result kiesel_limited(int blocks, const std::string& args, bool trap_xfsz = true) const {
         const std::string inner = std::string(trap_xfsz ? "trap '' XFSZ; " : "") + "ulimit -f " +
-                                  std::to_string(blocks) + "; exec " +
-                                  shell_quoted(KIESEL_CLI_PATH) + " " + args;
+                                  std::to_string(blocks) + "; exec " + shell_quoted(KIESEL_CLI_PATH) + " " + args;
         const std::string command = "cd " + shell_quoted(dir_.string()) + " && OMP_NUM_THREADS=1 sh -c " +
                                     shell_quoted(inner) + " > out.txt 2> err.txt";
         const int status = std::system(command.c_str());
@@ -396,8 +395,8 @@ TEST_F(CliOutputTest, SecondRunWhileTheFirstRunsIsRefused) {
     int status = 0;
     ::waitpid(first, &status, 0);
     EXPECT_EQ(second.code, 2) << second.err;
-    EXPECT_TRUE(
-        contains(second.err, "same.h5: this output is being written by another kiesel run (pid " + std::to_string(first) + ")"))
+    EXPECT_TRUE(contains(
+        second.err, "same.h5: this output is being written by another kiesel run (pid " + std::to_string(first) + ")"))
         << second.err;
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);
