@@ -483,6 +483,26 @@ TEST(SceneReader, MalformedStlNamesStlFileAndWall) {
     }
 }
 
+// Each lattice below the one-lattice cap (1e8), together over the scene's cap (1e8): refused while
+// reading ahead, before the first one is generated (6e7 particles would take 8 GB), at the lattice
+// whose count crosses the total.
+TEST(SceneReader, LatticesOverTheScenesTotalCapAreRefusedBeforeAnyIsGenerated) {
+    const std::string lattice =
+        "  - lattice: {material: glass, radius: 1.0e-4, origin: [0, 0, 0], spacing: 3.0e-4, count: [1000, 600, 100]}\n";
+    const std::string text = kHead + "particles:\n" + lattice + lattice;  // the second at line 12
+    try {
+        parse_scene(text, "two.yaml", "");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.line(), 12) << what;
+        EXPECT_EQ(e.field(), "particles[1].lattice.count") << what;
+        EXPECT_NE(what.find("120000000 particles in all (this one 60000000); at most 100000000 in a scene"),
+                  std::string::npos)
+            << what;
+    }
+}
+
 TEST(SceneReader, MissingSceneFile) {
     try {
         read_scene(kScenes + "/no_such_scene.yaml");

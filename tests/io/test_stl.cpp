@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,7 +16,9 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/shapes.hpp"
 #include "kiesel/io/export/stl_writer.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/io/scene/stl_reader.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 
 namespace kiesel::io {
 namespace {
@@ -212,7 +215,52 @@ TEST_F(StlTest, AsciiTruncatedAndMissingEndsolid) {
 }
 
 TEST_F(StlTest, OnlyDegenerateTriangles) {
-    expect_input_error(data_file("degenerate_only.stl"), 0, "no non-degenerate triangles");
+    expect_input_error(data_file("degenerate_only.stl"), 0, "no non-degenerate triangles: all 1 facets have zero area");
+}
+
+// One facet of area 0.5 m^2 and two of zero area (collinear vertices, a repeated vertex).
+std::string one_good_two_flat_facets() {
+    std::string t = "solid mixed\n";
+    auto facet = [&](const char* a, const char* b, const char* c) {
+        t += fmt::format("facet normal 0 0 0\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n", a, b,
+                         c);
+    };
+    facet("0 0 0", "1 0 0", "0 1 0");
+    facet("0 0 0", "1 1 1", "2 2 2");
+    facet("0 0 0", "0 0 0", "0 1 0");
+    return t + "endsolid mixed\n";
+}
+
+TEST_F(StlTest, ZeroAreaFacetsAreDroppedWithAWarning) {
+    spit(tmp("mixed.stl"), one_good_two_flat_facets());
+    std::vector<std::string> warnings;
+    const TriangleMesh m = read_stl(tmp("mixed.stl"), 1.0, &warnings);
+    EXPECT_EQ(m.size(), 1u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], tmp("mixed.stl") + ": 2 of 3 facets have zero area and were dropped");
+    // A clean file gives no warning.
+    warnings.clear();
+    read_stl(data_file("cube_ascii.stl"), 1.0, &warnings);
+    EXPECT_TRUE(warnings.empty());
+}
+
+TEST_F(StlTest, ZeroAreaFacetsOfAWallAreAmongTheSceneWarnings) {
+    fs::create_directories(dir_ / "sub");
+    spit(dir_ / "sub" / "mixed.stl", one_good_two_flat_facets());
+    spit(dir_ / "scene.yaml", R"(simulation: {time_step: 1.0e-6, end_time: 1.0e-5, save_interval: 1.0e-5}
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 1.0e7, poisson_ratio: 0.25}
+particles:
+  - list: {material: glass, radius: 1.0e-3, items: [{position: [0.2, 0.2, 0.5]}]}
+walls:
+  - {name: flat, material: glass, stl: {file: sub/mixed.stl}}
+)");
+    const Scene scene = read_scene((dir_ / "scene.yaml").string());
+    const std::vector<std::string> w = sim::scene_warnings(scene);
+    const auto it = std::find_if(w.begin(), w.end(), [](const std::string& x) {
+        return x.find("sub/mixed.stl: 2 of 3 facets have zero area and were dropped") != std::string::npos;
+    });
+    EXPECT_NE(it, w.end()) << (w.empty() ? std::string("no warnings") : w[0]);
 }
 
 TEST_F(StlTest, ExampleFunnelIsWeldedAndFacesInward) {

@@ -45,10 +45,11 @@ struct StepConstants {
 
 // What the end of the step found for one particle.
 struct ParticleStepOutcome {
-    real disp2 = 0;            // m^2, squared displacement since the list build
-    bool non_finite = false;   // position or velocity not finite; nothing else was checked
-    bool too_fast = false;     // |v| dt above kMaxStepTravelFraction of the radius
-    bool left_domain = false;  // and made inactive
+    real disp2 = 0;                // m^2, squared displacement since the list build
+    bool non_finite = false;       // position, velocity or angular velocity not finite; nothing else was checked
+    bool bad_temperature = false;  // temperature not finite or below 0 K (results_check.cpp's rule)
+    bool too_fast = false;         // |v| dt above kMaxStepTravelFraction of the radius
+    bool left_domain = false;      // and made inactive
 };
 
 // Fields as the step calls them: `on()` says whether any acts, `id_of(i)` is
@@ -83,14 +84,21 @@ KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index 
         t += fr.torque;
         q += fr.heat;
     }
-    if (thermal) p.temperature[i] += c.dt * q * p.inv_heat_capacity[i];
+    ParticleStepOutcome out;
+    if (thermal) {
+        const real temperature = p.temperature[i] + c.dt * q * p.inv_heat_capacity[i];
+        p.temperature[i] = temperature;
+        // NaN fails both comparisons, +infinity the second (inf - inf is NaN).
+        out.bad_temperature = !(temperature >= 0 && temperature - temperature == 0);
+    }
     integrate::kick_drift(p.position[i], p.velocity[i], f * p.inv_mass[i] + c.gravity, c.kick_dt, c.dt);
     integrate::kick(p.angular_velocity[i], t * p.inv_inertia[i], c.kick_dt);
     integrate::rotate_orientation(p.orientation[i], p.angular_velocity[i], c.dt);
-    ParticleStepOutcome out;
-    const Vec3 x = p.position[i], v = p.velocity[i];
-    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0.
-    const real sum = x.x + x.y + x.z + v.x + v.y + v.z;
+    const Vec3 x = p.position[i], v = p.velocity[i], w = p.angular_velocity[i];
+    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0. The angular
+    // velocity stands for the torque and the orientation (a non-finite torque makes it
+    // non-finite in the same step, and the orientation follows from it).
+    const real sum = x.x + x.y + x.z + v.x + v.y + v.z + w.x + w.y + w.z;
     if (!(sum - sum == 0)) {
         out.non_finite = true;
         return out;

@@ -128,6 +128,9 @@ struct Scene {
     // Engine that runs the scene: "cpu", "gpu" (CUDA) or "device-host" (the
     // GPU engine compiled for the host); `kiesel run --device` overrides it.
     std::string device = "cpu";
+    // Notes of the reader about input it accepted with a change (STL facets of
+    // zero area dropped, ...); sim::scene_warnings shows them first.
+    std::vector<std::string> warnings;
 
     int material_index(const std::string& name) const {
         for (std::size_t i = 0; i < materials.size(); ++i)

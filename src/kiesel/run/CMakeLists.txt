@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 add_library(kiesel_run STATIC
   async_writer.cpp
   disk_check.cpp
+  memory_check.cpp
   progress_timer.cpp
   results_contents.cpp
   resume.cpp

@@ -8,6 +8,7 @@
 
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/run/disk_check.hpp"
+#include "kiesel/run/memory_check.hpp"
 #include "kiesel/sim/initial_checks.hpp"
 #include "kiesel/sim/scene_checks.hpp"
 
@@ -34,6 +35,9 @@ RunSetup checked(Scene scene, std::optional<ResumePoint> resume, std::string inp
     s.options = options;
     s.input = std::move(input);
     for (const std::string& w : sim::scene_warnings(scene)) s.warnings.push_back(w);
+    if (const std::string m = memory_shortage(scene, options.device.empty() ? scene.device : options.device);
+        !m.empty())
+        throw SetupError(SetupProblem::Memory, InputError(label, 0, "", m), {}, std::move(s.warnings));
     if (!resume) {  // a resumed state is the run's own, not an initial one
         const sim::InitialCheck check = sim::check_initial_state(scene, options.threads);
         for (const std::string& w : check.warnings) s.warnings.push_back(w);

@@ -43,6 +43,7 @@ enum class SetupProblem {
     AlreadyDone,    // a resumed run is already at or past the end time
     OutputIsInput,  // the results file would replace the file read
     DiskSpace,      // the results would not fit on the disk (disk_check.hpp)
+    Memory,         // the run would not fit in the memory available (memory_check.hpp)
 };
 
 // A run that cannot start. An InputError (the CLI's exit code 2) naming the first problem, with

@@ -1,7 +1,11 @@
 #include "kiesel/sim/initial_checks.hpp"
 
 #include <algorithm>
+#include <new>
 #include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "kiesel/geometry/triangle_distance.hpp"
 #include "kiesel/nsearch/pair_list.hpp"
@@ -29,9 +33,7 @@ std::string percent(double x) {
     return s.str();
 }
 
-}  // namespace
-
-InitialCheck check_initial_state(const Scene& scene, int threads) {
+InitialCheck check_unguarded(const Scene& scene, int threads) {
     InitialCheck out;
     const ParticleState p = make_particle_state(scene);
     const std::size_t n = p.size();
@@ -123,6 +125,19 @@ InitialCheck check_initial_state(const Scene& scene, int threads) {
         }
     }
     return out;
+}
+
+}  // namespace
+
+InitialCheck check_initial_state(const Scene& scene, int threads) {
+    try {
+        return check_unguarded(scene, threads);
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error(
+            fmt::format("out of memory while checking the initial state ({} particles); use "
+                        "fewer particles or a machine with more memory",
+                        scene.particles.size()));
+    }
 }
 
 }  // namespace kiesel::sim

@@ -24,12 +24,12 @@ double floor_significant(double x, int digits) {
 }  // namespace
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
-    std::vector<std::string> warnings;
+    std::vector<std::string> warnings = scene.warnings;  // the reader's, first
     if (scene.particles.empty()) warnings.push_back("the scene has no particles");
     const double tr = rayleigh_time(scene);
     if (std::isfinite(tr) && scene.time_step > 0.2 * tr) {
         warnings.push_back(fmt::format(
-            "time_step {:.4g} s is {:.0f} % of the Rayleigh time T_R = {:.4g} s (smallest particle); above 20 % "
+            "time_step {:.4g} s is {:.3g} % of the Rayleigh time T_R = {:.4g} s (smallest particle); above 20 % "
             "the integration may be unstable: recommended time_step <= {:.3g} s (0.2 T_R)",
             scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(0.2 * tr, 3)));
     }
@@ -55,11 +55,28 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
         }
         if (scene.time_step > 0.2 * limit)
             warnings.push_back(fmt::format(
-                "time_step {:.4g} s is {:.0f} % of the relaxation time {:.4g} s of field '{}' for particle {} "
+                "time_step {:.4g} s is {:.3g} % of the relaxation time {:.4g} s of field '{}' for particle {} "
                 "(radius {:.4g} m): above 20 % the explicit step under-resolves it (beyond 100 % the drag is capped "
                 "at m/time_step and the particle moves too fast); recommended time_step <= {:.3g} s",
                 scene.time_step, 100 * scene.time_step / limit, limit, spec.name, worst, scene.particles[worst].radius,
                 floor_significant(0.2 * limit, 3)));
+    }
+    // Heat models: the particle with the shortest thermal time step (stability.hpp).
+    if (!scene.particles.empty()) {
+        const std::size_t i = shortest_thermal_time_step_particle(scene);
+        const ThermalTimeStep t = thermal_time_step(scene, i);
+        if (scene.time_step > t.seconds) {
+            const ParticleInit& p = scene.particles[i];
+            const Material& m = scene.materials.at(static_cast<std::size_t>(p.material));
+            const double cp = m.properties.at("heat_capacity");  // present: the particle has a thermal time step
+            warnings.push_back(fmt::format(
+                "the thermal time step of particle {} (material '{}', radius {:.4g} m, heat_capacity {:.4g} J/(kg K)) "
+                "under {} is {:.3g} times shorter than time_step {:.4g} s ({}): the explicit temperature update is "
+                "unstable beyond twice it, and the temperatures will blow up; raise heat_capacity of '{}' to at least "
+                "{:.3g} J/(kg K), or use time_step <= {:.3g} s",
+                i, m.name, p.radius, cp, t.model, scene.time_step / t.seconds, scene.time_step, t.law, m.name,
+                cp * scene.time_step / t.seconds, floor_significant(t.seconds, 3)));
+        }
     }
     if (scene.save_interval > 0 && scene.time_step > 0 && scene.save_interval < scene.time_step) {
         warnings.push_back(fmt::format(

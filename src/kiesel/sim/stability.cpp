@@ -1,11 +1,17 @@
 #include "kiesel/sim/stability.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
-#include <sstream>
+#include <set>
 
+#include <fmt/format.h>
+
+#include "kiesel/catalog/catalog.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/models/ef/heat_exchange.hpp"
 
 namespace kiesel::sim {
 
@@ -24,50 +30,230 @@ double rayleigh_time(const Scene& scene) {
 
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A model's parameter values: the catalogue's defaults, then the scene's (a
+// scene built in code may leave some out; the reader fills them in).
+std::map<std::string, real> parameters_of(catalog::Family family, const ModelSpec& spec) {
+    std::map<std::string, real> values;
+    if (const catalog::ModelInfo* info = catalog::find_model(family, spec.name))
+        for (const auto& p : info->parameters) values[p.name] = p.default_value;
+    for (const auto& [k, v] : spec.parameters) values[k] = v;
+    return values;
+}
+
+real property_or_zero(const Material& m, const char* name) {
+    const auto it = m.properties.find(name);
+    return it == m.properties.end() ? 0 : it->second;
+}
+
+// The scene's heat models, read once: the conductance of each as a function
+// of the particle radius (thermal_time_step's formulas).
+struct HeatModels {
+    double wall_coefficient = 0;       // W/(m^2 K): f h of heat_transfer (0: none)
+    double conduction_scaling = -1;    // heat_conduction's factor (< 0: none)
+    double field_coefficient = 0;      // W/(m^2 K): h + 4 eps sigma T_max^3 of heat_exchange (0: none)
+    std::vector<double> conductivity;  // per material: the largest pair conductivity with a particle material
+
+    explicit HeatModels(const Scene& scene) {
+        using catalog::Family;
+        for (const ModelSpec& m : scene.particle_wall)
+            if (m.name == "heat_transfer") {
+                auto v = parameters_of(Family::ParticleWall, m);
+                wall_coefficient += v["heat_transfer_coefficient"] * v["resistivity_factor"];
+            }
+        for (const ModelSpec& m : scene.particle_particle)
+            if (m.name == "heat_conduction")
+                conduction_scaling =
+                    std::max(conduction_scaling, 0.0) + parameters_of(Family::ParticleParticle, m)["scaling_factor"];
+        for (const ModelSpec& m : scene.external_fields)
+            if (m.name == "heat_exchange") {
+                auto v = parameters_of(Family::ExternalField, m);
+                const double t_max =
+                    std::max({v["temperature_start"], v["temperature_end"], scene.initial_temperature});
+                // The radiative flux linearised at the hottest temperature: d(eps sigma T^4)/dT = 4 eps sigma T^3.
+                field_coefficient += v["heat_transfer_coefficient"] + 4 * v["emissivity"] *
+                                                                          models::HeatExchange::kStefanBoltzmann *
+                                                                          t_max * t_max * t_max;
+            }
+        if (conduction_scaling < 0) return;
+        std::set<int> used;
+        for (const ParticleInit& p : scene.particles) used.insert(p.material);
+        conductivity.assign(scene.materials.size(), 0);
+        for (std::size_t a = 0; a < scene.materials.size(); ++a)
+            for (const int b : used) {
+                if (b < 0 || static_cast<std::size_t>(b) >= scene.materials.size()) continue;
+                const double ka = property_or_zero(scene.materials[a], "thermal_conductivity");
+                const double kb =
+                    property_or_zero(scene.materials[static_cast<std::size_t>(b)], "thermal_conductivity");
+                if (ka + kb > 0)
+                    conductivity[a] = std::max(conductivity[a], conduction_scaling * 2 * ka * kb / (ka + kb));
+            }
+    }
+    bool any() const { return wall_coefficient > 0 || conduction_scaling >= 0 || field_coefficient > 0; }
+};
+
+// The contact of the thermal time step: at the blow-up overlap d = phi R,
+// the wall contact area pi R d and the pair contact radius sqrt(R/2 d).
+constexpr double kPhi = kMaxOverlapFraction;
+
+enum class HeatPath { None, Wall, Pair, Field };
+
+struct Conductance {
+    double g = 0;  // W/K
+    HeatPath path = HeatPath::None;
+};
+
+// The largest conductance of a particle over the scene's heat models.
+Conductance largest_conductance(const HeatModels& h, const ParticleInit& p) {
+    Conductance out;
+    const double r = p.radius;
+    auto take = [&](double g, HeatPath path) {
+        if (g > out.g) out = {g, path};
+    };
+    take(h.wall_coefficient * std::numbers::pi * kPhi * r * r, HeatPath::Wall);
+    if (!h.conductivity.empty() && p.material >= 0 && static_cast<std::size_t>(p.material) < h.conductivity.size())
+        take(2 * h.conductivity[static_cast<std::size_t>(p.material)] * r * std::sqrt(kPhi / 2), HeatPath::Pair);
+    take(h.field_coefficient * 4 * std::numbers::pi * r * r, HeatPath::Field);
+    return out;
+}
+
+// m c_p in J/K; 0 when the particle's temperature does not change (no heat_capacity, as
+// make_particle_state).
+double heat_capacity_of(const Scene& scene, const ParticleInit& p) {
+    if (p.material < 0 || static_cast<std::size_t>(p.material) >= scene.materials.size()) return 0;
+    const Material& m = scene.materials[static_cast<std::size_t>(p.material)];
+    const double cp = property_or_zero(m, "heat_capacity");
+    const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+    return cp > 0 ? mass * cp : 0;
+}
+
+double tau_of(const Scene& scene, const HeatModels& h, const ParticleInit& p) {
+    const double c = heat_capacity_of(scene, p);
+    const Conductance g = largest_conductance(h, p);
+    return c > 0 && g.g > 0 ? c / g.g : kInf;
+}
+
 std::string likely_cause(const Scene& scene) {
-    std::ostringstream s;
     const double tr = rayleigh_time(scene);
     const double share = scene.time_step / tr;
-    if (std::isfinite(tr) && share > 0.2) {
-        s << "likely cause: time_step " << scene.time_step << " s is " << std::lround(100 * share)
-          << " % of the Rayleigh time T_R = " << tr << " s; use time_step <= " << 0.2 * tr << " s (0.2 T_R)";
-    } else {
-        s << "the time step is " << (std::isfinite(tr) ? std::lround(100 * share) : 0)
-          << " % of the Rayleigh time, so the likely cause is elsewhere: particles that started deeply "
-             "overlapping (see the warnings before the run), a wall moving into particles too fast, or a "
-             "material far stiffer than the others";
-    }
-    return s.str();
+    if (std::isfinite(tr) && share > 0.2)
+        return fmt::format(
+            "likely cause: time_step {:.3g} s is {:.3g} % of the Rayleigh time T_R = {:.3g} s; use "
+            "time_step <= {:.3g} s (0.2 T_R)",
+            scene.time_step, 100 * share, tr, 0.2 * tr);
+    return fmt::format(
+        "the time step is {:.3g} % of the Rayleigh time, so the likely cause is elsewhere: particles "
+        "that started deeply overlapping (see the warnings before the run), a wall moving into "
+        "particles too fast, or a material far stiffer than the others",
+        std::isfinite(tr) ? 100 * share : 0.0);
+}
+
+std::string likely_thermal_cause(const Scene& scene, std::uint64_t particle) {
+    if (particle >= scene.particles.size()) return "no heat model changes the temperatures, so the cause is a model";
+    const ThermalTimeStep t = thermal_time_step(scene, particle);
+    if (!std::isfinite(t.seconds))
+        return "no heat model of the scene changes this particle's temperature: a model that reads the temperatures "
+               "gave a non-finite heat flow";
+    const Material& m = scene.materials[static_cast<std::size_t>(scene.particles[particle].material)];
+    if (scene.time_step > t.seconds)
+        return fmt::format(
+            "likely cause: the thermal time step of particle {} under {} is {:.3g} times shorter than "
+            "time_step {:.3g} s ({}), and the explicit temperature update is unstable beyond twice it; "
+            "raise heat_capacity of material '{}' ({:.3g} J/(kg K)) to at least {:.3g} J/(kg K), or "
+            "use time_step <= {:.3g} s",
+            particle, t.model, scene.time_step / t.seconds, scene.time_step, t.law, m.name,
+            property_or_zero(m, "heat_capacity"), property_or_zero(m, "heat_capacity") * scene.time_step / t.seconds,
+            t.seconds);
+    return fmt::format(
+        "the thermal time step of particle {} under {} is {:.3g} times time_step {:.3g} s ({}), so the "
+        "likely cause is elsewhere: a heat model parameter far out of range (a wall or environment "
+        "temperature, a conductivity) or a blow-up of the contacts that feed it",
+        particle, t.model, t.seconds / scene.time_step, scene.time_step, t.law);
 }
 
 }  // namespace
 
+ThermalTimeStep thermal_time_step(const Scene& scene, std::size_t particle) {
+    const HeatModels h(scene);
+    const ParticleInit& p = scene.particles.at(particle);
+    const double c = heat_capacity_of(scene, p);
+    const Conductance g = largest_conductance(h, p);
+    if (!(c > 0) || !(g.g > 0)) return {kInf, "", ""};
+    const double tau = c / g.g, r = p.radius;
+    switch (g.path) {
+        case HeatPath::Wall:
+            return {tau, "heat_transfer",
+                    fmt::format("m c_p / (h A) = {:.3g} J/K / ({:.3g} W/(m^2 K) * {:.3g} m^2) = {:.3g} s, A = pi R d "
+                                "at the largest overlap d = {:g} R",
+                                c, h.wall_coefficient, std::numbers::pi * kPhi * r * r, tau, kPhi)};
+        case HeatPath::Pair:
+            return {tau, "heat_conduction",
+                    fmt::format("m c_p / (2 k a) = {:.3g} J/K / (2 * {:.3g} W/(m K) * {:.3g} m) = {:.3g} s, contact "
+                                "radius a = sqrt(R/2 d) at the largest overlap d = {:g} R",
+                                c, h.conductivity[static_cast<std::size_t>(p.material)], r * std::sqrt(kPhi / 2), tau,
+                                kPhi)};
+        case HeatPath::Field:
+            return {tau, "heat_exchange",
+                    fmt::format("m c_p / (h A) = {:.3g} J/K / ({:.3g} W/(m^2 K) * {:.3g} m^2) = {:.3g} s, A = 4 pi "
+                                "R^2, h with the linearised radiation",
+                                c, h.field_coefficient, 4 * std::numbers::pi * r * r, tau)};
+        case HeatPath::None:
+            break;
+    }
+    return {kInf, "", ""};
+}
+
+std::size_t shortest_thermal_time_step_particle(const Scene& scene) {
+    const HeatModels h(scene);
+    std::size_t worst = 0;
+    if (!h.any()) return worst;
+    double shortest = kInf;
+    for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+        const double t = tau_of(scene, h, scene.particles[i]);
+        if (t < shortest) {
+            shortest = t;
+            worst = i;
+        }
+    }
+    return worst;
+}
+
 void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std::int64_t partner, double value,
                     double time, std::uint64_t step) {
-    std::ostringstream s;
-    s << "numerical blow-up at t = " << time << " s (step " << step << "): particle " << particle;
+    if (kind == BlowUp::Temperature)
+        throw SimulationError(fmt::format(
+            "numerical blow-up: temperature of particle {} is {:.6g} K at t = {:.6g} s (step {}): not finite or below "
+            "0 K; {}",
+            particle, value, time, step, likely_thermal_cause(scene, particle)));
+    std::string s = fmt::format("numerical blow-up at t = {:.6g} s (step {}): particle {}", time, step, particle);
     switch (kind) {
         case BlowUp::NonFinite:
-            s << " has a non-finite position or velocity";
+            s += " has a non-finite position, velocity or angular velocity";
             break;
         case BlowUp::Overlap:
-            s << " overlaps particle " << partner << " by " << std::lround(100 * value)
-              << " % of the smaller radius (limit " << std::lround(100 * kMaxOverlapFraction) << " %)";
+            s += fmt::format(" overlaps particle {} by {:.3g} % of the smaller radius (limit {:.3g} %)", partner,
+                             100 * value, 100 * kMaxOverlapFraction);
             break;
         case BlowUp::WallOverlap:
-            s << " overlaps a wall by " << std::lround(100 * value) << " % of its radius (limit "
-              << std::lround(100 * kMaxOverlapFraction) << " %)";
+            s += fmt::format(" overlaps a wall by {:.3g} % of its radius (limit {:.3g} %)", 100 * value,
+                             100 * kMaxOverlapFraction);
             break;
         case BlowUp::Speed:
-            s << " moves " << value << " radii in one step (limit " << kMaxStepTravelFraction << "): an absurd speed";
+            s += fmt::format(" moves {:.3g} radii in one step (limit {:g}): an absurd speed", value,
+                             kMaxStepTravelFraction);
             break;
         case BlowUp::TooManyWallTriangles:
-            s << " touches more than " << static_cast<long>(value)
-              << " wall triangles: the wall mesh is much finer than the particles; coarsen it";
-            throw SimulationError(s.str());
+            s += fmt::format(
+                " touches more than {} wall triangles: the wall mesh is much finer than the particles; "
+                "coarsen it",
+                static_cast<long>(value));
+            throw SimulationError(s);
+        case BlowUp::Temperature:
+            break;
     }
-    s << "; " << likely_cause(scene);
-    throw SimulationError(s.str());
+    s += "; " + likely_cause(scene);
+    throw SimulationError(s);
 }
 
 }  // namespace kiesel::sim

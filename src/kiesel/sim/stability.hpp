@@ -18,10 +18,35 @@ double rayleigh_time(const Scene& scene);
 using contact::kMaxOverlapFraction;
 using contact::kMaxStepTravelFraction;
 
-enum class BlowUp { NonFinite, Overlap, WallOverlap, Speed, TooManyWallTriangles };
+// The thermal time step of a particle: its heat capacity m c_p over the
+// largest thermal conductance G (W/K) one contact or field of the scene's
+// heat models gives it, tau = m c_p / G, the time in which that exchange
+// alone would close the temperature difference. The explicit temperature
+// update T += dt Q / (m c_p) is unstable beyond dt = 2 tau (less with several
+// contacts), so time_step must stay well below tau. The contact areas are
+// taken at the blow-up overlap (kMaxOverlapFraction of the radius), the
+// largest a run allows, so tau is the shortest a run can meet:
+//   heat_transfer (wall):   G = f h pi R d,  d = 0.25 R     tau = m c_p / (h A)
+//   heat_conduction (pair): G = 2 k a,  a = sqrt(R* d), R* = R/2, d = 0.25 R
+//                           (k: the largest conductivity of a pair the particle's material can form)
+//   heat_exchange (field):  G = 4 pi R^2 (h + 4 eps sigma T_max^3)
+// +infinity (and `model` empty) when no heat model changes its temperature.
+struct ThermalTimeStep {
+    double seconds;     // tau
+    std::string model;  // the heat model that sets it
+    std::string law;    // "m c_p / (h A)" etc., with the values
+};
+ThermalTimeStep thermal_time_step(const Scene& scene, std::size_t particle);
+
+// The particle with the shortest thermal time step (0 when none has one).
+std::size_t shortest_thermal_time_step_particle(const Scene& scene);
+
+enum class BlowUp { NonFinite, Overlap, WallOverlap, Speed, TooManyWallTriangles, Temperature };
 
 // Throws SimulationError naming the particle (and partner), the time and
-// the likely cause, judged from the time step against the Rayleigh time.
+// the likely cause, judged from the time step against the Rayleigh time
+// (for Temperature, `value` is the temperature in K, and the cause is judged
+// from the particle's thermal time step).
 [[noreturn]] void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std::int64_t partner,
                                  double value, double time, std::uint64_t step);
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <random>
 #include <sstream>
 
@@ -17,8 +18,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Guards against input that would exhaust memory instead of failing cleanly.
+// Guards against input that would exhaust memory instead of failing cleanly: one lattice, and all
+// particles of a scene (at about 1.5 kB per particle in a run, run/memory_check.hpp, 1e8 particles
+// need some 150 GB; the run's own memory check refuses what does not fit the machine).
 constexpr std::int64_t kMaxLatticeParticles = 100'000'000;
+constexpr std::int64_t kMaxSceneParticles = 100'000'000;
+
+// The particle count of a lattice block, read ahead of the blocks so that lattices over the scene's
+// cap are refused before any is generated; 0 where the block is not a well-formed lattice (its own
+// reading reports that).
+std::int64_t lattice_count_ahead(const YAML::Node& block) {
+    if (!block.IsMap() || !block["lattice"] || !block["lattice"].IsMap()) return 0;
+    const YAML::Node c = block["lattice"]["count"];
+    if (!c || !c.IsSequence() || c.size() != 3) return 0;
+    std::int64_t total = 1;
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (!c[i].IsScalar()) return 0;
+        const auto v = parse_int(trim(c[i].Scalar()));
+        if (!v || *v < 1 || *v > kMaxLatticeParticles) return 0;
+        total *= *v;
+        if (total > kMaxLatticeParticles) return 0;  // over the one-lattice cap: its reading says so
+    }
+    return total;
+}
 
 // Portable uniform double in [0, 1): the top 53 bits of the 64-bit draw. Not
 // std::uniform_real_distribution, whose algorithm differs between standard
@@ -35,6 +57,20 @@ struct BlockDefaults {
 }  // namespace
 
 void Parser::read_particles(const Field& f) {
+    {
+        std::int64_t total = 0;
+        for (const Field& block : list(f)) {
+            const std::int64_t n = lattice_count_ahead(block.node);
+            total += n;
+            if (total > kMaxSceneParticles) {
+                const YAML::Node count = block.node["lattice"]["count"];
+                fail(mark_line(count, block.line), block.path + ".lattice.count",
+                     fmt::format("too many particles: the lattices up to this one hold {} particles in all (this "
+                                 "one {}); at most {} in a scene",
+                                 total, n, kMaxSceneParticles));
+            }
+        }
+    }
     for (const Field& block : list(f)) {
         const MapView m = map(block, {"list", "csv", "lattice"});
         if (m.entries.size() != 1)
@@ -301,8 +337,18 @@ void Parser::read_lattice_block(const Field& f) {
 
     // Six draws per particle, always (position then velocity), so that the
     // pattern for one amplitude does not depend on whether the other is zero.
+    const std::int64_t before = static_cast<std::int64_t>(scene_.particles.size());  // list and csv blocks
+    if (before + total > kMaxSceneParticles)
+        fail(cf, fmt::format("too many particles: {} before this lattice and {} in it; at most {} in a scene", before,
+                             total, kMaxSceneParticles));
     std::mt19937_64 gen(block_seed);
-    scene_.particles.reserve(scene_.particles.size() + static_cast<std::size_t>(total));
+    try {
+        scene_.particles.reserve(scene_.particles.size() + static_cast<std::size_t>(total));
+    } catch (const std::bad_alloc&) {
+        fail(cf, fmt::format("out of memory while generating the lattice ({} particles, {:.3g} GB for their initial "
+                             "state alone); use fewer particles or a machine with more memory",
+                             total, static_cast<double>(total) * sizeof(ParticleInit) / 1e9));
+    }
     for (std::int64_t k = 0; k < count[2]; ++k)
         for (std::int64_t j = 0; j < count[1]; ++j)
             for (std::int64_t i = 0; i < count[0]; ++i) {

@@ -122,7 +122,7 @@ private:
 
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);
-    TriangleMesh read_wall_shape(const std::string& kind, const Field& f) const;
+    TriangleMesh read_wall_shape(const std::string& kind, const Field& f);  // adds STL warnings to scene_
 
     std::string file_;
     std::string base_dir_;

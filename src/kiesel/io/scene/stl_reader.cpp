@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "kiesel/core/error.hpp"
 
 namespace kiesel::io {
@@ -218,7 +220,7 @@ private:
 
 }  // namespace
 
-geometry::TriangleMesh read_stl(const std::string& path, real scale) {
+geometry::TriangleMesh read_stl(const std::string& path, real scale, std::vector<std::string>* warnings) {
     if (!std::isfinite(scale) || !(scale > 0))
         throw InputError(path, 0, "scale", "must be positive and finite, got " + std::to_string(scale));
 
@@ -266,7 +268,13 @@ geometry::TriangleMesh read_stl(const std::string& path, real scale) {
         }
 
     geometry::TriangleMesh mesh = geometry::weld(soup);
-    if (mesh.triangles.empty()) throw InputError(path, 0, "", "no non-degenerate triangles");
+    const std::size_t dropped = soup.size() - mesh.triangles.size();  // weld drops only degenerate facets
+    if (mesh.triangles.empty())
+        throw InputError(path, 0, "",
+                         fmt::format("no non-degenerate triangles: all {} facets have zero area", dropped));
+    if (dropped > 0 && warnings)
+        warnings->push_back(
+            fmt::format("{}: {} of {} facets have zero area and were dropped", path, dropped, soup.size()));
     return mesh;
 }
 

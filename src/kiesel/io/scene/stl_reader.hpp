@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "kiesel/geometry/triangle_mesh.hpp"
 
@@ -10,6 +11,10 @@ namespace kiesel::io {
 // Throws InputError naming the file, line (ASCII) or byte offset (binary)
 // and the reason for a missing, unreadable, truncated or malformed file,
 // non-finite coordinates, or a file with no (non-degenerate) triangles.
-geometry::TriangleMesh read_stl(const std::string& path, real scale = 1.0);
+// Facets of zero area (after scaling) are dropped; with `warnings`, a line
+// saying how many is added to it ("funnel.stl: 3 of 120 facets have zero
+// area and were dropped").
+geometry::TriangleMesh read_stl(const std::string& path, real scale = 1.0,
+                                std::vector<std::string>* warnings = nullptr);
 
 }  // namespace kiesel::io

@@ -23,7 +23,7 @@ constexpr std::int64_t kMaxCylinderSegments = 100'000;
 
 }  // namespace
 
-TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) const {
+TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) {
     // The shape functions may reject arguments themselves: report that at the shape, not as a crash.
     auto guarded = [&](auto&& make) -> geometry::TriangleMesh {
         geometry::TriangleMesh mesh;
@@ -86,7 +86,7 @@ TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) co
         fail(file_f, "cannot open STL file '" + path + "': " + std::strerror(errno));
     geometry::TriangleMesh mesh;
     try {
-        mesh = read_stl(path, scale);
+        mesh = read_stl(path, scale, &scene_.warnings);
     } catch (const InputError& e) {
         // Keep the STL file and line (where the problem is); the field says which wall refers to it.
         throw InputError(e.file(), e.line(), file_f.path,

@@ -2,10 +2,13 @@
 
 #include <omp.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <sstream>
 
 #include "kiesel/contact/contact_slots.hpp"
@@ -97,11 +100,29 @@ public:
         stats_.active_particles = p_.size();
     }
 
-    void step() override { do_step(); }
+    // Allocations that fail (the lists grow with the contacts, a frame is a copy of the state) end
+    // the run with what was being done and the particle count, not a bare std::bad_alloc; the
+    // state is sound, so it is a DeviceMemoryError (no last good state to recompute).
+    template <class F>
+    auto out_of_memory_explained(const char* doing, const F& f) const {
+        try {
+            return f();
+        } catch (const std::bad_alloc&) {
+            throw DeviceMemoryError(
+                fmt::format("out of memory while {} at t = {:.6g} s (step {}, {} particles); "
+                            "use fewer particles or a machine with more memory",
+                            doing, time_, step_index_, p_.size()));
+        }
+    }
+    void step() override {
+        out_of_memory_explained("stepping (the neighbour lists grow with the contacts)", [&] { do_step(); });
+    }
     void count_initial_contacts() override {
-        if (needs_rebuild()) rebuild();
-        lists_for_first_step_ = true;
-        count_contacts();
+        out_of_memory_explained("building the first neighbour lists", [&] {
+            if (needs_rebuild()) rebuild();
+            lists_for_first_step_ = true;
+            count_contacts();
+        });
     }
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_index_; }
@@ -396,9 +417,9 @@ private:
         WallHistory* __restrict wall_hist = wall_history_.data();
         const contact::WallGeometryView wall_view = walls_.view();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
-        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
+        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches, bad_temperature = too_many_touches;
 #pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
-    reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
+    reduction(min : first_bad, too_many_touches, deep_wall, too_fast, bad_temperature)
         {
             // Built inside the parallel region: thread-private, so that the compiler keeps them in
             // registers rather than reloading them from the shared frame.
@@ -472,6 +493,7 @@ private:
                     if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
                     const contact::ParticleStepOutcome o =
                         contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
+                    if (kThermal && o.bad_temperature) bad_temperature = std::min(bad_temperature, i);
                     if (o.non_finite) {
                         first_bad = std::min(first_bad, i);
                         continue;
@@ -488,6 +510,9 @@ private:
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, too_many_touches, -1, contact::kMaxWallTouches, t_next,
                            step_index_ + 1);
         if (first_bad != kNone) report_blow_up(scene_, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index_ + 1);
+        if (bad_temperature != kNone)
+            report_blow_up(scene_, BlowUp::Temperature, bad_temperature, -1, p_.temperature[bad_temperature], t_next,
+                           step_index_ + 1);
         if (deep_wall != kNone) {
             // The ratio of that particle, recomputed on the rare path.
             real ratio = 0;
@@ -595,7 +620,14 @@ private:
 };
 
 std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options) {
-    return std::make_unique<CpuEngine>(scene, options);
+    try {
+        return std::make_unique<CpuEngine>(scene, options);
+    } catch (const std::bad_alloc&) {
+        throw DeviceMemoryError(
+            fmt::format("out of memory while building the CPU engine's state ({} particles); use "
+                        "fewer particles or a machine with more memory",
+                        scene.particles.size()));
+    }
 }
 
 int effective_threads(std::size_t particles, int requested) {

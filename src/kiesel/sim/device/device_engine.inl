@@ -403,7 +403,8 @@ private:
     // Rare path: details of a blow-up from a host copy of the state.
     // Lowest id flagged with each problem, as the CPU engine reports it.
     struct Problems {
-        std::uint32_t bad_id = kNone, wall_overflow_id = kNone, deep_id = kNone, deep_wall_id = kNone, fast_id = kNone;
+        std::uint32_t bad_id = kNone, wall_overflow_id = kNone, deep_id = kNone, deep_wall_id = kNone, fast_id = kNone,
+                      temperature_id = kNone;
     };
     Problems find_problems() const {
         const thrust::host_vector<StepInfo> info = info_;
@@ -417,6 +418,7 @@ private:
             if (fl & kDeepPair) lowest(out.deep_id, id[i]);
             if (fl & kDeepWall) lowest(out.deep_wall_id, id[i]);
             if (fl & kFast) lowest(out.fast_id, id[i]);
+            if (fl & kBadTemperature) lowest(out.temperature_id, id[i]);
         }
         return out;
     }
@@ -430,6 +432,9 @@ private:
                            k);
         if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
         const Frame f = snapshot();
+        if (sum.temperature_id != kNone)
+            report_blow_up(scene_, BlowUp::Temperature, sum.temperature_id, -1, f.temperature.at(sum.temperature_id), t,
+                           k);
         const ParticleState s = make_particle_state(scene_);
         if (sum.deep_id != kNone) {
             const std::uint32_t i = sum.deep_id;
