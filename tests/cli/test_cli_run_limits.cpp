@@ -91,8 +91,9 @@ TEST_F(CliLimitsTest, TooLittleMemoryExitsTwoWithBothNumbersBeforeAnyStep) {
     std::ofstream(dir_ / "s.yaml") << kSmallScene;
     const auto r = kiesel("run s.yaml -o out.h5", "KIESEL_FAKE_AVAILABLE_MEMORY=1000000");
     EXPECT_EQ(r.code, 2) << r.out << r.err;
-    EXPECT_TRUE(contains(r.err, "error: s.yaml: not enough memory: a run of 64 particles on the cpu engine needs "
-                                "about "))
+    EXPECT_TRUE(contains(r.err,
+                         "error: s.yaml: not enough memory: a run of 64 particles on the cpu engine needs "
+                         "about "))
         << r.err;
     EXPECT_TRUE(contains(r.err, "but 976.6 KiB (1000000 B) are available")) << r.err;
     EXPECT_FALSE(contains(r.out, "Running")) << r.out;

@@ -45,11 +45,12 @@ struct StepConstants {
 
 // What the end of the step found for one particle.
 struct ParticleStepOutcome {
-    real disp2 = 0;                // m^2, squared displacement since the list build
-    bool non_finite = false;       // position, velocity or angular velocity not finite; nothing else was checked
-    bool bad_temperature = false;  // temperature not finite or below 0 K (results_check.cpp's rule)
-    bool too_fast = false;         // |v| dt above kMaxStepTravelFraction of the radius
-    bool left_domain = false;      // and made inactive
+    real disp2 = 0;  // m^2, squared displacement since the list build
+    // Position, velocity or temperature not finite, or the temperature below 0 K
+    // (results_check.cpp's rule); nothing else was checked. sim::non_finite_kind tells which.
+    bool non_finite = false;
+    bool too_fast = false;     // |v| dt above kMaxStepTravelFraction of the radius
+    bool left_domain = false;  // and made inactive
 };
 
 // Fields as the step calls them: `on()` says whether any acts, `id_of(i)` is
@@ -84,22 +85,23 @@ KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index 
         t += fr.torque;
         q += fr.heat;
     }
-    ParticleStepOutcome out;
+    real temperature = 0;  // ti is the stored temperature: no reload
     if (thermal) {
-        const real temperature = p.temperature[i] + c.dt * q * p.inv_heat_capacity[i];
+        temperature = ti + c.dt * q * p.inv_heat_capacity[i];
         p.temperature[i] = temperature;
-        // NaN fails both comparisons, +infinity the second (inf - inf is NaN).
-        out.bad_temperature = !(temperature >= 0 && temperature - temperature == 0);
     }
     integrate::kick_drift(p.position[i], p.velocity[i], f * p.inv_mass[i] + c.gravity, c.kick_dt, c.dt);
     integrate::kick(p.angular_velocity[i], t * p.inv_inertia[i], c.kick_dt);
     integrate::rotate_orientation(p.orientation[i], p.angular_velocity[i], c.dt);
-    const Vec3 x = p.position[i], v = p.velocity[i], w = p.angular_velocity[i];
-    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0. The angular
-    // velocity stands for the torque and the orientation (a non-finite torque makes it
-    // non-finite in the same step, and the orientation follows from it).
-    const real sum = x.x + x.y + x.z + v.x + v.y + v.z + w.x + w.y + w.z;
-    if (!(sum - sum == 0)) {
+    ParticleStepOutcome out;
+    const Vec3 x = p.position[i], v = p.velocity[i];
+    // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0: one test for the
+    // state, the temperature included. The angular velocity is not summed (3 instructions a
+    // particle, +0.8 % on B1): a non-finite torque makes it non-finite, and the tangential
+    // forces, hence the velocity, follow in the next step.
+    real sum = x.x + x.y + x.z + v.x + v.y + v.z;
+    if (thermal) sum += temperature;  // compiled out where `thermal` is a constant false
+    if (!(sum - sum == 0) || (thermal && temperature < 0)) {
         out.non_finite = true;
         return out;
     }

@@ -149,8 +149,8 @@ std::string memory_shortage(const Scene& scene, const std::string& device, std::
         "{} B per particle), but {} are available (MemAvailable, ulimit -v and the cgroup's memory.max, "
         "with what this process holds); use fewer particles (a smaller lattice count or domain) or a "
         "machine with more memory",
-        plural(scene.particles.size(), "particle"), device, human(need),
-        bytes_per_particle(scene, device), human(*available));
+        plural(scene.particles.size(), "particle"), device, human(need), bytes_per_particle(scene, device),
+        human(*available));
 }
 
 std::string memory_shortage(const Scene& scene, const std::string& device) {

@@ -219,6 +219,13 @@ std::size_t shortest_thermal_time_step_particle(const Scene& scene) {
     return worst;
 }
 
+BlowUp non_finite_kind(const Vec3& position, const Vec3& velocity, bool thermal, double temperature) {
+    const auto finite = [](const Vec3& u) { return std::isfinite(u.x) && std::isfinite(u.y) && std::isfinite(u.z); };
+    const bool motion = finite(position) && finite(velocity);
+    if (motion && thermal && !(std::isfinite(temperature) && temperature >= 0)) return BlowUp::Temperature;
+    return BlowUp::NonFinite;
+}
+
 void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std::int64_t partner, double value,
                     double time, std::uint64_t step) {
     if (kind == BlowUp::Temperature)
@@ -229,7 +236,7 @@ void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std
     std::string s = fmt::format("numerical blow-up at t = {:.6g} s (step {}): particle {}", time, step, particle);
     switch (kind) {
         case BlowUp::NonFinite:
-            s += " has a non-finite position, velocity or angular velocity";
+            s += " has a non-finite position or velocity";
             break;
         case BlowUp::Overlap:
             s += fmt::format(" overlaps particle {} by {:.3g} % of the smaller radius (limit {:.3g} %)", partner,

@@ -43,6 +43,12 @@ std::size_t shortest_thermal_time_step_particle(const Scene& scene);
 
 enum class BlowUp { NonFinite, Overlap, WallOverlap, Speed, TooManyWallTriangles, Temperature };
 
+// Which blow-up a particle shows that the step flagged as non-finite
+// (contact::ParticleStepOutcome::non_finite): Temperature when its motion is
+// finite and only its temperature is not finite or below 0 K (with
+// `thermal`), else NonFinite.
+BlowUp non_finite_kind(const Vec3& position, const Vec3& velocity, bool thermal, double temperature);
+
 // Throws SimulationError naming the particle (and partner), the time and
 // the likely cause, judged from the time step against the Rayleigh time
 // (for Temperature, `value` is the temperature in K, and the cause is judged

@@ -417,9 +417,9 @@ private:
         WallHistory* __restrict wall_hist = wall_history_.data();
         const contact::WallGeometryView wall_view = walls_.view();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
-        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches, bad_temperature = too_many_touches;
+        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
 #pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
-    reduction(min : first_bad, too_many_touches, deep_wall, too_fast, bad_temperature)
+    reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
             // Built inside the parallel region: thread-private, so that the compiler keeps them in
             // registers rather than reloading them from the shared frame.
@@ -493,7 +493,6 @@ private:
                     if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
                     const contact::ParticleStepOutcome o =
                         contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
-                    if (kThermal && o.bad_temperature) bad_temperature = std::min(bad_temperature, i);
                     if (o.non_finite) {
                         first_bad = std::min(first_bad, i);
                         continue;
@@ -509,10 +508,13 @@ private:
         if (too_many_touches != kNone)
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, too_many_touches, -1, contact::kMaxWallTouches, t_next,
                            step_index_ + 1);
-        if (first_bad != kNone) report_blow_up(scene_, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index_ + 1);
-        if (bad_temperature != kNone)
-            report_blow_up(scene_, BlowUp::Temperature, bad_temperature, -1, p_.temperature[bad_temperature], t_next,
-                           step_index_ + 1);
+        if (first_bad != kNone) {
+            // The same kind and value as the device engine reports (non_finite_kind).
+            const double temperature = kThermal ? p_.temperature[first_bad] : 0;
+            report_blow_up(scene_,
+                           non_finite_kind(p_.position[first_bad], p_.velocity[first_bad], kThermal, temperature),
+                           first_bad, -1, temperature, t_next, step_index_ + 1);
+        }
         if (deep_wall != kNone) {
             // The ratio of that particle, recomputed on the rare path.
             real ratio = 0;

@@ -403,8 +403,7 @@ private:
     // Rare path: details of a blow-up from a host copy of the state.
     // Lowest id flagged with each problem, as the CPU engine reports it.
     struct Problems {
-        std::uint32_t bad_id = kNone, wall_overflow_id = kNone, deep_id = kNone, deep_wall_id = kNone, fast_id = kNone,
-                      temperature_id = kNone;
+        std::uint32_t bad_id = kNone, wall_overflow_id = kNone, deep_id = kNone, deep_wall_id = kNone, fast_id = kNone;
     };
     Problems find_problems() const {
         const thrust::host_vector<StepInfo> info = info_;
@@ -418,7 +417,6 @@ private:
             if (fl & kDeepPair) lowest(out.deep_id, id[i]);
             if (fl & kDeepWall) lowest(out.deep_wall_id, id[i]);
             if (fl & kFast) lowest(out.fast_id, id[i]);
-            if (fl & kBadTemperature) lowest(out.temperature_id, id[i]);
         }
         return out;
     }
@@ -430,11 +428,13 @@ private:
         if (sum.wall_overflow_id != kNone)
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, contact::kMaxWallTouches, t,
                            k);
-        if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
         const Frame f = snapshot();
-        if (sum.temperature_id != kNone)
-            report_blow_up(scene_, BlowUp::Temperature, sum.temperature_id, -1, f.temperature.at(sum.temperature_id), t,
-                           k);
+        if (sum.bad_id != kNone) {
+            const std::uint32_t i = sum.bad_id;
+            const double temperature = laws_.temperatures ? f.temperature[i] : 0;
+            report_blow_up(scene_, non_finite_kind(f.position[i], f.velocity[i], laws_.temperatures, temperature), i,
+                           -1, temperature, t, k);
+        }
         const ParticleState s = make_particle_state(scene_);
         if (sum.deep_id != kNone) {
             const std::uint32_t i = sum.deep_id;

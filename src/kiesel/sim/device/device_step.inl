@@ -115,14 +115,7 @@ struct PairPass {
 // Per-particle outcome of a step (16 B: it is written and read every step),
 // and its sum over the particles. Problems are flags here; the rare report
 // finds the particles from a host copy.
-enum StepFlag : std::uint8_t {
-    kNonFinite = 1,
-    kWallOverflow = 2,
-    kDeepPair = 4,
-    kDeepWall = 8,
-    kFast = 16,
-    kBadTemperature = 32
-};
+enum StepFlag : std::uint8_t { kNonFinite = 1, kWallOverflow = 2, kDeepPair = 4, kDeepWall = 8, kFast = 16 };
 struct StepInfo {
     real max_disp2;
     std::uint32_t pair_contacts;
@@ -267,8 +260,7 @@ struct GatherIntegrate {
         }
         const contact::ParticleStepOutcome o = contact::end_particle_step(p, i, f, t, q, ti, general() && p.thermal,
                                                                           InlineFields{field, p.id, general()}, step);
-        out.flags |= (o.non_finite ? kNonFinite : 0) | (o.too_fast ? kFast : 0) |
-                     (general() && p.thermal && o.bad_temperature ? kBadTemperature : 0);
+        out.flags |= (o.non_finite ? kNonFinite : 0) | (o.too_fast ? kFast : 0);
         out.max_disp2 = o.disp2;
         out.lost = o.left_domain ? 1 : 0;
         info[i] = out;
