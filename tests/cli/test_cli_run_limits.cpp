@@ -3,8 +3,10 @@
 // exit 2 before anything is allocated for it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "kiesel/io/results/results_reader.hpp"
@@ -69,10 +71,18 @@ TEST_F(CliLimitsTest, ThermalBlowUpExitsOneAndLeavesASoundFileEndingOnTheLastGoo
     EXPECT_EQ(check.code, 0) << check.out << check.err;
     EXPECT_TRUE(contains(check.out, "OK")) << check.out;
 
-    // The last frame is the state just before the failing step: finite temperatures, at or above 0 K.
+    // The last frame is the state just before the failing step, as the message says: finite
+    // temperatures, at or above 0 K.
+    std::smatch saved;
+    ASSERT_TRUE(std::regex_search(r.err, saved, std::regex(R"(saved the last good state, t = \S+ s \(step (\d+)\))")))
+        << r.err;
+    std::smatch failed;
+    ASSERT_TRUE(std::regex_search(r.err, failed, std::regex(R"(K at t = \S+ s \(step (\d+)\))"))) << r.err;
+    EXPECT_EQ(std::stoull(saved[1]) + 1, std::stoull(failed[1])) << r.err;
     const kiesel::io::ResultsReader file((dir_ / "thermal.h5").string());
     ASSERT_GE(file.frame_count(), 1u);
     const kiesel::Frame last = file.read_frame(file.frame_count() - 1);
+    EXPECT_EQ(last.step, std::stoull(saved[1]));
     ASSERT_EQ(last.temperature.size(), 128u);
     for (const double t : last.temperature) EXPECT_TRUE(std::isfinite(t) && t >= 0) << t;
     EXPECT_LT(last.time, 0.01);  // it did not reach the end
