@@ -14,7 +14,8 @@ add_library(kiesel_sim STATIC
   simulator.cpp
   device/device_engine_none.cpp
 )
-target_link_libraries(kiesel_sim PUBLIC kiesel_contact kiesel_integrate kiesel_catalog kiesel_nsearch OpenMP::OpenMP_CXX)
+target_link_libraries(kiesel_sim PUBLIC kiesel_contact kiesel_integrate kiesel_catalog kiesel_nsearch OpenMP::OpenMP_CXX
+  PRIVATE fmt::fmt)  # the blow-up and scene-check messages
 
 find_path(KIESEL_THRUST_INCLUDE_DIR thrust/version.h
   HINTS /usr/local/cuda/include/cccl /usr/local/cuda/include

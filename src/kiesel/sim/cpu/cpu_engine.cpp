@@ -129,6 +129,9 @@ public:
     StepStats current_stats() const override { return stats_; }
     int thread_count() const override { return threads_; }
     Frame snapshot() const override {
+        return out_of_memory_explained("copying the state for a frame", [&] { return copy_state(); });
+    }
+    Frame copy_state() const {
         Frame f;
         f.time = time_;
         f.step = step_index_;
