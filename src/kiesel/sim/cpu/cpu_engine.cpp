@@ -2,10 +2,13 @@
 
 #include <omp.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <sstream>
 
 #include "kiesel/contact/contact_slots.hpp"
@@ -97,17 +100,38 @@ public:
         stats_.active_particles = p_.size();
     }
 
-    void step() override { do_step(); }
+    // Allocations that fail (the lists grow with the contacts, a frame is a copy of the state) end
+    // the run with what was being done and the particle count, not a bare std::bad_alloc; the
+    // state is sound, so it is a DeviceMemoryError (no last good state to recompute).
+    template <class F>
+    auto out_of_memory_explained(const char* doing, const F& f) const {
+        try {
+            return f();
+        } catch (const std::bad_alloc&) {
+            throw DeviceMemoryError(
+                fmt::format("out of memory while {} at t = {:.6g} s (step {}, {} particles); "
+                            "use fewer particles or a machine with more memory",
+                            doing, time_, step_index_, p_.size()));
+        }
+    }
+    void step() override {
+        out_of_memory_explained("stepping (the neighbour lists grow with the contacts)", [&] { do_step(); });
+    }
     void count_initial_contacts() override {
-        if (needs_rebuild()) rebuild();
-        lists_for_first_step_ = true;
-        count_contacts();
+        out_of_memory_explained("building the first neighbour lists", [&] {
+            if (needs_rebuild()) rebuild();
+            lists_for_first_step_ = true;
+            count_contacts();
+        });
     }
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_index_; }
     StepStats current_stats() const override { return stats_; }
     int thread_count() const override { return threads_; }
     Frame snapshot() const override {
+        return out_of_memory_explained("copying the state for a frame", [&] { return copy_state(); });
+    }
+    Frame copy_state() const {
         Frame f;
         f.time = time_;
         f.step = step_index_;
@@ -487,7 +511,13 @@ private:
         if (too_many_touches != kNone)
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, too_many_touches, -1, contact::kMaxWallTouches, t_next,
                            step_index_ + 1);
-        if (first_bad != kNone) report_blow_up(scene_, BlowUp::NonFinite, first_bad, -1, 0, t_next, step_index_ + 1);
+        if (first_bad != kNone) {
+            // The same kind and value as the device engine reports (non_finite_kind).
+            const double temperature = kThermal ? p_.temperature[first_bad] : 0;
+            report_blow_up(scene_,
+                           non_finite_kind(p_.position[first_bad], p_.velocity[first_bad], kThermal, temperature),
+                           first_bad, -1, temperature, t_next, step_index_ + 1);
+        }
         if (deep_wall != kNone) {
             // The ratio of that particle, recomputed on the rare path.
             real ratio = 0;
@@ -595,7 +625,14 @@ private:
 };
 
 std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options) {
-    return std::make_unique<CpuEngine>(scene, options);
+    try {
+        return std::make_unique<CpuEngine>(scene, options);
+    } catch (const std::bad_alloc&) {
+        throw DeviceMemoryError(
+            fmt::format("out of memory while building the CPU engine's state ({} particles); use "
+                        "fewer particles or a machine with more memory",
+                        scene.particles.size()));
+    }
 }
 
 int effective_threads(std::size_t particles, int requested) {

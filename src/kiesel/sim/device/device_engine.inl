@@ -428,8 +428,13 @@ private:
         if (sum.wall_overflow_id != kNone)
             report_blow_up(scene_, BlowUp::TooManyWallTriangles, sum.wall_overflow_id, -1, contact::kMaxWallTouches, t,
                            k);
-        if (sum.bad_id != kNone) report_blow_up(scene_, BlowUp::NonFinite, sum.bad_id, -1, 0, t, k);
         const Frame f = snapshot();
+        if (sum.bad_id != kNone) {
+            const std::uint32_t i = sum.bad_id;
+            const double temperature = laws_.temperatures ? f.temperature[i] : 0;
+            report_blow_up(scene_, non_finite_kind(f.position[i], f.velocity[i], laws_.temperatures, temperature), i,
+                           -1, temperature, t, k);
+        }
         const ParticleState s = make_particle_state(scene_);
         if (sum.deep_id != kNone) {
             const std::uint32_t i = sum.deep_id;
