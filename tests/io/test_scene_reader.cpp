@@ -712,6 +712,8 @@ TEST_F(SceneReaderFiles, SceneLargerThanAResultsFileStoresIsRefusedNamingIt) {
         ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("not a text file (a NUL byte on line 10)"), std::string::npos) << e.what();
+    }
+}
 
 // Each lattice below the one-lattice cap (1e8), together over the scene's cap (1e8): refused while
 // reading ahead, before the first one is generated (6e7 particles would take 8 GB), at the lattice
