@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -85,6 +86,12 @@ int run_scene(const RunOptions& o) {
         for (const std::string& w : e.warnings()) spdlog::warn("{}", w);
         for (const std::string& message : e.errors()) spdlog::error("{}", message);
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        // Lattices and the initial checks say what they were making; this is the rest (a huge CSV).
+        spdlog::error("out of memory while reading {} (the memory check comes after the scene is read); use "
+                      "fewer particles or a machine with more memory",
+                      o.resume.empty() ? o.scene : o.resume);
+        return kExitRuntimeError;
     }
     for (const std::string& w : setup->warnings) spdlog::warn("{}", w);
     const std::string output = setup->plan.output;
@@ -116,6 +123,7 @@ int run_scene(const RunOptions& o) {
         // Only a regular file the summary made: never a device such as /dev/stdout, nor a link.
         if (fs::is_regular_file(fs::symlink_status(o.summary_json, ec))) fs::remove(o.summary_json, ec);
     };
+    const std::size_t particles = setup->scene.particles.size();  // for a message after the setup moved
     std::optional<run::Run> runner;
     try {
         runner.emplace(std::move(*setup));
@@ -123,6 +131,12 @@ int run_scene(const RunOptions& o) {
         discard_summary();
         spdlog::error("{}", e.what());
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        discard_summary();
+        spdlog::error("out of memory while starting the engine ({} particles); use fewer particles or a machine "
+                      "with more memory",
+                      particles);
+        return kExitRuntimeError;
     } catch (const std::exception& e) {
         discard_summary();
         spdlog::error("{}", e.what());

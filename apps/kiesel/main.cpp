@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,10 @@ int main(int argc, char** argv) {
     } catch (const kiesel::InputError& e) {
         spdlog::error("{}", e.what());
         return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        // The commands say what they were doing where they can; this is the rest.
+        spdlog::error("out of memory");
+        return kExitRuntimeError;
     } catch (const std::exception& e) {
         spdlog::error("{}", e.what());
         return kExitRuntimeError;
