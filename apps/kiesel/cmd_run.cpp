@@ -88,9 +88,10 @@ int run_scene(const RunOptions& o) {
         return kExitBadInput;
     } catch (const std::bad_alloc&) {
         // Lattices and the initial checks say what they were making; this is the rest (a huge CSV).
-        spdlog::error("out of memory while reading {} (the memory check comes after the scene is read); use "
-                      "fewer particles or a machine with more memory",
-                      o.resume.empty() ? o.scene : o.resume);
+        spdlog::error(
+            "out of memory while reading {} (the memory check comes after the scene is read); use "
+            "fewer particles or a machine with more memory",
+            o.resume.empty() ? o.scene : o.resume);
         return kExitRuntimeError;
     }
     for (const std::string& w : setup->warnings) spdlog::warn("{}", w);
@@ -133,9 +134,10 @@ int run_scene(const RunOptions& o) {
         return kExitBadInput;
     } catch (const std::bad_alloc&) {
         discard_summary();
-        spdlog::error("out of memory while starting the engine ({} particles); use fewer particles or a machine "
-                      "with more memory",
-                      particles);
+        spdlog::error(
+            "out of memory while starting the engine ({} particles); use fewer particles or a machine "
+            "with more memory",
+            particles);
         return kExitRuntimeError;
     } catch (const std::exception& e) {
         discard_summary();
