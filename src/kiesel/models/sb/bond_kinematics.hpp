@@ -1,0 +1,106 @@
+#pragma once
+#include <cmath>
+
+#include "kiesel/core/vec3.hpp"
+#include "kiesel/models/sb/bond_state.hpp"
+
+namespace kiesel::models {
+
+// The motion of a solid bond during one step, shared by every bond law.
+// i and j are the bond's two particles (MUSEN's left and right); the bond
+// acts at its middle, half-way between the centres.
+struct BondKinematics {
+    Vec3 axis;               // -, unit vector from j's centre to i's (the current bond axis n)
+    real length = 0;         // m, current centre distance L
+    Vec3 half;               // m, (x_i - x_j) / 2: from the bond's middle to i's centre, from j's to the middle
+    Vec3 normal_velocity;    // m/s, (v_rel . n) n, v_rel: velocity of i's bond end minus j's at the middle
+    Vec3 tangential_velocity;  // m/s, v_rel - (v_rel . n) n
+    Vec3 torsion_rate;       // rad/s, ((w_i - w_j) . n) n
+    Vec3 bending_rate;       // rad/s, (w_i - w_j) - ((w_i - w_j) . n) n
+    real spin_angle = 0;     // rad, ((w_i + w_j) / 2 . n) dt: the turn of the bond about its own axis in the step
+};
+
+// From the centre separation x_i - x_j (the minimum image under periodic
+// boundaries: the engine's business), the particles' velocities v and
+// angular velocities w, and the step dt. The velocity of i's material point
+// at the bond's middle is v_i + w_i x (-half), j's is v_j + w_j x half, so
+//   v_rel = v_i - v_j - (w_i + w_j) x half,
+// which vanishes for any rigid motion of the pair (w_i = w_j = w,
+// v_i - v_j = w x (x_i - x_j)).
+KIESEL_HDI BondKinematics bond_kinematics(const Vec3& separation, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
+                                          const Vec3& w_j, real dt) {
+    BondKinematics k;
+    k.length = norm(separation);
+    k.axis = separation / k.length;
+    k.half = separation * real(0.5);
+    const Vec3 w_sum = w_i + w_j;
+    const Vec3 v_rel = v_i - v_j - cross(w_sum, k.half);
+    k.normal_velocity = dot(v_rel, k.axis) * k.axis;
+    k.tangential_velocity = v_rel - k.normal_velocity;
+    const Vec3 w_rel = w_i - w_j;
+    k.torsion_rate = dot(w_rel, k.axis) * k.axis;
+    k.bending_rate = w_rel - k.torsion_rate;
+    k.spin_angle = real(0.5) * dot(w_sum, k.axis) * dt;
+    return k;
+}
+
+// The rotation a bond makes in one step, applied to a vector that turns
+// with it: first the smallest rotation that takes the old axis a onto the
+// new axis b (about a x b, by the angle between them), then the spin about
+// b by `spin`; the same two stages as Potyondy & Cundall (2004) and MUSEN.
+// Both are exact rotations (Rodrigues), so a stored vector keeps its length
+// and the frame of the bond: a vector normal to a ends normal to b.
+//   tilt: R v = (a.b) v + c x v + c (c.v) / (1 + a.b),  c = a x b
+//   spin: R v = cos(phi) v + sin(phi) b x v + (1 - cos(phi)) (b.v) b
+// How this differs from MUSEN (ModelSBElastic and every bond model after
+// it), which multiplies the stored vectors by the linearised matrix
+// (I + [t]x)(I - [Phi]x), t = PrevBond x currentBond, Phi = spin b:
+//   - t is the cross product of the unnormalised centre vectors, so its size
+//     is L_old L sin(theta), not sin(theta): a bond 1 mm long turns its
+//     stored vectors by a millionth of its own turn (they stay fixed in space
+//     and the shear force loses its direction as the bond turns), one 1 m
+//     long by the right angle; the tilt must use unit vectors;
+//   - the spin enters with the wrong sign: a pair spinning rigidly about its
+//     axis by +phi turns MUSEN's stored vectors by -phi, so a rigid spin of
+//     a loaded bond changes its force;
+//   - a first-order matrix is no rotation: each step lengthens the stored
+//     vectors by a factor 1 + O(theta^2).
+// Here the tilt uses the unit axes, the spin turns with the bond, and the
+// rotation is exact.
+KIESEL_HDI Vec3 rotate_with_bond(const Vec3& v, const Vec3& old_axis, const Vec3& new_axis, real spin) {
+    Vec3 r = v;
+    const real c_ab = dot(old_axis, new_axis);
+    // 1 + a.b = 0 would be a bond reversed within one step, which no stable
+    // step produces; the tilt is then skipped rather than divided by zero.
+    if (c_ab > real(-1) + real(1e-12)) {
+        const Vec3 c = cross(old_axis, new_axis);
+        r = c_ab * r + cross(c, r) + (dot(c, r) / (1 + c_ab)) * c;
+    }
+    if (spin != 0) {
+        const real cs = cos(spin), sn = sin(spin);
+        r = cs * r + sn * cross(new_axis, r) + ((1 - cs) * dot(new_axis, r)) * new_axis;
+    }
+    return r;
+}
+
+// Brings a bond's stored vectors from the axis of its last evaluation onto
+// the current one (rotate_with_bond) and records the new axis. The vectors
+// are then projected onto their planes again (tangential displacement and
+// bending moment normal to the axis, torsion along it); after an exact
+// rotation that removes only round-off, so that it cannot build up over
+// millions of steps. A state whose axis was never set (zero) takes the
+// current axis without turning.
+KIESEL_HDI void rotate_bond_state(BondState& s, const BondKinematics& k) {
+    const Vec3& n = k.axis;
+    if (norm2(s.axis) > 0) {
+        s.tangential_displacement = rotate_with_bond(s.tangential_displacement, s.axis, n, k.spin_angle);
+        s.torsion_moment = rotate_with_bond(s.torsion_moment, s.axis, n, k.spin_angle);
+        s.bending_moment = rotate_with_bond(s.bending_moment, s.axis, n, k.spin_angle);
+    }
+    s.tangential_displacement -= dot(s.tangential_displacement, n) * n;
+    s.bending_moment -= dot(s.bending_moment, n) * n;
+    s.torsion_moment = dot(s.torsion_moment, n) * n;
+    s.axis = n;
+}
+
+}  // namespace kiesel::models
