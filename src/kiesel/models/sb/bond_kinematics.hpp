@@ -10,14 +10,14 @@ namespace kiesel::models {
 // i and j are the bond's two particles (MUSEN's left and right); the bond
 // acts at its middle, half-way between the centres.
 struct BondKinematics {
-    Vec3 axis;               // -, unit vector from j's centre to i's (the current bond axis n)
-    real length = 0;         // m, current centre distance L
-    Vec3 half;               // m, (x_i - x_j) / 2: from the bond's middle to i's centre, from j's to the middle
-    Vec3 normal_velocity;    // m/s, (v_rel . n) n, v_rel: velocity of i's bond end minus j's at the middle
+    Vec3 axis;                 // -, unit vector from j's centre to i's (the current bond axis n)
+    real length = 0;           // m, current centre distance L
+    Vec3 half;                 // m, (x_i - x_j) / 2: from the bond's middle to i's centre, from j's to the middle
+    Vec3 normal_velocity;      // m/s, (v_rel . n) n, v_rel: velocity of i's bond end minus j's at the middle
     Vec3 tangential_velocity;  // m/s, v_rel - (v_rel . n) n
-    Vec3 torsion_rate;       // rad/s, ((w_i - w_j) . n) n
-    Vec3 bending_rate;       // rad/s, (w_i - w_j) - ((w_i - w_j) . n) n
-    real spin_angle = 0;     // rad, ((w_i + w_j) / 2 . n) dt: the turn of the bond about its own axis in the step
+    Vec3 torsion_rate;         // rad/s, ((w_i - w_j) . n) n
+    Vec3 bending_rate;         // rad/s, (w_i - w_j) - ((w_i - w_j) . n) n
+    real spin_angle = 0;       // rad, ((w_i + w_j) / 2 . n) dt: the turn of the bond about its own axis in the step
 };
 
 // From the centre separation x_i - x_j (the minimum image under periodic

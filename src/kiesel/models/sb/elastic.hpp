@@ -24,6 +24,43 @@ namespace kiesel::models {
 // as MUSEN's (its GPU kernel skips the forces of the step in which the bond
 // breaks; its CPU path applies only active bonds). Strengths must be > 0
 // where breakage is on.
+// The elastic part shared by the elastic bond and the laws built on it
+// (Kelvin, ...): turns the state with the bond, advances the incremental
+// tangential displacement and moments by this step's motion, and returns the
+// strain, the signed normal force (> 0 in tension) and the tangential force
+// on i.
+struct ElasticBondLoad {
+    real strain = 0;   // -, (L - L0) / L0
+    real tension = 0;  // N, E A strain: the normal force on i is -tension n
+    Vec3 f_t;          // N, -(G A / L0) xi, on i
+};
+
+KIESEL_HDI ElasticBondLoad elastic_bond_load(real youngs_modulus, real shear_modulus, const BondGeometry& g,
+                                             const BondKinematics& k, BondState& s, real dt) {
+    rotate_bond_state(s, k);
+    const real inv_l0 = 1 / g.initial_length;
+    ElasticBondLoad l;
+    l.strain = (k.length - g.initial_length) * inv_l0;
+    l.tension = youngs_modulus * g.area * l.strain;
+    s.tangential_displacement += k.tangential_velocity * dt;
+    s.torsion_moment -= (shear_modulus * g.polar_inertia * inv_l0 * dt) * k.torsion_rate;
+    s.bending_moment -= (youngs_modulus * g.inertia * inv_l0 * dt) * k.bending_rate;
+    l.f_t = (-shear_modulus * g.area * inv_l0) * s.tangential_displacement;
+    return l;
+}
+
+// The forces and torques on both particles from the bond's force f on i
+// (acting at the middle) and its stored moments.
+KIESEL_HDI BondForce bond_force_on_pair(const BondKinematics& k, const BondState& s, const Vec3& f) {
+    BondForce out;
+    const Vec3 m = s.torsion_moment + s.bending_moment;
+    const Vec3 arm = cross(k.half, f);
+    out.force_i = f;
+    out.torque_i = m - arm;
+    out.torque_j = -m - arm;
+    return out;
+}
+
 struct ElasticBond {
     static constexpr const char* kName = "elastic";
 
@@ -39,30 +76,17 @@ struct ElasticBond {
 
     KIESEL_HDI static BondForce evaluate(const Params& p, const BondGeometry& g, const BondKinematics& k, State& s,
                                          real dt) {
+        if (s.broken) return {};
+        const ElasticBondLoad l = elastic_bond_load(p.youngs_modulus, p.shear_modulus, g, k, s, dt);
         BondForce out;
-        if (s.broken) return out;
-        rotate_bond_state(s, k);
-        const real inv_l0 = 1 / g.initial_length;
-        const real strain = (k.length - g.initial_length) * inv_l0;
-        const real f_n = -p.youngs_modulus * g.area * strain;  // along n, on i: < 0 pulls i towards j
-        s.tangential_displacement += k.tangential_velocity * dt;
-        s.torsion_moment -= (p.shear_modulus * g.polar_inertia * inv_l0 * dt) * k.torsion_rate;
-        s.bending_moment -= (p.youngs_modulus * g.inertia * inv_l0 * dt) * k.bending_rate;
-        const Vec3 f_t = (-p.shear_modulus * g.area * inv_l0) * s.tangential_displacement;
-
-        out.normal_force = -f_n;
-        out.strain = strain;
-        if (bond_breaks(p.breakage, p.normal_strength, p.tangential_strength, g, strain, -f_n, f_t, s)) {
+        if (bond_breaks(p.breakage, p.normal_strength, p.tangential_strength, g, l.strain, l.tension, l.f_t, s)) {
             s.broken = 1;
             out.broke = 1;
-            return out;
+        } else {
+            out = bond_force_on_pair(k, s, -l.tension * k.axis + l.f_t);
         }
-        const Vec3 f = f_n * k.axis + f_t;
-        const Vec3 m = s.torsion_moment + s.bending_moment;
-        const Vec3 arm = cross(k.half, f);
-        out.force_i = f;
-        out.torque_i = m - arm;
-        out.torque_j = -m - arm;
+        out.normal_force = l.tension;
+        out.strain = l.strain;
         return out;
     }
 };
