@@ -20,6 +20,7 @@
 #include "kiesel/models/sb/bond_kinematics.hpp"
 #include "kiesel/models/sb/bond_state.hpp"
 #include "kiesel/models/sb/elastic.hpp"
+#include "kiesel/models/sb/kelvin.hpp"
 
 using namespace kiesel;
 using namespace kiesel::models;
@@ -417,4 +418,116 @@ TEST(BondLaws, BrokenBondStaysBroken) {
     EXPECT_EQ(f.torque_i, Vec3{});
     EXPECT_EQ(f.torque_j, Vec3{});
     EXPECT_EQ(f.broke, 0);  // broke earlier, not in this step
+}
+
+// ---------------------------------------------------------------- kelvin
+
+namespace {
+
+KelvinBond::Params kelvin_params(real viscosity, real cap) {
+    KelvinBond::Params p;
+    p.youngs_modulus = kE;
+    p.shear_modulus = kG;
+    p.viscosity = viscosity;
+    p.damping_cap = cap;
+    p.breakage = BondBreakage::None;
+    return p;
+}
+
+BondForce kelvin_step(const KelvinBond::Params& p, BondState& s, const Motion& m, real dt = kDt) {
+    const BondGeometry g = bond_geometry(kD, kL0);
+    return KelvinBond::evaluate(p, g, bond_kinematics(m.separation, m.v_i, m.v_j, m.w_i, m.w_j, dt), s, dt);
+}
+
+}  // namespace
+
+TEST(BondLaws, KelvinNormalDashpot) {
+    // At L0 (no elastic force), i moving away at 0.01 m/s, eta = 1e3 Pa s, no
+    // cap: F_n,d = eta A v_n / L0 = 1e3 pi 1e-6 0.01 / 2^-8 = pi 2.56e-3
+    // = 8.04247719318987e-3 N against the stretching (-x on i). Relative 1e-12.
+    BondState s = new_bond_state(Vec3{1, 0, 0});
+    Motion m;
+    m.v_i = Vec3{0.01, 0, 0};
+    const BondForce f = kelvin_step(kelvin_params(1e3, 0), s, m);
+    const real expected = 8.04247719318987e-3;
+    expect_vec_near(f.force_i, Vec3{-expected, 0, 0}, 1e-12 * expected);
+    EXPECT_NEAR(f.normal_force, expected, 1e-12 * expected);
+    // The cap: with damping_cap 1 and no elastic force there is no damping.
+    BondState s2 = new_bond_state(Vec3{1, 0, 0});
+    expect_vec_near(kelvin_step(kelvin_params(1e3, 1), s2, m).force_i, Vec3{}, 1e-20);
+}
+
+TEST(BondLaws, KelvinDampingIsCappedAtAFractionOfTheElasticForce) {
+    // strain 2^-10: elastic 0.30679615757712825 N (PureTension); i moving away
+    // at 10 m/s would give a dashpot of 8.04 N, capped at 0.5 of the elastic
+    // force: total 1.5 x 0.30679615757712825 = 0.46019423636569234 N (-x on
+    // i). Relative 1e-12.
+    BondState s = new_bond_state(Vec3{1, 0, 0});
+    Motion m;
+    m.separation = Vec3{kL0 + 0.000003814697265625, 0, 0};
+    m.v_i = Vec3{10, 0, 0};
+    const BondForce f = kelvin_step(kelvin_params(1e3, 0.5), s, m);
+    const real expected = 0.46019423636569234;
+    expect_vec_near(f.force_i, Vec3{-expected, 0, 0}, 1e-12 * expected);
+}
+
+TEST(BondLaws, KelvinTangentialDashpotAndItsMomentArm) {
+    // One shear step at v_t = 0.01 m/s (+y), eta = 1e3 Pa s, no cap: elastic
+    // 3.216990877275948e-4 N (ShearIncrement...) plus dashpot eta A v_t / L0
+    // = 8.04247719318987e-3 N, both -y: 8.364176280917464e-3 N. The whole
+    // force acts at the middle: both particles get (L0/2) F = 1.633628179866692e-5
+    // N m along +z (MUSEN applies only the elastic part's). Relative 1e-12.
+    BondState s = new_bond_state(Vec3{1, 0, 0});
+    Motion m;
+    m.v_i = Vec3{0, 0.01, 0};
+    const BondForce f = kelvin_step(kelvin_params(1e3, 0), s, m);
+    const real force = 8.364176280917464e-3, torque = 1.633628179866692e-5;
+    expect_vec_near(f.force_i, Vec3{0, -force, 0}, 1e-12 * force);
+    expect_vec_near(f.torque_i, Vec3{0, 0, torque}, 1e-12 * torque);
+    expect_vec_near(f.torque_j, Vec3{0, 0, torque}, 1e-12 * torque);
+    // Capped at the elastic part (cap 1): 2 x 3.216990877275948e-4 N.
+    BondState s2 = new_bond_state(Vec3{1, 0, 0});
+    const BondForce f2 = kelvin_step(kelvin_params(1e3, 1), s2, m);
+    expect_vec_near(f2.force_i, Vec3{0, -6.433981754551896e-4, 0}, 1e-12 * 6.433981754551896e-4);
+}
+
+TEST(BondLaws, KelvinBondOscillationDecaysAtItsDampingRatio) {
+    // Two particles of 1e-5 kg (m* = 5e-6 kg) on the bond, stretched by 1e-3
+    // L0 and let go, no cap. k = E A / L0 = 80424.77 N/m,
+    // omega = sqrt(k / m*) = 1.26828e5 rad/s; eta = 2 zeta sqrt(E L0 m* / A)
+    // gives zeta = 0.05, so successive peaks of the strain fall by
+    // exp(-2 pi zeta / sqrt(1 - zeta^2)): log decrement 0.3145527. Symplectic
+    // Euler at omega dt = 1.27e-3 shifts it (measured: 0.3145627, 3.2e-5
+    // relative): tolerance 0.1 %.
+    const real m = 1e-5, m_eff = 5e-6, zeta = 0.05;
+    const real area = 3.141592653589793e-6;
+    const real eta = 2 * zeta * std::sqrt(kE * kL0 * m_eff / area);
+    const real dt = 1e-8;
+    const KelvinBond::Params p = kelvin_params(eta, 0);
+    BondState s = new_bond_state(Vec3{1, 0, 0});
+    Vec3 x_i{kL0 * 0.5005, 0, 0}, x_j{-kL0 * 0.5005, 0, 0}, v_i, v_j;
+    real prev2 = 0, prev1 = 0, first_peak = 0, last_peak = 0;
+    int peaks = 0;
+    for (int n = 0; n < 30000; ++n) {  // about 6 periods of 4.95e-5 s
+        Motion mo;
+        mo.separation = x_i - x_j;
+        mo.v_i = v_i;
+        mo.v_j = v_j;
+        const BondForce f = kelvin_step(p, s, mo, dt);
+        if (n >= 2 && prev1 > prev2 && prev1 > f.strain && prev1 > 0) {
+            if (peaks == 0) first_peak = prev1;
+            last_peak = prev1;
+            ++peaks;
+        }
+        prev2 = prev1;
+        prev1 = f.strain;
+        v_i += f.force_i * (dt / m);
+        v_j -= f.force_i * (dt / m);
+        x_i += v_i * dt;
+        x_j += v_j * dt;
+    }
+    ASSERT_GE(peaks, 5);
+    const real decrement = std::log(first_peak / last_peak) / (peaks - 1);
+    const real expected = 2 * kPi * zeta / std::sqrt(1 - zeta * zeta);
+    EXPECT_NEAR(decrement, expected, 1e-3 * expected);
 }
