@@ -52,8 +52,8 @@ KIESEL_HDI BondKinematics bond_kinematics(const Vec3& separation, const Vec3& v_
 // and the frame of the bond: a vector normal to a ends normal to b.
 //   tilt: R v = (a.b) v + c x v + c (c.v) / (1 + a.b),  c = a x b
 //   spin: R v = cos(phi) v + sin(phi) b x v + (1 - cos(phi)) (b.v) b
-// How this differs from MUSEN (ModelSBElastic and every bond model after
-// it), which multiplies the stored vectors by the linearised matrix
+// How this differs from MUSEN (ModelSBElastic and every mechanical bond model
+// after it), which multiplies the stored vectors by the linearised matrix
 // (I + [t]x)(I - [Phi]x), t = PrevBond x currentBond, Phi = spin b:
 //   - t is the cross product of the unnormalised centre vectors, so its size
 //     is L_old L sin(theta), not sin(theta): a bond 1 mm long turns its
