@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "kiesel/core/bond.hpp"
 #include "kiesel/core/mesh.hpp"
 #include "kiesel/core/quat.hpp"
 #include "kiesel/core/vec3.hpp"
@@ -110,6 +111,12 @@ struct Scene {
     InteractionTable interactions;
     std::vector<ParticleInit> particles;
     std::vector<WallSpec> walls;
+    // Solid bonds between particles (the `bonds` section), in reading order. Runs refuse a scene
+    // with bonds until the engines simulate them (sim::Simulator).
+    std::vector<BondSpec> bonds;
+    // Whether bonded pairs also get the particle-particle contact force (MUSEN's
+    // CONNECTED_PP_CONTACT; `interactions.bonded_contact`). Off: a bond replaces the contact.
+    bool bonded_contact = false;
     Vec3 gravity{0, 0, -9.81};  // m/s^2
     Domain domain;
     real time_step = 0;      // s
