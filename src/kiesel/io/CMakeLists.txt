@@ -9,6 +9,7 @@ add_library(kiesel_scene STATIC
   scene/model_specs.cpp
   scene/particle_blocks.cpp
   scene/wall_shapes.cpp
+  scene/bond_blocks.cpp
   scene/stl_reader.cpp
 )
 target_link_libraries(kiesel_scene PUBLIC kiesel_catalog kiesel_geometry yaml-cpp fmt::fmt)

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -120,6 +121,17 @@ private:
     void read_csv_block(const Field& f);
     void read_lattice_block(const Field& f);
 
+    // --- bonds: the list, csv and generate blocks, bond materials (bond_blocks.cpp) ---
+    void read_bonds(const Field& f);
+    void read_bond_list_block(const Field& f);
+    void read_bond_csv_block(const Field& f);
+    void read_bond_generate_block(const Field& f);
+    // Checks one bond (indices, diameter, length: the centre distance when not given), adds it and
+    // notes it for the warnings; returns why it is refused ("" when added). `where` (an index into
+    // bond_sources_) names it in a later duplicate's error; `repeat` lets it join a pair already bonded.
+    std::string add_bond(BondSpec b, bool length_given, std::size_t where, bool repeat);
+    void check_bond_materials();
+
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);
     TriangleMesh read_wall_shape(const std::string& kind, const Field& f);  // adds STL warnings to scene_
@@ -129,6 +141,16 @@ private:
     Scene scene_;
     std::vector<int> material_lines_;  // line of each material's entry
     int models_line_ = 0;              // line of the `models` section (0: absent)
+    // Bonds read so far: where the first bond of each pair was given (key i * 2^32 + j, value an
+    // index into bond_sources_: "file:line", one for a whole generator block), the bond materials
+    // with the field that first names each, and what the warnings count.
+    std::unordered_map<std::uint64_t, std::size_t> bond_where_;
+    std::vector<std::string> bond_sources_;
+    std::vector<std::pair<int, Field>> bond_materials_;
+    struct BondNotes {
+        std::size_t far = 0, strained = 0;
+        std::string first_far, first_strained;
+    } bond_notes_;
 };
 
 }  // namespace kiesel::io::scene_detail

@@ -1,7 +1,7 @@
 // The scene reader: the public entry points, the order in which Parser::run() reads the sections
 // (plugins included), and the sections that fit in a few lines. The rest of the parser, by role:
 // scene_parser.hpp (Field, MapView, Parser), yaml_fields.cpp (the conversions), model_specs.cpp,
-// particle_blocks.cpp, wall_shapes.cpp.
+// particle_blocks.cpp, wall_shapes.cpp, bond_blocks.cpp.
 #include "kiesel/io/scene/scene_reader.hpp"
 
 #include <fmt/format.h>
@@ -29,9 +29,9 @@ namespace kiesel::io {
 namespace scene_detail {
 
 Scene Parser::run(const YAML::Node& root) {
-    static const std::vector<std::string> top = {"simulation", "gravity", "materials",         "interactions",
-                                                 "plugins",    "models",  "contact_detection", "domain",
-                                                 "particles",  "walls"};
+    static const std::vector<std::string> top = {
+        "simulation",        "gravity", "materials", "interactions", "plugins", "models",
+        "contact_detection", "domain",  "particles", "walls",        "bonds"};
     Field r;
     r.node = root;
     r.line = r.key_line = 1;
@@ -55,6 +55,9 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("domain")) read_domain(m.get("domain"));
     if (m.has("particles")) read_particles(m.get("particles"));
     if (m.has("walls")) read_walls(m.get("walls"));
+    if (m.has("bonds")) read_bonds(m.get("bonds"));  // after the particles, whose indices it names
+    if (scene_.bonded_contact && scene_.bonds.empty())
+        scene_.warnings.push_back("interactions.bonded_contact is set, but the scene has no bonds");
     check_model_needs();
     return std::move(scene_);
 }
@@ -139,7 +142,8 @@ Interaction Parser::read_interaction(const MapView& m, const Interaction& defaul
 }
 
 void Parser::read_interactions(const Field& f) {
-    const MapView m = map(f, {"default", "pairs"});
+    const MapView m = map(f, {"default", "pairs", "bonded_contact"});
+    if (m.has("bonded_contact")) scene_.bonded_contact = boolean(m.get("bonded_contact"));
     const std::vector<std::string> keys = {"restitution", "sliding_friction", "rolling_friction"};
     if (m.has("default")) scene_.interactions.fallback = read_interaction(map(m.get("default"), keys), Interaction{});
     if (!m.has("pairs")) return;

@@ -1,0 +1,462 @@
+// The `bonds` section of scene files: the list, csv and generate blocks, bond materials, the
+// checks and warnings, `interactions.bonded_contact`, and the refusal of bonds at run start.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "kiesel/core/error.hpp"
+#include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/sim/simulator.hpp"
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
+
+namespace kiesel::io {
+namespace {
+
+// A valid head of 27 lines: materials glass (0), glue (1, a bond material), steel (2); particles
+// 0, 1, 2 of glass on the x axis 2.1 mm apart and 3 of steel 2.1 mm from 0 along y, all R = 1 mm.
+const std::string kHead =
+    "simulation:\n"                                                    // 1
+    "  time_step: 1.0e-6\n"                                            // 2
+    "  end_time: 0.02\n"                                               // 3
+    "  save_interval: 1.0e-3\n"                                        // 4
+    "materials:\n"                                                     // 5
+    "  - name: glass\n"                                                // 6
+    "    density: 2500\n"                                              // 7
+    "    youngs_modulus: 5.0e7\n"                                      // 8
+    "    poisson_ratio: 0.3\n"                                         // 9
+    "  - name: glue\n"                                                 // 10
+    "    density: 1000\n"                                              // 11
+    "    youngs_modulus: 1.0e8\n"                                      // 12
+    "    poisson_ratio: 0.25\n"                                        // 13
+    "    properties: {tensile_strength: 1.0e6, shear_strength: 5.0e5}\n"  // 14
+    "  - name: steel\n"                                                // 15
+    "    density: 7800\n"                                              // 16
+    "    youngs_modulus: 2.0e11\n"                                     // 17
+    "    poisson_ratio: 0.3\n"                                         // 18
+    "particles:\n"                                                     // 19
+    "  - list:\n"                                                      // 20
+    "      material: glass\n"                                          // 21
+    "      radius: 1.0e-3\n"                                           // 22
+    "      items:\n"                                                   // 23
+    "        - {position: [0, 0, 0]}\n"                                // 24
+    "        - {position: [2.1e-3, 0, 0]}\n"                           // 25
+    "        - {position: [4.2e-3, 0, 0]}\n"                           // 26
+    "        - {position: [0, 2.1e-3, 0], material: steel}\n";         // 27
+
+Scene parse(const std::string& text, const std::string& base_dir = "") {
+    return parse_scene(text, "scene.yaml", base_dir);
+}
+
+std::vector<std::pair<int, int>> pairs_of(const Scene& s) {
+    std::vector<std::pair<int, int>> out;
+    for (const BondSpec& b : s.bonds) out.emplace_back(b.i, b.j);
+    return out;
+}
+
+bool has_warning(const Scene& s, const std::string& part) {
+    return std::any_of(s.warnings.begin(), s.warnings.end(),
+                       [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+// A 3x3x3 (or n^3) simple cubic lattice of glass spheres of radius R = 1 mm, spacing `spacing`,
+// then a `bonds` section.
+std::string lattice_scene(int n, double spacing, const std::string& bonds, double jitter = 0) {
+    std::string s = kHead.substr(0, kHead.find("particles:\n"));
+    s += "particles:\n  - lattice:\n      material: glass\n      radius: 1.0e-3\n      origin: [0, 0, 0]\n";
+    s += "      spacing: " + std::to_string(spacing) + "\n";
+    s += "      count: [" + std::to_string(n) + ", " + std::to_string(n) + ", " + std::to_string(n) + "]\n";
+    if (jitter > 0) s += "      jitter: " + std::to_string(jitter) + "\n      seed: 7\n";
+    return s + bonds;
+}
+
+TEST(SceneBonds, NoBondsSectionMeansNoBondsAndNoContactFlag) {
+    const Scene s = parse(kHead);
+    EXPECT_TRUE(s.bonds.empty());
+    EXPECT_FALSE(s.bonded_contact);
+}
+
+TEST(SceneBonds, ListBlockWithDefaultsOrderedPairsAndGivenLength) {
+    const Scene s = parse(kHead +
+                          "bonds:\n"
+                          "  - list:\n"
+                          "      material: glue\n"
+                          "      diameter: 1.0e-4\n"
+                          "      items:\n"
+                          "        - {particles: [1, 0]}\n"
+                          "        - {particles: [1, 2], diameter: 5.0e-4, initial_length: 2.2e-3}\n");
+    ASSERT_EQ(s.bonds.size(), 2u);
+    // [1, 0] is stored as i = 0 < j = 1; L0 = the centre distance 2.1 mm (exact in the input).
+    EXPECT_EQ(s.bonds[0].i, 0);
+    EXPECT_EQ(s.bonds[0].j, 1);
+    EXPECT_DOUBLE_EQ(s.bonds[0].diameter, 1e-4);
+    EXPECT_DOUBLE_EQ(s.bonds[0].initial_length, 2.1e-3);
+    EXPECT_EQ(s.bonds[0].material, 1);
+    EXPECT_EQ(s.bonds[1].i, 1);
+    EXPECT_EQ(s.bonds[1].j, 2);
+    EXPECT_DOUBLE_EQ(s.bonds[1].diameter, 5e-4);
+    EXPECT_DOUBLE_EQ(s.bonds[1].initial_length, 2.2e-3);
+    // 2.2 mm given for a centre distance of 2.1 mm: |2.1 - 2.2| / 2.2 = 4.5 % > 1 %, noted.
+    EXPECT_TRUE(has_warning(s, "1 bond starts strained")) << (s.warnings.empty() ? "" : s.warnings[0]);
+    EXPECT_FALSE(has_warning(s, "far apart"));
+}
+
+TEST(SceneBonds, FarApartBondIsAcceptedWithAWarning) {
+    // Particles 0 and 2: L0 = 4.2 mm = 2.1 x the radii sum 2 mm > 2 x: noted.
+    const Scene s = parse(kHead + "bonds:\n  - list:\n      items:\n"
+                                  "        - {particles: [0, 2], diameter: 1.0e-4, material: glue}\n");
+    ASSERT_EQ(s.bonds.size(), 1u);
+    EXPECT_TRUE(has_warning(s, "1 bond joins particles far apart"));
+    EXPECT_TRUE(has_warning(s, "scene.yaml:31"));
+}
+
+TEST(SceneBonds, BondedContactFlagIsRead) {
+    const Scene s = parse(kHead + "interactions:\n  bonded_contact: true\n" +
+                          "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n");
+    EXPECT_TRUE(s.bonded_contact);
+    const Scene none = parse(kHead + "interactions:\n  bonded_contact: true\n");
+    EXPECT_TRUE(has_warning(none, "no bonds"));
+}
+
+class SceneBondsCsv : public kiesel::testing::TempDirTest {
+protected:
+    SceneBondsCsv() : TempDirTest("bonds_csv") {}
+    void write(const std::string& name, const std::string& text) { std::ofstream(path(name)) << text; }
+};
+
+TEST_F(SceneBondsCsv, HeaderColumnsMaterialByNameOrIndexAndComments) {
+    write("a.csv",
+          "\xef\xbb\xbf# bonds\n"  // byte-order mark and a comment
+          "i, j, diameter, material\n"
+          "0, 1, 1e-4, glue\n"
+          "\n"
+          "2 1 2e-4 1\n");
+    write("b.csv", "0,3,3e-4,2.0e-3\n");
+    const Scene s = parse(kHead +
+                              "bonds:\n"
+                              "  - csv: {file: a.csv}\n"
+                              "  - csv: {file: b.csv, material: glue, columns: [i, j, diameter, initial_length]}\n",
+                          dir_.string());
+    ASSERT_EQ(s.bonds.size(), 3u);
+    EXPECT_EQ(pairs_of(s), (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {0, 3}}));
+    EXPECT_DOUBLE_EQ(s.bonds[1].diameter, 2e-4);
+    EXPECT_EQ(s.bonds[1].material, 1);
+    EXPECT_DOUBLE_EQ(s.bonds[1].initial_length, 2.1e-3);
+    EXPECT_DOUBLE_EQ(s.bonds[2].initial_length, 2.0e-3);
+    EXPECT_EQ(s.bonds[2].material, 1);
+}
+
+TEST_F(SceneBondsCsv, ErrorsNameTheCsvFileAndLine) {
+    struct Case {
+        const char* what;
+        std::string csv;
+        int line;
+        std::string why;
+    };
+    const std::vector<Case> cases = {
+        {"unknown column", "i, j, d\n", 1, "header: unknown column 'd'"},
+        {"no j", "i, diameter, material\n", 1, "column 'j' is required"},
+        {"no diameter", "i, j, material\n", 1, "no diameter column"},
+        {"bad index", "i,j,diameter,material\n0,-1,1e-4,glue\n", 2, "expected a particle index"},
+        {"not a number", "i,j,diameter,material\n0,1,x,glue\n", 2, "column 'diameter': expected a number"},
+        {"count", "i,j,diameter,material\n0,1,1e-4\n", 2, "expected 4 values"},
+        {"material", "i,j,diameter,material\n0,1,1e-4,wood\n", 2, "unknown material 'wood'"},
+        {"range", "i,j,diameter,material\n0,4,1e-4,glue\n", 2, "particle index 4 out of range"},
+        {"same", "i,j,diameter,material\n2,2,1e-4,glue\n", 2, "got 2 twice"},
+        {"d <= 0", "i,j,diameter,material\n0,1,0,glue\n", 2, "diameter must be > 0"},
+        {"duplicate", "i,j,diameter,material\n0,1,1e-4,glue\n1,0,1e-4,glue\n", 3, "duplicate bond"},
+    };
+    for (const Case& c : cases) {
+        write("t.csv", c.csv);
+        try {
+            parse(kHead + "bonds:\n  - csv: {file: t.csv}\n", dir_.string());
+            ADD_FAILURE() << c.what << ": no error";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), path("t.csv")) << c.what;
+            EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
+            EXPECT_EQ(e.field(), "bonds[0].csv") << c.what;
+            EXPECT_NE(e.why().find(c.why), std::string::npos) << c.what << ": " << e.what();
+        }
+    }
+    // The duplicate names the first bond's file and line.
+    write("t.csv", "i,j,diameter,material\n0,1,1e-4,glue\n1,0,1e-4,glue\n");
+    try {
+        parse(kHead + "bonds:\n  - csv: {file: t.csv}\n", dir_.string());
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.why().find(path("t.csv") + ":2"), std::string::npos) << e.what();
+    }
+}
+
+// Errors of the scene file itself: the line and field of the value at fault.
+TEST(SceneBonds, ErrorsNameLineFieldAndWhy) {
+    struct Case {
+        const char* what;
+        std::string bonds;  // from line 28
+        int line;
+        std::string field;
+        std::string why;
+    };
+    const std::string item =
+        "bonds:\n  - list:\n      material: glue\n      diameter: 1.0e-4\n      items:\n";  // lines 28-32
+    const std::vector<Case> cases = {
+        {"not a list", "bonds: {list: {}}\n", 28, "bonds", "expected a list"},
+        {"two kinds", "bonds:\n  - list: {items: []}\n    csv: {file: a.csv}\n", 30, "bonds[0].csv",
+         "exactly one of the keys list, csv, generate"},
+        {"unknown key", item + "        - {particles: [0, 1], length: 1}\n", 33, "bonds[0].list.items[0].length",
+         "unknown key 'length'"},
+        {"one index", item + "        - {particles: [0]}\n", 33, "bonds[0].list.items[0].particles",
+         "expected a list of 2 particle indices"},
+        {"range", item + "        - {particles: [0, 9]}\n", 33, "bonds[0].list.items[0].particles",
+         "particle index 9 out of range: the scene has 4 particles (0 to 3)"},
+        {"negative index", item + "        - {particles: [-1, 0]}\n", 33, "bonds[0].list.items[0].particles[0]",
+         "must be between 0"},
+        {"same", item + "        - {particles: [1, 1]}\n", 33, "bonds[0].list.items[0].particles", "got 1 twice"},
+        {"duplicate", item + "        - {particles: [0, 1]}\n        - {particles: [1, 0]}\n", 34,
+         "bonds[0].list.items[1].particles", "duplicate bond between particles 0 and 1 (first given at scene.yaml:33)"},
+        {"d <= 0", item + "        - {particles: [0, 1], diameter: 0}\n", 33, "bonds[0].list.items[0].diameter",
+         "must be > 0"},
+        {"L0 <= 0", item + "        - {particles: [0, 1], initial_length: -1e-3}\n", 33,
+         "bonds[0].list.items[0].initial_length", "must be > 0"},
+        {"no diameter", "bonds:\n  - list:\n      items:\n        - {particles: [0, 1], material: glue}\n", 31,
+         "bonds[0].list.items[0].diameter", "no default diameter"},
+        {"no material", "bonds:\n  - list:\n      items:\n        - {particles: [0, 1], diameter: 1e-4}\n", 31,
+         "bonds[0].list.items[0].material", "no default material"},
+        {"unknown material", "bonds:\n  - list: {material: wood, items: []}\n", 29, "bonds[0].list.material",
+         "unknown material 'wood'"},
+        // glass has no bond properties: the error points at glass and at the bonds that use it.
+        {"not a bond material",
+         "bonds:\n  - list:\n      items:\n        - {particles: [0, 1], diameter: 1e-4, material: glass}\n", 6,
+         "materials[0].properties",
+         "material 'glass' lacks property 'tensile_strength' [Pa] (normal (tensile) strength of the bond), needed by "
+         "the bonds of bonds[0].list.items[0].material (line 31)"},
+        {"max < min", "bonds:\n  - generate: {material: glue, min_distance: 1e-4, max_distance: 0, diameter: 1e-4}\n",
+         29, "bonds[0].generate.max_distance", "max_distance 0 is less than min_distance 0.0001"},
+        {"no max", "bonds:\n  - generate: {material: glue, diameter: 1e-4}\n", 29, "bonds[0].generate.max_distance",
+         "missing required field"},
+        {"both diameters",
+         "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, diameter_fraction: 0.5}\n", 29,
+         "bonds[0].generate.diameter_fraction", "exactly one of diameter"},
+        {"no diameter", "bonds:\n  - generate: {material: glue, max_distance: 1e-4}\n", 29, "bonds[0].generate",
+         "exactly one of diameter"},
+        {"fraction > 1", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter_fraction: 1.5}\n", 29,
+         "bonds[0].generate.diameter_fraction", "must lie in (0, 1]"},
+        {"between one", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, between: [glass]}\n",
+         29, "bonds[0].generate.between", "expected a list of 2 materials"},
+        {"overlap", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, overlap: maybe}\n", 29,
+         "bonds[0].generate.overlap", "expected true or false"},
+    };
+    for (const Case& c : cases) {
+        try {
+            parse(kHead + c.bonds);
+            ADD_FAILURE() << c.what << ": no error";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), "scene.yaml") << c.what;
+            EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
+            EXPECT_EQ(e.field(), c.field) << c.what << ": " << e.what();
+            EXPECT_NE(e.why().find(c.why), std::string::npos) << c.what << ": " << e.what();
+        }
+    }
+}
+
+TEST(SceneBonds, BondMaterialPropertyValuesAreChecked) {
+    std::string text = kHead + "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n";
+    text.replace(text.find("shear_strength: 5.0e5"), 21, "shear_strength: 0.0e0");
+    try {
+        parse(text);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 10);
+        EXPECT_EQ(e.field(), "materials[1].properties.shear_strength");
+        EXPECT_NE(e.why().find("must be > 0, got 0"), std::string::npos) << e.what();
+    }
+}
+
+TEST(SceneBonds, NoParticlesMeansNoListedBonds) {
+    const std::string head = kHead.substr(0, kHead.find("particles:\n"));
+    try {
+        parse(head + "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.why().find("the scene has no particles"), std::string::npos) << e.what();
+    }
+}
+
+// The hand-counted lattice: 3 x 3 x 3 spheres of R = 1 mm at spacing 2.1 R, max_distance 0.2 R.
+// Axis neighbours have a gap of 0.1 R (bonded); face diagonals 2.1 R sqrt(2) - 2 R = 0.97 R and
+// body diagonals 2.1 R sqrt(3) - 2 R = 1.64 R (not bonded). Axis pairs: 3 axes x 9 lines x 2 = 54.
+TEST(SceneBonds, GeneratorBondsTheAxisNeighboursOfACubicLattice) {
+    const Scene s = parse(lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
+    ASSERT_EQ(s.particles.size(), 27u);
+    ASSERT_EQ(s.bonds.size(), 54u);
+    for (const BondSpec& b : s.bonds) {
+        const Vec3 d = s.particles[static_cast<std::size_t>(b.j)].position - s.particles[static_cast<std::size_t>(b.i)].position;
+        int differing = 0;
+        for (int c = 0; c < 3; ++c) differing += std::abs(d[c]) > 1e-9;
+        EXPECT_EQ(differing, 1) << b.i << " " << b.j;
+        // L0 = 2.1 mm up to the rounding of the lattice positions (1e-12 relative).
+        EXPECT_NEAR(b.initial_length, 2.1e-3, 2.1e-15);
+        EXPECT_DOUBLE_EQ(b.diameter, 5e-4);
+        EXPECT_EQ(b.material, 1);
+    }
+    const auto p = pairs_of(s);
+    EXPECT_TRUE(std::is_sorted(p.begin(), p.end()));
+    EXPECT_EQ(std::adjacent_find(p.begin(), p.end()), p.end());
+    // min_distance above the axis gap 0.1 R: nothing.
+    const Scene none = parse(lattice_scene(
+        3, 2.1e-3, "bonds:\n  - generate: {material: glue, min_distance: 0.15e-3, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
+    EXPECT_TRUE(none.bonds.empty());
+}
+
+// With max_distance 1 R the face diagonals (gap 0.97 R) join too: 3 plane orientations x 3 layers x
+// (2 x 2 squares x 2 diagonals) = 72 of them; body diagonals (gap 1.64 R) stay out: 54 + 72 = 126.
+TEST(SceneBonds, GeneratorWithALargerGapAddsTheFaceDiagonals) {
+    const Scene s = parse(lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 1.0e-3, diameter: 5.0e-4}\n"));
+    EXPECT_EQ(s.bonds.size(), 126u);
+}
+
+// The cell grid against all N^2 pairs on a jittered lattice; the same scene twice gives the same list.
+TEST(SceneBonds, GeneratorMatchesAllPairsAndIsDeterministic) {
+    const std::string text = lattice_scene(
+        6, 2.1e-3, "bonds:\n  - generate: {material: glue, min_distance: -0.05e-3, max_distance: 0.35e-3, diameter_fraction: 0.5}\n",
+        0.2e-3);
+    const Scene s = parse(text);
+    std::vector<std::pair<int, int>> expected;
+    const auto n = static_cast<int>(s.particles.size());
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+            const auto& p = s.particles[static_cast<std::size_t>(i)];
+            const auto& q = s.particles[static_cast<std::size_t>(j)];
+            const double gap = norm(q.position - p.position) - p.radius - q.radius;
+            if (gap >= -0.05e-3 && gap <= 0.35e-3) expected.emplace_back(i, j);
+        }
+    ASSERT_GT(expected.size(), 100u);
+    EXPECT_EQ(pairs_of(s), expected);
+    EXPECT_EQ(pairs_of(parse(text)), expected);
+    // diameter_fraction 0.5 of the smaller particle's diameter 2 mm: 1 mm.
+    for (const BondSpec& b : s.bonds) EXPECT_DOUBLE_EQ(b.diameter, 1e-3);
+}
+
+TEST(SceneBonds, GeneratorBetweenMaterialsAndOrder) {
+    const std::string gen = "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.0e-4";
+    // Without `between`: the gap-0.1 mm pairs (0, 1), (0, 3), (1, 2) in ascending order.
+    EXPECT_EQ(pairs_of(parse(kHead + gen + "}\n")), (std::vector<std::pair<int, int>>{{0, 1}, {0, 3}, {1, 2}}));
+    // Only glass-steel: (0, 3).
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, steel]}\n")), (std::vector<std::pair<int, int>>{{0, 3}}));
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [steel, glass]}\n")), (std::vector<std::pair<int, int>>{{0, 3}}));
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, glass]}\n")),
+              (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}}));
+    // A side may list several materials.
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, [glass, steel]]}\n")),
+              (std::vector<std::pair<int, int>>{{0, 1}, {0, 3}, {1, 2}}));
+}
+
+TEST(SceneBonds, GeneratorDiameterIsLimitedToTheSmallerParticle) {
+    std::string text = kHead;
+    const std::string from = "{position: [2.1e-3, 0, 0]}";
+    text.replace(text.find(from), from.size(), "{position: [1.6e-3, 0, 0], radius: 0.5e-3}");
+    // Particle 1 now has R = 0.5 mm, gap to 0 of 0.1 mm and to 2 of 1.1 mm.
+    const Scene s = parse(text + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.5e-3}\n");
+    ASSERT_EQ(pairs_of(s), (std::vector<std::pair<int, int>>{{0, 1}, {0, 3}}));
+    EXPECT_DOUBLE_EQ(s.bonds[0].diameter, 1.0e-3);  // min(1.5 mm, 2 x 0.5 mm)
+    EXPECT_DOUBLE_EQ(s.bonds[1].diameter, 1.5e-3);  // min(1.5 mm, 2 x 1 mm)
+    EXPECT_TRUE(has_warning(s, "1 generated bond got the smaller particle's diameter"));
+    const Scene f = parse(text + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter_fraction: 0.8}\n");
+    EXPECT_DOUBLE_EQ(f.bonds[0].diameter, 0.8e-3);  // 0.8 x 2 x 0.5 mm
+    EXPECT_DOUBLE_EQ(f.bonds[1].diameter, 1.6e-3);  // 0.8 x 2 x 1 mm
+}
+
+// MUSEN's "overlay": a second bond on a pair that an earlier block bonded already.
+TEST(SceneBonds, GeneratorOverlapMeansASecondBondOnABondedPair) {
+    const std::string listed = "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n";
+    const std::string gen = "  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.0e-4";
+    EXPECT_EQ(pairs_of(parse(kHead + listed + gen + "}\n")),
+              (std::vector<std::pair<int, int>>{{0, 1}, {0, 3}, {1, 2}}));
+    EXPECT_EQ(pairs_of(parse(kHead + listed + gen + ", overlap: true}\n")),
+              (std::vector<std::pair<int, int>>{{0, 1}, {0, 1}, {0, 3}, {1, 2}}));
+    // A listed bond after a generated one on the same pair is a duplicate, naming the generator.
+    try {
+        parse(kHead + "bonds:\n" + gen + "}\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [1, 2]}]}\n");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 30);
+        EXPECT_NE(e.why().find("first given at scene.yaml:29 (bonds[0].generate)"), std::string::npos) << e.what();
+    }
+}
+
+// MUSEN's bonds generator on 100k particles (a 47^3 lattice, 103,823 particles, 3 x 47^2 x 46 =
+// 304,842 axis bonds): the cell grid keeps it to a fraction of a second. The times (the scene with
+// and without its bonds) are printed, not asserted: the machine is shared.
+TEST(SceneBonds, GeneratorOn100kParticles) {
+    const std::string bonds = "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 5.0e-4}\n";
+    const auto seconds = [](const std::string& text, Scene& s) {
+        const auto t0 = std::chrono::steady_clock::now();
+        s = parse(text);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    Scene plain, bonded;
+    const double t_plain = seconds(lattice_scene(47, 2.1e-3, ""), plain);
+    const double t_bonded = seconds(lattice_scene(47, 2.1e-3, bonds), bonded);
+    EXPECT_EQ(bonded.particles.size(), 103823u);
+    EXPECT_EQ(bonded.bonds.size(), 304842u);
+    EXPECT_TRUE(plain.bonds.empty());
+    std::printf("[ bonds    ] 100k-particle lattice: read in %.3f s, with its %zu generated bonds in %.3f s\n", t_plain,
+                bonded.bonds.size(), t_bonded);
+}
+
+// Until the engines simulate bonds, a run refuses them, naming the scene and `bonds`.
+TEST(SceneBonds, SimulatorRefusesBonds) {
+    Scene s = parse(kHead + "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n");
+    try {
+        sim::Simulator simulator(s, sim::SimulatorOptions{});
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "scene.yaml");
+        EXPECT_EQ(e.field(), "bonds");
+        EXPECT_EQ(e.why(),
+                  "the scene has 1 bonds, but this version of Kiesel does not simulate bonds yet: remove the `bonds` "
+                  "section");
+    }
+}
+
+// The example of docs/scene.md (the ```yaml block after the `generate` heading) reads as it says:
+// 54 generated axis bonds of d = 0.5 x 2 mm plus the listed diagonal 0-4.
+TEST(SceneBonds, DocumentedExampleReads) {
+    const std::string doc = kiesel::testing::read_text(std::string(KIESEL_SOURCE_DIR) + "/docs/scene.md");
+    const std::size_t heading = doc.find("### `generate`: MUSEN's bonds generator");
+    ASSERT_NE(heading, std::string::npos);
+    const std::size_t begin = doc.find("```yaml\n", heading);
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t end = doc.find("```", begin + 8);
+    const std::string example = doc.substr(begin + 8, end - begin - 8);
+    const Scene s = parse("simulation: {time_step: 1.0e-6, end_time: 0.02, save_interval: 1.0e-3}\n" + example);
+    ASSERT_EQ(s.bonds.size(), 55u);
+    EXPECT_DOUBLE_EQ(s.bonds[0].diameter, 1e-3);
+    EXPECT_EQ(s.bonds[54].i, 0);
+    EXPECT_EQ(s.bonds[54].j, 4);
+}
+
+class SceneBondsCli : public kiesel::testing::TempDirTest {
+protected:
+    SceneBondsCli() : TempDirTest("bonds_cli") {}
+};
+
+TEST_F(SceneBondsCli, RunRefusesBondsWithExitCode2) {
+    std::ofstream(path("scene.yaml"))
+        << kHead + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.0e-4}\n";
+    const auto r = kiesel::testing::run_kiesel("run scene.yaml -o out.h5 -q", dir_);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(kiesel::testing::contains(r.err, "the scene has 3 bonds, but this version of Kiesel does not simulate "
+                                                  "bonds yet"))
+        << r.err;
+    EXPECT_TRUE(kiesel::testing::contains(r.err, "'bonds'")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out.h5"));
+}
+
+}  // namespace
+}  // namespace kiesel::io
