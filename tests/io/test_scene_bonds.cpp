@@ -21,33 +21,33 @@ namespace {
 // A valid head of 27 lines: materials glass (0), glue (1, a bond material), steel (2); particles
 // 0, 1, 2 of glass on the x axis 2.1 mm apart and 3 of steel 2.1 mm from 0 along y, all R = 1 mm.
 const std::string kHead =
-    "simulation:\n"                                                    // 1
-    "  time_step: 1.0e-6\n"                                            // 2
-    "  end_time: 0.02\n"                                               // 3
-    "  save_interval: 1.0e-3\n"                                        // 4
-    "materials:\n"                                                     // 5
-    "  - name: glass\n"                                                // 6
-    "    density: 2500\n"                                              // 7
-    "    youngs_modulus: 5.0e7\n"                                      // 8
-    "    poisson_ratio: 0.3\n"                                         // 9
-    "  - name: glue\n"                                                 // 10
-    "    density: 1000\n"                                              // 11
-    "    youngs_modulus: 1.0e8\n"                                      // 12
-    "    poisson_ratio: 0.25\n"                                        // 13
+    "simulation:\n"                                                       // 1
+    "  time_step: 1.0e-6\n"                                               // 2
+    "  end_time: 0.02\n"                                                  // 3
+    "  save_interval: 1.0e-3\n"                                           // 4
+    "materials:\n"                                                        // 5
+    "  - name: glass\n"                                                   // 6
+    "    density: 2500\n"                                                 // 7
+    "    youngs_modulus: 5.0e7\n"                                         // 8
+    "    poisson_ratio: 0.3\n"                                            // 9
+    "  - name: glue\n"                                                    // 10
+    "    density: 1000\n"                                                 // 11
+    "    youngs_modulus: 1.0e8\n"                                         // 12
+    "    poisson_ratio: 0.25\n"                                           // 13
     "    properties: {tensile_strength: 1.0e6, shear_strength: 5.0e5}\n"  // 14
-    "  - name: steel\n"                                                // 15
-    "    density: 7800\n"                                              // 16
-    "    youngs_modulus: 2.0e11\n"                                     // 17
-    "    poisson_ratio: 0.3\n"                                         // 18
-    "particles:\n"                                                     // 19
-    "  - list:\n"                                                      // 20
-    "      material: glass\n"                                          // 21
-    "      radius: 1.0e-3\n"                                           // 22
-    "      items:\n"                                                   // 23
-    "        - {position: [0, 0, 0]}\n"                                // 24
-    "        - {position: [2.1e-3, 0, 0]}\n"                           // 25
-    "        - {position: [4.2e-3, 0, 0]}\n"                           // 26
-    "        - {position: [0, 2.1e-3, 0], material: steel}\n";         // 27
+    "  - name: steel\n"                                                   // 15
+    "    density: 7800\n"                                                 // 16
+    "    youngs_modulus: 2.0e11\n"                                        // 17
+    "    poisson_ratio: 0.3\n"                                            // 18
+    "particles:\n"                                                        // 19
+    "  - list:\n"                                                         // 20
+    "      material: glass\n"                                             // 21
+    "      radius: 1.0e-3\n"                                              // 22
+    "      items:\n"                                                      // 23
+    "        - {position: [0, 0, 0]}\n"                                   // 24
+    "        - {position: [2.1e-3, 0, 0]}\n"                              // 25
+    "        - {position: [4.2e-3, 0, 0]}\n"                              // 26
+    "        - {position: [0, 2.1e-3, 0], material: steel}\n";            // 27
 
 Scene parse(const std::string& text, const std::string& base_dir = "") {
     return parse_scene(text, "scene.yaml", base_dir);
@@ -108,8 +108,9 @@ TEST(SceneBonds, ListBlockWithDefaultsOrderedPairsAndGivenLength) {
 
 TEST(SceneBonds, FarApartBondIsAcceptedWithAWarning) {
     // Particles 0 and 2: L0 = 4.2 mm = 2.1 x the radii sum 2 mm > 2 x: noted.
-    const Scene s = parse(kHead + "bonds:\n  - list:\n      items:\n"
-                                  "        - {particles: [0, 2], diameter: 1.0e-4, material: glue}\n");
+    const Scene s = parse(kHead +
+                          "bonds:\n  - list:\n      items:\n"
+                          "        - {particles: [0, 2], diameter: 1.0e-4, material: glue}\n");
     ASSERT_EQ(s.bonds.size(), 1u);
     EXPECT_TRUE(has_warning(s, "1 bond joins particles far apart"));
     EXPECT_TRUE(has_warning(s, "scene.yaml:31"));
@@ -246,8 +247,9 @@ TEST(SceneBonds, ErrorsNameLineFieldAndWhy) {
          "exactly one of diameter"},
         {"fraction > 1", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter_fraction: 1.5}\n", 29,
          "bonds[0].generate.diameter_fraction", "must lie in (0, 1]"},
-        {"between one", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, between: [glass]}\n",
-         29, "bonds[0].generate.between", "expected a list of 2 materials"},
+        {"between one",
+         "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, between: [glass]}\n", 29,
+         "bonds[0].generate.between", "expected a list of 2 materials"},
         {"overlap", "bonds:\n  - generate: {material: glue, max_distance: 1e-4, diameter: 1e-4, overlap: maybe}\n", 29,
          "bonds[0].generate.overlap", "expected true or false"},
     };
@@ -291,11 +293,13 @@ TEST(SceneBonds, NoParticlesMeansNoListedBonds) {
 // Axis neighbours have a gap of 0.1 R (bonded); face diagonals 2.1 R sqrt(2) - 2 R = 0.97 R and
 // body diagonals 2.1 R sqrt(3) - 2 R = 1.64 R (not bonded). Axis pairs: 3 axes x 9 lines x 2 = 54.
 TEST(SceneBonds, GeneratorBondsTheAxisNeighboursOfACubicLattice) {
-    const Scene s = parse(lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
+    const Scene s = parse(
+        lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
     ASSERT_EQ(s.particles.size(), 27u);
     ASSERT_EQ(s.bonds.size(), 54u);
     for (const BondSpec& b : s.bonds) {
-        const Vec3 d = s.particles[static_cast<std::size_t>(b.j)].position - s.particles[static_cast<std::size_t>(b.i)].position;
+        const Vec3 d =
+            s.particles[static_cast<std::size_t>(b.j)].position - s.particles[static_cast<std::size_t>(b.i)].position;
         int differing = 0;
         for (int c = 0; c < 3; ++c) differing += std::abs(d[c]) > 1e-9;
         EXPECT_EQ(differing, 1) << b.i << " " << b.j;
@@ -309,22 +313,25 @@ TEST(SceneBonds, GeneratorBondsTheAxisNeighboursOfACubicLattice) {
     EXPECT_EQ(std::adjacent_find(p.begin(), p.end()), p.end());
     // min_distance above the axis gap 0.1 R: nothing.
     const Scene none = parse(lattice_scene(
-        3, 2.1e-3, "bonds:\n  - generate: {material: glue, min_distance: 0.15e-3, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
+        3, 2.1e-3,
+        "bonds:\n  - generate: {material: glue, min_distance: 0.15e-3, max_distance: 0.2e-3, diameter: 5.0e-4}\n"));
     EXPECT_TRUE(none.bonds.empty());
 }
 
 // With max_distance 1 R the face diagonals (gap 0.97 R) join too: 3 plane orientations x 3 layers x
 // (2 x 2 squares x 2 diagonals) = 72 of them; body diagonals (gap 1.64 R) stay out: 54 + 72 = 126.
 TEST(SceneBonds, GeneratorWithALargerGapAddsTheFaceDiagonals) {
-    const Scene s = parse(lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 1.0e-3, diameter: 5.0e-4}\n"));
+    const Scene s = parse(
+        lattice_scene(3, 2.1e-3, "bonds:\n  - generate: {material: glue, max_distance: 1.0e-3, diameter: 5.0e-4}\n"));
     EXPECT_EQ(s.bonds.size(), 126u);
 }
 
 // The cell grid against all N^2 pairs on a jittered lattice; the same scene twice gives the same list.
 TEST(SceneBonds, GeneratorMatchesAllPairsAndIsDeterministic) {
-    const std::string text = lattice_scene(
-        6, 2.1e-3, "bonds:\n  - generate: {material: glue, min_distance: -0.05e-3, max_distance: 0.35e-3, diameter_fraction: 0.5}\n",
-        0.2e-3);
+    const std::string text = lattice_scene(6, 2.1e-3,
+                                           "bonds:\n  - generate: {material: glue, min_distance: -0.05e-3, "
+                                           "max_distance: 0.35e-3, diameter_fraction: 0.5}\n",
+                                           0.2e-3);
     const Scene s = parse(text);
     std::vector<std::pair<int, int>> expected;
     const auto n = static_cast<int>(s.particles.size());
@@ -347,8 +354,10 @@ TEST(SceneBonds, GeneratorBetweenMaterialsAndOrder) {
     // Without `between`: the gap-0.1 mm pairs (0, 1), (0, 3), (1, 2) in ascending order.
     EXPECT_EQ(pairs_of(parse(kHead + gen + "}\n")), (std::vector<std::pair<int, int>>{{0, 1}, {0, 3}, {1, 2}}));
     // Only glass-steel: (0, 3).
-    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, steel]}\n")), (std::vector<std::pair<int, int>>{{0, 3}}));
-    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [steel, glass]}\n")), (std::vector<std::pair<int, int>>{{0, 3}}));
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, steel]}\n")),
+              (std::vector<std::pair<int, int>>{{0, 3}}));
+    EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [steel, glass]}\n")),
+              (std::vector<std::pair<int, int>>{{0, 3}}));
     EXPECT_EQ(pairs_of(parse(kHead + gen + ", between: [glass, glass]}\n")),
               (std::vector<std::pair<int, int>>{{0, 1}, {1, 2}}));
     // A side may list several materials.
@@ -366,7 +375,8 @@ TEST(SceneBonds, GeneratorDiameterIsLimitedToTheSmallerParticle) {
     EXPECT_DOUBLE_EQ(s.bonds[0].diameter, 1.0e-3);  // min(1.5 mm, 2 x 0.5 mm)
     EXPECT_DOUBLE_EQ(s.bonds[1].diameter, 1.5e-3);  // min(1.5 mm, 2 x 1 mm)
     EXPECT_TRUE(has_warning(s, "1 generated bond got the smaller particle's diameter"));
-    const Scene f = parse(text + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter_fraction: 0.8}\n");
+    const Scene f =
+        parse(text + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter_fraction: 0.8}\n");
     EXPECT_DOUBLE_EQ(f.bonds[0].diameter, 0.8e-3);  // 0.8 x 2 x 0.5 mm
     EXPECT_DOUBLE_EQ(f.bonds[1].diameter, 1.6e-3);  // 0.8 x 2 x 1 mm
 }
@@ -381,7 +391,8 @@ TEST(SceneBonds, GeneratorOverlapMeansASecondBondOnABondedPair) {
               (std::vector<std::pair<int, int>>{{0, 1}, {0, 1}, {0, 3}, {1, 2}}));
     // A listed bond after a generated one on the same pair is a duplicate, naming the generator.
     try {
-        parse(kHead + "bonds:\n" + gen + "}\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [1, 2]}]}\n");
+        parse(kHead + "bonds:\n" + gen +
+              "}\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [1, 2]}]}\n");
         ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
         EXPECT_EQ(e.line(), 30);
@@ -451,8 +462,9 @@ TEST_F(SceneBondsCli, RunRefusesBondsWithExitCode2) {
         << kHead + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.0e-4}\n";
     const auto r = kiesel::testing::run_kiesel("run scene.yaml -o out.h5 -q", dir_);
     EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_TRUE(kiesel::testing::contains(r.err, "the scene has 3 bonds, but this version of Kiesel does not simulate "
-                                                  "bonds yet"))
+    EXPECT_TRUE(kiesel::testing::contains(r.err,
+                                          "the scene has 3 bonds, but this version of Kiesel does not simulate "
+                                          "bonds yet"))
         << r.err;
     EXPECT_TRUE(kiesel::testing::contains(r.err, "'bonds'")) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "out.h5"));

@@ -5,20 +5,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include "kiesel/core/user_text.hpp"
 #include "kiesel/io/scene/scene_parser.hpp"
 
 namespace kiesel::io::scene_detail {
 namespace {
-
-namespace fs = std::filesystem;
 
 // Guards against a generator or table that would exhaust memory instead of failing cleanly
 // (32 B a bond here, some hundred in a run; a 1e8-particle scene has about 6e8 bonds).
@@ -46,20 +39,6 @@ constexpr BondProperty kBondProperties[] = {
 };
 
 std::uint64_t pair_key(int i, int j) { return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(j); }
-
-// One CSV row split into its values (separators: comma, space, tab), as for particle tables.
-std::vector<std::string> split_row(const std::string& row) {
-    std::vector<std::string> tokens;
-    std::size_t pos = 0;
-    while (pos < row.size()) {
-        const auto b = row.find_first_not_of(", \t\r", pos);
-        if (b == std::string::npos) break;
-        const auto e = row.find_first_of(", \t\r", b);
-        tokens.push_back(row.substr(b, e == std::string::npos ? std::string::npos : e - b));
-        pos = e == std::string::npos ? row.size() : e;
-    }
-    return tokens;
-}
 
 }  // namespace
 
@@ -106,9 +85,10 @@ std::string Parser::add_bond(BondSpec b, bool length_given, std::size_t where_in
     const real distance = norm(q.position - p.position);
     if (!length_given) {
         if (!(distance > 0))
-            return fmt::format("particles {} and {} are at the same position: the initial length would be 0 "
-                               "(give initial_length)",
-                               b.i, b.j);
+            return fmt::format(
+                "particles {} and {} are at the same position: the initial length would be 0 "
+                "(give initial_length)",
+                b.i, b.j);
         b.initial_length = distance;
     } else if (!(b.initial_length > 0) || !std::isfinite(b.initial_length)) {
         return fmt::format("initial_length must be > 0, got {}", b.initial_length);
@@ -118,15 +98,17 @@ std::string Parser::add_bond(BondSpec b, bool length_given, std::size_t where_in
     if (!fresh && !repeat)
         return fmt::format("duplicate bond between particles {} and {} (first given at {})", b.i, b.j,
                            bond_sources_[it->second]);
-    if (scene_.bonds.size() >= kMaxSceneBonds) return fmt::format("too many bonds: at most {} in a scene", kMaxSceneBonds);
+    if (scene_.bonds.size() >= kMaxSceneBonds)
+        return fmt::format("too many bonds: at most {} in a scene", kMaxSceneBonds);
     const real radii = p.radius + q.radius;
     if (b.initial_length > kFarFactor * radii && bond_notes_.far++ == 0)
         bond_notes_.first_far = fmt::format("at {} (particles {} and {}: initial length {} m, radii sum {} m)", where,
                                             b.i, b.j, b.initial_length, radii);
     if (length_given && std::abs(distance - b.initial_length) > kStrainNote * b.initial_length &&
         bond_notes_.strained++ == 0)
-        bond_notes_.first_strained = fmt::format("at {} (particles {} and {}: initial_length {} m, centre distance {} m)",
-                                                 where, b.i, b.j, b.initial_length, distance);
+        bond_notes_.first_strained =
+            fmt::format("at {} (particles {} and {}: initial_length {} m, centre distance {} m)", where, b.i, b.j,
+                        b.initial_length, distance);
     scene_.bonds.push_back(b);
     return {};
 }
@@ -182,21 +164,9 @@ void Parser::read_bond_csv_block(const Field& f) {
     }
     if (m.has("diameter")) block_diameter = positive(m.get("diameter"));
 
-    // The file: the checks and byte-order-mark rule of particle CSV files (particle_blocks.cpp).
     const Field file_f = required(m, "file");
-    const std::string path = resolve(name(file_f));
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(file_f, "CSV file '" + path + "' does not exist");
-    if (!fs::is_regular_file(path, ec)) fail(file_f, "CSV file '" + path + "' is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(file_f, "cannot open CSV file '" + path + "': " + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) fail(file_f, "cannot read CSV file '" + path + "'");
-    std::string text = buffer.str();
-    if (const std::string problem = text_file_problem(text); !problem.empty())
-        throw InputError(path, 0, f.path, problem);
-    if (text.compare(0, 3, "\xef\xbb\xbf") == 0) text.erase(0, 3);
+    std::string path;
+    const std::string text = read_csv_text(file_f, f.path, path);  // the rules of particle CSV files
 
     std::vector<std::string> columns;
     auto check_columns = [&](auto&& on_error) {
@@ -233,7 +203,7 @@ void Parser::read_bond_csv_block(const Field& f) {
         ++line_no;
         const std::string row = trim(raw);
         if (row.empty() || row.front() == '#') continue;
-        std::vector<std::string> tokens = split_row(row);
+        std::vector<std::string> tokens = split_csv_row(row);
         if (!have_columns) {
             columns = std::move(tokens);
             check_columns([&](const std::string& why) { fail_csv(line_no, "header: " + why); });
@@ -296,8 +266,8 @@ void Parser::read_bond_csv_block(const Field& f) {
 // not all N^2, and are added in ascending (i, j) order so that the bond list (and a run's bond
 // ids) do not depend on the grid.
 void Parser::read_bond_generate_block(const Field& f) {
-    const MapView m = map(f, {"material", "min_distance", "max_distance", "diameter", "diameter_fraction", "between",
-                              "overlap"});
+    const MapView m =
+        map(f, {"material", "min_distance", "max_distance", "diameter", "diameter_fraction", "between", "overlap"});
     const Field mat_f = required(m, "material");
     const int material = material_ref(mat_f);
     bond_materials_.emplace_back(material, mat_f);
@@ -424,9 +394,10 @@ void Parser::read_bond_generate_block(const Field& f) {
         }
     }
     if (clamped > 0)
-        scene_.warnings.push_back(fmt::format("{}: {} generated bond{} got the smaller particle's diameter, less than "
-                                              "the diameter {} m asked for (MUSEN's limit)",
-                                              f.path, clamped, clamped == 1 ? "" : "s", diameter));
+        scene_.warnings.push_back(
+            fmt::format("{}: {} generated bond{} got the smaller particle's diameter, less than "
+                        "the diameter {} m asked for (MUSEN's limit)",
+                        f.path, clamped, clamped == 1 ? "" : "s", diameter));
 }
 
 // Every material a bond uses needs the bond properties (kBondProperties), with valid values.

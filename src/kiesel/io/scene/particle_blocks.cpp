@@ -57,6 +57,39 @@ struct BlockDefaults {
 
 }  // namespace
 
+std::vector<std::string> split_csv_row(const std::string& row) {
+    std::vector<std::string> tokens;
+    std::size_t pos = 0;
+    while (pos < row.size()) {
+        const auto b = row.find_first_not_of(", \t\r", pos);
+        if (b == std::string::npos) break;
+        const auto e = row.find_first_of(", \t\r", b);
+        tokens.push_back(row.substr(b, e == std::string::npos ? std::string::npos : e - b));
+        pos = e == std::string::npos ? row.size() : e;
+    }
+    return tokens;
+}
+
+std::string Parser::read_csv_text(const Field& file_f, const std::string& block_path, std::string& path) const {
+    path = resolve(name(file_f));
+    std::error_code ec;
+    if (!fs::exists(path, ec)) fail(file_f, "CSV file '" + path + "' does not exist");
+    if (!fs::is_regular_file(path, ec)) fail(file_f, "CSV file '" + path + "' is not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(file_f, "cannot open CSV file '" + path + "': " + std::strerror(errno));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) fail(file_f, "cannot read CSV file '" + path + "'");
+    std::string text = buffer.str();
+    // A binary or UTF-16 file would fail at its "header" with its bytes quoted: say what it is.
+    if (const std::string problem = text_file_problem(text); !problem.empty())
+        throw InputError(path, 0, block_path, problem);
+    // Spreadsheets save "CSV UTF-8" with a byte-order mark, which would otherwise be part of the
+    // first column's name and, being invisible, make "unknown column 'x'" read as nonsense.
+    if (text.compare(0, 3, "\xef\xbb\xbf") == 0) text.erase(0, 3);
+    return text;
+}
+
 void Parser::read_particles(const Field& f) {
     {
         std::int64_t total = 0;
@@ -158,22 +191,8 @@ void Parser::read_csv_block(const Field& f) {
     if (m.has("contact_radius")) d.contact_radius = {{positive(m.get("contact_radius")), m.get("contact_radius")}};
 
     const Field file_f = required(m, "file");
-    const std::string path = resolve(name(file_f));
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(file_f, "CSV file '" + path + "' does not exist");
-    if (!fs::is_regular_file(path, ec)) fail(file_f, "CSV file '" + path + "' is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(file_f, "cannot open CSV file '" + path + "': " + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) fail(file_f, "cannot read CSV file '" + path + "'");
-    std::string text = buffer.str();
-    // A binary or UTF-16 file would fail at its "header" with its bytes quoted: say what it is.
-    if (const std::string problem = text_file_problem(text); !problem.empty())
-        throw InputError(path, 0, f.path, problem);
-    // Spreadsheets save "CSV UTF-8" with a byte-order mark, which would otherwise be part of the
-    // first column's name and, being invisible, make "unknown column 'x'" read as nonsense.
-    if (text.compare(0, 3, "\xef\xbb\xbf") == 0) text.erase(0, 3);
+    std::string path;
+    const std::string text = read_csv_text(file_f, f.path, path);
 
     // Columns: given in the scene (file without header) or the file's first row.
     std::vector<std::string> columns;
@@ -228,15 +247,7 @@ void Parser::read_csv_block(const Field& f) {
         ++line_no;
         const std::string row = trim(raw);
         if (row.empty() || row.front() == '#') continue;
-        std::vector<std::string> tokens;
-        std::size_t pos = 0;
-        while (pos < row.size()) {
-            const auto b = row.find_first_not_of(", \t\r", pos);
-            if (b == std::string::npos) break;
-            const auto e = row.find_first_of(", \t\r", b);
-            tokens.push_back(row.substr(b, e == std::string::npos ? std::string::npos : e - b));
-            pos = e == std::string::npos ? row.size() : e;
-        }
+        std::vector<std::string> tokens = split_csv_row(row);
         if (!have_columns) {
             columns = tokens;
             columns_line = line_no;

@@ -64,6 +64,8 @@ std::optional<std::int64_t> parse_int(std::string_view s);
 std::optional<std::uint64_t> parse_uint(std::string_view s);
 // The Field of one entry of the map `parent`: path parent.key, the key's line, the value's line.
 Field map_entry(const Field& parent, const YAML::Node& key, const YAML::Node& value);
+// One row of a CSV table split into its values (separators: commas, spaces, tabs; particle_blocks.cpp).
+std::vector<std::string> split_csv_row(const std::string& row);
 
 // Turns the YAML tree of one scene file into a Scene, section by section. One object per file
 // read; every check that fails throws an InputError naming the file, line and dotted field.
@@ -120,6 +122,10 @@ private:
     void read_list_block(const Field& f);
     void read_csv_block(const Field& f);
     void read_lattice_block(const Field& f);
+    // The text of the CSV file that `file_f` names (resolved into `path`), checked to be a text
+    // file, without a UTF-8 byte-order mark; the errors name the file field or, for the
+    // contents, the CSV file and `block_path`. Shared with the bonds' csv blocks.
+    std::string read_csv_text(const Field& file_f, const std::string& block_path, std::string& path) const;
 
     // --- bonds: the list, csv and generate blocks, bond materials (bond_blocks.cpp) ---
     void read_bonds(const Field& f);
