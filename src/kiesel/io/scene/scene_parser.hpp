@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,8 @@ std::optional<std::int64_t> parse_int(std::string_view s);
 std::optional<std::uint64_t> parse_uint(std::string_view s);
 // The Field of one entry of the map `parent`: path parent.key, the key's line, the value's line.
 Field map_entry(const Field& parent, const YAML::Node& key, const YAML::Node& value);
+// One row of a CSV table split into its values (separators: commas, spaces, tabs; particle_blocks.cpp).
+std::vector<std::string> split_csv_row(const std::string& row);
 
 // Turns the YAML tree of one scene file into a Scene, section by section. One object per file
 // read; every check that fails throws an InputError naming the file, line and dotted field.
@@ -119,6 +122,21 @@ private:
     void read_list_block(const Field& f);
     void read_csv_block(const Field& f);
     void read_lattice_block(const Field& f);
+    // The text of the CSV file that `file_f` names (resolved into `path`), checked to be a text
+    // file, without a UTF-8 byte-order mark; the errors name the file field or, for the
+    // contents, the CSV file and `block_path`. Shared with the bonds' csv blocks.
+    std::string read_csv_text(const Field& file_f, const std::string& block_path, std::string& path) const;
+
+    // --- bonds: the list, csv and generate blocks, bond materials (bond_blocks.cpp) ---
+    void read_bonds(const Field& f);
+    void read_bond_list_block(const Field& f);
+    void read_bond_csv_block(const Field& f);
+    void read_bond_generate_block(const Field& f);
+    // Checks one bond (indices, diameter, length: the centre distance when not given), adds it and
+    // notes it for the warnings; returns why it is refused ("" when added). `where` (an index into
+    // bond_sources_) names it in a later duplicate's error; `repeat` lets it join a pair already bonded.
+    std::string add_bond(BondSpec b, bool length_given, std::size_t where, bool repeat);
+    void check_bond_materials();
 
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);
@@ -129,6 +147,16 @@ private:
     Scene scene_;
     std::vector<int> material_lines_;  // line of each material's entry
     int models_line_ = 0;              // line of the `models` section (0: absent)
+    // Bonds read so far: where the first bond of each pair was given (key i * 2^32 + j, value an
+    // index into bond_sources_: "file:line", one for a whole generator block), the bond materials
+    // with the field that first names each, and what the warnings count.
+    std::unordered_map<std::uint64_t, std::size_t> bond_where_;
+    std::vector<std::string> bond_sources_;
+    std::vector<std::pair<int, Field>> bond_materials_;
+    struct BondNotes {
+        std::size_t far = 0, strained = 0;
+        std::string first_far, first_strained;
+    } bond_notes_;
 };
 
 }  // namespace kiesel::io::scene_detail
