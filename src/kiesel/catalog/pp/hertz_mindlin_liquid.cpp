@@ -7,6 +7,7 @@
 #include "kiesel/catalog/builders.hpp"
 #include "kiesel/catalog/entry.hpp"
 #include "kiesel/core/constants.hpp"
+#include "kiesel/models/parts/liquid_bridge.hpp"
 
 namespace kiesel::catalog {
 
@@ -43,7 +44,8 @@ Entry<models::HertzMindlinLiquid> entry(Tag<models::HertzMindlinLiquid>, Family 
                 p.bridge_volume = builders::value(in, "bridge_volume");
                 p.surface_tension = builders::value(in, "surface_tension");
                 p.cos_contact_angle = std::cos(theta);
-                p.rupture_distance = (1 + 0.5 * theta) * std::cbrt(p.bridge_volume);  // Lian et al. 1993
+                p.rupture_distance =
+                    models::liquid_bridge_rupture_distance(theta, p.bridge_volume);  // Lian et al. 1993
                 p.viscosity = builders::value(in, "viscosity");
                 p.min_gap = builders::value(in, "min_gap");
                 return p;

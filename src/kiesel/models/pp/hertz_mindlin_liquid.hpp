@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "kiesel/core/constants.hpp"
+#include "kiesel/models/parts/liquid_bridge.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
 
 namespace kiesel::models {
@@ -26,6 +27,8 @@ namespace kiesel::models {
 // reach beyond the rupture distance, or a bridge ends early when the pair
 // leaves contact range: contact_radius >= radius + s_r / 2 for two particles
 // and >= radius + s_r against a wall.
+// The bridge's formulas are in parts/liquid_bridge.hpp, shared with the
+// liquid bond (lb/liquid_bond.hpp).
 struct HertzMindlinLiquid {
     static constexpr const char* kName = "hertz_mindlin_liquid";
 
@@ -54,18 +57,13 @@ struct HertzMindlinLiquid {
         const Vec3& n = c.normal;
         const real r = c.r_eff;
         const real s = gap > 0 ? gap : 0;
-        const real f_cap =
-            4 * kPi * r * p.surface_tension * p.cos_contact_angle * (1 - s / sqrt(s * s + p.bridge_volume / (kPi * r)));
+        const real f_cap = liquid_bridge_capillary_force(r, p.surface_tension, p.cos_contact_angle, p.bridge_volume, s);
 
         const real film = gap > p.min_gap ? gap : p.min_gap;
         const real v_n = dot(c.rel_velocity, n);
         const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_vn = 6 * kPi * p.viscosity * r * r / film * v_n;
-        // The Goldman-Cox-Brenner bracket turns negative only for films thicker
-        // than ~6 R*, where the tangential drag is no longer a thin-film effect.
-        real bracket = (8.0 / 15.0) * log(r / film) + 0.9588;
-        if (bracket < 0) bracket = 0;
-        const Vec3 f_vt = (6 * kPi * p.viscosity * r * bracket) * v_t;
+        const real f_vn = liquid_bridge_normal_viscous_force(p.viscosity, r, film, v_n);
+        const Vec3 f_vt = liquid_bridge_tangential_viscous_coefficient(p.viscosity, r, film) * v_t;
 
         const real f_n = -f_cap - f_vn;
         out.force += f_n * n - f_vt;
