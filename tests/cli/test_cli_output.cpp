@@ -96,21 +96,14 @@ protected:
     Result kiesel(const std::string& args, const std::string& env = "") const {
         return kiesel::testing::run_kiesel(args, dir_, env);
     }
-    // `kiesel ARGS` under a file-size limit of `blocks` 512-byte blocks with SIGXFSZ ignored (as
-    // batch systems and some shells set it), so that a write past the limit fails with EFBIG.
-    // `kiesel ARGS` under `ulimit -f BLOCKS`; with `trap_xfsz` the shell ignores SIGXFSZ first (as
-    // batch systems do), else kiesel gets the default action (a kill) and must ignore it itself.
+    // `kiesel ARGS` under a file-size limit of `blocks` 512-byte blocks (`ulimit -f`), so that a
+    // write past the limit fails with EFBIG. With `trap_xfsz` the shell ignores SIGXFSZ first (as
+    // batch systems and some shells do); else kiesel gets the default action (a kill) and must
+    // ignore it itself.
     Result kiesel_limited(int blocks, const std::string& args, bool trap_xfsz = true) const {
         const std::string inner = std::string(trap_xfsz ? "trap '' XFSZ; " : "") + "ulimit -f " +
                                   std::to_string(blocks) + "; exec " + shell_quoted(KIESEL_CLI_PATH) + " " + args;
-        const std::string command = "cd " + shell_quoted(dir_.string()) + " && OMP_NUM_THREADS=1 sh -c " +
-                                    shell_quoted(inner) + " > out.txt 2> err.txt";
-        const int status = std::system(command.c_str());
-        Result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = read_text(dir_ / "out.txt");
-        r.err = read_text(dir_ / "err.txt");
-        return r;
+        return kiesel::testing::run_in_shell("OMP_NUM_THREADS=1 sh -c " + shell_quoted(inner), dir_);
     }
     std::size_t frames_in(const std::string& name) const { return kiesel::io::ResultsReader(path(name)).frame_count(); }
 };

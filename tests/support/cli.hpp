@@ -33,23 +33,29 @@ inline std::string shell_quoted(const std::string& s) {
     return q + "'";
 }
 
+// Runs the shell command `command` in `cwd`. stdout and stderr go to out.txt and err.txt in
+// `capture_dir` (default: `cwd`) and come back in the result.
+inline CliResult run_in_shell(const std::string& command, const std::filesystem::path& cwd,
+                              const std::filesystem::path& capture_dir = {}) {
+    const std::filesystem::path into = capture_dir.empty() ? cwd : capture_dir;
+    const std::filesystem::path out = into / "out.txt", err = into / "err.txt";
+    const std::string line = "cd " + shell_quoted(cwd.string()) + " && " + command + " > " +
+                             shell_quoted(out.string()) + " 2> " + shell_quoted(err.string());
+    const int status = std::system(line.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+}
+
 // Runs `kiesel ARGS` in `cwd` with one OpenMP thread (on shared 2-core machines OpenMP threads that
 // spin-wait slow a tiny scene down 50x), after the shell assignments in `env` ("" or e.g.
 // "KIESEL_FAKE_FREE_BYTES=1000"). stdout and stderr go to out.txt and err.txt in `capture_dir`
 // (default: `cwd`) and come back in the result.
 inline CliResult run_kiesel(const std::string& args, const std::filesystem::path& cwd, const std::string& env = "",
                             const std::filesystem::path& capture_dir = {}) {
-    const std::filesystem::path into = capture_dir.empty() ? cwd : capture_dir;
-    const std::filesystem::path out = into / "out.txt", err = into / "err.txt";
-    const std::string command = "cd " + shell_quoted(cwd.string()) + " && " + env + " OMP_NUM_THREADS=1 " +
-                                shell_quoted(KIESEL_CLI_PATH) + " " + args + " > " + shell_quoted(out.string()) +
-                                " 2> " + shell_quoted(err.string());
-    const int status = std::system(command.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_text(out);
-    r.err = read_text(err);
-    return r;
+    return run_in_shell(env + " OMP_NUM_THREADS=1 " + shell_quoted(KIESEL_CLI_PATH) + " " + args, cwd, capture_dir);
 }
 
 }  // namespace kiesel::testing

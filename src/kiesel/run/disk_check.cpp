@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "kiesel/run/byte_counts.hpp"
 #include "kiesel/run/results_contents.hpp"
 
 namespace kiesel::run {
@@ -39,43 +40,23 @@ constexpr std::uint64_t kWallContactsPerParticle = 3;  // a particle in a corner
 constexpr std::uint64_t kFrameOverhead = 8 * 1024;     // chunk index entries, page rounding
 constexpr std::uint64_t kFixedOverhead = 128 * 1024;   // superblock, groups, object headers (4 KiB pages)
 
-// a * b + c, saturating instead of wrapping.
-std::uint64_t mul_add(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-    constexpr std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
-    if (a != 0 && b > (max - c) / a) return max;
-    return a * b + c;
-}
-
-std::string plural(std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); }
-
-// "1.2 GiB (1288490188 B)", or "1000 B" below a KiB.
-std::string human(std::uint64_t bytes) {
-    static constexpr const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-    double v = static_cast<double>(bytes);
-    int u = 0;
-    while (v >= 1024 && u < 6) {
-        v /= 1024;
-        ++u;
-    }
-    return u == 0 ? fmt::format("{} B", bytes) : fmt::format("{:.1f} {} ({} B)", v, kUnits[u], bytes);
-}
-
 }  // namespace
 
 std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames) {
     const std::uint64_t n = scene.particles.size(), w = scene.walls.size();
     const std::uint64_t row = kHistoryRowBytes + (results_contents_for(scene).pair_rolling ? kRollingSpringBytes : 0);
     const std::uint64_t history = row * (kPairContactsPerParticle + kWallContactsPerParticle);
-    std::uint64_t per_frame = mul_add(n, kParticleBytes + history, mul_add(w, kWallBytes, kFrameScalarBytes));
-    per_frame = mul_add(1, per_frame, kFrameOverhead);
+    std::uint64_t per_frame =
+        saturating_mul_add(n, kParticleBytes + history, saturating_mul_add(w, kWallBytes, kFrameScalarBytes));
+    per_frame = saturating_mul_add(1, per_frame, kFrameOverhead);
     std::uint64_t fixed = kFixedOverhead + scene.source_text.size() + scene.source_file.size();
-    fixed = mul_add(n, 2 * 8 + 4, fixed);  // radius, contact radius, material
-    for (const Material& m : scene.materials) fixed = mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
+    fixed = saturating_mul_add(n, 2 * 8 + 4, fixed);  // radius, contact radius, material
+    for (const Material& m : scene.materials) fixed = saturating_mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
     for (const WallSpec& wall : scene.walls) {
-        fixed = mul_add(wall.mesh.vertices.size(), 3 * 8, fixed);
-        fixed = mul_add(wall.mesh.triangles.size(), 3 * 4, fixed + wall.name.size() + 4096);
+        fixed = saturating_mul_add(wall.mesh.vertices.size(), 3 * 8, fixed);
+        fixed = saturating_mul_add(wall.mesh.triangles.size(), 3 * 4, fixed + wall.name.size() + 4096);
     }
-    return mul_add(frames, per_frame, fixed);
+    return saturating_mul_add(frames, per_frame, fixed);
 }
 
 std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
@@ -93,7 +74,7 @@ std::optional<std::uint64_t> free_bytes_for(const std::string& output) {
     if (ec || info.available == static_cast<std::uintmax_t>(-1)) return std::nullopt;
     std::uint64_t free = info.available;
     const auto existing = fs::file_size(output, ec);  // replaced by the run: its space comes back
-    if (!ec) free = mul_add(1, free, existing);
+    if (!ec) free = saturating_mul_add(1, free, existing);
     return free;
 }
 
@@ -110,8 +91,8 @@ std::string disk_space_shortage(const Scene& scene, std::size_t frames, const st
             "file-size limit too low: the results need up to {} for {} of {} and {} (an upper bound, without "
             "compression), but this process may write files of at most {} (RLIMIT_FSIZE, `ulimit -f`); raise the "
             "limit (`ulimit -f unlimited`), or save less often (simulation.save_interval)",
-            human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
-            plural(scene.walls.size(), "wall"), human(*limit));
+            byte_count_text(need), counted(frames, "frame"), counted(scene.particles.size(), "particle"),
+            counted(scene.walls.size(), "wall"), byte_count_text(*limit));
     const auto free = free_bytes_for(output);
     if (!free) return {};
     if (need <= *free) return {};
@@ -119,8 +100,8 @@ std::string disk_space_shortage(const Scene& scene, std::size_t frames, const st
         "not enough disk space: the results need up to {} for {} of {} and {} (an upper bound, without "
         "compression), but {} are free; free some space, write elsewhere with -o, or save less often "
         "(simulation.save_interval)",
-        human(need), plural(frames, "frame"), plural(scene.particles.size(), "particle"),
-        plural(scene.walls.size(), "wall"), human(*free));
+        byte_count_text(need), counted(frames, "frame"), counted(scene.particles.size(), "particle"),
+        counted(scene.walls.size(), "wall"), byte_count_text(*free));
 }
 
 std::string disk_space_problem(const Scene& scene, std::size_t frames, const std::string& output) {

@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "kiesel/run/byte_counts.hpp"
+
 namespace kiesel::run {
 
 namespace {
@@ -31,13 +33,6 @@ constexpr std::uint64_t kThermalBytesPerParticle = 64;
 constexpr std::uint64_t kBytesPerTriangle = 256;
 // The program, its libraries, HDF5 and the thread pools: 20 MB measured with 1000 particles.
 constexpr std::uint64_t kFixedBytes = 24ull << 20;
-
-// a * b + c, saturating instead of wrapping.
-std::uint64_t mul_add(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-    constexpr std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
-    if (a != 0 && b > (max - c) / a) return max;
-    return a * b + c;
-}
 
 std::optional<std::uint64_t> parse_u64(std::string_view s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.remove_suffix(1);
@@ -90,20 +85,6 @@ std::optional<std::uint64_t> cgroup_room() {
     return room;
 }
 
-std::string plural(std::uint64_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); }
-
-// "1.2 GiB (1288490188 B)", or "1000 B" below a KiB.
-std::string human(std::uint64_t bytes) {
-    static constexpr const char* kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-    double v = static_cast<double>(bytes);
-    int u = 0;
-    while (v >= 1024 && u < 6) {
-        v /= 1024;
-        ++u;
-    }
-    return u == 0 ? fmt::format("{} B", bytes) : fmt::format("{:.1f} {} ({} B)", v, kUnits[u], bytes);
-}
-
 std::uint64_t bytes_per_particle(const Scene& scene, const std::string& device) {
     bool thermal = false;
     for (const Material& m : scene.materials) thermal = thermal || m.properties.count("heat_capacity") > 0;
@@ -115,9 +96,10 @@ std::uint64_t bytes_per_particle(const Scene& scene, const std::string& device) 
 
 std::uint64_t estimate_run_memory_bytes(const Scene& scene, const std::string& device) {
     const std::uint64_t per_particle = bytes_per_particle(scene, device);
-    std::uint64_t bytes = mul_add(2, scene.source_text.size(), kFixedBytes);  // the text, and its copy in the file
-    bytes = mul_add(scene.particles.size(), per_particle, bytes);
-    for (const WallSpec& w : scene.walls) bytes = mul_add(w.mesh.triangles.size(), kBytesPerTriangle, bytes);
+    std::uint64_t bytes =
+        saturating_mul_add(2, scene.source_text.size(), kFixedBytes);  // the text, and its copy in the file
+    bytes = saturating_mul_add(scene.particles.size(), per_particle, bytes);
+    for (const WallSpec& w : scene.walls) bytes = saturating_mul_add(w.mesh.triangles.size(), kBytesPerTriangle, bytes);
     return bytes;
 }
 
@@ -137,7 +119,7 @@ std::optional<std::uint64_t> available_memory_bytes() {
     }
     if (const auto c = cgroup_room()) take(*c);
     if (!room) return std::nullopt;
-    return mul_add(1, *room, rss);
+    return saturating_mul_add(1, *room, rss);
 }
 
 std::string memory_shortage(const Scene& scene, const std::string& device, std::optional<std::uint64_t> available) {
@@ -149,8 +131,8 @@ std::string memory_shortage(const Scene& scene, const std::string& device, std::
         "{} B per particle), but {} are available (MemAvailable, ulimit -v and the cgroup's memory.max, "
         "with what this process holds); use fewer particles (a smaller lattice count or domain) or a "
         "machine with more memory",
-        plural(scene.particles.size(), "particle"), device, human(need), bytes_per_particle(scene, device),
-        human(*available));
+        counted(scene.particles.size(), "particle"), device, byte_count_text(need), bytes_per_particle(scene, device),
+        byte_count_text(*available));
 }
 
 std::string memory_shortage(const Scene& scene, const std::string& device) {
