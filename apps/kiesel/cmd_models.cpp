@@ -10,12 +10,14 @@ namespace kiesel::cli {
 
 namespace {
 
-const char* role_name(catalog::Role r) {
-    switch (r) {
+const char* role_name(const catalog::ModelInfo& m) {
+    const bool bond = m.family == catalog::Family::SolidBond;
+    switch (m.role) {
         case catalog::Role::Contact:
-            return "contact model (one per family)";
+            return bond ? "bond model (one per run)" : "contact model (one per family)";
         case catalog::Role::Additive:
-            return "additive (any number, added to the contact model)";
+            return bond ? "additive (any number, added to the bond model)"
+                        : "additive (any number, added to the contact model)";
         case catalog::Role::Field:
             return "external field";
     }
@@ -25,12 +27,12 @@ const char* role_name(catalog::Role r) {
 int list_models(const std::vector<std::string>& plugins) {
     catalog::load_plugins_from_environment();
     for (const std::string& p : plugins) catalog::load_plugin(p);
-    for (const catalog::Family family :
-         {catalog::Family::ParticleParticle, catalog::Family::ParticleWall, catalog::Family::ExternalField}) {
+    for (const catalog::Family family : {catalog::Family::ParticleParticle, catalog::Family::ParticleWall,
+                                         catalog::Family::ExternalField, catalog::Family::SolidBond}) {
         fmt::print("{} (models.{}):\n", catalog::family_name(family), catalog::family_name(family));
         for (const catalog::ModelInfo& m : catalog::model_catalog()) {
             if (m.family != family) continue;
-            fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m.role), m.device ? "" : "; CPU only", m.law);
+            fmt::print("  {}  [{}{}]\n    law: {}\n", m.name, role_name(m), m.device ? "" : "; CPU only", m.law);
             if (!m.reference.empty()) fmt::print("    reference: {}\n", m.reference);
             if (!m.material_properties.empty()) {
                 fmt::print("    material properties:\n");
@@ -69,7 +71,7 @@ void add_models_command(CLI::App& app, CommandAction& action) {
         ->check(CLI::ExistingFile);
     cmd->footer(
         "Lists the models a scene file may name under `models:`, per family (particle_particle,\n"
-        "particle_wall, external_fields): name, role, law, the material properties it needs, and\n"
+        "particle_wall, external_fields, solid_bond): name, role, law, the material properties it needs, and\n"
         "each parameter with its unit, default, constraint and meaning. Plugins named by\n"
         "KIESEL_PLUGIN_PATH (paths separated by ':') or --plugin are listed too.\n"
         "\n"

@@ -51,7 +51,7 @@ struct Motion {
 BondForce step(const ElasticBond::Params& p, BondState& s, const Motion& m, real dt = kDt) {
     const BondGeometry g = bond_geometry(kD, kL0);
     const BondKinematics k = bond_kinematics(m.separation, m.v_i, m.v_j, m.w_i, m.w_j, dt);
-    return ElasticBond::evaluate(p, g, k, s, dt);
+    return ElasticBond::evaluate(p, BondInputs{.geometry = g, .kinematics = k, .dt = dt}, s);
 }
 
 void expect_vec_near(const Vec3& a, const Vec3& b, real tol) {
@@ -436,7 +436,11 @@ KelvinBond::Params kelvin_params(real viscosity, real cap) {
 
 BondForce kelvin_step(const KelvinBond::Params& p, BondState& s, const Motion& m, real dt = kDt) {
     const BondGeometry g = bond_geometry(kD, kL0);
-    return KelvinBond::evaluate(p, g, bond_kinematics(m.separation, m.v_i, m.v_j, m.w_i, m.w_j, dt), s, dt);
+    return KelvinBond::evaluate(
+        p,
+        BondInputs{
+            .geometry = g, .kinematics = bond_kinematics(m.separation, m.v_i, m.v_j, m.w_i, m.w_j, dt), .dt = dt},
+        s);
 }
 
 }  // namespace

@@ -157,9 +157,10 @@ TEST(Catalog, EveryBuiltInModelHasItsEntryAndBuilder) {
         EXPECT_EQ(bool(m.build_pair), m.family == catalog::Family::ParticleParticle) << m.name;
         EXPECT_EQ(bool(m.build_wall), m.family == catalog::Family::ParticleWall) << m.name;
         EXPECT_EQ(bool(m.build_field), m.family == catalog::Family::ExternalField) << m.name;
+        EXPECT_EQ(bool(m.build_bond), m.family == catalog::Family::SolidBond) << m.name;
         EXPECT_EQ(m.role == catalog::Role::Field, m.family == catalog::Family::ExternalField) << m.name;
     }
-    EXPECT_EQ(built_in, 23);
+    EXPECT_EQ(built_in, 25);  // 23 contact and field models, 2 solid-bond models
 }
 
 // catalog::needs reads the flags of the scene's models.
@@ -184,7 +185,7 @@ TEST(Catalog, NeedsFollowTheModelsFlags) {
 TEST(Catalog, RollingHistoryKeptExactlyWhereAModelChoosesEpsd) {
     int with_parameter = 0;
     for (const catalog::ModelInfo& m : catalog::model_catalog()) {
-        if (m.family == catalog::Family::ExternalField) continue;
+        if (m.family == catalog::Family::ExternalField || m.family == catalog::Family::SolidBond) continue;
         const auto p = std::find_if(m.parameters.begin(), m.parameters.end(),
                                     [](const catalog::ParameterInfo& q) { return q.name == "rolling_model"; });
         const bool has = p != m.parameters.end();

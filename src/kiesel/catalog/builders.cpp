@@ -78,4 +78,31 @@ double stokes_relaxation_time(real viscosity, bool rotational, real r, real mass
     return rotational ? translational * 6.0 / 20.0 : translational;
 }
 
+ParameterInfo bond_breakage_parameter() {
+    return {"breakage",
+            "",
+            1,
+            "when the bond breaks: none; combined: sigma_n + sigma_b >= tensile_strength or tau_t + tau_o >= "
+            "shear_strength (Potyondy & Cundall 2004); separate: each stress against its strength alone",
+            Constraint::Any,
+            {"none", "combined", "separate"}};
+}
+
+std::vector<PropertyInfo> bond_strength_properties() {
+    return {{"tensile_strength", "Pa", "normal (tensile) strength of the bond"},
+            {"shear_strength", "Pa", "tangential (shear) strength of the bond"}};
+}
+
+PropertyInfo bond_viscosity_property() { return {"viscosity", "Pa s", "dynamic viscosity of the bond material"}; }
+
+models::ElasticBond::Params elastic_bond_params(const BondMaterialInputs& in) {
+    models::ElasticBond::Params p;
+    p.youngs_modulus = in.material.youngs_modulus;
+    p.shear_modulus = in.material.youngs_modulus / (2 * (1 + in.material.poisson_ratio));
+    p.normal_strength = material_property(in.material, "tensile_strength");
+    p.tangential_strength = material_property(in.material, "shear_strength");
+    p.breakage = static_cast<models::BondBreakage>(value(in, "breakage"));
+    return p;
+}
+
 }  // namespace kiesel::catalog::builders

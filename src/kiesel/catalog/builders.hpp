@@ -1,5 +1,5 @@
 #pragma once
-// What the catalogue files of the built-in models (catalog/<pp|pw|ef>/*.cpp)
+// What the catalogue files of the built-in models (catalog/<pp|pw|ef|sb>/*.cpp)
 // and the plugin loader share: a model parameter by name, the Hertz-Mindlin
 // parameters of a material pair (the elastic part of several contact
 // models), and the helpers of the models that exist in groups (adhesive,
@@ -13,6 +13,20 @@ namespace kiesel::catalog::builders {
 
 inline real value(const PairInputs& in, const char* name) { return in.parameters.at(name); }
 inline real value(const FieldInputs& in, const char* name) { return in.parameters.at(name); }
+inline real value(const BondMaterialInputs& in, const char* name) { return in.parameters.at(name); }
+
+// ---- solid bonds
+
+// The breakage option of the mechanical bond models: none | combined | separate
+// (models::BondBreakage, in that order), combined by default.
+ParameterInfo bond_breakage_parameter();
+// The bond strengths every mechanical bond model reads (tensile_strength,
+// shear_strength, both > 0), and the material's bond viscosity.
+std::vector<PropertyInfo> bond_strength_properties();
+PropertyInfo bond_viscosity_property();
+// The elastic bond's parameters from the bond material: E, G = E / (2 (1 + nu)),
+// the strengths and the breakage option (the base of the other bond models).
+models::ElasticBond::Params elastic_bond_params(const BondMaterialInputs& in);
 
 // Effective moduli, damping and friction of the pair (material a, partner b).
 // Restitution 0 (not from a scene file: the reader wants e > 0) is taken as

@@ -12,6 +12,7 @@ namespace {
 
 using models::FieldLaw;
 using models::PairLaw;
+using models::SolidBondLaw;
 using models::WallLaw;
 
 // An entry's ModelInfo with what the model list says of it.
@@ -67,12 +68,35 @@ ModelInfo field_model() {
     return m;
 }
 
+// A solid-bond model: the mechanical one selects itself (kind), an additive one switches itself on.
+template <class Model, auto kKind, auto kMember>
+ModelInfo bond_model() {
+    Entry<Model, BondMaterialInputs> e = entry(Tag<Model>{});
+    ModelInfo m = placed(std::move(e.info), Model::kName, Family::SolidBond, Role::Contact);
+    m.build_bond = [params = e.params](const BondMaterialInputs& in, models::SolidBondLaw::Params& p) {
+        p.kind = kKind;
+        p.*kMember = params(in);
+    };
+    return m;
+}
+template <class Model, auto kUse, auto kMember>
+ModelInfo bond_additive_model() {
+    Entry<Model, BondMaterialInputs> e = entry(Tag<Model>{});
+    ModelInfo m = placed(std::move(e.info), Model::kName, Family::SolidBond, Role::Additive);
+    m.build_bond = [params = e.params](const BondMaterialInputs& in, models::SolidBondLaw::Params& p) {
+        p.*kUse = true;
+        p.*kMember = params(in);
+    };
+    return m;
+}
+
 // The lists' ids are the models' scene names.
 #define KIESEL_X_NAME_CHECK(Type, id) \
     static_assert(std::string_view(#id) == models::Type::kName, "model_list.hpp: " #id " is not " #Type "::kName");
 KIESEL_PP_MODELS(KIESEL_X_NAME_CHECK, KIESEL_X_NAME_CHECK)
 KIESEL_PW_MODELS(KIESEL_X_NAME_CHECK, KIESEL_X_NAME_CHECK)
 KIESEL_FIELD_MODELS(KIESEL_X_NAME_CHECK)
+KIESEL_SB_MODELS(KIESEL_X_NAME_CHECK, KIESEL_X_NAME_CHECK)
 #undef KIESEL_X_NAME_CHECK
 
 // clang-format off
@@ -86,6 +110,10 @@ KIESEL_FIELD_MODELS(KIESEL_X_NAME_CHECK)
     additive_model<WallLaw, models::Type, &WallLaw::Params::use_##id, &WallLaw::Params::id>(Family::ParticleWall),
 #define KIESEL_X_FIELD(Type, id) \
     field_model<models::Type, &FieldLaw::Params::use_##id, &FieldLaw::Params::id>(),
+#define KIESEL_X_SB(Type, id) \
+    bond_model<models::Type, SolidBondLaw::Kind::id, &SolidBondLaw::Params::id>(),
+#define KIESEL_X_SB_ADDITIVE(Type, id) \
+    bond_additive_model<models::Type, &SolidBondLaw::Params::use_##id, &SolidBondLaw::Params::id>(),
 // clang-format on
 
 // Every model of the lists, in their order; then the plugins (register_model).
@@ -95,6 +123,7 @@ std::vector<ModelInfo>& registry() {
         KIESEL_PP_MODELS(KIESEL_X_PP_CONTACT, KIESEL_X_PP_ADDITIVE)
         KIESEL_PW_MODELS(KIESEL_X_PW_CONTACT, KIESEL_X_PW_ADDITIVE)
         KIESEL_FIELD_MODELS(KIESEL_X_FIELD)
+        KIESEL_SB_MODELS(KIESEL_X_SB, KIESEL_X_SB_ADDITIVE)
     };
     // clang-format on
     return models;
@@ -105,6 +134,8 @@ std::vector<ModelInfo>& registry() {
 #undef KIESEL_X_PW_CONTACT
 #undef KIESEL_X_PW_ADDITIVE
 #undef KIESEL_X_FIELD
+#undef KIESEL_X_SB
+#undef KIESEL_X_SB_ADDITIVE
 
 std::mutex& registry_mutex() {
     static std::mutex m;
@@ -163,6 +194,8 @@ std::string family_name(Family f) {
             return "particle_wall";
         case Family::ExternalField:
             return "external_fields";
+        case Family::SolidBond:
+            return "solid_bond";
     }
     return "?";
 }

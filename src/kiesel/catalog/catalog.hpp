@@ -12,15 +12,17 @@
 #include <vector>
 
 #include "kiesel/core/scene.hpp"
+#include "kiesel/models/bond_law.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
 
 namespace kiesel::catalog {
 
-enum class Family { ParticleParticle, ParticleWall, ExternalField };
+enum class Family { ParticleParticle, ParticleWall, ExternalField, SolidBond };
 
 // Contact: the one contact-mechanics model of its family (at most one per
-// run). Additive: added to it. Field: an external field.
+// run; for solid bonds the one mechanical bond model). Additive: added to it.
+// Field: an external field.
 enum class Role { Contact, Additive, Field };
 
 enum class Constraint { Any, Positive, NonNegative, Fraction };  // Fraction: in [0, 1]
@@ -54,6 +56,14 @@ struct PairInputs {
     const std::map<std::string, real>& parameters;
 };
 
+// What a solid-bond builder sees for one bond material: the material (its
+// youngs_modulus, poisson_ratio and bond properties) and the model's
+// parameter values (every one present).
+struct BondMaterialInputs {
+    const Material& material;
+    const std::map<std::string, real>& parameters;
+};
+
 struct FieldInputs {
     const std::map<std::string, real>& parameters;
     std::uint64_t seed;  // the scene's seed, for random fields
@@ -75,6 +85,7 @@ struct ModelInfo {
     std::function<void(const PairInputs&, models::PairLaw::Params&)> build_pair{};
     std::function<void(const PairInputs&, models::WallLaw::Params&)> build_wall{};
     std::function<void(const FieldInputs&, models::FieldLaw::Params&)> build_field{};
+    std::function<void(const BondMaterialInputs&, models::SolidBondLaw::Params&)> build_bond{};
     // Largest time step (s) at which an explicit step resolves this field for a
     // particle of the given radius (m) and mass (kg), e.g. a drag relaxation
     // time; empty or +inf: no limit. The scene checks warn when it is exceeded.
@@ -111,7 +122,7 @@ inline constexpr const char* kRollingSpringOption = "epsd";
 // shared friction parameters follows it.
 bool keeps_rolling_history(const ModelInfo& info, const ModelSpec& spec);
 
-std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields"
+std::string family_name(Family f);          // "particle_particle", "particle_wall", "external_fields", "solid_bond"
 std::string constraint_text(Constraint c);  // "> 0", ...
 // The index of `option` among a choice parameter's options; -1 if it is not one.
 int choice_index(const ParameterInfo& p, std::string_view option);

@@ -1,6 +1,6 @@
 #pragma once
 // The catalogue entry of a built-in model, which its catalogue file
-// (catalog/<pp|pw|ef>/<model>.cpp, beside models/<pp|pw|ef>/<model>.hpp)
+// (catalog/<pp|pw|ef|sb>/<model>.cpp, beside models/<pp|pw|ef|sb>/<model>.hpp)
 // defines: what models/model_list.hpp does not say. catalog.cpp adds the
 // name (Type::kName), the family and the role from the lists, and the
 // builder that sets the model's member of the composite law from `params`.
@@ -25,10 +25,13 @@ using Tag = std::type_identity<Model>;
 // both is asked for each).
 #define KIESEL_X_PAIR_ENTRY(Type, id) Entry<models::Type> entry(Tag<models::Type>, Family family);
 #define KIESEL_X_FIELD_ENTRY(Type, id) Entry<models::Type, FieldInputs> entry(Tag<models::Type>);
+#define KIESEL_X_BOND_ENTRY(Type, id) Entry<models::Type, BondMaterialInputs> entry(Tag<models::Type>);
 KIESEL_PP_MODELS(KIESEL_X_PAIR_ENTRY, KIESEL_X_PAIR_ENTRY)
 KIESEL_PW_MODELS(KIESEL_X_PAIR_ENTRY, KIESEL_X_PAIR_ENTRY)
 KIESEL_FIELD_MODELS(KIESEL_X_FIELD_ENTRY)
+KIESEL_SB_MODELS(KIESEL_X_BOND_ENTRY, KIESEL_X_BOND_ENTRY)
 #undef KIESEL_X_PAIR_ENTRY
 #undef KIESEL_X_FIELD_ENTRY
+#undef KIESEL_X_BOND_ENTRY
 
 }  // namespace kiesel::catalog

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kiesel/core/bond_state.hpp"
 #include "kiesel/core/quat.hpp"
 #include "kiesel/core/vec3.hpp"
 
@@ -64,6 +65,18 @@ struct Frame {
     std::uint64_t contacts_pp = 0;  // particle-particle contacts
     std::uint64_t contacts_pw = 0;  // particle-wall contacts
     ContactHistory history;         // for restarts
+    // Per solid bond, in the order of Scene::bonds; empty in runs without bonds. The state is
+    // what --resume restores (bit for bit) and holds the moments and the broken flag; force and
+    // strain are what the bond did in the last step (0 once broken).
+    std::vector<BondState> bond_state;
+    std::vector<Vec3> bond_force;     // N, the bond's force on its particle i (j gets the opposite)
+    std::vector<double> bond_strain;  // -, (L - L0) / L0 in the last step
+
+    std::size_t broken_bond_count() const {
+        std::size_t n = 0;
+        for (const BondState& b : bond_state) n += b.broken;
+        return n;
+    }
 
     // Sizes the per-particle arrays for n particles; temperature only with
     // `temperatures` (else empty). Walls and history stay as they are.

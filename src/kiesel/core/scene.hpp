@@ -111,8 +111,8 @@ struct Scene {
     InteractionTable interactions;
     std::vector<ParticleInit> particles;
     std::vector<WallSpec> walls;
-    // Solid bonds between particles (the `bonds` section), in reading order. Runs refuse a scene
-    // with bonds until the engines simulate them (sim::Simulator).
+    // Solid bonds between particles (the `bonds` section), in reading order: a bond's index here
+    // is its id in results files.
     std::vector<BondSpec> bonds;
     // Whether bonded pairs also get the particle-particle contact force (MUSEN's
     // CONNECTED_PP_CONTACT; `interactions.bonded_contact`). Off: a bond replaces the contact.
@@ -128,6 +128,9 @@ struct Scene {
     std::vector<ModelSpec> particle_particle{{"hertz_mindlin", {}}};
     std::vector<ModelSpec> particle_wall{{"hertz_mindlin", {}}};
     std::vector<ModelSpec> external_fields;
+    // The solid-bond law of every bond (`models.solid_bond`): one mechanical model plus any
+    // additive ones (bond heat conduction), as the contact families. Unused without bonds.
+    std::vector<ModelSpec> solid_bond{{"elastic", {}}};
     // Thermal state: present when a model needs temperatures.
     real initial_temperature = 293.15;  // K, for particles that do not give one
     ContactDetection detection;

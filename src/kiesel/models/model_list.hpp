@@ -3,8 +3,9 @@
 // per line, in the order `kiesel models` shows them:
 //   CONTACT(Type, id)   a contact model (one acts per family and run),
 //   ADDITIVE(Type, id)  an additive model (any number, added to it),
-//   FIELD(Type, id)     an external field.
-// Type is the model's struct (its header under pp/, pw/ or ef/; a
+//   FIELD(Type, id)     an external field,
+//   BOND(Type, id)      a solid-bond model (one acts per run).
+// Type is the model's struct (its header under pp/, pw/, ef/ or sb/; a
 // particle-wall entry names the particle-particle struct where one law
 // serves both, with the wall as a rigid partner: R* = R, m* = m), and id is
 // its scene name, Type::kName, as an identifier: the composite laws
@@ -12,7 +13,7 @@
 // after it, and the catalogue (catalog/catalog.cpp) checks that the two agree.
 //
 // Adding a model: its header, one line here, its catalogue entry
-// (catalog/<pp|pw|ef>/<model>.cpp, named in catalog/CMakeLists.txt), its
+// (catalog/<pp|pw|ef|sb>/<model>.cpp, named in catalog/CMakeLists.txt), its
 // test and its docs/models.md section. A line without a catalogue entry
 // fails to link.
 #include "kiesel/models/ef/centrifugal_casting.hpp"
@@ -32,6 +33,8 @@
 #include "kiesel/models/pp/sintering.hpp"
 #include "kiesel/models/pp/sintering_temperature.hpp"
 #include "kiesel/models/pw/heat_transfer.hpp"
+#include "kiesel/models/sb/elastic.hpp"
+#include "kiesel/models/sb/kelvin.hpp"
 
 // Kept out of clang-format, which would join the lines.
 // clang-format off
@@ -70,6 +73,15 @@
     FIELD(CentrifugalCasting, centrifugal_casting) \
     FIELD(HeatExchange, heat_exchange)             \
     FIELD(Langevin, langevin)
+
+// Solid bonds (sb/): one mechanical model acts on every bond of a run,
+// `evaluate(params, bond_inputs, bond_state)` returning a BondForce; additive
+// bond models (heat conduction through the bond) are stateless,
+// `evaluate(params, bond_inputs)` returning the heat flow into i (W). The
+// parameters are per bond material.
+#define KIESEL_SB_MODELS(BOND, ADDITIVE) \
+    BOND(ElasticBond, elastic)           \
+    BOND(KelvinBond, kelvin)
 
 // The empty expansion, for the roles a use of a list skips.
 #define KIESEL_X_SKIP(Type, id)

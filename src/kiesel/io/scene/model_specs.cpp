@@ -106,21 +106,24 @@ std::vector<ModelSpec> Parser::read_model_list(const Field& f, catalog::Family f
 
 void Parser::read_models(const Field& f) {
     models_line_ = f.line;
-    const MapView m = map(f, {"particle_particle", "particle_wall", "external_fields"});
+    const MapView m = map(f, {"particle_particle", "particle_wall", "external_fields", "solid_bond"});
     if (m.has("particle_particle"))
         scene_.particle_particle = read_model_list(m.get("particle_particle"), catalog::Family::ParticleParticle);
     if (m.has("particle_wall"))
         scene_.particle_wall = read_model_list(m.get("particle_wall"), catalog::Family::ParticleWall);
     if (m.has("external_fields"))
         scene_.external_fields = read_model_list(m.get("external_fields"), catalog::Family::ExternalField);
+    if (m.has("solid_bond")) scene_.solid_bond = read_model_list(m.get("solid_bond"), catalog::Family::SolidBond);
 }
 
 // Every material a particle or wall uses must carry the properties its
 // models need; a run whose models exchange heat needs heat capacities.
 void Parser::check_model_needs() const {
-    std::vector<bool> particle_material(scene_.materials.size()), wall_material(scene_.materials.size());
+    std::vector<bool> particle_material(scene_.materials.size()), wall_material(scene_.materials.size()),
+        bond_material(scene_.materials.size());
     for (const ParticleInit& p : scene_.particles) particle_material[static_cast<std::size_t>(p.material)] = true;
     for (const WallSpec& w : scene_.walls) wall_material[static_cast<std::size_t>(w.material)] = true;
+    for (const BondSpec& b : scene_.bonds) bond_material[static_cast<std::size_t>(b.material)] = true;
     const auto need = [&](const std::string& model, const std::string& family, const catalog::PropertyInfo& prop,
                           const std::vector<bool>& used) {
         for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
@@ -135,13 +138,19 @@ void Parser::check_model_needs() const {
     const std::pair<const std::vector<ModelSpec>*, catalog::Family> families[] = {
         {&scene_.particle_particle, catalog::Family::ParticleParticle},
         {&scene_.particle_wall, catalog::Family::ParticleWall},
-        {&scene_.external_fields, catalog::Family::ExternalField}};
+        {&scene_.external_fields, catalog::Family::ExternalField},
+        {&scene_.solid_bond, catalog::Family::SolidBond}};
     for (const auto& [specs, family] : families) {
         for (const ModelSpec& spec : *specs) {
             const catalog::ModelInfo* info = catalog::find_model(family, spec.name);
             if (!info) continue;
             heat = heat || info->exchanges_heat;
             for (const catalog::PropertyInfo& prop : info->material_properties) {
+                // Bond models read the bond's material only.
+                if (family == catalog::Family::SolidBond) {
+                    need(spec.name, catalog::family_name(family), prop, bond_material);
+                    continue;
+                }
                 need(spec.name, catalog::family_name(family), prop, particle_material);
                 // Wall models read the wall's material too.
                 if (family == catalog::Family::ParticleWall)

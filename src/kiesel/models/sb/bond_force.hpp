@@ -17,6 +17,7 @@ struct BondForce {
     Vec3 torque_j;           // N m, on particle j
     real normal_force = 0;   // N, signed normal part, > 0 in tension (analysis, results)
     real strain = 0;         // -, (L - L0) / L0
+    real heat = 0;           // W, heat flow into i through the bond (j loses it); thermal bond models only
     std::uint8_t broke = 0;  // 1 when the bond broke in this step (then it acts no more: all forces zero)
 };
 

@@ -85,8 +85,8 @@ KIESEL_HDI Vec3 rotate_with_bond(const Vec3& v, const Vec3& old_axis, const Vec3
 
 // Brings a bond's stored vectors from the axis of its last evaluation onto
 // the current one (rotate_with_bond) and records the new axis. The vectors
-// are then projected onto their planes again (tangential displacement and
-// bending moment normal to the axis, torsion along it); after an exact
+// are then projected onto their planes again (tangential displacement, its
+// plastic part and bending moment normal to the axis, torsion along it); after an exact
 // rotation that removes only round-off, so that it cannot build up over
 // millions of steps. A state whose axis was never set (zero) takes the
 // current axis without turning.
@@ -96,8 +96,12 @@ KIESEL_HDI void rotate_bond_state(BondState& s, const BondKinematics& k) {
         s.tangential_displacement = rotate_with_bond(s.tangential_displacement, s.axis, n, k.spin_angle);
         s.torsion_moment = rotate_with_bond(s.torsion_moment, s.axis, n, k.spin_angle);
         s.bending_moment = rotate_with_bond(s.bending_moment, s.axis, n, k.spin_angle);
+        // Only the plastic models set it: the others skip the rotation of a zero.
+        if (norm2(s.tangential_plastic) > 0)
+            s.tangential_plastic = rotate_with_bond(s.tangential_plastic, s.axis, n, k.spin_angle);
     }
     s.tangential_displacement -= dot(s.tangential_displacement, n) * n;
+    s.tangential_plastic -= dot(s.tangential_plastic, n) * n;
     s.bending_moment -= dot(s.bending_moment, n) * n;
     s.torsion_moment = dot(s.torsion_moment, n) * n;
     s.axis = n;

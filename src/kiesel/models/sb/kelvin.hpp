@@ -4,6 +4,7 @@
 #include "kiesel/models/sb/bond_breakage.hpp"
 #include "kiesel/models/sb/bond_force.hpp"
 #include "kiesel/models/sb/bond_geometry.hpp"
+#include "kiesel/models/sb/bond_inputs.hpp"
 #include "kiesel/models/sb/bond_kinematics.hpp"
 #include "kiesel/models/sb/bond_state.hpp"
 #include "kiesel/models/sb/elastic.hpp"
@@ -52,10 +53,11 @@ struct KelvinBond {
 
     using State = BondState;
 
-    KIESEL_HDI static BondForce evaluate(const Params& p, const BondGeometry& g, const BondKinematics& k, State& s,
-                                         real dt) {
+    KIESEL_HDI static BondForce evaluate(const Params& p, const BondInputs& in, State& s) {
         if (s.broken) return {};
-        const ElasticBondLoad l = elastic_bond_load(p.youngs_modulus, p.shear_modulus, g, k, s, dt);
+        const BondGeometry& g = in.geometry;
+        const BondKinematics& k = in.kinematics;
+        const ElasticBondLoad l = elastic_bond_load(p.youngs_modulus, p.shear_modulus, g, k, s, in.dt);
         BondForce out;
         out.normal_force = l.tension;
         out.strain = l.strain;
