@@ -11,7 +11,9 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/sim/scene_checks.hpp"
 #include "kiesel/sim/simulator.hpp"
+#include "kiesel/sim/stability.hpp"
 #include "support/cli.hpp"
 #include "support/temp_dir.hpp"
 
@@ -421,18 +423,78 @@ TEST(SceneBonds, GeneratorOn100kParticles) {
 }
 
 // Until the engines simulate bonds, a run refuses them, naming the scene and `bonds`.
-TEST(SceneBonds, SimulatorRefusesBonds) {
-    Scene s = parse(kHead + "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n");
-    try {
-        sim::Simulator simulator(s, sim::SimulatorOptions{});
-        ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), "scene.yaml");
-        EXPECT_EQ(e.field(), "bonds");
-        EXPECT_EQ(e.why(),
-                  "the scene has 1 bonds, but this version of Kiesel does not simulate bonds yet: remove the `bonds` "
-                  "section");
+// The engines apply a scene's bond: particles 0 (x = 0) and 1 (x = 2.1 mm) joined by a bond of
+// d = 0.1 mm made with L0 = 2 mm, so strained at the start by eps = 0.1 / 2 = 0.05. After one step
+// the bond's force on i = 0 is E A eps toward j (+x): 1e8 pi (1e-4)^2 / 4 0.05 = 0.0392699081698724 N
+// (relative 1e-9: the step moves the pair by v dt ~ 0), and particle 1 gets the opposite; no
+// contact acts (the pair is 0.1 mm apart). Breakage off: the stress 5 MPa is above the 1 MPa strength.
+TEST(SceneBonds, EnginesApplyTheBondForce) {
+    const Scene s = parse(kHead +
+                          "models: {solid_bond: {name: elastic, parameters: {breakage: none}}}\n"
+                          "gravity: [0, 0, 0]\n"
+                          "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1], "
+                          "initial_length: 2.0e-3}]}\n");
+    for (const sim::Backend backend : {sim::Backend::Cpu, sim::Backend::DeviceHost}) {
+        sim::SimulatorOptions o;
+        o.backend = backend;
+        sim::Simulator simulator(s, o);
+        simulator.step();
+        const Frame f = simulator.frame();
+        const double expected = 1e8 * 3.141592653589793 * 1e-8 / 4 * 0.05;
+        ASSERT_EQ(f.bond_state.size(), 1u);
+        EXPECT_NEAR(f.bond_force[0].x, expected, 1e-9 * expected);
+        EXPECT_NEAR(f.bond_strain[0], 0.05, 1e-9);
+        EXPECT_NEAR(f.force[0].x, expected, 1e-9 * expected);
+        EXPECT_NEAR(f.force[1].x, -expected, 1e-9 * expected);
+        EXPECT_EQ(f.force[2].x, 0.0);
+        EXPECT_EQ(f.bond_state[0].broken, 0);
+        EXPECT_EQ(simulator.stats().broken_bonds, 0u);
     }
+}
+
+// With breakage on (the default combined criterion), the same bond breaks in its first step
+// (sigma = E eps = 5 MPa >= 1 MPa) and acts no more.
+TEST(SceneBonds, OverloadedBondBreaksInItsFirstStep) {
+    const Scene s = parse(kHead +
+                          "gravity: [0, 0, 0]\n"
+                          "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1], "
+                          "initial_length: 2.0e-3}]}\n");
+    for (const sim::Backend backend : {sim::Backend::Cpu, sim::Backend::DeviceHost}) {
+        sim::SimulatorOptions o;
+        o.backend = backend;
+        sim::Simulator simulator(s, o);
+        simulator.step();
+        const Frame f = simulator.frame();
+        EXPECT_EQ(f.bond_state[0].broken, 1);
+        EXPECT_EQ(f.force[0].x, 0.0);
+        EXPECT_EQ(f.bond_force[0].x, 0.0);
+        EXPECT_EQ(simulator.stats().broken_bonds, 1u);
+        EXPECT_EQ(f.broken_bond_count(), 1u);
+    }
+}
+
+// The bond time step (sim/stability.hpp) of bond 0-1 (glue, d = 0.1 mm, L0 = 2.1 mm) between glass
+// particles R = 1 mm, m = 2500 4/3 pi 1e-9 kg: the modes of the free pair are
+//   stretching E A / L0 / m*    = (1e8 1e-8 / 4 / 2.1e-3) 2 / (2500 4/3 1e-9)   = 7.142857e7 s^-2
+//   shear      G A / L0 / m*    = 0.4 stretching (G = E / 2.5)
+//   bending    E I / L0 / I*    = E d^4 / (64 L0 0.2 rho 4/3 R^5)               = 1.116071e5 s^-2
+// so stretching sets tau = 2 / sqrt(7.142857e7) = 2.36643e-4 s (relative 1e-12), and a time step
+// above 0.1 tau is warned about with that bond and mode.
+TEST(SceneBonds, BondTimeStepIsTheStiffestModeOfTheFreePair) {
+    Scene s = parse(kHead + "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n");
+    const sim::BondTimeStep t = sim::bond_time_step(s);
+    EXPECT_EQ(t.bond, 0);
+    EXPECT_EQ(t.mode, "stretching");
+    EXPECT_NEAR(t.seconds, 2 / std::sqrt(1e8 * 1e-8 / 4 / 2.1e-3 * 2 / (2500 * 4.0 / 3.0 * 1e-9)), 1e-12 * t.seconds);
+    s.time_step = 0.11 * t.seconds;
+    const auto warnings = sim::scene_warnings(s);
+    EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+        return w.find("stretching time tau = 2 / omega = 0.0002366 s of bond 0 (particles 0 and 1") !=
+               std::string::npos;
+    }));
+    s.time_step = 0.09 * t.seconds;
+    for (const std::string& w : sim::scene_warnings(s)) EXPECT_EQ(w.find("of bond"), std::string::npos) << w;
+    EXPECT_FALSE(std::isfinite(sim::bond_time_step(parse(kHead)).seconds));
 }
 
 // The example of docs/scene.md (the ```yaml block after the `generate` heading) reads as it says:
@@ -457,17 +519,13 @@ protected:
     SceneBondsCli() : TempDirTest("bonds_cli") {}
 };
 
-TEST_F(SceneBondsCli, RunRefusesBondsWithExitCode2) {
+// A scene with bonds runs from the command line (exit 0) and its results file reads.
+TEST_F(SceneBondsCli, RunWithBondsSucceeds) {
     std::ofstream(path("scene.yaml"))
         << kHead + "bonds:\n  - generate: {material: glue, max_distance: 0.2e-3, diameter: 1.0e-4}\n";
     const auto r = kiesel::testing::run_kiesel("run scene.yaml -o out.h5 -q", dir_);
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_TRUE(kiesel::testing::contains(r.err,
-                                          "the scene has 3 bonds, but this version of Kiesel does not simulate "
-                                          "bonds yet"))
-        << r.err;
-    EXPECT_TRUE(kiesel::testing::contains(r.err, "'bonds'")) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir_ / "out.h5"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "out.h5"));
 }
 
 }  // namespace

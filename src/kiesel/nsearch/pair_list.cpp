@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/candidates.hpp"
 
 namespace kiesel::nsearch {
@@ -39,8 +40,13 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     for (std::size_t i = 0; i < n; ++i) {
         if (!in.active[i]) continue;
         std::uint32_t c = 0;
-        for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, static_cast<std::uint32_t>(i),
-                                [&](std::uint32_t) { ++c; });
+        auto count = [&](std::uint32_t) { ++c; };
+        const auto id = static_cast<std::uint32_t>(i);
+        if (in.bonded.offsets)
+            for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id,
+                                    SkipBonded<IndexKey, decltype(count)>{in.bonded, {}, id, count});
+        else
+            for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id, count);
         list.offsets[i + 1] = c;
     }
     std::uint64_t total = 0;
@@ -54,9 +60,15 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t* out = list.partner.data() + list.offsets[i];
         std::uint32_t c = 0;
-        if (in.active[i])
-            for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, static_cast<std::uint32_t>(i),
-                                    [&](std::uint32_t j) { out[c++] = j; });
+        auto write = [&](std::uint32_t j) { out[c++] = j; };
+        const auto id = static_cast<std::uint32_t>(i);
+        if (in.active[i]) {
+            if (in.bonded.offsets)
+                for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id,
+                                        SkipBonded<IndexKey, decltype(write)>{in.bonded, {}, id, write});
+            else
+                for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id, write);
+        }
         std::sort(out, out + c);
     }
 

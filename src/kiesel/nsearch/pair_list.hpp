@@ -3,12 +3,14 @@
 #include <vector>
 
 #include "kiesel/core/vec3.hpp"
+#include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/cell_list.hpp"
 
 namespace kiesel::nsearch {
 
 // Verlet half list in CSR form: for each particle i, the partners j > i with
-// |x_i - x_j| < cr_i + cr_j + skin, in ascending j. The transposed view
+// |x_i - x_j| < cr_i + cr_j + skin that no unbroken bond joins to i
+// (PairListInput::bonded), in ascending j. The transposed view
 // lists, for each particle j, the slots (i, j) with i < j in ascending i.
 // Sorted lists are what make force sums independent of the skin: a particle
 // adds its contacts in partner order whatever non-touching candidates the
@@ -28,7 +30,8 @@ struct PairListInput {
     const std::uint8_t* active;
     std::size_t count;
     real skin;
-    int threads;  // OpenMP threads for the build
+    int threads;           // OpenMP threads for the build
+    BondedPairs bonded{};  // pairs left out (joined by an unbroken solid bond); none by default
 };
 
 // Bins active particles into `cells` (grid sized for the largest cutoff)

@@ -62,6 +62,33 @@ void build_family(const Scene& scene, catalog::Family family, const std::vector<
                          contact_models == 0 ? "no contact model" : "more than one contact model");
 }
 
+// The bond law of each material that bonds use: one mechanical model, additive ones on top.
+void build_bond_laws(const Scene& scene, LawTables& t) {
+    std::vector<char> used(scene.materials.size(), 0);
+    for (const BondSpec& b : scene.bonds) used[static_cast<std::size_t>(b.material)] = 1;
+    t.bond.assign(scene.materials.size(), models::SolidBondLaw::Params{});
+    int mechanical = 0;
+    for (const ModelSpec& spec : scene.solid_bond) {
+        const catalog::ModelInfo& info = lookup(scene, catalog::Family::SolidBond, spec);
+        if (info.role == catalog::Role::Contact) ++mechanical;
+        note(t, info);
+        const auto values = with_defaults(info, spec);
+        if (!info.build_bond) continue;
+        for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+            if (!used[m]) continue;
+            try {
+                info.build_bond(catalog::BondMaterialInputs{scene.materials[m], values}, t.bond[m]);
+            } catch (const std::exception& e) {
+                throw InputError(scene.source_file, 0, "models.solid_bond." + spec.name,
+                                 "bond material '" + scene.materials[m].name + "': " + e.what());
+            }
+        }
+    }
+    if (mechanical != 1)
+        throw InputError(scene.source_file, 0, "models.solid_bond",
+                         mechanical == 0 ? "no mechanical bond model" : "more than one mechanical bond model");
+}
+
 }  // namespace
 
 LawTables make_law_tables(const Scene& scene) {
@@ -84,6 +111,7 @@ LawTables make_law_tables(const Scene& scene) {
         }
         t.field.any = true;
     }
+    if (!scene.bonds.empty()) build_bond_laws(scene, t);
     if (t.heat)
         for (const Material& m : scene.materials)
             if (!m.properties.count("heat_capacity"))

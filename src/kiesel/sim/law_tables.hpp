@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "kiesel/core/scene.hpp"
+#include "kiesel/models/bond_law.hpp"
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
 
@@ -11,12 +12,16 @@ namespace kiesel::sim {
 // The scene's models turned into the POD tables the engines read: the
 // particle-particle law of every ordered material pair, row-major
 // [a * materials + b]; the particle-wall law of every (particle material,
-// wall material); and the one external-field law. Plus what the engines
+// wall material); the one external-field law; and the solid-bond law of
+// each bond material. Plus what the engines
 // must carry for them.
 struct LawTables {
     std::vector<models::PairLaw::Params> pair;
     std::vector<models::WallLaw::Params> wall;
     models::FieldLaw::Params field;
+    // The solid-bond law of every material ([material]); set for the materials bonds use, the
+    // others stay Kind::none. Empty in scenes without bonds.
+    std::vector<models::SolidBondLaw::Params> bond;
     bool temperatures = false;           // particles carry temperatures (a model reads or changes them)
     bool heat = false;                   // a model exchanges heat: temperatures are integrated
     bool aux = false;                    // a contact model keeps PairHistory::aux (saved for restarts)

@@ -33,6 +33,17 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
             "the integration may be unstable: recommended time_step <= {:.3g} s (0.2 T_R)",
             scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(0.2 * tr, 3)));
     }
+    // Solid bonds: the stiffest bond's oscillation time (stability.hpp), with MUSEN's margin of 10.
+    const BondTimeStep bt = bond_time_step(scene);
+    if (std::isfinite(bt.seconds) && scene.time_step > 0.1 * bt.seconds) {
+        const BondSpec& b = scene.bonds[static_cast<std::size_t>(bt.bond)];
+        warnings.push_back(fmt::format(
+            "time_step {:.4g} s is {:.3g} % of the {} time tau = 2 / omega = {:.4g} s of bond {} (particles {} and {}, "
+            "diameter {:.4g} m, material '{}'), the stiffest; above 10 % the bonds may oscillate unstably: "
+            "recommended time_step <= {:.3g} s (0.1 tau)",
+            scene.time_step, 100 * scene.time_step / bt.seconds, bt.mode, bt.seconds, bt.bond, b.i, b.j, b.diameter,
+            scene.materials[static_cast<std::size_t>(b.material)].name, floor_significant(0.1 * bt.seconds, 3)));
+    }
     // Fields with a relaxation time (drag): the smallest over the particles.
     for (const ModelSpec& spec : scene.external_fields) {
         const catalog::ModelInfo* info = catalog::find_model(catalog::Family::ExternalField, spec.name);

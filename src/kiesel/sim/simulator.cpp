@@ -47,13 +47,6 @@ Backend parse_backend(const std::string& name) {
 }
 
 Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>()) {
-    // The scene reader reads bonds (issue 14), the engines do not simulate them yet: refuse rather
-    // than run the particles loose.
-    if (!scene.bonds.empty())
-        throw InputError(scene.source_file, 0, "bonds",
-                         "the scene has " + std::to_string(scene.bonds.size()) +
-                             " bonds, but this version of Kiesel does not simulate bonds yet: remove the `bonds` "
-                             "section");
     switch (options.backend) {
         case Backend::Cpu:
             impl_->engine = make_cpu_engine(scene, options);

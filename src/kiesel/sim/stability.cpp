@@ -135,6 +135,13 @@ double tau_of(const Scene& scene, const HeatModels& h, const ParticleInit& p) {
 }
 
 std::string likely_cause(const Scene& scene) {
+    const BondTimeStep bond = bond_time_step(scene);
+    if (std::isfinite(bond.seconds) && scene.time_step > 0.1 * bond.seconds)
+        return fmt::format(
+            "likely cause: time_step {:.3g} s is {:.3g} % of the {} time tau = {:.3g} s of bond {} (the stiffest); "
+            "use time_step <= {:.3g} s (0.1 tau)",
+            scene.time_step, 100 * scene.time_step / bond.seconds, bond.mode, bond.seconds, bond.bond,
+            0.1 * bond.seconds);
     const double tr = rayleigh_time(scene);
     const double share = scene.time_step / tr;
     if (std::isfinite(tr) && share > 0.2)
@@ -261,6 +268,37 @@ void report_blow_up(const Scene& scene, BlowUp kind, std::uint64_t particle, std
     }
     s += "; " + likely_cause(scene);
     throw SimulationError(s);
+}
+
+BondTimeStep bond_time_step(const Scene& scene) {
+    BondTimeStep out{std::numeric_limits<double>::infinity(), -1, ""};
+    const auto mass_of = [&](const ParticleInit& p) {
+        const double rho = scene.materials.at(static_cast<std::size_t>(p.material)).density;
+        return rho * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+    };
+    const auto reduced = [](double a, double b) { return a * b / (a + b); };
+    for (std::size_t k = 0; k < scene.bonds.size(); ++k) {
+        const BondSpec& b = scene.bonds[k];
+        const ParticleInit& pi = scene.particles.at(static_cast<std::size_t>(b.i));
+        const ParticleInit& pj = scene.particles.at(static_cast<std::size_t>(b.j));
+        const Material& mat = scene.materials.at(static_cast<std::size_t>(b.material));
+        const double mi = mass_of(pi), mj = mass_of(pj);
+        const double m = reduced(mi, mj);
+        const double inertia = reduced(0.4 * mi * pi.radius * pi.radius, 0.4 * mj * pj.radius * pj.radius);
+        const double e = mat.youngs_modulus, g = e / (2 * (1 + mat.poisson_ratio));
+        const double d2 = b.diameter * b.diameter;
+        const double area = std::numbers::pi * d2 / 4, second = std::numbers::pi * d2 * d2 / 64;
+        const std::pair<double, const char*> modes[] = {{e * area / b.initial_length / m, "stretching"},
+                                                        {g * area / b.initial_length / m, "shear"},
+                                                        {e * second / b.initial_length / inertia, "bending"},
+                                                        {g * 2 * second / b.initial_length / inertia, "torsion"}};
+        for (const auto& [omega2, mode] : modes) {
+            if (!(omega2 > 0)) continue;
+            const double tau = 2 / std::sqrt(omega2);
+            if (tau < out.seconds) out = {tau, static_cast<std::int64_t>(k), mode};
+        }
+    }
+    return out;
 }
 
 }  // namespace kiesel::sim

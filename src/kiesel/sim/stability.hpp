@@ -41,6 +41,24 @@ ThermalTimeStep thermal_time_step(const Scene& scene, std::size_t particle);
 // The particle with the shortest thermal time step (0 when none has one).
 std::size_t shortest_thermal_time_step_particle(const Scene& scene);
 
+// The oscillation time of the stiffest solid bond: for bond b between
+// particles of masses m_i, m_j and moments of inertia I_i = 0.4 m_i R_i^2, I_j,
+// its stiffest mode of the free pair,
+//   omega^2 = max(E A / L0 / m*, G A / L0 / m*, E I / L0 / I*, G J / L0 / I*),
+//   m* = m_i m_j / (m_i + m_j), I* = I_i I_j / (I_i + I_j),
+// (stretching, shear, bending and torsion), and tau = 2 / omega, the step at
+// which the leap-frog of that mode alone turns unstable. MUSEN's recommended
+// step takes 2 sqrt(m_min / (E A / L)) over the bonds and recommends a tenth
+// of it; the pair's reduced mass and the rotational modes make tau shorter
+// (an honest bound: a particle in a packing has several bonds, so the step
+// should stay well below it). +infinity (bond -1) without bonds.
+struct BondTimeStep {
+    double seconds;     // tau
+    std::int64_t bond;  // the bond that sets it
+    std::string mode;   // "stretching", "shear", "bending" or "torsion"
+};
+BondTimeStep bond_time_step(const Scene& scene);
+
 enum class BlowUp { NonFinite, Overlap, WallOverlap, Speed, TooManyWallTriangles, Temperature };
 
 // Which blow-up a particle shows that the step flagged as non-finite

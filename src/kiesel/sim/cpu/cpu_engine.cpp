@@ -11,6 +11,7 @@
 #include <new>
 #include <sstream>
 
+#include "kiesel/contact/bond_step.hpp"
 #include "kiesel/contact/contact_slots.hpp"
 #include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/contact/particle_step.hpp"
@@ -24,6 +25,7 @@
 #include "kiesel/nsearch/pair_list.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
 #include "kiesel/nsearch/wall_list.hpp"
+#include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/frame_state.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
@@ -60,6 +62,11 @@ constexpr std::size_t kBlock = 4096;  // particles per reduction block (thread-c
 
 using WallHistory = contact::WallSlotHistory<WallLaw>;
 
+// Particle id -> memory slot: the identity here (the CPU engine keeps id order).
+struct IdentitySlot {
+    std::uint32_t operator()(std::uint32_t id) const { return id; }
+};
+
 // Out of line on purpose: inlined, the field models' code (random streams,
 // drag correlations) raised the register pressure of the whole integration
 // loop and slowed runs without fields.
@@ -85,6 +92,7 @@ public:
           laws_(make_law_tables(s)),
           p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
           walls_(s.walls),
+          bonds_(make_bond_set(s)),
           nm_(s.materials.size()),
           pair_hertz_mindlin_only_(models::covers_all<PPHertzMindlin>(laws_.pair)),
           wall_hertz_mindlin_only_(models::covers_all<PWHertzMindlin>(laws_.wall)),
@@ -147,6 +155,7 @@ public:
         f.contacts_pp = stats_.contacts_pp;
         f.contacts_pw = stats_.contacts_pw;
         f.history = contact_history();
+        copy_bonds_to_frame(bonds_.state, bonds_.load, f);
         return f;
     }
 
@@ -183,6 +192,17 @@ public:
         stats_.lost_particles = inactive_count(f);
         stats_.active_particles = p_.size() - stats_.lost_particles;
         if (f.history.skin_factor > 0) tuner_.resume_at(f.history.skin_factor);
+        if (!bonds_.empty() && f.bond_state.size() == bonds_.size()) {
+            bonds_.state = f.bond_state;
+            // The loads are recomputed by the next step before they act; restored so that the
+            // state at the resume reads as saved.
+            for (std::size_t k = 0; k < bonds_.size(); ++k) {
+                bonds_.load[k] = models::BondForce{};
+                bonds_.load[k].force_i = f.bond_force.size() == bonds_.size() ? f.bond_force[k] : Vec3{};
+                bonds_.load[k].strain = f.bond_strain.size() == bonds_.size() ? f.bond_strain[k] : 0;
+            }
+            stats_.broken_bonds = f.broken_bond_count();
+        }
         force_rebuild_ = true;
     }
 
@@ -190,9 +210,9 @@ private:
     void rebuild() {
         skin_ = tuner_.factor() * min_contact_radius_;
         nsearch::PairList new_pairs;
-        nsearch::build_pair_list(
-            new_pairs, cells_,
-            {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_, threads_});
+        nsearch::build_pair_list(new_pairs, cells_,
+                                 {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_,
+                                  threads_, bonds_.bonded_pairs(scene_.bonded_contact)});
         std::vector<PairLaw::History> new_history;
         nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_);
         // Remember which carried slots were in contact: if one opens in the
@@ -370,7 +390,41 @@ private:
                        step_index_ + 1);
     }
 
-    // Pass 2: gather reactions in partner order, add wall contacts, integrate.
+    // The bond pass: every bond evaluates its law and leaves its loads for the gather. Bonds
+    // that break let their pairs' contacts back into the lists, from the next step's rebuild on.
+    void bond_pass(real dt) {
+        const contact::BondArrays b = bonds_.arrays();
+        const contact::ParticleArrays pa{.position = p_.position.data(),
+                                         .velocity = p_.velocity.data(),
+                                         .angular_velocity = p_.angular_velocity.data(),
+                                         .orientation = nullptr,
+                                         .force = nullptr,
+                                         .torque = nullptr,
+                                         .radius = nullptr,
+                                         .contact_radius = nullptr,
+                                         .mass = nullptr,
+                                         .inv_mass = nullptr,
+                                         .inv_inertia = nullptr,
+                                         .material = nullptr,
+                                         .active = p_.active.data(),
+                                         .temperature = laws_.temperatures ? p_.temperature.data() : nullptr,
+                                         .inv_heat_capacity = nullptr,
+                                         .position_at_build = nullptr};
+        const contact::BondStepConstants c{dt, time_, step_index_, scene_.seed, laws_.temperatures};
+        const models::SolidBondLaw::Params* params = laws_.bond.data();
+        const auto nb = static_cast<std::int64_t>(bonds_.size());
+        std::uint64_t broke = 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : broke)
+        for (std::int64_t k = 0; k < nb; ++k)
+            broke += contact::bond_step(b, static_cast<std::uint32_t>(k), pa, IdentitySlot{}, params, c);
+        if (broke > 0) {
+            stats_.broken_bonds += broke;
+            force_rebuild_ = true;
+        }
+    }
+
+    // Pass 2: gather reactions in partner order, add the bonds' loads in bond order and the wall
+    // contacts, integrate.
     // The thermal and field parts are compile-time switches: as run-time
     // branches they cost runs without them instructions in every particle's
     // update.
@@ -419,6 +473,10 @@ private:
         const std::uint32_t* __restrict wall_triangle = wall_list_.triangle.data();
         WallHistory* __restrict wall_hist = wall_history_.data();
         const contact::WallGeometryView wall_view = walls_.view();
+        const bool bonded = !bonds_.empty();
+        const contact::BondIncidence bond_incidence = bonds_.incidence();
+        const std::uint32_t* __restrict bond_end_i = bonds_.end_i.data();
+        const models::BondForce* __restrict bond_load = bonds_.load.data();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
         std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
 #pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
@@ -472,6 +530,12 @@ private:
                         f += r.force;
                         t += r.torque;
                         if constexpr (kThermal) qh += r.heat;
+                    }
+                    if (bonded) {
+                        real bond_heat = 0;
+                        contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(i), f,
+                                                t, bond_heat);
+                        if constexpr (kThermal) qh += bond_heat;
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
                     real wall_ratio = 0;
@@ -557,6 +621,7 @@ private:
         if (rebuilt) rebuild();
         const real dt = scene_.time_step;
         pair_pass(dt);
+        if (!bonds_.empty()) bond_pass(dt);
         gather_and_integrate(dt, integrate::kick_dt(step_index_, dt));
         ++step_index_;
         time_ = static_cast<double>(step_index_) * dt;
@@ -591,6 +656,7 @@ private:
     LawTables laws_;
     ParticleState p_;
     WallSet walls_;
+    BondSet bonds_;
     std::size_t nm_;          // materials
     std::vector<real> heat_;  // W per particle, this step's contact heat flows (thermal runs only)
     bool pair_hertz_mindlin_only_, wall_hertz_mindlin_only_;  // the fast paths apply

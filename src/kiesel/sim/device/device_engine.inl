@@ -98,6 +98,7 @@ public:
         pairs_.in_offsets.assign(n_ + 1, 0);
         wall_list_.offsets.assign(n_ + 1, 0);
         upload_walls(true);
+        upload_bonds(scene);
         stats_.active_particles = n_;
         const std::size_t free = free_device_bytes();
         limit_ = options.device_memory_limit ? options.device_memory_limit : free ? held() + free / 10 * 9 : 0;
@@ -116,6 +117,7 @@ public:
             pair_pass<models::SolePairHertzMindlin>(p, dt);
         else
             pair_pass<PairLaw>(p, dt);
+        if (bond_count_ > 0) bond_pass(p, dt);
         lap(1);
         if (hertz_mindlin_walls_)
             gather_integrate<models::SoleWallHertzMindlin>(p, dt);
@@ -161,8 +163,9 @@ public:
 
     std::vector<std::pair<std::string, double>> phase_seconds() const override {
         if (!profile_) return {};
-        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair forces", "gather + walls + integrate",
-                                             "step reduction + checks", "wall motion + upload"};
+        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair and bond forces",
+                                             "gather + walls + integrate", "step reduction + checks",
+                                             "wall motion + upload"};
         std::vector<std::pair<std::string, double>> out;
         for (int k = 0; k < kPhases; ++k) out.push_back({names[k], phase_[k]});
         return out;
@@ -203,6 +206,12 @@ public:
         fr.contacts_pp = stats_.contacts_pp;
         fr.contacts_pw = stats_.contacts_pw;
         fr.history = contact_history();
+        if (bond_count_ > 0) {
+            const thrust::host_vector<BondState> state = bonds_.state;
+            const thrust::host_vector<models::BondForce> load = bonds_.load;
+            copy_bonds_to_frame(std::vector<BondState>(state.begin(), state.end()),
+                                std::vector<models::BondForce>(load.begin(), load.end()), fr);
+        }
         return fr;
     }
 
@@ -273,6 +282,18 @@ public:
         thrust::host_vector<std::uint32_t> ids(n_);
         for (std::uint32_t i = 0; i < n_; ++i) ids[i] = i;
         particles_.id = ids;  // state arrives in id order
+        index_bond_ends();
+        if (bond_count_ > 0 && f.bond_state.size() == bond_count_) {
+            bonds_.state = f.bond_state;
+            // Recomputed by the next step before they act; restored so that a snapshot before it reads as saved.
+            std::vector<models::BondForce> load(bond_count_);
+            for (std::size_t k = 0; k < bond_count_; ++k) {
+                load[k].force_i = f.bond_force.size() == bond_count_ ? f.bond_force[k] : Vec3{};
+                load[k].strain = f.bond_strain.size() == bond_count_ ? f.bond_strain[k] : 0;
+            }
+            bonds_.load = load;
+            stats_.broken_bonds = f.broken_bond_count();
+        }
         particles_.position = f.position;
         particles_.velocity = f.velocity;
         particles_.angular_velocity = f.angular_velocity;
@@ -359,35 +380,84 @@ private:
     }
     template <class WallL>
     void gather_integrate(const ParticleView& p, real dt) {
-        for_each_particle(exec(), own_launch_, n_,
-                          GatherIntegrate<WallL>{.p = p,
-                                                 .in_offsets = raw(pairs_.in_offsets),
-                                                 .in_slots = raw(pairs_.in_slots),
-                                                 .in_contact = raw(pairs_.in_contact),
-                                                 .react_f = raw(pairs_.react_f),
-                                                 .react_t = raw(pairs_.react_t),
-                                                 .react_q = raw(pairs_.react_q),
-                                                 .own_q = raw(own_q_),
-                                                 .pp_count = raw(pp_count_),
-                                                 .walls = wall_view(),
-                                                 .wall_offsets = raw(wall_list_.offsets),
-                                                 .wall_triangle = raw(wall_list_.triangle),
-                                                 .wall_history = raw(wall_list_.history),
-                                                 .wall_react_f = raw(wall_list_.react_f),
-                                                 .wall_react_t = raw(wall_list_.react_t),
-                                                 .pw_params = raw(pw_params_),
-                                                 .field = laws_.field,
-                                                 .nm = nm_,
-                                                 .step = {.gravity = scene_.gravity,
-                                                          .dt = dt,
-                                                          .kick_dt = integrate::kick_dt(step_, dt),
-                                                          .time = time_,
-                                                          .step = step_,
-                                                          .bounded = scene_.domain.enabled,
-                                                          .domain_min = scene_.domain.min,
-                                                          .domain_max = scene_.domain.max},
-                                                 .info = raw(info_)});
+        for_each_particle(
+            exec(), own_launch_, n_,
+            GatherIntegrate<WallL>{
+                .p = p,
+                .in_offsets = raw(pairs_.in_offsets),
+                .in_slots = raw(pairs_.in_slots),
+                .in_contact = raw(pairs_.in_contact),
+                .react_f = raw(pairs_.react_f),
+                .react_t = raw(pairs_.react_t),
+                .react_q = raw(pairs_.react_q),
+                .own_q = raw(own_q_),
+                .bond_incidence = bond_count_ ? bonds_.incidence() : contact::BondIncidence{nullptr, nullptr},
+                .bond_end_i = raw(bonds_.end_i),
+                .bond_load = raw(bonds_.load),
+                .pp_count = raw(pp_count_),
+                .walls = wall_view(),
+                .wall_offsets = raw(wall_list_.offsets),
+                .wall_triangle = raw(wall_list_.triangle),
+                .wall_history = raw(wall_list_.history),
+                .wall_react_f = raw(wall_list_.react_f),
+                .wall_react_t = raw(wall_list_.react_t),
+                .pw_params = raw(pw_params_),
+                .field = laws_.field,
+                .nm = nm_,
+                .step = {.gravity = scene_.gravity,
+                         .dt = dt,
+                         .kick_dt = integrate::kick_dt(step_, dt),
+                         .time = time_,
+                         .step = step_,
+                         .bounded = scene_.domain.enabled,
+                         .domain_min = scene_.domain.min,
+                         .domain_max = scene_.domain.max},
+                .info = raw(info_)});
     }
+    // The scene's bonds onto the device (sim/bond_set.hpp), with their laws.
+    void upload_bonds(const Scene& scene) {
+        if (scene.bonds.empty()) return;
+        BondSet b = make_bond_set(scene);
+        bond_count_ = b.size();
+        bonds_.end_i = b.end_i;
+        bonds_.end_j = b.end_j;
+        bonds_.diameter = b.diameter;
+        bonds_.initial_length = b.initial_length;
+        bonds_.material = b.material;
+        bonds_.state = b.state;
+        bonds_.load = b.load;
+        bonds_.offsets = b.offsets;
+        bonds_.bonds = b.bonds;
+        bonds_.slot_of.resize(n_);
+        bond_params_ = laws_.bond;
+        index_bond_ends();
+    }
+    // Where each particle id sits in memory now: the bond pass finds a bond's ends by it.
+    void index_bond_ends() {
+        if (bond_count_ == 0) return;
+        thrust::for_each(exec(), count_from(0), count_from(n_), SlotOfId{raw(particles_.id), raw(bonds_.slot_of)});
+    }
+    // The pairs the lists leave out: bonded ones, unless the scene keeps their contacts.
+    nsearch::BondedPairs bonded_pairs() const {
+        if (bond_count_ == 0 || scene_.bonded_contact) return {};
+        return {raw(bonds_.offsets), raw(bonds_.bonds), raw(bonds_.end_i), raw(bonds_.end_j), raw(bonds_.state)};
+    }
+    // Every bond's loads for the gather; a bond that broke lets its pair into the next lists.
+    void bond_pass(const ParticleView& p, real dt) {
+        const std::uint32_t broke =
+            thrust::transform_reduce(exec(), count_from(0), count_from(static_cast<std::uint32_t>(bond_count_)),
+                                     BondPass{p,
+                                              bonds_.arrays(),
+                                              raw(bonds_.slot_of),
+                                              raw(bond_params_),
+                                              {dt, time_, step_, scene_.seed, laws_.temperatures}},
+                                     std::uint32_t{0}, thrust::plus<std::uint32_t>());
+        if (broke > 0) {
+            stats_.broken_bonds += broke;
+            force_rebuild_ = true;
+        }
+    }
+
     // Thrust's algorithms on the device system, with temporaries from the pool.
     PoolPolicy exec() const { return thrust::device(pool_); }
 
@@ -531,6 +601,7 @@ private:
         thrust::stable_sort_by_key(exec(), code.begin(), code.end(), perm.begin());
         release(code);
         permute(exec(), particles_, perm, laws_.temperatures);
+        index_bond_ends();
     }
     // The pair list's keys sorted, with their slots.
     OldKeys sorted_pair_keys() const {
@@ -599,7 +670,7 @@ private:
             slots = count_pairs(view(), cv, count, old_pairs.sorted.size());
             pairs_.partner.resize(slots);
             thrust::for_each(exec(), count_from(0), count_from(n_),
-                             FillPairs{view(), cv, skin_, raw(pairs_.offsets), raw(pairs_.partner)});
+                             FillPairs{view(), cv, bonded_pairs(), skin_, raw(pairs_.offsets), raw(pairs_.partner)});
         }
         // Springs, model states and contact flags of pairs that persist.
         {
@@ -650,7 +721,8 @@ private:
     std::uint32_t count_pairs(const ParticleView& p, const nsearch::CellsView& cv, dvec<std::uint32_t>& count,
                               std::size_t old_slots) {
         for (;;) {
-            thrust::for_each(exec(), count_from(0), count_from(n_), CountPairs{p, cv, skin_, raw(count)});
+            thrust::for_each(exec(), count_from(0), count_from(n_),
+                             CountPairs{p, cv, bonded_pairs(), skin_, raw(count)});
             pairs_.offsets.resize(n_ + 1);
             thrust::exclusive_scan(exec(), count.begin(), count.end(), pairs_.offsets.begin());
             const std::uint32_t slots = pairs_.offsets.back();
@@ -753,6 +825,9 @@ private:
     DevicePairList pairs_;
     DeviceWallList wall_list_;
     DeviceWallGeometry wall_geometry_;
+    DeviceBonds bonds_;
+    std::size_t bond_count_ = 0;
+    dvec<models::SolidBondLaw::Params> bond_params_;
 
     real min_cr_ = 1, skin_ = 0, max_disp2_ = 0;
     double time_ = 0, time_at_build_ = 0;

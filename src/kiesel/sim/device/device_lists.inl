@@ -54,10 +54,15 @@ struct IdKey {
     const std::uint32_t* id;
     KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return id[j]; }
 };
+// Bonded partners (nsearch/bonded_pairs.hpp) are left out, as in the CPU builder.
 template <class Emit>
-KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::CellsView& c, real skin, std::uint32_t i,
-                                Emit& emit) {
-    nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i, emit);
+KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::CellsView& c, const nsearch::BondedPairs& bonded,
+                                real skin, std::uint32_t i, Emit& emit) {
+    if (bonded.offsets)
+        nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i,
+                                         nsearch::SkipBonded<IdKey, Emit>{bonded, IdKey{p.id}, p.id[i], emit});
+    else
+        nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i, emit);
 }
 
 struct Counter {
@@ -73,11 +78,12 @@ struct Writer {
 struct CountPairs {
     ParticleView p;
     nsearch::CellsView c;
+    nsearch::BondedPairs bonded;
     real skin;
     std::uint32_t* count;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Counter k;
-        if (p.active[i]) scan_candidates(p, c, skin, i, k);
+        if (p.active[i]) scan_candidates(p, c, bonded, skin, i, k);
         count[i] = k.n;
     }
 };
@@ -86,12 +92,13 @@ struct CountPairs {
 struct FillPairs {
     ParticleView p;
     nsearch::CellsView c;
+    nsearch::BondedPairs bonded;
     real skin;
     const std::uint32_t* offsets;
     std::uint32_t* partner;
     KIESEL_HDI void operator()(std::uint32_t i) const {
         Writer wr{partner + offsets[i]};
-        if (p.active[i]) scan_candidates(p, c, skin, i, wr);
+        if (p.active[i]) scan_candidates(p, c, bonded, skin, i, wr);
         std::uint32_t* row = partner + offsets[i];
         for (std::uint32_t a = 1; a < wr.n; ++a) {
             const std::uint32_t j = row[a];

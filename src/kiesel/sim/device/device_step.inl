@@ -1,9 +1,8 @@
 #pragma once
 // The step functors of the device engine and their launch: PairPass (each
-// particle's own contacts), GatherIntegrate (incoming reactions, walls, then
-// contact::end_particle_step), the per-particle StepInfo and its sum, and the
-// wall reactions summed in a fixed order. Part of the one device-engine
-// source (device_engine.inl).
+// particle's own contacts), BondPass (each bond's loads), GatherIntegrate
+// (incoming reactions, bond loads, walls, then contact::end_particle_step), the per-particle StepInfo and its sum, and
+// the wall reactions summed in a fixed order. Part of the one device-engine source (device_engine.inl).
 #include "kiesel/sim/device/device_views.hpp"
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
@@ -203,6 +202,30 @@ struct InlineFields {
     }
 };
 
+// The bond pass: one bond per thread, its loads into its own record (contact/bond_step.hpp);
+// the sum is the number of bonds that broke in this step.
+struct BondPass {
+    ParticleView p;
+    contact::BondArrays bonds;
+    const std::uint32_t* slot_of;  // per particle id: its memory slot
+    const models::SolidBondLaw::Params* params;
+    contact::BondStepConstants step;
+    struct SlotOf {
+        const std::uint32_t* slot;
+        KIESEL_HDI std::uint32_t operator()(std::uint32_t id) const { return slot[id]; }
+    };
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t bond) const {
+        return contact::bond_step(bonds, bond, p, SlotOf{slot_of}, params, step);
+    }
+};
+
+// Per particle slot: slot_of[id[i]] = i.
+struct SlotOfId {
+    const std::uint32_t* id;
+    std::uint32_t* slot_of;
+    KIESEL_HDI void operator()(std::uint32_t i) const { slot_of[id[i]] = i; }
+};
+
 template <class WallL>  // models::WallLaw, or a narrowed one as for PairPass
 struct GatherIntegrate {
     ParticleView p;
@@ -213,6 +236,9 @@ struct GatherIntegrate {
     const Vec3* react_t;
     const real* react_q;
     const real* own_q;
+    contact::BondIncidence bond_incidence;  // offsets null: no bonds
+    const std::uint32_t* bond_end_i;
+    const models::BondForce* bond_load;
     const std::uint32_t* pp_count;
     contact::WallGeometryView walls;
     const std::uint32_t* wall_offsets;
@@ -242,6 +268,11 @@ struct GatherIntegrate {
             f += react_f[k];
             t += react_t[k];
             if (general() && p.thermal) q += react_q[k];
+        }
+        if (bond_incidence.offsets) {
+            real bond_heat = 0;
+            contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, p.id[i], f, t, bond_heat);
+            if (general() && p.thermal) q += bond_heat;
         }
         const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
         const real ti = general() && p.thermal ? p.temperature[i] : 0;

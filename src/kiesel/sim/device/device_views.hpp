@@ -13,6 +13,7 @@
 #include <thrust/execution_policy.h>
 #include <thrust/fill.h>
 #include <thrust/for_each.h>
+#include <thrust/functional.h>
 #include <thrust/gather.h>
 #include <thrust/host_vector.h>
 #include <thrust/iterator/counting_iterator.h>
@@ -35,6 +36,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "kiesel/contact/bond_step.hpp"
 #include "kiesel/contact/contact_slots.hpp"
 #include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/contact/particle_step.hpp"
@@ -44,10 +46,12 @@
 #include "kiesel/models/contact_law.hpp"
 #include "kiesel/models/field_law.hpp"
 #include "kiesel/models/sole_contact_law.hpp"
+#include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/candidates.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
+#include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/device/device_memory.hpp"
 #include "kiesel/sim/engine.hpp"
 #include "kiesel/sim/frame_state.hpp"
@@ -153,6 +157,22 @@ struct DeviceWallList {
 };
 
 // The walls' geometry now (sim::WallSet's arrays, uploaded after each move).
+// The solid bonds (sim/bond_set.hpp's arrays on the device), in bond-id order.
+struct DeviceBonds {
+    dvec<std::uint32_t> end_i, end_j;  // particle ids
+    dvec<real> diameter, initial_length;
+    dvec<std::int32_t> material;
+    dvec<BondState> state;
+    dvec<models::BondForce> load;        // the last step's, per bond
+    dvec<std::uint32_t> offsets, bonds;  // per particle id: its bonds, ascending
+    dvec<std::uint32_t> slot_of;         // per particle id: its memory slot (changes when particles re-sort)
+
+    contact::BondArrays arrays() {
+        return {raw(end_i), raw(end_j), raw(diameter), raw(initial_length), raw(material), raw(state), raw(load)};
+    }
+    contact::BondIncidence incidence() const { return {raw(offsets), raw(bonds)}; }
+};
+
 struct DeviceWallGeometry {
     dvec<Vec3> vertices, normals;
     dvec<std::array<std::uint32_t, 3>> triangles;
