@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -470,6 +471,42 @@ TEST(SceneBonds, OverloadedBondBreaksInItsFirstStep) {
         EXPECT_EQ(f.bond_force[0].x, 0.0);
         EXPECT_EQ(simulator.stats().broken_bonds, 1u);
         EXPECT_EQ(f.broken_bond_count(), 1u);
+    }
+}
+
+// A run restarted from a frame continues bit for bit, bond state included (the stretched,
+// unbreakable bond of EnginesApplyTheBondForce oscillates); a frame without the bonds' state is
+// refused rather than restarting the bonds unloaded.
+TEST(SceneBonds, RestartContinuesBondsBitForBit) {
+    const Scene s = parse(kHead +
+                          "models: {solid_bond: {name: elastic, parameters: {breakage: none}}}\n"
+                          "gravity: [0, 0, 0]\n"
+                          "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1], "
+                          "initial_length: 2.0e-3}]}\n");
+    for (const sim::Backend backend : {sim::Backend::Cpu, sim::Backend::DeviceHost}) {
+        sim::SimulatorOptions o;
+        o.backend = backend;
+        sim::Simulator whole(s, o);
+        for (int k = 0; k < 20; ++k) whole.step();
+        const Frame at20 = whole.frame();
+        for (int k = 0; k < 30; ++k) whole.step();
+        sim::Simulator resumed(s, o, at20);
+        for (int k = 0; k < 30; ++k) resumed.step();
+        const Frame a = whole.frame(), b = resumed.frame();
+        ASSERT_EQ(a.bond_state.size(), 1u);
+        ASSERT_EQ(b.bond_state.size(), 1u);
+        EXPECT_EQ(std::memcmp(&a.bond_state[0], &b.bond_state[0], sizeof(BondState)), 0);
+        EXPECT_EQ(a.position, b.position);
+        EXPECT_EQ(a.bond_force, b.bond_force);
+        EXPECT_NE(a.bond_state[0].axis.x, 0.0);  // the state moved on: something to compare
+        Frame without = at20;
+        without.bond_state.clear();
+        try {
+            sim::Simulator refused(s, o, without);
+            ADD_FAILURE() << "no error";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.why(), "cannot resume: the saved frame holds the state of 0 solid bonds, the scene has 1");
+        }
     }
 }
 

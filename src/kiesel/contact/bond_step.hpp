@@ -19,13 +19,13 @@ namespace kiesel::contact {
 // The bonds as an engine holds them, structure of arrays in bond-id order
 // (the order of Scene::bonds).
 struct BondArrays {
-    const std::uint32_t* end_i;     // particle id of the first end (i < j)
-    const std::uint32_t* end_j;     // particle id of the second end
-    const real* diameter;           // m
-    const real* initial_length;     // m
-    const std::int32_t* material;   // row of the bond law table
-    BondState* state;               // carried from step to step
-    models::BondForce* load;        // this step's result, read by the gather
+    const std::uint32_t* end_i;    // particle id of the first end (i < j)
+    const std::uint32_t* end_j;    // particle id of the second end
+    const real* diameter;          // m
+    const real* initial_length;    // m
+    const std::int32_t* material;  // row of the bond law table
+    BondState* state;              // carried from step to step
+    models::BondForce* load;       // this step's result, read by the gather
 };
 
 // Per particle id, its bonds in ascending bond id (CSR).
@@ -36,11 +36,11 @@ struct BondIncidence {
 
 // What every bond of a step shares.
 struct BondStepConstants {
-    real dt;            // s
-    double time;        // s, at the start of the step
+    real dt;      // s
+    double time;  // s, at the start of the step
     std::uint64_t step;
     std::uint64_t seed;
-    bool thermal;       // the particles carry temperatures
+    bool thermal;  // the particles carry temperatures
 };
 
 // Evaluates bond b; `slot_of(id)` is the memory slot of particle `id` (the

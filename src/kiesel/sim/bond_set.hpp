@@ -26,7 +26,7 @@ struct BondSet {
     bool empty() const { return end_i.empty(); }
 
     contact::BondArrays arrays() {
-        return {end_i.data(), end_j.data(), diameter.data(), initial_length.data(),
+        return {end_i.data(),    end_j.data(), diameter.data(), initial_length.data(),
                 material.data(), state.data(), load.data()};
     }
     contact::BondIncidence incidence() const { return {offsets.data(), bonds.data()}; }

@@ -86,6 +86,13 @@ void check_restart_frame(const Scene& scene, const Frame& f) {
     if (!f.temperature.empty() && f.temperature.size() != n)
         fail("the saved frame has " + std::to_string(f.temperature.size()) + " temperatures for " + std::to_string(n) +
              " particles");
+    // Every bond's state, or the bonds would restart unloaded (and broken ones whole).
+    if (f.bond_state.size() != scene.bonds.size())
+        fail("the saved frame holds the state of " + std::to_string(f.bond_state.size()) +
+             " solid bonds, the scene has " + std::to_string(scene.bonds.size()));
+    if ((!f.bond_force.empty() && f.bond_force.size() != scene.bonds.size()) ||
+        (!f.bond_strain.empty() && f.bond_strain.size() != scene.bonds.size()))
+        fail("the saved frame's bond forces or strains do not match its bonds");
     std::size_t triangles = 0;
     for (const WallSpec& w : scene.walls) triangles += w.mesh.triangles.size();
     for (std::size_t k = 0; k < f.history.pair_count(); ++k)
