@@ -565,5 +565,58 @@ TEST_F(SceneBondsCli, RunWithBondsSucceeds) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out.h5"));
 }
 
+// simulation.stop_when ends a run at the first step that meets it: the overstrained bond of
+// OverloadedBondBreaksInItsFirstStep breaks in step 1, so the run ends there, completed (exit 0),
+// saving that state, and the summary says why.
+TEST_F(SceneBondsCli, StopWhenBondsBreakEndsTheRunCompleted) {
+    std::string scene = kHead +
+                        "gravity: [0, 0, 0]\n"
+                        "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1], "
+                        "initial_length: 2.0e-3}, {particles: [1, 2]}]}\n";
+    scene.replace(scene.find("  save_interval: 1.0e-3\n"), 24,
+                  "  save_interval: 1.0e-3\n  stop_when: {broken_bonds: 1}\n");
+    std::ofstream(path("scene.yaml")) << scene;
+    const auto r = kiesel::testing::run_kiesel("run scene.yaml -o out.h5 --summary-json s.json", dir_);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(kiesel::testing::contains(r.out, "stopped early    1 bond broken (stop_when.broken_bonds: 1)"))
+        << r.out;
+    EXPECT_TRUE(kiesel::testing::contains(r.out, "bonds            1 broken of 2")) << r.out;
+    const std::string json = kiesel::testing::read_text(path("s.json"));
+    EXPECT_TRUE(kiesel::testing::contains(json, "\"final_step\": 1,")) << json;
+    EXPECT_TRUE(kiesel::testing::contains(json, "\"completed\": true")) << json;
+    EXPECT_TRUE(kiesel::testing::contains(json, "\"broken_bonds\": 1,")) << json;
+}
+
+// stop_when: what it counts must be there and reachable.
+TEST(SceneBonds, StopWhenErrors) {
+    const auto with = [](const std::string& stop, const std::string& bonds) {
+        std::string scene = kHead + bonds;
+        scene.replace(scene.find("  save_interval: 1.0e-3\n"), 24,
+                      "  save_interval: 1.0e-3\n  stop_when: " + stop + "\n");
+        return scene;
+    };
+    const std::string one = "bonds:\n  - list: {material: glue, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n";
+    const auto why = [](const std::string& text) {
+        try {
+            parse(text);
+        } catch (const InputError& e) {
+            return e.field() + ": " + e.why();
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(why(with("{broken_bonds: 1}", "")),
+              "simulation.stop_when: the stop criteria count broken bonds, but the scene has no bonds");
+    EXPECT_EQ(why(with("{broken_bonds: 2}", one)),
+              "simulation.stop_when.broken_bonds: 2 broken bonds can never be reached: the scene has 1 bond");
+    EXPECT_EQ(why(with("{broken_bond_fraction: 1.5}", one)),
+              "simulation.stop_when.broken_bond_fraction: must lie in (0, 1], got 1.5");
+    EXPECT_EQ(why(with("{}", one)),
+              "simulation.stop_when: expected at least one of broken_bonds, broken_bond_fraction");
+    EXPECT_EQ(why(with("{broken_bonds: 0}", one)).rfind("simulation.stop_when.broken_bonds: ", 0), 0u);
+    const Scene ok = parse(with("{broken_bonds: 1, broken_bond_fraction: 0.5}", one));
+    EXPECT_EQ(ok.stop.broken_bonds, 1u);
+    EXPECT_EQ(ok.stop.broken_bond_fraction, 0.5);
+}
+
 }  // namespace
 }  // namespace kiesel::io

@@ -99,6 +99,15 @@ inline std::vector<ModelSpec> models_from_names(const std::string& names) {
     return out;
 }
 
+// Criteria that end a run before end_time (`simulation.stop_when`); 0 = off. A run that meets
+// one saves its state and ends as completed, saying which (run::RunSummary::stop_reason).
+struct StopCriteria {
+    std::uint64_t broken_bonds = 0;  // at least this many solid bonds broken
+    real broken_bond_fraction = 0;   // at least this fraction of the scene's bonds broken, in (0, 1]
+
+    bool any() const { return broken_bonds > 0 || broken_bond_fraction > 0; }
+};
+
 struct ContactDetection {
     bool auto_skin = true;
     real skin_factor = 0.2;  // skin = factor * smallest contact radius (start value when auto)
@@ -122,6 +131,7 @@ struct Scene {
     real time_step = 0;      // s
     real end_time = 0;       // s
     real save_interval = 0;  // s
+    StopCriteria stop;       // early ends
     // Models acting in each family, in the scene's order: at most one contact
     // model per contact family plus any number of additive ones (see
     // catalog/catalog.hpp); forces, torques and heat flows add up.

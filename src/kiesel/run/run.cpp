@@ -16,6 +16,21 @@ namespace kiesel::run {
 
 namespace {
 
+// Which stop criterion of the scene (simulation.stop_when) the state after a step meets, as the
+// summary says it; "" for none. Checked after every step, so the run ends on the first step that
+// meets one.
+std::string stop_criterion_met(const Scene& scene, const sim::StepStats& stats) {
+    const StopCriteria& c = scene.stop;
+    if (c.broken_bonds > 0 && stats.broken_bonds >= c.broken_bonds)
+        return fmt::format("{} {} broken (stop_when.broken_bonds: {})", stats.broken_bonds,
+                           stats.broken_bonds == 1 ? "bond" : "bonds", c.broken_bonds);
+    if (c.broken_bond_fraction > 0 &&
+        static_cast<double>(stats.broken_bonds) >= c.broken_bond_fraction * static_cast<double>(scene.bonds.size()))
+        return fmt::format("{} of {} bonds broken (stop_when.broken_bond_fraction: {:g})", stats.broken_bonds,
+                           scene.bonds.size(), c.broken_bond_fraction);
+    return "";
+}
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -113,6 +128,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     const std::uint64_t first_step = sim.step_count();
 
     bool interrupted = false;
+    std::string stop_reason;  // a stop criterion met (simulation.stop_when)
     double loop_seconds = 0;
     Frame last_frame;  // the last saved state, to recover the last good one after a blow-up
     try {
@@ -139,6 +155,8 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
             }
             sim.step();
             const std::uint64_t k = sim.step_count();
+            if (stop_reason.empty()) stop_reason = stop_criterion_met(r.setup.scene, sim.stats());
+            if (!stop_reason.empty()) break;
             if (k % plan.save_every == 0 || k == plan.last_step) {
                 last_frame = sim.frame();
                 saver.write(last_frame);
@@ -150,7 +168,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
         }
         loop_seconds = seconds_since(loop_start);
         if (callbacks.on_progress) callbacks.on_progress(r.progress(first_step, loop_start), true);
-        if (interrupted && last_saved != sim.step_count()) {
+        if ((interrupted || !stop_reason.empty()) && last_saved != sim.step_count()) {
             last_frame = sim.frame();
             saver.write(last_frame);
             if (callbacks.on_frame) callbacks.on_frame(last_frame);
@@ -185,6 +203,9 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     const sim::StepStats stats = sim.stats();
     RunSummary summary;
     summary.completed = !interrupted;
+    summary.stop_reason = stop_reason;
+    summary.bonds = r.setup.scene.bonds.size();
+    summary.broken_bonds = stats.broken_bonds;
     summary.particles = r.setup.scene.particles.size();
     summary.first_step = first_step;
     summary.final_step = sim.step_count();

@@ -52,6 +52,7 @@ std::string summary_text(const RunSummary& s) {
     std::string out =
         fmt::format("{}: {} {} ({}), {} {} saved to {}\n", s.completed ? "Finished" : "Interrupted", s.steps,
                     plural(s.steps, "step", "steps"), reached, s.frames, plural(s.frames, "frame", "frames"), s.output);
+    if (!s.stop_reason.empty()) out += fmt::format("  stopped early    {}\n", s.stop_reason);
     const double steps_per_second = s.loop_seconds > 0 ? static_cast<double>(s.steps) / s.loop_seconds : 0;
     out += fmt::format("  wall time        {:.3f} s (time loop {:.3f} s){}\n", s.wall_seconds, s.loop_seconds,
                        s.wall_seconds >= 60 ? " = " + format_duration(s.wall_seconds) : std::string());
@@ -60,6 +61,7 @@ std::string summary_text(const RunSummary& s) {
                        plural(static_cast<std::size_t>(s.threads), "thread", "threads"));
     out += fmt::format("  contacts at end  {} particle-particle, {} particle-wall\n", s.contacts_pp, s.contacts_pw);
     out += fmt::format("  lost particles   {}\n", s.lost_particles);
+    if (s.bonds > 0) out += fmt::format("  bonds            {} broken of {}\n", s.broken_bonds, s.bonds);
     out += fmt::format("  Verlet rebuilds  {}\n", s.verlet_rebuilds);
     out += fmt::format("  final skin       {:.4g} m{}\n", s.skin,
                        s.skin_memory_cap > 0
@@ -75,7 +77,10 @@ std::string summary_text(const RunSummary& s) {
 std::string summary_json(const RunSummary& s) {
     std::string out = "{\n";
     out += fmt::format("  \"completed\": {},\n", s.completed ? "true" : "false");
+    out += fmt::format("  \"stop_reason\": {},\n", json_string(s.stop_reason));
     out += fmt::format("  \"particles\": {},\n", s.particles);
+    out += fmt::format("  \"bonds\": {},\n", s.bonds);
+    out += fmt::format("  \"broken_bonds\": {},\n", s.broken_bonds);
     out += fmt::format("  \"steps\": {},\n", s.steps);
     out += fmt::format("  \"first_step\": {},\n", s.first_step);
     out += fmt::format("  \"final_step\": {},\n", s.final_step);

@@ -137,6 +137,7 @@ private:
     // bond_sources_) names it in a later duplicate's error; `repeat` lets it join a pair already bonded.
     std::string add_bond(BondSpec b, bool length_given, std::size_t where, bool repeat);
     void check_bond_materials();
+    Field stop_when_;  // simulation.stop_when, for the checks after the bonds are read
 
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);

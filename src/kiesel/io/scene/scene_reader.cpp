@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -58,6 +59,13 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("bonds")) read_bonds(m.get("bonds"));  // after the particles, whose indices it names
     if (scene_.bonded_contact && scene_.bonds.empty())
         scene_.warnings.push_back("interactions.bonded_contact is set, but the scene has no bonds");
+    // A criterion on broken bonds that can never be met is a mistake, not a run to end_time.
+    if (scene_.stop.any() && scene_.bonds.empty())
+        fail(stop_when_, "the stop criteria count broken bonds, but the scene has no bonds");
+    if (scene_.stop.broken_bonds > scene_.bonds.size())
+        fail(stop_when_.line, stop_when_.path + ".broken_bonds",
+             fmt::format("{} broken bonds can never be reached: the scene has {} bond{}", scene_.stop.broken_bonds,
+                         scene_.bonds.size(), scene_.bonds.size() == 1 ? "" : "s"));
     check_model_needs();
     return std::move(scene_);
 }
@@ -65,12 +73,27 @@ Scene Parser::run(const YAML::Node& root) {
 // --- sections -------------------------------------------------------------------
 
 void Parser::read_simulation(const Field& f) {
-    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed", "device", "initial_temperature"});
+    const MapView m =
+        map(f, {"time_step", "end_time", "save_interval", "seed", "device", "initial_temperature", "stop_when"});
     if (m.has("initial_temperature")) scene_.initial_temperature = positive(m.get("initial_temperature"));
     scene_.time_step = positive(required(m, "time_step"));
     scene_.end_time = positive(required(m, "end_time"));
     scene_.save_interval = positive(required(m, "save_interval"));
     if (m.has("seed")) scene_.seed = seed(m.get("seed"));
+    if (m.has("stop_when")) {
+        stop_when_ = m.get("stop_when");
+        const MapView s = map(stop_when_, {"broken_bonds", "broken_bond_fraction"});
+        if (s.entries.empty()) fail(stop_when_, "expected at least one of broken_bonds, broken_bond_fraction");
+        if (s.has("broken_bonds"))
+            scene_.stop.broken_bonds =
+                static_cast<std::uint64_t>(integer(s.get("broken_bonds"), 1, std::numeric_limits<std::int64_t>::max()));
+        if (s.has("broken_bond_fraction")) {
+            const Field fr = s.get("broken_bond_fraction");
+            scene_.stop.broken_bond_fraction = number(fr);
+            if (!(scene_.stop.broken_bond_fraction > 0 && scene_.stop.broken_bond_fraction <= 1))
+                fail(fr, fmt::format("must lie in (0, 1], got {}", scene_.stop.broken_bond_fraction));
+        }
+    }
     if (m.has("device")) {
         const Field d = m.get("device");
         const std::string v = name(d);
