@@ -33,8 +33,12 @@
 #include "kiesel/models/pp/sintering.hpp"
 #include "kiesel/models/pp/sintering_temperature.hpp"
 #include "kiesel/models/pw/heat_transfer.hpp"
+#include "kiesel/models/sb/creep.hpp"
 #include "kiesel/models/sb/elastic.hpp"
+#include "kiesel/models/sb/elastic_perfectly_plastic.hpp"
 #include "kiesel/models/sb/kelvin.hpp"
+#include "kiesel/models/sb/linear_plastic.hpp"
+#include "kiesel/models/sb/weakening.hpp"
 
 // Kept out of clang-format, which would join the lines.
 // clang-format off
@@ -81,7 +85,11 @@
 // parameters are per bond material.
 #define KIESEL_SB_MODELS(BOND, ADDITIVE) \
     BOND(ElasticBond, elastic)           \
-    BOND(KelvinBond, kelvin)
+    BOND(KelvinBond, kelvin)             \
+    BOND(LinearPlasticBond, linear_plastic) \
+    BOND(ElasticPerfectlyPlasticBond, elastic_perfectly_plastic) \
+    BOND(CreepBond, creep)               \
+    BOND(WeakeningBond, weakening)
 
 // The empty expansion, for the roles a use of a list skips.
 #define KIESEL_X_SKIP(Type, id)

@@ -80,8 +80,10 @@ KIESEL_HDI NormalPair counter_normals(std::uint64_t seed, std::uint32_t id, std:
     return box_muller(uniform_open(r.w[0], r.w[1]), uniform_open(r.w[2], r.w[3]));
 }
 
-// Stream tags of the built-in fields (one per use, never reused).
+// Stream tags of the built-in fields and bond laws (one per use, never
+// reused; a bond law's first counter word is the bond's id, not a particle's).
 constexpr std::uint32_t kStreamLangevinForce = 1;
 constexpr std::uint32_t kStreamLangevinTorque = 2;
+constexpr std::uint32_t kStreamBondWeakening = 3;  // models/sb/weakening.hpp
 
 }  // namespace kiesel::models::rng
