@@ -35,14 +35,17 @@ inline bool flag(const BondMaterialInputs& in, const char* name) {
     return v == 1;
 }
 
-inline std::vector<ParameterInfo> fracture_strain_parameters() {
-    return {{"fracture_strain_tension", "", 0.1,
-             "the bond breaks where its strain (L - L0)/L0 exceeds this; 0: never (MUSEN's FRACTURE_STRAIN_TENSION)",
-             Constraint::NonNegative},
-            {"fracture_strain_compression", "", 0,
-             "the bond breaks where its strain falls below minus this; 0: never (MUSEN's "
-             "FRACTURE_STRAIN_COMPRESSION)",
-             Constraint::NonNegative}};
+// The fracture strains, with what MUSEN calls them in the model at hand.
+inline std::vector<ParameterInfo> fracture_strain_parameters(
+    const char* musen_tension = "MUSEN's FRACTURE_STRAIN_TENSION",
+    const char* musen_compression = "MUSEN's FRACTURE_STRAIN_COMPRESSION") {
+    return {
+        {"fracture_strain_tension", "", 0.1,
+         std::string("the bond breaks where its strain (L - L0)/L0 exceeds this; 0: never (") + musen_tension + ")",
+         Constraint::NonNegative},
+        {"fracture_strain_compression", "", 0,
+         std::string("the bond breaks where its strain falls below minus this; 0: never (") + musen_compression + ")",
+         Constraint::NonNegative}};
 }
 
 inline std::vector<ParameterInfo> perfectly_plastic_parameters() {

@@ -11,7 +11,10 @@ Entry<models::WeakeningBond, BondMaterialInputs> entry(Tag<models::WeakeningBond
          "w: where a stress passes yield_strength, the bond keeps w u of it, u uniform in (0, 1) drawn per bond and "
          "step from the scene's seed (MUSEN's WEAKENING_FACTOR)",
          Constraint::Fraction}};
-    for (ParameterInfo& f : plastic_bonds::fracture_strain_parameters()) parameters.push_back(std::move(f));
+    for (ParameterInfo& f : plastic_bonds::fracture_strain_parameters(
+             "MUSEN's BREAKAGE_STRAIN; its CONSIDER_BREAKAGE = 0 is both strains 0",
+             "MUSEN's COMPRESSIVE_BREAK = 1 is 2 x BREAKAGE_STRAIN"))
+        parameters.push_back(std::move(f));
     return {
         .info = {.law = "elastic bond that drops to a random share w u of its normal or shear stress each step that "
                         "stress passes the yield strength (u: counter-based, of seed, bond and step); breaks where "
