@@ -27,11 +27,11 @@ namespace kiesel {
 // current axis: tangential_displacement, tangential_plastic and
 // bending_moment normal to it, torsion_moment along it.
 struct BondState {
-    Vec3 tangential_displacement;  // m, xi: accumulated tangential motion of i's bond end relative to j's
-    Vec3 torsion_moment;           // N m, on particle i, along the axis (MUSEN: NormalMoment)
-    Vec3 bending_moment;           // N m, on particle i, normal to the axis (MUSEN: TangentialMoment)
-    Vec3 axis;                     // -, unit vector from j to i at the last evaluation; set at creation
-    Vec3 tangential_plastic;       // m, plastic part of xi (models with tangential plasticity; else 0)
+    Vec3 tangential_displacement;    // m, xi: accumulated tangential motion of i's bond end relative to j's
+    Vec3 torsion_moment;             // N m, on particle i, along the axis (MUSEN: NormalMoment)
+    Vec3 bending_moment;             // N m, on particle i, normal to the axis (MUSEN: TangentialMoment)
+    Vec3 axis;                       // -, unit vector from j to i at the last evaluation; set at creation
+    Vec3 tangential_plastic;         // m, plastic part of xi (models with tangential plasticity; else 0)
     real normal_plastic_strain = 0;  // -, plastic part of the strain (plastic models; else 0)
     real model_state = 0;            // the model's own scalar (docs/models.md says what; else 0)
     std::uint8_t broken = 0;         // 1 once the bond has broken; a broken bond acts no more
