@@ -160,7 +160,9 @@ TEST(Catalog, EveryBuiltInModelHasItsEntryAndBuilder) {
         EXPECT_EQ(bool(m.build_bond), m.family == catalog::Family::SolidBond) << m.name;
         EXPECT_EQ(m.role == catalog::Role::Field, m.family == catalog::Family::ExternalField) << m.name;
     }
-    EXPECT_EQ(built_in, 25);  // 23 contact and field models, 2 solid-bond models
+    // 23 contact and field models, 2 solid-bond models (elastic, kelvin) + 4 of h-models2 (plastic_concrete,
+    // aerogel, thermal, heat_conduction)
+    EXPECT_EQ(built_in, 25 + 4);
 }
 
 // catalog::needs reads the flags of the scene's models.

@@ -172,6 +172,7 @@ Needs needs(const Scene& scene) {
     note(Family::ParticleParticle, scene.particle_particle);
     note(Family::ParticleWall, scene.particle_wall);
     note(Family::ExternalField, scene.external_fields);
+    note(Family::SolidBond, scene.solid_bond);
     return n;
 }
 

@@ -33,8 +33,12 @@
 #include "kiesel/models/pp/sintering.hpp"
 #include "kiesel/models/pp/sintering_temperature.hpp"
 #include "kiesel/models/pw/heat_transfer.hpp"
+#include "kiesel/models/sb/aerogel.hpp"
 #include "kiesel/models/sb/elastic.hpp"
+#include "kiesel/models/sb/heat_conduction.hpp"
 #include "kiesel/models/sb/kelvin.hpp"
+#include "kiesel/models/sb/plastic_concrete.hpp"
+#include "kiesel/models/sb/thermal.hpp"
 
 // Kept out of clang-format, which would join the lines.
 // clang-format off
@@ -79,9 +83,13 @@
 // bond models (heat conduction through the bond) are stateless,
 // `evaluate(params, bond_inputs)` returning the heat flow into i (W). The
 // parameters are per bond material.
-#define KIESEL_SB_MODELS(BOND, ADDITIVE) \
-    BOND(ElasticBond, elastic)           \
-    BOND(KelvinBond, kelvin)
+#define KIESEL_SB_MODELS(BOND, ADDITIVE)         \
+    BOND(ElasticBond, elastic)                   \
+    BOND(KelvinBond, kelvin)                     \
+    BOND(PlasticConcreteBond, plastic_concrete)  \
+    BOND(AerogelBond, aerogel)                   \
+    BOND(ThermalBond, thermal)                   \
+    ADDITIVE(BondHeatConduction, heat_conduction)
 
 // The empty expansion, for the roles a use of a list skips.
 #define KIESEL_X_SKIP(Type, id)
