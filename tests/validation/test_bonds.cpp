@@ -89,8 +89,10 @@ bool same_bits(const T& a, const T& b) {
 // (the reference's). The chain settles to 0.99995 of it (the tip turns by 0.01 rad:
 // geometric nonlinearity of order 1e-4); the engines give 0.99994 after the 20 ms run.
 //
-// Time step: the stiffest mode (a sphere turning between two bonds) is stable up to
-// dt = 4e-6 s; dt = 2e-6 s. Drag medium_viscosity 0.25 Pa s is about critical for the
+// Time step: dt = 2e-6 s, 0.33 tau of the stiffest bond mode (sim::bond_time_step: the
+// stretching of a bond at the light middle sphere, tau = 2/omega = 6.05e-6 s), above the
+// 0.1 tau at which `kiesel run` warns; the leap-frog is stable up to dt = 4e-6 s here and the
+// static deflection does not depend on dt. Drag medium_viscosity 0.25 Pa s is about critical for the
 // slowest mode: within 1e-3 of the static deflection after 14 ms; 20 ms are run.
 TEST(Bonds, CantileverTipDeflection) {
     constexpr int kN = 41, kMid = 20, kBonds = kN - 1, kHalf = 20;
@@ -122,9 +124,9 @@ TEST(Bonds, CantileverTipDeflection) {
     for (int k = 0; k < 10000; ++k) sim.step();
     const Frame f = sim.frame();
 
-    const real e_i = kE * M_PI * std::pow(kRb, 4) / 4;                // N m^2
-    const real g_a = kE / (2 * (1 + kNu)) * M_PI * kRb * kRb;         // N
-    const real sum = kHalf * kHalf * kHalf / 3.0 - kHalf / 12.0;      // sum (j + 1/2)^2 = 2665
+    const real e_i = kE * M_PI * std::pow(kRb, 4) / 4;                                // N m^2
+    const real g_a = kE / (2 * (1 + kNu)) * M_PI * kRb * kRb;                         // N
+    const real sum = kHalf * kHalf * kHalf / 3.0 - kHalf / 12.0;                      // sum (j + 1/2)^2 = 2665
     const real expected = kF * kL0 * kL0 * kL0 / e_i * sum + kHalf * kF * kL0 / g_a;  // 2.717857e-4 m
     const real w_left = f.position[kMid].z - f.position[0].z;
     const real w_right = f.position[kMid].z - f.position[kN - 1].z;
