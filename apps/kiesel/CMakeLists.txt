@@ -6,6 +6,7 @@ add_library(kiesel_cli STATIC
   cmd_export.cpp
   cmd_models.cpp
   cmd_file.cpp
+  cmd_agglomerate.cpp
   progress.cpp
   signals.cpp
 )

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
                     "  kiesel export vtk hopper.h5 vtk/        files for ParaView\n"
                     "  kiesel models                           contact models and parameters\n"
                     "  kiesel file check hopper.h5             integrity of a results file (also cut, thin, merge)\n"
+                    "  kiesel agglomerate granule.yaml ...     a bonded spherical agglomerate for scenes\n"
                     "  kiesel COMMAND --help                   options of one command\n"
                     "\n") +
         kExitCodeHelp);
@@ -97,6 +98,7 @@ int main(int argc, char** argv) {
     add_export_command(app, action);
     add_models_command(app, action);
     add_file_command(app, action);
+    add_agglomerate_command(app, action);
 
     try {
         app.parse(argc, argv);

@@ -10,6 +10,10 @@ add_library(kiesel_scene STATIC
   scene/particle_blocks.cpp
   scene/wall_shapes.cpp
   scene/bond_blocks.cpp
+  scene/gap_pairs.cpp
+  scene/agglomerate_file.cpp
+  scene/agglomerate_blocks.cpp
+  scene/sphere_agglomerate.cpp
   scene/stl_reader.cpp
 )
 target_link_libraries(kiesel_scene PUBLIC kiesel_catalog kiesel_geometry yaml-cpp fmt::fmt)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "kiesel/io/scene/gap_pairs.hpp"
 #include "kiesel/io/scene/scene_parser.hpp"
 
 namespace kiesel::io::scene_detail {
@@ -56,6 +57,10 @@ void Parser::read_bonds(const Field& f) {
         else
             read_bond_generate_block(body);
     }
+}
+
+// After the particles (whose agglomerates bring bonds) and the bonds section.
+void Parser::finish_bonds() {
     check_bond_materials();
     if (bond_notes_.far > 0)
         scene_.warnings.push_back(fmt::format(
@@ -311,88 +316,33 @@ void Parser::read_bond_generate_block(const Field& f) {
     const std::size_t where = bond_sources_.size() - 1;
 
     const std::vector<ParticleInit>& ps = scene_.particles;
-    const std::size_t n = ps.size();
-    if (n < 2) return;
-    real r_max = 0;
-    Vec3 lo = ps[0].position, hi = ps[0].position;
-    for (const ParticleInit& p : ps) {
-        r_max = std::max(r_max, p.radius);
-        for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], p.position[c]), hi[c] = std::max(hi[c], p.position[c]);
-    }
-    const double cutoff = 2 * r_max + max_gap;  // the largest centre distance a bond can span
-    if (!(cutoff > 0)) return;                  // max_distance below -2 r_max: no pair qualifies
-
-    // Cells at least `cutoff` wide, so that a pair lies in the same or adjacent cells; widened
-    // where a sparse scene would need more cells than about 2 per particle.
-    double cell = cutoff;
-    std::int64_t dims[3];
-    for (;;) {
-        double cells = 1;
-        for (int c = 0; c < 3; ++c) {
-            dims[c] = static_cast<std::int64_t>(std::floor((hi[c] - lo[c]) / cell)) + 1;
-            cells *= static_cast<double>(dims[c]);
-        }
-        if (cells <= 2.0 * static_cast<double>(n) + 64) break;
-        cell *= 1.25;
-    }
-    const auto cell_of = [&](const Vec3& x, int c) {
-        return std::min(dims[c] - 1, static_cast<std::int64_t>(std::floor((x[c] - lo[c]) / cell)));
-    };
-    const std::size_t cell_count = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
-    std::vector<std::size_t> start(cell_count + 1, 0), members(n), home(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const Vec3& x = ps[k].position;
-        home[k] = static_cast<std::size_t>((cell_of(x, 2) * dims[1] + cell_of(x, 1)) * dims[0] + cell_of(x, 0));
-        ++start[home[k] + 1];
-    }
-    for (std::size_t c = 0; c < cell_count; ++c) start[c + 1] += start[c];
-    {
-        std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t k = 0; k < n; ++k) members[fill[home[k]]++] = k;  // ascending within each cell
-    }
-
     std::size_t clamped = 0;
-    std::vector<std::size_t> partners;
-    for (std::size_t a = 0; a < n; ++a) {
+    const auto takes = [&](std::size_t a) {
+        const auto ma = static_cast<std::size_t>(ps[a].material);
+        return side_a[ma] || side_b[ma];
+    };
+    for_each_gap_pair(ps, min_gap, max_gap, takes, [&](std::size_t a, std::size_t b) {
         const ParticleInit& p = ps[a];
-        const std::size_t ma = static_cast<std::size_t>(p.material);
-        if (!side_a[ma] && !side_b[ma]) continue;
-        partners.clear();
-        const std::int64_t ca[3] = {cell_of(p.position, 0), cell_of(p.position, 1), cell_of(p.position, 2)};
-        for (std::int64_t z = std::max<std::int64_t>(ca[2] - 1, 0); z <= std::min(ca[2] + 1, dims[2] - 1); ++z)
-            for (std::int64_t y = std::max<std::int64_t>(ca[1] - 1, 0); y <= std::min(ca[1] + 1, dims[1] - 1); ++y)
-                for (std::int64_t x = std::max<std::int64_t>(ca[0] - 1, 0); x <= std::min(ca[0] + 1, dims[0] - 1);
-                     ++x) {
-                    const auto c = static_cast<std::size_t>((z * dims[1] + y) * dims[0] + x);
-                    for (std::size_t s = start[c]; s < start[c + 1]; ++s)
-                        if (members[s] > a) partners.push_back(members[s]);
-                }
-        std::sort(partners.begin(), partners.end());
-        for (const std::size_t b : partners) {
-            const ParticleInit& q = ps[b];
-            const std::size_t mb = static_cast<std::size_t>(q.material);
-            if (!((side_a[ma] && side_b[mb]) || (side_b[ma] && side_a[mb]))) continue;
-            const real distance = norm(q.position - p.position);
-            const real gap = distance - p.radius - q.radius;
-            if (gap < min_gap || gap > max_gap) continue;
-            const int i = static_cast<int>(a), j = static_cast<int>(b);
-            if (!repeat && bond_where_.count(pair_key(i, j))) continue;  // MUSEN: no second bond on a pair
-            BondSpec bond;
-            bond.i = i;
-            bond.j = j;
-            bond.material = material;
-            const real smaller = 2 * std::min(p.radius, q.radius);
-            if (fixed_diameter) {
-                // MUSEN limits the diameter to the smaller particle's (min(d, 2 r1, 2 r2)).
-                bond.diameter = std::min(diameter, smaller);
-                clamped += diameter > smaller;
-            } else {
-                bond.diameter = fraction * smaller;
-            }
-            const std::string why = add_bond(bond, false, where, repeat);
-            if (!why.empty()) fail(f, fmt::format("particles {} and {}: {}", i, j, why));
+        const ParticleInit& q = ps[b];
+        const auto ma = static_cast<std::size_t>(p.material), mb = static_cast<std::size_t>(q.material);
+        if (!((side_a[ma] && side_b[mb]) || (side_b[ma] && side_a[mb]))) return;
+        const int i = static_cast<int>(a), j = static_cast<int>(b);
+        if (!repeat && bond_where_.count(pair_key(i, j))) return;  // MUSEN: no second bond on a pair
+        BondSpec bond;
+        bond.i = i;
+        bond.j = j;
+        bond.material = material;
+        const real smaller = 2 * std::min(p.radius, q.radius);
+        if (fixed_diameter) {
+            // MUSEN limits the diameter to the smaller particle's (min(d, 2 r1, 2 r2)).
+            bond.diameter = std::min(diameter, smaller);
+            clamped += diameter > smaller;
+        } else {
+            bond.diameter = fraction * smaller;
         }
-    }
+        const std::string why = add_bond(bond, false, where, repeat);
+        if (!why.empty()) fail(f, fmt::format("particles {} and {}: {}", i, j, why));
+    });
     if (clamped > 0)
         scene_.warnings.push_back(
             fmt::format("{}: {} generated bond{} got the smaller particle's diameter, less than "

@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 // Guards against input that would exhaust memory instead of failing cleanly: one lattice, and all
 // particles of a scene (at about 1.5 kB per particle in a run, run/memory_check.hpp, 1e8 particles
 // need some 150 GB; the run's own memory check refuses what does not fit the machine).
+// kMaxSceneParticles (scene_parser.hpp) also caps the agglomerate copies.
 constexpr std::int64_t kMaxLatticeParticles = 100'000'000;
-constexpr std::int64_t kMaxSceneParticles = 100'000'000;
 
 // The particle count of a lattice block, read ahead of the blocks so that lattices over the scene's
 // cap are refused before any is generated; 0 where the block is not a well-formed lattice (its own
@@ -43,11 +43,6 @@ std::int64_t lattice_count_ahead(const YAML::Node& block) {
     return total;
 }
 
-// Portable uniform double in [0, 1): the top 53 bits of the 64-bit draw. Not
-// std::uniform_real_distribution, whose algorithm differs between standard
-// libraries, so the same seed gives the same scene everywhere.
-double uniform01(std::mt19937_64& gen) { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
-
 // Particle-block defaults: material, radius and contact_radius written once for the items.
 struct BlockDefaults {
     std::optional<int> material;
@@ -56,6 +51,10 @@ struct BlockDefaults {
 };
 
 }  // namespace
+
+// Not std::uniform_real_distribution, whose algorithm differs between standard libraries, so the
+// same seed gives the same scene everywhere.
+double uniform01(std::mt19937_64& gen) { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
 
 std::vector<std::string> split_csv_row(const std::string& row) {
     std::vector<std::string> tokens;
@@ -106,17 +105,19 @@ void Parser::read_particles(const Field& f) {
         }
     }
     for (const Field& block : list(f)) {
-        const MapView m = map(block, {"list", "csv", "lattice"});
+        const MapView m = map(block, {"list", "csv", "lattice", "agglomerate"});
         if (m.entries.size() != 1)
             fail(m.entries.empty() ? block : m.entries[1].second,
-                 "each particle block has exactly one of the keys list, csv, lattice");
+                 "each particle block has exactly one of the keys list, csv, lattice, agglomerate");
         const auto& [kind, body] = m.entries.front();
         if (kind == "list")
             read_list_block(body);
         else if (kind == "csv")
             read_csv_block(body);
-        else
+        else if (kind == "lattice")
             read_lattice_block(body);
+        else
+            read_agglomerate_block(body);
     }
 }
 
@@ -135,20 +136,7 @@ void Parser::read_list_block(const Field& f) {
         p.position = vec3(required(im, "position"));
         if (im.has("velocity")) p.velocity = vec3(im.get("velocity"));
         if (im.has("angular_velocity")) p.angular_velocity = vec3(im.get("angular_velocity"));
-        if (im.has("orientation")) {
-            const Field q = im.get("orientation");
-            const char* want = "expected a list of 4 numbers (w, x, y, z), not all zero";
-            if (!q.node.IsSequence() || q.node.size() != 4) fail(q, std::string(want) + ", got " + describe(q.node));
-            double c[4];
-            for (std::size_t i = 0; i < 4; ++i) {
-                const YAML::Node n = q.node[i];
-                const auto x = n.IsScalar() ? parse_double(n.Scalar()) : std::nullopt;
-                if (!x || !std::isfinite(*x)) fail(q, fmt::format("{}; element {} is {}", want, i, describe(n)));
-                c[i] = *x;
-            }
-            if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) fail(q, want);
-            p.orientation = normalized(Quat{c[0], c[1], c[2], c[3]});
-        }
+        if (im.has("orientation")) p.orientation = quaternion(im.get("orientation"));
         if (im.has("material"))
             p.material = material_ref(im.get("material"));
         else if (d.material)

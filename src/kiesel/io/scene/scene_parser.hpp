@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -17,6 +18,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/mesh.hpp"
 #include "kiesel/core/scene.hpp"
+#include "kiesel/io/scene/agglomerate.hpp"
 
 namespace kiesel::io::scene_detail {
 
@@ -64,6 +66,13 @@ std::optional<std::int64_t> parse_int(std::string_view s);
 std::optional<std::uint64_t> parse_uint(std::string_view s);
 // The Field of one entry of the map `parent`: path parent.key, the key's line, the value's line.
 Field map_entry(const Field& parent, const YAML::Node& key, const YAML::Node& value);
+// The YAML tree of the text of file `name`, which must be text (a NUL byte or UTF-16 is refused);
+// syntax errors are InputErrors with the file and line (scene_reader.cpp).
+YAML::Node load_yaml(const std::string& text, const std::string& name);
+// At most this many particles in a scene, from all its particle blocks (particle_blocks.cpp says why).
+inline constexpr std::int64_t kMaxSceneParticles = 100'000'000;
+// Portable uniform double in [0, 1): the top 53 bits of the 64-bit draw (particle_blocks.cpp).
+double uniform01(std::mt19937_64& gen);
 // One row of a CSV table split into its values (separators: commas, spaces, tabs; particle_blocks.cpp).
 std::vector<std::string> split_csv_row(const std::string& row);
 
@@ -75,6 +84,8 @@ public:
     Parser(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
 
     Scene run(const YAML::Node& root);
+    // The agglomerate of an agglomerate file's YAML tree, this Parser's file (agglomerate_blocks.cpp).
+    Agglomerate read_agglomerate_file(const YAML::Node& root) const;
 
 private:
     [[noreturn]] void fail(int line, const std::string& path, const std::string& why) const {
@@ -99,6 +110,7 @@ private:
     bool boolean(const Field& f) const;
     std::int64_t integer(const Field& f, std::int64_t min, std::int64_t max) const;
     std::uint64_t seed(const Field& f) const;
+    Quat quaternion(const Field& f) const;  // [w, x, y, z], not all zero; normalised
     std::string resolve(const std::string& path) const;
 
     // --- sections (scene_reader.cpp, in the order run() reads them) ----------------
@@ -122,6 +134,9 @@ private:
     void read_list_block(const Field& f);
     void read_csv_block(const Field& f);
     void read_lattice_block(const Field& f);
+    // --- particle blocks of agglomerate copies (agglomerate_blocks.cpp) --------------
+    void read_agglomerate_block(const Field& f);
+    SphereAgglomerateSpec read_sphere_agglomerate_spec(const Field& f) const;
     // The text of the CSV file that `file_f` names (resolved into `path`), checked to be a text
     // file, without a UTF-8 byte-order mark; the errors name the file field or, for the
     // contents, the CSV file and `block_path`. Shared with the bonds' csv blocks.
@@ -137,6 +152,8 @@ private:
     // bond_sources_) names it in a later duplicate's error; `repeat` lets it join a pair already bonded.
     std::string add_bond(BondSpec b, bool length_given, std::size_t where, bool repeat);
     void check_bond_materials();
+    // The bond materials' checks and the bonds' warnings, once all bonds are read (run()).
+    void finish_bonds();
 
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);

@@ -56,6 +56,7 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("particles")) read_particles(m.get("particles"));
     if (m.has("walls")) read_walls(m.get("walls"));
     if (m.has("bonds")) read_bonds(m.get("bonds"));  // after the particles, whose indices it names
+    finish_bonds();  // the bond materials and warnings of the bonds section and the agglomerates
     if (scene_.bonded_contact && scene_.bonds.empty())
         scene_.warnings.push_back("interactions.bonded_contact is set, but the scene has no bonds");
     check_model_needs();
@@ -256,13 +257,11 @@ void check_scene_size(const std::string& name, std::uintmax_t bytes) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
-    check_scene_size(name, text.size());
+YAML::Node scene_detail::load_yaml(const std::string& text, const std::string& name) {
     // yaml-cpp would stop at a NUL or quote binary bytes in its messages: say what the file is instead.
     if (const std::string problem = text_file_problem(text); !problem.empty()) throw InputError(name, 0, "", problem);
-    YAML::Node root;
     try {
-        root = YAML::Load(text);
+        return YAML::Load(text);
     } catch (const YAML::Exception& e) {
         const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
         if (const auto [key_line, length] = overlong_key(text, line > 0 ? line : INT_MAX); key_line > 0)
@@ -272,6 +271,11 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
                                          length, kMaxYamlKeyChars));
         throw InputError(name, line, "", "YAML syntax error: " + e.msg);
     }
+}
+
+Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
+    check_scene_size(name, text.size());
+    const YAML::Node root = scene_detail::load_yaml(text, name);
     Scene scene;
     try {
         scene = scene_detail::Parser(name, base_dir).run(root);

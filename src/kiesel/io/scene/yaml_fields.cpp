@@ -177,6 +177,20 @@ std::uint64_t Parser::seed(const Field& f) const {
     return *v;
 }
 
+Quat Parser::quaternion(const Field& f) const {
+    const char* want = "expected a list of 4 numbers (w, x, y, z), not all zero";
+    if (!f.node.IsSequence() || f.node.size() != 4) fail(f, std::string(want) + ", got " + describe(f.node));
+    double c[4];
+    for (std::size_t i = 0; i < 4; ++i) {
+        const YAML::Node n = f.node[i];
+        const auto x = n.IsScalar() ? parse_double(n.Scalar()) : std::nullopt;
+        if (!x || !std::isfinite(*x)) fail(f, fmt::format("{}; element {} is {}", want, i, describe(n)));
+        c[i] = *x;
+    }
+    if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) fail(f, want);
+    return normalized(Quat{c[0], c[1], c[2], c[3]});
+}
+
 std::string Parser::resolve(const std::string& path) const {
     const fs::path p(path);
     if (p.is_absolute() || base_dir_.empty()) return p.lexically_normal().string();
