@@ -640,10 +640,13 @@ TEST(BondModelsCatalog, EntriesRolesAndFlags) {
         EXPECT_EQ(m->role, Role::Contact) << name;
         EXPECT_FALSE(m->uses_temperature) << name;
     }
-    // A scene whose bonds are thermal needs temperatures.
+    // A scene whose bonds are thermal needs temperatures; without bonds the bond law is unused
+    // (and the engines' law tables, which catalog::needs agrees with, build none).
     Scene scene;
     EXPECT_FALSE(catalog::needs(scene).temperatures);
     scene.solid_bond = {{"thermal", {}}};
+    EXPECT_FALSE(catalog::needs(scene).temperatures);
+    scene.bonds.push_back(BondSpec{});
     EXPECT_TRUE(catalog::needs(scene).temperatures);
     scene.solid_bond = {{"elastic", {}}, {"heat_conduction", {}}};
     EXPECT_TRUE(catalog::needs(scene).temperatures);
