@@ -38,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // harness read thousands.
         for (std::size_t k = 0; k < reader.frame_count() && k < 8; ++k) {
             const kiesel::Frame f = reader.read_frame(k);
-            if (f.position.size() != reader.particle_count() || f.walls.size() != reader.wall_count()) __builtin_trap();
+            if (f.position.size() != reader.particle_count() || f.walls.size() != reader.wall_count() ||
+                f.bond_state.size() != reader.bond_count())
+                __builtin_trap();
         }
         reader.refresh();
     } catch (const kiesel::InputError&) {

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the results fuzzer's seed corpus (fuzz/corpus/results/*.h5) with the current writer:
 # `kiesel run` (1 thread) on the scenes in fuzz/seed_scenes/, one of them killed with SIGKILL so that
-# its file is never closed, and a file with every optional dataset written by a test
-# (ResultsOptionalTest.FuzzSeed), as kiesel run saves none yet. Run it after a change of the results
+# its file is never closed, and files with every optional dataset and with bonds written by tests
+# (ResultsOptionalTest.FuzzSeed, ResultsBondsTest.FuzzSeed), as kiesel run saves none yet. Run it after a change of the results
 # format, then commit the files.
 #
 #   scripts/make_results_seeds.sh [BUILD_DIR]     (default build/release; needs kiesel and kiesel_tests)
@@ -33,4 +33,5 @@ for scene in fuzz/seed_scenes/*.yaml; do
     fi
 done
 KIESEL_WRITE_FUZZ_SEED="$repo_root/$out/optional_data.h5" "$tests" --gtest_filter=ResultsOptionalTest.FuzzSeed >/dev/null
+KIESEL_WRITE_FUZZ_SEED="$repo_root/$out/bonds.h5" "$tests" --gtest_filter=ResultsBondsTest.FuzzSeed >/dev/null
 ls -l "$out"

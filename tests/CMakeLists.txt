@@ -23,6 +23,9 @@ if(KIESEL_THRUST_INCLUDE_DIR)
   endif()
 endif()
 target_link_libraries(kiesel_tests PRIVATE kiesel_run GTest::gtest_main)
+# io/test_results_bonds.cpp damages files by hand with the HDF5 C API.
+target_include_directories(kiesel_tests PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(kiesel_tests PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

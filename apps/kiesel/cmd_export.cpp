@@ -22,11 +22,14 @@ struct ExportOptions {
 int export_vtk_files(const ExportOptions& o) {
     const io::ResultsReader results(o.results);  // InputError (exit 2) is reported by main()
     io::export_vtk(results, o.out_dir);
-    // export_vtk writes, per frame, one particles_<k>.vtp and one walls_<k>.vtp, then two .pvd series.
+    // export_vtk writes, per frame, one particles_<k>.vtp and one walls_<k>.vtp (and one bonds_<k>.vtp
+    // for a file with bonds), then one .pvd series of each.
     const std::size_t frames = results.frame_count();
+    const std::size_t series = results.contents().bonds ? 3 : 2;
     const std::filesystem::path dir(o.out_dir);
-    fmt::print("Wrote {} files for {} frames to {}\n", 2 * frames + 2, frames, o.out_dir);
+    fmt::print("Wrote {} files for {} frames to {}\n", series * (frames + 1), frames, o.out_dir);
     fmt::print("Open in ParaView:\n  {}\n  {}\n", (dir / "particles.pvd").string(), (dir / "walls.pvd").string());
+    if (results.contents().bonds) fmt::print("  {}\n", (dir / "bonds.pvd").string());
     return kExitOk;
 }
 
@@ -44,8 +47,9 @@ void add_export_command(CLI::App& app, CommandAction& action) {
     vtk->footer(
         "Writes VTK XML files for every saved frame k: DIR/particles_<k>.vtp (particles as points with radius,\n"
         "velocity, force, ... as point data) and DIR/walls_<k>.vtp (wall triangles at that time), and the time\n"
-        "series DIR/particles.pvd and DIR/walls.pvd to open in ParaView. DIR is created if needed; existing\n"
-        "files of the same names are replaced.\n"
+        "series DIR/particles.pvd and DIR/walls.pvd to open in ParaView. A file with solid bonds also gives\n"
+        "DIR/bonds_<k>.vtp (bonds as lines with force, normal_force, strain, broken as cell data) and\n"
+        "DIR/bonds.pvd. DIR is created if needed; existing files of the same names are replaced.\n"
         "\n"
         "Example:\n  kiesel export vtk hopper.h5 hopper_vtk && paraview hopper_vtk/particles.pvd");
     vtk->add_option("FILE", o->results, "Results file (.h5)")->required();

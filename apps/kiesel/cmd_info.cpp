@@ -30,8 +30,9 @@ void add_info_command(CLI::App& app, CommandAction& action) {
     CLI::App* cmd = app.add_subcommand("info", "Print an overview of a results file");
     cmd->footer(
         "Prints an overview of a results file written by `kiesel run`: file size, scene source, particles, walls,\n"
-        "materials, frames and their time range, time step, models, gravity, seed, and the contacts and active\n"
-        "particles at the last frame. Works on the file of a run that is still going or was killed. A file whose\n"
+        "bonds, materials, frames and their time range, time step, models, gravity, seed, and the contacts, active\n"
+        "particles and broken bonds at the last frame. Works on the file of a run that is still going or was killed. A "
+        "file whose\n"
         "static data is damaged (radii, material indices) is refused with exit code 2: see `kiesel file check`.\n"
         "\n"
         "Example:\n  kiesel info hopper.h5");

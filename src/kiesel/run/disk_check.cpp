@@ -27,6 +27,11 @@ namespace fs = std::filesystem;
 constexpr std::uint64_t kParticleBytes = 5 * 3 * 8 + 4 * 8 + 1 + 8;
 // Per frame and wall: offset, velocity, angular velocity, force, torque, rotation.
 constexpr std::uint64_t kWallBytes = 5 * 3 * 8 + 4 * 8;
+// Per frame and bond: force, strain, and the state (4 vectors, the plastic vector, 2 scalars, the
+// broken byte): the /frames/bond_* rows.
+constexpr std::uint64_t kBondBytes = 3 * 8 + 8 + 5 * 3 * 8 + 2 * 8 + 1;
+// The /bonds table: two uint32 ids, diameter, initial length, material.
+constexpr std::uint64_t kBondTableBytes = 2 * 4 + 2 * 8 + 4;
 // Per frame: time, step, two contact counts, and the history index (4 counters, the skin factor).
 constexpr std::uint64_t kFrameScalarBytes = 4 * 8 + 5 * 8;
 // Contact history rows: two uint32 ids, a tangential spring of 3 doubles and an aux value (saved
@@ -48,9 +53,11 @@ std::uint64_t estimate_results_bytes(const Scene& scene, std::size_t frames) {
     const std::uint64_t history = row * (kPairContactsPerParticle + kWallContactsPerParticle);
     std::uint64_t per_frame =
         saturating_mul_add(n, kParticleBytes + history, saturating_mul_add(w, kWallBytes, kFrameScalarBytes));
+    per_frame = saturating_mul_add(scene.bonds.size(), kBondBytes, per_frame);
     per_frame = saturating_mul_add(1, per_frame, kFrameOverhead);
     std::uint64_t fixed = kFixedOverhead + scene.source_text.size() + scene.source_file.size();
     fixed = saturating_mul_add(n, 2 * 8 + 4, fixed);  // radius, contact radius, material
+    fixed = saturating_mul_add(scene.bonds.size(), kBondTableBytes, fixed);
     for (const Material& m : scene.materials) fixed = saturating_mul_add(1, fixed, 3 * 8 + m.name.size() + 16);
     for (const WallSpec& wall : scene.walls) {
         fixed = saturating_mul_add(wall.mesh.vertices.size(), 3 * 8, fixed);

@@ -6,7 +6,7 @@ namespace kiesel::run {
 
 io::ResultsContents results_contents_for(const Scene& scene) {
     const sim::LawTables laws = sim::make_law_tables(scene);
-    return io::ResultsContents{laws.temperatures, laws.aux, laws.aux, laws.rolling, laws.rolling};
+    return io::ResultsContents{laws.temperatures, laws.aux, laws.aux, laws.rolling, laws.rolling, !scene.bonds.empty()};
 }
 
 }  // namespace kiesel::run

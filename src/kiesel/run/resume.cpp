@@ -206,6 +206,43 @@ void check_walls(const Scene& scene, const io::ResultsReader& results, const std
     }
 }
 
+bool same_bits(real a, real b) { return std::memcmp(&a, &b, sizeof(real)) == 0; }
+
+// The bonds the scene gives now against the file's /bonds: count, then each bond's particles,
+// diameter and initial length (bit for bit) and material. The saved bond states (per bond, in this
+// order) belong to exactly these bonds; other bonds would continue another run.
+void check_bonds(const Scene& scene, const io::ResultsReader& results, const std::string& results_path) {
+    const std::vector<BondSpec>& used = results.bonds();
+    if (scene.bonds.size() != used.size())
+        throw InputError(
+            results_path, 0, "/bonds",
+            used.empty() && !results.contents().bonds
+                ? fmt::format("the stored scene now gives {} bonds, but the file holds no bond table (written by a "
+                              "Kiesel that did not save bonds, {}?); start a new run",
+                              scene.bonds.size(), results.kiesel_version())
+                : fmt::format("the stored scene now gives {} bonds, the file has {} (did the bonds' CSV file "
+                              "change?); restore the file or start a new run",
+                              scene.bonds.size(), used.size()));
+    for (std::size_t k = 0; k < used.size(); ++k) {
+        const BondSpec &now = scene.bonds[k], &then = used[k];
+        std::string diff;
+        if (now.i != then.i || now.j != then.j)
+            diff =
+                fmt::format("joins particles {} and {} now, the run's joined {} and {}", now.i, now.j, then.i, then.j);
+        else if (!same_bits(now.diameter, then.diameter))
+            diff = fmt::format("its diameter is now {:.17g} m, the run used {:.17g} m", now.diameter, then.diameter);
+        else if (!same_bits(now.initial_length, then.initial_length))
+            diff = fmt::format("its initial length is now {:.17g} m, the run used {:.17g} m", now.initial_length,
+                               then.initial_length);
+        else if (now.material != then.material)
+            diff = fmt::format("its material is now index {}, the run used {}", now.material, then.material);
+        if (!diff.empty())
+            throw InputError(
+                results_path, 0, "/bonds",
+                fmt::format("bond {}: {}; restore the scene (or its bonds' CSV file) or start a new run", k, diff));
+    }
+}
+
 }  // namespace
 
 ResumePoint load_resume_point(const std::string& results_path) {
@@ -239,6 +276,8 @@ ResumePoint load_resume_point(const std::string& results_path) {
     r.scene.source_text = results.scene_text();
     check_particles(r.scene, results, results_path);
     check_walls(r.scene, results, results_path, folder);
+    // The frame's bond_state (read with it, one per bond) is what the engines restore.
+    check_bonds(r.scene, results, results_path);
     return r;
 }
 

@@ -23,7 +23,10 @@ struct ResumePoint {
 // complete frame or none with a contact history, the scene's files found in none of those folders
 // (the message lists them), or a scene that no longer gives what the run used: the particles'
 // count, radius, contact radius and material, and each wall's name, material, rotation center,
-// vertices (bit for bit) and triangles (the message says what differs, e.g. which vertex moved).
+// vertices (bit for bit) and triangles (the message says what differs, e.g. which vertex moved),
+// and the bonds' count and each bond's particles, diameter, initial length (bit for bit) and
+// material (a file without a bond table has no bonds). The frame carries the bond states
+// (Frame::bond_state) the run continues from.
 ResumePoint load_resume_point(const std::string& results_path);
 
 }  // namespace kiesel::run

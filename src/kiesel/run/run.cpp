@@ -195,6 +195,8 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     summary.contacts_pp = stats.contacts_pp;
     summary.contacts_pw = stats.contacts_pw;
     summary.lost_particles = stats.lost_particles;
+    summary.bonds = r.setup.scene.bonds.size();
+    summary.broken_bonds = last_frame.broken_bond_count();  // the end state: the last step is always saved
     summary.verlet_rebuilds = stats.verlet_rebuilds;
     summary.skin = stats.skin;
     summary.skin_memory_cap = stats.skin_memory_cap;

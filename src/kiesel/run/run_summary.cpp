@@ -60,6 +60,7 @@ std::string summary_text(const RunSummary& s) {
                        plural(static_cast<std::size_t>(s.threads), "thread", "threads"));
     out += fmt::format("  contacts at end  {} particle-particle, {} particle-wall\n", s.contacts_pp, s.contacts_pw);
     out += fmt::format("  lost particles   {}\n", s.lost_particles);
+    if (s.bonds > 0) out += fmt::format("  bonds            {} of {} broken\n", s.broken_bonds, s.bonds);
     out += fmt::format("  Verlet rebuilds  {}\n", s.verlet_rebuilds);
     out += fmt::format("  final skin       {:.4g} m{}\n", s.skin,
                        s.skin_memory_cap > 0
@@ -87,6 +88,8 @@ std::string summary_json(const RunSummary& s) {
     out += fmt::format("  \"contacts_pp\": {},\n", s.contacts_pp);
     out += fmt::format("  \"contacts_pw\": {},\n", s.contacts_pw);
     out += fmt::format("  \"lost_particles\": {},\n", s.lost_particles);
+    out += fmt::format("  \"bonds\": {},\n", s.bonds);
+    out += fmt::format("  \"broken_bonds\": {},\n", s.broken_bonds);
     out += fmt::format("  \"verlet_rebuilds\": {},\n", s.verlet_rebuilds);
     out += fmt::format("  \"skin_m\": {},\n", json_number(s.skin));
     out += fmt::format("  \"skin_memory_cap_m\": {},\n", json_number(s.skin_memory_cap));

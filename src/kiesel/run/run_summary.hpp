@@ -21,6 +21,8 @@ struct RunSummary {
     std::uint64_t contacts_pp = 0;
     std::uint64_t contacts_pw = 0;
     std::uint64_t lost_particles = 0;
+    std::uint64_t bonds = 0;         // solid bonds of the scene
+    std::uint64_t broken_bonds = 0;  // of those, broken at the last saved frame (the end state)
     std::uint64_t verlet_rebuilds = 0;
     double skin = 0;                           // m
     double skin_memory_cap = 0;                // m, the largest skin the device memory limit allowed; 0 = never capped

@@ -162,6 +162,54 @@ std::string walls_vtp(const std::vector<WallSpec>& walls, const Frame& frame) {
     return out + kFileFooter;
 }
 
+std::string bonds_vtp(const ResultsReader& results, const Frame& frame) {
+    const std::vector<BondSpec>& bonds = results.bonds();
+    const std::size_t n = frame.position.size(), b = bonds.size();
+    std::vector<std::int64_t> connectivity, offsets, id(b);
+    std::vector<std::int32_t> material(b);
+    std::vector<double> diameter(b), normal_force(b), strain(b);
+    std::vector<Vec3> force(b);
+    std::vector<std::uint8_t> broken(b);
+    connectivity.reserve(2 * b);
+    offsets.reserve(b);
+    for (std::size_t k = 0; k < b; ++k) {
+        connectivity.push_back(bonds[k].i);
+        connectivity.push_back(bonds[k].j);
+        offsets.push_back(static_cast<std::int64_t>(2 * (k + 1)));
+        id[k] = static_cast<std::int64_t>(k);
+        material[k] = bonds[k].material;
+        diameter[k] = bonds[k].diameter;
+        // A frame without bond data (a file without bonds) gives zeros.
+        if (k < frame.bond_force.size()) force[k] = frame.bond_force[k];
+        if (k < frame.bond_strain.size()) strain[k] = frame.bond_strain[k];
+        if (k < frame.bond_state.size()) {
+            broken[k] = frame.bond_state[k].broken;
+            // The axis points from j to i, and the force is the one on i: tension pulls i towards j.
+            normal_force[k] = -dot(force[k], frame.bond_state[k].axis);
+        }
+    }
+    std::string out = file_header();
+    out += fmt::format(R"(    <Piece NumberOfPoints="{}" NumberOfVerts="0" NumberOfLines="{}" NumberOfStrips="0" )"
+                       R"(NumberOfPolys="0">)"
+                       "\n",
+                       n, b);
+    out += "      <CellData Scalars=\"normal_force\" Vectors=\"force\">\n";
+    data_array(out, "Int64", "id", 1, id);
+    data_array(out, "Int32", "material", 1, material);
+    data_array(out, "Float64", "diameter", 1, diameter);
+    data_array(out, "Float64", "force", 3, force);
+    data_array(out, "Float64", "normal_force", 1, normal_force);
+    data_array(out, "Float64", "strain", 1, strain);
+    data_array(out, "UInt8", "broken", 1, broken);
+    out += "      </CellData>\n      <Points>\n";
+    data_array(out, "Float64", "position", 3, frame.position);
+    out += "      </Points>\n      <Lines>\n";
+    data_array(out, "Int64", "connectivity", 1, connectivity);
+    data_array(out, "Int64", "offsets", 1, offsets);
+    out += "      </Lines>\n";
+    return out + kFileFooter;
+}
+
 std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries) {
     std::string out = fmt::format(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"{}\">\n  <Collection>\n",
@@ -183,14 +231,20 @@ void export_vtk(const ResultsReader& results, const std::string& out_dir) {
         fail(out_dir, "", why);
     }
 
-    std::vector<std::pair<double, std::string>> particle_files, wall_files;
+    // Bond files only for a file with bonds.
+    const bool bonds = results.contents().bonds;
+    std::vector<std::pair<double, std::string>> particle_files, wall_files, bond_files;
+    const auto write_series = [&] {
+        write_text_file(dir / "particles.pvd", pvd_collection(particle_files));
+        write_text_file(dir / "walls.pvd", pvd_collection(wall_files));
+        if (bonds) write_text_file(dir / "bonds.pvd", pvd_collection(bond_files));
+    };
     for (std::size_t k = 0; k < results.frame_count(); ++k) {
         const Frame frame = results.read_frame(k);
         // The frames before a damaged one are exported, with series files that list them.
         const std::string where = fmt::format("frame {} (t = {:g} s)", k, frame.time);
         if (const std::vector<std::string> bad = frame_problems(frame, where, 1); !bad.empty()) {
-            write_text_file(dir / "particles.pvd", pvd_collection(particle_files));
-            write_text_file(dir / "walls.pvd", pvd_collection(wall_files));
+            write_series();
             fail(results.path(), "",
                  fmt::format("{}: not exported, nor the frames after it (the file is damaged: `kiesel file check` "
                              "lists every problem); {}",
@@ -203,9 +257,12 @@ void export_vtk(const ResultsReader& results, const std::string& out_dir) {
         wall_files.emplace_back(frame.time, numbered("walls", k));
         write_text_file(dir / particle_files.back().second, particles_vtp(results, frame));
         write_text_file(dir / wall_files.back().second, walls_vtp(results.walls(), frame));
+        if (bonds) {
+            bond_files.emplace_back(frame.time, numbered("bonds", k));
+            write_text_file(dir / bond_files.back().second, bonds_vtp(results, frame));
+        }
     }
-    write_text_file(dir / "particles.pvd", pvd_collection(particle_files));
-    write_text_file(dir / "walls.pvd", pvd_collection(wall_files));
+    write_series();
 }
 
 }  // namespace kiesel::io

@@ -13,7 +13,8 @@ namespace kiesel::io {
 // for every saved frame k, out_dir/particles_<k:06d>.vtp (particles as points
 // with Verts cells) and out_dir/walls_<k:06d>.vtp (all wall triangles moved to
 // that time, CellData wall_id), plus particles.pvd and walls.pvd listing them
-// with timestep = the frame's time. Arrays are inline base64 binary with a
+// with timestep = the frame's time; for a file with bonds also
+// out_dir/bonds_<k:06d>.vtp and bonds.pvd. Arrays are inline base64 binary with a
 // UInt64 byte-count header. Creates out_dir if needed; throws InputError if it
 // or a file in it cannot be written. Refuses (InputError, nothing written) a
 // file whose static data `kiesel file check` calls damaged (radii, material
@@ -31,6 +32,12 @@ std::string particles_vtp(const ResultsReader& results, const Frame& frame);
 // All walls' triangles at `frame`: each initial mesh rotated by the wall's
 // rotation about its rotation_center, then shifted by its offset.
 std::string walls_vtp(const std::vector<WallSpec>& walls, const Frame& frame);
+// The bonds at `frame` as lines: the points are the particle centres (point i
+// = particle i), one Lines cell per bond from particle i to particle j, in
+// /bonds order, broken ones included. CellData: id (Int64), material (Int32),
+// diameter (m), force (N, on particle i), normal_force (N, the signed normal
+// part, > 0 in tension: -force . axis), strain (-), broken (UInt8, 0 or 1).
+std::string bonds_vtp(const ResultsReader& results, const Frame& frame);
 // A .pvd collection of (time in s, file name relative to the .pvd) entries.
 std::string pvd_collection(const std::vector<std::pair<double, std::string>>& entries);
 

@@ -65,6 +65,15 @@ Frame interpolate_between(const Frame& a, const Frame& b, double t) {
     const Frame& nearer = s < 0.5 ? a : b;
     f.contacts_pp = nearer.contacts_pp;
     f.contacts_pw = nearer.contacts_pw;
+    // Bonds (where both frames have the same ones): force and strain like the particle forces; the
+    // state (moments, broken) is not a quantity to blend, it is the nearer frame's like the counts.
+    const std::size_t bonds = a.bond_state.size();
+    if (b.bond_state.size() == bonds && a.bond_force.size() == bonds && b.bond_force.size() == bonds &&
+        a.bond_strain.size() == bonds && b.bond_strain.size() == bonds) {
+        f.bond_state = nearer.bond_state;
+        f.bond_force = blend(a.bond_force, b.bond_force, vec);
+        f.bond_strain = blend(a.bond_strain, b.bond_strain, [s](double x, double y) { return x + (y - x) * s; });
+    }
     return f;  // history stays invalid: there is no contact history between saves
 }
 

@@ -14,8 +14,9 @@ namespace kiesel::io {
 //   when the two lie in opposite hemispheres (q and -q are the same rotation);
 //   active = active in both; walls the same way (offset, velocity, angular
 //   velocity, force, torque by lerp, rotation by nlerp); step rounded from the
-//   lerp of the two steps; contact counts of the nearer frame; no contact
-//   history (history.valid = false).
+//   lerp of the two steps; contact counts of the nearer frame; bond forces and
+//   strains a + s (b - a), bond states of the nearer frame (where both frames
+//   have the same bonds); no contact history (history.valid = false).
 // Throws std::out_of_range for a t outside [first saved time, last saved time]
 // (also for a file without frames or a non-finite t).
 Frame interpolate_frame(const ResultsReader& results, double t);

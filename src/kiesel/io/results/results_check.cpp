@@ -169,11 +169,12 @@ bool passes(Check, const Quat& q) { return finite(q); }
 bool passes(Check check, double x) { return std::isfinite(x) && (check != Check::Absolute || x >= 0); }
 bool passes(Check check, std::uint8_t x) { return check != Check::Flag || x <= 1; }
 
-// The values of one per-particle dataset of a frame: how many fail its check,
-// reported as one problem of the dataset's kind.
+// The values of one per-particle (per-bond) dataset of a frame: how many fail
+// its check, reported as one problem of the dataset's kind. `item` names what
+// a value belongs to: "particle" or "bond".
 template <class T>
-void check_particles(const FrameDataset& d, const std::vector<T>& values, const std::string& where,
-                     Problems& problems) {
+void check_values(const FrameDataset& d, const std::vector<T>& values, const std::string& where, const char* item,
+                  Problems& problems) {
     std::size_t bad = 0, first = 0;
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!passes(d.check, values[i]) && bad++ == 0) first = i;
@@ -183,14 +184,14 @@ void check_particles(const FrameDataset& d, const std::vector<T>& values, const 
         const auto value = +values[first];  // a number, also for uint8_t
         if (d.check == Check::Flag)
             return problems.add(fmt::format("{} flag", d.name),
-                                fmt::format("{}: {} {} flag{} neither 0 nor 1 (first: particle {}, value {})", where,
-                                            bad, d.name, s, first, value));
+                                fmt::format("{}: {} {} flag{} neither 0 nor 1 (first: {} {}, value {})", where, bad,
+                                            d.name, s, item, first, value));
         if (d.check == Check::Absolute)
-            return problems.add(d.name, fmt::format("{}: {} {}{} not finite or below 0 {} (first: particle {}, {} {})",
-                                                    where, bad, d.name, s, d.unit, first, value, d.unit));
+            return problems.add(d.name, fmt::format("{}: {} {}{} not finite or below 0 {} (first: {} {}, {} {})", where,
+                                                    bad, d.name, s, d.unit, item, first, value, d.unit));
     }
     problems.add(fmt::format("non-finite {}", d.name),
-                 fmt::format("{}: {} non-finite {} value{} (first: particle {})", where, bad, d.name, s, first));
+                 fmt::format("{}: {} non-finite {} value{} (first: {} {})", where, bad, d.name, s, item, first));
 }
 
 // Whether every checked value of one wall's state passes.
@@ -213,12 +214,19 @@ bool wall_ok(const WallState& w) {
 // Checks one frame's values; `where` names it ("frame 3 (t = 0.1 s)").
 void check_frame(const Frame& f, const std::string& where, Problems& problems) {
     for (const FrameDataset& d : kFrameDatasets)
-        if (d.rows == Rows::Particles && d.check != Check::None)
+        if ((d.rows == Rows::Particles || d.rows == Rows::Bonds) && d.check != Check::None)
             std::visit(
                 [&](auto m) {
                     using M = MemberOf<decltype(m)>;
-                    if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>)
-                        check_particles(d, f.*m, where, problems);
+                    const char* item = d.rows == Rows::Bonds ? "bond" : "particle";
+                    if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>) {
+                        check_values(d, f.*m, where, item, problems);
+                    } else if constexpr (std::is_same_v<typename M::Class, BondState>) {
+                        std::vector<typename M::Value> values;
+                        values.reserve(f.bond_state.size());
+                        for (const BondState& b : f.bond_state) values.push_back(b.*m);
+                        check_values(d, values, where, item, problems);
+                    }
                 },
                 d.member);
     for (std::size_t w = 0; w < f.walls.size(); ++w)
@@ -256,6 +264,22 @@ void check_static(const ResultsReader& r, Problems& problems) {
         bool ok = finite(wall.rotation_center);
         for (const Vec3& v : wall.mesh.vertices) ok = ok && finite(v);
         if (!ok) problems.add("wall geometry", fmt::format("/walls/{}: non-finite vertex or rotation centre", w));
+    }
+    const std::size_t n = r.particle_count();
+    for (std::size_t k = 0; k < r.bond_count(); ++k) {
+        const BondSpec& b = r.bonds()[k];
+        if (b.i < 0 || b.j <= b.i || static_cast<std::size_t>(b.j) >= n)
+            problems.add("bond ids", fmt::format("/bonds/ids: bond {} joins particles {} and {} (the file has {}; "
+                                                 "the first id must be the smaller)",
+                                                 k, b.i, b.j, plural(n, "particle")));
+        if (!std::isfinite(b.diameter) || !(b.diameter > 0))
+            problems.add("bond diameter", fmt::format("/bonds/diameter: bond {} has diameter {} m", k, b.diameter));
+        if (!std::isfinite(b.initial_length) || !(b.initial_length > 0))
+            problems.add("bond length",
+                         fmt::format("/bonds/initial_length: bond {} has initial length {} m", k, b.initial_length));
+        if (b.material < 0 || static_cast<std::size_t>(b.material) >= m)
+            problems.add("bond material", fmt::format("/bonds/material: bond {} has material {} (the file has {})", k,
+                                                      b.material, plural(m, "material")));
     }
 }
 
@@ -503,8 +527,9 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
     std::string optional_data;
     for (const std::string& name : optional_datasets(r.contents()))
         optional_data += (optional_data.empty() ? "; with " : ", ") + name;
-    report.facts.push_back(fmt::format("contents    {}, {}, {}{}", plural(r.particle_count(), "particle"),
+    report.facts.push_back(fmt::format("contents    {}, {}, {}{}{}", plural(r.particle_count(), "particle"),
                                        plural(r.wall_count(), "wall"), plural(r.materials().size(), "material"),
+                                       r.contents().bonds ? ", " + plural(r.bond_count(), "bond") : std::string(),
                                        optional_data));
 
     // Row counts: /frames/time's length is the number of complete frames; the others may hold

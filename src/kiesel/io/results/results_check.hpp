@@ -33,7 +33,7 @@ struct CheckReport {
 // format_version; ResultsReader accepts it (every group, dataset and attribute
 // present with the right shapes); every dataset in /frames has as many rows as
 // /frames/time, or one more (a frame cut short by a kill, ignored by readers);
-// static data is valid (static_data_problems) and the time step finite and
+// static data is valid (static_data_problems, the bond table included) and the time step finite and
 // > 0; times and steps strictly increase; every frame reads back (its chunks
 // pass their Fletcher-32 checksums, where the file has them) with valid values
 // (frame_problems); time = step x time_step (to 4 ulps: the engines round the
@@ -54,11 +54,13 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
 // Each gives the problems, one line each as `file check` prints them (at most
 // `max_problems_per_kind` per kind, then a count); empty when there are none.
 // Static data: radii finite and > 0, contact radii finite and >= the radius,
-// material indices of particles and walls in range, material properties and
-// wall vertices finite.
+// material indices of particles, walls and bonds in range, material properties
+// and wall vertices finite, bond ids i < j in range, bond diameters and
+// initial lengths finite and > 0.
 std::vector<std::string> static_data_problems(const ResultsReader& results, std::size_t max_problems_per_kind = 5);
 // One frame's values: finite particle and wall states, active flags 0 or 1,
-// temperatures finite and >= 0. `where` names the frame in the lines
+// temperatures finite and >= 0, bond forces, strains and states finite and
+// broken flags 0 or 1. `where` names the frame in the lines
 // ("frame 3 (t = 0.1 s)").
 std::vector<std::string> frame_problems(const Frame& frame, const std::string& where,
                                         std::size_t max_problems_per_kind = 5);

@@ -13,6 +13,10 @@ struct ResultsContents {
     bool wall_aux = false;      // /history/wall_aux: ContactHistory::wall_aux, one per wall contact
     bool pair_rolling = false;  // /history/pair_rolling: ContactHistory::pair_rolling, one per pair contact
     bool wall_rolling = false;  // /history/wall_rolling: ContactHistory::wall_rolling, one per wall contact
+    // /bonds (the scene's bond table) and /frames/bond_*: Frame::bond_state, bond_force,
+    // bond_strain, one per bond. Unlike the flags above, the writer sets it from the scene (a file
+    // holds bonds exactly when its Scene::bonds is not empty), whatever the caller gives.
+    bool bonds = false;
 
     bool operator==(const ResultsContents&) const = default;
 };

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -192,6 +193,8 @@ struct ResultsReader::Impl {
     std::vector<int> material;
     std::vector<Material> materials;
     std::vector<WallSpec> walls;
+    std::vector<BondSpec> bonds;
+    std::string bond_model;
     std::size_t frame_count = 0;
     // One per row of kFrameDatasets (kHistoryDatasets); optional data
     // (results_contents.hpp) is open only where contents says so.
@@ -317,9 +320,36 @@ struct ResultsReader::Impl {
         }
     }
 
+    // The bond table, where the file has one (files of scenes without bonds, and files written
+    // before bonds were stored, have none: then no bonds and contents.bonds false). Ids and
+    // indices are taken as they are: results_check says whether they are in range.
+    void read_bonds() {
+        contents.bonds = optional_link(file.get(), kBondsGroup, "/bonds");
+        if (!contents.bonds) return;
+        Handle g = h5.group(file.get(), kBondsGroup, "/bonds");
+        const hid_t b = g.get();
+        bond_model = h5.attr_string(b, "sb_model", "/bonds/sb_model");
+        hsize_t n[4];
+        const auto ids = h5.dataset_numbers<std::uint32_t>(b, "ids", "/bonds/ids", H5T_NATIVE_UINT32, 2, 2, n[0]);
+        const auto diameter =
+            h5.dataset_numbers<double>(b, "diameter", "/bonds/diameter", H5T_NATIVE_DOUBLE, 1, 0, n[1]);
+        const auto initial_length =
+            h5.dataset_numbers<double>(b, "initial_length", "/bonds/initial_length", H5T_NATIVE_DOUBLE, 1, 0, n[2]);
+        const auto material = h5.dataset_numbers<int>(b, "material", "/bonds/material", H5T_NATIVE_INT, 1, 0, n[3]);
+        for (int i = 1; i < 4; ++i)
+            if (n[i] != n[0]) h5.fail("/bonds", "its datasets differ in length");
+        // An id past INT_MAX (a damaged file) stays out of range as INT_MAX.
+        const auto id = [](std::uint32_t v) {
+            return static_cast<int>(std::min<std::uint32_t>(v, std::numeric_limits<int>::max()));
+        };
+        bonds.resize(n[0]);
+        for (std::size_t k = 0; k < bonds.size(); ++k)
+            bonds[k] = BondSpec{id(ids[2 * k]), id(ids[2 * k + 1]), diameter[k], initial_length[k], material[k]};
+    }
+
     void open_series(hid_t frames_group, FrameSeries& s, const FrameDataset& d) {
         s.dataset = &d;
-        s.rows = rows_in_file(d.rows, n_particles, n_walls);
+        s.rows = rows_in_file(d.rows, n_particles, n_walls, bonds.size());
         s.dset = h5.dataset(frames_group, d.name, s.field());
         update_extent(s);
     }
@@ -333,7 +363,7 @@ struct ResultsReader::Impl {
             h5.fail(s.field(), "expected rank " + std::to_string(rank));
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
         if ((rank > 1 && dims[1] != s.rows) || (rank > 2 && dims[2] != s.dataset->cols))
-            h5.fail(s.field(), "shape does not match the scene's particle or wall count");
+            h5.fail(s.field(), "shape does not match the scene's particle, wall or bond count");
         s.frames = dims[0];
     }
 
@@ -342,7 +372,9 @@ struct ResultsReader::Impl {
         Handle g = h5.group(file.get(), "frames", "/frames");
         required_then_optional(kFrameDatasets, [&](std::size_t i) {
             const FrameDataset& d = kFrameDatasets[i];
-            if (d.optional) contents.*d.optional = optional_link(g.get(), d.name, std::string("/frames/") + d.name);
+            // The bond rows are there exactly when /bonds is (read_bonds): a missing one is an error.
+            if (d.optional && d.rows != Rows::Bonds)
+                contents.*d.optional = optional_link(g.get(), d.name, std::string("/frames/") + d.name);
             if (held(d, contents)) open_series(g.get(), series[i], d);
         });
         Handle hg = h5.group(file.get(), "history", "/history");
@@ -406,10 +438,14 @@ struct ResultsReader::Impl {
                                       std::vector<V> rows(n_walls);
                                       read_row(s, k, rows.data());
                                       for (std::size_t i = 0; i < n_walls; ++i) frame.walls[i].*m = rows[i];
+                                  } else if constexpr (std::is_same_v<C, BondState>) {
+                                      std::vector<V> rows(frame.bond_state.size());
+                                      read_row(s, k, rows.data());
+                                      for (std::size_t i = 0; i < rows.size(); ++i) frame.bond_state[i].*m = rows[i];
                                   } else if constexpr (std::is_same_v<C, ContactHistory>) {
                                       read_row(s, k, &(frame.history.*m));
                                   } else if constexpr (kIsVector<V>) {
-                                      (frame.*m).resize(n_particles);
+                                      (frame.*m).resize(s.rows);  // particles, or bonds
                                       read_row(s, k, (frame.*m).data());
                                   } else {
                                       read_row(s, k, &(frame.*m));
@@ -422,6 +458,7 @@ struct ResultsReader::Impl {
         const hsize_t k = index;
         Frame f;
         f.walls.resize(n_walls);
+        f.bond_state.resize(bonds.size());  // none without bonds
         HistoryRanges ranges;
         for (const FrameSeries& s : series)
             if (s.open()) read_values(s, k, f, ranges);
@@ -504,6 +541,7 @@ ResultsReader::ResultsReader(const std::string& path, const ResultsReadOptions& 
     impl_->read_materials();
     impl_->read_particles();
     impl_->read_walls();
+    impl_->read_bonds();
     impl_->open_frames();
 }
 
@@ -568,6 +606,9 @@ const std::vector<double>& ResultsReader::contact_radius() const { return impl_-
 const std::vector<int>& ResultsReader::material() const { return impl_->material; }
 const std::vector<Material>& ResultsReader::materials() const { return impl_->materials; }
 const std::vector<WallSpec>& ResultsReader::walls() const { return impl_->walls; }
+std::size_t ResultsReader::bond_count() const { return impl_->bonds.size(); }
+const std::vector<BondSpec>& ResultsReader::bonds() const { return impl_->bonds; }
+const std::string& ResultsReader::bond_model() const { return impl_->bond_model; }
 const ResultsContents& ResultsReader::contents() const { return impl_->contents; }
 
 }  // namespace kiesel::io

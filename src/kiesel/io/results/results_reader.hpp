@@ -50,8 +50,8 @@ public:
     std::vector<double> times() const;  // s, one per frame
     // Throws std::out_of_range for k >= frame_count(). The optional data
     // (temperature, the history's pair_aux, wall_aux, pair_rolling and
-    // wall_rolling) is filled where the file holds it (contents()) and left
-    // empty otherwise.
+    // wall_rolling; bond_state, bond_force and bond_strain, one per bond) is
+    // filled where the file holds it (contents()) and left empty otherwise.
     Frame read_frame(std::size_t k) const;
     const ResultsContents& contents() const;  // the optional data the file holds
 
@@ -82,6 +82,15 @@ public:
     // Initial meshes with name, material and rotation_center; the prescribed
     // velocity fields are not stored and come back zero.
     const std::vector<WallSpec>& walls() const;
+    // The scene's solid bonds (/bonds), in Scene::bonds order: the bond index of
+    // Frame::bond_state, bond_force and bond_strain. Empty (and contents().bonds
+    // false) in files of scenes without bonds and in files written before bonds
+    // were stored. Ids and material indices are as stored: check them with
+    // static_data_problems (results_check.hpp) before indexing with them.
+    std::size_t bond_count() const;
+    const std::vector<BondSpec>& bonds() const;
+    // The solid-bond models, their names joined by `+` (`elastic`); "" without bonds.
+    const std::string& bond_model() const;
 
 private:
     struct Impl;

@@ -3,8 +3,8 @@
 // results file, one row each. The writer creates, writes and closes them in
 // the order of these tables; the reader opens and reads them, the checker
 // checks their values, from the same rows. Adding a per-frame field is one
-// row here plus its Frame (WallState, ContactHistory) member, and for
-// optional data a ResultsContents flag. docs/results-format.md lists the
+// row here plus its Frame (WallState, ContactHistory, BondState) member, and
+// for optional data a ResultsContents flag. docs/results-format.md lists the
 // same rows, with the units and meanings given here.
 #include <hdf5.h>
 
@@ -43,6 +43,7 @@ enum class Rows {
     One,        // one value per frame: shape (F)
     Particles,  // one row per particle: (F, N), or (F, N, cols)
     Walls,      // one row per wall: (F, W), or (F, W, cols)
+    Bonds,      // one row per solid bond: (F, B), or (F, B, cols); only in files with bonds
 };
 
 // The two kinds of contact whose history is kept.
@@ -67,11 +68,16 @@ enum class Check {
 };
 
 // Where a /frames dataset's values live in a Frame.
-using FrameMember = std::variant<double Frame::*, std::uint64_t Frame::*,                 // Rows::One
-                                 std::vector<Vec3> Frame::*, std::vector<Quat> Frame::*,  // Rows::Particles
-                                 std::vector<double> Frame::*, std::vector<std::uint8_t> Frame::*, Vec3 WallState::*,
-                                 Quat WallState::*,                        // Rows::Walls: one per Frame::walls
-                                 double ContactHistory::*, HistoryIndex>;  // Rows::One, of Frame::history
+// Rows::One: double Frame::*, std::uint64_t Frame::*, and of Frame::history
+// double ContactHistory::*, HistoryIndex. Rows::Particles: the Frame vectors;
+// Rows::Bonds: the Frame vectors bond_force and bond_strain, and the BondState
+// members (one per Frame::bond_state). Rows::Walls: the WallState members (one
+// per Frame::walls).
+using FrameMember =
+    std::variant<double Frame::*, std::uint64_t Frame::*, std::vector<Vec3> Frame::*, std::vector<Quat> Frame::*,
+                 std::vector<double> Frame::*, std::vector<std::uint8_t> Frame::*, Vec3 WallState::*, Quat WallState::*,
+                 double ContactHistory::*, HistoryIndex, Vec3 BondState::*, double BondState::*,
+                 std::uint8_t BondState::*>;
 
 // One dataset /frames/<name>.
 struct FrameDataset {
@@ -120,6 +126,7 @@ inline constexpr std::array kFrameDatasets = [] {
     using enum Check;
     using Of = HistoryIndex::Of;
     constexpr bool ResultsContents::*always = nullptr;
+    constexpr bool ResultsContents::*bonds = &ResultsContents::bonds;
     return std::array{
         FrameDataset{"time", F64, One, 0, &Frame::time, always, None, "s",
                      "simulated time (its length = complete frames)"},
@@ -163,6 +170,29 @@ inline constexpr std::array kFrameDatasets = [] {
                      "number of those rows"},
         FrameDataset{"history_skin_factor", F64, One, 0, &ContactHistory::skin_factor, always, None, "-",
                      "the skin tuner's factor (skin / smallest contact radius) at that time"},
+        // Per solid bond, in the order of /bonds: the force and strain of the last step, then every
+        // field of BondState (what --resume restores bit for bit).
+        FrameDataset{"bond_force", F64, Bonds, 3, &Frame::bond_force, bonds, Finite, "N",
+                     "force of the bond on its particle i (j gets the opposite) in the step that led to this "
+                     "frame; 0 once broken"},
+        FrameDataset{"bond_strain", F64, Bonds, 0, &Frame::bond_strain, bonds, Finite, "-",
+                     "(L − L0) / L0 in that step"},
+        FrameDataset{"bond_tangential_displacement", F64, Bonds, 3, &BondState::tangential_displacement, bonds, Finite,
+                     "m", "accumulated tangential motion ξ of i's bond end relative to j's"},
+        FrameDataset{"bond_torsion_moment", F64, Bonds, 3, &BondState::torsion_moment, bonds, Finite, "N·m",
+                     "torsion moment on i, along the axis"},
+        FrameDataset{"bond_bending_moment", F64, Bonds, 3, &BondState::bending_moment, bonds, Finite, "N·m",
+                     "bending moment on i, normal to the axis"},
+        FrameDataset{"bond_axis", F64, Bonds, 3, &BondState::axis, bonds, Finite, "-",
+                     "unit vector from j to i at the last evaluation"},
+        FrameDataset{"bond_tangential_plastic", F64, Bonds, 3, &BondState::tangential_plastic, bonds, Finite, "m",
+                     "plastic part of ξ (0 in models without tangential plasticity)"},
+        FrameDataset{"bond_normal_plastic_strain", F64, Bonds, 0, &BondState::normal_plastic_strain, bonds, Finite, "-",
+                     "plastic part of the strain (0 in elastic models)"},
+        FrameDataset{"bond_model_state", F64, Bonds, 0, &BondState::model_state, bonds, Finite, "",
+                     "the bond model's own scalar (docs/models.md; 0 where unused)"},
+        FrameDataset{"bond_broken", U8, Bonds, 0, &BondState::broken, bonds, Flag, "-",
+                     "1 once the bond has broken (it acts no more), else 0"},
     };
 }();
 
@@ -271,16 +301,20 @@ constexpr bool consistent(const FrameDataset& d) {
                 using C = typename MemberOf<M>::Class;
                 using V = typename MemberOf<M>::Value;
                 using T = typename Unvector<V>::Type;
-                const Rows rows = std::is_same_v<C, WallState> ? Rows::Walls
-                                  : kIsVector<V>               ? Rows::Particles
-                                                               : Rows::One;
+                // A Frame vector is per particle, or per bond (bond_force, bond_strain).
+                const bool rows_fit = std::is_same_v<C, WallState>   ? d.rows == Rows::Walls
+                                      : std::is_same_v<C, BondState> ? d.rows == Rows::Bonds
+                                      : kIsVector<V> ? d.rows == Rows::Particles || d.rows == Rows::Bonds
+                                                     : d.rows == Rows::One;
+                // The bond rows are exactly the rows of the bonds flag.
+                const bool bond_rows_fit = (d.rows == Rows::Bonds) == (d.optional == &ResultsContents::bonds);
                 const bool checkable = d.check == Check::None ||
                                        (d.check == Check::Finite && d.element == Element::F64) ||
                                        (d.check == Check::Flag && d.element == Element::U8) ||
                                        (d.check == Check::Absolute && d.element == Element::F64 && d.cols == 0);
-                return d.element == element_of<T>() && d.cols == cols_of<T>() && d.rows == rows &&
+                return d.element == element_of<T>() && d.cols == cols_of<T>() && rows_fit && bond_rows_fit &&
                        (d.rows != Rows::Walls || d.check == Check::None || d.check == Check::Finite) && checkable &&
-                       (d.optional == nullptr || d.rows == Rows::Particles);
+                       (d.optional == nullptr || d.rows == Rows::Particles || d.rows == Rows::Bonds);
             }
         },
         d.member);
@@ -299,7 +333,8 @@ static_assert(std::string_view(kFrameDatasets.front().name) == "time" && kFrameD
               "the writer grows /frames/time last, the reader counts frames by it: it comes first");
 static_assert(std::ranges::all_of(kFrameDatasets, [](const FrameDataset& d) { return consistent(d); }),
               "a /frames row whose element, rows, columns, check or optional flag do not fit its member "
-              "(only per-particle rows may be optional)");
+              "(only per-particle and per-bond rows may be optional, the per-bond ones are those of the bonds "
+              "flag)");
 static_assert(std::ranges::all_of(kHistoryDatasets, [](const HistoryDataset& d) { return consistent(d); }),
               "a /history row whose element or columns do not fit its member's type");
 
@@ -311,11 +346,13 @@ bool held(const Dataset& d, const ResultsContents& contents) {
     return d.optional == nullptr || contents.*d.optional;
 }
 
-// The optional datasets a file with `contents` holds, by name, /frames first.
+// The optional datasets a file with `contents` holds, by name, /frames first;
+// the bond data (/bonds and the /frames/bond_* rows) as the one name "bonds".
 inline std::vector<std::string> optional_datasets(const ResultsContents& contents) {
     std::vector<std::string> names;
     for (const FrameDataset& d : kFrameDatasets)
-        if (d.optional && held(d, contents)) names.emplace_back(d.name);
+        if (d.optional && d.rows != Rows::Bonds && held(d, contents)) names.emplace_back(d.name);
+    if (contents.bonds) names.emplace_back("bonds");
     for (const HistoryDataset& d : kHistoryDatasets)
         if (d.optional && held(d, contents)) names.emplace_back(d.name);
     return names;
@@ -333,14 +370,16 @@ inline std::size_t contact_count(const ContactHistory& h, Contacts c) {
     return c == Contacts::Pair ? h.pair_count() : h.wall_count();
 }
 
-// The length of the Frame array that a per-particle dataset maps to (0 for
-// other rows).
+// The length of the Frame array that a per-particle or per-bond dataset maps
+// to (Frame::bond_state for the BondState rows; 0 for other rows).
 inline std::size_t array_size(const FrameDataset& d, const Frame& f) {
     return std::visit(
         [&](auto m) -> std::size_t {
             using M = MemberOf<decltype(m)>;
             if constexpr (std::is_same_v<typename M::Class, Frame> && kIsVector<typename M::Value>)
                 return (f.*m).size();
+            else if constexpr (std::is_same_v<typename M::Class, BondState>)
+                return f.bond_state.size();
             else
                 return 0;
         },
@@ -382,12 +421,12 @@ inline std::uint64_t& value_of(HistoryRanges& r, HistoryIndex i) {
 struct FrameSeries {
     const FrameDataset* dataset = nullptr;
     Handle dset;
-    hsize_t rows = 0;    // N or W; 0 for Rows::One
+    hsize_t rows = 0;    // N, W or B; 0 for Rows::One
     hsize_t frames = 0;  // extent along the frame axis, as the reader last read it
 
     bool open() const { return dset.valid(); }
     std::string field() const { return std::string("/frames/") + dataset->name; }
-    // Values in one frame (0 when there are no particles, or no walls).
+    // Values in one frame (0 when there are no particles, walls or bonds).
     hsize_t values_per_frame() const {
         const int rank = dataset->rank();
         return (rank > 1 ? rows : 1) * (rank > 2 ? dataset->cols : 1);
@@ -409,9 +448,22 @@ struct HistoryTable {
     std::string field() const { return std::string("/history/") + dataset->name; }
 };
 
-// The extent of a /frames dataset's second axis in a file of n particles and w walls.
-inline hsize_t rows_in_file(Rows rows, hsize_t n, hsize_t w) {
-    return rows == Rows::Particles ? n : rows == Rows::Walls ? w : 0;
+// The extent of a /frames dataset's second axis in a file of n particles, w walls and b bonds.
+inline hsize_t rows_in_file(Rows rows, hsize_t n, hsize_t w, hsize_t b) {
+    switch (rows) {
+        case Rows::Particles:
+            return n;
+        case Rows::Walls:
+            return w;
+        case Rows::Bonds:
+            return b;
+        case Rows::One:
+            break;
+    }
+    return 0;
 }
+
+// The static bond table /bonds (docs/results-format.md), in files with bonds.
+inline constexpr const char* kBondsGroup = "bonds";
 
 }  // namespace kiesel::io::detail

@@ -60,6 +60,19 @@ void append_particles(std::string& out, const ResultsReader& r) {
     out += "\n";
 }
 
+// Only for files with bonds: a file of a scene without them (or of an older Kiesel) says nothing.
+void append_bonds(std::string& out, const ResultsReader& r) {
+    if (!r.contents().bonds) return;
+    out += fmt::format("Bonds:          {}", r.bond_count());
+    if (!r.bonds().empty()) {
+        const auto [lo, hi] =
+            std::minmax_element(r.bonds().begin(), r.bonds().end(),
+                                [](const BondSpec& a, const BondSpec& b) { return a.diameter < b.diameter; });
+        out += fmt::format(" (diameter {:g} .. {:g} m)", lo->diameter, hi->diameter);
+    }
+    out += fmt::format(", model {}\n", r.bond_model());
+}
+
 void append_frames(std::string& out, const ResultsReader& r) {
     const std::size_t n = r.frame_count();
     if (n == 0) {
@@ -73,6 +86,8 @@ void append_frames(std::string& out, const ResultsReader& r) {
     out += fmt::format("Last frame:     t = {:g} s, step {}\n", last.time, last.step);
     out += fmt::format("  contacts:     {} particle-particle, {} particle-wall\n", last.contacts_pp, last.contacts_pw);
     out += fmt::format("  active:       {} of {} particles\n", active, last.active.size());
+    if (r.contents().bonds)
+        out += fmt::format("  bonds:        {} of {} broken\n", last.broken_bond_count(), last.bond_state.size());
 }
 
 }  // namespace
@@ -85,6 +100,7 @@ std::string summarize_results(const ResultsReader& r) {
     out += fmt::format("Scene file:     {}\n", r.source_file().empty() ? "(built in code)" : r.source_file());
     append_particles(out, r);
     append_walls(out, r);
+    append_bonds(out, r);
     append_materials(out, r);
     append_frames(out, r);
     out += fmt::format("Save interval:  {:g} s\n", r.save_interval());

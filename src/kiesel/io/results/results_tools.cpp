@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -63,6 +64,21 @@ ToolSummary copy_frames(const std::vector<FrameRef>& frames, const std::string& 
     return summary;
 }
 
+// Bit for bit: a continuation reads its bonds from the same scene.
+bool same_bond(const BondSpec& x, const BondSpec& y) {
+    return x.i == y.i && x.j == y.j && std::memcmp(&x.diameter, &y.diameter, sizeof(real)) == 0 &&
+           std::memcmp(&x.initial_length, &y.initial_length, sizeof(real)) == 0 && x.material == y.material;
+}
+
+// Every field of two bond states bit for bit (not the struct's padding).
+bool same_bond_state(const BondState& x, const BondState& y) {
+    const auto same = [](const auto& u, const auto& v) { return std::memcmp(&u, &v, sizeof u) == 0; };
+    return same(x.tangential_displacement, y.tangential_displacement) && same(x.torsion_moment, y.torsion_moment) &&
+           same(x.bending_moment, y.bending_moment) && same(x.axis, y.axis) &&
+           same(x.tangential_plastic, y.tangential_plastic) && same(x.normal_plastic_strain, y.normal_plastic_strain) &&
+           same(x.model_state, y.model_state) && x.broken == y.broken;
+}
+
 std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
     if (a.particle_count() != b.particle_count())
         return fmt::format("{} particles against {}", a.particle_count(), b.particle_count());
@@ -86,6 +102,11 @@ std::string describe_mismatch(const ResultsReader& a, const ResultsReader& b) {
             x.mesh.vertices != y.mesh.vertices || x.mesh.triangles != y.mesh.triangles)
             return fmt::format("wall {} ('{}' against '{}') differs", w, x.name, y.name);
     }
+    if (a.bond_count() != b.bond_count()) return fmt::format("{} bonds against {}", a.bond_count(), b.bond_count());
+    for (std::size_t k = 0; k < a.bond_count(); ++k)
+        if (!same_bond(a.bonds()[k], b.bonds()[k])) return fmt::format("bond {} differs", k);
+    if (a.bond_model() != b.bond_model())
+        return fmt::format("other solid-bond models ('{}' against '{}')", a.bond_model(), b.bond_model());
     // The output holds one set of optional datasets: a part without one would lose data.
     const ResultsContents &ca = a.contents(), &cb = b.contents();
     if (ca.temperature != cb.temperature)
@@ -137,6 +158,8 @@ std::string state_difference(const Frame& x, const Frame& y) {
         if (std::memcmp(&x.walls[w].offset, &y.walls[w].offset, sizeof(Vec3)) != 0 ||
             std::memcmp(&x.walls[w].rotation, &y.walls[w].rotation, sizeof(Quat)) != 0)
             return fmt::format("wall {}'s offset or rotation differs", w);
+    for (std::size_t k = 0; k < std::min(x.bond_state.size(), y.bond_state.size()); ++k)
+        if (!same_bond_state(x.bond_state[k], y.bond_state[k])) return fmt::format("bond {}'s state differs", k);
     return {};
 }
 
@@ -207,6 +230,8 @@ Scene scene_of(const ResultsReader& r) {
         s.particles[i].material = r.material()[i];
     }
     s.walls = r.walls();
+    s.bonds = r.bonds();
+    if (!s.bonds.empty()) s.solid_bond = models_from_names(r.bond_model());
     return s;
 }
 

@@ -12,7 +12,8 @@ namespace kiesel::io {
 // `thin`, `merge`). Each copies frames through ResultsReader and
 // ResultsWriter, so the output is an ordinary results file (same format,
 // static data, scene text and optional data (temperature, contact aux values,
-// rolling springs) as the input, crash-safe while it is written).
+// rolling springs, the bond table and per-bond state) as the input,
+// crash-safe while it is written).
 // Inputs may be files of runs that were killed or are still going: only
 // complete frames are copied. An output that exists is replaced; an output
 // that is one of the inputs is refused (InputError).
@@ -47,10 +48,10 @@ ToolSummary thin_results(const std::string& input, const std::string& output, st
 // first's frames (its last one holding a contact history; an earlier one when
 // the last frames were saved without history): `second`'s first frame must be
 // a frame of `first` with the same step, time and bit-identical positions,
-// velocities, angular velocities, orientations and wall positions. Frames of
+// velocities, angular velocities, orientations, wall positions and bond states. Frames of
 // `first` after it are dropped, with a warning in ToolSummary::warnings.
 // Throws InputError, saying why, when `second` is not such a continuation:
-// another scene (particle count, radii, contact radii, materials, walls),
+// another scene (particle count, radii, contact radii, materials, walls, bonds),
 // other optional data, another time step, seed, models or gravity, no frames,
 // a first frame after first's last (a gap), before its first (the files
 // swapped) or at no frame of it, or in another state. The output takes

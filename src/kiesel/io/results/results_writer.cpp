@@ -322,6 +322,7 @@ struct ResultsWriter::Impl {
     Handle file;
     std::size_t n_particles = 0;
     std::size_t n_walls = 0;
+    std::size_t n_bonds = 0;
     std::size_t frames = 0;
     ResultsContents contents;
     // One per row of kFrameDatasets (kHistoryDatasets); those of optional
@@ -403,11 +404,35 @@ struct ResultsWriter::Impl {
         }
     }
 
+    // The scene's bonds, once (only in files with bonds): Scene::bonds order is the bond index of
+    // the /frames/bond_* rows.
+    void write_bonds(const Scene& scene) {
+        if (!contents.bonds) return;
+        Handle g = h5.create_group(file.get(), kBondsGroup);
+        h5.attr(g.get(), "sb_model", model_names(scene.solid_bond));
+        std::vector<std::uint32_t> ids;
+        std::vector<double> diameter, initial_length;
+        std::vector<std::int32_t> material;
+        for (const BondSpec& b : scene.bonds) {
+            ids.push_back(static_cast<std::uint32_t>(b.i));
+            ids.push_back(static_cast<std::uint32_t>(b.j));
+            diameter.push_back(b.diameter);
+            initial_length.push_back(b.initial_length);
+            material.push_back(b.material);
+        }
+        const std::vector<hsize_t> dims{scene.bonds.size()};
+        h5.array(g.get(), "ids", H5T_STD_U32LE, H5T_NATIVE_UINT32, {scene.bonds.size(), 2}, ids.data());
+        h5.array(g.get(), "diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, diameter.data());
+        h5.array(g.get(), "initial_length", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims, initial_length.data());
+        h5.array(g.get(), "material", H5T_STD_I32LE, H5T_NATIVE_INT32, dims, material.data());
+    }
+
     void create_frames() {
         Handle g = h5.create_group(file.get(), "frames");
         for (std::size_t i = 0; i < kFrameDatasets.size(); ++i) {
             const FrameDataset& d = kFrameDatasets[i];
-            if (held(d, contents)) series[i] = h5.series(g.get(), d, rows_in_file(d.rows, n_particles, n_walls));
+            if (held(d, contents))
+                series[i] = h5.series(g.get(), d, rows_in_file(d.rows, n_particles, n_walls, n_bonds));
         }
         Handle hg = h5.create_group(file.get(), "history");
         // Contacts per frame: about 6 per particle in a dense packing (half its
@@ -449,6 +474,11 @@ struct ResultsWriter::Impl {
                                       rows.reserve(frame.walls.size());
                                       for (const WallState& w : frame.walls) rows.push_back(w.*m);
                                       h5.append(s, k, rows.data());
+                                  } else if constexpr (std::is_same_v<C, BondState>) {
+                                      std::vector<V> rows;
+                                      rows.reserve(frame.bond_state.size());
+                                      for (const BondState& b : frame.bond_state) rows.push_back(b.*m);
+                                      h5.append(s, k, rows.data());
                                   } else if constexpr (std::is_same_v<C, ContactHistory>) {
                                       h5.append(s, k, &(frame.history.*m));
                                   } else if constexpr (kIsVector<V>) {
@@ -488,6 +518,18 @@ struct ResultsWriter::Impl {
         for (const FrameDataset& d : kFrameDatasets)
             if (d.rows == Rows::Particles && d.optional)
                 optional_field(contents.*d.optional, array_size(d, frame), n_particles, d.name);
+        // The bond arrays: one entry per scene bond, none in a file without bonds.
+        const auto bond_field = [&](std::size_t got, const char* field) {
+            if (contents.bonds) {
+                need(got, n_bonds, field);
+            } else if (got != 0) {
+                throw std::invalid_argument(h5.path() + ": frame field '" + field +
+                                            "' is given, but the scene has no bonds");
+            }
+        };
+        bond_field(frame.bond_state.size(), "bond_state");
+        bond_field(frame.bond_force.size(), "bond_force");
+        bond_field(frame.bond_strain.size(), "bond_strain");
         const ContactHistory& h = frame.history;
         // A frame saved without history (valid == false) writes none of it.
         if (!h.valid) return;
@@ -612,8 +654,10 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
     ErrorSilencer quiet;
     Impl& m = *impl_;
     m.contents = contents;
+    m.contents.bonds = !scene.bonds.empty();  // the bonds are the scene's (results_contents.hpp)
     m.n_particles = scene.particles.size();
     m.n_walls = scene.walls.size();
+    m.n_bonds = scene.bonds.size();
 
     m.target = results_target(path);
     const fs::path& target = m.target;
@@ -649,6 +693,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
         m.write_materials(scene);
         m.write_particles(scene);
         m.write_walls(scene);
+        m.write_bonds(scene);
         m.create_frames();
         m.h5.check(H5Fstart_swmr_write(m.file.get()), "cannot start SWMR write mode");
         m.flush();

@@ -21,7 +21,8 @@ class ResultsWriter {
 public:
     // Creates (or replaces) `path` and stores the scene's static data, with
     // datasets for the optional per-frame data in `contents` (and none for the
-    // rest). A symbolic link at `path` is followed: the file is written at its
+    // rest); the bond table and per-bond datasets when the scene has bonds
+    // (contents.bonds is set from the scene). A symbolic link at `path` is followed: the file is written at its
     // target and the link stays. The directories above the file are created.
     // Throws InputError(path, 0, field, reason) if the file cannot be created,
     // if `path` exists and is not a regular file (a device node, FIFO,
@@ -42,8 +43,9 @@ public:
     // Appends one frame and flushes it to disk. The frame's arrays must hold
     // one entry per scene particle and `walls` one per scene wall; the optional
     // ones (temperature, the history's aux values and rolling springs) that
-    // much where `contents` has them, else nothing: otherwise std::invalid_argument
-    // (nothing is written). I/O failure and use after close() throw
+    // much where `contents` has them, else nothing; bond_state, bond_force and
+    // bond_strain one per scene bond (none without bonds): otherwise
+    // std::invalid_argument (nothing is written). I/O failure and use after close() throw
     // std::runtime_error.
     void write_frame(const Frame& frame);
 
