@@ -2,7 +2,8 @@
 # Regenerates the results fuzzer's seed corpus (fuzz/corpus/results/*.h5) with the current writer:
 # `kiesel run` (1 thread) on the scenes in fuzz/seed_scenes/, one of them killed with SIGKILL so that
 # its file is never closed, and files with every optional dataset and with bonds written by tests
-# (ResultsOptionalTest.FuzzSeed, ResultsBondsTest.FuzzSeed), as kiesel run saves none yet. Run it after a change of the results
+# (ResultsOptionalTest.FuzzSeed, ResultsBondsTest.FuzzSeed: kiesel run saves no aux values yet, and
+# the bond seed sets every bond field). Run it after a change of the results
 # format, then commit the files.
 #
 #   scripts/make_results_seeds.sh [BUILD_DIR]     (default build/release; needs kiesel and kiesel_tests)

@@ -196,8 +196,7 @@ bool has_checksum(const std::string& file, const char* dataset) {
     const hid_t dcpl = H5Dget_create_plist(d);
     unsigned flags = 0;
     std::size_t n = 0;
-    const bool yes =
-        H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, 0, nullptr, nullptr) >= 0;
+    const bool yes = H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, 0, nullptr, nullptr) >= 0;
     H5Pclose(dcpl);
     H5Dclose(d);
     H5Fclose(f);
@@ -350,7 +349,13 @@ TEST_F(ResultsBondsTest, CheckFindsADamagedBondTable) {
     };
     const std::vector<Case> cases = {
         {"an id out of range", "/bonds/ids", {1, 1}, {1, 1}, {99}, {}, "/bonds/ids: bond 1 joins particles 1 and 99"},
-        {"ids in the wrong order", "/bonds/ids", {0, 0}, {1, 2}, {2, 1}, {}, "/bonds/ids: bond 0 joins particles 2 and 1"},
+        {"ids in the wrong order",
+         "/bonds/ids",
+         {0, 0},
+         {1, 2},
+         {2, 1},
+         {},
+         "/bonds/ids: bond 0 joins particles 2 and 1"},
         {"an id past INT_MAX", "/bonds/ids", {2, 0}, {1, 1}, {0xffffffffu}, {}, "bond 2 joins particles 2147483647"},
         {"a zero diameter", "/bonds/diameter", {0}, {1}, {}, {0.0}, "/bonds/diameter: bond 0 has diameter 0 m"},
         {"a NaN length", "/bonds/initial_length", {2}, {1}, {}, {std::nan("")}, "bond 2 has initial length nan m"},
@@ -393,8 +398,9 @@ TEST_F(ResultsBondsTest, CheckFindsBadBondValues) {
         overwrite(p, "/frames/bond_broken", {1, 0}, {1, 1}, H5T_NATIVE_UINT8, &two);
         const auto report = kiesel::io::check_results(p);
         EXPECT_EQ(report.status, CheckStatus::Damaged);
-        EXPECT_TRUE(contains(problems_text(report), "frame 1 (t = 0.0015 s): 1 bond_broken flag neither 0 nor 1 "
-                                                    "(first: bond 0, value 2)"))
+        EXPECT_TRUE(contains(problems_text(report),
+                             "frame 1 (t = 0.0015 s): 1 bond_broken flag neither 0 nor 1 "
+                             "(first: bond 0, value 2)"))
             << report.text();
     }
     for (const char* dataset : {"/frames/bond_force", "/frames/bond_tangential_plastic", "/frames/bond_axis"}) {
@@ -404,8 +410,8 @@ TEST_F(ResultsBondsTest, CheckFindsBadBondValues) {
         const auto report = kiesel::io::check_results(p);
         EXPECT_EQ(report.status, CheckStatus::Damaged);
         const std::string name = std::string(dataset).substr(std::strlen("/frames/"));
-        EXPECT_TRUE(contains(problems_text(report), "frame 2 (t = 0.003 s): 1 non-finite " + name +
-                                                        " value (first: bond 1)"))
+        EXPECT_TRUE(
+            contains(problems_text(report), "frame 2 (t = 0.003 s): 1 non-finite " + name + " value (first: bond 1)"))
             << report.text();
     }
     for (const char* dataset : {"/frames/bond_strain", "/frames/bond_model_state"}) {
@@ -562,8 +568,8 @@ TEST_F(ResultsBondsTest, SummariesCountBondsAndBrokenBonds) {
     EXPECT_TRUE(contains(text, "  bonds:        1 of 3 broken\n")) << text;
     EXPECT_TRUE(contains(text, "Optional data:  bonds\n")) << text;
 
-    // The CLI prints the same (a file written by the writer: runs of scenes with bonds are refused
-    // until the engines simulate bonds).
+    // The CLI prints the same (on a file written by the writer: exactly known values; a run's file
+    // is RunInfoCheckAndResumeOfABondedScene's).
     const auto info = kiesel::testing::run_kiesel("info run.h5", dir_);
     ASSERT_EQ(info.code, 0) << info.out << info.err;
     EXPECT_TRUE(contains(info.out, "Bonds:          3")) << info.out;
@@ -671,7 +677,7 @@ assert (ids.GetId(0), ids.GetId(1)) == (0, 3)
 }
 
 // The results fuzzer's seed with bonds (fuzz/corpus/results/bonds.h5, written by
-// scripts/make_results_seeds.sh through KIESEL_WRITE_FUZZ_SEED, as kiesel run cannot run bonds yet).
+// scripts/make_results_seeds.sh through KIESEL_WRITE_FUZZ_SEED): every bond field set, one bond broken.
 TEST_F(ResultsBondsTest, FuzzSeed) {
     const char* seed = std::getenv("KIESEL_WRITE_FUZZ_SEED");
     const std::string file = seed && *seed ? std::string(seed) : path("bonds.h5");
@@ -682,6 +688,75 @@ TEST_F(ResultsBondsTest, FuzzSeed) {
     EXPECT_EQ(r.bond_count(), 3u);
     EXPECT_EQ(r.frame_count(), 3u);
     EXPECT_EQ(kiesel::io::check_results(file).status, CheckStatus::Ok);
+}
+
+// End to end through `kiesel`: a run of a bonded scene, its counts in the summary, info and check,
+// and a run resumed from a cut of its file continues the bonds bit for bit (the bond state comes
+// from the file).
+TEST_F(ResultsBondsTest, RunInfoCheckAndResumeOfABondedScene) {
+    // Bond 0-1 is stretched 5 % (L0 = 2 mm at 2.1 mm): sigma = E eps = 1e8 0.05 = 5 MPa > the
+    // tensile strength 1 MPa, so it breaks in the first step. Bond 1-2 is unstrained and particle 2
+    // moves sideways at 1 cm/s: after 200 steps of 1 us, xi = 2 um, tau = G xi / L0 = 4e7 2e-6 /
+    // 2.1e-3 = 3.8e4 Pa, and the bending stress stays as far below the strengths: it holds.
+    std::ofstream(path("bonded.yaml")) << R"(simulation: {time_step: 1.0e-6, end_time: 2.0e-4, save_interval: 5.0e-5}
+materials:
+  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}
+  - {name: glue, density: 1000, youngs_modulus: 1.0e8, poisson_ratio: 0.25,
+     properties: {tensile_strength: 1.0e6, shear_strength: 5.0e5}}
+gravity: [0, 0, 0]
+particles:
+  - list:
+      material: glass
+      radius: 1.0e-3
+      items:
+        - {position: [0, 0, 0]}
+        - {position: [2.1e-3, 0, 0]}
+        - {position: [4.2e-3, 0, 0], velocity: [0, 0.01, 0]}
+bonds:
+  - list:
+      material: glue
+      diameter: 1.0e-4
+      items:
+        - {particles: [0, 1], initial_length: 2.0e-3}
+        - {particles: [1, 2]}
+)";
+    const auto run = kiesel::testing::run_kiesel("run bonded.yaml -o whole.h5 --summary-json s.json", dir_);
+    ASSERT_EQ(run.code, 0) << run.out << run.err;
+    EXPECT_TRUE(contains(run.out, "  bonds            1 of 2 broken\n")) << run.out;
+    const std::string json = kiesel::testing::read_text(dir_ / "s.json");
+    EXPECT_TRUE(contains(json, "\"bonds\": 2,\n  \"broken_bonds\": 1,\n")) << json;
+
+    const auto info = kiesel::testing::run_kiesel("info whole.h5", dir_);
+    ASSERT_EQ(info.code, 0) << info.out << info.err;
+    EXPECT_TRUE(contains(info.out, "Bonds:          2 (diameter 0.0001 .. 0.0001 m), model elastic\n")) << info.out;
+    EXPECT_TRUE(contains(info.out, "  bonds:        1 of 2 broken\n")) << info.out;
+    const auto check = kiesel::testing::run_kiesel("file check whole.h5", dir_);
+    EXPECT_EQ(check.code, 0) << check.out;
+    EXPECT_TRUE(contains(check.out, "3 particles, 0 walls, 2 materials, 2 bonds")) << check.out;
+
+    const ResultsReader whole(path("whole.h5"));
+    ASSERT_EQ(whole.frame_count(), 5u);  // t = 0, 50, 100, 150, 200 us
+    const Frame end = whole.read_frame(4);
+    ASSERT_EQ(end.bond_state.size(), 2u);
+    EXPECT_EQ(end.bond_state[0].broken, 1);
+    EXPECT_EQ(end.bond_state[1].broken, 0);
+    EXPECT_NE(end.bond_state[1].tangential_displacement.y, 0.0);  // loaded: something to compare
+    EXPECT_EQ(end.bond_force[0], Vec3{});                         // a broken bond acts no more
+
+    // Resumed from t = 100 us (a cut of the file): the same end state, bit for bit.
+    ASSERT_EQ(kiesel::testing::run_kiesel("file cut whole.h5 --to 1.0e-4 -o part.h5", dir_).code, 0);
+    const auto resumed = kiesel::testing::run_kiesel("run --resume part.h5 -o rest.h5 -q", dir_);
+    ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
+    const ResultsReader rest(path("rest.h5"));
+    ASSERT_EQ(rest.frame_count(), 3u);  // 100 (the resumed state), 150, 200 us
+    const Frame again = rest.read_frame(2);
+    EXPECT_EQ(again.step, end.step);
+    EXPECT_EQ(again.position, end.position);
+    expect_same_bonds(again, end);
+
+    // The run and its continuation merge into one file that checks OK.
+    ASSERT_EQ(kiesel::testing::run_kiesel("file merge part.h5 rest.h5 -o merged.h5", dir_).code, 0);
+    EXPECT_EQ(kiesel::testing::run_kiesel("file check merged.h5", dir_).code, 0);
 }
 
 }  // namespace
