@@ -580,7 +580,7 @@ TEST_F(SceneBondsCli, StopWhenBondsBreakEndsTheRunCompleted) {
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(kiesel::testing::contains(r.out, "stopped early    1 bond broken (stop_when.broken_bonds: 1)"))
         << r.out;
-    EXPECT_TRUE(kiesel::testing::contains(r.out, "bonds            1 broken of 2")) << r.out;
+    EXPECT_TRUE(kiesel::testing::contains(r.out, "bonds            1 of 2 broken")) << r.out;
     const std::string json = kiesel::testing::read_text(path("s.json"));
     EXPECT_TRUE(kiesel::testing::contains(json, "\"final_step\": 1,")) << json;
     EXPECT_TRUE(kiesel::testing::contains(json, "\"completed\": true")) << json;

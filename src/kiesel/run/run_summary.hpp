@@ -11,8 +11,6 @@ namespace kiesel::run {
 struct RunSummary {
     bool completed = false;          // false: stopped by RunControl::request_stop (the CLI: a signal)
     std::string stop_reason;         // a stop criterion the run met before end_time (simulation.stop_when); "" none
-    std::uint64_t bonds = 0;         // solid bonds of the scene
-    std::uint64_t broken_bonds = 0;  // of them, broken at the end
     std::uint64_t particles = 0;
     std::uint64_t steps = 0;       // steps done by this run: final_step - first_step
     std::uint64_t first_step = 0;  // 0, or the step a resumed run continued from
@@ -24,6 +22,8 @@ struct RunSummary {
     std::uint64_t contacts_pp = 0;
     std::uint64_t contacts_pw = 0;
     std::uint64_t lost_particles = 0;
+    std::uint64_t bonds = 0;         // solid bonds of the scene
+    std::uint64_t broken_bonds = 0;  // of those, broken at the last saved frame (the end state)
     std::uint64_t verlet_rebuilds = 0;
     double skin = 0;                           // m
     double skin_memory_cap = 0;                // m, the largest skin the device memory limit allowed; 0 = never capped
