@@ -218,9 +218,9 @@ TEST_F(CliTest, RunWritesFramesAtZeroEverySaveAndEnd) {
 
     const std::string json = read_text(dir_ / "summary.json");
     for (const char* key :
-         {"stop_reason", "particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second", "contacts_pp",
-          "contacts_pw", "lost_particles", "bonds", "broken_bonds", "verlet_rebuilds", "skin_m", "skin_memory_cap_m",
-          "device_memory_bytes", "device_memory_peak_bytes", "threads", "device"})
+         {"stop_reason", "particles", "steps", "loop_seconds", "wall_seconds", "particle_steps_per_second",
+          "contacts_pp", "contacts_pw", "lost_particles", "bonds", "broken_bonds", "verlet_rebuilds", "skin_m",
+          "skin_memory_cap_m", "device_memory_bytes", "device_memory_peak_bytes", "threads", "device"})
         EXPECT_TRUE(contains(json, std::string("\"") + key + "\":")) << key << " missing in\n" << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"steps\": 1000,"))) << json;
     EXPECT_TRUE(std::regex_search(json, std::regex("\"particles\": 4,"))) << json;

@@ -614,8 +614,8 @@ Material bond_material() {
     m.name = "cement";
     m.youngs_modulus = 1e8;
     m.poisson_ratio = 0.25;
-    m.properties = {{"yield_strength", 1e6},     {"tensile_strength", 2e6},     {"shear_strength", 3e6},
-                    {"viscosity", 1e3},          {"thermal_expansion", 1.2e-5}, {"thermal_conductivity", 1.5}};
+    m.properties = {{"yield_strength", 1e6}, {"tensile_strength", 2e6},     {"shear_strength", 3e6},
+                    {"viscosity", 1e3},      {"thermal_expansion", 1.2e-5}, {"thermal_conductivity", 1.5}};
     return m;
 }
 

@@ -9,8 +9,8 @@ namespace kiesel::run {
 // every caller shows the same thing: the CLI prints the text and writes the JSON (--summary-json),
 // a GUI can show the text, a Python module can hand the JSON's keys to scripts.
 struct RunSummary {
-    bool completed = false;          // false: stopped by RunControl::request_stop (the CLI: a signal)
-    std::string stop_reason;         // a stop criterion the run met before end_time (simulation.stop_when); "" none
+    bool completed = false;   // false: stopped by RunControl::request_stop (the CLI: a signal)
+    std::string stop_reason;  // a stop criterion the run met before end_time (simulation.stop_when); "" none
     std::uint64_t particles = 0;
     std::uint64_t steps = 0;       // steps done by this run: final_step - first_step
     std::uint64_t first_step = 0;  // 0, or the step a resumed run continued from

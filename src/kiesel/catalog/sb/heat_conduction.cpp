@@ -8,8 +8,8 @@ Entry<models::BondHeatConduction, BondMaterialInputs> entry(Tag<models::BondHeat
     return {
         .info = {.law = "heat flow along the bond Q = f k A (T_j - T_i) / L into i, L the current centre distance; "
                         "none through a broken bond",
-                 .parameters = {{"scaling_factor", "", 1,
-                                 "f on the conductance (MUSEN's CONDUCTION_SCALING_FACTOR)", Constraint::NonNegative}},
+                 .parameters = {{"scaling_factor", "", 1, "f on the conductance (MUSEN's CONDUCTION_SCALING_FACTOR)",
+                                 Constraint::NonNegative}},
                  .material_properties = {{"thermal_conductivity", "W/(m K)", "thermal conductivity of the bond"}},
                  .uses_temperature = true,
                  .exchanges_heat = true,

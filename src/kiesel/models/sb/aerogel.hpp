@@ -55,15 +55,15 @@ struct AerogelBond {
     static constexpr const char* kName = "aerogel";
 
     struct Params {
-        real youngs_modulus = 0;               // Pa, E of the bond material
-        real shear_modulus = 0;                // Pa, G = E / (2 (1 + nu))
-        real compression_yield_strain = 0.1;   // -, eps_c > 0 (MUSEN's PLASTIC_STRAIN_COMPR)
-        real tension_yield_strain = 0.05;      // -, eps_t > 0 (PLASTIC_STRAIN_TENS)
-        real compression_softness = -2;        // -, s_c < 1 (SOFTNESS_RATIO_COMPR)
-        real tension_softness = 0;             // -, s_t < 1 (SOFTNESS_RATIO_TENS)
-        real compression_hardness = 0.1;       // -, h_c >= 0, crushed bond in tension (HARDNESS_RATIO_COMPR)
-        real tension_hardness = 0.1;           // -, h_t >= 0, torn bond in compression (HARDNESS_RATIO_TENS)
-        real break_strain = 0.5;               // -, eps_b > 0 (BREAK_STRAIN_TENS)
+        real youngs_modulus = 0;              // Pa, E of the bond material
+        real shear_modulus = 0;               // Pa, G = E / (2 (1 + nu))
+        real compression_yield_strain = 0.1;  // -, eps_c > 0 (MUSEN's PLASTIC_STRAIN_COMPR)
+        real tension_yield_strain = 0.05;     // -, eps_t > 0 (PLASTIC_STRAIN_TENS)
+        real compression_softness = -2;       // -, s_c < 1 (SOFTNESS_RATIO_COMPR)
+        real tension_softness = 0;            // -, s_t < 1 (SOFTNESS_RATIO_TENS)
+        real compression_hardness = 0.1;      // -, h_c >= 0, crushed bond in tension (HARDNESS_RATIO_COMPR)
+        real tension_hardness = 0.1;          // -, h_t >= 0, torn bond in compression (HARDNESS_RATIO_TENS)
+        real break_strain = 0.5;              // -, eps_b > 0 (BREAK_STRAIN_TENS)
     };
 
     using State = BondState;

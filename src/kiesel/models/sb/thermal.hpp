@@ -40,8 +40,8 @@ struct ThermalBond {
     static constexpr const char* kName = "thermal";
 
     struct Params {
-        KelvinBond::Params kelvin;             // E, G, strengths, viscosity, damping cap, breakage
-        real thermal_expansion = 0;            // 1/K, alpha of the bond material
+        KelvinBond::Params kelvin;            // E, G, strengths, viscosity, damping cap, breakage
+        real thermal_expansion = 0;           // 1/K, alpha of the bond material
         real reference_temperature = 293.15;  // K, T_ref: the temperature at which the bond's length is L0
     };
 
