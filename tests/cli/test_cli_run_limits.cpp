@@ -132,6 +132,21 @@ TEST(MemoryCheck, EstimateGrowsWithTheParticlesAndIsComparedWithTheAvailableByte
     EXPECT_TRUE(contains(m, std::to_string(cpu - 1) + " B) are available")) << m;
 }
 
+// Bonds count too: 876 B of arrays per bond (memory_check.cpp), so at least that much more, and the
+// refusal names them.
+TEST(MemoryCheck, EstimateCountsTheBonds) {
+    kiesel::Scene s;
+    s.materials.push_back({"glass", 2500, 5e7, 0.3, {}});
+    s.particles.resize(1000);
+    const std::uint64_t without = kiesel::run::estimate_run_memory_bytes(s, "cpu");
+    s.bonds.resize(3000);
+    const std::uint64_t with = kiesel::run::estimate_run_memory_bytes(s, "cpu");
+    EXPECT_GE(with - without, 3000u * 876u);
+    const std::string m = kiesel::run::memory_shortage(s, "cpu", with - 1);
+    EXPECT_TRUE(contains(m, "a run of 1000 particles and 3000 bonds on the cpu engine")) << m;
+    EXPECT_TRUE(contains(m, "B per particle, 1024 B per bond)")) << m;
+}
+
 TEST(MemoryCheck, AvailableMemoryIsKnownHereAndAtLeastWhatThisProcessHolds) {
     // /proc/meminfo exists on the Linux machines the tests run on; the figure includes this
     // process's resident set, so it is positive.

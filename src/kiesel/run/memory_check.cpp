@@ -31,6 +31,12 @@ constexpr std::uint64_t kThermalBytesPerParticle = 64;
 // Per wall triangle: the mesh (vertices shared: about half a vertex and an index triple) and the
 // engine's moving copy, normals and bounding boxes.
 constexpr std::uint64_t kBytesPerTriangle = 256;
+// Per solid bond, counted from the arrays rather than measured: the engine's bond arrays (ends 8,
+// sizes 16, material 4, BondState 144, the step's BondForce 104, two incidence entries 8: 284 B),
+// the scene's BondSpec in the reader's and the engine's copy of the scene (2 x 32 B), and a
+// frame's bond state, force and strain (176 B) in about three frames alive at once (the
+// snapshot, the writer's queue, the last saved state): 876 B, rounded up.
+constexpr std::uint64_t kBytesPerBond = 1024;
 // The program, its libraries, HDF5 and the thread pools: 20 MB measured with 1000 particles.
 constexpr std::uint64_t kFixedBytes = 24ull << 20;
 
@@ -100,6 +106,7 @@ std::uint64_t estimate_run_memory_bytes(const Scene& scene, const std::string& d
         saturating_mul_add(2, scene.source_text.size(), kFixedBytes);  // the text, and its copy in the file
     bytes = saturating_mul_add(scene.particles.size(), per_particle, bytes);
     for (const WallSpec& w : scene.walls) bytes = saturating_mul_add(w.mesh.triangles.size(), kBytesPerTriangle, bytes);
+    bytes = saturating_mul_add(scene.bonds.size(), kBytesPerBond, bytes);
     return bytes;
 }
 
@@ -127,11 +134,14 @@ std::string memory_shortage(const Scene& scene, const std::string& device, std::
     const std::uint64_t need = estimate_run_memory_bytes(scene, device);
     if (need <= *available) return {};
     return fmt::format(
-        "not enough memory: a run of {} on the {} engine needs about {} (an estimate from measured runs, "
-        "{} B per particle), but {} are available (MemAvailable, ulimit -v and the cgroup's memory.max, "
+        "not enough memory: a run of {}{} on the {} engine needs about {} (an estimate from measured runs, "
+        "{} B per particle{}), but {} are available (MemAvailable, ulimit -v and the cgroup's memory.max, "
         "with what this process holds); use fewer particles (a smaller lattice count or domain) or a "
         "machine with more memory",
-        counted(scene.particles.size(), "particle"), device, byte_count_text(need), bytes_per_particle(scene, device),
+        counted(scene.particles.size(), "particle"),
+        scene.bonds.empty() ? std::string() : " and " + counted(scene.bonds.size(), "bond"), device,
+        byte_count_text(need), bytes_per_particle(scene, device),
+        scene.bonds.empty() ? std::string() : fmt::format(", {} B per bond", kBytesPerBond),
         byte_count_text(*available));
 }
 
