@@ -474,6 +474,48 @@ TEST(SceneBonds, OverloadedBondBreaksInItsFirstStep) {
     }
 }
 
+// The liquid bond (models.solid_bond: capillary_viscous): bond 0-1 across the gap s = 0.1 mm of
+// particles R = 1 mm at rest pulls them together with the capillary force of the closed form
+//   F = 4 pi R* gamma cos(theta) (1 - s / sqrt(s^2 + V / (pi R*))), R* = 0.5 mm,
+// (gamma 0.072 N/m, theta 20 deg, V 1e-12 m^3: F = 1.2922e-5 N, relative 1e-9; no viscous force at
+// rest), needs no bond strengths, and keeps the contacts of bonded pairs: moved into contact,
+// the pair counts as a contact. Pulled beyond the Lian distance (1 + theta/2) V^(1/3) = 0.11745 mm
+// it ruptures (broken).
+TEST(SceneBonds, LiquidBondPullsWithTheCapillaryForceAndKeepsContacts) {
+    std::string text = kHead +
+                       "models: {solid_bond: {name: capillary_viscous, parameters: {bridge_volume: 1.0e-12}}}\n"
+                       "gravity: [0, 0, 0]\n"
+                       "bonds:\n  - list: {material: steel, diameter: 1.0e-4, items: [{particles: [0, 1]}]}\n";
+    const Scene s = parse(text);
+    const double r = 0.5e-3, gap = 1e-4, v = 1e-12;
+    const double expected = 4 * 3.141592653589793 * r * 0.072 * std::cos(20 * 3.141592653589793 / 180) *
+                            (1 - gap / std::sqrt(gap * gap + v / (3.141592653589793 * r)));
+    for (const sim::Backend backend : {sim::Backend::Cpu, sim::Backend::DeviceHost}) {
+        sim::SimulatorOptions o;
+        o.backend = backend;
+        sim::Simulator simulator(s, o);
+        simulator.step();
+        const Frame f = simulator.frame();
+        EXPECT_NEAR(f.force[0].x, expected, 1e-9 * expected);
+        EXPECT_NEAR(f.force[1].x, -expected, 1e-9 * expected);
+        EXPECT_EQ(f.bond_state[0].broken, 0);
+        // In contact (overlap 0.01 mm): the contact acts beside the bridge.
+        Scene touching = s;
+        touching.particles[1].position.x = 1.99e-3;
+        sim::Simulator t(touching, o);
+        t.step();
+        EXPECT_EQ(t.stats().contacts_pp, 1u);
+        // Beyond the rupture distance: broken at once, no force.
+        Scene apart = s;
+        apart.particles[1].position.x = 2e-3 + 0.118e-3;
+        apart.bonds[0].initial_length = apart.particles[1].position.x;
+        sim::Simulator a(apart, o);
+        a.step();
+        EXPECT_EQ(a.frame().bond_state[0].broken, 1);
+        EXPECT_EQ(a.frame().force[0].x, 0.0);
+    }
+}
+
 // A run restarted from a frame continues bit for bit, bond state included (the stretched,
 // unbreakable bond of EnginesApplyTheBondForce oscillates); a frame without the bonds' state is
 // refused rather than restarting the bonds unloaded.

@@ -162,8 +162,8 @@ TEST(Catalog, EveryBuiltInModelHasItsEntryAndBuilder) {
     }
     // 23 contact and field models, 2 solid-bond models (elastic, kelvin), 4 plastic ones
     // (linear_plastic, elastic_perfectly_plastic, creep, weakening) and 4 more (plastic_concrete,
-    // aerogel, thermal, heat_conduction).
-    EXPECT_EQ(built_in, 33);
+    // aerogel, thermal, heat_conduction), and the liquid bond capillary_viscous.
+    EXPECT_EQ(built_in, 34);
 }
 
 // catalog::needs reads the flags of the scene's models.

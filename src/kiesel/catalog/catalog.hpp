@@ -77,11 +77,12 @@ struct ModelInfo {
     std::string law{};  // one line
     std::vector<ParameterInfo> parameters{};
     std::vector<PropertyInfo> material_properties{};
-    bool uses_temperature = false;  // reads particle temperatures
-    bool exchanges_heat = false;    // changes them: materials need `heat_capacity`
-    bool uses_aux = false;          // keeps PairHistory::aux (saved for restarts)
-    bool device = true;             // runs in the device engine (false for plugins)
-    std::string reference{};        // for `kiesel models` and docs
+    bool uses_temperature = false;    // reads particle temperatures
+    bool exchanges_heat = false;      // changes them: materials need `heat_capacity`
+    bool uses_aux = false;            // keeps PairHistory::aux (saved for restarts)
+    bool device = true;               // runs in the device engine (false for plugins)
+    bool bonded_pairs_touch = false;  // solid_bond models: bonded pairs keep their contact force (liquid bonds)
+    std::string reference{};          // for `kiesel models` and docs
     std::function<void(const PairInputs&, models::PairLaw::Params&)> build_pair{};
     std::function<void(const PairInputs&, models::WallLaw::Params&)> build_wall{};
     std::function<void(const FieldInputs&, models::FieldLaw::Params&)> build_field{};

@@ -61,6 +61,8 @@ KIESEL_HDI std::uint32_t bond_step(const BondArrays& b, std::uint32_t bond, cons
     in.geometry = models::bond_geometry(b.diameter[bond], b.initial_length[bond]);
     in.kinematics = models::bond_kinematics(p.position[i] - p.position[j], p.velocity[i], p.velocity[j],
                                             p.angular_velocity[i], p.angular_velocity[j], c.dt);
+    in.radius_i = p.radius[i];
+    in.radius_j = p.radius[j];
     in.temperature_i = c.thermal ? p.temperature[i] : 0;
     in.temperature_j = c.thermal ? p.temperature[j] : 0;
     in.dt = c.dt;

@@ -20,6 +20,7 @@
 #include "kiesel/models/ef/heat_exchange.hpp"
 #include "kiesel/models/ef/langevin.hpp"
 #include "kiesel/models/ef/viscous_drag.hpp"
+#include "kiesel/models/lb/capillary_viscous_bond.hpp"
 #include "kiesel/models/pp/heat_conduction.hpp"
 #include "kiesel/models/pp/hertz.hpp"
 #include "kiesel/models/pp/hertz_mindlin.hpp"
@@ -97,6 +98,7 @@
     BOND(PlasticConcreteBond, plastic_concrete)                   \
     BOND(AerogelBond, aerogel)                                    \
     BOND(ThermalBond, thermal)                                    \
+    BOND(CapillaryViscousBond, capillary_viscous)                 \
     ADDITIVE(BondHeatConduction, heat_conduction)
 
 // The empty expansion, for the roles a use of a list skips.

@@ -72,6 +72,7 @@ void build_bond_laws(const Scene& scene, LawTables& t) {
         const catalog::ModelInfo& info = lookup(scene, catalog::Family::SolidBond, spec);
         if (info.role == catalog::Role::Contact) ++mechanical;
         note(t, info);
+        t.bonded_pairs_touch = t.bonded_pairs_touch || info.bonded_pairs_touch;
         const auto values = with_defaults(info, spec);
         if (!info.build_bond) continue;
         for (std::size_t m = 0; m < scene.materials.size(); ++m) {

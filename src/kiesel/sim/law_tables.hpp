@@ -22,6 +22,7 @@ struct LawTables {
     // The solid-bond law of every material ([material]); set for the materials bonds use, the
     // others stay Kind::none. Empty in scenes without bonds.
     std::vector<models::SolidBondLaw::Params> bond;
+    bool bonded_pairs_touch = false;     // the bond model keeps bonded pairs' contacts (liquid bonds)
     bool temperatures = false;           // particles carry temperatures (a model reads or changes them)
     bool heat = false;                   // a model exchanges heat: temperatures are integrated
     bool aux = false;                    // a contact model keeps PairHistory::aux (saved for restarts)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "kiesel/catalog/catalog.hpp"
 #include "kiesel/io/scene/gap_pairs.hpp"
 #include "kiesel/io/scene/scene_parser.hpp"
 
@@ -352,6 +353,15 @@ void Parser::read_bond_generate_block(const Field& f) {
 
 // Every material a bond uses needs the bond properties (kBondProperties), with valid values.
 void Parser::check_bond_materials() {
+    // The strengths are required where the run's bond models read them (every solid-bond model
+    // does; the liquid bond, capillary_viscous, does not).
+    const auto model_reads = [&](const char* property) {
+        for (const ModelSpec& spec : scene_.solid_bond)
+            if (const catalog::ModelInfo* info = catalog::find_model(catalog::Family::SolidBond, spec.name))
+                for (const catalog::PropertyInfo& p : info->material_properties)
+                    if (p.name == property) return true;
+        return false;
+    };
     std::vector<char> seen(scene_.materials.size(), 0);
     for (const auto& [index, used_at] : bond_materials_) {
         const auto k = static_cast<std::size_t>(index);
@@ -361,7 +371,7 @@ void Parser::check_bond_materials() {
         for (const BondProperty& prop : kBondProperties) {
             const auto it = mat.properties.find(prop.name);
             if (it == mat.properties.end()) {
-                if (!prop.required) continue;
+                if (!prop.required || !model_reads(prop.name)) continue;
                 fail(material_lines_[k], fmt::format("materials[{}].properties", k),
                      fmt::format("material '{}' lacks property '{}' [{}] ({}), needed by the bonds of {} (line {})",
                                  mat.name, prop.name, prop.unit, prop.description, used_at.path, used_at.line));

@@ -16,6 +16,8 @@ namespace kiesel::models {
 struct BondInputs {
     BondGeometry geometry;
     BondKinematics kinematics;
+    real radius_i = 0;       // m, the particles' radii (the liquid bond's bridge reads them)
+    real radius_j = 0;       // m
     real temperature_i = 0;  // K
     real temperature_j = 0;  // K
     real dt = 0;             // s

@@ -212,7 +212,7 @@ private:
         nsearch::PairList new_pairs;
         nsearch::build_pair_list(new_pairs, cells_,
                                  {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_,
-                                  threads_, bonds_.bonded_pairs(scene_.bonded_contact)});
+                                  threads_, bonds_.bonded_pairs(scene_.bonded_contact || laws_.bonded_pairs_touch)});
         std::vector<PairLaw::History> new_history;
         nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_);
         // Remember which carried slots were in contact: if one opens in the
@@ -400,7 +400,7 @@ private:
                                          .orientation = nullptr,
                                          .force = nullptr,
                                          .torque = nullptr,
-                                         .radius = nullptr,
+                                         .radius = p_.radius.data(),
                                          .contact_radius = nullptr,
                                          .mass = nullptr,
                                          .inv_mass = nullptr,

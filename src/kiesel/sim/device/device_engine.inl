@@ -439,7 +439,7 @@ private:
     }
     // The pairs the lists leave out: bonded ones, unless the scene keeps their contacts.
     nsearch::BondedPairs bonded_pairs() const {
-        if (bond_count_ == 0 || scene_.bonded_contact) return {};
+        if (bond_count_ == 0 || scene_.bonded_contact || laws_.bonded_pairs_touch) return {};
         return {raw(bonds_.offsets), raw(bonds_.bonds), raw(bonds_.end_i), raw(bonds_.end_j), raw(bonds_.state)};
     }
     // Every bond's loads for the gather; a bond that broke lets its pair into the next lists.
