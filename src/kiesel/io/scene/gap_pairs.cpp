@@ -68,7 +68,12 @@ void for_each_gap_pair(const std::vector<ParticleInit>& ps, double min_gap, doub
         for (const std::size_t b : partners) {
             const ParticleInit& q = ps[b];
             const real gap = norm(q.position - p.position) - p.radius - q.radius;
-            if (gap < min_gap || gap > max_gap) continue;
+            // Touching particles of a lattice come out a few 1e-19 m apart either way from the
+            // rounding of their positions: a gap within a relative 1e-12 of the radii sum counts as
+            // on the limit, so min_distance 0 bonds every touching pair (MUSEN's exact comparison
+            // drops about a third of them).
+            const real slack = 1e-12 * (p.radius + q.radius);
+            if (gap < min_gap - slack || gap > max_gap + slack) continue;
             visit(a, b);
         }
     }
