@@ -25,6 +25,7 @@ add_library(kiesel_results STATIC
   results/hdf5_exit.cpp
   results/results_reader.cpp
   results/results_summary.cpp
+  results/bond_fragments.cpp
   results/results_check.cpp
   results/results_format.cpp
   results/results_tools.cpp

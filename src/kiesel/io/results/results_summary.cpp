@@ -1,13 +1,17 @@
 #include "kiesel/io/results/results_summary.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "kiesel/io/results/bond_fragments.hpp"
 #include "kiesel/io/results/results_schema.hpp"
 
 namespace kiesel::io {
@@ -73,6 +77,40 @@ void append_bonds(std::string& out, const ResultsReader& r) {
     out += fmt::format(", model {}\n", r.bond_model());
 }
 
+// The fragments of the last frame (bond_fragments.hpp), the largest with its mass (the particles'
+// solid spheres at their material's density: bonds have no mass) and how many fragments fall in
+// each size class; the classes are decades, as fragment size distributions are plotted.
+void append_fragments(std::string& out, const ResultsReader& r, const Frame& last) {
+    std::vector<std::uint8_t> broken(last.bond_state.size());
+    for (std::size_t k = 0; k < broken.size(); ++k) broken[k] = last.bond_state[k].broken;
+    const BondFragments f = bond_fragments(r.bonds(), broken, last.active);
+    if (f.count() == 0) {
+        out += "  fragments:    0 (no active particle)\n";
+        return;
+    }
+    const std::size_t largest =
+        static_cast<std::size_t>(std::max_element(f.sizes.begin(), f.sizes.end()) - f.sizes.begin());
+    double mass = 0;
+    bool mass_known = r.radius().size() == f.fragment.size();
+    for (std::size_t p = 0; mass_known && p < f.fragment.size(); ++p) {
+        if (f.fragment[p] != largest) continue;
+        const int m = r.material()[p];
+        if (m < 0 || static_cast<std::size_t>(m) >= r.materials().size()) {
+            mass_known = false;
+            break;
+        }
+        mass += r.materials()[m].density * 4.0 / 3.0 * std::numbers::pi * std::pow(r.radius()[p], 3);
+    }
+    out += fmt::format("  fragments:    {} (the largest: {} particles", f.count(), f.sizes[largest]);
+    out += mass_known ? fmt::format(", {:.4g} kg)\n", mass) : ")\n";
+    std::array<std::size_t, 5> classes{};  // 1, 2-9, 10-99, 100-999, >= 1000 particles
+    for (const std::size_t size : f.sizes)
+        ++classes[size == 1 ? 0 : size < 10 ? 1 : size < 100 ? 2 : size < 1000 ? 3 : 4];
+    constexpr const char* kRow = "    {:<11} {:<7} {:<7} {:<7} {:<7} {}\n";
+    out += fmt::format(kRow, "particles", "1", "2-9", "10-99", "100-999", ">= 1000");
+    out += fmt::format(kRow, "fragments", classes[0], classes[1], classes[2], classes[3], classes[4]);
+}
+
 void append_frames(std::string& out, const ResultsReader& r) {
     const std::size_t n = r.frame_count();
     if (n == 0) {
@@ -86,8 +124,10 @@ void append_frames(std::string& out, const ResultsReader& r) {
     out += fmt::format("Last frame:     t = {:g} s, step {}\n", last.time, last.step);
     out += fmt::format("  contacts:     {} particle-particle, {} particle-wall\n", last.contacts_pp, last.contacts_pw);
     out += fmt::format("  active:       {} of {} particles\n", active, last.active.size());
-    if (r.contents().bonds)
+    if (r.contents().bonds) {
         out += fmt::format("  bonds:        {} of {} broken\n", last.broken_bond_count(), last.bond_state.size());
+        append_fragments(out, r, last);
+    }
 }
 
 }  // namespace
@@ -113,6 +153,24 @@ std::string summarize_results(const ResultsReader& r) {
     const Vec3 g = r.gravity();
     out += fmt::format("Gravity:        ({:g}, {:g}, {:g}) m/s^2\n", g.x, g.y, g.z);
     out += fmt::format("Seed:           {}\n", r.seed());
+    return out;
+}
+
+std::string wall_force_table(const ResultsReader& r) {
+    const bool bonds = r.contents().bonds;
+    std::string out = bonds ? "time_s,step,broken_bonds" : "time_s,step";
+    for (std::size_t w = 0; w < r.walls().size(); ++w) {
+        const std::string& name = r.walls()[w].name.empty() ? fmt::format("wall{}", w) : r.walls()[w].name;
+        out += fmt::format(",{0}_fx_N,{0}_fy_N,{0}_fz_N", name);
+    }
+    out += "\n";
+    for (std::size_t k = 0; k < r.frame_count(); ++k) {
+        const Frame f = r.read_frame(k);
+        out += fmt::format("{},{}", f.time, f.step);
+        if (bonds) out += fmt::format(",{}", f.broken_bond_count());
+        for (const WallState& w : f.walls) out += fmt::format(",{},{},{}", w.force.x, w.force.y, w.force.z);
+        out += "\n";
+    }
     return out;
 }
 

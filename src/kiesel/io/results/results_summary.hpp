@@ -13,4 +13,10 @@ namespace kiesel::io {
 // Every quantity is printed with its unit. Ends with a newline.
 std::string summarize_results(const ResultsReader& results);
 
+// `kiesel info --walls`: the force on every wall at every frame, a CSV table with a header row
+// `time_s,step,<wall>_fx_N,<wall>_fy_N,<wall>_fz_N,...` (walls in scene order, by name; in a file
+// with bonds `broken_bonds` follows `step`, the count at that frame) and one row per frame; numbers in the shortest
+// form that reads back to the same double. Ends with a newline.
+std::string wall_force_table(const ResultsReader& results);
+
 }  // namespace kiesel::io
