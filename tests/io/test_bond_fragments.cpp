@@ -116,8 +116,9 @@ TEST_F(BondFragmentsInfo, InfoPrintsTheLastFramesFragments) {
     ASSERT_EQ(info.code, 0) << info.out << info.err;
     EXPECT_TRUE(contains(info.out, "  bonds:        1 of 4 broken\n")) << info.out;
     EXPECT_TRUE(contains(info.out, "  fragments:    2 (the largest: 3 particles, 0.0005546 kg)\n")) << info.out;
-    EXPECT_TRUE(contains(info.out, "    particles   1       2-9     10-99   100-999 >= 1000\n"
-                                   "    fragments   1       1       0       0       0\n"))
+    EXPECT_TRUE(contains(info.out,
+                         "    particles   1       2-9     10-99   100-999 >= 1000\n"
+                         "    fragments   1       1       0       0       0\n"))
         << info.out;
 
     // --walls: the wall force per frame (tool_frame gives the floor (0, 0, k) N) and the broken
