@@ -36,13 +36,10 @@ particles:
       spacing: 1.0e-3
       count: [40, 4, 4]
 # Axis neighbours (gap 0) and face diagonals (gap sqrt(2) - 1 = 0.414 mm) are bonded, body
-# diagonals (gap 0.732 mm) are not: a beam that resists shear. min_distance is below 0 because
-# the gap of touching neighbours, computed from their rounded positions, is about +-1e-19 m: with
-# the default 0 a third of the axis bonds along x would be lost (432 instead of 624).
+# diagonals (gap 0.732 mm) are not: a beam that resists shear.
 bonds:
   - generate:
       material: cement
-      min_distance: -1.0e-5
       max_distance: 0.5e-3
       diameter_fraction: 0.5
 walls:

@@ -26,7 +26,8 @@ protected:
     // Runs the example to `until` from the temporary directory; the scene check prints no warning.
     kiesel::testing::CliResult run_example(const std::string& name, const std::string& until) {
         const fs::path scene = kSource / "examples" / name / "scene.yaml";
-        auto r = run_kiesel("run " + shell_quoted(scene.string()) + " -o " + name + ".h5 --until " + until + " -q", dir_);
+        auto r =
+            run_kiesel("run " + shell_quoted(scene.string()) + " -o " + name + ".h5 --until " + until + " -q", dir_);
         EXPECT_EQ(r.code, 0) << r.err;
         EXPECT_FALSE(contains(r.err, "warning")) << r.err;
         return r;
