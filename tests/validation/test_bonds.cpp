@@ -6,8 +6,9 @@
 // contact force between bonded particles unless interactions.bonded_contact.
 //
 // Kiesel has no way to hold a particle or to push one particle with a given force, so:
-//   - a particle whose motion is prescribed has a huge density (1e18 kg/m^3): the bond's
-//     forces and moments change its velocity and spin by less than 1e-10 relative;
+//   - a particle whose motion is prescribed has a huge density (kHuge = 1e18 kg/m^3,
+//     bond_cases.hpp): the bond's forces and moments change its velocity and spin by less than
+//     1e-10 relative;
 //   - the cantilever is the reference's clamp by symmetry (see CantileverTipDeflection),
 //     its point loads are the net weights of particles in a neutrally buoyant medium.
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bond_cases.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "validation_util.hpp"
 
@@ -25,30 +27,6 @@ using namespace kiesel;
 using namespace kiesel::testing;
 
 namespace {
-
-constexpr real kHuge = 1e18;  // kg/m^3, density of particles whose motion is prescribed
-
-// A bond material: E, nu and the strengths (Pa); viscosity (Pa s) for damped bonds.
-Material bond_material(real e, real nu, real sigma_max, real tau_max, real viscosity = 0) {
-    Material m = material("bond", e, nu, 1000);
-    m.properties["tensile_strength"] = sigma_max;
-    m.properties["shear_strength"] = tau_max;
-    m.properties["viscosity"] = viscosity;
-    return m;
-}
-
-BondSpec bond(int i, int j, real diameter, real initial_length, int mat) {
-    BondSpec b;
-    b.i = i;
-    b.j = j;
-    b.diameter = diameter;
-    b.initial_length = initial_length;
-    b.material = mat;
-    return b;
-}
-
-// breakage: 0 none, 1 combined, 2 separate (the option's index, catalog/builders.cpp).
-ModelSpec bond_model(const char* name, int breakage) { return {name, {{"breakage", real(breakage)}}}; }
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
