@@ -54,9 +54,36 @@ struct HeatModels {
     double conduction_scaling = -1;    // heat_conduction's factor (< 0: none)
     double field_coefficient = 0;      // W/(m^2 K): h + 4 eps sigma T_max^3 of heat_exchange (0: none)
     std::vector<double> conductivity;  // per material: the largest pair conductivity with a particle material
+    // Per particle, the largest conductance f k A / L0 (W/K) of its solid bonds under the bond
+    // model heat_conduction, and that bond (empty: no heat through bonds).
+    std::vector<double> bond_conductance;
+    std::vector<std::size_t> bond_of;
 
     explicit HeatModels(const Scene& scene) {
         using catalog::Family;
+        real bond_scaling = -1;  // heat_conduction's factor among the solid-bond models (< 0: none)
+        for (const ModelSpec& m : scene.solid_bond)
+            if (m.name == "heat_conduction")
+                bond_scaling = std::max(bond_scaling, real(0)) + parameters_of(Family::SolidBond, m)["scaling_factor"];
+        if (bond_scaling >= 0 && !scene.bonds.empty()) {
+            bond_conductance.assign(scene.particles.size(), 0);
+            bond_of.assign(scene.particles.size(), 0);
+            for (std::size_t k = 0; k < scene.bonds.size(); ++k) {
+                const BondSpec& b = scene.bonds[k];
+                if (b.material < 0 || static_cast<std::size_t>(b.material) >= scene.materials.size()) continue;
+                const double conductivity =
+                    property_or_zero(scene.materials[static_cast<std::size_t>(b.material)], "thermal_conductivity");
+                const double g =
+                    bond_scaling * conductivity * std::numbers::pi * b.diameter * b.diameter / 4 / b.initial_length;
+                for (const int i : {b.i, b.j}) {
+                    if (i < 0 || static_cast<std::size_t>(i) >= scene.particles.size()) continue;
+                    if (g > bond_conductance[static_cast<std::size_t>(i)]) {
+                        bond_conductance[static_cast<std::size_t>(i)] = g;
+                        bond_of[static_cast<std::size_t>(i)] = k;
+                    }
+                }
+            }
+        }
         for (const ModelSpec& m : scene.particle_wall)
             if (m.name == "heat_transfer") {
                 auto v = parameters_of(Family::ParticleWall, m);
@@ -90,22 +117,26 @@ struct HeatModels {
                     conductivity[a] = std::max(conductivity[a], conduction_scaling * 2 * ka * kb / (ka + kb));
             }
     }
-    bool any() const { return wall_coefficient > 0 || conduction_scaling >= 0 || field_coefficient > 0; }
+    bool any() const {
+        return wall_coefficient > 0 || conduction_scaling >= 0 || field_coefficient > 0 || !bond_conductance.empty();
+    }
 };
 
 // The contact of the thermal time step: at the blow-up overlap d = phi R,
 // the wall contact area pi R d and the pair contact radius sqrt(R/2 d).
 constexpr double kPhi = kMaxOverlapFraction;
 
-enum class HeatPath { None, Wall, Pair, Field };
+enum class HeatPath { None, Wall, Pair, Field, Bond };
 
 struct Conductance {
     double g = 0;  // W/K
     HeatPath path = HeatPath::None;
 };
 
-// The largest conductance of a particle over the scene's heat models.
-Conductance largest_conductance(const HeatModels& h, const ParticleInit& p) {
+// The largest conductance of particle i over the scene's heat models (a solid bond's
+// f k A / L0 is one more path, like one contact).
+Conductance largest_conductance(const HeatModels& h, const Scene& scene, std::size_t i) {
+    const ParticleInit& p = scene.particles[i];
     Conductance out;
     const double r = p.radius;
     auto take = [&](double g, HeatPath path) {
@@ -115,6 +146,7 @@ Conductance largest_conductance(const HeatModels& h, const ParticleInit& p) {
     if (!h.conductivity.empty() && p.material >= 0 && static_cast<std::size_t>(p.material) < h.conductivity.size())
         take(2 * h.conductivity[static_cast<std::size_t>(p.material)] * r * std::sqrt(kPhi / 2), HeatPath::Pair);
     take(h.field_coefficient * 4 * std::numbers::pi * r * r, HeatPath::Field);
+    if (i < h.bond_conductance.size()) take(h.bond_conductance[i], HeatPath::Bond);
     return out;
 }
 
@@ -128,9 +160,9 @@ double heat_capacity_of(const Scene& scene, const ParticleInit& p) {
     return cp > 0 ? mass * cp : 0;
 }
 
-double tau_of(const Scene& scene, const HeatModels& h, const ParticleInit& p) {
-    const double c = heat_capacity_of(scene, p);
-    const Conductance g = largest_conductance(h, p);
+double tau_of(const Scene& scene, const HeatModels& h, std::size_t i) {
+    const double c = heat_capacity_of(scene, scene.particles[i]);
+    const Conductance g = largest_conductance(h, scene, i);
     return c > 0 && g.g > 0 ? c / g.g : kInf;
 }
 
@@ -185,7 +217,7 @@ ThermalTimeStep thermal_time_step(const Scene& scene, std::size_t particle) {
     const HeatModels h(scene);
     const ParticleInit& p = scene.particles.at(particle);
     const double c = heat_capacity_of(scene, p);
-    const Conductance g = largest_conductance(h, p);
+    const Conductance g = largest_conductance(h, scene, particle);
     if (!(c > 0) || !(g.g > 0)) return {kInf, "", ""};
     const double tau = c / g.g, r = p.radius;
     switch (g.path) {
@@ -205,6 +237,10 @@ ThermalTimeStep thermal_time_step(const Scene& scene, std::size_t particle) {
                     fmt::format("m c_p / (h A) = {:.3g} J/K / ({:.3g} W/(m^2 K) * {:.3g} m^2) = {:.3g} s, A = 4 pi "
                                 "R^2, h with the linearised radiation",
                                 c, h.field_coefficient, 4 * std::numbers::pi * r * r, tau)};
+        case HeatPath::Bond:
+            return {tau, "heat_conduction (solid bond)",
+                    fmt::format("m c_p / G = {:.3g} J/K / {:.3g} W/K = {:.3g} s, G = f k A / L0 of bond {}", c, g.g,
+                                tau, h.bond_of[particle])};
         case HeatPath::None:
             break;
     }
@@ -217,7 +253,7 @@ std::size_t shortest_thermal_time_step_particle(const Scene& scene) {
     if (!h.any()) return worst;
     double shortest = kInf;
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
-        const double t = tau_of(scene, h, scene.particles[i]);
+        const double t = tau_of(scene, h, i);
         if (t < shortest) {
             shortest = t;
             worst = i;
