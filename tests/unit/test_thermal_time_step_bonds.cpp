@@ -25,7 +25,10 @@ Scene bonded_chain(real scaling) {
     s.end_time = 1;
     s.save_interval = 1;
     s.materials.push_back({"grain", 1000, 1e8, 0.3, {{"heat_capacity", 10.0}}});
-    s.materials.push_back({"bond", 1000, 1e8, 0.3,
+    s.materials.push_back({"bond",
+                           1000,
+                           1e8,
+                           0.3,
                            {{"thermal_conductivity", 50.0}, {"tensile_strength", 1e12}, {"shear_strength", 1e12}}});
     for (int k = 0; k < 4; ++k) {
         ParticleInit p;

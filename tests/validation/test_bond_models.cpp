@@ -218,21 +218,25 @@ TEST(BondModels, LinearPlasticBondLoopFollowsItsHardeningLaw) {
     };
     Frame a, b, c;
     const std::vector<LoopStep> pull = run_leg(s, nullptr, false, kN, a);
-    check(pull, [&](int k) { return (k - 1) * kDe; }, first_loading, "pull");
+    check(
+        pull, [&](int k) { return (k - 1) * kDe; }, first_loading, "pull");
     const std::vector<LoopStep> push = run_leg(s, &a, true, kN, b);
-    check(push, [&](int j) { return (kN + 1 - j) * kDe; }, unloading, "push");
+    check(
+        push, [&](int j) { return (kN + 1 - j) * kDe; }, unloading, "push");
     const std::vector<LoopStep> reload = run_leg(s, &b, true, kN, c);
-    check(reload, [&](int k) { return (k - 1) * kDe; }, reloading, "reload");
+    check(
+        reload, [&](int k) { return (k - 1) * kDe; }, reloading, "reload");
     // The turning points, by hand (see above).
     EXPECT_NEAR(push[0].plastic_strain / (0.75 * eps_max), 1.0, 1e-9);
     EXPECT_NEAR(reload[0].plastic_strain / (0.375 * eps_max), 1.0, 1e-9);
     EXPECT_NEAR(reload[0].force / (-0.375 * scale), 1.0, 1e-9);
     EXPECT_NEAR(reload.back().plastic_strain / 2.2425e-4, 1.0, 1e-9);
     EXPECT_NEAR(reload.back().force / kLoopArea / 1.7475e4, 1.0, 1e-9);
-    std::printf("linear_plastic: eps_p at the turns %.12e (by hand %.12e), %.12e (by hand %.12e); "
-                "sigma at eps = 0 %.9e Pa (by hand %.9e Pa)\n",
-                push[0].plastic_strain, 0.75 * eps_max, reload[0].plastic_strain, 0.375 * eps_max,
-                reload[0].force / kLoopArea, -0.375 * kLoopE * eps_max);
+    std::printf(
+        "linear_plastic: eps_p at the turns %.12e (by hand %.12e), %.12e (by hand %.12e); "
+        "sigma at eps = 0 %.9e Pa (by hand %.9e Pa)\n",
+        push[0].plastic_strain, 0.75 * eps_max, reload[0].plastic_strain, 0.375 * eps_max, reload[0].force / kLoopArea,
+        -0.375 * kLoopE * eps_max);
 }
 
 // ---- 3. creep ----------------------------------------------------------------------------------

@@ -113,9 +113,12 @@ LawTables make_law_tables(const Scene& scene) {
         t.field.any = true;
     }
     if (!scene.bonds.empty()) build_bond_laws(scene, t);
+    // Only particles carry heat: wall and bond materials need no heat capacity.
+    std::vector<char> particle_material(scene.materials.size(), 0);
+    for (const ParticleInit& p : scene.particles) particle_material[static_cast<std::size_t>(p.material)] = 1;
     if (t.heat)
-        for (const Material& m : scene.materials)
-            if (!m.properties.count("heat_capacity"))
+        for (std::size_t k = 0; k < scene.materials.size(); ++k)
+            if (const Material& m = scene.materials[k]; particle_material[k] && !m.properties.count("heat_capacity"))
                 throw InputError(scene.source_file, 0, "materials." + m.name + ".properties",
                                  "material '" + m.name +
                                      "' lacks property 'heat_capacity' [J/(kg K)], needed by the thermal models");

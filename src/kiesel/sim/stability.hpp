@@ -30,6 +30,7 @@ using contact::kMaxStepTravelFraction;
 //   heat_conduction (pair): G = 2 k a,  a = sqrt(R* d), R* = R/2, d = 0.25 R
 //                           (k: the largest conductivity of a pair the particle's material can form)
 //   heat_exchange (field):  G = 4 pi R^2 (h + 4 eps sigma T_max^3)
+//   heat_conduction (solid bond): G = f k A / L0, the largest over the particle's bonds
 // +infinity (and `model` empty) when no heat model changes its temperature.
 struct ThermalTimeStep {
     double seconds;     // tau
