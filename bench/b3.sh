@@ -10,6 +10,8 @@
 # usage: bench/b3.sh [SIDE]           default 46 (97,336 particles, 285,660 bonds)
 # env:   STEPS=100  WARMUP=20  ROUNDS=2  KIESEL_THREADS=1  VARIANTS="bonds contacts bonds+contact"
 #        DEVICES="cpu device-host"  KIESEL_PROFILE=1 (device-host's phase times)
+#        INSTRUCTIONS=1: also count each variant's instructions per step under valgrind's callgrind,
+#        which the load does not change (on a SIDE of INSTR_SIDE=12, INSTR_STEPS=10 steps after one)
 #        BUILD_DIR: build/release, else build/cpu-only (built with the cpu-only preset when missing)
 #        WORK=bench/work
 set -euo pipefail
@@ -51,9 +53,27 @@ for ((round = 1; round <= rounds; round++)); do
   done
 done
 
-"$py" - "$runs" "$side" "$steps" "$warmup" "$threads" "$load_before" "$(cut -d' ' -f1-3 /proc/loadavg)" "$build" <<'EOF'
+instr="$work/b3_instructions.txt"
+: >"$instr"
+if [ "${INSTRUCTIONS:-0}" = 1 ]; then
+  command -v valgrind >/dev/null || { echo "INSTRUCTIONS=1 needs valgrind" >&2; exit 2; }
+  isteps=${INSTR_STEPS:-10}
+  # Instructions of INSTR_STEPS steps: a run of them after one step minus a run of that step alone
+  # (setup and the first list build cancel).
+  ir() {
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$build/bench/kiesel_b3" "${INSTR_SIDE:-12}" "$1" 1 \
+      "$2" "$3" "$threads" 2>&1 >/dev/null | awk '/Collected/ {print $4}'
+  }
+  for variant in $variants; do
+    for device in $devices; do
+      echo "$variant $device $(($(KIESEL_PROFILE=0 ir "$isteps" "$variant" "$device") - $(KIESEL_PROFILE=0 ir 0 "$variant" "$device"))) $isteps" >>"$instr"
+    done
+  done
+fi
+
+"$py" - "$runs" "$side" "$steps" "$warmup" "$threads" "$load_before" "$(cut -d' ' -f1-3 /proc/loadavg)" "$build" "$instr" "${INSTR_SIDE:-12}" <<'EOF'
 import json, statistics, sys, time
-path, side, steps, warmup, threads, load_before, load_after, build = sys.argv[1:]
+path, side, steps, warmup, threads, load_before, load_after, build, instr, instr_side = sys.argv[1:]
 runs = [json.loads(l) for l in open(path)]
 first = runs[0]
 print("\nB3 bonded block, %s^3 = %d particles, %d bonds, %s steps after %s warm-up steps, %s thread(s), %s, %s"
@@ -132,11 +152,11 @@ for d in devices:
     for v in variants:
         ph = phase_ms(v, d)
         if ph:
-            print("%s %s phases, ms per step: %s" % (v, d, ", ".join("%s %.2f" % kv for kv in ph.items())))
+            print("%s %s phases, ms per step: %s" % (v, d, ", ".join("%s %.3g" % kv for kv in ph.items())))
     a, b = phase_ms("bonds+contact", d), phase_ms("contacts", d)
     if a and b:
         print("%s: bonds+contact - contacts, ms per step: %s" % (d, ", ".join(
-            "%s %+.2f" % (k, a[k] - b[k]) for k in a if k in b)))
+            "%s %+.3g" % (k, a[k] - b[k]) for k in a if k in b)))
 
 dev = next((r for r in runs if r["device"] != "cpu"), first)
 cpu = next((r for r in runs if r["device"] == "cpu"), first)
@@ -145,6 +165,25 @@ print("\nsizeof(BondState) = %d B, sizeof(BondForce) = %d B, sizeof(Vec3) = %d B
       "engine's %.0f B (no slot_of)" % (first["sizeof_bond_state"], first["sizeof_bond_force"], first["sizeof_vec3"],
       dev["bytes_per_bond_step"], dev["bond_pass_bytes"], dev["gather_bytes"], dev["compulsory_bytes_per_bond_step"],
       cpu["bytes_per_bond_step"]))
+
+counts = [l.split() for l in open(instr) if l.strip()]
+if counts:
+    n, b = int(instr_side) ** 3, 3 * int(instr_side) ** 2 * (int(instr_side) - 1)
+    print("\nInstructions per step (callgrind, %s^3 = %d particles, %d bonds)" % (instr_side, n, b))
+    print("| variant | engine | instructions per step | per particle-step | per bond-step |")
+    print("|---|---|---|---|---|")
+    ir = {}
+    for v, d, total, k in counts:
+        per = int(total) / int(k)
+        ir[(v, d)] = per
+        print("| %s | %s | %.4g | %.0f | %s |" % (v, d, per, per / n, "-" if v == "contacts" else "%.0f" % (per / b)))
+    for v in variants:
+        if (v, "cpu") in ir and (v, "device-host") in ir:
+            print("%s: device-host / cpu instructions = %.2f" % (v, ir[(v, "device-host")] / ir[(v, "cpu")]))
+    for d in devices:
+        if ("bonds+contact", d) in ir and ("contacts", d) in ir:
+            print("%s: the bonds add %.0f instructions per bond-step (bonds+contact - contacts)"
+                  % (d, (ir[("bonds+contact", d)] - ir[("contacts", d)]) / b))
 
 ok = True
 for v in variants:

@@ -1,6 +1,6 @@
 // Kiesel side of benchmark B3 "bonded block" (bench/README.md): a simple cubic
 // block of SIDE^3 touching spheres bonded to their axis neighbours by MUSEN's
-// bonds generator (the scene's `bonds: generate`, 3 SIDE^2 (SIDE - 1) bonds),
+// bonds MUSEN's bonds generator makes of it (3 SIDE^2 (SIDE - 1) bonds),
 // compressed between a floor and a plate moving down at constant speed. Runs a
 // warm-up, then a number of timed steps without output on one engine, and
 // prints timings, the physics at the end, the sizeof values of the bond records,
@@ -28,60 +28,75 @@
 
 #include "b1_scene.hpp"
 #include "kiesel/core/bond_state.hpp"
-#include "kiesel/io/scene/scene_reader.hpp"
-#include "kiesel/models/sb/bond_force.hpp"
+#include "kiesel/geometry/shapes.hpp"
+#include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 using namespace kiesel;
 
 namespace {
 
-constexpr double kRadius = 0.5e-3;    // m, B1's spheres (d = 1 mm), touching: spacing 2 R
-constexpr double kStrainRate = 1.0;   // 1/s, of the compression (the plate moves at kStrainRate * height)
-constexpr double kTimeStep = 5.0e-7;  // s: 0.07 of the bond time step tau (sim::bond_time_step, 7.2 us) and of
-                                      // the Rayleigh time (6.1 us)
+// A bond's load record (models::BondForce, contact/bond_step.hpp), as the engines hold it.
+using BondForce = decltype(sim::BondSet::load)::value_type;
 
-// The scene as a scene file: a lattice of SIDE^3 spheres at spacing 2 R from
-// (R, R, R), the bonds between axis neighbours (surface gap 0; face diagonals
-// have a gap of 0.83 R and stay unbonded), a floor at z = 0 and a plate on the
-// top layer. Bonds: d = 0.8 of the particle diameter, E = 1e8 Pa, strengths far
-// above what the run reaches (nothing breaks). Fixed skin 0.4 R: one list build,
-// no diagonal pairs in the lists.
-std::string scene_text(int side, bool bonded_contact) {
-    const double height = 2 * kRadius * side;
-    const double plate_speed = kStrainRate * height;
-    char buf[4096];
-    std::snprintf(
-        buf, sizeof buf,
-        "simulation: {time_step: %.9g, end_time: 1.0, save_interval: 1.0}\n"
-        "gravity: [0, 0, 0]\n"
-        "materials:\n"
-        "  - {name: glass, density: 2500, youngs_modulus: 5.0e7, poisson_ratio: 0.3}\n"
-        "  - name: cement\n"
-        "    density: 2000\n"
-        "    youngs_modulus: 1.0e8\n"
-        "    poisson_ratio: 0.3\n"
-        "    properties: {tensile_strength: 1.0e12, shear_strength: 1.0e12}\n"
-        "interactions:\n"
-        "  default: {restitution: 0.5, sliding_friction: 0.5, rolling_friction: 0.0}\n"
-        "  bonded_contact: %s\n"
-        "models: {particle_particle: hertz_mindlin, particle_wall: hertz_mindlin, solid_bond: elastic}\n"
-        "contact_detection: {skin: 0.4}\n"
-        "particles:\n"
-        "  - lattice: {material: glass, radius: %.9g, origin: [%.9g, %.9g, %.9g], spacing: %.9g, "
-        "count: [%d, %d, %d]}\n"
-        "walls:\n"
-        "  - {name: floor, material: glass, plane: {center: [%.9g, %.9g, 0], normal: [0, 0, 1], size: %.9g}}\n"
-        "  - name: plate\n"
-        "    material: glass\n"
-        "    plane: {center: [%.9g, %.9g, %.9g], normal: [0, 0, -1], size: %.9g}\n"
-        "    velocity: [0, 0, %.9g]\n"
-        "bonds:\n"
-        "  - generate: {material: cement, min_distance: %.9g, max_distance: %.9g, diameter_fraction: 0.8}\n",
-        kTimeStep, bonded_contact ? "true" : "false", kRadius, kRadius, kRadius, kRadius, 2 * kRadius, side, side, side,
-        height / 2, height / 2, 2 * height, height / 2, height / 2, height, 2 * height, -plate_speed, -0.2 * kRadius,
-        0.2 * kRadius);
-    return buf;
+constexpr double kRadius = 0.5e-3;   // m, B1's spheres (d = 1 mm), touching: spacing 2 R
+constexpr double kStrainRate = 1.0;  // 1/s, of the compression (the plate moves at kStrainRate * height)
+// s: 0.07 of the bond time step tau = 2 / sqrt(E A / L0 / m*) = 7.2 us (sim::bond_time_step,
+// stretching), 0.026 of the Rayleigh time (19 us)
+constexpr double kTimeStep = 5.0e-7;
+
+// The scene: a lattice of SIDE^3 spheres at spacing 2 R from (R, R, R), x fastest,
+// then y, then z (the scene file's `lattice` block), the bonds between axis
+// neighbours, a floor at z = 0 and a plate on the top layer. The bonds are those
+// MUSEN's bonds generator (`bonds: generate`, surface gap within +-0.2 R) makes of
+// this lattice, in its order, ascending (i, j): for each i its +x, +y and +z
+// neighbours; the face diagonals (gap 0.83 R) stay unbonded. d = 0.8 of the particle
+// diameter, L0 the centre distance, E = 1e8 Pa, strengths far above what the run
+// reaches (nothing breaks). Fixed skin 0.4 R: one list build, no diagonal pairs in
+// the lists. Built here rather than read: bench/ may not include io/.
+Scene make_block(int side, bool bonded_contact) {
+    const real height = 2 * kRadius * side;
+    Scene s;
+    s.time_step = kTimeStep;
+    s.end_time = 1.0;
+    s.save_interval = 1.0;
+    s.gravity = {0, 0, 0};
+    s.materials.push_back({"glass", 2500, 5.0e7, 0.3, {}});
+    s.materials.push_back({"cement", 2000, 1.0e8, 0.3, {{"tensile_strength", 1e12}, {"shear_strength", 1e12}}});
+    s.interactions.fallback = {0.5, 0.5, 0.0};
+    s.bonded_contact = bonded_contact;
+    s.detection.auto_skin = false;
+    s.detection.skin_factor = 0.4;
+    ParticleInit p;
+    p.radius = p.contact_radius = kRadius;
+    for (int k = 0; k < side; ++k)
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i) {
+                p.position = Vec3{kRadius, kRadius, kRadius} + Vec3{i * 2 * kRadius, j * 2 * kRadius, k * 2 * kRadius};
+                s.particles.push_back(p);
+            }
+    const auto at = [side](int i, int j, int k) { return (k * side + j) * side + i; };
+    for (int k = 0; k < side; ++k)
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i) {
+                const int a = at(i, j, k);
+                for (const int b : {i + 1 < side ? at(i + 1, j, k) : -1, j + 1 < side ? at(i, j + 1, k) : -1,
+                                    k + 1 < side ? at(i, j, k + 1) : -1}) {
+                    if (b < 0) continue;
+                    const real l0 = norm(s.particles[b].position - s.particles[a].position);
+                    s.bonds.push_back({a, b, 0.8 * 2 * kRadius, l0, 1});
+                }
+            }
+    WallSpec floor;
+    floor.name = "floor";
+    floor.mesh = geometry::make_plane({height / 2, height / 2, 0}, {0, 0, 1}, 2 * height);
+    s.walls.push_back(floor);
+    WallSpec plate;
+    plate.name = "plate";
+    plate.mesh = geometry::make_plane({height / 2, height / 2, height}, {0, 0, -1}, 2 * height);
+    plate.velocity = {0, 0, -kStrainRate * height};
+    s.walls.push_back(plate);
+    return s;
 }
 
 // The bytes the device engine's bond kernels reference per bond and step
@@ -112,14 +127,14 @@ BondStepBytes bond_step_bytes(std::size_t particles, std::size_t bonds, bool dev
     const double slot = device ? 4 : 0;
     const double p_per_b = static_cast<double>(particles) / static_cast<double>(bonds);
     BondStepBytes b;
-    b.bond_pass = 2 * 4 + 2 * 8 + 4 + 2 * slot + 2 * per_end + 2 * sizeof(BondState) + sizeof(models::BondForce);
-    b.gather = 2 * (4 + 4 + sizeof(models::BondForce)) + 2 * 4 * p_per_b;
+    b.bond_pass = 2 * 4 + 2 * 8 + 4 + 2 * slot + 2 * per_end + 2 * sizeof(BondState) + sizeof(BondForce);
+    b.gather = 2 * (4 + 4 + sizeof(BondForce)) + 2 * 4 * p_per_b;
     b.referenced = b.bond_pass + b.gather;
     // Once each: the bond arrays, the state (read + write), the load (written, then read by the
     // gather), the incidence list (two entries per bond), and per particle its slot, its end data
     // and one offset.
-    b.compulsory = 2 * 4 + 2 * 8 + 4 + 2 * sizeof(BondState) + 2 * sizeof(models::BondForce) + 2 * 4 +
-                   p_per_b * (slot + per_end + 4);
+    b.compulsory =
+        2 * 4 + 2 * 8 + 4 + 2 * sizeof(BondState) + 2 * sizeof(BondForce) + 2 * 4 + p_per_b * (slot + per_end + 4);
     return b;
 }
 
@@ -154,7 +169,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "kiesel_b3: SIDE >= 2 and a variant bonds, bonds+contact or contacts\n");
         return 2;
     }
-    Scene scene = io::parse_scene(scene_text(side, variant == "bonds+contact"), "b3.yaml", "");
+    Scene scene = make_block(side, variant == "bonds+contact");
     const std::size_t n = scene.particles.size();
     const std::size_t n_bonds = scene.bonds.size();  // what the block has; `contacts` runs without them
     if (variant == "contacts") scene.bonds.clear();
@@ -198,8 +213,8 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(st.verlet_rebuilds), static_cast<unsigned long long>(f.contacts_pp),
         static_cast<unsigned long long>(f.contacts_pw), static_cast<unsigned long long>(f.broken_bond_count()),
         run_bonds ? strain_sum / static_cast<double>(run_bonds) : 0.0, strain_min, end.ke_trans, 1e3 * end.centre.z,
-        static_cast<unsigned long long>(position_hash(f.position)), sizeof(BondState), sizeof(models::BondForce),
-        sizeof(Vec3), bytes.bond_pass, bytes.gather, bytes.referenced, bytes.compulsory);
+        static_cast<unsigned long long>(position_hash(f.position)), sizeof(BondState), sizeof(BondForce), sizeof(Vec3),
+        bytes.bond_pass, bytes.gather, bytes.referenced, bytes.compulsory);
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");
