@@ -48,7 +48,8 @@ for ((round = 1; round <= rounds; round++)); do
       load=$(cut -d' ' -f1 /proc/loadavg)
       line=$("$build/bench/kiesel_b3" "$side" "$steps" "$warmup" "$variant" "$device" "$threads")
       echo "${line%\}}, \"round\": $round, \"load_1min\": $load}" >>"$runs"
-      echo "  round $round $variant $device: $(echo "$line" | sed 's/.*"step_ms": \([0-9.]*\).*/\1 ms per step/')" >&2
+      ms=${line#*\"step_ms\": }
+      echo "  round $round $variant $device: ${ms%%,*} ms per step" >&2
     done
   done
 done
