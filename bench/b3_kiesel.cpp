@@ -1,6 +1,6 @@
 // Kiesel side of benchmark B3 "bonded block" (bench/README.md): a simple cubic
-// block of SIDE^3 touching spheres bonded to their axis neighbours by MUSEN's
-// bonds MUSEN's bonds generator makes of it (3 SIDE^2 (SIDE - 1) bonds),
+// block of SIDE^3 touching spheres bonded to their axis neighbours, the bonds
+// MUSEN's bonds generator makes of it (3 SIDE^2 (SIDE - 1) bonds),
 // compressed between a floor and a plate moving down at constant speed. Runs a
 // warm-up, then a number of timed steps without output on one engine, and
 // prints timings, the physics at the end, the sizeof values of the bond records,
