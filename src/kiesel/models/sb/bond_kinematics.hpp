@@ -67,20 +67,43 @@ KIESEL_HDI BondKinematics bond_kinematics(const Vec3& separation, const Vec3& v_
 //     vectors by a factor 1 + O(theta^2).
 // Here the tilt uses the unit axes, the spin turns with the bond, and the
 // rotation is exact.
-KIESEL_HDI Vec3 rotate_with_bond(const Vec3& v, const Vec3& old_axis, const Vec3& new_axis, real spin) {
-    Vec3 r = v;
-    const real c_ab = dot(old_axis, new_axis);
+// The rotation of one step, worked out once per bond and applied to each
+// stored vector (the axis product, the cosine and sine of the spin: libm's
+// sin and cos were a quarter of a bond pass when computed per vector).
+struct BondTurn {
+    Vec3 new_axis;
+    Vec3 c;               // a x b
+    real c_ab = 1;        // a . b
+    bool tilt = false;    // the axis turned (and not reversed)
+    bool spin = false;    // the bond spun about its axis
+    real cs = 1, sn = 0;  // cos and sin of the spin
+};
+
+KIESEL_HDI BondTurn bond_turn(const Vec3& old_axis, const Vec3& new_axis, real spin) {
+    BondTurn t;
+    t.new_axis = new_axis;
+    t.c_ab = dot(old_axis, new_axis);
     // 1 + a.b = 0 would be a bond reversed within one step, which no stable
     // step produces; the tilt is then skipped rather than divided by zero.
-    if (c_ab > real(-1) + real(1e-12)) {
-        const Vec3 c = cross(old_axis, new_axis);
-        r = c_ab * r + cross(c, r) + (dot(c, r) / (1 + c_ab)) * c;
+    t.tilt = t.c_ab > real(-1) + real(1e-12);
+    if (t.tilt) t.c = cross(old_axis, new_axis);
+    t.spin = spin != 0;
+    if (t.spin) {
+        t.cs = cos(spin);
+        t.sn = sin(spin);
     }
-    if (spin != 0) {
-        const real cs = cos(spin), sn = sin(spin);
-        r = cs * r + sn * cross(new_axis, r) + ((1 - cs) * dot(new_axis, r)) * new_axis;
-    }
+    return t;
+}
+
+KIESEL_HDI Vec3 turn(const BondTurn& t, const Vec3& v) {
+    Vec3 r = v;
+    if (t.tilt) r = t.c_ab * r + cross(t.c, r) + (dot(t.c, r) / (1 + t.c_ab)) * t.c;
+    if (t.spin) r = t.cs * r + t.sn * cross(t.new_axis, r) + ((1 - t.cs) * dot(t.new_axis, r)) * t.new_axis;
     return r;
+}
+
+KIESEL_HDI Vec3 rotate_with_bond(const Vec3& v, const Vec3& old_axis, const Vec3& new_axis, real spin) {
+    return turn(bond_turn(old_axis, new_axis, spin), v);
 }
 
 // Brings a bond's stored vectors from the axis of its last evaluation onto
@@ -93,12 +116,12 @@ KIESEL_HDI Vec3 rotate_with_bond(const Vec3& v, const Vec3& old_axis, const Vec3
 KIESEL_HDI void rotate_bond_state(BondState& s, const BondKinematics& k) {
     const Vec3& n = k.axis;
     if (norm2(s.axis) > 0) {
-        s.tangential_displacement = rotate_with_bond(s.tangential_displacement, s.axis, n, k.spin_angle);
-        s.torsion_moment = rotate_with_bond(s.torsion_moment, s.axis, n, k.spin_angle);
-        s.bending_moment = rotate_with_bond(s.bending_moment, s.axis, n, k.spin_angle);
+        const BondTurn t = bond_turn(s.axis, n, k.spin_angle);
+        s.tangential_displacement = turn(t, s.tangential_displacement);
+        s.torsion_moment = turn(t, s.torsion_moment);
+        s.bending_moment = turn(t, s.bending_moment);
         // Only the plastic models set it: the others skip the rotation of a zero.
-        if (norm2(s.tangential_plastic) > 0)
-            s.tangential_plastic = rotate_with_bond(s.tangential_plastic, s.axis, n, k.spin_angle);
+        if (norm2(s.tangential_plastic) > 0) s.tangential_plastic = turn(t, s.tangential_plastic);
     }
     s.tangential_displacement -= dot(s.tangential_displacement, n) * n;
     s.tangential_plastic -= dot(s.tangential_plastic, n) * n;
