@@ -429,6 +429,17 @@ private:
     // branches they cost runs without them instructions in every particle's
     // update.
     void gather_and_integrate(real dt, real kick_dt) {
+        // Bonds are a compile-time switch too (6 instructions a particle-step less without them);
+        // bonded runs take the general wall law only, which halves the instantiations they add.
+        if (!bonds_.empty()) {
+            if (laws_.temperatures)
+                laws_.field.any ? gather_and_integrate_as<true, true, WallLaw, true>(dt, kick_dt)
+                                : gather_and_integrate_as<true, false, WallLaw, true>(dt, kick_dt);
+            else
+                laws_.field.any ? gather_and_integrate_as<false, true, WallLaw, true>(dt, kick_dt)
+                                : gather_and_integrate_as<false, false, WallLaw, true>(dt, kick_dt);
+            return;
+        }
         if (laws_.temperatures)
             laws_.field.any ? gather_and_integrate_as<true, true, WallLaw>(dt, kick_dt)
                             : gather_and_integrate_as<true, false, WallLaw>(dt, kick_dt);
@@ -440,7 +451,7 @@ private:
                             : gather_and_integrate_as<false, false, WallLaw>(dt, kick_dt);
     }
 
-    template <bool kThermal, bool kFields, class PWLaw>
+    template <bool kThermal, bool kFields, class PWLaw, bool kBonds = false>
     void gather_and_integrate_as(real dt, real kick_dt) {
         const std::size_t n = p_.size();
         const std::size_t nw = walls_.wall_count();
@@ -473,7 +484,6 @@ private:
         const std::uint32_t* __restrict wall_triangle = wall_list_.triangle.data();
         WallHistory* __restrict wall_hist = wall_history_.data();
         const contact::WallGeometryView wall_view = walls_.view();
-        const bool bonded = !bonds_.empty();
         const contact::BondIncidence bond_incidence = bonds_.incidence();
         const std::uint32_t* __restrict bond_end_i = bonds_.end_i.data();
         const models::BondForce* __restrict bond_load = bonds_.load.data();
@@ -531,7 +541,7 @@ private:
                         t += r.torque;
                         if constexpr (kThermal) qh += r.heat;
                     }
-                    if (bonded) {
+                    if constexpr (kBonds) {
                         real bond_heat = 0;
                         contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(i), f,
                                                 t, bond_heat);
