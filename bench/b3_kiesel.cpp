@@ -106,7 +106,7 @@ Scene make_block(int side, bool bonded_contact) {
 //     diameter, initial_length          2 x 8
 //     material                          4       (the law's row: one row, cached, not counted)
 //     slot_of[end_i], slot_of[end_j]    2 x 4   (device engines; the CPU's slot is the id)
-//     per end: active, position, velocity, angular_velocity   2 x (1 + 3 x sizeof(Vec3))
+//     per end: active, position, velocity, angular_velocity, radius   2 x (1 + 3 x sizeof(Vec3) + 8)
 //     BondState read and written        2 x sizeof(BondState)
 //     BondForce written                 sizeof(BondForce)
 //   gather (add_bond_loads), per particle its incidence row offsets[id], offsets[id + 1]
@@ -123,7 +123,7 @@ struct BondStepBytes {
 };
 
 BondStepBytes bond_step_bytes(std::size_t particles, std::size_t bonds, bool device) {
-    const double per_end = 1 + 3 * sizeof(Vec3);
+    const double per_end = 1 + 3 * sizeof(Vec3) + sizeof(real);  // the radius: BondInputs carries it
     const double slot = device ? 4 : 0;
     const double p_per_b = static_cast<double>(particles) / static_cast<double>(bonds);
     BondStepBytes b;
