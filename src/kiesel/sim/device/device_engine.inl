@@ -119,7 +119,11 @@ public:
             pair_pass<PairLaw>(p, dt);
         if (bond_count_ > 0) bond_pass(p, dt);
         lap(1);
-        if (hertz_mindlin_walls_)
+        // Bonded runs get a kernel of their own (general wall law): with a run-time switch the
+        // Hertz-Mindlin kernel of the runs without bonds spilled (scripts/ptxas-report.sh).
+        if (bond_count_ > 0)
+            gather_integrate<WallLaw, true>(p, dt);
+        else if (hertz_mindlin_walls_)
             gather_integrate<models::SoleWallHertzMindlin>(p, dt);
         else
             gather_integrate<WallLaw>(p, dt);
@@ -378,11 +382,11 @@ private:
                                     raw(pairs_.in_contact), raw(pairs_.react_f), raw(pairs_.react_t),
                                     raw(pairs_.react_q), raw(own_q_), raw(pp_params_), nm_, raw(pp_count_), dt});
     }
-    template <class WallL>
+    template <class WallL, bool kBonds = false>
     void gather_integrate(const ParticleView& p, real dt) {
         for_each_particle(
             exec(), own_launch_, n_,
-            GatherIntegrate<WallL>{
+            GatherIntegrate<WallL, kBonds>{
                 .p = p,
                 .in_offsets = raw(pairs_.in_offsets),
                 .in_slots = raw(pairs_.in_slots),

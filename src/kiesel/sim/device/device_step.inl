@@ -226,7 +226,9 @@ struct SlotOfId {
     KIESEL_HDI void operator()(std::uint32_t i) const { slot_of[id[i]] = i; }
 };
 
-template <class WallL>  // models::WallLaw, or a narrowed one as for PairPass
+// WallL: models::WallLaw, or a narrowed one as for PairPass; kBonds: the run has solid bonds
+// (their loads are added; compiled out otherwise).
+template <class WallL, bool kBonds = false>
 struct GatherIntegrate {
     ParticleView p;
     const std::uint32_t* in_offsets;
@@ -236,7 +238,7 @@ struct GatherIntegrate {
     const Vec3* react_t;
     const real* react_q;
     const real* own_q;
-    contact::BondIncidence bond_incidence;  // offsets null: no bonds
+    contact::BondIncidence bond_incidence;  // kBonds runs only
     const std::uint32_t* bond_end_i;
     const models::BondForce* bond_load;
     const std::uint32_t* pp_count;
@@ -269,7 +271,7 @@ struct GatherIntegrate {
             t += react_t[k];
             if (general() && p.thermal) q += react_q[k];
         }
-        if (bond_incidence.offsets) {
+        if (kBonds) {
             real bond_heat = 0;
             contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, p.id[i], f, t, bond_heat);
             if (general() && p.thermal) q += bond_heat;
