@@ -1,7 +1,7 @@
 // Solid-bond laws (src/kiesel/models/sb): the bond cylinder, the kinematics
 // and the turning of the stored vectors, and the elastic bond against hand
-// values from its closed forms (docs/models.md, "Solid bonds"). The laws are
-// not yet in the engines (issue 14): these tests call them directly.
+// values from its closed forms (docs/models.md, "Solid bonds"). These tests
+// call the laws directly; tests/validation/test_bonds.cpp runs them in the engines.
 //
 // The bond of every test: d = 2 mm, L0 = 2^-8 m = 3.90625 mm (a power of two,
 // so that L - L0 and the strain are exact in binary), E = 1e8 Pa, nu = 0.25,

@@ -1,8 +1,8 @@
 // The plastic solid-bond laws (src/kiesel/models/sb): linear_plastic,
 // elastic_perfectly_plastic, creep and weakening, against hand values from
 // their closed forms (docs/models.md, "Solid bonds"), and their catalogue
-// entries. The laws are not yet in the engines (issue 14): these tests call
-// them directly.
+// entries. These tests call the laws directly; tests/validation/
+// test_bond_models.cpp runs them in the engines.
 //
 // The bond of test_bond_laws.cpp: d = 2 mm, L0 = 2^-8 m, E = 1e8 Pa,
 // G = 4e7 Pa (nu = 0.25), A = pi 1e-6 = 3.141592653589793e-6 m^2. Particle

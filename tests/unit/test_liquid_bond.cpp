@@ -1,8 +1,8 @@
 // The capillary-viscous liquid bond (src/kiesel/models/lb) against hand
 // values from its closed forms (docs/models.md, "Liquid bonds") and against
 // the bridge of the contact model hertz_mindlin_liquid, whose formulas it
-// shares (models/parts/liquid_bridge.hpp). The law is not yet in the engines
-// (issue 14): these tests call it directly.
+// shares (models/parts/liquid_bridge.hpp). These tests call the law directly;
+// through the engines it is checked in tests/io/test_scene_bonds.cpp.
 //
 // The bond of most tests: two spheres of R = 1 mm (R* = 5e-4 m), a water
 // bridge of V = 1e-11 m^3, gamma = 0.072 N/m, theta = 0 (cos = 1),
