@@ -105,4 +105,12 @@ models::ElasticBond::Params elastic_bond_params(const BondMaterialInputs& in) {
     return p;
 }
 
+models::KelvinBond::Params kelvin_bond_params(const BondMaterialInputs& in) {
+    models::KelvinBond::Params p;
+    set_elastic_bond_params(in, p);
+    p.viscosity = material_property(in.material, "viscosity");
+    p.damping_cap = value(in, "damping_cap");
+    return p;
+}
+
 }  // namespace kiesel::catalog::builders

@@ -27,6 +27,19 @@ PropertyInfo bond_viscosity_property();
 // The elastic bond's parameters from the bond material: E, G = E / (2 (1 + nu)),
 // the strengths and the breakage option (the base of the other bond models).
 models::ElasticBond::Params elastic_bond_params(const BondMaterialInputs& in);
+// Those five values set in the Params of a law built on the elastic bond (same member names).
+template <class P>
+void set_elastic_bond_params(const BondMaterialInputs& in, P& p) {
+    const models::ElasticBond::Params e = elastic_bond_params(in);
+    p.youngs_modulus = e.youngs_modulus;
+    p.shear_modulus = e.shear_modulus;
+    p.normal_strength = e.normal_strength;
+    p.tangential_strength = e.tangential_strength;
+    p.breakage = e.breakage;
+}
+// The Kelvin bond's: the elastic ones, the material's viscosity and the damping_cap parameter
+// (kelvin, and thermal, which is a Kelvin bond whose L0 follows the temperature).
+models::KelvinBond::Params kelvin_bond_params(const BondMaterialInputs& in);
 
 // Effective moduli, damping and friction of the pair (material a, partner b).
 // Restitution 0 (not from a scene file: the reader wants e > 0) is taken as

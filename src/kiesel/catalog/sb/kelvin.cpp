@@ -17,19 +17,7 @@ Entry<models::KelvinBond, BondMaterialInputs> entry(Tag<models::KelvinBond>) {
                                  Constraint::NonNegative}},
                  .material_properties = properties,
                  .reference = "Kelvin-Voigt solid; MUSEN ModelSBKelvin (whose dashpots are not in N, docs/models.md)"},
-        .params =
-            [](const BondMaterialInputs& in) {
-                const models::ElasticBond::Params e = builders::elastic_bond_params(in);
-                models::KelvinBond::Params p;
-                p.youngs_modulus = e.youngs_modulus;
-                p.shear_modulus = e.shear_modulus;
-                p.normal_strength = e.normal_strength;
-                p.tangential_strength = e.tangential_strength;
-                p.breakage = e.breakage;
-                p.viscosity = material_property(in.material, "viscosity");
-                p.damping_cap = builders::value(in, "damping_cap");
-                return p;
-            },
+        .params = [](const BondMaterialInputs& in) { return builders::kelvin_bond_params(in); },
     };
 }
 

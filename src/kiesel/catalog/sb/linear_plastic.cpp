@@ -21,13 +21,8 @@ Entry<models::LinearPlasticBond, BondMaterialInputs> entry(Tag<models::LinearPla
                               "Walton & Braun 1986 loading/unloading slopes"},
         .params =
             [](const BondMaterialInputs& in) {
-                const models::ElasticBond::Params e = builders::elastic_bond_params(in);
                 models::LinearPlasticBond::Params p;
-                p.youngs_modulus = e.youngs_modulus;
-                p.shear_modulus = e.shear_modulus;
-                p.normal_strength = e.normal_strength;
-                p.tangential_strength = e.tangential_strength;
-                p.breakage = e.breakage;
+                builders::set_elastic_bond_params(in, p);
                 p.loading_ratio = builders::value(in, "loading_ratio");
                 if (!(p.loading_ratio > 0)) throw std::invalid_argument("loading_ratio must be in (0, 1]");
                 return p;

@@ -23,15 +23,8 @@ Entry<models::ThermalBond, BondMaterialInputs> entry(Tag<models::ThermalBond>) {
                  .reference = "MUSEN ModelSBThermal (whose L0 grows with time, not temperature: docs/models.md)"},
         .params =
             [](const BondMaterialInputs& in) {
-                const models::ElasticBond::Params e = builders::elastic_bond_params(in);
                 models::ThermalBond::Params p;
-                p.kelvin.youngs_modulus = e.youngs_modulus;
-                p.kelvin.shear_modulus = e.shear_modulus;
-                p.kelvin.normal_strength = e.normal_strength;
-                p.kelvin.tangential_strength = e.tangential_strength;
-                p.kelvin.breakage = e.breakage;
-                p.kelvin.viscosity = material_property(in.material, "viscosity");
-                p.kelvin.damping_cap = builders::value(in, "damping_cap");
+                p.kelvin = builders::kelvin_bond_params(in);
                 p.thermal_expansion = material_property(in.material, "thermal_expansion");
                 p.reference_temperature = builders::value(in, "reference_temperature");
                 return p;
