@@ -48,4 +48,14 @@ void copy_bonds_to_frame(const std::vector<BondState>& state, const std::vector<
     }
 }
 
+std::vector<models::BondForce> bond_loads_of(const Frame& f) {
+    const std::size_t n = f.bond_state.size();
+    std::vector<models::BondForce> load(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (f.bond_force.size() == n) load[k].force_i = f.bond_force[k];
+        if (f.bond_strain.size() == n) load[k].strain = f.bond_strain[k];
+    }
+    return load;
+}
+
 }  // namespace kiesel::sim

@@ -45,4 +45,9 @@ BondSet make_bond_set(const Scene& scene);
 // bond_force, bond_strain); nothing for a run without bonds.
 void copy_bonds_to_frame(const std::vector<BondState>& state, const std::vector<models::BondForce>& load, Frame& f);
 
+// The other way, for restore(): the loads a frame saved (force and strain; the rest 0), one per
+// bond of its bond_state. The next step recomputes them before they act; restored so that the
+// state at the resume reads as saved.
+std::vector<models::BondForce> bond_loads_of(const Frame& f);
+
 }  // namespace kiesel::sim

@@ -194,13 +194,7 @@ public:
         if (f.history.skin_factor > 0) tuner_.resume_at(f.history.skin_factor);
         if (!bonds_.empty() && f.bond_state.size() == bonds_.size()) {
             bonds_.state = f.bond_state;
-            // The loads are recomputed by the next step before they act; restored so that the
-            // state at the resume reads as saved.
-            for (std::size_t k = 0; k < bonds_.size(); ++k) {
-                bonds_.load[k] = models::BondForce{};
-                bonds_.load[k].force_i = f.bond_force.size() == bonds_.size() ? f.bond_force[k] : Vec3{};
-                bonds_.load[k].strain = f.bond_strain.size() == bonds_.size() ? f.bond_strain[k] : 0;
-            }
+            bonds_.load = bond_loads_of(f);
             stats_.broken_bonds = f.broken_bond_count();
         }
         force_rebuild_ = true;

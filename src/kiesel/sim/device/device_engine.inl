@@ -289,13 +289,7 @@ public:
         index_bond_ends();
         if (bond_count_ > 0 && f.bond_state.size() == bond_count_) {
             bonds_.state = f.bond_state;
-            // Recomputed by the next step before they act; restored so that a snapshot before it reads as saved.
-            std::vector<models::BondForce> load(bond_count_);
-            for (std::size_t k = 0; k < bond_count_; ++k) {
-                load[k].force_i = f.bond_force.size() == bond_count_ ? f.bond_force[k] : Vec3{};
-                load[k].strain = f.bond_strain.size() == bond_count_ ? f.bond_strain[k] : 0;
-            }
-            bonds_.load = load;
+            bonds_.load = bond_loads_of(f);
             stats_.broken_bonds = f.broken_bond_count();
         }
         particles_.position = f.position;
