@@ -56,10 +56,13 @@ endif()
 message(STATUS "Kiesel: CUDA target ${KIESEL_HAVE_CUDA}")
 
 # Common warnings and floating-point policy: no contraction into FMA, so the
-# same source gives the same bits for any thread count and build.
+# same source gives the same bits for any thread count and build. -fno-math-errno
+# changes no result (sqrt stays the correctly rounded IEEE operation; nothing
+# here reads errno after a math call): it drops the errno branch and the call
+# GCC otherwise keeps beside every sqrt (2.6 % of the instructions of B2).
 add_library(kiesel_options INTERFACE)
 target_compile_options(kiesel_options INTERFACE
-  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -ffp-contract=off>)
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno>)
 target_include_directories(kiesel_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 add_subdirectory(src/kiesel)

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
             "usage: kiesel_b1 LATTICE.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
             "[device: cpu | device-host | gpu]\n"
             "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
-            "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n"
+            "env KIESEL_PROFILE=1: time the phases of the step (both engines; the device one synchronises after each)\n"
             "env KIESEL_CUDA_LAUNCH=own|thrust: how the step kernels are launched on CUDA (default own)\n"
             "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
         return argc < 2 ? 2 : 0;

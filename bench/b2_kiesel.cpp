@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
             "usage: kiesel_b2 BED.txt [steps=20000] [threads=1] [skin: auto | factor of radius] "
             "[device: cpu | device-host | gpu]\n"
             "BED.txt: the settled bed of bench/b2.sh, one header line, then x y z vx vy vz wx wy wz per particle (SI)\n"
-            "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n");
+            "env KIESEL_PROFILE=1: time the phases of the step (both engines; the device one synchronises after "
+            "each)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();

@@ -157,7 +157,8 @@ int main(int argc, char** argv) {
             "usage: kiesel_b4 SIDE [steps=100] [warmup=20] [variant: bonds | bonds+contact | contacts] "
             "[device: cpu | device-host | gpu] [threads=1]\n"
             "SIDE: particles along each edge of the cubic block (46: 97,336 particles, 285,660 bonds)\n"
-            "env KIESEL_PROFILE=1: time the phases of the step (device engines)\n");
+            "env KIESEL_PROFILE=1: time the phases of the step (both engines; the device one synchronises after "
+            "each)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();

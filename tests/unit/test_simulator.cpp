@@ -2,6 +2,7 @@
 // conservation of elastic contacts, and wall reactions.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <limits>
 
 #include "kiesel/core/error.hpp"
@@ -106,3 +107,29 @@ TEST(Simulator, BlowUpIsReportedWithParticleAndTime) {
 }
 
 }  // namespace
+
+// SimulatorOptions::profile on the CPU engine: the four phases of its step, each timed, none
+// negative, together no longer than the run; without the option no phases.
+TEST(Simulator, CpuPhaseTimesCoverTheStepWhenProfiling) {
+    const Scene s = one_particle({0, 0, 0}, {0, 0, 1});
+    sim::Simulator plain(s, {1, sim::Backend::Cpu});
+    plain.advance_to(0.001);
+    EXPECT_TRUE(plain.phase_seconds().empty());
+
+    sim::SimulatorOptions o{1, sim::Backend::Cpu};
+    o.profile = true;
+    sim::Simulator profiled(s, o);
+    const auto start = std::chrono::steady_clock::now();
+    profiled.advance_to(0.01);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto phases = profiled.phase_seconds();
+    ASSERT_EQ(phases.size(), 4u);
+    double sum = 0;
+    for (const auto& [name, seconds] : phases) {
+        EXPECT_FALSE(name.empty());
+        EXPECT_GE(seconds, 0) << name;
+        sum += seconds;
+    }
+    EXPECT_GT(sum, 0);
+    EXPECT_LE(sum, wall);
+}

@@ -20,7 +20,7 @@ Backend parse_backend(const std::string& name);  // cpu | gpu (= cuda) | device-
 struct SimulatorOptions {
     int threads = 0;  // OpenMP threads; 0 = OpenMP's default
     Backend backend = Backend::Cpu;
-    bool profile = false;  // time the phases of the step (device engine; synchronises after each)
+    bool profile = false;  // time the phases of the step (the device engine synchronises after each)
     // Bytes of device memory the device engine may hold (its arrays and temporaries). The skin
     // is lowered when a larger one's lists would need more; results do not depend on it.
     // 0 = automatic: on CUDA, 90 % of the memory free when the engine starts; on the host, none.
@@ -82,7 +82,7 @@ public:
     Frame frame() const;
     StepStats stats() const;
     int threads() const;  // OpenMP threads in use (see effective_threads)
-    // Seconds per phase of the step with SimulatorOptions::profile (device engine).
+    // Seconds per phase of the step with SimulatorOptions::profile.
     std::vector<std::pair<std::string, double>> phase_seconds() const;
     DeviceMemory device_memory() const;
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "kiesel/contact/pair_contact.hpp"
 #include "kiesel/contact/particle_step.hpp"
 #include "kiesel/contact/periodic_step.hpp"
+#include "kiesel/contact/reaction_blocks.hpp"
 #include "kiesel/contact/wall_contact.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/triangle_distance.hpp"
@@ -62,7 +64,7 @@ struct PairReaction {
 using SlotState = contact::SlotStates<std::uint32_t>;
 constexpr int kThreadBits = 6;  // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
-constexpr std::size_t kBlock = 4096;  // particles per reduction block (thread-count independent)
+constexpr std::size_t kBlock = contact::kWallReactionBlock;  // particles per reduction block
 
 using WallHistory = contact::WallSlotHistory<WallLaw>;
 
@@ -94,6 +96,7 @@ public:
         : scene_(s),
           inflows_(scene_),
           threads_(effective_threads(s.particles.size(), o.threads)),
+          profile_(o.profile),
           laws_(make_law_tables(s)),
           p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
           walls_(s.walls, s.gravity),
@@ -147,6 +150,14 @@ public:
     std::uint64_t steps() const override { return step_index_; }
     StepStats current_stats() const override { return stats_; }
     int thread_count() const override { return threads_; }
+    std::vector<std::pair<std::string, double>> phase_seconds() const override {
+        if (!profile_) return {};
+        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair and bond forces",
+                                             "gather + walls + integrate", "wrap + wall motion"};
+        std::vector<std::pair<std::string, double>> out;
+        for (int k = 0; k < kPhases; ++k) out.push_back({names[k], phase_[k]});
+        return out;
+    }
     Frame snapshot() const override {
         return out_of_memory_explained("copying the state for a frame", [&] { return copy_state(); });
     }
@@ -332,8 +343,8 @@ private:
 #pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(|| : overflow, deep)
         {
             const int tid = omp_get_thread_num();
-            std::vector<PairReaction>& out = reactions_[static_cast<std::size_t>(tid)].items;
-            out.clear();
+            ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
+            std::uint32_t used = 0;  // reactions in out.items; its size is the capacity
             const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
 #pragma omp for schedule(dynamic, 512)
             for (std::size_t i = 0; i < n; ++i) {
@@ -341,9 +352,17 @@ private:
                 real q = 0;
                 if (act[i]) {
                     const Vec3 xi = x[i];
-                    const real ri = rad[i], rci = crad[i];
+                    const Vec3 vi = v[i], wi = w[i];
+                    const real ri = rad[i], rci = crad[i], mi = mass[i];
                     const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm_;
                     const real ki = kThermal == kFollowLaws ? conductivity_at(thermal_law[mat[i]], temp[i]) : 0;
+                    // Room for the whole row before it starts: the contacts then store their
+                    // reactions without a capacity test each.
+                    const std::uint32_t row = offsets[i + 1] - offsets[i];
+                    if (used + row > out.items.size())
+                        out.items.resize(std::max<std::size_t>(2 * out.items.size(), used + row));
+                    overflow = overflow || used + row >= kIndexMask - 1;
+                    PairReaction* __restrict reaction = out.items.data();
                     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                         const std::uint32_t j = partner[k];
                         const real range = rci + crad[j];
@@ -361,13 +380,13 @@ private:
                         contact::PairContactResult r;
                         const contact::PairBodies bodies{xi,
                                                          xj,
-                                                         v[i],
+                                                         vi,
                                                          vj,
-                                                         w[i],
+                                                         wi,
                                                          w[j],
                                                          ri,
                                                          rad[j],
-                                                         mass[i],
+                                                         mi,
                                                          mass[j],
                                                          kThermal ? temp[i] : 0,
                                                          kThermal ? temp[j] : 0};
@@ -382,9 +401,8 @@ private:
                         t += r.torque_i;
                         if constexpr (kThermal != kNoTemperatures) q += r.heat;
                         deep = deep || contact::past_overlap_limit(r.overlap, ri, rad[j]);
-                        overflow = overflow || out.size() >= kIndexMask - 1;
-                        result[k] = tag | static_cast<std::uint32_t>(out.size());
-                        out.push_back({-r.force_i, r.torque_j, -r.heat});
+                        result[k] = tag | used;
+                        reaction[used++] = {-r.force_i, r.torque_j, -r.heat};
                         if (r.overlap > 0) ++contacts;
                     }
                 }
@@ -769,22 +787,35 @@ private:
 
     void do_step() {
         const auto start = std::chrono::steady_clock::now();
+        phase_start_ = start;
         if (!inflows_.empty()) insert_due();
         const bool rebuilt = needs_rebuild();
         if (rebuilt) rebuild();
+        lap(0);
         const real dt = scene_.time_step;
         pair_pass(dt);
         if (!bonds_.empty()) bond_pass(dt);
+        lap(1);
         const real kick_dt = integrate::kick_dt(step_index_, dt);
         gather_and_integrate(dt, kick_dt);
+        lap(2);
         if (periodic_) wrap_pass(dt);
         ++step_index_;
         time_ = static_cast<double>(step_index_) * dt;
         walls_.step_to(time_, dt, kick_dt);  // the step's wall reactions (gather_and_integrate) drive it
+        lap(3);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
         if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
         lists_for_first_step_ = false;
+    }
+
+    // Ends phase k of the step (SimulatorOptions::profile only: two clock reads a phase).
+    void lap(int k) {
+        if (!profile_) return;
+        const auto now = std::chrono::steady_clock::now();
+        phase_[k] += std::chrono::duration<double>(now - phase_start_).count();
+        phase_start_ = now;
     }
 
     // Periodic runs: every particle's drift adds to its unwrapped displacement, then the particle
@@ -823,6 +854,12 @@ private:
     Scene scene_;
     Inflows inflows_;  // of scene_
     int threads_;
+    // Seconds per phase of the step since the start (SimulatorOptions::profile): the lists, the
+    // pair and bond passes, the gather with the walls and the integration, the rest.
+    static constexpr int kPhases = 4;
+    bool profile_;
+    std::array<double, kPhases> phase_{};
+    std::chrono::steady_clock::time_point phase_start_;
     LawTables laws_;
     ParticleState p_;
     WallSet walls_;
@@ -835,8 +872,9 @@ private:
     nsearch::PairList pairs_;
     std::vector<PairLaw::History> pair_history_;
     std::vector<std::uint32_t> pair_result_;  // per slot: its state, a contact::SlotStates<std::uint32_t> word
-    // One buffer per thread, each on its own cache line: push_back updates
-    // the vector's end pointer, which must not be shared between cores.
+    // One buffer per thread, each on its own cache line (its vector's pointers must not share a
+    // line with another thread's). The pair pass sizes it (items.size() is its capacity, most of
+    // it unused) and writes the reactions from its start in each step.
     struct alignas(64) ReactionBuffer {
         std::vector<PairReaction> items;
     };

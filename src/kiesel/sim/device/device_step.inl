@@ -3,6 +3,7 @@
 // particle's own contacts), BondPass (each bond's loads), GatherIntegrate
 // (incoming reactions, bond loads, walls, then contact::end_particle_step), the per-particle StepInfo and its sum, and
 // the wall reactions summed in a fixed order. Part of the one device-engine source (device_engine.inl).
+#include "kiesel/contact/reaction_blocks.hpp"
 #include "kiesel/sim/device/device_views.hpp"
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
@@ -344,10 +345,10 @@ struct GatherIntegrate {
     }
 };
 
-// Wall reactions summed per block of 4096 particle ids, serially in (id,
-// triangle) order within a block: the CPU engine's order, whatever the
-// thread count, the skin or the particles' order in memory.
-constexpr std::uint32_t kReactionBlock = 4096;
+// Wall reactions summed per block of particle ids, serially in (id, triangle) order within a
+// block: the CPU engine's order, whatever the thread count, the skin or the particles' order in
+// memory (contact/reaction_blocks.hpp).
+constexpr std::uint32_t kReactionBlock = contact::kWallReactionBlock;
 struct BlockWallReactions {
     const std::uint32_t* sorted_slot;  // wall slots in ascending (id, triangle)
     const std::uint32_t* block_start;  // first sorted slot of each id block (blocks + 1)
