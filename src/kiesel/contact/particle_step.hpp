@@ -45,11 +45,19 @@ struct StepConstants {
     bool bounded;     // particles leaving [domain_min, domain_max] become inactive
     Vec3 domain_min;  // m
     Vec3 domain_max;  // m
+    // false: disp2 only for the particles that leave the domain, not read from
+    // position_at_build for the others (the CPU engine bounds their displacement by their speeds
+    // in steps where no list can have expired, see CpuEngine::travel_bound_).
+    bool displacement = true;
+    // (kMaxStepTravelFraction r_min)^2 with r_min the smallest radius, or 0: a particle whose
+    // step |v|^2 dt^2 is at most this is not too fast, whatever its radius, which is then not read.
+    real travel2_floor = 0;  // m^2
 };
 
 // What the end of the step found for one particle.
 struct ParticleStepOutcome {
-    real disp2 = 0;  // m^2, squared displacement since the list build
+    real disp2 = 0;   // m^2, squared displacement since the list build (see StepConstants::displacement)
+    real speed2 = 0;  // m^2/s^2, |v|^2 of the drift; 0 when non_finite
     // Position, velocity or temperature not finite, or the temperature below 0 K
     // (results_check.cpp's rule), or outside the range of a thermal law of the particle's
     // material; nothing else was checked. sim::non_finite_kind tells which.
@@ -77,9 +85,12 @@ struct NoFields {
 // `thermal` is a compile-time constant where the caller can make it one;
 // Index is the caller's loop index type (the CPU's size_t, the device's
 // 32-bit thread index), so that the address arithmetic stays as it was.
+// Forced inline: called out of line (as GCC chose), the Vec3 arguments went through the stack
+// and every array pointer was reloaded from `p`, ~150 instructions a particle (callgrind, B1).
 template <class Index, class Fields>
-KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index i, Vec3 f, Vec3 t, real q, real ti,
-                                                 bool thermal, const Fields& fields, const StepConstants& c) {
+KIESEL_HD KIESEL_FORCEINLINE ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index i, Vec3 f, Vec3 t,
+                                                                   real q, real ti, bool thermal, const Fields& fields,
+                                                                   const StepConstants& c) {
     p.force[i] = f;  // contact forces only, as saved
     p.torque[i] = t;
     if (fields.on()) {
@@ -113,11 +124,15 @@ KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index 
         }
         p.temperature[i] = temperature;
     }
-    integrate::kick_drift(p.position[i], p.velocity[i], f * p.inv_mass[i] + c.gravity, c.kick_dt, c.dt);
-    integrate::kick(p.angular_velocity[i], t * p.inv_inertia[i], c.kick_dt);
-    integrate::rotate_orientation(p.orientation[i], p.angular_velocity[i], c.dt);
+    // In registers, stored once: the checks below read them back without a reload.
+    Vec3 x = p.position[i], v = p.velocity[i], w = p.angular_velocity[i];
+    integrate::kick_drift(x, v, f * p.inv_mass[i] + c.gravity, c.kick_dt, c.dt);
+    integrate::kick(w, t * p.inv_inertia[i], c.kick_dt);
+    p.position[i] = x;
+    p.velocity[i] = v;
+    p.angular_velocity[i] = w;
+    integrate::rotate_orientation(p.orientation[i], w, c.dt);
     ParticleStepOutcome out;
-    const Vec3 x = p.position[i], v = p.velocity[i];
     // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0: one test for the
     // state, the temperature included. The angular velocity is not summed (3 instructions a
     // particle, +0.8 % on B1): a non-finite torque makes it non-finite, and the tangential
@@ -128,11 +143,16 @@ KIESEL_HDI ParticleStepOutcome end_particle_step(const ParticleArrays& p, Index 
         out.non_finite = true;
         return out;
     }
-    const real travel = kMaxStepTravelFraction * p.radius[i];
-    out.too_fast = norm2(v) * c.dt * c.dt > travel * travel;
-    out.disp2 = norm2(x - p.position_at_build[i]);
-    if (c.bounded && (x.x < c.domain_min.x || x.y < c.domain_min.y || x.z < c.domain_min.z || x.x > c.domain_max.x ||
-                      x.y > c.domain_max.y || x.z > c.domain_max.z)) {
+    out.speed2 = norm2(v);
+    const real step2 = out.speed2 * c.dt * c.dt;
+    if (step2 > c.travel2_floor) {
+        const real travel = kMaxStepTravelFraction * p.radius[i];
+        out.too_fast = step2 > travel * travel;
+    }
+    const bool leaves = c.bounded && (x.x < c.domain_min.x || x.y < c.domain_min.y || x.z < c.domain_min.z ||
+                                      x.x > c.domain_max.x || x.y > c.domain_max.y || x.z > c.domain_max.z);
+    if (c.displacement || leaves) out.disp2 = norm2(x - p.position_at_build[i]);
+    if (leaves) {
         p.active[i] = 0;
         out.left_domain = true;
     }

@@ -273,6 +273,31 @@ struct WallContactSums {
 // finer than the particles, which the caller reports as an error.
 constexpr int kMaxWallTouches = 32;
 
+// Room for the touches of one particle, left uninitialised: WallTouch's Vec3 members have
+// default initialisers, and zeroing 32 touches took ~100 instructions a call (callgrind, B1).
+template <class Touch>
+struct TouchBuffer {
+    union {
+        Touch items[kMaxWallTouches];
+    };
+    KIESEL_HDI TouchBuffer() {}
+};
+
+// Whether particle_wall_contacts can find anything for the particle (centre x, contact radius
+// `range`): a slot in contact in the last step, or a triangle whose plane the sphere reaches
+// (find_wall_touches' first test, written alike so that NaN answers as there). Without either it
+// returns at once with nothing changed; the CPU loop asks this inline and skips the call.
+template <class History>
+KIESEL_HDI bool wall_contacts_possible(const Vec3& x, real range, const WallGeometryView& g, std::uint32_t begin,
+                                       std::uint32_t end, const std::uint32_t* slot_triangle,
+                                       const WallSlot<History>* history) {
+    for (std::uint32_t s = begin; s < end; ++s) {
+        const std::uint32_t tri = slot_triangle[s];
+        if (history[s].active || !(fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= range)) return true;
+    }
+    return false;
+}
+
 // The triangles of slots [begin, end) of a particle's wall list that its
 // contact sphere (centre x, radius `range`) reaches, in slot order: the
 // candidates of the uniqueness rule. Returns their number, -1 if more than
@@ -311,7 +336,8 @@ template <class Images = NoWallImages>
 KIESEL_HDI int count_wall_contacts(const Vec3& x, real r, real range, const WallGeometryView& g, std::uint32_t begin,
                                    std::uint32_t end, const std::uint32_t* slot_triangle,
                                    const Images& images = Images{}) {
-    WallTouchOf<Images> touches[kMaxWallTouches];
+    TouchBuffer<WallTouchOf<Images>> buffer;
+    WallTouchOf<Images>* touches = buffer.items;
     const int count = find_wall_touches(
         x, range, g, begin, end, slot_triangle, touches, [](std::uint32_t) {}, images);
     if (count <= 0) return count;
@@ -344,7 +370,8 @@ KIESEL_WALL_CONTACTS WallContactSums particle_wall_contacts(const WallBody& b, s
                                                             WallSlotHistory<Model>* history, real dt, Vec3& f, Vec3& t,
                                                             Sink&& sink, const Images& images = Images{}) {
     WallContactSums sums;
-    WallTouchOf<Images> touches[kMaxWallTouches];
+    TouchBuffer<WallTouchOf<Images>> buffer;
+    WallTouchOf<Images>* touches = buffer.items;
     bool had_contact = false;
     const int count = find_wall_touches(
         b.x, b.range, g, begin, end, slot_triangle, touches,

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <cstring>
 
 #include "kiesel/core/quat.hpp"
 
@@ -18,10 +19,25 @@ KIESEL_HDI void kick_drift(Vec3& x, Vec3& v, const Vec3& accel, real kick_dt, re
 
 KIESEL_HDI void kick(Vec3& w, const Vec3& angular_accel, real kick_dt) { w += angular_accel * kick_dt; }
 
+// w.x == 0 && w.y == 0 && w.z == 0 (-0 and +0 alike, NaN not zero): on the host as one test of
+// the bits without their signs, 8 instructions a particle-step fewer than three compares.
+KIESEL_HDI bool is_zero(const Vec3& w) {
+#if defined(__CUDA_ARCH__)
+    return w.x == 0 && w.y == 0 && w.z == 0;
+#else
+    static_assert(sizeof(real) == sizeof(std::uint64_t));
+    std::uint64_t a, b, c;
+    std::memcpy(&a, &w.x, sizeof a);
+    std::memcpy(&b, &w.y, sizeof b);
+    std::memcpy(&c, &w.z, sizeof c);
+    return ((a | b | c) << 1) == 0;
+#endif
+}
+
 // Orientation update q <- normalise(q + dt/2 (0, w) q): first order in w dt,
 // exact in direction; cheap enough for every particle and every step.
 KIESEL_HDI void rotate_orientation(Quat& q, const Vec3& w, real dt) {
-    if (w.x == 0 && w.y == 0 && w.z == 0) return;
+    if (is_zero(w)) return;
     const real h = 0.5 * dt;
     const Quat dq = Quat{0, w.x * h, w.y * h, w.z * h} * q;
     q = normalized(Quat{q.w + dq.w, q.x + dq.x, q.y + dq.y, q.z + dq.z});

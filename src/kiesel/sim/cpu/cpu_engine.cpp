@@ -594,7 +594,16 @@ private:
         const models::BondForce* __restrict bond_load = bonds_.load.data();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
         std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
-#pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2) \
+        const bool displacement = start_travel_bound();
+        if (travel2_floor_ < 0) {
+            const real r_min = p_.size() ? *std::min_element(p_.radius.begin(), p_.radius.end()) : 0;
+            travel2_floor_ = (contact::kMaxStepTravelFraction * r_min) * (contact::kMaxStepTravelFraction * r_min);
+        }
+        real speed2 = 0;
+        // Each pair-pass thread's reactions: one load per reaction instead of three.
+        const PairReaction* reaction_of[std::size_t{1} << kThreadBits];
+        for (std::size_t k = 0; k < reactions_.size(); ++k) reaction_of[k] = reactions_[k].items.data();
+#pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2, speed2) \
     reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
             // Built inside the parallel region: thread-private, so that the compiler keeps them in
@@ -623,7 +632,9 @@ private:
                                             .step = step_index_,
                                             .bounded = scene_.domain.enabled,
                                             .domain_min = step_domain_min(scene_.domain),
-                                            .domain_max = step_domain_max(scene_.domain)};
+                                            .domain_max = step_domain_max(scene_.domain),
+                                            .displacement = displacement,
+                                            .travel2_floor = travel2_floor_};
             const auto fields = [&] {
                 if constexpr (kFields)
                     return OutOfLineFields{laws_.field};
@@ -642,7 +653,7 @@ private:
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
                         const std::uint32_t ref = result[in_slots[s]];
                         if (!SlotState::holds_reaction(ref)) continue;
-                        const PairReaction& r = reactions_[ref >> (32 - kThreadBits)].items[ref & kIndexMask];
+                        const PairReaction& r = reaction_of[ref >> (32 - kThreadBits)][ref & kIndexMask];
                         f += r.force;
                         t += r.torque;
                         if constexpr (kThermal) qh += r.heat;
@@ -655,7 +666,13 @@ private:
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
                     real wall_ratio = 0;
-                    if (wb != we) {
+                    // Most particles with wall candidates are far from them: the call (out of line)
+                    // is skipped where it would return at once.
+                    bool near_wall = wb != we;
+                    if constexpr (std::is_same_v<Images, contact::NoWallImages>)
+                        near_wall = near_wall && contact::wall_contacts_possible(x[i], crad[i], wall_view, wb, we,
+                                                                                 wall_triangle, wall_hist);
+                    if (near_wall) {
                         const contact::WallBody body{
                             x[i], v[i], w[i], radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
                         const contact::WallContactSums c = contact::particle_wall_contacts<PWLaw>(
@@ -683,6 +700,7 @@ private:
                     }
                     if (o.too_fast) too_fast = std::min(too_fast, i);
                     disp2 = std::max(disp2, o.disp2);
+                    speed2 = std::max(speed2, o.speed2);
                     if (o.left_domain) ++lost;
                 }
             }
@@ -716,6 +734,7 @@ private:
         if (too_fast != kNone)
             report_blow_up(scene_, BlowUp::Speed, too_fast, -1, norm(p_.velocity[too_fast]) * dt / p_.radius[too_fast],
                            t_next, step_index_ + 1);
+        if (end_travel_bound(speed2, dt) && !displacement) disp2 = std::max(disp2, largest_displacement2());
         max_disp2_ = std::max(max_disp2_, disp2);
         stats_.contacts_pw = wall_contacts_total;
         stats_.lost_particles += lost;
@@ -730,6 +749,47 @@ private:
             states[w].force = f;
             states[w].torque = t;
         }
+    }
+
+    // The rebuild test without position_at_build (24 B a particle-step): since the build no
+    // particle has moved farther than travel_bound_, the sum of the steps' largest |v| dt plus
+    // what the rounding of x += v dt can add (4 ulp of the largest |x| a step, with build_extent_
+    // the largest |x| at the build). While that stays within half of needs_rebuild's allowance
+    // (0.5 skin), no displacement can reach it, whatever rounding the exact test does, so the
+    // steps skip it: the same rebuilds, not fewer or more. Periodic runs (the wraps shift
+    // position_at_build) always take the exact test.
+    // Returns whether this step's loop computes the displacements (the bound is spent).
+    bool start_travel_bound() {
+        if (stats_.verlet_rebuilds != bound_rebuilds_) {  // lists built since the last step
+            bound_rebuilds_ = stats_.verlet_rebuilds;
+            travel_bound_ = 0;
+            real r2 = 0;
+            for (std::size_t i = 0; i < p_.size(); ++i)
+                if (p_.active[i]) r2 = std::max(r2, norm2(position_at_build_[i]));
+            build_extent_ = std::sqrt(r2) * (1 + 0x1p-40);
+        }
+        return periodic_ || !travel_bound_within();
+    }
+    bool travel_bound_within() const { return travel_bound_ <= 0.25 * skin_; }
+    // After the loop: adds the step's travel (speed2: the largest |v|^2 of the drift); whether
+    // the bound no longer holds, so that a step whose loop skipped the test must take it now.
+    bool end_travel_bound(real speed2, real dt) {
+        const real step = std::sqrt(speed2) * dt;
+        travel_bound_ += (step + 0x1p-50 * (build_extent_ + travel_bound_ + step)) * (1 + 0x1p-40);
+        return !travel_bound_within();
+    }
+    // The exact test's value after the loop, for the active particles (those that left the
+    // domain in this step had theirs computed in the loop, contact::StepConstants::displacement).
+    real largest_displacement2() const {
+        const std::size_t n = p_.size();
+        const Vec3* __restrict x = p_.position.data();
+        const Vec3* __restrict x_build = position_at_build_.data();
+        const std::uint8_t* __restrict act = p_.active.data();
+        real d2 = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : d2)
+        for (std::size_t i = 0; i < n; ++i)
+            if (act[i]) d2 = std::max(d2, norm2(x[i] - x_build[i]));
+        return d2;
     }
 
     // The inflow particles due at this step enter (sim/inflow.hpp), before the lists are checked:
@@ -857,6 +917,11 @@ private:
     real skin_ = 0;  // skin of the current lists
     std::vector<Vec3> position_at_build_;
     real max_disp2_ = 0;  // largest squared particle displacement since the build
+    // The bound on the displacements since the build (start_travel_bound): m, for the lists of
+    // rebuild number bound_rebuilds_; build_extent_ the largest |x| at that build.
+    real travel_bound_ = 0, build_extent_ = 0;
+    std::uint64_t bound_rebuilds_ = std::numeric_limits<std::uint64_t>::max();
+    real travel2_floor_ = -1;  // contact::StepConstants::travel2_floor; < 0: not computed yet
     bool force_rebuild_ = true;
     bool lists_for_first_step_ = false;  // count_initial_contacts built the lists the next step uses
 
