@@ -106,3 +106,42 @@ TEST(Simulator, BlowUpIsReportedWithParticleAndTime) {
 }
 
 }  // namespace
+
+// The CPU engine skips the per-particle displacement test while a bound on every particle's
+// travel since the list build (the sum of the steps' largest |v| dt) stays within half of the
+// allowance; the device engine always takes the exact test. Both must rebuild at the same steps.
+// Closed form: from rest, leap-frog gives x_n = x_0 - g dt^2 n^2 / 2 exactly, which passes
+// half the skin (0.5 * 0.2 * 1 mm) first at n = 452 (n^2 > 2e-4 / (9.81e-10) = 203874); the lists
+// are rebuilt at the start of the next step.
+TEST(Simulator, RebuildsComeAtTheSameStepsOnBothEnginesAsTheDisplacementsSay) {
+    Scene s = one_particle({0, 0, 0}, {});
+    s.detection.auto_skin = false;
+    s.detection.skin_factor = 0.2;
+    ParticleInit p = s.particles[0];
+    p.position = {0.01, 0, 0};
+    p.velocity = {0, 0, 0.01};  // rises, turns, falls (past half the skin at ~560 steps)
+    s.particles.push_back(p);
+    p.position = {-0.01, 0, -0.5 + 5e-5};
+    p.velocity = {};  // leaves the domain through its floor after ~320 steps
+    s.particles.push_back(p);
+    s.domain.enabled = true;
+    s.domain.min = {-1, -1, -0.5};
+    s.domain.max = {1, 1, 1};
+    const auto rebuild_steps = [&](sim::Backend b) {
+        sim::Simulator sim(s, {1, b});
+        std::vector<std::uint64_t> at;
+        std::uint64_t last = 0;
+        for (int k = 0; k < 3000; ++k) {
+            sim.step();
+            if (sim.stats().verlet_rebuilds != last) at.push_back(sim.step_count());
+            last = sim.stats().verlet_rebuilds;
+        }
+        EXPECT_EQ(sim.stats().lost_particles, 1u);
+        return at;
+    };
+    const std::vector<std::uint64_t> cpu = rebuild_steps(sim::Backend::Cpu);
+    ASSERT_GE(cpu.size(), 3u);
+    EXPECT_EQ(cpu[0], 1u);    // the first step's lists
+    EXPECT_EQ(cpu[1], 453u);  // the step after the displacement passed half the skin
+    EXPECT_EQ(cpu, rebuild_steps(sim::Backend::DeviceHost));
+}
