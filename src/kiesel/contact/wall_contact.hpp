@@ -278,7 +278,7 @@ constexpr int kMaxWallTouches = 32;
 template <class Touch>
 struct TouchBuffer {
     union {
-        Touch items[kMaxWallTouches + 1];  // one more: find_wall_touches fills the next in place
+        Touch items[kMaxWallTouches];
     };
     KIESEL_HDI TouchBuffer() {}
 };
@@ -305,7 +305,6 @@ KIESEL_HDI bool wall_contacts_possible(const Vec3& x, real range, const WallGeom
 // reads the slots' histories in the same loop: a second loop cost the
 // general CUDA wall kernel registers).
 // Images: NoWallImages, or WallImages (each triangle at its nearest image).
-// `touches` has room for kMaxWallTouches + 1 (a TouchBuffer's items).
 template <class Visit, class Images = NoWallImages>
 KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryView& g, std::uint32_t begin,
                                  std::uint32_t end, const std::uint32_t* slot_triangle, WallTouchOf<Images>* touches,
@@ -314,7 +313,7 @@ KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryVi
     for (std::uint32_t s = begin; s < end; ++s) {
         const std::uint32_t tri = slot_triangle[s];
         visit(s);
-        WallTouchOf<Images>& wt = touches[count];  // in place (room for kMaxWallTouches + 1), no copy
+        WallTouchOf<Images> wt;
         if constexpr (std::is_same_v<Images, NoWallImages>) {
             if (fabs(dot(g.normals[tri], x) - g.plane_offsets[tri]) >= range) continue;  // beyond the triangle's plane
             if (!touch_triangle(x, range, g.vertices, g.triangles[tri], wt)) continue;
@@ -324,7 +323,7 @@ KIESEL_HDI int find_wall_touches(const Vec3& x, real range, const WallGeometryVi
         wt.slot = s;
         wt.triangle = tri;
         if (count == kMaxWallTouches) return -1;
-        ++count;
+        touches[count++] = wt;
     }
     return count;
 }
