@@ -3,7 +3,10 @@
 namespace kiesel::nsearch {
 
 void bin_items(CellList& list, const std::vector<std::uint32_t>& cell) {
-    const std::uint64_t cells = list.grid.cell_count();
+    bin_items(list, cell, list.grid.cell_count());
+}
+
+void bin_items(CellList& list, const std::vector<std::uint32_t>& cell, std::uint64_t cells) {
     list.cell_start.assign(cells + 1, 0);
     for (const std::uint32_t c : cell)
         if (c != UINT32_MAX) ++list.cell_start[c + 1];

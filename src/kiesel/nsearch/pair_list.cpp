@@ -6,6 +6,7 @@
 
 #include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/candidates.hpp"
+#include "kiesel/nsearch/cell_levels.hpp"
 #include "kiesel/nsearch/periodic_cells.hpp"
 
 namespace kiesel::nsearch {
@@ -27,23 +28,38 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     }
     if (active == 0) lo = hi = Vec3{};
     const std::uint64_t max_cells = std::max<std::uint64_t>(2 * active, 64);
-    cells.grid = in.box ? make_periodic_cell_grid(lo, hi, *in.box, 2 * max_cr + in.skin, max_cells)
-                        : make_cell_grid(lo, hi, 2 * max_cr + in.skin, max_cells);
-
+    // Size levels (nsearch/cell_levels.hpp): one for narrow distributions, the single grid.
+    const bool allow = !in.single_grid && multigrid_allowed();
+    SizeClasses classes;
+    classes.max_cr = max_cr;
+    if (allow)
+        for (std::size_t i = 0; i < n; ++i)
+            if (in.active[i]) classes.add(in.contact_radius[i]);
+    const LevelPlan plan = choose_levels(classes, in.skin, hi - lo, allow);
     std::vector<std::uint32_t> cell(n);
+    if (plan.count == 1) {
+        cells.grid = in.box ? make_periodic_cell_grid(lo, hi, *in.box, 2 * max_cr + in.skin, max_cells)
+                            : make_cell_grid(lo, hi, 2 * max_cr + in.skin, max_cells);
+        cells.levels.plan = plan;
+        cells.levels.grid[0] = cells.grid;
+        cells.levels.first_cell[0] = 0;
+        cells.levels.first_cell[1] = static_cast<std::uint32_t>(cells.grid.cell_count());
 #pragma omp parallel for schedule(static) num_threads(in.threads)
-    for (std::size_t i = 0; i < n; ++i) cell[i] = in.active[i] ? cells.grid.cell_of(in.position[i]) : UINT32_MAX;
-    bin_items(cells, cell);
-    const CellsView cv{cells.grid, cells.cell_start.data(), cells.items.data()};
+        for (std::size_t i = 0; i < n; ++i) cell[i] = in.active[i] ? cells.grid.cell_of(in.position[i]) : UINT32_MAX;
+    } else {
+        cells.levels = make_level_grids(plan, lo, hi, in.box, in.skin, max_cells);
+        cells.grid = cells.levels.grid[0];
+        const LevelGrids& lg = cells.levels;
+#pragma omp parallel for schedule(static) num_threads(in.threads)
+        for (std::size_t i = 0; i < n; ++i)
+            cell[i] = in.active[i] ? lg.cell_of(in.position[i], in.contact_radius[i]) : UINT32_MAX;
+    }
+    bin_items(cells, cell, cells.levels.cell_count());
+    const LevelsView lv = cells.levels_view();
     const CandidateView pv{in.position, in.contact_radius};
     // The candidates of particle i, bonded partners left out, at their minimum image in a periodic box.
     auto scan = [&](std::uint32_t id, auto& emit) {
-        auto plain = [&](auto&& out) {
-            if (in.box)
-                for_each_periodic_pair_candidate(cv, pv, *in.box, IndexKey{}, in.skin, id, out);
-            else
-                for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id, out);
-        };
+        auto plain = [&](auto&& out) { for_each_level_pair_candidate(lv, pv, in.box, IndexKey{}, in.skin, id, out); };
         if (in.bonded.offsets)
             plain(SkipBonded<IndexKey, std::remove_reference_t<decltype(emit)>>{in.bonded, {}, id, emit});
         else

@@ -36,10 +36,14 @@ struct PairListInput {
     // The periodic box (nsearch/periodic_cells.hpp: the grid wraps, candidates at their minimum
     // image); null without periodic faces.
     const PeriodicBox* box = nullptr;
+    // One grid sized by the largest cutoff whatever the sizes (the tests' reference); otherwise
+    // size levels where they pay (nsearch/cell_levels.hpp) unless KIESEL_SINGLE_GRID is set.
+    bool single_grid = false;
 };
 
-// Bins active particles into `cells` (grid sized for the largest cutoff)
-// and builds the list. Parallel (OpenMP) and deterministic.
+// Bins active particles into `cells` (one grid sized for the largest cutoff, or a grid per size
+// level for wide size distributions: the same pairs) and builds the list. Parallel (OpenMP)
+// and deterministic.
 void build_pair_list(PairList& list, CellList& cells, const PairListInput& in);
 
 // Copies per-slot values (contact history) from an old list to a new one for

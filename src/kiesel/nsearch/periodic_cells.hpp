@@ -38,20 +38,21 @@ inline CellGrid make_periodic_cell_grid(const Vec3& lo, const Vec3& hi, const Pe
     return g;
 }
 
-// The neighbour cells of cell c along one axis: c - 1, c, c + 1, wrapped on a periodic axis
-// (all cells once when it has fewer than 3), clamped on an open one. crossed(k): cell k of the
-// range lies across the box's face from c.
+// The neighbour cells of cell c along one axis: c - w .. c + w (w = 1 for the single grid),
+// wrapped on a periodic axis (all cells once when it has fewer than 2 w + 1), clamped on an open
+// one. crossed(k): cell k of the range lies across the box's face from c.
 struct AxisCells {
     int first, count, dims;
     bool periodic;
     int centre;
-    KIESEL_HDI static AxisCells of(int c, int dims, bool periodic) {
+    bool all;  // periodic with fewer than 2 w + 1 cells: every cell once
+    KIESEL_HDI static AxisCells of(int c, int dims, bool periodic, int w = 1) {
         if (periodic) {
-            if (dims < 3) return {0, dims, dims, true, c};
-            return {c - 1, 3, dims, true, c};
+            if (dims < 2 * w + 1) return {0, dims, dims, true, c, true};
+            return {c - w, 2 * w + 1, dims, true, c, false};
         }
-        const int lo = c > 0 ? c - 1 : 0, hi = c + 1 < dims ? c + 1 : dims - 1;
-        return {lo, hi - lo + 1, dims, false, c};
+        const int lo = c > w ? c - w : 0, hi = c + w < dims ? c + w : dims - 1;
+        return {lo, hi - lo + 1, dims, false, c, false};
     }
     KIESEL_HDI int cell(int k) const {
         int v = first + k;
@@ -59,28 +60,21 @@ struct AxisCells {
         if (v >= dims) v -= dims;
         return v;
     }
-    // Whether the k-th cell may hold images across the face (conservative with < 3 cells).
+    // Whether the k-th cell may hold images across the face (conservative when all cells are scanned).
     KIESEL_HDI bool crossed(int k) const {
         if (!periodic) return false;
-        if (dims < 3) return true;
+        if (all) return true;
         const int v = first + k;
         return v < 0 || v >= dims;
     }
 };
 
-// for_each_pair_candidate over a periodic box: partners j with key(j) > key(i) whose minimum
-// image lies within cr_i + cr_j + skin, each once.
+// The candidates j of particle i (at xi, cutoff ri = cr_i + skin, key ki) in the cells ax[0..2]
+// around it: key(j) > ki and the minimum image closer than ri + cr_j, each once.
 template <class Key, class Emit>
-KIESEL_HDI void for_each_periodic_pair_candidate(const CellsView& c, const CandidateView& p, const PeriodicBox& box,
-                                                 const Key& key, real skin, std::uint32_t i, Emit&& emit) {
+KIESEL_HDI void scan_axis_cells(const CellsView& c, const CandidateView& p, const PeriodicBox& box, const Key& key,
+                                const Vec3& xi, real ri, std::uint32_t ki, const AxisCells* ax, Emit&& emit) {
     const CellGrid& g = c.grid;
-    const Vec3 xi = p.position[i];
-    const real ri = p.contact_radius[i] + skin;
-    const std::uint32_t ki = key(i);
-    int cc[3];
-    g.cell_coords(xi, cc[0], cc[1], cc[2]);
-    AxisCells ax[3];
-    for (int a = 0; a < 3; ++a) ax[a] = AxisCells::of(cc[a], g.dims[a], box.periodic[a] != 0);
     const int ga = box.gradient, sa = box.shear;
     int k[3];
     for (k[2] = 0; k[2] < ax[2].count; ++k[2])
@@ -107,6 +101,22 @@ KIESEL_HDI void for_each_periodic_pair_candidate(const CellsView& c, const Candi
                     }
                 }
             }
+}
+
+// for_each_pair_candidate over a periodic box: partners j with key(j) > key(i) whose minimum
+// image lies within cr_i + cr_j + skin, each once.
+template <class Key, class Emit>
+KIESEL_HDI void for_each_periodic_pair_candidate(const CellsView& c, const CandidateView& p, const PeriodicBox& box,
+                                                 const Key& key, real skin, std::uint32_t i, Emit&& emit) {
+    const CellGrid& g = c.grid;
+    const Vec3 xi = p.position[i];
+    const real ri = p.contact_radius[i] + skin;
+    const std::uint32_t ki = key(i);
+    int cc[3];
+    g.cell_coords(xi, cc[0], cc[1], cc[2]);
+    AxisCells ax[3];
+    for (int a = 0; a < 3; ++a) ax[a] = AxisCells::of(cc[a], g.dims[a], box.periodic[a] != 0);
+    scan_axis_cells(c, p, box, key, xi, ri, ki, ax, emit);
 }
 
 }  // namespace kiesel::nsearch

@@ -15,9 +15,15 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
     if (in.triangle_count == 0 || n == 0) return;
 
     const CellGrid& g = particle_cells.grid;
+    // Size levels (nsearch/cell_levels.hpp): a triangle enters each level's cells within that
+    // level's reach, R_L + skin, and a particle reads the cell of its own level, so small
+    // particles see the triangles near them, not those within the largest particle's reach.
+    const LevelGrids& lg = particle_cells.levels;
+    const bool multi = lg.plan.count > 1;
     real max_cr = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (in.active[i]) max_cr = std::max(max_cr, in.contact_radius[i]);
+    if (!multi)
+        for (std::size_t i = 0; i < n; ++i)
+            if (in.active[i]) max_cr = std::max(max_cr, in.contact_radius[i]);
     const real reach = max_cr + in.skin;
 
     // (cell, triangle) entries: a cell gets a triangle if some point of the
@@ -25,23 +31,29 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
     // Periodic runs: the second of a pair is triangle * kWallImageCodes + image code, entered at
     // each image that reaches the box, in ascending code.
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> per_tri(in.triangle_count);
+    // Triangle (a, b, c) (an image) as `item` into the cells it may reach, of every level.
+    auto enter = [&](std::size_t t, const Vec3& a, const Vec3& b, const Vec3& c, std::uint32_t item) {
+        if (!multi) {
+            for_each_triangle_cell(g, a, b, c, reach, [&](std::uint32_t cell) { per_tri[t].push_back({cell, item}); });
+            return;
+        }
+        for (int l = 0; l < lg.plan.count; ++l)
+            for_each_triangle_cell(lg.grid[l], a, b, c, lg.plan.max_cr[l] + in.skin, [&](std::uint32_t cell) {
+                per_tri[t].push_back({lg.first_cell[l] + cell, item});
+            });
+    };
 #pragma omp parallel for schedule(dynamic, 4) num_threads(in.threads)
     for (std::size_t t = 0; t < in.triangle_count; ++t) {
         const auto& tri = in.triangles[t];
+        const Vec3 a = in.vertices[tri[0]], b = in.vertices[tri[1]], c = in.vertices[tri[2]];
         if (in.box) {
-            const Vec3 a = in.vertices[tri[0]], b = in.vertices[tri[1]], c = in.vertices[tri[2]];
-            for_each_wall_image(*in.box, a, b, c, reach, [&](std::uint32_t code, const Vec3& s) {
-                const auto item = static_cast<std::uint32_t>(t * kWallImageCodes + code);
-                for_each_triangle_cell(g, a + s, b + s, c + s, reach, [&](std::uint32_t cell) {
-                    per_tri[t].push_back({cell, item});
-                });
+            const real box_reach = multi ? lg.plan.max_cr[0] + in.skin : reach;
+            for_each_wall_image(*in.box, a, b, c, box_reach, [&](std::uint32_t code, const Vec3& s) {
+                enter(t, a + s, b + s, c + s, static_cast<std::uint32_t>(t * kWallImageCodes + code));
             });
             continue;
         }
-        for_each_triangle_cell(g, in.vertices[tri[0]], in.vertices[tri[1]], in.vertices[tri[2]], reach,
-                               [&](std::uint32_t cell) {
-                                   per_tri[t].push_back({cell, static_cast<std::uint32_t>(t)});
-                               });
+        enter(t, a, b, c, static_cast<std::uint32_t>(t));
     }
     CellList tri_cells;
     tri_cells.grid = g;
@@ -52,12 +64,13 @@ void build_wall_list(WallList& list, const CellList& particle_cells, const WallL
             entry_cell.push_back(cell);
             entry_tri.push_back(tri);
         }
-    bin_items(tri_cells, entry_cell);  // items = entry ids, ascending triangle within a cell
+    // items = entry ids, ascending triangle within a cell
+    bin_items(tri_cells, entry_cell, multi ? lg.cell_count() : g.cell_count());
 
     auto scan = [&](std::size_t i, auto&& visit) {
         if (!in.active[i]) return;
         const Vec3 p = in.position[i];
-        const std::uint32_t cell = g.cell_of(p);
+        const std::uint32_t cell = multi ? lg.cell_of(p, in.contact_radius[i]) : g.cell_of(p);
         if (in.box) {
             for_each_near_triangle_image(
                 p, in.contact_radius[i] + in.skin, tri_cells.cell_start[cell], tri_cells.cell_start[cell + 1],
