@@ -804,9 +804,21 @@ private:
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
         const std::uint64_t max_cells = std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64);
         if (periodic_) check_periodic_lengths(box_, max_cr_, time_);
-        const nsearch::CellGrid grid =
-            periodic_ ? nsearch::make_periodic_cell_grid(lo, hi, box_, 2 * b.max_cr + skin_, max_cells)
-                      : nsearch::make_cell_grid(lo, hi, 2 * b.max_cr + skin_, max_cells);
+        // Size levels (nsearch/cell_levels.hpp), as the CPU builder: one for narrow distributions,
+        // the single grid sized by the largest cutoff.
+        nsearch::SizeClasses classes;
+        classes.max_cr = b.max_cr;
+        const bool allow = nsearch::multigrid_allowed();
+        if (allow) {
+            nsearch::SizeClasses none;
+            none.max_cr = b.max_cr;
+            classes = thrust::transform_reduce(exec(), count_from(0), count_from(n_), ClassesOf{view(), b.max_cr}, none,
+                                               MergeClasses{});
+        }
+        const nsearch::LevelPlan plan = nsearch::choose_levels(classes, skin_, hi - lo, allow);
+        const nsearch::LevelGrids levels =
+            nsearch::make_level_grids(plan, lo, hi, periodic_ ? &box_ : nullptr, skin_, max_cells);
+        const nsearch::CellGrid& grid = levels.grid[0];
         // The old pairs' keys, sorted, while the rows and the ids still describe them (the
         // re-sort below moves the particles): the new slots find their springs by them.
         OldKeys old_pairs = sorted_pair_keys();
@@ -819,7 +831,7 @@ private:
         release(pairs_.react_q);
         release(wall_list_.react_f);
         release(wall_list_.react_t);
-        if (reorders_now()) reorder(grid);
+        if (reorders_now()) reorder(levels.grid[plan.count - 1]);  // the finest grid: near in memory at every size
         // The lists' own peak, for the memory limit's backstop at the end (the re-sort's,
         // 48 B a particle above what is held, does not depend on the skin).
         const PeakWindow window(memory_meter());
@@ -827,14 +839,17 @@ private:
         std::uint32_t slots = 0;
         {
             // Bin particles by cell (stable: ascending index within a cell).
-            const auto cells = static_cast<std::uint32_t>(grid.cell_count());
+            const std::uint32_t cells = levels.cell_count();
             dvec<std::uint32_t> cell(n_), items(n_), cell_start(cells + 1);
-            thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
+            if (plan.count == 1)
+                thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), CellOf{view(), grid});
+            else
+                thrust::transform(exec(), count_from(0), count_from(n_), cell.begin(), LevelCellOf{view(), levels});
             thrust::sequence(exec(), items.begin(), items.end());
             thrust::stable_sort_by_key(exec(), cell.begin(), cell.end(), items.begin());
             thrust::lower_bound(exec(), cell.begin(), cell.end(), count_from(0), count_from(cells + 1),
                                 cell_start.begin());
-            const nsearch::CellsView cv{grid, raw(cell_start), raw(items)};
+            const nsearch::LevelsView cv{levels, raw(cell_start), raw(items)};
             // Pair list: count, scan, fill (rows sorted by partner id).
             dvec<std::uint32_t> count(n_ + 1, 0);
             slots = count_pairs(view(), cv, count, old_pairs.sorted.size());
@@ -873,7 +888,7 @@ private:
         pairs_.react_t.resize(slots);
         if (laws_.temperatures) pairs_.react_q.resize(slots);
 
-        rebuild_wall_list(grid, b.max_cr);
+        rebuild_wall_list(levels, b.max_cr);
         particles_.position_at_build = particles_.position;
         walls_.lists_built();
         time_at_build_ = time_;  // for the periodic box's drift since the build
@@ -890,7 +905,7 @@ private:
     // Counts the new pair list (row sizes into `count`, pairs_.offsets scanned) and returns its slots.
     // Lowers the skin, and caps the tuner, while the build would take more device memory than
     // the limit: the lists of a larger skin hold more pairs, and results do not depend on it.
-    std::uint32_t count_pairs(const ParticleView& p, const nsearch::CellsView& cv, dvec<std::uint32_t>& count,
+    std::uint32_t count_pairs(const ParticleView& p, const nsearch::LevelsView& cv, dvec<std::uint32_t>& count,
                               std::size_t old_slots) {
         for (;;) {
             thrust::for_each(exec(), count_from(0), count_from(n_),
@@ -944,20 +959,21 @@ private:
     bool reorders_now() const { return builds_ % kReorderEvery == 0; }
     std::size_t held() const { return memory_meter().current - memory_base_; }
 
-    void rebuild_wall_list(const nsearch::CellGrid& grid, real max_cr) {
+    void rebuild_wall_list(const nsearch::LevelGrids& grid, real max_cr) {
         const auto nt = static_cast<std::uint32_t>(walls_.triangle_count());
         const TriangleView tv{raw(wall_geometry_.vertices), raw(wall_geometry_.triangles), raw(wall_geometry_.normals),
                               raw(wall_geometry_.plane_offsets)};
         const real reach = max_cr + skin_;
         dvec<std::uint32_t> tcount(nt + 1, 0), toffsets(nt + 1);
         const BuildBox box = build_box();
-        thrust::for_each(exec(), count_from(0), count_from(nt), CountTriangleCells{tv, grid, reach, box, raw(tcount)});
+        thrust::for_each(exec(), count_from(0), count_from(nt),
+                         CountTriangleCells{tv, grid, reach, skin_, box, raw(tcount)});
         thrust::exclusive_scan(exec(), tcount.begin(), tcount.end(), toffsets.begin());
         dvec<std::uint64_t> entry(toffsets.back());
         thrust::for_each(exec(), count_from(0), count_from(nt),
-                         FillTriangleCells{tv, grid, reach, box, raw(toffsets), raw(entry)});
+                         FillTriangleCells{tv, grid, reach, skin_, box, raw(toffsets), raw(entry)});
         thrust::sort(exec(), entry.begin(), entry.end());  // by cell, then triangle
-        const auto cells = static_cast<std::uint32_t>(grid.cell_count());
+        const std::uint32_t cells = grid.cell_count();
         dvec<std::uint32_t> cell_start(cells + 1);
         thrust::lower_bound(exec(), entry.begin(), entry.end(),
                             thrust::make_transform_iterator(count_from(0), RowStartKey{}),

@@ -28,11 +28,42 @@ struct MergeBounds {
     }
 };
 
+// The size classes of the active particles (nsearch/cell_levels.hpp), for the choice of levels.
+struct ClassesOf {
+    ParticleView p;
+    real max_cr;
+    KIESEL_HDI nsearch::SizeClasses operator()(std::uint32_t i) const {
+        nsearch::SizeClasses c;
+        c.max_cr = max_cr;
+        if (p.active[i]) c.add(p.contact_radius[i]);
+        return c;
+    }
+};
+struct MergeClasses {
+    KIESEL_HDI nsearch::SizeClasses operator()(const nsearch::SizeClasses& a, const nsearch::SizeClasses& b) const {
+        nsearch::SizeClasses c = a;
+        for (int k = 0; k < nsearch::kMaxLevels; ++k) {
+            c.count[k] += b.count[k];
+            c.top[k] = b.top[k] > c.top[k] ? b.top[k] : c.top[k];
+        }
+        return c;
+    }
+};
+
 struct CellOf {
     ParticleView p;
     nsearch::CellGrid grid;
     KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const {
         return p.active[i] ? grid.cell_of(p.position[i]) : kNone;
+    }
+};
+
+// The cell of particle i among the cells of all size levels.
+struct LevelCellOf {
+    ParticleView p;
+    nsearch::LevelGrids levels;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t i) const {
+        return p.active[i] ? levels.cell_of(p.position[i], p.contact_radius[i]) : kNone;
     }
 };
 
@@ -62,16 +93,13 @@ struct BuildBox {
 // Bonded partners (nsearch/bonded_pairs.hpp) are left out, as in the CPU builder; in a periodic
 // box the cells wrap and candidates are tested at their minimum image (nsearch/periodic_cells.hpp).
 template <class Emit>
-KIESEL_HDI void scan_all_candidates(const ParticleView& p, const nsearch::CellsView& c, const BuildBox& box, real skin,
+KIESEL_HDI void scan_all_candidates(const ParticleView& p, const nsearch::LevelsView& c, const BuildBox& box, real skin,
                                     std::uint32_t i, Emit&& emit) {
-    if (box.on)
-        nsearch::for_each_periodic_pair_candidate(c, {p.position, p.contact_radius}, box.box, IdKey{p.id}, skin, i,
-                                                  emit);
-    else
-        nsearch::for_each_pair_candidate(c, {p.position, p.contact_radius}, IdKey{p.id}, skin, i, emit);
+    nsearch::for_each_level_pair_candidate(c, {p.position, p.contact_radius}, box.on ? &box.box : nullptr, IdKey{p.id},
+                                           skin, i, emit);
 }
 template <class Emit>
-KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::CellsView& c, const nsearch::BondedPairs& bonded,
+KIESEL_HDI void scan_candidates(const ParticleView& p, const nsearch::LevelsView& c, const nsearch::BondedPairs& bonded,
                                 const BuildBox& box, real skin, std::uint32_t i, Emit& emit) {
     if (bonded.offsets)
         scan_all_candidates(p, c, box, skin, i, nsearch::SkipBonded<IdKey, Emit>{bonded, IdKey{p.id}, p.id[i], emit});
@@ -91,7 +119,7 @@ struct Writer {
 
 struct CountPairs {
     ParticleView p;
-    nsearch::CellsView c;
+    nsearch::LevelsView c;
     nsearch::BondedPairs bonded;
     BuildBox box;
     real skin;
@@ -106,7 +134,7 @@ struct CountPairs {
 // Writes i's partners and sorts them by id (insertion sort: rows are short).
 struct FillPairs {
     ParticleView p;
-    nsearch::CellsView c;
+    nsearch::LevelsView c;
     nsearch::BondedPairs bonded;
     BuildBox box;
     real skin;
@@ -204,19 +232,36 @@ struct CarryOver {
 
 // Cells (of the particle grid) that triangle t may reach; emit(cell, item), item = t (open
 // runs) or t * kWallImageCodes + image code (periodic runs, each image that reaches the box:
-// nsearch/wall_images.hpp, as the CPU builder).
+// nsearch/wall_images.hpp, as the CPU builder). With size levels, the cells of each level
+// within its own reach R_L + skin (cells numbered over all levels), as the CPU builder.
 template <class Emit>
-KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::CellGrid& g, real reach, const BuildBox& box,
-                               std::uint32_t t, Emit& emit) {
+KIESEL_HDI void triangle_level_cells(const nsearch::LevelGrids& lg, real skin, const Vec3& a, const Vec3& b,
+                                     const Vec3& c, std::uint32_t item, Emit& emit) {
+    for (int l = 0; l < lg.plan.count; ++l)
+        nsearch::for_each_triangle_cell(lg.grid[l], a, b, c, lg.plan.max_cr[l] + skin,
+                                        [&](std::uint32_t cell) { emit(lg.first_cell[l] + cell, item); });
+}
+template <class Emit>
+KIESEL_HDI void triangle_cells(const TriangleView& tv, const nsearch::LevelGrids& lg, real reach, real skin,
+                               const BuildBox& box, std::uint32_t t, Emit& emit) {
     const auto& tri = tv.triangles[t];
     const Vec3 a = tv.vertices[tri[0]], b = tv.vertices[tri[1]], c = tv.vertices[tri[2]];
+    const nsearch::CellGrid& g = lg.grid[0];
+    const bool multi = lg.plan.count > 1;
     if (!box.on) {
-        nsearch::for_each_triangle_cell(g, a, b, c, reach, [&](std::uint32_t cell) { emit(cell, t); });
+        if (multi)
+            triangle_level_cells(lg, skin, a, b, c, t, emit);
+        else
+            nsearch::for_each_triangle_cell(g, a, b, c, reach, [&](std::uint32_t cell) { emit(cell, t); });
         return;
     }
     nsearch::for_each_wall_image(box.box, a, b, c, reach, [&](std::uint32_t code, const Vec3& s) {
         const std::uint32_t item = t * nsearch::kWallImageCodes + code;
-        nsearch::for_each_triangle_cell(g, a + s, b + s, c + s, reach, [&](std::uint32_t cell) { emit(cell, item); });
+        if (multi)
+            triangle_level_cells(lg, skin, a + s, b + s, c + s, item, emit);
+        else
+            nsearch::for_each_triangle_cell(g, a + s, b + s, c + s, reach,
+                                            [&](std::uint32_t cell) { emit(cell, item); });
     });
 }
 
@@ -226,13 +271,13 @@ struct CellCounter {
 };
 struct CountTriangleCells {
     TriangleView tv;
-    nsearch::CellGrid grid;
-    real reach;
+    nsearch::LevelGrids grid;
+    real reach, skin;
     BuildBox box;
     std::uint32_t* count;
     KIESEL_HDI void operator()(std::uint32_t t) const {
         CellCounter k;
-        triangle_cells(tv, grid, reach, box, t, k);
+        triangle_cells(tv, grid, reach, skin, box, t, k);
         count[t] = k.n;
     }
 };
@@ -243,14 +288,14 @@ struct KeyWriter {
 };
 struct FillTriangleCells {
     TriangleView tv;
-    nsearch::CellGrid grid;
-    real reach;
+    nsearch::LevelGrids grid;
+    real reach, skin;
     BuildBox box;
     const std::uint32_t* offsets;
     std::uint64_t* key;
     KIESEL_HDI void operator()(std::uint32_t t) const {
         KeyWriter w{key + offsets[t]};
-        triangle_cells(tv, grid, reach, box, t, w);
+        triangle_cells(tv, grid, reach, skin, box, t, w);
     }
 };
 
@@ -272,12 +317,12 @@ struct EntryTriangleImage {
 };
 // Triangles of particle i's cell closer than cr_i + skin (at some image in periodic runs), ascending.
 template <class Emit>
-KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, const nsearch::CellGrid& g,
+KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, const nsearch::LevelGrids& lg,
                                const std::uint32_t* cell_start, const std::uint64_t* entry, real skin,
                                const BuildBox& box, std::uint32_t i, Emit& emit) {
     if (!p.active[i]) return;
     const Vec3 x = p.position[i];
-    const std::uint32_t cell = g.cell_of(x);
+    const std::uint32_t cell = lg.plan.count > 1 ? lg.cell_of(x, p.contact_radius[i]) : lg.grid[0].cell_of(x);
     if (box.on) {
         nsearch::for_each_near_triangle_image(x, p.contact_radius[i] + skin, cell_start[cell], cell_start[cell + 1],
                                               EntryTriangleImage{entry}, box.box, tv.vertices, tv.triangles, emit);
@@ -289,7 +334,7 @@ KIESEL_HDI void scan_triangles(const ParticleView& p, const TriangleView& tv, co
 struct CountWallSlots {
     ParticleView p;
     TriangleView tv;
-    nsearch::CellGrid grid;
+    nsearch::LevelGrids grid;
     const std::uint32_t* cell_start;
     const std::uint64_t* entry;
     real skin;
@@ -304,7 +349,7 @@ struct CountWallSlots {
 struct FillWallSlots {
     ParticleView p;
     TriangleView tv;
-    nsearch::CellGrid grid;
+    nsearch::LevelGrids grid;
     const std::uint32_t* cell_start;
     const std::uint64_t* entry;
     real skin;

@@ -52,6 +52,7 @@
 #include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/candidates.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
+#include "kiesel/nsearch/cell_levels.hpp"
 #include "kiesel/nsearch/morton.hpp"
 #include "kiesel/nsearch/periodic_cells.hpp"
 #include "kiesel/nsearch/skin_tuner.hpp"
