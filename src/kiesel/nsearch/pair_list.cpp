@@ -17,19 +17,21 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
 
     // Bounding box and largest cutoff of the active particles.
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    real max_cr = 0;
+    real max_cr = 0, min_cr = 1e300;
     std::size_t active = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (!in.active[i]) continue;
         lo = vmin(lo, in.position[i]);
         hi = vmax(hi, in.position[i]);
         max_cr = std::max(max_cr, in.contact_radius[i]);
+        min_cr = std::min(min_cr, in.contact_radius[i]);
         ++active;
     }
     if (active == 0) lo = hi = Vec3{};
     const std::uint64_t max_cells = std::max<std::uint64_t>(2 * active, 64);
     // Size levels (nsearch/cell_levels.hpp): one for narrow distributions, the single grid.
-    const bool allow = !in.single_grid && multigrid_allowed();
+    // Radii within a factor 2 of each other are one size class: no need to count them.
+    const bool allow = !in.single_grid && 2 * min_cr < max_cr && multigrid_allowed();
     SizeClasses classes;
     classes.max_cr = max_cr;
     if (allow)
@@ -56,10 +58,19 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     }
     bin_items(cells, cell, cells.levels.cell_count());
     const LevelsView lv = cells.levels_view();
+    const CellsView cv = lv.level(0);
+    const bool single = plan.count == 1;
     const CandidateView pv{in.position, in.contact_radius};
     // The candidates of particle i, bonded partners left out, at their minimum image in a periodic box.
     auto scan = [&](std::uint32_t id, auto& emit) {
-        auto plain = [&](auto&& out) { for_each_level_pair_candidate(lv, pv, in.box, IndexKey{}, in.skin, id, out); };
+        auto plain = [&](auto&& out) {
+            if (!single)
+                for_each_level_pair_candidate(lv, pv, in.box, IndexKey{}, in.skin, id, out);
+            else if (in.box)
+                for_each_periodic_pair_candidate(cv, pv, *in.box, IndexKey{}, in.skin, id, out);
+            else
+                for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id, out);
+        };
         if (in.bonded.offsets)
             plain(SkipBonded<IndexKey, std::remove_reference_t<decltype(emit)>>{in.bonded, {}, id, emit});
         else

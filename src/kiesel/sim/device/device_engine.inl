@@ -798,9 +798,9 @@ private:
 
     void rebuild() {
         skin_ = tuner_.factor() * min_cr_;
-        const Bounds b =
-            thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
-                                     Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0}, MergeBounds{});
+        const Bounds b = thrust::transform_reduce(exec(), count_from(0), count_from(n_), BoundsOf{view()},
+                                                  Bounds{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 1e300, 0},
+                                                  MergeBounds{});
         const Vec3 lo = b.active ? b.lo : Vec3{}, hi = b.active ? b.hi : Vec3{};
         const std::uint64_t max_cells = std::max<std::uint64_t>(2 * std::uint64_t{b.active}, 64);
         if (periodic_) check_periodic_lengths(box_, max_cr_, time_);
@@ -808,7 +808,8 @@ private:
         // the single grid sized by the largest cutoff.
         nsearch::SizeClasses classes;
         classes.max_cr = b.max_cr;
-        const bool allow = nsearch::multigrid_allowed();
+        // Radii within a factor 2 of each other are one size class: no need to count them.
+        const bool allow = 2 * b.min_cr < b.max_cr && nsearch::multigrid_allowed();
         if (allow) {
             nsearch::SizeClasses none;
             none.max_cr = b.max_cr;

@@ -12,19 +12,20 @@ namespace {
 
 struct Bounds {
     Vec3 lo, hi;
-    real max_cr;
+    real max_cr, min_cr;
     std::uint32_t active;
 };
 struct BoundsOf {
     ParticleView p;
     KIESEL_HDI Bounds operator()(std::uint32_t i) const {
-        if (!p.active[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 0};
-        return {p.position[i], p.position[i], p.contact_radius[i], 1};
+        if (!p.active[i]) return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}, 0, 1e300, 0};
+        return {p.position[i], p.position[i], p.contact_radius[i], p.contact_radius[i], 1};
     }
 };
 struct MergeBounds {
     KIESEL_HDI Bounds operator()(const Bounds& a, const Bounds& b) const {
-        return {vmin(a.lo, b.lo), vmax(a.hi, b.hi), a.max_cr > b.max_cr ? a.max_cr : b.max_cr, a.active + b.active};
+        return {vmin(a.lo, b.lo), vmax(a.hi, b.hi), a.max_cr > b.max_cr ? a.max_cr : b.max_cr,
+                a.min_cr < b.min_cr ? a.min_cr : b.min_cr, a.active + b.active};
     }
 };
 
