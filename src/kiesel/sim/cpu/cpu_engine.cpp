@@ -8,9 +8,11 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <new>
 #include <sstream>
+#include <string>
 
 #include "kiesel/contact/bond_step.hpp"
 #include "kiesel/contact/contact_slots.hpp"
@@ -31,6 +33,7 @@
 #include "kiesel/nsearch/wall_list.hpp"
 #include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/box_motion.hpp"
+#include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
 #include "kiesel/sim/inflow.hpp"
 #include "kiesel/sim/law_tables.hpp"
@@ -88,6 +91,13 @@ struct OutOfLineFields {
     models::FieldResult operator()(const models::FieldState& s, real dt) const { return field_action(field, s, dt); }
 };
 
+// KIESEL_THREAD_TUNING=0 keeps the thread count fixed (sim/cpu/thread_tuner.hpp), e.g. to measure
+// how the engine scales.
+bool thread_tuning_enabled() {
+    const char* v = std::getenv("KIESEL_THREAD_TUNING");
+    return v == nullptr || std::string(v) != "0";
+}
+
 }  // namespace
 
 class CpuEngine final : public Engine {
@@ -96,6 +106,7 @@ public:
         : scene_(s),
           inflows_(scene_),
           threads_(effective_threads(s.particles.size(), o.threads)),
+          thread_tuner_(threads_, thread_tuning_enabled()),
           profile_(o.profile),
           laws_(make_law_tables(s)),
           p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
@@ -149,7 +160,7 @@ public:
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_index_; }
     StepStats current_stats() const override { return stats_; }
-    int thread_count() const override { return threads_; }
+    int thread_count() const override { return thread_tuner_.most(); }
     std::vector<std::pair<std::string, double>> phase_seconds() const override {
         if (!profile_) return {};
         static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair and bond forces",
@@ -846,6 +857,7 @@ private:
     }
 
     void do_step() {
+        threads_ = thread_tuner_.threads();
         const auto start = std::chrono::steady_clock::now();
         phase_start_ = start;
         if (!inflows_.empty()) insert_due();
@@ -867,6 +879,7 @@ private:
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
         if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
+        thread_tuner_.record(seconds, rebuilt || lists_for_first_step_);
         lists_for_first_step_ = false;
     }
 
@@ -913,7 +926,8 @@ private:
 
     Scene scene_;
     Inflows inflows_;  // of scene_
-    int threads_;
+    int threads_;      // in this step: thread_tuner_'s choice, at most the count effective_threads gave
+    ThreadTuner thread_tuner_;
     // Seconds per phase of the step since the start (SimulatorOptions::profile): the lists, the
     // pair and bond passes, the gather with the walls and the integration, the rest.
     static constexpr int kPhases = 4;

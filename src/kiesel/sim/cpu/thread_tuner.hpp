@@ -1,0 +1,84 @@
+#pragma once
+#include <algorithm>
+#include <cstdint>
+
+namespace kiesel::sim {
+
+// How many OpenMP threads the CPU engine's next step uses, at most the count asked for (or the
+// cores). Results have the same bits for any thread count, so the engine may change it between
+// any two steps; this picks the faster count from the step times, as the skin tuner picks the
+// skin. Why: beside another busy process a thread that shares its core runs half the time, and
+// every step's barriers wait for it (on 2 cores, 2 threads beside one busy loop took 10-19 %
+// longer than 1 thread); and in a small scene two threads' fork, join and wake-ups cost more
+// than the second core gives. Neither case can be told from the scene; both show in the times.
+//
+// The tuner measures a window of steps (rebuild steps left out: the skin tuner makes them come
+// irregularly) with the count in use, then one with its neighbour (half of it, or twice it when
+// it is 1), and takes the neighbour if that was faster per step by more than kMargin. A window is
+// at least kWindowSteps steps and kWindowSeconds long: the operating system shares a core in
+// slices of a few milliseconds, and a window shorter than many slices measures the luck of the
+// draw. Then it holds before it probes again, twice as long after each probe that changed nothing
+// (from kFirstHold up to kLongestHold seconds): the load of a machine changes, so the probes
+// never stop, and a probe of a slower count costs at most one window in kLongestHold.
+class ThreadTuner {
+public:
+    static constexpr std::uint32_t kWindowSteps = 24;
+    static constexpr double kWindowSeconds = 0.1, kMargin = 0.05;
+    static constexpr double kFirstHold = 0.25, kLongestHold = 4;  // s
+
+    // `most` threads at most; `enabled` false keeps `most` throughout.
+    ThreadTuner(int most, bool enabled) : most_(std::max(1, most)), current_(most_), enabled_(enabled && most_ > 1) {}
+
+    int threads() const { return phase_ == Phase::Probe ? probe_ : current_; }
+    int chosen() const { return current_; }  // the count in use between probes
+    int most() const { return most_; }
+
+    // One step's wall seconds, taken with threads(), and whether the lists were rebuilt in it.
+    void record(double seconds, bool rebuilt) {
+        if (!enabled_) return;
+        if (phase_ == Phase::Hold) {
+            held_ += seconds;
+            if (held_ >= hold_) start_window(Phase::Measure);
+            return;
+        }
+        if (rebuilt) return;
+        sum_ += seconds;
+        if (++steps_ < kWindowSteps || sum_ < kWindowSeconds) return;
+        if (phase_ == Phase::Measure) {
+            current_mean_ = sum_ / steps_;
+            probe_ = current_ > 1 ? std::max(1, current_ / 2) : std::min(most_, 2 * current_);
+            start_window(Phase::Probe);
+            return;
+        }
+        const double probe_mean = sum_ / steps_;
+        if (probe_mean < (1 - kMargin) * current_mean_) {
+            current_ = probe_;
+            hold_ = kFirstHold;
+            ++switches_;
+        } else {
+            hold_ = std::min(kLongestHold, 2 * hold_);
+        }
+        held_ = 0;
+        phase_ = Phase::Hold;
+    }
+
+    std::uint64_t switches() const { return switches_; }
+
+private:
+    enum class Phase { Hold, Measure, Probe };
+    void start_window(Phase p) {
+        phase_ = p;
+        sum_ = 0;
+        steps_ = 0;
+    }
+
+    int most_, current_, probe_ = 1;
+    bool enabled_;
+    // The first probe comes after a short hold: the first steps warm the caches.
+    Phase phase_ = Phase::Hold;
+    std::uint32_t steps_ = 0;
+    double held_ = 0, hold_ = 0.05, sum_ = 0, current_mean_ = 0;  // s
+    std::uint64_t switches_ = 0;
+};
+
+}  // namespace kiesel::sim

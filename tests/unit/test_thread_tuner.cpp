@@ -1,0 +1,89 @@
+// sim::ThreadTuner (sim/cpu/thread_tuner.hpp): with step times given, it settles on the faster
+// thread count, keeps probing, ignores rebuild steps, and stays put when disabled or with one.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "kiesel/sim/cpu/thread_tuner.hpp"
+
+using kiesel::sim::ThreadTuner;
+
+namespace {
+
+// Steps of `step_seconds(threads)` each until `seconds` of run time have passed; returns the
+// thread counts used, one per step.
+std::vector<int> run(ThreadTuner& t, double seconds, const std::function<double(int)>& step_seconds) {
+    std::vector<int> used;
+    for (double clock = 0; clock < seconds;) {
+        const int n = t.threads();
+        used.push_back(n);
+        const double s = step_seconds(n);
+        t.record(s, false);
+        clock += s;
+    }
+    return used;
+}
+
+}  // namespace
+
+// Beside a busy process: one thread takes 1 ms a step, two take 1.3 ms. The tuner starts with
+// the two asked for, probes one within its first windows and keeps it.
+TEST(ThreadTuner, TakesTheFasterCountAndKeepsIt) {
+    ThreadTuner t(2, true);
+    EXPECT_EQ(t.threads(), 2);
+    const std::vector<int> used = run(t, 10, [](int n) { return n == 1 ? 1e-3 : 1.3e-3; });
+    EXPECT_EQ(t.chosen(), 1);
+    EXPECT_EQ(t.switches(), 1u);
+    // After the first hold, the two windows (0.1 s each) and the probes of 2 that followed:
+    // most of the run went at the faster count.
+    std::size_t ones = 0;
+    for (const int n : used) ones += n == 1 ? 1 : 0;
+    EXPECT_GT(static_cast<double>(ones) / static_cast<double>(used.size()), 0.9);
+}
+
+// When the machine frees up, two threads become faster again; a later probe finds it.
+TEST(ThreadTuner, ProbesAgainAndComesBackWhenTheLoadChanges) {
+    ThreadTuner t(2, true);
+    run(t, 5, [](int n) { return n == 1 ? 1e-3 : 1.3e-3; });
+    ASSERT_EQ(t.chosen(), 1);
+    run(t, 2 * ThreadTuner::kLongestHold, [](int n) { return n == 1 ? 1e-3 : 0.6e-3; });
+    EXPECT_EQ(t.chosen(), 2);
+    EXPECT_EQ(t.switches(), 2u);
+}
+
+// Within the margin (2 % faster) nothing changes; halving from 8 threads is tried first.
+TEST(ThreadTuner, StaysWithinTheMarginAndProbesHalfTheThreads) {
+    ThreadTuner t(8, true);
+    int probed = 0;
+    run(t, 10, [&](int n) {
+        if (n != 8) probed = n;
+        return n == 8 ? 1e-3 : 0.98e-3;
+    });
+    EXPECT_EQ(t.chosen(), 8);
+    EXPECT_EQ(probed, 4);
+    EXPECT_EQ(t.switches(), 0u);
+}
+
+// Rebuild steps (slow, irregular) never enter a window: a rebuild in every other step that
+// would make the count in use look twice as slow changes nothing.
+TEST(ThreadTuner, LeavesRebuildStepsOut) {
+    ThreadTuner t(2, true);
+    bool rebuild = false;
+    for (int k = 0; k < 40000; ++k) {
+        const int n = t.threads();
+        rebuild = !rebuild;
+        // The count in use (2) pays the rebuilds; the probe (1) is 3 % slower per plain step.
+        t.record(rebuild && n == 2 ? 5e-3 : (n == 1 ? 1.03e-3 : 1e-3), rebuild && n == 2);
+    }
+    EXPECT_EQ(t.chosen(), 2);
+    EXPECT_EQ(t.switches(), 0u);
+}
+
+TEST(ThreadTuner, DisabledOrOneThreadNeverChanges) {
+    ThreadTuner off(2, false), one(1, true);
+    run(off, 10, [](int n) { return n == 1 ? 1e-3 : 5e-3; });
+    run(one, 10, [](int) { return 1e-3; });
+    EXPECT_EQ(off.threads(), 2);
+    EXPECT_EQ(one.threads(), 1);
+    EXPECT_EQ(off.switches() + one.switches(), 0u);
+}
