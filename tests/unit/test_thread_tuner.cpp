@@ -51,17 +51,20 @@ TEST(ThreadTuner, ProbesAgainAndComesBackWhenTheLoadChanges) {
     EXPECT_EQ(t.switches(), 2u);
 }
 
-// Within the margin (2 % faster) nothing changes; halving from 8 threads is tried first.
-TEST(ThreadTuner, StaysWithinTheMarginAndProbesHalfTheThreads) {
-    ThreadTuner t(8, true);
+// Halving from 8 threads is tried first; 8 stay where 4 are slower by more than the margin
+// (6 %), and 4 are taken where they are only 2 % slower (fewer threads are the safe side).
+TEST(ThreadTuner, ProbesHalfTheThreadsAndPrefersFewerWithinTheMargin) {
+    ThreadTuner slower(8, true), close(8, true);
     int probed = 0;
-    run(t, 10, [&](int n) {
+    run(slower, 10, [&](int n) {
         if (n != 8) probed = n;
-        return n == 8 ? 1e-3 : 0.98e-3;
+        return n == 8 ? 1e-3 : 1.06e-3;
     });
-    EXPECT_EQ(t.chosen(), 8);
+    EXPECT_EQ(slower.chosen(), 8);
     EXPECT_EQ(probed, 4);
-    EXPECT_EQ(t.switches(), 0u);
+    EXPECT_EQ(slower.switches(), 0u);
+    run(close, 0.5, [&](int n) { return n == 8 ? 1e-3 : 1.02e-3; });
+    EXPECT_EQ(close.chosen(), 4);
 }
 
 // Rebuild steps (slow, irregular) never enter a window: a rebuild in every other step that
@@ -72,8 +75,8 @@ TEST(ThreadTuner, LeavesRebuildStepsOut) {
     for (int k = 0; k < 40000; ++k) {
         const int n = t.threads();
         rebuild = !rebuild;
-        // The count in use (2) pays the rebuilds; the probe (1) is 3 % slower per plain step.
-        t.record(rebuild && n == 2 ? 5e-3 : (n == 1 ? 1.03e-3 : 1e-3), rebuild && n == 2);
+        // The count in use (2) pays the rebuilds; the probe (1) is 8 % slower per plain step.
+        t.record(rebuild && n == 2 ? 5e-3 : (n == 1 ? 1.08e-3 : 1e-3), rebuild && n == 2);
     }
     EXPECT_EQ(t.chosen(), 2);
     EXPECT_EQ(t.switches(), 0u);

@@ -14,7 +14,8 @@ namespace kiesel::sim {
 //
 // The tuner measures a window of steps (rebuild steps left out: the skin tuner makes them come
 // irregularly) with the count in use, then one with its neighbour (half of it, or twice it when
-// it is 1), and takes the neighbour if that was faster per step by more than kMargin. A window is
+// it is 1). It takes a higher count only if that was faster per step by more than kMargin, and a
+// lower one unless it was slower by more than kMargin: fewer threads are the safe side. A window is
 // at least kWindowSteps steps and kWindowSeconds long: the operating system shares a core in
 // slices of a few milliseconds, and a window shorter than many slices measures the luck of the
 // draw. Then it holds before it probes again, twice as long after each probe that changed nothing
@@ -24,7 +25,7 @@ class ThreadTuner {
 public:
     static constexpr std::uint32_t kWindowSteps = 24;
     static constexpr double kWindowSeconds = 0.1, kMargin = 0.05;
-    static constexpr double kFirstHold = 0.25, kLongestHold = 4;  // s
+    static constexpr double kFirstHold = 0.25, kLongestHold = 2;  // s
 
     // `most` threads at most; `enabled` false keeps `most` throughout.
     ThreadTuner(int most, bool enabled) : most_(std::max(1, most)), current_(most_), enabled_(enabled && most_ > 1) {}
@@ -51,7 +52,10 @@ public:
             return;
         }
         const double probe_mean = sum_ / steps_;
-        if (probe_mean < (1 - kMargin) * current_mean_) {
+        // Fewer threads are the safe side (they never wait for a thread that lost its core):
+        // they are kept unless more are faster by kMargin, and taken unless slower by kMargin.
+        const bool fewer = probe_ < current_;
+        if (probe_mean < (fewer ? 1 + kMargin : 1 - kMargin) * current_mean_) {
             current_ = probe_;
             hold_ = kFirstHold;
             ++switches_;
