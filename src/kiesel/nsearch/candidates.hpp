@@ -34,23 +34,20 @@ struct IndexKey {
     KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return j; }
 };
 
-// Partners j of particle i with key(j) > key(i) within cr_i + cr_j + skin,
-// from the 27 cells around i, in the order of the cells' items.
+// Candidates j of particle i (at xi, cutoff ri = cr_i + skin, key ki) in the cells of grid
+// view c within w[d] cells of i's cell: key(j) > ki, closer than ri + cr_j. Open grid. Cells
+// z, y ascending; the cells of a row are contiguous: one range of items.
 template <class Key, class Emit>
-KIESEL_HDI void for_each_pair_candidate(const CellsView& c, const CandidateView& p, const Key& key, real skin,
-                                        std::uint32_t i, Emit&& emit) {
+KIESEL_HDI void for_each_stencil_candidate(const CellsView& c, const CandidateView& p, const Key& key, const Vec3& xi,
+                                           real ri, std::uint32_t ki, const int* w, Emit&& emit) {
     const CellGrid& g = c.grid;
-    const Vec3 xi = p.position[i];
-    const real ri = p.contact_radius[i] + skin;
-    const std::uint32_t ki = key(i);
     int cx, cy, cz;
     g.cell_coords(xi, cx, cy, cz);
-    for (int z = cz - 1; z <= cz + 1; ++z) {
-        if (z < 0 || z >= g.dims[2]) continue;
-        for (int y = cy - 1; y <= cy + 1; ++y) {
-            if (y < 0 || y >= g.dims[1]) continue;
-            const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < g.dims[0] ? cx + 1 : g.dims[0] - 1;
-            // Cells x0..x1 in a row are contiguous: one range of items.
+    const int z0 = cz - w[2] > 0 ? cz - w[2] : 0, z1 = cz + w[2] < g.dims[2] ? cz + w[2] : g.dims[2] - 1;
+    const int y0 = cy - w[1] > 0 ? cy - w[1] : 0, y1 = cy + w[1] < g.dims[1] ? cy + w[1] : g.dims[1] - 1;
+    const int x0 = cx - w[0] > 0 ? cx - w[0] : 0, x1 = cx + w[0] < g.dims[0] ? cx + w[0] : g.dims[0] - 1;
+    for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y) {
             const std::uint32_t begin = c.cell_start[g.index(x0, y, z)];
             const std::uint32_t end = c.cell_start[g.index(x1, y, z) + 1];
             for (std::uint32_t k = begin; k < end; ++k) {
@@ -60,7 +57,16 @@ KIESEL_HDI void for_each_pair_candidate(const CellsView& c, const CandidateView&
                 if (norm2(p.position[j] - xi) < cut * cut) emit(j);
             }
         }
-    }
+}
+
+// Partners j of particle i with key(j) > key(i) within cr_i + cr_j + skin,
+// from the 27 cells around i, in the order of the cells' items.
+template <class Key, class Emit>
+KIESEL_HDI void for_each_pair_candidate(const CellsView& c, const CandidateView& p, const Key& key, real skin,
+                                        std::uint32_t i, Emit&& emit) {
+    const int w[3] = {1, 1, 1};
+    const Vec3 xi = p.position[i];  // a copy: emit's stores cannot alias it, so it stays in registers
+    for_each_stencil_candidate(c, p, key, xi, p.contact_radius[i] + skin, key(i), w, emit);
 }
 
 // Cells of grid g that triangle (a, b, c) may reach within `reach`: those

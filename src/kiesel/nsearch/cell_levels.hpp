@@ -176,30 +176,6 @@ KIESEL_HDI int stencil_width(const CellGrid& g, int d, real reach) {
     return static_cast<int>(reach * g.inv_size[d] * (1 + 1e-9)) + 1;
 }
 
-// Candidates j of particle i (at xi, cutoff ri = cr_i + skin, key ki) in the cells of grid
-// view c within w[d] cells of i's cell: key(j) > ki, closer than ri + cr_j. Open grid.
-template <class Key, class Emit>
-KIESEL_HDI void for_each_stencil_candidate(const CellsView& c, const CandidateView& p, const Key& key, const Vec3& xi,
-                                           real ri, std::uint32_t ki, const int* w, Emit&& emit) {
-    const CellGrid& g = c.grid;
-    int cx, cy, cz;
-    g.cell_coords(xi, cx, cy, cz);
-    const int z0 = cz - w[2] > 0 ? cz - w[2] : 0, z1 = cz + w[2] < g.dims[2] ? cz + w[2] : g.dims[2] - 1;
-    const int y0 = cy - w[1] > 0 ? cy - w[1] : 0, y1 = cy + w[1] < g.dims[1] ? cy + w[1] : g.dims[1] - 1;
-    const int x0 = cx - w[0] > 0 ? cx - w[0] : 0, x1 = cx + w[0] < g.dims[0] ? cx + w[0] : g.dims[0] - 1;
-    for (int z = z0; z <= z1; ++z)
-        for (int y = y0; y <= y1; ++y) {
-            const std::uint32_t begin = c.cell_start[g.index(x0, y, z)];
-            const std::uint32_t end = c.cell_start[g.index(x1, y, z) + 1];
-            for (std::uint32_t k = begin; k < end; ++k) {
-                const std::uint32_t j = c.items[k];
-                if (key(j) <= ki) continue;
-                const real cut = ri + p.contact_radius[j];
-                if (norm2(p.position[j] - xi) < cut * cut) emit(j);
-            }
-        }
-}
-
 // The same over a periodic box (the scan of for_each_periodic_pair_candidate with half widths w).
 template <class Key, class Emit>
 KIESEL_HDI void for_each_periodic_stencil_candidate(const CellsView& c, const CandidateView& p, const PeriodicBox& box,
