@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -35,6 +34,7 @@
 #include "kiesel/sim/box_motion.hpp"
 #include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
+#include "kiesel/sim/phase_times.hpp"
 #include "kiesel/sim/inflow.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
@@ -107,7 +107,8 @@ public:
           inflows_(scene_),
           threads_(effective_threads(s.particles.size(), o.threads)),
           thread_tuner_(threads_, thread_tuning_enabled()),
-          profile_(o.profile),
+          phases_(o.profile, {"neighbour lists (rebuilds)", "pair and bond forces", "gather + walls + integrate",
+                              "wrap + wall motion"}),
           laws_(make_law_tables(s)),
           p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
           walls_(s.walls, s.gravity),
@@ -161,14 +162,7 @@ public:
     std::uint64_t steps() const override { return step_index_; }
     StepStats current_stats() const override { return stats_; }
     int thread_count() const override { return thread_tuner_.most(); }
-    std::vector<std::pair<std::string, double>> phase_seconds() const override {
-        if (!profile_) return {};
-        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair and bond forces",
-                                             "gather + walls + integrate", "wrap + wall motion"};
-        std::vector<std::pair<std::string, double>> out;
-        for (int k = 0; k < kPhases; ++k) out.push_back({names[k], phase_[k]});
-        return out;
-    }
+    std::vector<std::pair<std::string, double>> phase_seconds() const override { return phases_.seconds(); }
     Frame snapshot() const override {
         return out_of_memory_explained("copying the state for a frame", [&] { return copy_state(); });
     }
@@ -859,36 +853,28 @@ private:
     void do_step() {
         threads_ = thread_tuner_.threads();
         const auto start = std::chrono::steady_clock::now();
-        phase_start_ = start;
+        phases_.start(start);
         if (!inflows_.empty()) insert_due();
         const bool rebuilt = needs_rebuild();
         if (rebuilt) rebuild();
-        lap(0);
+        phases_.lap(0);
         const real dt = scene_.time_step;
         pair_pass(dt);
         if (!bonds_.empty()) bond_pass(dt);
-        lap(1);
+        phases_.lap(1);
         const real kick_dt = integrate::kick_dt(step_index_, dt);
         gather_and_integrate(dt, kick_dt);
-        lap(2);
+        phases_.lap(2);
         if (periodic_) wrap_pass(dt);
         ++step_index_;
         time_ = static_cast<double>(step_index_) * dt;
         walls_.step_to(time_, dt, kick_dt);  // the step's wall reactions (gather_and_integrate) drive it
-        lap(3);
+        phases_.lap(3);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
         if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
         thread_tuner_.record(seconds, rebuilt || lists_for_first_step_);
         lists_for_first_step_ = false;
-    }
-
-    // Ends phase k of the step (SimulatorOptions::profile only: two clock reads a phase).
-    void lap(int k) {
-        if (!profile_) return;
-        const auto now = std::chrono::steady_clock::now();
-        phase_[k] += std::chrono::duration<double>(now - phase_start_).count();
-        phase_start_ = now;
     }
 
     // Periodic runs: every particle's drift adds to its unwrapped displacement, then the particle
@@ -928,12 +914,9 @@ private:
     Inflows inflows_;  // of scene_
     int threads_;      // in this step: thread_tuner_'s choice, at most the count effective_threads gave
     ThreadTuner thread_tuner_;
-    // Seconds per phase of the step since the start (SimulatorOptions::profile): the lists, the
-    // pair and bond passes, the gather with the walls and the integration, the rest.
-    static constexpr int kPhases = 4;
-    bool profile_;
-    std::array<double, kPhases> phase_{};
-    std::chrono::steady_clock::time_point phase_start_;
+    // Seconds per phase of the step (SimulatorOptions::profile): the lists, the pair and bond
+    // passes, the gather with the walls and the integration, the rest.
+    PhaseTimes<4> phases_;
     LawTables laws_;
     ParticleState p_;
     WallSet walls_;

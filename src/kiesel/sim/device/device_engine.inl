@@ -31,6 +31,7 @@
 #ifndef KIESEL_DEVICE_NS
 #error "include kiesel/sim/device/device_engine.inl with KIESEL_DEVICE_NS defined (see there)"
 #endif
+#include "kiesel/sim/phase_times.hpp"
 #include "kiesel/sim/device/device_lists.inl"
 #include "kiesel/sim/device/device_step.inl"
 #include "kiesel/sim/device/device_views.hpp"
@@ -78,14 +79,15 @@ public:
           threads_(threads),
           laws_(make_law_tables(scene)),
           walls_(scene.walls, scene.gravity),
-          tuner_(scene.detection.skin_factor, scene.detection.auto_skin) {
+          tuner_(scene.detection.skin_factor, scene.detection.auto_skin),
+          phases_(options.profile, {"neighbour lists (rebuilds)", "pair and bond forces", "gather + walls + integrate",
+                                    "step reduction + checks", "wall motion + upload"}) {
         memory_base_ = memory_meter().current;
         memory_meter().peak = memory_base_;
         if (!laws_.host_only.empty())
             throw InputError(scene.source_file, 0, "models",
                              "model '" + laws_.host_only.front() +
                                  "' is a plugin and runs in the CPU engine only; run with --device cpu");
-        profile_ = options.profile;
         own_launch_ = own_launch_requested();
         const ParticleState s = make_particle_state(scene, laws_.temperatures, laws_.heat);
         n_ = static_cast<std::uint32_t>(s.size());
@@ -144,7 +146,7 @@ public:
     void step() override {
         set_threads();
         const auto start = std::chrono::steady_clock::now();
-        phase_start_ = start;
+        phases_.start(start);
         if (!inflows_.empty()) insert_due();
         const bool rebuilt = needs_rebuild();
         if (rebuilt) rebuild_or_explain();
@@ -214,15 +216,7 @@ public:
     double current_time() const override { return time_; }
     std::uint64_t steps() const override { return step_; }
 
-    std::vector<std::pair<std::string, double>> phase_seconds() const override {
-        if (!profile_) return {};
-        static const char* names[kPhases] = {"neighbour lists (rebuilds)", "pair and bond forces",
-                                             "gather + walls + integrate", "step reduction + checks",
-                                             "wall motion + upload"};
-        std::vector<std::pair<std::string, double>> out;
-        for (int k = 0; k < kPhases; ++k) out.push_back({names[k], phase_[k]});
-        return out;
-    }
+    std::vector<std::pair<std::string, double>> phase_seconds() const override { return phases_.seconds(); }
     StepStats current_stats() const override { return stats_; }
     DeviceMemory device_memory() const override { return {held(), memory_meter().peak - memory_base_}; }
     int thread_count() const override { return threads_; }
@@ -612,11 +606,9 @@ private:
 
     // Ends phase k of the step (profiling only: synchronises the device).
     void lap(int k) {
-        if (!profile_) return;
+        if (!phases_.on()) return;
         device_synchronize();
-        const auto now = std::chrono::steady_clock::now();
-        phase_[k] += std::chrono::duration<double>(now - phase_start_).count();
-        phase_start_ = now;
+        phases_.lap(k);
     }
 
     // Rare path: details of a blow-up from a host copy of the state.
@@ -1036,10 +1028,8 @@ private:
     std::vector<WallState> resumed_walls_;  // the walls of the frame restored from
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;
-    bool profile_ = false;
     bool own_launch_ = true;  // KIESEL_CUDA_LAUNCH: the step kernels launched by for_each_particle's own kernel
-    double phase_[kPhases] = {};
-    std::chrono::steady_clock::time_point phase_start_;
+    PhaseTimes<kPhases> phases_;  // SimulatorOptions::profile
 };
 
 }  // namespace
