@@ -119,11 +119,6 @@ TEST(Backends, BulkCaseAgreesStatistically) {
                 0.05 * a.contacts);  // contacts within 5 %
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 TEST(Backends, TwoRunsOnOneBackendAreBitwiseIdentical) {
     const Scene s = bulk();
     const Frame a = run(s, test_backend(), 4000, 2);

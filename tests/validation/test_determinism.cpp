@@ -40,11 +40,6 @@ Scene bulk_scene() {
     return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 Frame run(int threads, bool auto_skin, real skin_factor, std::uint64_t steps) {
     Scene s = bulk_scene();
     s.detection.auto_skin = auto_skin;

@@ -20,11 +20,6 @@ using namespace kiesel::testing;
 
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 std::size_t active_count(const Frame& f) {
     std::size_t n = 0;
     for (const std::uint8_t a : f.active) n += a;

@@ -53,11 +53,6 @@ Scene pressed_scene() {
     return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 void expect_same_state(const Frame& a, const Frame& b) {
     EXPECT_EQ(a.step, b.step);
     EXPECT_TRUE(same_bits(a.position, b.position));

@@ -416,11 +416,6 @@ TEST(ModelsLangevin, MeanSquareDisplacementGivesStokesEinsteinDiffusion) {
     EXPECT_NEAR(msd[lags - 1] / expected, 1.0, 0.05);
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 void expect_same_state(const Frame& a, const Frame& b) {
     EXPECT_TRUE(same_bits(a.position, b.position));
     EXPECT_TRUE(same_bits(a.velocity, b.velocity));

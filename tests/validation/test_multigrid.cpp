@@ -55,11 +55,6 @@ Frame run_with(const Scene& s, bool single_grid, std::uint64_t steps) {
     return sim.frame();
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 TEST(Multigrid, BimodalBedGivesTheSameBitsWithAndWithoutSizeLevels) {
     const Scene s = bimodal_bed();
     // The search does use levels on this bed.

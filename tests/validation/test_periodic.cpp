@@ -17,11 +17,6 @@ using namespace kiesel::testing;
 
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 Domain periodic_domain(Vec3 lo, Vec3 hi, bool px, bool py, bool pz) {
     Domain d;
     d.enabled = true;

@@ -39,11 +39,6 @@ Scene restart_scene() {
     return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 TEST(Restart, ContinuedRunIsBitwiseIdenticalToTheUninterruptedOne) {
     const Scene s = restart_scene();
     sim::Simulator whole(s, options(2));

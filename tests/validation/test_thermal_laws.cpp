@@ -96,11 +96,6 @@ real total_enthalpy(const Stack& st, const Frame& f) {
     return st.mass * (enthalpy(10, 0.05, f.temperature[0]) + enthalpy(20, 0.05, f.temperature[1]));
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 // The contact moves the heat Q dt out of one particle into the other, exactly antisymmetric; the
 // step's midpoint rule m cp(T + dT/2) dT = Q dt is the exact enthalpy change of a linear cp, so
 // H = sum m (a T + b T^2 / 2) stays to rounding. Evaluated at one temperature (what the run did

@@ -50,10 +50,7 @@ WallSpec plate(real z) {
 // The load on a plate pushed along -z: the bed's push back, +z.
 real load_of(const WallState& w) { return w.force.z; }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using kiesel::testing::same_bits;  // the arrays' test, beside this overload for a wall's state
 bool same_bits(const WallState& a, const WallState& b) {
     return std::memcmp(&a.offset, &b.offset, sizeof(Vec3)) == 0 &&
            std::memcmp(&a.rotation, &b.rotation, sizeof(Quat)) == 0 &&

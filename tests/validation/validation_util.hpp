@@ -1,7 +1,9 @@
 #pragma once
 // Small scene builders and probes shared by the validation tests.
 #include <cmath>
+#include <cstring>
 #include <functional>
+#include <vector>
 
 #include "backend.hpp"
 #include "kiesel/core/scene.hpp"
@@ -72,5 +74,12 @@ inline HertzImpact hertz_impact(real e_star, real r_star, real m_star, real v) {
 }
 
 inline real sphere_mass(real rho, real r) { return rho * 4.0 / 3.0 * M_PI * r * r * r; }
+
+// Whether two arrays hold the same bytes: the test of "same bits" (results do not depend on the
+// thread count, the skin, the search or the engine).
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
 
 }  // namespace kiesel::testing

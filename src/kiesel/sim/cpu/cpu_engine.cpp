@@ -34,10 +34,10 @@
 #include "kiesel/sim/box_motion.hpp"
 #include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
-#include "kiesel/sim/phase_times.hpp"
 #include "kiesel/sim/inflow.hpp"
 #include "kiesel/sim/law_tables.hpp"
 #include "kiesel/sim/particle_state.hpp"
+#include "kiesel/sim/phase_times.hpp"
 #include "kiesel/sim/stability.hpp"
 #include "kiesel/sim/wall_set.hpp"
 

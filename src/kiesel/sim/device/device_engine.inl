@@ -31,10 +31,10 @@
 #ifndef KIESEL_DEVICE_NS
 #error "include kiesel/sim/device/device_engine.inl with KIESEL_DEVICE_NS defined (see there)"
 #endif
-#include "kiesel/sim/phase_times.hpp"
 #include "kiesel/sim/device/device_lists.inl"
 #include "kiesel/sim/device/device_step.inl"
 #include "kiesel/sim/device/device_views.hpp"
+#include "kiesel/sim/phase_times.hpp"
 
 namespace kiesel::sim::KIESEL_DEVICE_NS {
 namespace {
@@ -1028,7 +1028,7 @@ private:
     std::vector<WallState> resumed_walls_;  // the walls of the frame restored from
     bool hertz_mindlin_pairs_ = false, hertz_mindlin_walls_ = false;
     StepStats stats_;
-    bool own_launch_ = true;  // KIESEL_CUDA_LAUNCH: the step kernels launched by for_each_particle's own kernel
+    bool own_launch_ = true;      // KIESEL_CUDA_LAUNCH: the step kernels launched by for_each_particle's own kernel
     PhaseTimes<kPhases> phases_;  // SimulatorOptions::profile
 };
 
