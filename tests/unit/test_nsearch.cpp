@@ -2,6 +2,7 @@
 // pairs a brute-force search finds, sorted as the force sums require.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -88,6 +89,54 @@ TEST(PairList, CarryOverKeepsValuesOfPersistentPairs) {
             ++kept;
         }
     EXPECT_GT(kept, 0u);
+}
+
+// A list built on particles re-sorted in memory (PairListInput::id) is the id-order list slot for
+// slot: the same owners (lower id), rows by partner id, incoming slots by owner id, at every
+// size level. A list keyed by memory index instead fails (other owners and row orders).
+TEST(PairList, ReSortedInMemoryIsTheIdOrderListSlotForSlot) {
+    const Cloud c = random_cloud(3000, 5);  // wide sizes: size levels
+    const real skin = 0.3e-3;
+    PairList ref;
+    CellList cells;
+    build_pair_list(ref, cells, {c.x.data(), c.cr.data(), c.active.data(), c.x.size(), skin, 2});
+    // Memory slot m holds particle id[m]: a random permutation.
+    std::vector<std::uint32_t> id(c.x.size()), slot(c.x.size());
+    for (std::uint32_t m = 0; m < id.size(); ++m) id[m] = m;
+    std::shuffle(id.begin(), id.end(), std::mt19937_64(9));
+    for (std::uint32_t m = 0; m < id.size(); ++m) slot[id[m]] = m;
+    Cloud mem = c;
+    for (std::uint32_t m = 0; m < id.size(); ++m) {
+        mem.x[m] = c.x[id[m]];
+        mem.cr[m] = c.cr[id[m]];
+        mem.active[m] = c.active[id[m]];
+    }
+    for (int threads : {1, 2}) {
+        PairList list;
+        PairListInput in{mem.x.data(), mem.cr.data(), mem.active.data(), mem.x.size(), skin, threads};
+        in.id = id.data();
+        in.slot_of = slot.data();
+        build_pair_list(list, cells, in);
+        ASSERT_EQ(list.slots(), ref.slots());
+        ASSERT_GT(ref.slots(), 1000u);
+        for (std::uint32_t i = 0; i < c.x.size(); ++i) {
+            const std::uint32_t m = slot[i];
+            ASSERT_EQ(list.offsets[m + 1] - list.offsets[m], ref.offsets[i + 1] - ref.offsets[i]) << "row " << i;
+            for (std::uint32_t k = 0; k < ref.offsets[i + 1] - ref.offsets[i]; ++k)
+                EXPECT_EQ(id[list.partner[list.offsets[m] + k]], ref.partner[ref.offsets[i] + k]);
+            // Incoming slots: the owners' ids in the reference's order.
+            ASSERT_EQ(list.in_offsets[m + 1] - list.in_offsets[m], ref.in_offsets[i + 1] - ref.in_offsets[i]);
+            std::uint32_t prev = 0;
+            for (std::uint32_t s = list.in_offsets[m]; s < list.in_offsets[m + 1]; ++s) {
+                const std::uint32_t k = list.in_slots[s];
+                const auto owner = static_cast<std::uint32_t>(
+                    std::upper_bound(list.offsets.begin(), list.offsets.end(), k) - list.offsets.begin() - 1);
+                EXPECT_EQ(list.partner[k], m);
+                if (s > list.in_offsets[m]) EXPECT_LT(prev, id[owner]);
+                prev = id[owner];
+            }
+        }
+    }
 }
 
 TEST(WallList, MatchesBruteForce) {

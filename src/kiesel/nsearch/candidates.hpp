@@ -29,9 +29,14 @@ struct CandidateView {
     const real* contact_radius;  // m
 };
 
-// The order of the CPU engine: memory index = id.
+// Memory index = id (particles in id order).
 struct IndexKey {
     KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return j; }
+};
+// Particles re-sorted in memory (the CPU engine's Morton order): id[j] is the id of memory slot j.
+struct SlotIdKey {
+    const std::uint32_t* id;
+    KIESEL_HDI std::uint32_t operator()(std::uint32_t j) const { return id[j]; }
 };
 
 // Candidates j of particle i (at xi, cutoff ri = cr_i + skin, key ki) in the cells of grid

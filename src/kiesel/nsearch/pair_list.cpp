@@ -10,8 +10,12 @@
 #include "kiesel/nsearch/periodic_cells.hpp"
 
 namespace kiesel::nsearch {
+namespace {
 
-void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
+// Key: the ids of the memory slots (IndexKey in id order, SlotIdKey re-sorted): which particle
+// of a pair owns it and the order of the rows.
+template <class Key>
+void build_pair_list_by(PairList& list, CellList& cells, const PairListInput& in, const Key& key) {
     const std::size_t n = in.count;
     if (n >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("too many particles for a pair list");
 
@@ -65,14 +69,14 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
     auto scan = [&](std::uint32_t id, auto& emit) {
         auto plain = [&](auto&& out) {
             if (!single)
-                for_each_level_pair_candidate(lv, pv, in.box, IndexKey{}, in.skin, id, out);
+                for_each_level_pair_candidate(lv, pv, in.box, key, in.skin, id, out);
             else if (in.box)
-                for_each_periodic_pair_candidate(cv, pv, *in.box, IndexKey{}, in.skin, id, out);
+                for_each_periodic_pair_candidate(cv, pv, *in.box, key, in.skin, id, out);
             else
-                for_each_pair_candidate(cv, pv, IndexKey{}, in.skin, id, out);
+                for_each_pair_candidate(cv, pv, key, in.skin, id, out);
         };
         if (in.bonded.offsets)
-            plain(SkipBonded<IndexKey, std::remove_reference_t<decltype(emit)>>{in.bonded, {}, id, emit});
+            plain(SkipBonded<Key, std::remove_reference_t<decltype(emit)>>{in.bonded, key, key(id), emit});
         else
             plain(emit);
     };
@@ -100,17 +104,30 @@ void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
         std::uint32_t c = 0;
         auto write = [&](std::uint32_t j) { out[c++] = j; };
         if (in.active[i]) scan(static_cast<std::uint32_t>(i), write);
-        std::sort(out, out + c);
+        std::sort(out, out + c, [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
     }
 
     // Transposed view by a counting sort over partners; scanning owners in
-    // ascending order keeps each partner's incoming slots sorted by owner.
+    // ascending id order keeps each partner's incoming slots sorted by owner id.
     list.in_offsets.assign(n + 1, 0);
     for (const std::uint32_t j : list.partner) ++list.in_offsets[j + 1];
     for (std::size_t j = 0; j < n; ++j) list.in_offsets[j + 1] += list.in_offsets[j];
     list.in_slots.resize(total);
     std::vector<std::uint32_t> fill(list.in_offsets.begin(), list.in_offsets.end() - 1);
-    for (std::uint32_t k = 0; k < total; ++k) list.in_slots[fill[list.partner[k]]++] = k;
+    for (std::size_t id = 0; id < n; ++id) {
+        const std::size_t i = in.slot_of ? in.slot_of[id] : id;
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+            list.in_slots[fill[list.partner[k]]++] = k;
+    }
+}
+
+}  // namespace
+
+void build_pair_list(PairList& list, CellList& cells, const PairListInput& in) {
+    if (in.id)
+        build_pair_list_by(list, cells, in, SlotIdKey{in.id});
+    else
+        build_pair_list_by(list, cells, in, IndexKey{});
 }
 
 }  // namespace kiesel::nsearch

@@ -7,6 +7,34 @@
 
 namespace kiesel::sim {
 
+namespace {
+template <class T>
+void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& from) {
+    if (a.empty()) return;  // thermal arrays of runs without temperatures
+    std::vector<T> out(a.size());
+    for (std::size_t m = 0; m < out.size(); ++m) out[m] = a[from[m]];
+    a.swap(out);
+}
+}  // namespace
+
+void permute_particles(ParticleState& s, const std::vector<std::uint32_t>& from) {
+    permute_array(s.position, from);
+    permute_array(s.velocity, from);
+    permute_array(s.angular_velocity, from);
+    permute_array(s.force, from);
+    permute_array(s.torque, from);
+    permute_array(s.orientation, from);
+    permute_array(s.radius, from);
+    permute_array(s.contact_radius, from);
+    permute_array(s.mass, from);
+    permute_array(s.inv_mass, from);
+    permute_array(s.inv_inertia, from);
+    permute_array(s.material, from);
+    permute_array(s.active, from);
+    permute_array(s.temperature, from);
+    permute_array(s.inv_heat_capacity, from);
+}
+
 ParticleState make_particle_state(const Scene& scene, bool temperatures, bool heat) {
     ParticleState s;
     const std::size_t n = scene.particles.size();

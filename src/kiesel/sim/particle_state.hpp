@@ -7,7 +7,8 @@
 
 namespace kiesel::sim {
 
-// Particle state as structure of arrays, indexed by particle id. Velocities
+// Particle state as structure of arrays, indexed by particle id (the CPU engine: by memory slot,
+// its Morton order, permute_particles). Velocities
 // are leap-frog half-step velocities: v(t - dt/2) after a step to t.
 struct ParticleState {
     std::vector<Vec3> position, velocity, angular_velocity, force, torque;
@@ -27,5 +28,9 @@ struct ParticleState {
 // thermal state (heat capacities from the materials' `heat_capacity` when
 // `heat`). The slots reserved for inflows start inactive.
 ParticleState make_particle_state(const Scene& scene, bool temperatures = false, bool heat = false);
+
+// Moves every array of `s` into a new order: slot m takes what slot from[m] held (from: a
+// permutation of 0 .. size - 1).
+void permute_particles(ParticleState& s, const std::vector<std::uint32_t>& from);
 
 }  // namespace kiesel::sim

@@ -32,6 +32,7 @@
 #include "kiesel/nsearch/wall_list.hpp"
 #include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/box_motion.hpp"
+#include "kiesel/sim/cpu/particle_order.hpp"
 #include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
 #include "kiesel/sim/inflow.hpp"
@@ -71,9 +72,10 @@ constexpr std::size_t kBlock = contact::kWallReactionBlock;  // particles per re
 
 using WallHistory = contact::WallSlotHistory<WallLaw>;
 
-// Particle id -> memory slot: the identity here (the CPU engine keeps id order).
-struct IdentitySlot {
-    std::uint32_t operator()(std::uint32_t id) const { return id; }
+// Particle id -> memory slot (ParticleOrder::slot; null: memory order is id order).
+struct SlotOfId {
+    const std::uint32_t* slot;
+    std::uint32_t operator()(std::uint32_t id) const { return slot ? slot[id] : id; }
 };
 
 // Out of line on purpose: inlined, the field models' code (random streams,
@@ -83,11 +85,12 @@ struct IdentitySlot {
                                                    real dt) {
     return models::FieldLaw::evaluate(field, s, dt);
 }
-// The fields as contact::end_particle_step calls them (memory order = id order here).
+// The fields as contact::end_particle_step calls them (id: ParticleOrder::id, null in id order).
 struct OutOfLineFields {
     const models::FieldLaw::Params& field;
+    const std::uint32_t* id;
     bool on() const { return true; }
-    std::uint32_t id_of(std::size_t i) const { return static_cast<std::uint32_t>(i); }
+    std::uint32_t id_of(std::size_t i) const { return id ? id[i] : static_cast<std::uint32_t>(i); }
     models::FieldResult operator()(const models::FieldState& s, real dt) const { return field_action(field, s, dt); }
 };
 
@@ -170,43 +173,63 @@ public:
         Frame f;
         f.time = time_;
         f.step = step_index_;
-        f.position = p_.position;
-        f.velocity = p_.velocity;
-        f.angular_velocity = p_.angular_velocity;
-        f.orientation = p_.orientation;
-        f.force = p_.force;
-        f.torque = p_.torque;
-        f.active = p_.active;
+        f.position = in_id_order(p_.position);
+        f.velocity = in_id_order(p_.velocity);
+        f.angular_velocity = in_id_order(p_.angular_velocity);
+        f.orientation = in_id_order(p_.orientation);
+        f.force = in_id_order(p_.force);
+        f.torque = in_id_order(p_.torque);
+        f.active = in_id_order(p_.active);
         f.walls = walls_.states();
-        if (laws_.temperatures) f.temperature.assign(p_.temperature.begin(), p_.temperature.end());
+        if (laws_.temperatures) {
+            const std::vector<real> t = in_id_order(p_.temperature);
+            f.temperature.assign(t.begin(), t.end());
+        }
         f.contacts_pp = stats_.contacts_pp;
         f.contacts_pw = stats_.contacts_pw;
         f.history = contact_history();
         copy_bonds_to_frame(bonds_.state, bonds_.load, f);
-        if (periodic_) f.displacement = displacement_;
+        if (periodic_) f.displacement = in_id_order(displacement_);
         return f;
+    }
+    // A per-particle array in id order (the engine's arrays are in memory order).
+    template <class T>
+    std::vector<T> in_id_order(const std::vector<T>& a) const {
+        if (order_.identity()) return a;
+        std::vector<T> out(a.size());
+        for (std::size_t m = 0; m < a.size(); ++m) out[order_.id[m]] = a[m];
+        return out;
+    }
+    // An array in id order (a frame's) into memory order.
+    template <class T>
+    std::vector<T> in_memory_order(const std::vector<T>& a) const {
+        if (order_.identity()) return a;
+        std::vector<T> out(a.size());
+        for (std::size_t m = 0; m < a.size(); ++m) out[m] = a[order_.id[m]];
+        return out;
     }
 
     // The saved contacts become the "previous" lists; the first step's
     // rebuild carries them over like any other rebuild does.
     void restore(const Frame& f) override {
-        p_.position = f.position;
-        p_.velocity = f.velocity;
-        p_.angular_velocity = f.angular_velocity;
-        p_.orientation = f.orientation;
-        p_.active = f.active;
+        // The frame is in id order; the engine's memory order stays as it is.
+        p_.position = in_memory_order(f.position);
+        p_.velocity = in_memory_order(f.velocity);
+        p_.angular_velocity = in_memory_order(f.angular_velocity);
+        p_.orientation = in_memory_order(f.orientation);
+        p_.active = in_memory_order(f.active);
         // Forces are recomputed by the next step; restored so that the state at the resume
         // (which `kiesel run --resume` saves first) is the saved one, forces included.
-        p_.force = f.force;
-        p_.torque = f.torque;
+        p_.force = in_memory_order(f.force);
+        p_.torque = in_memory_order(f.torque);
         if (laws_.temperatures && f.temperature.size() == p_.size())
-            p_.temperature.assign(f.temperature.begin(), f.temperature.end());
+            p_.temperature = in_memory_order(std::vector<real>(f.temperature.begin(), f.temperature.end()));
         step_index_ = f.step;
         time_ = static_cast<double>(step_index_) * scene_.time_step;
         if (periodic_) {
             box_ = box_at(scene_.domain, time_);
             if (f.displacement.size() == p_.size())
-                displacement_ = f.displacement;
+                displacement_ = in_memory_order(f.displacement);
             else
                 displacement_.assign(p_.size(), Vec3{});
         }
@@ -223,6 +246,17 @@ public:
         wall_list_.offsets = std::move(saved.wall_offsets);
         wall_list_.triangle = std::move(saved.triangle);
         wall_history_ = std::move(saved.wall_history);
+        if (!order_.identity()) {
+            // The saved lists' rows and partners are ids: into memory slots (rows stay sorted by id).
+            const std::vector<std::uint32_t> pair_source = move_rows(pairs_.offsets, order_.id);
+            move_entries(pairs_.partner, pair_source);
+            for (std::uint32_t& j : pairs_.partner) j = order_.slot[j];
+            move_entries(pair_history_, pair_source);
+            pair_result_.assign(pairs_.slots(), contact::restored_slot<std::uint32_t>());
+            const std::vector<std::uint32_t> wall_source = move_rows(wall_list_.offsets, order_.id);
+            move_entries(wall_list_.triangle, wall_source);
+            move_entries(wall_history_, wall_source);
+        }
         const std::uint64_t pending = pending_inflow_count(scene_, f.step);  // inactive, not lost
         stats_.lost_particles = inactive_count(f) - pending;
         stats_.active_particles = p_.size() - stats_.lost_particles - pending;
@@ -239,17 +273,36 @@ private:
     void rebuild() {
         skin_ = tuner_.factor() * min_contact_radius_;
         if (periodic_) check_periodic_lengths(box_, max_contact_radius_, time_);
+        if (reorder_every_ > 0 && builds_ % static_cast<std::uint64_t>(reorder_every_) == 0) reorder();
+        ++builds_;
+        nsearch::PairListInput in{p_.position.data(),
+                                  p_.contact_radius.data(),
+                                  p_.active.data(),
+                                  p_.size(),
+                                  skin_,
+                                  threads_,
+                                  bonds_.bonded_pairs(scene_.bonded_contact || laws_.bonded_pairs_touch),
+                                  periodic_ ? &box_ : nullptr};
+        if (!order_.identity()) {
+            in.id = order_.id.data();
+            in.slot_of = order_.slot.data();
+        }
         nsearch::PairList new_pairs;
-        nsearch::build_pair_list(
-            new_pairs, cells_,
-            {p_.position.data(), p_.contact_radius.data(), p_.active.data(), p_.size(), skin_, threads_,
-             bonds_.bonded_pairs(scene_.bonded_contact || laws_.bonded_pairs_touch), periodic_ ? &box_ : nullptr});
+        nsearch::build_pair_list(new_pairs, cells_, in);
         std::vector<PairLaw::History> new_history;
-        nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_);
+        std::vector<std::uint32_t> new_result;
         // Remember which carried slots were in contact: if one opens in the
         // next step, its history must be cleared (see pair_pass).
-        std::vector<std::uint32_t> new_result;
-        nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, contact::new_slot<std::uint32_t>(), threads_);
+        if (order_.identity()) {
+            nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_);
+            nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, contact::new_slot<std::uint32_t>(),
+                                threads_);
+        } else {
+            const nsearch::SlotIdKey key{order_.id.data()};
+            nsearch::carry_over(pairs_, pair_history_, new_pairs, new_history, PairLaw::History{}, threads_, key);
+            nsearch::carry_over(pairs_, pair_result_, new_pairs, new_result, contact::new_slot<std::uint32_t>(),
+                                threads_, key);
+        }
         for (std::uint32_t& r : new_result) r = contact::carried_slot(r);
         pairs_ = std::move(new_pairs);
         pair_history_ = std::move(new_history);
@@ -264,6 +317,7 @@ private:
         nsearch::carry_over(wall_list_, wall_history_, new_walls, new_wall_history, threads_);
         wall_list_ = std::move(new_walls);
         wall_history_ = std::move(new_wall_history);
+        index_wall_rows();
 
         position_at_build_ = p_.position;
         walls_.lists_built();
@@ -272,6 +326,56 @@ private:
         force_rebuild_ = false;
         ++stats_.verlet_rebuilds;
         stats_.skin = skin_;
+    }
+
+    // Sorts the particles along a Morton curve of cells of the finest size (nsearch/morton.hpp),
+    // before a list build: every per-particle array moves, and so do the old lists' rows with
+    // their springs, so that the build carries them over in the new order.
+    void reorder() {
+        const std::size_t n = p_.size();
+        const std::vector<std::uint32_t> from =
+            morton_order(p_.position.data(), p_.active.data(), n, 2 * min_contact_radius_ + skin_);
+        const std::vector<std::uint32_t> to = inverse_order(from);  // old slot -> new slot
+        permute_particles(p_, from);
+        if (periodic_) move_entries(displacement_, from);
+        if (pairs_.offsets.size() == n + 1) {
+            const std::vector<std::uint32_t> source = move_rows(pairs_.offsets, from);
+            move_entries(pairs_.partner, source);
+            for (std::uint32_t& j : pairs_.partner) j = to[j];
+            move_entries(pair_history_, source);
+            move_entries(pair_result_, source);
+        }
+        pairs_.in_offsets.clear();
+        pairs_.in_slots.clear();
+        if (wall_list_.offsets.size() == n + 1) {
+            const std::vector<std::uint32_t> source = move_rows(wall_list_.offsets, from);
+            move_entries(wall_list_.triangle, source);
+            move_entries(wall_history_, source);
+        }
+        std::vector<std::uint32_t> id(n);
+        for (std::size_t m = 0; m < n; ++m) id[m] = order_.id_of(from[m]);
+        order_.id = std::move(id);
+        order_.slot = inverse_order(order_.id);
+    }
+
+    // The wall list's rows in id order, by block of kBlock ids: the order in which the wall
+    // reactions are summed (contact/reaction_blocks.hpp), whatever the memory order.
+    void index_wall_rows() {
+        wall_rows_by_id_.clear();
+        wall_rows_block_.assign(blocks_ + 1, 0);
+        if (walls_.wall_count() == 0) return;
+        const std::size_t n = p_.size();
+        for (std::size_t b = 0; b < blocks_; ++b) {
+            wall_rows_block_[b] = static_cast<std::uint32_t>(wall_rows_by_id_.size());
+            for (std::size_t id = b * kBlock; id < std::min(n, (b + 1) * kBlock); ++id) {
+                const std::uint32_t m = order_.slot_of(id);
+                if (wall_list_.offsets[m] != wall_list_.offsets[m + 1]) wall_rows_by_id_.push_back(m);
+            }
+        }
+        wall_rows_block_[blocks_] = static_cast<std::uint32_t>(wall_rows_by_id_.size());
+        wall_react_f_.resize(wall_list_.slots());
+        wall_react_t_.resize(wall_list_.slots());
+        wall_touched_.assign(n, 0);
     }
 
     bool needs_rebuild() const {
@@ -454,7 +558,8 @@ private:
     [[noreturn]] void report_deepest_pair() const {
         std::size_t bi = 0, bj = 0;
         real worst = -1;
-        for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
+        for (std::size_t id = 0; id + 1 < pairs_.offsets.size(); ++id) {
+            const std::size_t i = order_.slot_of(id);  // rows in id order, partners ascending by id
             for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
                 const std::uint32_t j = pairs_.partner[k];
                 if (!p_.active[i] || !p_.active[j]) continue;
@@ -463,10 +568,11 @@ private:
                 const real ratio = (p_.radius[i] + p_.radius[j] - norm(d)) / std::min(p_.radius[i], p_.radius[j]);
                 if (ratio > worst) {
                     worst = ratio;
-                    bi = i;
-                    bj = j;
+                    bi = id;
+                    bj = order_.id_of(j);
                 }
             }
+        }
         report_blow_up(scene_, BlowUp::Overlap, bi, static_cast<std::int64_t>(bj), worst, time_ + scene_.time_step,
                        step_index_ + 1);
     }
@@ -500,15 +606,16 @@ private:
                                            laws_.thermal.empty() ? nullptr : laws_.thermal.data()};
         const models::SolidBondLaw::Params* params = laws_.bond.data();
         const auto nb = static_cast<std::int64_t>(bonds_.size());
+        const std::uint32_t* slot_of = order_.identity() ? nullptr : order_.slot.data();
         std::uint64_t broke = 0;
         if (periodic_) {
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : broke)
             for (std::int64_t k = 0; k < nb; ++k)
-                broke += contact::bond_step(b, static_cast<std::uint32_t>(k), pa, IdentitySlot{}, params, c, box_);
+                broke += contact::bond_step(b, static_cast<std::uint32_t>(k), pa, SlotOfId{slot_of}, params, c, box_);
         } else {
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : broke)
             for (std::int64_t k = 0; k < nb; ++k)
-                broke += contact::bond_step(b, static_cast<std::uint32_t>(k), pa, IdentitySlot{}, params, c);
+                broke += contact::bond_step(b, static_cast<std::uint32_t>(k), pa, SlotOfId{slot_of}, params, c);
         }
         if (broke > 0) {
             stats_.broken_bonds += broke;
@@ -579,8 +686,6 @@ private:
         std::uint64_t wall_contacts_total = 0, lost = 0;
         real disp2 = 0;
         std::size_t first_bad = std::numeric_limits<std::size_t>::max();
-        std::fill(block_wall_force_.begin(), block_wall_force_.end(), Vec3{});
-        std::fill(block_wall_torque_.begin(), block_wall_torque_.end(), Vec3{});
         Vec3* __restrict x = p_.position.data();
         Vec3* __restrict v = p_.velocity.data();
         Vec3* __restrict w = p_.angular_velocity.data();
@@ -614,6 +719,11 @@ private:
                 return images_now();
         }();
         const std::uint32_t* __restrict bond_end_i = bonds_.end_i.data();
+        // Per memory slot its particle id (null: id order), for the reports, the bonds and the fields.
+        const std::uint32_t* __restrict id_of = order_.identity() ? nullptr : order_.id.data();
+        Vec3* __restrict wall_react_f = wall_react_f_.data();
+        Vec3* __restrict wall_react_t = wall_react_t_.data();
+        std::uint8_t* __restrict wall_touched = wall_touched_.data();
         const models::BondForce* __restrict bond_load = bonds_.load.data();
         std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
         std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
@@ -660,17 +770,17 @@ private:
                                             .travel2_floor = travel2_floor_};
             const auto fields = [&] {
                 if constexpr (kFields)
-                    return OutOfLineFields{laws_.field};
+                    return OutOfLineFields{laws_.field, id_of};
                 else
                     return contact::NoFields{};
             }();
 #pragma omp for schedule(dynamic, 1)
             for (std::size_t b = 0; b < blocks_; ++b) {
-                Vec3* wf = block_wall_force_.data() + b * nw;
-                Vec3* wt = block_wall_torque_.data() + b * nw;
                 const std::size_t end = std::min(n, (b + 1) * kBlock);
                 for (std::size_t i = b * kBlock; i < end; ++i) {
                     if (!act[i]) continue;
+                    // The particle's id: reports name the lowest id, as in id order.
+                    const std::size_t id = id_of ? id_of[i] : i;
                     Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
                     real qh = kThermal ? heat_i[i] : 0;
                     for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
@@ -683,8 +793,8 @@ private:
                     }
                     if constexpr (kBonds) {
                         real bond_heat = 0;
-                        contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(i), f,
-                                                t, bond_heat);
+                        contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(id),
+                                                f, t, bond_heat);
                         if constexpr (kThermal) qh += bond_heat;
                     }
                     const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
@@ -701,27 +811,28 @@ private:
                         const contact::WallContactSums c = contact::particle_wall_contacts<PWLaw>(
                             body, static_cast<std::size_t>(mat[i]) * nm_, laws_.wall.data(), wall_view, wb, we,
                             wall_triangle, wall_hist, dt, f, t,
-                            [&](std::uint32_t, std::uint32_t wall, const Vec3& rf, const Vec3& rt) {
-                                wf[wall] += rf;
-                                wt[wall] += rt;
+                            [&](std::uint32_t slot, std::uint32_t, const Vec3& rf, const Vec3& rt) {
+                                wall_react_f[slot] = rf;  // summed in id order after the loop
+                                wall_react_t[slot] = rt;
                             },
                             images);
                         if (c.contacts < 0) {
-                            too_many_touches = std::min(too_many_touches, i);
+                            too_many_touches = std::min(too_many_touches, id);
                         } else {
                             wall_contacts_total += static_cast<std::uint64_t>(c.contacts);
+                            wall_touched[i] = 1;
                         }
                         wall_ratio = c.max_overlap_ratio;
                         qh += c.heat;
                     }
-                    if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, i);
+                    if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, id);
                     const contact::ParticleStepOutcome o =
                         contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
                     if (o.non_finite) {
-                        first_bad = std::min(first_bad, i);
+                        first_bad = std::min(first_bad, id);
                         continue;
                     }
-                    if (o.too_fast) too_fast = std::min(too_fast, i);
+                    if (o.too_fast) too_fast = std::min(too_fast, id);
                     disp2 = std::max(disp2, o.disp2);
                     speed2 = std::max(speed2, o.speed2);
                     if (o.left_domain) ++lost;
@@ -735,12 +846,14 @@ private:
                            step_index_ + 1);
         if (first_bad != kNone) {
             // The same kind and value as the device engine reports (non_finite_kind).
-            const double temperature = kThermal ? p_.temperature[first_bad] : 0;
-            report_blow_up(scene_,
-                           non_finite_kind(p_.position[first_bad], p_.velocity[first_bad], kThermal, temperature),
-                           first_bad, -1, temperature, t_next, step_index_ + 1);
+            const std::size_t m = order_.slot_of(first_bad);
+            const double temperature = kThermal ? p_.temperature[m] : 0;
+            report_blow_up(scene_, non_finite_kind(p_.position[m], p_.velocity[m], kThermal, temperature), first_bad,
+                           -1, temperature, t_next, step_index_ + 1);
         }
         if (deep_wall != kNone) {
+            const std::size_t id = deep_wall;
+            deep_wall = order_.slot_of(id);
             // The ratio of that particle, recomputed on the rare path.
             real ratio = 0;
             for (std::uint32_t s = wall_list_.offsets[deep_wall]; s < wall_list_.offsets[deep_wall + 1]; ++s) {
@@ -752,16 +865,20 @@ private:
                 ratio =
                     std::max(ratio, (p_.radius[deep_wall] - norm(p_.position[deep_wall] - cp)) / p_.radius[deep_wall]);
             }
-            report_blow_up(scene_, BlowUp::WallOverlap, deep_wall, -1, ratio, t_next, step_index_ + 1);
+            report_blow_up(scene_, BlowUp::WallOverlap, id, -1, ratio, t_next, step_index_ + 1);
         }
-        if (too_fast != kNone)
-            report_blow_up(scene_, BlowUp::Speed, too_fast, -1, norm(p_.velocity[too_fast]) * dt / p_.radius[too_fast],
-                           t_next, step_index_ + 1);
+        if (too_fast != kNone) {
+            const std::size_t m = order_.slot_of(too_fast);
+            report_blow_up(scene_, BlowUp::Speed, too_fast, -1, norm(p_.velocity[m]) * dt / p_.radius[m], t_next,
+                           step_index_ + 1);
+        }
         if (end_travel_bound(speed2, dt) && !displacement) disp2 = std::max(disp2, largest_displacement2());
         max_disp2_ = std::max(max_disp2_, disp2);
         stats_.contacts_pw = wall_contacts_total;
         stats_.lost_particles += lost;
         stats_.active_particles -= lost;
+        if (nw == 0) return;
+        sum_wall_reactions(wall_view);
         auto& states = walls_.mutable_states();
         for (std::size_t w = 0; w < nw; ++w) {
             Vec3 f{}, t{};
@@ -771,6 +888,40 @@ private:
             }
             states[w].force = f;
             states[w].torque = t;
+        }
+    }
+
+    // The wall reactions of this step (left per wall slot by the gather) summed per block of ids,
+    // serially in (id, triangle) order within a block (contact/reaction_blocks.hpp), as the
+    // device engine does: the same bits whatever the memory order or the thread count. Only
+    // particles whose wall contacts the gather evaluated have this step's reactions (those slots
+    // still in contact, active == 1).
+    void sum_wall_reactions(const contact::WallGeometryView& g) {
+        const std::size_t nw = walls_.wall_count();
+        const std::uint32_t* rows = wall_rows_by_id_.data();
+        const std::uint32_t* row_block = wall_rows_block_.data();
+        const std::uint32_t* offsets = wall_list_.offsets.data();
+        const std::uint32_t* triangle = wall_list_.triangle.data();
+        const WallHistory* hist = wall_history_.data();
+        const Vec3* react_f = wall_react_f_.data();
+        const Vec3* react_t = wall_react_t_.data();
+        std::uint8_t* touched = wall_touched_.data();
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+        for (std::size_t b = 0; b < blocks_; ++b) {
+            Vec3* wf = block_wall_force_.data() + b * nw;
+            Vec3* wt = block_wall_torque_.data() + b * nw;
+            for (std::size_t w = 0; w < nw; ++w) wf[w] = wt[w] = Vec3{};
+            for (std::uint32_t e = row_block[b]; e < row_block[b + 1]; ++e) {
+                const std::uint32_t m = rows[e];
+                if (!touched[m]) continue;
+                touched[m] = 0;
+                for (std::uint32_t s = offsets[m]; s < offsets[m + 1]; ++s) {
+                    if (hist[s].active != 1) continue;
+                    const std::uint32_t w = g.triangle_wall[triangle[s]];
+                    wf[w] += react_f[s];
+                    wt[w] += react_t[s];
+                }
+            }
         }
     }
 
@@ -822,20 +973,25 @@ private:
             const InflowDue due = inflows_.due(k, step_index_);
             if (due.empty()) continue;
             const InflowReach& reach = inflows_.reach(k);
-            InflowNeighbours near;
+            // The neighbours in id order, as the placement has always seen them.
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> near_ids;  // (id, memory slot)
             for (std::size_t i = 0; i < p_.size(); ++i)
-                if (p_.active[i] && reach.near(p_.position[i], p_.contact_radius[i])) {
-                    near.position.push_back(p_.position[i]);
-                    near.contact_radius.push_back(p_.contact_radius[i]);
-                }
+                if (p_.active[i] && reach.near(p_.position[i], p_.contact_radius[i]))
+                    near_ids.emplace_back(order_.id_of(i), static_cast<std::uint32_t>(i));
+            if (!order_.identity()) std::sort(near_ids.begin(), near_ids.end());
+            InflowNeighbours near;
+            for (const auto& [id, i] : near_ids) {
+                near.position.push_back(p_.position[i]);
+                near.contact_radius.push_back(p_.contact_radius[i]);
+            }
             const InflowPlacement placed = inflows_.place(k, due, step_index_, near, walls_);
             const InflowSpec& inflow = inflows_.spec(k);
             const std::size_t first = inflow.first + due.begin * inflow.unit_size();
             for (std::size_t j = 0; j < placed.position.size(); ++j) {
-                const std::size_t i = first + j;
+                const std::size_t i = order_.slot_of(first + j);
                 p_.position[i] = placed.position[j];
                 p_.velocity[i] = placed.velocity[j];
-                p_.angular_velocity[i] = scene_.particles[i].angular_velocity;
+                p_.angular_velocity[i] = scene_.particles[first + j].angular_velocity;
                 p_.orientation[i] = placed.orientation[j];
                 p_.force[i] = Vec3{};
                 p_.torque[i] = Vec3{};
@@ -898,15 +1054,21 @@ private:
         h.valid = true;
         h.skin_factor = tuner_.factor();
         const KeptHistory kept{laws_.aux, laws_.rolling};
-        for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
+        // Rows in id order (their partners ascend by id in any memory order).
+        for (std::size_t id = 0; id + 1 < pairs_.offsets.size(); ++id) {
+            const std::size_t i = order_.slot_of(id);
             for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
                 if (contact::was_in_contact(pair_result_[k]))
-                    add_pair_contact(h, static_cast<std::uint32_t>(i), pairs_.partner[k], pair_history_[k], kept);
-        for (std::size_t i = 0; i + 1 < wall_list_.offsets.size(); ++i)
+                    add_pair_contact(h, static_cast<std::uint32_t>(id), order_.id_of(pairs_.partner[k]),
+                                     pair_history_[k], kept);
+        }
+        for (std::size_t id = 0; id + 1 < wall_list_.offsets.size(); ++id) {
+            const std::size_t i = order_.slot_of(id);
             for (std::uint32_t s = wall_list_.offsets[i]; s < wall_list_.offsets[i + 1]; ++s)
                 if (wall_history_[s].active == 1)
-                    add_wall_contact(h, static_cast<std::uint32_t>(i), wall_list_.triangle[s], wall_history_[s].model,
+                    add_wall_contact(h, static_cast<std::uint32_t>(id), wall_list_.triangle[s], wall_history_[s].model,
                                      kept);
+        }
         return h;
     }
 
@@ -938,6 +1100,16 @@ private:
     std::vector<ReactionBuffer> reactions_;
     nsearch::WallList wall_list_;
     std::vector<WallHistory> wall_history_;
+    // The particles' memory order (sim/cpu/particle_order.hpp): re-sorted every reorder_every_
+    // list builds (0: never), builds_ counting them.
+    ParticleOrder order_;
+    int reorder_every_ = cpu_reorder_every();
+    std::uint64_t builds_ = 0;
+    // The wall reactions of a step per wall slot, whether a particle (memory slot) left some, and
+    // the rows in id order by block of kBlock ids (sum_wall_reactions).
+    std::vector<Vec3> wall_react_f_, wall_react_t_;
+    std::vector<std::uint8_t> wall_touched_;
+    std::vector<std::uint32_t> wall_rows_by_id_, wall_rows_block_;
 
     nsearch::SkinTuner tuner_;
     real min_contact_radius_ = 0;

@@ -1,0 +1,101 @@
+#pragma once
+// The CPU engine's particles in memory: sorted along a Morton curve of grid cells, so that a
+// contact's partner is near its owner in memory (on a bed whose ids are not spatially sorted,
+// almost every partner was a cache miss in id order). What the engine gives out (frames,
+// contact histories, blow-up reports) stays in id order, and every sum keeps the order of the
+// ids, whatever the memory order: the lists compare ids (nsearch::PairListInput::id).
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kiesel/core/vec3.hpp"
+#include "kiesel/nsearch/cell_grid.hpp"
+#include "kiesel/nsearch/morton.hpp"
+
+namespace kiesel::sim {
+
+// Memory slot <-> particle id. Both empty: memory order is id order (no re-sort yet, or
+// re-sorting off).
+struct ParticleOrder {
+    std::vector<std::uint32_t> id;    // per memory slot, its particle id
+    std::vector<std::uint32_t> slot;  // per particle id, its memory slot
+
+    bool identity() const { return id.empty(); }
+    std::uint32_t id_of(std::size_t m) const { return identity() ? static_cast<std::uint32_t>(m) : id[m]; }
+    std::uint32_t slot_of(std::size_t i) const { return identity() ? static_cast<std::uint32_t>(i) : slot[i]; }
+};
+
+// Re-sort every this many list builds (as the device engine, kReorderEvery): particles drift
+// slowly against the cells, and a re-sort moves every array. KIESEL_CPU_REORDER=N sets N,
+// 0 keeps id order (docs/models.md "Neighbour search").
+constexpr int kCpuReorderEvery = 16;
+inline int cpu_reorder_every() {
+    const char* v = std::getenv("KIESEL_CPU_REORDER");
+    if (v == nullptr || *v == '\0') return kCpuReorderEvery;
+    return std::max(0, std::atoi(v));
+}
+
+// The slots in Morton order of their cells on a grid of cells of `cell` (m) over the active
+// particles (inactive ones last), ties by slot: from[m] is the slot that moves to slot m.
+inline std::vector<std::uint32_t> morton_order(const Vec3* x, const std::uint8_t* active, std::size_t n, real cell) {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (active[i]) {
+            lo = vmin(lo, x[i]);
+            hi = vmax(hi, x[i]);
+            ++count;
+        }
+    if (count == 0) lo = hi = Vec3{};
+    const nsearch::CellGrid grid = nsearch::make_cell_grid(lo, hi, cell, std::max<std::uint64_t>(2 * count, 64));
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t code = ~std::uint64_t{0};
+        if (active[i]) {
+            int cx, cy, cz;
+            grid.cell_coords(x[i], cx, cy, cz);
+            code = nsearch::morton_code(cx, cy, cz);
+        }
+        key[i] = {code, static_cast<std::uint32_t>(i)};
+    }
+    std::sort(key.begin(), key.end());
+    std::vector<std::uint32_t> from(n);
+    for (std::size_t m = 0; m < n; ++m) from[m] = key[m].second;
+    return from;
+}
+
+// The inverse permutation: to[from[m]] = m.
+inline std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>& from) {
+    std::vector<std::uint32_t> to(from.size());
+    for (std::size_t m = 0; m < from.size(); ++m) to[from[m]] = static_cast<std::uint32_t>(m);
+    return to;
+}
+
+// A per-entry array of a CSR list moved with its rows: out[k] = a[source[k]].
+template <class T>
+void move_entries(std::vector<T>& a, const std::vector<std::uint32_t>& source) {
+    std::vector<T> out(source.size());
+    for (std::size_t k = 0; k < source.size(); ++k) out[k] = a[source[k]];
+    a.swap(out);
+}
+
+// The rows of a CSR list (offsets, n + 1) in a new particle order: row m takes row from[m].
+// Returns, per entry of the moved list, the entry it came from (for move_entries); entries keep
+// their order within a row.
+inline std::vector<std::uint32_t> move_rows(std::vector<std::uint32_t>& offsets,
+                                            const std::vector<std::uint32_t>& from) {
+    const std::size_t n = from.size();
+    std::vector<std::uint32_t> out(n + 1, 0), source;
+    source.reserve(offsets.empty() ? 0 : offsets.back());
+    for (std::size_t m = 0; m < n; ++m) {
+        for (std::uint32_t k = offsets[from[m]]; k < offsets[from[m] + 1]; ++k) source.push_back(k);
+        out[m + 1] = static_cast<std::uint32_t>(source.size());
+    }
+    offsets.swap(out);
+    return source;
+}
+
+}  // namespace kiesel::sim
