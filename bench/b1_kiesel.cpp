@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "b1_scene.hpp"
@@ -56,9 +57,11 @@ int main(int argc, char** argv) {
     const bench::Skin skin = bench::parse_skin(argc > 4 ? argv[4] : "auto");
     const std::string input = argv[1];
     int nx = 0, ny = 0, nz = 0;
-    const Scene scene = std::sscanf(input.c_str(), "%dx%dx%d", &nx, &ny, &nz) == 3
-                            ? make_b1(nx, ny, nz, skin)
-                            : bench::read_particle_file(input, false, skin);
+    // The simulator shares the scene (one copy of the particles, as a user's run has).
+    const sim::SharedScene shared = std::make_shared<const Scene>(
+        std::sscanf(input.c_str(), "%dx%dx%d", &nx, &ny, &nz) == 3 ? make_b1(nx, ny, nz, skin)
+                                                                   : bench::read_particle_file(input, false, skin));
+    const Scene& scene = *shared;
     const sim::Backend backend = sim::parse_backend(argc > 5 ? argv[5] : "cpu");
     const char* profile_env = std::getenv("KIESEL_PROFILE");
     const bool profile = profile_env != nullptr && std::string(profile_env) != "0";
@@ -69,7 +72,7 @@ int main(int argc, char** argv) {
     // KIESEL_MEMORY_PER_PARTICLE=B: a device memory limit of B bytes per particle (the 600 B target).
     const char* per_particle = std::getenv("KIESEL_MEMORY_PER_PARTICLE");
     if (per_particle) options.device_memory_limit = std::stoull(per_particle) * scene.particles.size();
-    sim::Simulator sim(scene, options);
+    sim::Simulator sim(shared, options);
     const auto t1 = std::chrono::steady_clock::now();
     for (std::uint64_t k = 0; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();

@@ -91,6 +91,7 @@ inline Scene read_particle_file(const std::string& path, bool with_spin, Skin sk
         }
         ps.push_back(p);
     }
+    ps.shrink_to_fit();  // the doubling's slack would count in the peak memory measured
     return b1_scene(std::move(ps), lx, ly, lz, rho, skin);
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,15 +62,19 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    std::vector<Vec3> x0(n), v0(n), w0(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        x0[i] = scene.particles[i].position;
-        v0[i] = scene.particles[i].velocity;
-        w0[i] = scene.particles[i].angular_velocity;
-    }
-    const bench::StateFigures start = bench::state_figures(scene, x0, v0, w0);
+    const bench::StateFigures start = [&] {  // the copies go before the run: they are not Kiesel's memory
+        std::vector<Vec3> x0(n), v0(n), w0(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            x0[i] = scene.particles[i].position;
+            v0[i] = scene.particles[i].velocity;
+            w0[i] = scene.particles[i].angular_velocity;
+        }
+        return bench::state_figures(scene, x0, v0, w0);
+    }();
 
-    sim::Simulator sim(scene, sim::SimulatorOptions{threads, backend, profile});
+    // The simulator shares the scene (one copy of the particles, as a user's run has).
+    const sim::SharedScene shared = std::make_shared<const Scene>(std::move(scene));
+    sim::Simulator sim(shared, sim::SimulatorOptions{threads, backend, profile});
     const auto t1 = std::chrono::steady_clock::now();
     // The first step's pair pass sees the bed as read: its count is the start's contacts.
     std::uint64_t contacts_start = 0;
@@ -80,7 +85,7 @@ int main(int argc, char** argv) {
     for (std::uint64_t k = 1; k < steps; ++k) sim.step();
     const auto t2 = std::chrono::steady_clock::now();
     const Frame f = sim.frame();
-    const bench::StateFigures end = bench::state_figures(scene, f);
+    const bench::StateFigures end = bench::state_figures(*shared, f);
     const double loop = std::chrono::duration<double>(t2 - t1).count();
     const double wall = std::chrono::duration<double>(t2 - t0).count();
     const auto st = sim.stats();

@@ -52,6 +52,10 @@ struct Run::Impl {
     RunSetup setup;
     std::optional<io::ResultsWriter> writer;
     std::unique_ptr<sim::Simulator> sim;
+
+    // The simulators read setup.scene, which lives as long as they do (the members go in reverse
+    // order, and a moved Run moves only the pointer to this Impl): shared, not copied.
+    sim::SharedScene scene() const { return {sim::SharedScene{}, &setup.scene}; }
     bool executed = false;
     bool skin_cap_warned = false;
 
@@ -80,7 +84,7 @@ struct Run::Impl {
                                                       const RunCallbacks& callbacks, std::string& error) {
         if (!last_saved.history.valid || failed_at <= last_saved.step) return std::nullopt;
         try {
-            sim::Simulator replay(setup.scene, simulator_options(setup.options, setup.plan.device), last_saved);
+            sim::Simulator replay(scene(), simulator_options(setup.options, setup.plan.device), last_saved);
             while (replay.step_count() < failed_at) replay.step();
             const Frame good = replay.frame();
             writer->write_frame(good);
@@ -101,8 +105,8 @@ Run::Run(RunSetup setup) : impl_(std::make_unique<Impl>()) {
     impl_->writer.emplace(s.plan.output, s.scene, results_contents_for(s.scene));
     try {
         const sim::SimulatorOptions options = simulator_options(s.options, s.plan.device);
-        impl_->sim = s.resume ? std::make_unique<sim::Simulator>(s.scene, options, s.resume->frame)
-                              : std::make_unique<sim::Simulator>(s.scene, options);
+        impl_->sim = s.resume ? std::make_unique<sim::Simulator>(impl_->scene(), options, s.resume->frame)
+                              : std::make_unique<sim::Simulator>(impl_->scene(), options);
     } catch (...) {
         remove_empty_results(*impl_->writer);
         throw;

@@ -39,12 +39,15 @@ public:
 // Checks a restart frame against the scene; throws InputError naming the problem.
 void check_restart_frame(const Scene& scene, const Frame& frame);
 
-std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options);
+// The engines share the scene with whoever made it (the Simulator's copy, or a caller's scene that
+// outlives it: sim::SharedScene) instead of holding a copy of their own: at 100k particles the
+// scene's particle list alone is 14 MB.
+std::unique_ptr<Engine> make_cpu_engine(SharedScene scene, const SimulatorOptions& options);
 // Thrust's OpenMP backend: the GPU engine's source, compiled for the host.
-std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const SimulatorOptions& options);
+std::unique_ptr<Engine> make_device_host_engine(SharedScene scene, const SimulatorOptions& options);
 // Thrust's CUDA backend; throws SimulationError when built without CUDA or
 // when no GPU is present.
-std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options);
+std::unique_ptr<Engine> make_cuda_engine(SharedScene scene, const SimulatorOptions& options);
 // device_memory_used_bytes() and cuda_device_available() are public: simulator.hpp.
 
 }  // namespace kiesel::sim

@@ -30,6 +30,17 @@ SavedContacts saved_contacts(const ContactHistory& h, std::size_t n) {
     return s;
 }
 
+void reserve_contacts(ContactHistory& h, std::size_t pairs, std::size_t walls, KeptHistory kept) {
+    h.pair_ids.reserve(2 * pairs);
+    h.pair_tangential.reserve(pairs);
+    if (kept.aux) h.pair_aux.reserve(pairs);
+    if (kept.rolling) h.pair_rolling.reserve(pairs);
+    h.wall_ids.reserve(2 * walls);
+    h.wall_tangential.reserve(walls);
+    if (kept.aux) h.wall_aux.reserve(walls);
+    if (kept.rolling) h.wall_rolling.reserve(walls);
+}
+
 void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s,
                       KeptHistory kept) {
     h.pair_ids.push_back(i);

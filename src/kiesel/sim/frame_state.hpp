@@ -33,6 +33,9 @@ struct KeptHistory {
     bool rolling = false;  // the rolling spring (rolling_model: epsd)
 };
 
+// Room for `pairs` pair and `walls` wall contacts, so that the adds below do not grow the arrays
+// by doubling (a frame of 100k particles in a dense bed would hold 4 MB of slack).
+void reserve_contacts(ContactHistory& h, std::size_t pairs, std::size_t walls, KeptHistory kept);
 // Appends one contact of the last step to a history being saved (in (id, id)
 // order); the model state and the rolling spring only when the run keeps them.
 void add_pair_contact(ContactHistory& h, std::uint32_t i, std::uint32_t j, const models::PairHistory& s,

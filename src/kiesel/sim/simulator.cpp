@@ -5,6 +5,7 @@
 #include <string>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/core/malloc_policy.hpp"
 
 #include "kiesel/sim/engine.hpp"
 
@@ -46,23 +47,32 @@ Backend parse_backend(const std::string& name) {
     throw std::invalid_argument("unknown device '" + name + "' (valid: cpu, gpu, device-host)");
 }
 
-Simulator::Simulator(const Scene& scene, SimulatorOptions options) : impl_(std::make_unique<Impl>()) {
+Simulator::Simulator(const Scene& scene, SimulatorOptions options)
+    : Simulator(std::make_shared<const Scene>(scene), options) {}
+
+Simulator::Simulator(SharedScene shared, SimulatorOptions options) : impl_(std::make_unique<Impl>()) {
+    set_malloc_policy();  // before the engine allocates its state
+    const Scene& scene = *shared;
     switch (options.backend) {
         case Backend::Cpu:
-            impl_->engine = make_cpu_engine(scene, options);
+            impl_->engine = make_cpu_engine(shared, options);
             break;
         case Backend::DeviceHost:
-            impl_->engine = make_device_host_engine(scene, options);
+            impl_->engine = make_device_host_engine(shared, options);
             break;
         case Backend::Cuda:
-            impl_->engine = make_cuda_engine(scene, options);
+            impl_->engine = make_cuda_engine(shared, options);
             break;
     }
     impl_->dt = scene.time_step;
     impl_->initial_counts_due = true;
 }
-Simulator::Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart) : Simulator(scene, options) {
-    check_restart_frame(scene, restart);
+
+Simulator::Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart)
+    : Simulator(std::make_shared<const Scene>(scene), options, restart) {}
+
+Simulator::Simulator(SharedScene shared, SimulatorOptions options, const Frame& restart) : Simulator(shared, options) {
+    check_restart_frame(*shared, restart);
     impl_->engine->restore(restart);
     impl_->initial_counts_due = false;
 }

@@ -17,6 +17,11 @@ enum class Backend { Cpu, DeviceHost, Cuda };
 const char* backend_name(Backend backend);
 Backend parse_backend(const std::string& name);  // cpu | gpu (= cuda) | device-host
 
+// A scene the simulator reads for as long as it lives, shared rather than copied. A caller that
+// keeps its scene alive longer than the simulator (the run library) passes a non-owning one:
+// SharedScene(SharedScene{}, &scene).
+using SharedScene = std::shared_ptr<const Scene>;
+
 struct SimulatorOptions {
     int threads = 0;  // OpenMP threads; 0 = OpenMP's default
     Backend backend = Backend::Cpu;
@@ -60,13 +65,15 @@ bool cuda_device_available();
 
 // Soft-sphere DEM simulator: a scene advanced by one of the engines (CPU
 // OpenMP, or the device engine on CUDA or on the host). Owns the state as
-// structure of arrays; the scene is copied at construction.
+// structure of arrays; the scene is copied at construction, or shared (SharedScene).
 class Simulator {
 public:
     explicit Simulator(const Scene& scene, SimulatorOptions options = {});
+    explicit Simulator(SharedScene scene, SimulatorOptions options = {});
     // Continues a run from a saved frame that carries its contact history:
     // the continuation is bitwise identical to the run that was not stopped.
     Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart);
+    Simulator(SharedScene scene, SimulatorOptions options, const Frame& restart);
     ~Simulator();
     Simulator(const Simulator&) = delete;
     Simulator& operator=(const Simulator&) = delete;

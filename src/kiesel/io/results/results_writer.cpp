@@ -1,6 +1,5 @@
 #include "kiesel/io/results/results_writer.hpp"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/core/malloc_policy.hpp"
 #include "kiesel/io/results/fail_stop_driver.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/output_lock.hpp"
@@ -669,25 +669,9 @@ fs::path results_target(const std::string& path) {
 
 }  // namespace
 
-namespace {
-
-// Freed memory stays in the process up to 64 MiB instead of going back to the kernel at once.
-// Why: HDF5's deflate filter runs zlib's compress2 for every chunk, which allocates about 270 KB
-// of state (window, hash tables), zeroes it and frees it. glibc returns the freed top of the
-// writer thread's heap to the kernel every time (madvise), so the next chunk faults every page in
-// again: a one-particle run with 2,501 frames spent 17-19 s (6.7 s of CPU) instead of 2.7 s, a
-// fixed 2.7 ms a frame (docs/results-format.md, "Cost of a frame"). Setting
-// the threshold keeps glibc's default for large blocks (mmap from 128 KiB, freed at once).
-void keep_freed_memory_for_compression() {
-    static const bool once = [] { return mallopt(M_TRIM_THRESHOLD, 64 << 20) == 1; }();
-    (void)once;
-}
-
-}  // namespace
-
 ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const ResultsContents& contents)
     : impl_(std::make_unique<Impl>(path)) {
-    keep_freed_memory_for_compression();
+    set_malloc_policy();  // compression's scratch memory is kept (core/malloc_policy.hpp)
     ErrorSilencer quiet;
     Impl& m = *impl_;
     m.contents = contents;

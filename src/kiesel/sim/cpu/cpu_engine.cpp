@@ -102,8 +102,13 @@ bool thread_tuning_enabled() {
 
 class CpuEngine final : public Engine {
 public:
-    CpuEngine(const Scene& s, const SimulatorOptions& o)
-        : scene_(s),
+    CpuEngine(SharedScene shared, const SimulatorOptions& o) : CpuEngine(*shared, o, shared) {}
+
+private:
+    // s is *owner: the members below read it as they are made.
+    CpuEngine(const Scene& s, const SimulatorOptions& o, SharedScene owner)
+        : scene_owner_(std::move(owner)),
+          scene_(s),
           inflows_(scene_),
           threads_(effective_threads(s.particles.size(), o.threads)),
           thread_tuner_(threads_, thread_tuning_enabled()),
@@ -134,6 +139,7 @@ public:
         stats_.active_particles = p_.size() - pending_inflow_count(s, 0);
     }
 
+public:
     // Allocations that fail (the lists grow with the contacts, a frame is a copy of the state) end
     // the run with what was being done and the particle count, not a bare std::bad_alloc; the
     // state is sound, so it is a DeviceMemoryError (no last good state to recompute).
@@ -364,8 +370,15 @@ private:
                     // Room for the whole row before it starts: the contacts then store their
                     // reactions without a capacity test each.
                     const std::uint32_t row = offsets[i + 1] - offsets[i];
-                    if (used + row > out.items.size())
-                        out.items.resize(std::max<std::size_t>(2 * out.items.size(), used + row));
+                    // Grown by a quarter, not doubled: the buffer settles after the first steps,
+                    // and doubling's slack (up to 7 MB at 100k particles in a dense bed) stays.
+                    // (reserve first: resize alone would double the capacity.)
+                    if (used + row > out.items.size()) {
+                        const std::size_t size =
+                            std::max<std::size_t>(out.items.size() + out.items.size() / 4 + 1024, used + row);
+                        out.items.reserve(size);
+                        out.items.resize(size);
+                    }
                     overflow = overflow || used + row >= kIndexMask - 1;
                     PairReaction* __restrict reaction = out.items.data();
                     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
@@ -898,6 +911,11 @@ private:
         h.valid = true;
         h.skin_factor = tuner_.factor();
         const KeptHistory kept{laws_.aux, laws_.rolling};
+        const std::size_t pair_contacts = static_cast<std::size_t>(std::count_if(
+            pair_result_.begin(), pair_result_.end(), [](std::uint32_t r) { return contact::was_in_contact(r); }));
+        const std::size_t wall_contacts = static_cast<std::size_t>(
+            std::count_if(wall_history_.begin(), wall_history_.end(), [](const auto& s) { return s.active == 1; }));
+        reserve_contacts(h, pair_contacts, wall_contacts, kept);
         for (std::size_t i = 0; i + 1 < pairs_.offsets.size(); ++i)
             for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
                 if (contact::was_in_contact(pair_result_[k]))
@@ -910,9 +928,10 @@ private:
         return h;
     }
 
-    Scene scene_;
-    Inflows inflows_;  // of scene_
-    int threads_;      // in this step: thread_tuner_'s choice, at most the count effective_threads gave
+    SharedScene scene_owner_;
+    const Scene& scene_;  // *scene_owner_
+    Inflows inflows_;     // of scene_
+    int threads_;         // in this step: thread_tuner_'s choice, at most the count effective_threads gave
     ThreadTuner thread_tuner_;
     // Seconds per phase of the step (SimulatorOptions::profile): the lists, the pair and bond
     // passes, the gather with the walls and the integration, the rest.
@@ -967,14 +986,15 @@ private:
     std::vector<Vec3> block_wall_force_, block_wall_torque_;  // blocks x walls
 };
 
-std::unique_ptr<Engine> make_cpu_engine(const Scene& scene, const SimulatorOptions& options) {
+std::unique_ptr<Engine> make_cpu_engine(SharedScene scene, const SimulatorOptions& options) {
+    const std::size_t particles = scene->particles.size();
     try {
-        return std::make_unique<CpuEngine>(scene, options);
+        return std::make_unique<CpuEngine>(std::move(scene), options);
     } catch (const std::bad_alloc&) {
         throw DeviceMemoryError(
             fmt::format("out of memory while building the CPU engine's state ({} particles); use "
                         "fewer particles or a machine with more memory",
-                        scene.particles.size()));
+                        particles));
     }
 }
 

@@ -73,8 +73,14 @@ struct InsertParticles {
 
 class DeviceEngine final : public Engine {
 public:
-    DeviceEngine(const Scene& scene, const SimulatorOptions& options, int threads)
-        : scene_(scene),
+    DeviceEngine(SharedScene shared, const SimulatorOptions& options, int threads)
+        : DeviceEngine(*shared, options, threads, shared) {}
+
+private:
+    // scene is *owner: the members below read it as they are made.
+    DeviceEngine(const Scene& scene, const SimulatorOptions& options, int threads, SharedScene owner)
+        : scene_owner_(std::move(owner)),
+          scene_(scene),
           inflows_(scene_),
           threads_(threads),
           laws_(make_law_tables(scene)),
@@ -143,6 +149,7 @@ public:
         limit_ = options.device_memory_limit ? options.device_memory_limit : free ? held() + free / 10 * 9 : 0;
     }
 
+public:
     void step() override {
         set_threads();
         const auto start = std::chrono::steady_clock::now();
@@ -992,8 +999,9 @@ private:
     mutable TemporaryPool pool_;  // first member: the last to go
     std::size_t memory_base_ = 0;
     std::size_t limit_ = 0;  // bytes this engine may hold (SimulatorOptions::device_memory_limit); 0 = none
-    Scene scene_;
-    Inflows inflows_;  // of scene_
+    SharedScene scene_owner_;
+    const Scene& scene_;  // *scene_owner_
+    Inflows inflows_;     // of scene_
     int threads_;
     LawTables laws_;
     WallSet walls_;
@@ -1034,8 +1042,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Engine> make_engine(const Scene& scene, const SimulatorOptions& options, int threads) {
-    return std::make_unique<DeviceEngine>(scene, options, threads);
+std::unique_ptr<Engine> make_engine(SharedScene scene, const SimulatorOptions& options, int threads) {
+    return std::make_unique<DeviceEngine>(std::move(scene), options, threads);
 }
 
 }  // namespace kiesel::sim::KIESEL_DEVICE_NS

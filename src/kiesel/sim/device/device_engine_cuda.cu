@@ -24,10 +24,10 @@ std::size_t device_memory_used_bytes() {
 
 void device_synchronize() { cudaDeviceSynchronize(); }
 
-std::unique_ptr<Engine> make_cuda_engine(const Scene& scene, const SimulatorOptions& options) {
+std::unique_ptr<Engine> make_cuda_engine(SharedScene scene, const SimulatorOptions& options) {
     if (!cuda_device_available())
         throw SimulationError("no CUDA device is available (cudaGetDeviceCount found none); run with --device cpu");
-    return device_cuda::make_engine(scene, options, 1);
+    return device_cuda::make_engine(std::move(scene), options, 1);
 }
 
 }  // namespace kiesel::sim

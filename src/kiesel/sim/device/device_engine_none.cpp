@@ -9,14 +9,14 @@ bool cuda_device_available() { return false; }
 std::size_t device_memory_used_bytes() { return 0; }
 void device_synchronize() {}
 
-std::unique_ptr<Engine> make_cuda_engine(const Scene&, const SimulatorOptions&) {
+std::unique_ptr<Engine> make_cuda_engine(SharedScene, const SimulatorOptions&) {
     throw SimulationError(
         "this Kiesel was built without CUDA (no nvcc found at configure time); run with --device cpu");
 }
 #endif
 
 #ifndef KIESEL_HAVE_THRUST
-std::unique_ptr<Engine> make_device_host_engine(const Scene&, const SimulatorOptions&) {
+std::unique_ptr<Engine> make_device_host_engine(SharedScene, const SimulatorOptions&) {
     throw SimulationError("this Kiesel was built without Thrust headers: the device-host engine is not available");
 }
 #endif

@@ -9,8 +9,9 @@ namespace kiesel::sim {
 
 std::size_t device_host::free_device_bytes() { return 0; }
 
-std::unique_ptr<Engine> make_device_host_engine(const Scene& scene, const SimulatorOptions& options) {
-    return device_host::make_engine(scene, options, effective_threads(scene.particles.size(), options.threads));
+std::unique_ptr<Engine> make_device_host_engine(SharedScene scene, const SimulatorOptions& options) {
+    const int threads = effective_threads(scene->particles.size(), options.threads);
+    return device_host::make_engine(std::move(scene), options, threads);
 }
 
 }  // namespace kiesel::sim
