@@ -90,3 +90,31 @@ TEST(ThreadTuner, DisabledOrOneThreadNeverChanges) {
     EXPECT_EQ(one.threads(), 1);
     EXPECT_EQ(off.switches() + one.switches(), 0u);
 }
+
+// Two threads beside a busy process may take many times as long a step (each waits for a time
+// slice): 10 ms against 1 ms here. A probe of them ends once it has used the time one thread took
+// for its window (0.1 s: 100 steps) less the margin, plus the step that crossed it: 10 steps, not the
+// 24 steps (0.24 s) of a full window.
+TEST(ThreadTuner, AProbeOfASlowCountEndsOnceItHasLost) {
+    ThreadTuner t(2, true);
+    const std::vector<int> used = run(t, 30, [](int n) { return n == 1 ? 1e-3 : 10e-3; });
+    ASSERT_EQ(t.chosen(), 1);
+    EXPECT_EQ(t.switches(), 1u);
+    std::size_t first_one = 0;
+    while (used[first_one] != 1) ++first_one;
+    int probes = 0;
+    for (std::size_t k = first_one; k < used.size();) {
+        if (used[k] == 1) {
+            ++k;
+            continue;
+        }
+        std::size_t steps = 0;
+        for (; k < used.size() && used[k] == 2; ++k) ++steps;
+        ++probes;
+        EXPECT_LE(steps * 10e-3, (1 - ThreadTuner::kMargin) * ThreadTuner::kWindowSeconds + 10e-3 + 1e-12)
+            << "probe " << probes << " took " << steps << " steps";
+    }
+    // Holds of 0.25, 0.5, 1, 2 and then 4 s: about ten probes in 30 s, each ~0.1 s.
+    EXPECT_GE(probes, 5);
+    EXPECT_LE(probes, 12);
+}

@@ -13,19 +13,22 @@ namespace kiesel::sim {
 // than the second core gives. Neither case can be told from the scene; both show in the times.
 //
 // The tuner measures a window of steps (rebuild steps left out: the skin tuner makes them come
-// irregularly) with the count in use, then one with its neighbour (half of it, or twice it when
-// it is 1). It takes a higher count only if that was faster per step by more than kMargin, and a
-// lower one unless it was slower by more than kMargin: fewer threads are the safe side. A window is
-// at least kWindowSteps steps and kWindowSeconds long: the operating system shares a core in
-// slices of a few milliseconds, and a window shorter than many slices measures the luck of the
-// draw. Then it holds before it probes again, twice as long after each probe that changed nothing
-// (from kFirstHold up to kLongestHold seconds): the load of a machine changes, so the probes
-// never stop, and a probe of a slower count costs at most one window in kLongestHold.
+// irregularly) with the count in use, then as many steps with its neighbour (half of it, or twice
+// it when it is 1). It takes a higher count only if that was faster per step by more than kMargin,
+// and a lower one unless it was slower by more than kMargin: fewer threads are the safe side. A
+// window is at least kWindowSteps steps and kWindowSeconds long: the operating system shares a
+// core in slices of a few milliseconds, and a window shorter than many slices measures the luck
+// of the draw. The probe ends early once its steps have taken longer than the count in use would
+// have been allowed for the whole window: it has lost, and a slow count (two threads beside a busy
+// process may take several times as long a step) costs at most one window's time, not its steps.
+// Then the tuner holds before it probes again, twice as long after each probe that changed nothing
+// (from kFirstHold up to kLongestHold seconds): the load of a machine changes, so the probes never
+// stop, and they cost at most about one window in kLongestHold.
 class ThreadTuner {
 public:
     static constexpr std::uint32_t kWindowSteps = 24;
     static constexpr double kWindowSeconds = 0.1, kMargin = 0.05;
-    static constexpr double kFirstHold = 0.25, kLongestHold = 2;  // s
+    static constexpr double kFirstHold = 0.25, kLongestHold = 4;  // s
 
     // `most` threads at most; `enabled` false keeps `most` throughout.
     ThreadTuner(int most, bool enabled) : most_(std::max(1, most)), current_(most_), enabled_(enabled && most_ > 1) {}
@@ -44,18 +47,22 @@ public:
         }
         if (rebuilt) return;
         sum_ += seconds;
-        if (++steps_ < kWindowSteps || sum_ < kWindowSeconds) return;
+        ++steps_;
         if (phase_ == Phase::Measure) {
+            if (steps_ < kWindowSteps || sum_ < kWindowSeconds) return;
             current_mean_ = sum_ / steps_;
+            window_steps_ = steps_;
             probe_ = current_ > 1 ? std::max(1, current_ / 2) : std::min(most_, 2 * current_);
             start_window(Phase::Probe);
             return;
         }
-        const double probe_mean = sum_ / steps_;
         // Fewer threads are the safe side (they never wait for a thread that lost its core):
         // they are kept unless more are faster by kMargin, and taken unless slower by kMargin.
         const bool fewer = probe_ < current_;
-        if (probe_mean < (fewer ? 1 + kMargin : 1 - kMargin) * current_mean_) {
+        const double allowed = (fewer ? 1 + kMargin : 1 - kMargin) * current_mean_ * window_steps_;
+        const bool lost = sum_ >= allowed;
+        if (!lost && steps_ < window_steps_) return;
+        if (!lost) {
             current_ = probe_;
             hold_ = kFirstHold;
             ++switches_;
@@ -77,6 +84,7 @@ private:
     }
 
     int most_, current_, probe_ = 1;
+    std::uint32_t window_steps_ = 0;  // of the last measure window: the probe's length
     bool enabled_;
     // The first probe comes after a short hold: the first steps warm the caches.
     Phase phase_ = Phase::Hold;
