@@ -26,7 +26,8 @@ allowed = {
     "sim": {"core", "models", "catalog", "geometry", "integrate", "contact", "nsearch"},
     "io": {"core", "catalog", "geometry"},
     "run": {"core", "sim", "io"},
-    "apps": {"core", "catalog", "io", "run"},
+    "analysis": {"core", "geometry", "io", "catalog", "nsearch", "models"},
+    "apps": {"core", "catalog", "io", "run", "analysis"},
     "bench": {"core", "geometry", "sim"},
 }
 bad = []
