@@ -6,7 +6,8 @@
 #   {contact, nsearch, integrate, catalog} <- sim (the engines)
 #   {catalog, geometry} <- io/scene;  core <- io/results;  {io/results, geometry} <- io/export
 #   {sim, io} <- run (the run protocol: results file, cadence, stop, callbacks)
-#   run <- apps (kiesel_cli, the `kiesel` program)
+#   {io, geometry, nsearch, catalog, models} <- analysis (analysers over results files)
+#   {run, analysis} <- apps (kiesel_cli, the `kiesel` program)
 add_library(kiesel_core INTERFACE)
 target_link_libraries(kiesel_core INTERFACE kiesel_options)
 
@@ -22,3 +23,4 @@ add_subdirectory(nsearch)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(run)
+add_subdirectory(analysis)

@@ -31,10 +31,14 @@ std::vector<T> blend(const std::vector<T>& a, const std::vector<T>& b, F f) {
 
 Frame interpolate_between(const Frame& a, const Frame& b, double t) {
     const std::size_t n = a.position.size();
-    if (b.position.size() != n || a.velocity.size() != n || b.velocity.size() != n || a.angular_velocity.size() != n ||
-        b.angular_velocity.size() != n || a.force.size() != n || b.force.size() != n || a.torque.size() != n ||
-        b.torque.size() != n || a.orientation.size() != n || b.orientation.size() != n || a.active.size() != n ||
-        b.active.size() != n || a.walls.size() != b.walls.size())
+    // Each array has n entries in both frames, or none in either (a frame read in part:
+    // ResultsReader::read_frame(k, datasets)), which stays empty.
+    const auto same = [n](const auto& x, const auto& y) {
+        return x.size() == y.size() && (x.size() == n || x.empty());
+    };
+    if (b.position.size() != n || !same(a.velocity, b.velocity) || !same(a.angular_velocity, b.angular_velocity) ||
+        !same(a.force, b.force) || !same(a.torque, b.torque) || !same(a.orientation, b.orientation) ||
+        !same(a.active, b.active) || a.walls.size() != b.walls.size())
         throw std::invalid_argument("interpolate_between: the two frames differ in size");
     const double s = (t - a.time) / (b.time - a.time);
     const auto vec = [s](const Vec3& x, const Vec3& y) { return lerp(x, y, s); };

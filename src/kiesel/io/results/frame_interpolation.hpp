@@ -22,7 +22,8 @@ namespace kiesel::io {
 Frame interpolate_frame(const ResultsReader& results, double t);
 
 // The same between two given frames a and b (t_a < t < t_b, same sizes; not
-// checked beyond std::invalid_argument for mismatched sizes).
+// checked beyond std::invalid_argument for mismatched sizes). An array that is empty in both
+// (frames read in part, ResultsReader::read_frame(k, datasets)) stays empty.
 Frame interpolate_between(const Frame& a, const Frame& b, double t);
 
 }  // namespace kiesel::io

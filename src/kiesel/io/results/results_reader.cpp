@@ -469,15 +469,25 @@ struct ResultsReader::Impl {
                    s.dataset->member);
     }
 
-    Frame read_frame(std::size_t index) const {
+    // Every dataset, or (`only` given) the per-frame scalars and those named in it; the history only when
+    // every dataset is read or `only` names "history".
+    Frame read_frame(std::size_t index, const std::vector<std::string>* only = nullptr) const {
         const hsize_t k = index;
         Frame f;
         f.walls.resize(n_walls);
         f.bond_state.resize(bonds.size());  // none without bonds
         HistoryRanges ranges;
+        const auto wanted = [only](const FrameSeries& s) {
+            if (only == nullptr || s.dataset->rows == Rows::One) return true;  // the scalars cost nothing
+            const std::string_view name = s.dataset->name;
+            for (const std::string& n : *only)
+                if (n == name) return true;
+            return false;
+        };
         for (const FrameSeries& s : series)
-            if (s.open()) read_values(s, k, f, ranges);
-        read_history(ranges, f.history);
+            if (s.open() && wanted(s)) read_values(s, k, f, ranges);
+        if (only == nullptr || std::find(only->begin(), only->end(), "history") != only->end())
+            read_history(ranges, f.history);
         return f;
     }
 
@@ -592,6 +602,14 @@ Frame ResultsReader::read_frame(std::size_t k) const {
                                 std::to_string(impl_->frame_count) + " frames)");
     ErrorSilencer quiet;
     return impl_->read_frame(k);
+}
+
+Frame ResultsReader::read_frame(std::size_t k, const std::vector<std::string>& datasets) const {
+    if (k >= impl_->frame_count)
+        throw std::out_of_range(impl_->h5.path() + ": frame " + std::to_string(k) + " out of range (the file has " +
+                                std::to_string(impl_->frame_count) + " frames)");
+    ErrorSilencer quiet;
+    return impl_->read_frame(k, &datasets);
 }
 
 const std::string& ResultsReader::path() const { return impl_->h5.path(); }

@@ -53,6 +53,11 @@ public:
     // wall_rolling; bond_state, bond_force and bond_strain, one per bond) is
     // filled where the file holds it (contents()) and left empty otherwise.
     Frame read_frame(std::size_t k) const;
+    // The same with only the per-frame scalars (time, step, contact counts) and the /frames datasets named in
+    // `datasets` ("position", "velocity", "wall_force", "bond_broken", ...: docs/results-format.md), and the contact
+    // history only when it names "history": for analysers, which need a few arrays of large frames. The others are left
+    // empty (walls and bond states default-valued).
+    Frame read_frame(std::size_t k, const std::vector<std::string>& datasets) const;
     const ResultsContents& contents() const;  // the optional data the file holds
 
     const std::string& path() const;

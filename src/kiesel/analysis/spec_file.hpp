@@ -1,0 +1,31 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kiesel/analysis/analysis.hpp"
+
+namespace kiesel::analysis {
+
+// One analysis of a spec file, with where it was given (for errors found later, against the
+// results file) and where its table goes.
+struct SpecEntry {
+    Request request;
+    std::string name;    // "" when not given
+    std::string output;  // file for the table; "" when not given
+    int line = 0;        // 1-based line of the entry in the spec file
+};
+
+// Reads an analysis spec (YAML, docs/analysis.md "Spec files"): a list `analyses` of entries with
+// target, quantity, component, statistics, bins, times, filter, wall, species, cell_size,
+// min_per_cell, name, output. Throws InputError(path, line, field, why) for a missing file, bad
+// YAML, an unknown key (a typo is an error, not ignored), a value of the wrong type or range, or
+// an unknown target, quantity or component.
+std::vector<SpecEntry> read_spec_file(const std::string& path);
+
+// The same from text in memory; `name` is the file name for the errors.
+std::vector<SpecEntry> parse_spec(const std::string& text, const std::string& name);
+
+// A statistic by name (mean, min, max, sum, count, distribution); throws std::invalid_argument.
+Statistic statistic_from_name(const std::string& name);
+
+}  // namespace kiesel::analysis

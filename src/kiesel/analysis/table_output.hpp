@@ -1,0 +1,16 @@
+#pragma once
+#include <ostream>
+#include <string>
+
+#include "kiesel/analysis/analysis.hpp"
+
+namespace kiesel::analysis {
+
+// CSV: a header line of "name [unit]" (just the name where the unit is ""), then one line per
+// row; numbers in the shortest form that reads back to the same double, NaN as "nan".
+void write_csv(std::ostream& out, const Table& t);
+
+// JSON: {"columns": [{"name": ..., "unit": ..., "values": [...]}, ...]}; NaN as null.
+void write_json(std::ostream& out, const Table& t);
+
+}  // namespace kiesel::analysis
