@@ -5,9 +5,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # unit/ (closed forms), io/ (files), reference/ (per-model reference data), run/ (the run library),
-# cli/ (the `kiesel` program end to end); support/ holds what they share (the temporary-directory
-# fixture, the CLI runner).
-file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp reference/*.cpp run/*.cpp cli/*.cpp)
+# cli/ (the `kiesel` program end to end), analysis/ (the analysers, on files written by hand);
+# support/ holds what they share (the temporary-directory fixture, the CLI runner).
+file(GLOB KIESEL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp io/*.cpp reference/*.cpp run/*.cpp cli/*.cpp
+  analysis/*.cpp)
 add_executable(kiesel_tests ${KIESEL_UNIT_TEST_SOURCES} support/unit_main.cpp)
 target_include_directories(kiesel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Parts of the device engine tested on their own, with Thrust's OpenMP backend.
@@ -22,7 +23,7 @@ if(KIESEL_THRUST_INCLUDE_DIR)
     set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
   endif()
 endif()
-target_link_libraries(kiesel_tests PRIVATE kiesel_run GTest::gtest)
+target_link_libraries(kiesel_tests PRIVATE kiesel_run kiesel_analysis GTest::gtest)
 # io/test_results_bonds.cpp damages files by hand with the HDF5 C API.
 target_include_directories(kiesel_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(kiesel_tests PRIVATE ${HDF5_C_LIBRARIES})

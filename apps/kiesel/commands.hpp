@@ -18,5 +18,6 @@ void add_models_command(CLI::App& app, CommandAction& action);
 void add_file_command(CLI::App& app, CommandAction& action);
 void add_agglomerate_command(CLI::App& app, CommandAction& action);
 void add_generate_command(CLI::App& app, CommandAction& action);
+void add_analyze_command(CLI::App& app, CommandAction& action);
 
 }  // namespace kiesel::cli

@@ -165,8 +165,9 @@ TEST_F(CliTest, UsageErrorsAreOneErrorLineNamingOptionValueAndRange) {
     write_file("fall.yaml", kFallingScene);
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"frobnicate",
-         "error: unknown command 'frobnicate'; the commands are run, info, export, models, file, agglomerate, generate "
-         "(see "
+         "error: unknown command 'frobnicate'; the commands are run, info, export, models, file, agglomerate, "
+         "generate, "
+         "analyze (see "
          "'kiesel --help')"},
         {"frobnicate --threads 2", "error: unknown command 'frobnicate'"},
         {"", "error: missing command: give one of run, info, export, models, file"},

@@ -87,10 +87,19 @@ double disc_rectangle_area(double rho, double x0, double x1, double y0, double y
 double disc_disc_area(double a, double b, double d) {
     if (a <= 0 || b <= 0 || d >= a + b) return 0;
     if (d <= std::abs(a - b)) return kPi * std::min(a, b) * std::min(a, b);
-    const double ca = std::clamp((d * d + a * a - b * b) / (2 * d * a), -1.0, 1.0);
-    const double cb = std::clamp((d * d + b * b - a * a) / (2 * d * b), -1.0, 1.0);
-    const double k = std::sqrt(std::max(0.0, (-d + a + b) * (d + a - b) * (d - a + b) * (d + a + b)));
-    return a * a * std::acos(ca) + b * b * std::acos(cb) - 0.5 * k;
+    // The lens is two circular segments cut by the common chord, at x_a from a's centre and
+    // d - x_a from b's. Each segment from its height h (R - x) in a form without cancellation, so
+    // that a small disc at the rim of a very large one (a particle at a cylinder's mantle) keeps
+    // its digits: R^2 (u - sin u) / 2 with u = 4 asin(sqrt(h / 2R)), by its series for small u.
+    const auto segment = [](double r, double h) {
+        h = std::clamp(h, 0.0, 2 * r);
+        const double u = 4 * std::asin(std::min(1.0, std::sqrt(h / (2 * r))));
+        const double u3 = u * u * u;
+        const double u_minus_sin = u < 1e-2 ? u3 / 6 - u3 * u * u / 120 + u3 * u3 * u / 5040 : u - std::sin(u);
+        return 0.5 * r * r * u_minus_sin;
+    };
+    const double x_a = (a * a + (d - b) * (d + b)) / (2 * d);
+    return segment(a, a - x_a) + segment(b, (b - d) + x_a);
 }
 
 double sphere_volume_inside(const VolumeSpec& v, const Vec3& c, double r) {
