@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include "analysis/analysis_files.hpp"
 #include "kiesel/analysis/analysis.hpp"
@@ -314,6 +315,23 @@ TEST(AnalysisSpec, ReadsEntriesAndSaysWhereAnErrorIs) {
               "spec.yaml:4: 'analyses[0].bins': the bin count must be 1 to 100000");
     EXPECT_EQ(error_of("analyses:\n  - target: particles\n    quantity: velocity\n    filter: {diameter: [1, x]}\n"),
               "spec.yaml:4: 'analyses[0].filter.diameter[1]': expected a number, got 'x'");
+}
+
+TEST(AnalysisSpec, TheExampleOfTheDocsReads) {
+    // the first ```yaml block under "## Spec files" of docs/analysis.md
+    std::ifstream in(std::string(KIESEL_SOURCE_DIR) + "/docs/analysis.md");
+    std::stringstream all;
+    all << in.rdbuf();
+    const std::string doc = all.str();
+    const std::size_t heading = doc.find("## Spec files");
+    ASSERT_NE(heading, std::string::npos);
+    const std::size_t start = doc.find("```yaml\n", heading);
+    ASSERT_NE(start, std::string::npos);
+    const std::size_t end = doc.find("```", start + 8);
+    const std::vector<SpecEntry> e = parse_spec(doc.substr(start + 8, end - start - 8), "docs/analysis.md");
+    ASSERT_EQ(e.size(), 5u);
+    EXPECT_EQ(e[4].request.filter.volume.shape, "named");
+    EXPECT_EQ(e[2].request.filter.volume.shape, "cylinder");
 }
 
 }  // namespace
