@@ -222,7 +222,7 @@ int run_analyze(const AnalyzeOptions& o) {
             } catch (const InputError& err) {
                 // a request the results file cannot answer: said at the spec's entry
                 if (err.file() != o.file) throw;
-                throw InputError(spec, e.line, fmt::format("analyses[{}].{}", k, err.field()),
+                throw InputError(spec, e.line_of(err.field()), fmt::format("analyses[{}].{}", k, err.field()),
                                  err.why() + " (in " + o.file + ")");
             }
             write_table(t, o.format, out);

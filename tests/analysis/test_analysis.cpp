@@ -161,6 +161,23 @@ TEST_F(Analysis, StressOfATwoParticleContactIsTheHandValue) {
     EXPECT_EQ(analyze(path("pair.h5"), c).column("number")[0], 1);
 }
 
+TEST_F(Analysis, TangentialForceIsTheSpringOfTheHistory) {
+    // hertz_mindlin (the scene's default model): F_t = -8 G* sqrt(R* d) xi, with
+    // 1/G* = 2 * 2 (2 - nu)(1 + nu) / E for two glass spheres; the spring xi = 1e-7 m along y.
+    const double r = 1e-3, d = 1e-5, xi = 1e-7;
+    const Scene s = particle_scene({{0, 0, 0}, {2 * r - d, 0, 0}}, r);
+    Frame f = still_frame(s, 0);
+    f.history.valid = true;
+    f.history.pair_ids = {0, 1};
+    f.history.pair_tangential = {{0, xi, 0}};
+    Frame without = still_frame(s, 1e-3);  // saved without a history: no spring known
+    write_results(path("spring.h5"), s, {f, without});
+    const double g_star = 5e7 / (4 * (2 - 0.3) * (1 + 0.3));
+    const Table t = analyze(path("spring.h5"), request("contacts_pp", "tangential_force"));
+    EXPECT_NEAR(t.column("tangential_force_mean")[0], 8 * g_star * std::sqrt(r / 2 * d) * xi, 1e-15);
+    EXPECT_EQ(t.column("tangential_force_mean")[1], 0);
+}
+
 TEST_F(Analysis, ResidenceTimeOfAParticleCrossingABoxIsLengthOverSpeed) {
     // One particle at v = 0.3 m/s along x from x = -1 cm through the box 0 < x < 2 cm, frames
     // every 7 ms (not a divisor of the crossing times): the crossings are found on the straight

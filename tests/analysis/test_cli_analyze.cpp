@@ -61,7 +61,7 @@ TEST_F(CliAnalyze, SpecFileWritesEachTableAndNamesTheLineOfAnError) {
     std::ofstream(dir_ / "bad.yaml") << "analyses:\n  - target: particles\n    quantity: temperature\n";
     r = run_kiesel("analyze run.h5 bad.yaml", dir_);
     EXPECT_EQ(r.code, 2);
-    EXPECT_TRUE(contains(r.err, "error: bad.yaml:2: 'analyses[0].quantity': the file has no temperatures")) << r.err;
+    EXPECT_TRUE(contains(r.err, "error: bad.yaml:3: 'analyses[0].quantity': the file has no temperatures")) << r.err;
     std::ofstream(dir_ / "typo.yaml") << "analyses:\n  - target: particles\n    quantity: velocity\n    bin: 3\n";
     r = run_kiesel("analyze run.h5 typo.yaml", dir_);
     EXPECT_EQ(r.code, 2);

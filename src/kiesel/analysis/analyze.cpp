@@ -426,13 +426,23 @@ std::vector<ContactValues> wall_contacts(const Context& ctx, const Frame& f) {
         const double r = ctx.radius[w.particle];
         const int mi = mat[w.particle], mw = ctx.r.walls()[w.wall].material;
         c.normal_force = hertz(1 / (ctx.e_term[mi] + ctx.e_term[mw]), r, w.overlap);
-        if (h.valid && ctx.tangential == Context::Tangential::spring) {
-            for (std::size_t k = 0; k < h.wall_count(); ++k)
-                if (h.wall_ids[2 * k] == w.particle && h.wall_ids[2 * k + 1] == w.triangle) {
-                    const double g_star = 1 / (ctx.g_term[mi] + ctx.g_term[mw]);
-                    c.tangential = -8 * g_star * std::sqrt(r * w.overlap) * h.wall_tangential[k];
-                    break;
-                }
+        if (h.valid && ctx.tangential != Context::Tangential::none) {
+            // the history is sorted by (particle, triangle): binary search on the pairs
+            std::size_t lo = 0, hi = h.wall_count();
+            while (lo < hi) {
+                const std::size_t mid = (lo + hi) / 2;
+                const std::uint32_t p = h.wall_ids[2 * mid], t = h.wall_ids[2 * mid + 1];
+                if (p < w.particle || (p == w.particle && t < w.triangle))
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            if (lo < h.wall_count() && h.wall_ids[2 * lo] == w.particle && h.wall_ids[2 * lo + 1] == w.triangle) {
+                const Vec3 xi = h.wall_tangential[lo];
+                const double g_star = 1 / (ctx.g_term[mi] + ctx.g_term[mw]);
+                c.tangential =
+                    ctx.tangential == Context::Tangential::force ? xi : -8 * g_star * std::sqrt(r * w.overlap) * xi;
+            }
         }
         if (!f.velocity.empty()) {
             const WallState s = w.wall < f.walls.size() ? f.walls[w.wall] : WallState{};

@@ -157,6 +157,13 @@ public:
                        "species", "cell_size", "min_per_cell", "output"});
         SpecEntry e;
         e.line = n.line;
+        for (const auto& kv : n.node) {
+            const std::string key = kv.first.as<std::string>();
+            e.field_lines[key] = line_of(kv.first, n.line);
+            if (key == "filter" && kv.second.IsMap())
+                for (const auto& sub : kv.second)
+                    e.field_lines["filter." + sub.first.as<std::string>()] = line_of(sub.first, n.line);
+        }
         Request& r = e.request;
         if (n.node["name"]) e.name = text(child(n, "name"));
         if (n.node["output"]) e.output = text(child(n, "output"));

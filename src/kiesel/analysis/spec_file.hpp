@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,18 @@ struct SpecEntry {
     std::string name;    // "" when not given
     std::string output;  // file for the table; "" when not given
     int line = 0;        // 1-based line of the entry in the spec file
+    // The line of each key given ("quantity", "filter.volume", ...), for errors about a field.
+    std::map<std::string, int> field_lines;
+
+    // The line of `field` (or of the key above it, or of the entry).
+    int line_of(const std::string& field) const {
+        for (std::string f = field;;) {
+            if (const auto it = field_lines.find(f); it != field_lines.end()) return it->second;
+            const std::size_t dot = f.rfind('.');
+            if (dot == std::string::npos) return line;
+            f.resize(dot);
+        }
+    }
 };
 
 // Reads an analysis spec (YAML, docs/analysis.md "Spec files"): a list `analyses` of entries with
