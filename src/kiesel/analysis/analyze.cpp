@@ -293,9 +293,13 @@ Context make_context(const io::ResultsReader& r, const Request& req, const std::
     const std::string& t = req.target;
     const std::string& qn = req.quantity;
     std::vector<std::string>& d = ctx.datasets;
-    d = {"position", "active"};
-    const bool contacts =
-        t == "contacts_pp" || t == "contacts_pw" || qn == "coordination" || qn == "stress" || qn == "volume_stress";
+    // positions for the volume filter and the quantities of positions (and the mixing grid)
+    d = {"active"};
+    if (!req.filter.volume.empty() || t == "mixing" || qn == "position" || qn == "potential_energy" ||
+        qn == "coordination" || qn == "porosity" || qn == "residence_time" || t == "contacts_pp" ||
+        t == "contacts_pw" || qn == "stress" || qn == "volume_stress")
+        d.push_back("position");
+    const bool contacts = t == "contacts_pp" || t == "contacts_pw" || qn == "stress" || qn == "volume_stress";
     if (t == "particles") {
         if (qn == "velocity" || qn == "kinetic_energy") d.push_back("velocity");
         if (qn == "angular_velocity" || qn == "kinetic_energy") d.push_back("angular_velocity");
@@ -539,15 +543,9 @@ Values evaluate(const Context& ctx, const Frame& f) {
             out.v = {total.get(ctx.component) / ctx.volume->volume()};
             return out;
         }
-        std::vector<double> coordination;
+        std::vector<std::uint32_t> coordination;
         std::vector<Sym> moments;
-        if (q == "coordination") {
-            coordination.assign(n, 0);
-            for (const PairContact& p : find_pair_contacts(f.position, ctx.radius, f.active)) {
-                coordination[p.i] += 1;
-                coordination[p.j] += 1;
-            }
-        }
+        if (q == "coordination") coordination = pair_contact_counts(f.position, ctx.radius, f.active);
         if (q == "stress") moments = contact_moments(ctx, f);
         const Vec3 g = ctx.r.gravity();
         for (std::size_t i = 0; i < n; ++i) {

@@ -72,25 +72,18 @@ double largest(std::span<const double> radius, std::span<const std::uint8_t> act
     return r;
 }
 
-}  // namespace
-
-std::vector<PairContact> find_pair_contacts(std::span<const Vec3> position, std::span<const double> radius,
-                                            std::span<const std::uint8_t> active) {
-    std::vector<PairContact> out;
+// Calls visit(i, j, d, dist2) for every overlapping pair (d = x_j - x_i), each once.
+template <class Visit>
+void for_each_overlap(std::span<const Vec3> position, std::span<const double> radius,
+                      std::span<const std::uint8_t> active, Visit visit) {
     const double r_max = largest(radius, active);
-    if (r_max <= 0) return out;
+    if (r_max <= 0) return;
     const Bins b = bin_particles(position, active, 2 * r_max);
-    if (b.order.empty()) return out;
+    if (b.order.empty()) return;
     const auto test = [&](std::uint32_t i, std::uint32_t j) {
         const Vec3 d = position[j] - position[i];
         const double reach = radius[i] + radius[j], dist2 = norm2(d);
-        if (dist2 >= reach * reach) return;
-        const double dist = std::sqrt(dist2);
-        const Vec3 n = dist > 0 ? d / dist : Vec3{0, 0, 1};
-        if (i < j)
-            out.push_back({i, j, reach - dist, n});
-        else
-            out.push_back({j, i, reach - dist, -n});
+        if (dist2 < reach * reach) visit(i, j, d, dist2);
     };
     // The half stencil: the cell itself (pairs within it once) and 13 of its 26 neighbours.
     static constexpr int kHalf[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
@@ -112,9 +105,34 @@ std::vector<PairContact> find_pair_contacts(std::span<const Vec3> position, std:
                         for (std::uint32_t e = b.start[n]; e < b.start[n + 1]; ++e) test(b.order[a], b.order[e]);
                 }
             }
+}
+
+}  // namespace
+
+std::vector<PairContact> find_pair_contacts(std::span<const Vec3> position, std::span<const double> radius,
+                                            std::span<const std::uint8_t> active) {
+    std::vector<PairContact> out;
+    for_each_overlap(position, radius, active, [&](std::uint32_t i, std::uint32_t j, const Vec3& d, double dist2) {
+        const double dist = std::sqrt(dist2), overlap = radius[i] + radius[j] - dist;
+        const Vec3 n = dist > 0 ? d / dist : Vec3{0, 0, 1};
+        if (i < j)
+            out.push_back({i, j, overlap, n});
+        else
+            out.push_back({j, i, overlap, -n});
+    });
     std::sort(out.begin(), out.end(),
               [](const PairContact& p, const PairContact& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
     return out;
+}
+
+std::vector<std::uint32_t> pair_contact_counts(std::span<const Vec3> position, std::span<const double> radius,
+                                               std::span<const std::uint8_t> active) {
+    std::vector<std::uint32_t> count(position.size(), 0);
+    for_each_overlap(position, radius, active, [&](std::uint32_t i, std::uint32_t j, const Vec3&, double) {
+        ++count[i];
+        ++count[j];
+    });
+    return count;
 }
 
 std::vector<WallContact> find_wall_contacts(std::span<const Vec3> position, std::span<const double> radius,

@@ -22,6 +22,10 @@ struct PairContact {
 std::vector<PairContact> find_pair_contacts(std::span<const Vec3> position, std::span<const double> radius,
                                             std::span<const std::uint8_t> active);
 
+// Per particle, the number of those contacts (its coordination number), without the list.
+std::vector<std::uint32_t> pair_contact_counts(std::span<const Vec3> position, std::span<const double> radius,
+                                               std::span<const std::uint8_t> active);
+
 // A particle-wall contact: a particle touching a wall's surface (distance from the centre to the
 // nearest point of the wall's triangles below the radius), one per (particle, wall).
 struct WallContact {

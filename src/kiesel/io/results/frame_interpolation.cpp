@@ -30,15 +30,16 @@ std::vector<T> blend(const std::vector<T>& a, const std::vector<T>& b, F f) {
 }  // namespace
 
 Frame interpolate_between(const Frame& a, const Frame& b, double t) {
-    const std::size_t n = a.position.size();
+    const std::size_t n = std::max({a.position.size(), a.velocity.size(), a.angular_velocity.size(), a.force.size(),
+                                    a.torque.size(), a.orientation.size(), a.active.size()});
     // Each array has n entries in both frames, or none in either (a frame read in part:
     // ResultsReader::read_frame(k, datasets)), which stays empty.
     const auto same = [n](const auto& x, const auto& y) {
         return x.size() == y.size() && (x.size() == n || x.empty());
     };
-    if (b.position.size() != n || !same(a.velocity, b.velocity) || !same(a.angular_velocity, b.angular_velocity) ||
-        !same(a.force, b.force) || !same(a.torque, b.torque) || !same(a.orientation, b.orientation) ||
-        !same(a.active, b.active) || a.walls.size() != b.walls.size())
+    if (!same(a.position, b.position) || !same(a.velocity, b.velocity) ||
+        !same(a.angular_velocity, b.angular_velocity) || !same(a.force, b.force) || !same(a.torque, b.torque) ||
+        !same(a.orientation, b.orientation) || !same(a.active, b.active) || a.walls.size() != b.walls.size())
         throw std::invalid_argument("interpolate_between: the two frames differ in size");
     const double s = (t - a.time) / (b.time - a.time);
     const auto vec = [s](const Vec3& x, const Vec3& y) { return lerp(x, y, s); };
