@@ -161,6 +161,38 @@ TEST_F(Analysis, StressOfATwoParticleContactIsTheHandValue) {
     EXPECT_EQ(analyze(path("pair.h5"), c).column("number")[0], 1);
 }
 
+TEST_F(Analysis, WallContactsAndWallsAtTheFramesPose) {
+    // A glass sphere (r = 1 mm) on a steel floor of two triangles: the floor's initial mesh is at
+    // z = -2 d, the frame's offset moves it up by d, the centre is at z = r - 2 d, so the overlap
+    // is d (only at the frame's pose); F_n = (4/3) E* sqrt(r d) d against the wall (R* = r),
+    // 1/E* = (1 - 0.3^2)/5e7 + (1 - 0.29^2)/2e11.
+    const double r = 1e-3, d = 1e-5;
+    Scene s = particle_scene({{0, 0, r - 2 * d}}, r);
+    WallSpec w;
+    w.name = "floor";
+    w.material = 1;
+    w.mesh.vertices = {{-1, -1, -2 * d}, {1, -1, -2 * d}, {1, 1, -2 * d}, {-1, 1, -2 * d}};
+    w.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+    s.walls.push_back(w);
+    Frame f = still_frame(s, 0);
+    f.walls[0].offset = {0, 0, d};
+    f.walls[0].force = {0, 0, -2.5};
+    write_results(path("floor.h5"), s, {f});
+    const double e_star = 1 / ((1 - 0.09) / 5e7 + (1 - 0.29 * 0.29) / 2e11);
+    Request c = request("contacts_pw", "overlap");
+    EXPECT_NEAR(analyze(path("floor.h5"), c).column("overlap_mean")[0], d, 1e-15);
+    c.quantity = "normal_force";
+    EXPECT_NEAR(analyze(path("floor.h5"), c).column("normal_force_mean")[0], 4.0 / 3.0 * e_star * std::sqrt(r * d) * d,
+                1e-12);
+    c.quantity = "number";
+    EXPECT_EQ(analyze(path("floor.h5"), c).column("number")[0], 1);  // one per wall, not per triangle
+    Request wf = request("walls", "force");
+    wf.component = "z";
+    EXPECT_EQ(analyze(path("floor.h5"), wf).column("floor_force_z")[0], -2.5);
+    wf.quantity = "displacement";
+    EXPECT_EQ(analyze(path("floor.h5"), wf).column("floor_displacement_z")[0], d);
+}
+
 TEST_F(Analysis, TangentialForceIsTheSpringOfTheHistory) {
     // hertz_mindlin (the scene's default model): F_t = -8 G* sqrt(R* d) xi, with
     // 1/G* = 2 * 2 (2 - nu)(1 + nu) / E for two glass spheres; the spring xi = 1e-7 m along y.
