@@ -194,6 +194,7 @@ int run_analyze(const AnalyzeOptions& o) {
         for (const std::string& a : analysis::known_analysers()) fmt::print("{}\n", a);
         return kExitOk;
     }
+    if (o.file.empty()) throw InputError(kCommandLine, 0, "FILE", "give a results file; see 'kiesel analyze --help'");
     if (o.format != "csv" && o.format != "json")
         throw InputError(kCommandLine, 0, "--format", "give csv or json, not '" + o.format + "'");
     if (o.what.empty())
@@ -279,7 +280,7 @@ void add_analyze_command(CLI::App& app, CommandAction& action) {
         "  kiesel analyze out.h5 mixing lacey --cell-size 0.01 -o lacey.csv\n"
         "  kiesel analyze out.h5 particles stress --component pressure --values-at 0.2 --format json\n"
         "  kiesel analyze out.h5 analyses.yaml");
-    cmd->add_option("FILE", o->file, "Results file (.h5)")->required();
+    cmd->add_option("FILE", o->file, "Results file (.h5)");
     cmd->add_option("WHAT", o->what, "SPEC.yaml, or TARGET QUANTITY")->expected(0, 2);
     cmd->add_option("--component", o->component, "Component of a vector or tensor quantity");
     cmd->add_option("--stat", o->stat, "Statistics: mean,min,max,sum,count, or distribution (default mean)");
