@@ -20,6 +20,7 @@
 #include "kiesel/geometry/volume.hpp"
 #include "kiesel/io/results/bond_fragments.hpp"
 #include "kiesel/io/results/frame_interpolation.hpp"
+#include "kiesel/io/results/results_check.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 
@@ -240,6 +241,9 @@ VolumeSpec region_spec(const Context& ctx, const Region& g) {
 }
 
 Context make_context(const io::ResultsReader& r, const Request& req, const std::string& file) {
+    // Damaged static data (a material index out of range, a bond id past the particles) would
+    // index out of bounds below: refused, as `kiesel info` refuses it.
+    io::require_valid_static_data(r);
     Context ctx{r, req, file, info_of(file, req.target, req.quantity), "", {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
     ctx.component = component_of(file, ctx.q, req.component);
     const std::size_t n = r.particle_count();
