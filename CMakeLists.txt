@@ -12,6 +12,7 @@ endif()
 option(KIESEL_BUILD_TESTS "Build the test suite" ON)
 option(KIESEL_BUILD_BENCH "Build the benchmarks" ON)
 option(KIESEL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
+option(KIESEL_PYTHON "Build the Python module (python/, pybind11) where pybind11 is found" ON)
 set(KIESEL_CUDA "AUTO" CACHE STRING "Build the CUDA target: AUTO (if nvcc is found), ON or OFF")
 
 find_program(CCACHE_PROGRAM ccache)
@@ -65,6 +66,10 @@ target_compile_options(kiesel_options INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno>)
 target_include_directories(kiesel_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
+# The Python module links the static libraries into a shared object, so they must then be
+# position-independent code (python/python_module.cmake).
+include(python/python_module.cmake)
+
 add_subdirectory(src/kiesel)
 add_subdirectory(apps/kiesel)
 include(cmake/plugin_package.cmake)
@@ -72,6 +77,9 @@ include(cmake/plugin_package.cmake)
 if(KIESEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(KIESEL_HAVE_PYTHON)  # after enable_testing(): it adds the pytest suite to CTest
+  add_subdirectory(python)
 endif()
 if(KIESEL_BUILD_BENCH)
   add_subdirectory(bench)

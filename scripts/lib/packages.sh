@@ -18,6 +18,10 @@
 #                                        no CUDA toolkit (its own copy, CCCL, is preferred)
 #   python3-vtk9                         a test reads our .vtp files back with VTK's own reader
 #   python3-numpy python3-h5py           checks that read results with h5py (/usr/bin/python3)
+#   pybind11-dev python3-dev             the Python module (python/, docs/python.md): pybind11's CMake
+#                                        package and the headers of /usr/bin/python3
+#   python3-pytest                       the Python module's tests (python/tests, one CTest entry)
+#   python3-matplotlib                   the plot in docs/python.md's tutorial, which the tests run
 
 KIESEL_DEBIAN_PACKAGES=(
     build-essential cmake ninja-build ccache pkg-config
@@ -27,6 +31,7 @@ KIESEL_DEBIAN_PACKAGES=(
     libomp-dev clang libclang-rt-14-dev clang-format
     libthrust-dev libcub-dev
     python3-numpy python3-h5py python3-vtk9
+    pybind11-dev python3-dev python3-pytest python3-matplotlib
 )
 
 kiesel_log() { printf '[kiesel] %s\n' "$*"; }
