@@ -37,5 +37,5 @@ def run(scene, output=None, *, threads=0, device=None, until=None, progress=None
             _warnings.warn(w, RuntimeWarning, stacklevel=2)
         else:
             on_warning(w)
-    return RunSummary(job.execute(progress=progress, on_frame=on_frame, on_warning=on_warning,
-                                  control=control, progress_interval=progress_interval))
+    return job.execute(progress=progress, on_frame=on_frame, on_warning=on_warning,
+                       control=control, progress_interval=progress_interval)

@@ -209,11 +209,12 @@ void bind_run(py::module_& m) {
                 if (pending) throw std::move(*pending);
                 py::dict out = py::module_::import("json").attr("loads")(run::summary_json(summary));
                 out["text"] = run::summary_text(summary);
-                return out;
+                return py::module_::import("kiesel._running").attr("RunSummary")(out);
             },
             py::kw_only(), py::arg("progress") = py::none(), py::arg("on_frame") = py::none(),
             py::arg("on_warning") = py::none(), py::arg("control") = nullptr, py::arg("progress_interval") = 0.2,
-            "Creates the results file and runs to the end or a stop; returns the summary (summary_json's keys and "
+            "Creates the results file and runs to the end or a stop; returns a kiesel.RunSummary (summary_json's keys "
+            "and "
             "'text'). progress(Progress) at most every progress_interval s and once at the end; on_frame(Frame) for "
             "every saved frame; either stops the run by returning False or raising kiesel.StopRun.");
 }

@@ -68,6 +68,7 @@ def test_every_frame_is_what_h5py_reads(box_results):
         # The bed has settled into contact by the end: the history is not trivially empty.
         assert r[-1].history.pair_count > 0 and r[-1].history.wall_count > 0
         assert r[-1].time == r[len(r) - 1].time
+        assert [frame.step for frame in r] == list(range(0, 4001, 200))  # iteration reads every frame
 
 
 def test_arrays_are_views_of_the_frame_not_copies(box_results):

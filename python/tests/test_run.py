@@ -1,6 +1,8 @@
 """Runs through the module: the results file is the CLI's, progress is reported, and a run stops
 early from a callback, from another thread, or on an exception, leaving a file with the frames up
 to the stop."""
+import os
+import signal
 import subprocess
 import threading
 import time
@@ -112,7 +114,7 @@ def test_another_thread_stops_the_run_while_the_gil_is_released(tmp_path, scenes
     t = threading.Thread(target=stopper)
     job = kiesel.Run(str(scenes / "long.yaml"), output=str(out))
     t.start()
-    summary = kiesel.RunSummary(job.execute(control=control, progress_interval=1000.0))
+    summary = job.execute(control=control, progress_interval=1000.0)
     t.join()
     assert len(ticks) == 50 and control.stop_requested
     assert_stopped_file(out, summary, save_every=40)
@@ -140,3 +142,18 @@ def test_a_run_that_cannot_start_is_a_setup_error(tmp_path, scenes):
     with pytest.raises(kiesel.SetupError) as e:
         kiesel.Run(str(scenes / "box.yaml"), output=str(scenes / "box.yaml"))
     assert e.value.problem == "output_is_input"
+
+
+def test_ctrl_c_stops_the_run_and_raises_keyboard_interrupt(tmp_path, scenes):
+    out = tmp_path / "sigint.h5"
+    # SIGINT while the run steps: Python's handler only notes it; the run looks at every progress
+    # report, stops, closes the file, and KeyboardInterrupt is raised then.
+    timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            kiesel.run(str(scenes / "long.yaml"), output=str(out), progress_interval=0.05)
+    finally:
+        timer.cancel()
+    r = kiesel.Results(str(out))
+    assert len(r) >= 2 and r[-1].step < 2_000_000
