@@ -12,7 +12,7 @@ pybind11_add_module(_kiesel
   src/run_binding.cpp
   src/analysis_binding.cpp
 )
-target_link_libraries(_kiesel PRIVATE kiesel_run kiesel_io)
+target_link_libraries(_kiesel PRIVATE kiesel_run kiesel_io kiesel_analysis)
 set(KIESEL_PYTHON_DIR "${PROJECT_BINARY_DIR}/python")
 set_target_properties(_kiesel PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${KIESEL_PYTHON_DIR}/kiesel")
 

@@ -38,6 +38,10 @@ from ._kiesel import (  # noqa: E402
 )
 from ._running import RunSummary, run  # noqa: E402
 
+if HAVE_ANALYSIS:
+    from ._kiesel import Region, known_analysers, quantity_unit  # noqa: E402
+    from ._analysis import Table, analyze, values_at  # noqa: E402
+
 __all__ = [
     "ContactHistory",
     "Frame",
@@ -60,3 +64,5 @@ __all__ = [
     "plane_mesh",
     "run",
 ]
+if HAVE_ANALYSIS:
+    __all__ += ["Region", "Table", "analyze", "known_analysers", "quantity_unit", "values_at"]
