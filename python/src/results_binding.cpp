@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -97,13 +98,16 @@ void bind_results(py::module_& m) {
             "times", [](const ResultsFile& r) { return take(r.reader.times()); }, "s, one per frame")
         .def(
             "frame",
-            [](ResultsFile& r, py::ssize_t k) {
+            [](ResultsFile& r, py::ssize_t k, const std::optional<std::vector<std::string>>& datasets) {
                 const std::size_t i = frame_index(r, k);
                 py::gil_scoped_release release;
                 std::lock_guard lock(r.mutex);
-                return std::make_shared<Frame>(r.reader.read_frame(i));
+                return std::make_shared<Frame>(datasets ? r.reader.read_frame(i, *datasets) : r.reader.read_frame(i));
             },
-            py::arg("k"), "Frame k (negative: from the end), read from the file.")
+            py::arg("k"), py::arg("datasets") = py::none(),
+            "Frame k (negative: from the end), read from the file. datasets: read only these /frames datasets "
+            "('position', 'velocity', 'wall_force', ...; 'history' for the contact history) besides time, step "
+            "and the contact counts; the other arrays are then empty (the walls' and bonds' states zero).")
         .def(
             "__getitem__",
             [](ResultsFile& r, py::ssize_t k) {

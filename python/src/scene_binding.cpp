@@ -465,12 +465,12 @@ void bind_scene(py::module_& m) {
                 if (!r || (r.size() != 1 && static_cast<std::size_t>(r.size()) != n))
                     bad("particles.radius", "one radius, or one per particle");
                 const int mat = material_of(h, material);
-                const Array v = velocities.is_none()
-                                    ? Array()
-                                    : rows(velocities, static_cast<py::ssize_t>(n), 3, "particles.velocity");
-                const Array w = angular_velocities.is_none() ? Array()
-                                                             : rows(angular_velocities, static_cast<py::ssize_t>(n), 3,
-                                                                    "particles.angular_velocity");
+                // Optional arrays: a default-made py::array_t is an empty array, not a null one, so the
+                // flags below say whether each was given.
+                const bool has_v = !velocities.is_none(), has_w = !angular_velocities.is_none();
+                const Array v = has_v ? rows(velocities, static_cast<py::ssize_t>(n), 3, "particles.velocity") : x;
+                const Array w =
+                    has_w ? rows(angular_velocities, static_cast<py::ssize_t>(n), 3, "particles.angular_velocity") : x;
                 std::vector<ParticleInit> added(n);
                 for (std::size_t i = 0; i < n; ++i) {
                     ParticleInit& p = added[i];
@@ -478,8 +478,8 @@ void bind_scene(py::module_& m) {
                     if (!(p.radius > 0) || !std::isfinite(p.radius)) bad("particles.radius", "must be > 0");
                     p.material = mat;
                     p.position = {x.data()[3 * i], x.data()[3 * i + 1], x.data()[3 * i + 2]};
-                    if (v) p.velocity = {v.data()[3 * i], v.data()[3 * i + 1], v.data()[3 * i + 2]};
-                    if (w) p.angular_velocity = {w.data()[3 * i], w.data()[3 * i + 1], w.data()[3 * i + 2]};
+                    if (has_v) p.velocity = {v.data()[3 * i], v.data()[3 * i + 1], v.data()[3 * i + 2]};
+                    if (has_w) p.angular_velocity = {w.data()[3 * i], w.data()[3 * i + 1], w.data()[3 * i + 2]};
                 }
                 h.touch();
                 const std::size_t first = h.scene.particles.size();

@@ -93,6 +93,15 @@ def test_arrays_are_views_of_the_frame_not_copies(box_results):
     np.testing.assert_array_equal(a, expected)
 
 
+def test_a_frame_can_be_read_in_part(box_results):
+    path, _ = box_results
+    r = kiesel.Results(str(path))
+    part, whole = r.frame(5, datasets=["position"]), r[5]
+    np.testing.assert_array_equal(part.positions, whole.positions)
+    assert part.step == whole.step and part.contacts_pp == whole.contacts_pp
+    assert part.velocities.shape == (0, 3) and not part.history.valid
+
+
 def test_the_state_at_a_saved_time_is_that_frame_and_between_frames_the_lerp(box_results):
     path, _ = box_results
     r = kiesel.Results(str(path))

@@ -84,5 +84,9 @@ def test_a_scene_built_in_code_runs_and_falls_freely(tmp_path):
     # at most g dt t (first order in dt).
     assert abs(end.positions[0, 2] - (0.05 - 0.5 * 9.81 * t * t)) <= 9.81 * 5.0e-6 * t
     assert abs(end.positions[1, 0] - (0.01 + 0.1 * t)) <= 1e-12  # no force along x
+    # Particles added without velocities start at rest (the velocity arrays are optional).
+    s.add_particles([[0.02, 0, 0.05]], radius=1.0e-3)
+    np.testing.assert_array_equal(s.velocities[2], [0, 0, 0])
+    np.testing.assert_array_equal(s.angular_velocities, np.zeros((3, 3)))
     with pytest.raises(kiesel.SetupError):  # no time step set
         kiesel.run(kiesel.Scene(), output=str(tmp_path / "none.h5"))
