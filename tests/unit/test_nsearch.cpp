@@ -132,7 +132,9 @@ TEST(PairList, ReSortedInMemoryIsTheIdOrderListSlotForSlot) {
                 const auto owner = static_cast<std::uint32_t>(
                     std::upper_bound(list.offsets.begin(), list.offsets.end(), k) - list.offsets.begin() - 1);
                 EXPECT_EQ(list.partner[k], m);
-                if (s > list.in_offsets[m]) EXPECT_LT(prev, id[owner]);
+                if (s > list.in_offsets[m]) {
+                    EXPECT_LT(prev, id[owner]);
+                }
                 prev = id[owner];
             }
         }

@@ -1,4 +1,4 @@
-// The CPU engine keeps its particles in a Morton order in memory (sim/cpu/particle_order.hpp)
+// The CPU engine keeps its particles in a spatial order in memory (sim/cpu/particle_order.hpp)
 // and changes no bit by it: a bed whose ids are shuffled (every contact's partner far away in id
 // order) gives the same bits with re-sorting at every list build (KIESEL_CPU_REORDER=1), with
 // none (0), for 1 and 2 threads, resumed across a re-sort, and as the device engine on the host.

@@ -8,7 +8,7 @@
 namespace kiesel::sim {
 
 // Particle state as structure of arrays, indexed by particle id (the CPU engine: by memory slot,
-// its Morton order, permute_particles). Velocities
+// its spatial order, permute_particles). Velocities
 // are leap-frog half-step velocities: v(t - dt/2) after a step to t.
 struct ParticleState {
     std::vector<Vec3> position, velocity, angular_velocity, force, torque;

@@ -334,13 +334,24 @@ private:
         stats_.skin = skin_;
     }
 
-    // Sorts the particles along a Morton curve of cells of the finest size (nsearch/morton.hpp),
+    // Sorts the particles by cells of the finest size, in row order (particle_order.hpp),
     // before a list build: every per-particle array moves, and so do the old lists' rows with
-    // their springs, so that the build carries them over in the new order.
+    // their springs, so that the build carries them over in the new order. Only where the
+    // sorted order is at least twice as coherent as the present one, judged by the mean distance
+    // in space between particles in consecutive memory slots: a bed whose ids are already
+    // spatially coherent (B1's lattice) keeps its order, since the slot <-> id lookups of a
+    // re-sorted engine cost more there (6 % on B1 10k) than the closer partners give.
     void reorder() {
         const std::size_t n = p_.size();
         const std::vector<std::uint32_t> from =
-            morton_order(p_.position.data(), p_.active.data(), n, 2 * min_contact_radius_ + skin_);
+            spatial_order(p_.position.data(), p_.active.data(), n, 2 * min_contact_radius_ + skin_);
+        double now = 0, sorted = 0;  // m: sums of the distances between consecutive active slots
+        for (std::size_t m = 0; m + 1 < n; ++m) {
+            if (p_.active[m] && p_.active[m + 1]) now += norm(p_.position[m + 1] - p_.position[m]);
+            if (p_.active[from[m]] && p_.active[from[m + 1]])
+                sorted += norm(p_.position[from[m + 1]] - p_.position[from[m]]);
+        }
+        if (!(2 * sorted < now)) return;
         const std::vector<std::uint32_t> to = inverse_order(from);  // old slot -> new slot
         permute_particles(p_, from);
         if (periodic_) move_entries(displacement_, from);

@@ -1,7 +1,7 @@
 #pragma once
-// The CPU engine's particles in memory: sorted along a Morton curve of grid cells, so that a
-// contact's partner is near its owner in memory (on a bed whose ids are not spatially sorted,
-// almost every partner was a cache miss in id order). What the engine gives out (frames,
+// The CPU engine's particles in memory: sorted by grid cell in row order (x fastest, then y,
+// then z), so that a contact's partner is near its owner in memory (on a bed whose ids are not
+// spatially sorted, almost every partner was a cache miss in id order). What the engine gives out (frames,
 // contact histories, blow-up reports) stays in id order, and every sum keeps the order of the
 // ids, whatever the memory order: the lists compare ids (nsearch::PairListInput::id).
 #include <algorithm>
@@ -13,7 +13,6 @@
 
 #include "kiesel/core/vec3.hpp"
 #include "kiesel/nsearch/cell_grid.hpp"
-#include "kiesel/nsearch/morton.hpp"
 
 namespace kiesel::sim {
 
@@ -38,9 +37,14 @@ inline int cpu_reorder_every() {
     return std::max(0, std::atoi(v));
 }
 
-// The slots in Morton order of their cells on a grid of cells of `cell` (m) over the active
+// The slots in the row order of their cells on a grid of cells of `cell` (m) over the active
 // particles (inactive ones last), ties by slot: from[m] is the slot that moves to slot m.
-inline std::vector<std::uint32_t> morton_order(const Vec3* x, const std::uint8_t* active, std::size_t n, real cell) {
+// Row order, not the device engine's Morton curve: a row's partners then lie in three
+// sequential streams (the cell's own row, the rows beside it, the planes above and below) that
+// the hardware prefetcher follows. B2's 100k bed, 300 steps, 1 thread, same binary: with shuffled
+// ids Morton took 9.21 s and row order 9.04 s (id order 12.45 s); with the bed's own coherent ids
+// 8.55 s against 8.25 s.
+inline std::vector<std::uint32_t> spatial_order(const Vec3* x, const std::uint8_t* active, std::size_t n, real cell) {
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -57,7 +61,7 @@ inline std::vector<std::uint32_t> morton_order(const Vec3* x, const std::uint8_t
         if (active[i]) {
             int cx, cy, cz;
             grid.cell_coords(x[i], cx, cy, cz);
-            code = nsearch::morton_code(cx, cy, cz);
+            code = grid.index(cx, cy, cz);
         }
         key[i] = {code, static_cast<std::uint32_t>(i)};
     }
