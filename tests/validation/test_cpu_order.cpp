@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
+#include <tuple>
 
 #include "kiesel/geometry/shapes.hpp"
 #include "validation_util.hpp"
@@ -91,10 +93,36 @@ TEST(CpuOrder, ShuffledBedGivesTheSameBitsWithAndWithoutReSorting) {
         sim::Simulator sim(s, {2, sim::Backend::Cpu});
         for (std::uint64_t k = 0; k < kSteps; ++k) sim.step();
         ASSERT_GT(sim.stats().verlet_rebuilds, 5u) << "re-sorts across rebuilds, springs carried";
+        // The shuffled order is re-sorted at the first build; later builds find it coherent.
+        EXPECT_GE(sim.stats().memory_reorders, 1u);
         expect_same(sim.frame(), off);
     }
     expect_same(run(s, "1", 1, kSteps), off);
     expect_same(run(s, "", 2, kSteps), off);  // the default: every 16 builds
+}
+
+// The rule of CpuEngine::reorder: a bed whose ids already follow space (the same bed with its ids
+// sorted along z, then y, then x) is not re-sorted, since consecutive slots are already close; the
+// shuffled one is, and neither re-sorts with KIESEL_CPU_REORDER=0.
+TEST(CpuOrder, OnlyAnIncoherentOrderIsReSorted) {
+    if (test_backend() != sim::Backend::Cpu) GTEST_SKIP() << "the CPU engine's memory order";
+    Scene shuffled = shuffled_bed(), sorted = shuffled;
+    std::sort(sorted.particles.begin(), sorted.particles.end(), [](const ParticleInit& a, const ParticleInit& b) {
+        const auto key = [](const ParticleInit& p) {
+            return std::tuple{std::lround(p.position.z / 1.1e-3), std::lround(p.position.y / 1.1e-3),
+                              std::lround(p.position.x / 1.1e-3)};
+        };
+        return key(a) < key(b);
+    });
+    auto reorders = [](const Scene& s, const char* every) {
+        const ReorderEvery env(every);
+        sim::Simulator sim(s, {1, sim::Backend::Cpu});
+        for (int k = 0; k < 200; ++k) sim.step();
+        return sim.stats().memory_reorders;
+    };
+    EXPECT_EQ(reorders(shuffled, "1"), 1u);
+    EXPECT_EQ(reorders(sorted, "1"), 0u);
+    EXPECT_EQ(reorders(shuffled, "0"), 0u);
 }
 
 TEST(CpuOrder, ResumeAcrossAReSortIsBitwise) {

@@ -352,6 +352,7 @@ private:
                 sorted += norm(p_.position[from[m + 1]] - p_.position[from[m]]);
         }
         if (!(2 * sorted < now)) return;
+        ++stats_.memory_reorders;
         const std::vector<std::uint32_t> to = inverse_order(from);  // old slot -> new slot
         permute_particles(p_, from);
         if (periodic_) move_entries(displacement_, from);
