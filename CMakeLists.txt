@@ -17,8 +17,12 @@ set(KIESEL_CUDA "AUTO" CACHE STRING "Build the CUDA target: AUTO (if nvcc is fou
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
-  set(CMAKE_CUDA_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # The sloppiness lets ccache cache the files compiled with a precompiled header (the tests':
+  # tests/CMakeLists.txt); without it ccache compiles them every time. (ccache 4.7 takes its
+  # settings from the environment only.)
+  set(KIESEL_CCACHE_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${KIESEL_CCACHE_LAUNCHER})
+  set(CMAKE_CUDA_COMPILER_LAUNCHER ${KIESEL_CCACHE_LAUNCHER})
 endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -37,8 +41,33 @@ if(NOT KIESEL_CUDA STREQUAL "OFF")
   check_language(CUDA)
   if(CMAKE_CUDA_COMPILER)
     if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
-      set(CMAKE_CUDA_ARCHITECTURES 80 90)
+      # The GPUs of this machine where nvidia-smi sees any: their own machine code, nothing else.
+      # Elsewhere (CI, a build host without a GPU) only sm_80's PTX: nvcc's front end and optimiser
+      # check the device code, and the driver of any GPU from sm_80 up compiles the PTX at the first
+      # start and caches it (~/.nv/ComputeCache). Machine code is what costs: ptxas alone took over
+      # 4 CPU minutes for sm_90 (cicc about as long again, per architecture), most of a clean
+      # build on 2 cores. -DCMAKE_CUDA_ARCHITECTURES="80;90" builds several (docs/gpu.md).
+      set(KIESEL_CUDA_ARCHITECTURES_VISIBLE "")
+      find_program(KIESEL_NVIDIA_SMI nvidia-smi)
+      if(KIESEL_NVIDIA_SMI)
+        execute_process(COMMAND ${KIESEL_NVIDIA_SMI} --query-gpu=compute_cap --format=csv,noheader
+                        OUTPUT_VARIABLE caps RESULT_VARIABLE smi_rc ERROR_QUIET TIMEOUT 20)
+        if(smi_rc EQUAL 0)
+          string(REGEX MATCHALL "[0-9]+\\.[0-9]+" caps "${caps}")
+          foreach(cap IN LISTS caps)
+            string(REPLACE "." "" cap "${cap}")
+            list(APPEND KIESEL_CUDA_ARCHITECTURES_VISIBLE ${cap})
+          endforeach()
+          list(REMOVE_DUPLICATES KIESEL_CUDA_ARCHITECTURES_VISIBLE)
+        endif()
+      endif()
+      if(KIESEL_CUDA_ARCHITECTURES_VISIBLE)
+        set(CMAKE_CUDA_ARCHITECTURES ${KIESEL_CUDA_ARCHITECTURES_VISIBLE})
+      else()
+        set(CMAKE_CUDA_ARCHITECTURES 80-virtual)
+      endif()
     endif()
+    message(STATUS "Kiesel: CUDA architectures ${CMAKE_CUDA_ARCHITECTURES}")
     enable_language(CUDA)
     # C++20 for the device code (designated initialisers in the step functors). CMake 3.25 knows
     # nvcc's dialects only up to C++17 (later versions add C++20, with the same flag): teach it.

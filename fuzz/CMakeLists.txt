@@ -3,6 +3,9 @@
 #   cmake --preset fuzz && cmake --build --preset fuzz      (or scripts/fuzz.sh, which also runs them)
 # Every target of this build (the libraries included) gets coverage instrumentation and the
 # sanitizers, through kiesel_options, which every target links.
+# Line tables are all a report's stack needs (file:line per frame). With -O1 (the fuzz preset) in
+# place of -O2 -g, scene_reader.cpp takes 9.7 instead of 10.9 CPU s: CI makes this build from
+# scratch (scripts/fuzz.sh).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "KIESEL_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
                       "-DCMAKE_C_COMPILER=clang, or use the preset: cmake --preset fuzz")
@@ -11,7 +14,7 @@ endif()
 set(KIESEL_FUZZ_SANITIZERS "address,undefined")
 target_compile_options(kiesel_options INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,${KIESEL_FUZZ_SANITIZERS} -fno-sanitize-recover=all
-  -fno-omit-frame-pointer -g>)
+  -fno-omit-frame-pointer -gline-tables-only>)
 target_link_options(kiesel_options INTERFACE -fsanitize=${KIESEL_FUZZ_SANITIZERS})
 
 foreach(target scene_fuzzer stl_fuzzer results_fuzzer)

@@ -4,6 +4,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Compile time, the larger part of CI's budget on 2 cores (CPU seconds of a test file, gcc 12):
+# - GoogleTest and the standard headers the tests include are about 2.7 of the 4 s each test
+#   file's front end takes: they are precompiled once per executable (with ccache: the sloppiness
+#   set beside the launcher in CMakeLists.txt);
+# - the code generation of GoogleTest's assertions at -O3 takes about a third more than at -O1
+#   (test_cli.cpp 14.0 s against 9.8 s), and the code under test is the libraries', built at the
+#   build type's level; the test files' own arithmetic gives the same bits at either level
+#   (-ffp-contract=off, SSE2), so in Release they are compiled at -O1.
+set(KIESEL_TEST_PRECOMPILED <gtest/gtest.h> <algorithm> <cmath> <cstring> <filesystem> <fstream> <map>
+  <random> <sstream> <string> <vector>)
+function(kiesel_test_compile_time target)
+  target_precompile_headers(${target} PRIVATE ${KIESEL_TEST_PRECOMPILED})
+  target_compile_options(${target} PRIVATE $<$<AND:$<CONFIG:Release>,$<COMPILE_LANGUAGE:CXX>>:-O1>)
+endfunction()
+
 # unit/ (closed forms), io/ (files), reference/ (per-model reference data), run/ (the run library),
 # cli/ (the `kiesel` program end to end), analysis/ (the analysers, on files written by hand);
 # support/ holds what they share (the temporary-directory fixture, the CLI runner).
@@ -22,6 +37,8 @@ if(KIESEL_THRUST_INCLUDE_DIR)
   if(KIESEL_THRUST_NULL_SANITIZER_OFF)  # as for device_engine_omp.cpp (src/kiesel/sim/CMakeLists.txt)
     set_property(SOURCE device/test_device_memory.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=null")
   endif()
+  # Its own Thrust definitions come before any header: not with the precompiled ones.
+  set_source_files_properties(device/test_device_memory.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_link_libraries(kiesel_tests PRIVATE kiesel_run kiesel_analysis GTest::gtest)
 # io/test_results_bonds.cpp damages files by hand with the HDF5 C API.
@@ -37,6 +54,7 @@ target_compile_definitions(kiesel_tests PRIVATE
   KIESEL_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   KIESEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(kiesel_tests kiesel)
+kiesel_test_compile_time(kiesel_tests)
 gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The validation bodies run once per backend: CPU engine, device engine on
@@ -44,6 +62,7 @@ gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 file(GLOB KIESEL_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
 target_link_libraries(kiesel_validation PRIVATE kiesel_sim kiesel_io GTest::gtest)
+kiesel_test_compile_time(kiesel_validation)
 target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(KIESEL_TEST_BACKENDS cpu device-host)
 if(KIESEL_HAVE_CUDA)

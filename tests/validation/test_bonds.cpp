@@ -28,12 +28,6 @@ using namespace kiesel::testing;
 
 namespace {
 
-using kiesel::testing::same_bits;  // the arrays' test, beside this one for a single value
-template <class T>
-bool same_bits(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
 // ---- 1. The cantilever of REFERENCE_CASES.md ------------------------------------------------
 //
 // 21 spheres R = 1 mm in a line, bonds r_b = 1 mm (d = 2 mm), L0 = 2 mm, E_b = 1e8 Pa,
@@ -396,31 +390,6 @@ Frame block_run(sim::Backend backend, int threads, bool auto_skin, real skin_fac
     return sim.frame();
 }
 
-void expect_same_bits(const Frame& a, const Frame& b) {
-    EXPECT_TRUE(same_bits(a.position, b.position));
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-    EXPECT_TRUE(same_bits(a.orientation, b.orientation));
-    EXPECT_TRUE(same_bits(a.force, b.force));
-    EXPECT_TRUE(same_bits(a.torque, b.torque));
-    EXPECT_TRUE(same_bits(a.bond_force, b.bond_force));
-    EXPECT_TRUE(same_bits(a.bond_strain, b.bond_strain));
-    ASSERT_EQ(a.bond_state.size(), b.bond_state.size());
-    // Field by field: BondState has padding after `broken`.
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < a.bond_state.size(); ++i) {
-        const BondState &x = a.bond_state[i], &y = b.bond_state[i];
-        differ += !(same_bits(x.tangential_displacement, y.tangential_displacement) &&
-                    same_bits(x.torsion_moment, y.torsion_moment) && same_bits(x.bending_moment, y.bending_moment) &&
-                    same_bits(x.axis, y.axis) && same_bits(x.tangential_plastic, y.tangential_plastic) &&
-                    same_bits(x.normal_plastic_strain, y.normal_plastic_strain) &&
-                    same_bits(x.model_state, y.model_state) && x.broken == y.broken);
-    }
-    EXPECT_EQ(differ, 0u) << "bonds whose state differs";
-    EXPECT_EQ(a.contacts_pp, b.contacts_pp);
-    EXPECT_EQ(a.contacts_pw, b.contacts_pw);
-}
-
 // The reference is the CPU engine on one thread; the backend under test runs it on one and
 // two threads and with other skins (on the CPU backend the device engine on the host is
 // checked as well, as in test_backends.cpp). CUDA promises the same physics, not the same
@@ -442,26 +411,26 @@ TEST(Bonds, EnginesThreadsAndSkinsGiveTheSameBits) {
     const sim::Backend b = test_backend();
     if (b == sim::Backend::Cpu) {
         SCOPED_TRACE("device-host, 1 thread");
-        expect_same_bits(ref, block_run(sim::Backend::DeviceHost, 1, false, 0.2));
+        expect_same_frame(ref, block_run(sim::Backend::DeviceHost, 1, false, 0.2));
     } else {
         SCOPED_TRACE("1 thread");
-        expect_same_bits(ref, block_run(b, 1, false, 0.2));
+        expect_same_frame(ref, block_run(b, 1, false, 0.2));
     }
     {
         SCOPED_TRACE("2 threads");
-        expect_same_bits(ref, block_run(b, 2, false, 0.2));
+        expect_same_frame(ref, block_run(b, 2, false, 0.2));
     }
     {
         SCOPED_TRACE("small skin");
-        expect_same_bits(ref, block_run(b, 1, false, 0.03));
+        expect_same_frame(ref, block_run(b, 1, false, 0.03));
     }
     {
         SCOPED_TRACE("large skin");
-        expect_same_bits(ref, block_run(b, 1, false, 1.0));
+        expect_same_frame(ref, block_run(b, 1, false, 1.0));
     }
     {
         SCOPED_TRACE("auto skin");
-        expect_same_bits(ref, block_run(b, 1, true, 0.2));
+        expect_same_frame(ref, block_run(b, 1, true, 0.2));
     }
 }
 

@@ -58,26 +58,6 @@ Frame run(const Scene& s, const char* every, int threads, std::uint64_t steps, s
     return sim.frame();
 }
 
-void expect_same(const Frame& a, const Frame& b) {
-    EXPECT_TRUE(same_bits(a.position, b.position));
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-    EXPECT_TRUE(same_bits(a.force, b.force));
-    EXPECT_TRUE(same_bits(a.torque, b.torque));
-    EXPECT_EQ(a.contacts_pp, b.contacts_pp);
-    EXPECT_EQ(a.contacts_pw, b.contacts_pw);
-    ASSERT_EQ(a.walls.size(), b.walls.size());
-    for (std::size_t w = 0; w < a.walls.size(); ++w) {
-        EXPECT_TRUE(same_bits(std::vector<Vec3>{a.walls[w].force}, {b.walls[w].force})) << "wall " << w;
-        EXPECT_TRUE(same_bits(std::vector<Vec3>{a.walls[w].torque}, {b.walls[w].torque})) << "wall " << w;
-    }
-    // The contact history in (id, id) order with its springs.
-    EXPECT_EQ(a.history.pair_ids, b.history.pair_ids);
-    EXPECT_TRUE(same_bits(a.history.pair_tangential, b.history.pair_tangential));
-    EXPECT_EQ(a.history.wall_ids, b.history.wall_ids);
-    EXPECT_TRUE(same_bits(a.history.wall_tangential, b.history.wall_tangential));
-}
-
 // 1,500 steps (3 ms): collisions all the time (191 contacts at the end, and on the floor), and the lists
 // are rebuilt (and re-sorted) many times on the way.
 constexpr std::uint64_t kSteps = 1500;
@@ -95,10 +75,10 @@ TEST(CpuOrder, ShuffledBedGivesTheSameBitsWithAndWithoutReSorting) {
         ASSERT_GT(sim.stats().verlet_rebuilds, 5u) << "re-sorts across rebuilds, springs carried";
         // The shuffled order is re-sorted at the first build; later builds find it coherent.
         EXPECT_GE(sim.stats().memory_reorders, 1u);
-        expect_same(sim.frame(), off);
+        expect_same_frame(sim.frame(), off);
     }
-    expect_same(run(s, "1", 1, kSteps), off);
-    expect_same(run(s, "", 2, kSteps), off);  // the default: every 16 builds
+    expect_same_frame(run(s, "1", 1, kSteps), off);
+    expect_same_frame(run(s, "", 2, kSteps), off);  // the default: every 16 builds
 }
 
 // The rule of CpuEngine::reorder: a bed whose ids already follow space (the same bed with its ids
@@ -136,13 +116,13 @@ TEST(CpuOrder, ResumeAcrossAReSortIsBitwise) {
     ASSERT_GT(saved.history.pair_ids.size(), 0u);
     sim::Simulator resumed(s, {2, sim::Backend::Cpu}, saved);
     while (resumed.step_count() < kSteps) resumed.step();
-    expect_same(resumed.frame(), whole);
+    expect_same_frame(resumed.frame(), whole);
 }
 
 TEST(CpuOrder, ShuffledBedMatchesTheDeviceEngineOnTheHost) {
     if (test_backend() != sim::Backend::Cpu) GTEST_SKIP() << "compares the CPU engine with device-host";
     const Scene s = shuffled_bed();
-    expect_same(run(s, "1", 2, kSteps), run(s, "", 1, kSteps, sim::Backend::DeviceHost));
+    expect_same_frame(run(s, "1", 2, kSteps), run(s, "", 1, kSteps, sim::Backend::DeviceHost));
 }
 
 }  // namespace

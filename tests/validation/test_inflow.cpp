@@ -67,15 +67,6 @@ Frame run(const Scene& s, sim::Backend b, std::uint64_t steps, int threads) {
     return sim.frame();
 }
 
-void expect_same(const Frame& a, const Frame& b) {
-    EXPECT_TRUE(same_bits(a.position, b.position));
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-    EXPECT_TRUE(same_bits(a.active, b.active));
-    EXPECT_EQ(a.contacts_pp, b.contacts_pp);
-    EXPECT_EQ(a.contacts_pw, b.contacts_pw);
-}
-
 TEST(Inflow, InsertsExactlyTheScheduledParticlesAtTheirSteps) {
     const Scene s = pour();
     sim::Simulator sim(s, options(2));
@@ -144,10 +135,10 @@ TEST(Inflow, SameBitsForAnyThreadCountAndOnBothEngines) {
     const Frame b = run(s, test_backend(), steps, 2);
     ASSERT_EQ(active_count(a), 204u);
     ASSERT_GT(a.contacts_pw, 0u);
-    expect_same(a, b);
+    expect_same_frame(a, b);
     if (test_backend() == sim::Backend::Cuda) GTEST_SKIP() << "CUDA contracts to FMA: not bitwise the CPU";
     const sim::Backend other = test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : sim::Backend::Cpu;
-    expect_same(a, run(s, other, steps, 2));
+    expect_same_frame(a, run(s, other, steps, 2));
 }
 
 TEST(Inflow, ResumedMidInflowIsBitwiseTheUninterruptedRun) {
@@ -161,7 +152,7 @@ TEST(Inflow, ResumedMidInflowIsBitwiseTheUninterruptedRun) {
     EXPECT_EQ(resumed.stats().active_particles, 4u + 2 * 49);
     EXPECT_EQ(resumed.stats().lost_particles, 0u);
     while (resumed.step_count() < 700) resumed.step();
-    expect_same(resumed.frame(), whole);
+    expect_same_frame(resumed.frame(), whole);
 }
 
 // The scene syntax end to end: a rate inflow into a cylinder and a total inflow into a sphere,
@@ -417,7 +408,7 @@ TEST(AgglomerateInflow, SameBitsForAnyThreadCountAndBothEnginesAndResumedAcrossA
     ASSERT_GT(a.contacts_pw, 0u);  // the granules reached the floor
     {
         const Frame b = run(s, test_backend(), steps, 2);
-        expect_same(a, b);
+        expect_same_frame(a, b);
         expect_same_bonds(a, b);
     }
     sim::Simulator first(s, options(2));
@@ -428,12 +419,12 @@ TEST(AgglomerateInflow, SameBitsForAnyThreadCountAndBothEnginesAndResumedAcrossA
     EXPECT_EQ(resumed.stats().active_particles, 24u);
     EXPECT_EQ(resumed.stats().lost_particles, 0u);
     while (resumed.step_count() < steps) resumed.step();
-    expect_same(resumed.frame(), a);
+    expect_same_frame(resumed.frame(), a);
     expect_same_bonds(resumed.frame(), a);
     if (test_backend() == sim::Backend::Cuda) GTEST_SKIP() << "CUDA contracts to FMA: not bitwise the CPU";
     const sim::Backend other = test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : sim::Backend::Cpu;
     const Frame c = run(s, other, steps, 2);
-    expect_same(a, c);
+    expect_same_frame(a, c);
     expect_same_bonds(a, c);
 }
 

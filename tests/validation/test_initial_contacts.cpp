@@ -53,21 +53,6 @@ Scene pressed_scene() {
     return s;
 }
 
-void expect_same_state(const Frame& a, const Frame& b) {
-    EXPECT_EQ(a.step, b.step);
-    EXPECT_TRUE(same_bits(a.position, b.position));
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-    EXPECT_TRUE(same_bits(a.orientation, b.orientation));
-    EXPECT_TRUE(same_bits(a.force, b.force));
-    EXPECT_TRUE(same_bits(a.torque, b.torque));
-    EXPECT_TRUE(same_bits(a.walls, b.walls));
-    EXPECT_TRUE(same_bits(a.history.pair_ids, b.history.pair_ids));
-    EXPECT_TRUE(same_bits(a.history.pair_tangential, b.history.pair_tangential));
-    EXPECT_TRUE(same_bits(a.history.wall_ids, b.history.wall_ids));
-    EXPECT_TRUE(same_bits(a.history.wall_tangential, b.history.wall_tangential));
-}
-
 TEST(InitialContacts, FrameBeforeTheFirstStepCountsTheStartingContacts) {
     const Scene s = pressed_scene();
     sim::Simulator sim(s, options(1));
@@ -110,7 +95,7 @@ TEST(InitialContacts, CountingChangesNoStateOfTheRun) {
         blind.step();
     }
     const Frame a = looked.frame(), b = blind.frame();
-    expect_same_state(a, b);
+    expect_same_frame(a, b);
     EXPECT_EQ(a.contacts_pp, b.contacts_pp);
     EXPECT_EQ(a.contacts_pw, b.contacts_pw);
     EXPECT_GT(a.history.pair_count(), 0u) << "the pressed contacts must still carry springs";
@@ -131,7 +116,7 @@ TEST(InitialContacts, ResumedFrameKeepsTheSavedCounts) {
     const Frame again = resumed.frame();
     EXPECT_EQ(again.contacts_pp, 1234u);
     EXPECT_EQ(again.contacts_pw, 567u);
-    expect_same_state(again, saved);
+    expect_same_frame(again, saved);
 }
 
 }  // namespace

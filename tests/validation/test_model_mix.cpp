@@ -53,21 +53,6 @@ Scene mixed_scene(bool fields) {
     return s;
 }
 
-void expect_same(const Frame& a, const Frame& b) {
-    EXPECT_EQ(a.step, b.step);
-    EXPECT_TRUE(same_bits(a.position, b.position));
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-    EXPECT_TRUE(same_bits(a.force, b.force));
-    EXPECT_TRUE(same_bits(a.torque, b.torque));
-    EXPECT_TRUE(same_bits(a.temperature, b.temperature));
-    EXPECT_EQ(a.history.pair_ids, b.history.pair_ids);
-    EXPECT_TRUE(same_bits(a.history.pair_tangential, b.history.pair_tangential));
-    EXPECT_TRUE(same_bits(a.history.pair_aux, b.history.pair_aux));
-    EXPECT_EQ(a.history.wall_ids, b.history.wall_ids);
-    EXPECT_TRUE(same_bits(a.history.wall_aux, b.history.wall_aux));
-}
-
 Frame run(const Scene& s, sim::SimulatorOptions o, int steps) {
     sim::Simulator sim(s, o);
     for (int k = 0; k < steps; ++k) sim.step();
@@ -105,18 +90,18 @@ TEST(ModelsMix, RestartContinuesBitwise) {
     ASSERT_FALSE(saved.temperature.empty());
     sim::Simulator resumed(s, options(1), saved);
     while (resumed.step_count() < 4000) resumed.step();
-    expect_same(resumed.frame(), reference);
+    expect_same_frame(resumed.frame(), reference);
 }
 
 TEST(ModelsMix, ThreadCountDoesNotChangeTheBits) {
     const Scene s = mixed_scene(true);
-    expect_same(run(s, options(1), 3000), run(s, options(2), 3000));
+    expect_same_frame(run(s, options(1), 3000), run(s, options(2), 3000));
 }
 
 TEST(ModelsMix, DeviceOnHostGivesTheCpuEnginesBits) {
     if (test_backend() == sim::Backend::Cuda) GTEST_SKIP() << "CUDA contracts to FMA: compared statistically elsewhere";
     const Scene s = mixed_scene(true);
-    expect_same(run(s, {2, sim::Backend::Cpu}, 3000), run(s, {2, sim::Backend::DeviceHost}, 3000));
+    expect_same_frame(run(s, {2, sim::Backend::Cpu}, 3000), run(s, {2, sim::Backend::DeviceHost}, 3000));
 }
 
 }  // namespace

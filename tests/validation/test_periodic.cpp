@@ -142,17 +142,6 @@ Scene gas_scene(int variant) {
     return s;
 }
 
-void expect_same(const Frame& a, const Frame& b, const std::string& what) {
-    EXPECT_TRUE(same_bits(a.position, b.position)) << what;
-    EXPECT_TRUE(same_bits(a.velocity, b.velocity)) << what;
-    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity)) << what;
-    EXPECT_TRUE(same_bits(a.force, b.force)) << what;
-    EXPECT_TRUE(same_bits(a.displacement, b.displacement)) << what;
-    EXPECT_TRUE(same_bits(a.history.pair_tangential, b.history.pair_tangential)) << what;
-    EXPECT_EQ(a.history.pair_ids, b.history.pair_ids) << what;
-    EXPECT_TRUE(same_bits(a.bond_force, b.bond_force)) << what;
-}
-
 // Wraps have happened when some displacement is not the plain difference of the positions.
 std::size_t wrapped_particles(const Scene& s, const Frame& f) {
     std::size_t n = 0;
@@ -170,16 +159,16 @@ TEST_P(PeriodicBits, EnginesThreadsAndResumeAcrossWrapsGiveTheSameBits) {
     ASSERT_GT(wrapped_particles(s, one), 20u) << "particles must cross the faces";
     ASSERT_GT(one.contacts_pp, 0u);
     EXPECT_EQ(one.broken_bond_count(), 0u);
-    expect_same(one, run(s, steps, 2), "1 vs 2 threads");
+    expect_same_frame(one, run(s, steps, 2), "1 vs 2 threads");
     const sim::Backend other = test_backend() == sim::Backend::Cpu ? sim::Backend::DeviceHost : sim::Backend::Cpu;
-    expect_same(one, run(s, steps, 2, other), "cpu vs device-host");
+    expect_same_frame(one, run(s, steps, 2, other), "cpu vs device-host");
     sim::Simulator first(s, options(1));
     for (std::uint64_t k = 0; k < cut; ++k) first.step();
     const Frame saved = first.frame();
     ASSERT_GT(wrapped_particles(s, saved), 5u) << "the resume must come after wraps";
     sim::Simulator resumed(s, options(2), saved);
     while (resumed.step_count() < steps) resumed.step();
-    expect_same(one, resumed.frame(), "resumed");
+    expect_same_frame(one, resumed.frame(), "resumed");
 }
 
 INSTANTIATE_TEST_SUITE_P(StaticShrinkingSheared, PeriodicBits, ::testing::Values(0, 1, 2));
@@ -384,7 +373,7 @@ Scene walls_gas_scene(bool shrinking) {
 }
 
 void expect_same_walls(const Frame& a, const Frame& b, const std::string& what) {
-    expect_same(a, b, what);
+    expect_same_frame(a, b, what);
     EXPECT_EQ(a.history.wall_ids, b.history.wall_ids) << what;
     EXPECT_TRUE(same_bits(a.history.wall_tangential, b.history.wall_tangential)) << what;
     ASSERT_EQ(a.walls.size(), b.walls.size());

@@ -1,8 +1,11 @@
 #pragma once
 // Small scene builders and probes shared by the validation tests.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "backend.hpp"
@@ -80,6 +83,66 @@ inline real sphere_mass(real rho, real r) { return rho * 4.0 / 3.0 * M_PI * r * 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// One value's bytes (for the members of a struct with padding, compared one by one).
+template <class T>
+bool same_bits(const T& a, const T& b) {
+    return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+// Every member of two frames has the same bits, the contact history and the bonds included: what
+// "the same results" means for threads, skins, memory orders, engines and resumed runs. Only the
+// skin tuner's factor is left out (results do not depend on the skin, and engines may tune it
+// apart). `what` names the comparison in a failure's message.
+inline void expect_same_frame(const Frame& a, const Frame& b, const std::string& what = "") {
+    EXPECT_EQ(a.step, b.step) << what;
+    EXPECT_TRUE(same_bits(a.time, b.time)) << what;
+    EXPECT_TRUE(same_bits(a.position, b.position)) << what << ": position";
+    EXPECT_TRUE(same_bits(a.velocity, b.velocity)) << what << ": velocity";
+    EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity)) << what << ": angular velocity";
+    EXPECT_TRUE(same_bits(a.orientation, b.orientation)) << what << ": orientation";
+    EXPECT_TRUE(same_bits(a.force, b.force)) << what << ": force";
+    EXPECT_TRUE(same_bits(a.torque, b.torque)) << what << ": torque";
+    EXPECT_EQ(a.active, b.active) << what << ": active";
+    EXPECT_TRUE(same_bits(a.temperature, b.temperature)) << what << ": temperature";
+    EXPECT_TRUE(same_bits(a.displacement, b.displacement)) << what << ": displacement";
+    EXPECT_EQ(a.contacts_pp, b.contacts_pp) << what;
+    EXPECT_EQ(a.contacts_pw, b.contacts_pw) << what;
+    // Members one by one: WallState and BondState have padding.
+    ASSERT_EQ(a.walls.size(), b.walls.size()) << what;
+    for (std::size_t w = 0; w < a.walls.size(); ++w) {
+        const WallState &x = a.walls[w], &y = b.walls[w];
+        EXPECT_TRUE(same_bits(x.offset, y.offset) && same_bits(x.rotation, y.rotation) &&
+                    same_bits(x.velocity, y.velocity) && same_bits(x.angular_velocity, y.angular_velocity) &&
+                    same_bits(x.force, y.force) && same_bits(x.torque, y.torque) &&
+                    x.motion_interval == y.motion_interval &&
+                    same_bits(x.motion_interval_start, y.motion_interval_start))
+            << what << ": wall " << w;
+    }
+    const ContactHistory &h = a.history, &g = b.history;
+    EXPECT_EQ(h.valid, g.valid) << what;
+    EXPECT_EQ(h.pair_ids, g.pair_ids) << what << ": contact pairs";
+    EXPECT_TRUE(same_bits(h.pair_tangential, g.pair_tangential)) << what << ": pair springs";
+    EXPECT_TRUE(same_bits(h.pair_aux, g.pair_aux)) << what << ": pair model state";
+    EXPECT_TRUE(same_bits(h.pair_rolling, g.pair_rolling)) << what << ": pair rolling springs";
+    EXPECT_EQ(h.wall_ids, g.wall_ids) << what << ": wall contacts";
+    EXPECT_TRUE(same_bits(h.wall_tangential, g.wall_tangential)) << what << ": wall springs";
+    EXPECT_TRUE(same_bits(h.wall_aux, g.wall_aux)) << what << ": wall model state";
+    EXPECT_TRUE(same_bits(h.wall_rolling, g.wall_rolling)) << what << ": wall rolling springs";
+    EXPECT_TRUE(same_bits(a.bond_force, b.bond_force)) << what << ": bond force";
+    EXPECT_TRUE(same_bits(a.bond_strain, b.bond_strain)) << what << ": bond strain";
+    ASSERT_EQ(a.bond_state.size(), b.bond_state.size()) << what;
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.bond_state.size(); ++i) {
+        const BondState &x = a.bond_state[i], &y = b.bond_state[i];
+        differ += !(same_bits(x.tangential_displacement, y.tangential_displacement) &&
+                    same_bits(x.torsion_moment, y.torsion_moment) && same_bits(x.bending_moment, y.bending_moment) &&
+                    same_bits(x.axis, y.axis) && same_bits(x.tangential_plastic, y.tangential_plastic) &&
+                    same_bits(x.normal_plastic_strain, y.normal_plastic_strain) &&
+                    same_bits(x.model_state, y.model_state) && x.broken == y.broken);
+    }
+    EXPECT_EQ(differ, 0u) << what << ": bonds whose state differs";
 }
 
 }  // namespace kiesel::testing

@@ -59,7 +59,7 @@ endif()
 if(KIESEL_HAVE_CUDA)
   target_sources(kiesel_sim PRIVATE device/device_engine_cuda.cu)
   target_compile_definitions(kiesel_sim PRIVATE KIESEL_HAVE_CUDA)
-  # --threads=0: nvcc compiles the architectures (CMAKE_CUDA_ARCHITECTURES, two by default) in
+  # --threads=0: nvcc compiles the architectures (CMAKE_CUDA_ARCHITECTURES, where several are given) in
   # parallel, one per core; this one file is most of a clean build's time.
   set_source_files_properties(device/device_engine_cuda.cu PROPERTIES
     COMPILE_OPTIONS "--expt-relaxed-constexpr;-Xcudafe=--diag_suppress=esa_on_defaulted_function_ignored;--threads=0")

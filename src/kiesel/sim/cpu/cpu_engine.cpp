@@ -198,21 +198,18 @@ public:
         if (periodic_) f.displacement = in_id_order(displacement_);
         return f;
     }
-    // A per-particle array in id order (the engine's arrays are in memory order).
+    // A per-particle array in id order (the engine's arrays are in memory order): id i takes
+    // slot[i]'s entry.
     template <class T>
-    std::vector<T> in_id_order(const std::vector<T>& a) const {
-        if (order_.identity()) return a;
-        std::vector<T> out(a.size());
-        for (std::size_t m = 0; m < a.size(); ++m) out[order_.id[m]] = a[m];
-        return out;
+    std::vector<T> in_id_order(std::vector<T> a) const {
+        if (!order_.identity()) move_entries(a, order_.slot);
+        return a;
     }
-    // An array in id order (a frame's) into memory order.
+    // An array in id order (a frame's) into memory order: slot m takes id[m]'s entry.
     template <class T>
-    std::vector<T> in_memory_order(const std::vector<T>& a) const {
-        if (order_.identity()) return a;
-        std::vector<T> out(a.size());
-        for (std::size_t m = 0; m < a.size(); ++m) out[m] = a[order_.id[m]];
-        return out;
+    std::vector<T> in_memory_order(std::vector<T> a) const {
+        if (!order_.identity()) move_entries(a, order_.id);
+        return a;
     }
 
     // The saved contacts become the "previous" lists; the first step's

@@ -78,7 +78,8 @@ inline std::vector<std::uint32_t> inverse_order(const std::vector<std::uint32_t>
     return to;
 }
 
-// A per-entry array of a CSR list moved with its rows: out[k] = a[source[k]].
+// An array gathered: out[k] = a[source[k]] (a CSR list's entries moved with its rows, or a
+// per-particle array between id and memory order).
 template <class T>
 void move_entries(std::vector<T>& a, const std::vector<std::uint32_t>& source) {
     std::vector<T> out(source.size());
