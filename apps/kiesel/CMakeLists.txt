@@ -9,6 +9,7 @@ add_library(kiesel_cli STATIC
   cmd_agglomerate.cpp
   cmd_generate.cpp
   cmd_analyze.cpp
+  cmd_scene.cpp
   progress.cpp
   signals.cpp
 )

@@ -19,5 +19,6 @@ void add_file_command(CLI::App& app, CommandAction& action);
 void add_agglomerate_command(CLI::App& app, CommandAction& action);
 void add_generate_command(CLI::App& app, CommandAction& action);
 void add_analyze_command(CLI::App& app, CommandAction& action);
+void add_scene_command(CLI::App& app, CommandAction& action);
 
 }  // namespace kiesel::cli

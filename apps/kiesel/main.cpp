@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
                     "  kiesel file check hopper.h5             integrity of a results file (also cut, thin, merge)\n"
                     "  kiesel agglomerate granule.yaml ...     a bonded spherical agglomerate for scenes\n"
                     "  kiesel generate bed.yaml -o bed.csv     a scene's packing, as CSV\n"
+                    "  kiesel scene write bed.yaml -o out.yaml the scene expanded, as the scene writer saves it\n"
                     "  kiesel analyze hopper.h5 spec.yaml     statistics, distributions, mixing, porosity\n"
                     "  kiesel COMMAND --help                   options of one command\n"
                     "\n") +
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     add_agglomerate_command(app, action);
     add_generate_command(app, action);
     add_analyze_command(app, action);
+    add_scene_command(app, action);
 
     try {
         app.parse(argc, argv);

@@ -20,6 +20,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/geometry/shapes.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/io/scene/scene_writer.hpp"
 #include "numpy_views.hpp"
 #include "scene_holder.hpp"
 
@@ -255,6 +256,20 @@ void bind_scene(py::module_& m) {
             "text", [](const SceneHolder& h) { return h.scene.source_text; },
             "the YAML text read; '' once the scene was changed in code")
         .def_property_readonly("changed", [](const SceneHolder& h) { return h.changed; })
+        .def(
+            "to_yaml",
+            [](const SceneHolder& h) {
+                return io::write_scene_yaml(h.scene, {h.scene.source_text, {}});
+            },
+            "The scene as YAML that reads back to the same scene, every number to the bit (docs/scene.md, \"Saving "
+            "scenes\"): expanded (particles, meshes and inflows written out), self-contained; the leading comments "
+            "of the text it was read from are kept while it is unchanged.")
+        .def(
+            "save",
+            [](const SceneHolder& h, const std::filesystem::path& path) {
+                io::save_scene(h.scene, path.string(), {h.scene.source_text, {}});
+            },
+            py::arg("path"), "Writes to_yaml() to the file `path` (replaced).")
         .def_property_readonly("warnings", [](const SceneHolder& h) { return h.scene.warnings; })
         .def_property(
             "time_step", [](const SceneHolder& h) { return h.scene.time_step; },

@@ -77,7 +77,9 @@ def test_a_scene_built_in_code_runs_and_falls_freely(tmp_path):
     s.add_wall("floor", *kiesel.plane_mesh([0, 0, 0], [0, 0, 1], 0.1), material="glass")
     summary = kiesel.run(s, output=str(tmp_path / "code.h5"))
     r = kiesel.Results(str(tmp_path / "code.h5"))
-    assert summary.completed and len(r) == 3 and r.scene_text == ""
+    # The results hold the scene writer's text of the scene (so that the run can be resumed).
+    assert summary.completed and len(r) == 3 and r.scene_text == s.to_yaml().replace(
+        "simulation:", "# written by the scene writer for this run\nsimulation:", 1)
     end = r[-1]
     t = end.time
     # Free fall, 4.9 mm in 0.02 s: z = z0 - g t^2 / 2; the leap-frog's half-step start shifts it by

@@ -167,7 +167,7 @@ TEST_F(CliTest, UsageErrorsAreOneErrorLineNamingOptionValueAndRange) {
         {"frobnicate",
          "error: unknown command 'frobnicate'; the commands are run, info, export, models, file, agglomerate, "
          "generate, "
-         "analyze (see "
+         "analyze, scene (see "
          "'kiesel --help')"},
         {"frobnicate --threads 2", "error: unknown command 'frobnicate'"},
         {"", "error: missing command: give one of run, info, export, models, file"},

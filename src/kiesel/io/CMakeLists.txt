@@ -16,6 +16,9 @@ add_library(kiesel_scene STATIC
   scene/bond_blocks.cpp
   scene/periodic_domain.cpp
   scene/inflow_blocks.cpp
+  scene/inflow_insertions.cpp
+  scene/scene_writer.cpp
+  scene/scene_writer_sections.cpp
   scene/gap_pairs.cpp
   scene/agglomerate_file.cpp
   scene/temperature_laws.cpp

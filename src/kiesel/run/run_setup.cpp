@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "kiesel/core/limits.hpp"
 #include "kiesel/io/results/results_tools.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
+#include "kiesel/io/scene/scene_writer.hpp"
 #include "kiesel/run/disk_check.hpp"
 #include "kiesel/run/memory_check.hpp"
 #include "kiesel/sim/initial_checks.hpp"
@@ -102,6 +104,27 @@ RunSetup setup_run(const std::string& scene_file, const RunOptions& options) {
 RunSetup setup_run(Scene scene, const RunOptions& options) {
     const Clock::time_point started = Clock::now();
     const std::string source = scene.source_file;
+    // A scene built or changed in code has no text of its own: store the text the scene writer
+    // gives it, which reads back to this scene, so that `kiesel run --resume` can re-read it. That
+    // text names no library (it holds their materials itself), so the run stores none.
+    std::string stored_text_problem;
+    if (scene.source_text.empty()) {
+        try {
+            std::string text = io::write_scene_yaml(scene, {{}, {"written by the scene writer for this run"}});
+            if (text.size() <= kMaxStoredTextBytes) {
+                scene.source_text = std::move(text);
+                scene.libraries.clear();
+            } else {
+                stored_text_problem = fmt::format("its text would be {} MiB, more than a results file stores ({} MiB)",
+                                                  text.size() >> 20, kMaxStoredTextBytes >> 20);
+            }
+        } catch (const std::exception& e) {
+            stored_text_problem = e.what();
+        }
+    }
+    if (!stored_text_problem.empty())
+        scene.warnings.push_back("the scene cannot be written as YAML (" + stored_text_problem +
+                                 "): the results file holds no scene text, and the run cannot be resumed");
     return checked(std::move(scene), std::nullopt, source, source, source.empty() ? "" : stem(source) + ".h5", options,
                    started);
 }

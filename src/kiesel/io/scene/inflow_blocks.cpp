@@ -40,7 +40,7 @@ void Parser::read_inflows(const Field& f) {
     for (std::size_t index = 0; index < items.size(); ++index) {
         const Field& item = items[index];
         const MapView m = map(item, {"name", "volume", "mixture", "agglomerate", "start", "end", "rate", "per_step",
-                                     "total", "velocity", "angular_velocity", "seed", "max_tries"});
+                                     "total", "velocity", "angular_velocity", "seed", "max_tries", "insertions"});
         InflowSpec spec;
         spec.name = m.has("name") ? name(m.get("name")) : fmt::format("inflow[{}]", index);
         for (const InflowSpec& other : scene_.inflows)
@@ -48,6 +48,11 @@ void Parser::read_inflows(const Field& f) {
 
         // Where and what: a volume of `volumes`; a mixture of `mixtures` or an agglomerate.
         spec.volume = scene_.volumes[static_cast<std::size_t>(volume_ref(required(m, "volume")))];
+        if (m.has("insertions")) {  // the scene writer's form: the insertions as drawn
+            read_inflow_insertions(m, item, spec);
+            scene_.inflows.push_back(std::move(spec));
+            continue;
+        }
         if (m.has("mixture") == m.has("agglomerate"))
             fail(m.has("mixture") ? m.get("agglomerate") : item,
                  "give exactly one of mixture (single spheres) and agglomerate (bonded agglomerates)");

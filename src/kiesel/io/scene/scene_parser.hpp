@@ -73,6 +73,11 @@ Field map_entry(const Field& parent, const YAML::Node& key, const YAML::Node& va
 YAML::Node load_yaml(const std::string& text, const std::string& name);
 // At most this many particles in a scene, from all its particle blocks (particle_blocks.cpp says why).
 inline constexpr std::int64_t kMaxSceneParticles = 100'000'000;
+
+// Whether a vector (quaternion) of squared length n2 is a unit one to rounding, and is then taken as
+// given rather than normalised: normalising a unit vector again can move its last bit, and the scene
+// writer writes the normalised values, which must read back to the same bits.
+inline bool unit_to_rounding(double n2) { return n2 >= 1 - 0x1p-50 && n2 <= 1 + 0x1p-50; }
 // Portable uniform double in [0, 1): the top 53 bits of the 64-bit draw (particle_blocks.cpp).
 double uniform01(std::mt19937_64& gen);
 // The folders a shipped library's name is looked up in: KIESEL_LIBRARY_PATH, the installed and the
@@ -252,10 +257,14 @@ private:
     std::set<std::pair<int, int>> scene_pairs_;  // the pairs the scene's interactions give
     // --- inflow: particles inserted during the run (inflow_blocks.cpp) ---------------
     void read_inflows(const Field& f);
+    // An inflow written out by the scene writer (`insertions`: steps, reserved particles and bonds as
+    // drawn), which re-reads to the same InflowSpec and reserved slots (inflow_insertions.cpp).
+    void read_inflow_insertions(const MapView& m, const Field& item, InflowSpec& spec);
 
     // --- walls: plane, box, cylinder, stl (wall_shapes.cpp) -------------------------
     void read_walls(const Field& f);
     TriangleMesh read_wall_shape(const std::string& kind, const Field& f);  // adds STL warnings to scene_
+    TriangleMesh read_inline_mesh(const Field& f) const;  // `mesh: {vertices, triangles}`, taken as given
     // --- wall motion programs (wall_motion.cpp) ----------------------------------------
     // Reads `motion` into w.motion (w's mesh and rotation_center are read already).
     void read_wall_motion(const Field& f, WallSpec& w) const;

@@ -10,8 +10,8 @@
 namespace kiesel::io::scene_detail {
 
 VolumeSpec Parser::read_volume(const Field& item) {
-    static const std::vector<std::string> shapes = {"box", "cylinder", "sphere", "stl"};
-    const MapView m = map(item, {"name", "box", "cylinder", "sphere", "stl"});
+    static const std::vector<std::string> shapes = {"box", "cylinder", "sphere", "stl", "mesh"};
+    const MapView m = map(item, {"name", "box", "cylinder", "sphere", "stl", "mesh"});
     VolumeSpec v;
     v.name = name(required(m, "name"));
     const Field* shape = nullptr;
@@ -20,11 +20,13 @@ VolumeSpec Parser::read_volume(const Field& item) {
         if (k == "name") continue;
         if (shape)
             fail(body.key_line, body.path,
-                 "a volume has exactly one shape key (box, cylinder, sphere, stl); '" + kind + "' is already given");
+                 "a volume has exactly one shape key (box, cylinder, sphere, stl, mesh); '" + kind +
+                     "' is already given");
         shape = &body;
         kind = k;
     }
-    if (!shape) fail(item.line, item.path, "missing shape: a volume needs one of the keys box, cylinder, sphere, stl");
+    if (!shape)
+        fail(item.line, item.path, "missing shape: a volume needs one of the keys box, cylinder, sphere, stl, mesh");
     const Field& f = *shape;
     if (kind == "box") {
         const MapView b = map(f, {"min", "max"});
@@ -43,7 +45,7 @@ VolumeSpec Parser::read_volume(const Field& item) {
             const Field af = c.get("axis");
             v.axis = vec3(af);
             if (norm2(v.axis) == 0) fail(af, "the axis must not be zero");
-            v.axis = v.axis / norm(v.axis);
+            if (!unit_to_rounding(norm2(v.axis))) v.axis = v.axis / norm(v.axis);
         }
         v.radius = positive(required(c, "radius"));
         v.height = positive(required(c, "height"));
@@ -54,7 +56,7 @@ VolumeSpec Parser::read_volume(const Field& item) {
         v.radius = positive(required(s, "radius"));
     } else {
         v.shape = VolumeShape::mesh;
-        v.mesh = read_wall_shape("stl", f);  // file, scale, offset: as a wall's STL
+        v.mesh = kind == "mesh" ? read_inline_mesh(f) : read_wall_shape("stl", f);  // as a wall's STL or mesh
     }
     try {
         (void)geometry::Volume(v);  // refuses what encloses nothing, an open mesh first of all

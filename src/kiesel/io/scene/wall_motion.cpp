@@ -57,7 +57,7 @@ Vec3 Parser::axis_of(const Field& f) const {
     }
     const Vec3 v = vec3(f);
     if (!(norm2(v) > 0)) fail(f, "the axis must not be zero");
-    return v / norm(v);
+    return unit_to_rounding(norm2(v)) ? v : v / norm(v);
 }
 
 MotionRates Parser::motion_rates(const MapView& m, const WallSpec& w) const {

@@ -23,6 +23,29 @@ constexpr std::int64_t kMaxCylinderSegments = 100'000;
 
 }  // namespace
 
+// A mesh written out in the scene (the scene writer's form of every wall and mesh volume, which keeps
+// the mesh to the bit): taken as given, vertices as they are, no welding, no facet dropped.
+TriangleMesh Parser::read_inline_mesh(const Field& f) const {
+    const MapView m = map(f, {"vertices", "triangles"});
+    TriangleMesh mesh;
+    for (const Field& v : list(required(m, "vertices"))) mesh.vertices.push_back(vec3(v));
+    const Field tf = required(m, "triangles");
+    const auto n = static_cast<std::int64_t>(mesh.vertices.size());
+    for (const Field& t : list(tf)) {
+        if (!t.node.IsSequence() || t.node.size() != 3)
+            fail(t, "expected a triangle [i, j, k] of 3 vertex indices, got " + describe(t.node));
+        std::array<std::uint32_t, 3> tri{};
+        const std::vector<Field> ijk = list(t);
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (n == 0) fail(ijk[k], "the mesh has no vertices");
+            tri[k] = static_cast<std::uint32_t>(integer(ijk[k], 0, n - 1));
+        }
+        mesh.triangles.push_back(tri);
+    }
+    if (mesh.triangles.empty()) fail(tf, "the mesh has no triangles");
+    return mesh;
+}
+
 TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) {
     // The shape functions may reject arguments themselves: report that at the shape, not as a crash.
     auto guarded = [&](auto&& make) -> geometry::TriangleMesh {
@@ -73,6 +96,7 @@ TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) {
         return guarded(
             [&] { return geometry::make_cylinder(base, axis / norm(axis), radius, height, segments, bottom, top); });
     }
+    if (kind == "mesh") return read_inline_mesh(f);
     // stl
     const MapView m = map(f, {"file", "scale", "offset"});
     const Field file_f = required(m, "file");
@@ -101,12 +125,12 @@ TriangleMesh Parser::read_wall_shape(const std::string& kind, const Field& f) {
 }
 
 void Parser::read_walls(const Field& f) {
-    static const std::vector<std::string> shapes = {"plane", "box", "cylinder", "stl", "library"};
+    static const std::vector<std::string> shapes = {"plane", "box", "cylinder", "stl", "mesh", "library"};
     std::map<std::string, int> name_lines;
     std::size_t k = 0;
     for (const Field& item : list(f)) {
-        const MapView m = map(item, {"name", "material", "plane", "box", "cylinder", "stl", "library", "velocity",
-                                     "angular_velocity", "rotation_center", "motion"});
+        const MapView m = map(item, {"name", "material", "plane", "box", "cylinder", "stl", "mesh", "library",
+                                     "velocity", "angular_velocity", "rotation_center", "motion"});
         WallSpec w;
         const Field name_f = m.get("name");
         w.name = m.has("name") ? name(name_f) : fmt::format("wall{}", k);
@@ -120,14 +144,14 @@ void Parser::read_walls(const Field& f) {
         for (const auto& s : shapes) {
             if (!m.has(s)) continue;
             if (shape)
-                fail(*m.find(s), "a wall has exactly one shape key (plane, box, cylinder, stl, library); '" + kind +
-                                     "' is already given");
+                fail(*m.find(s), "a wall has exactly one shape key (plane, box, cylinder, stl, mesh, library); '" +
+                                     kind + "' is already given");
             shape = m.find(s);
             kind = s;
         }
         if (!shape)
             fail(item.line, item.path,
-                 "missing shape: a wall needs one of the keys plane, box, cylinder, stl, library");
+                 "missing shape: a wall needs one of the keys plane, box, cylinder, stl, mesh, library");
         w.mesh = kind == "library" ? library_mesh(*shape) : read_wall_shape(kind, *shape);
         if (m.has("velocity")) w.velocity = vec3(m.get("velocity"));
         if (m.has("angular_velocity")) w.angular_velocity = vec3(m.get("angular_velocity"));

@@ -188,7 +188,8 @@ Quat Parser::quaternion(const Field& f) const {
         c[i] = *x;
     }
     if (c[0] == 0 && c[1] == 0 && c[2] == 0 && c[3] == 0) fail(f, want);
-    return normalized(Quat{c[0], c[1], c[2], c[3]});
+    const Quat q{c[0], c[1], c[2], c[3]};
+    return unit_to_rounding(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) ? q : normalized(q);
 }
 
 std::string Parser::resolve(const std::string& path) const {
