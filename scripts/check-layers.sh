@@ -25,7 +25,7 @@ allowed = {
     "nsearch": {"core", "geometry"},
     "sim": {"core", "models", "catalog", "geometry", "integrate", "contact", "nsearch"},
     "io": {"core", "catalog", "geometry"},
-    "run": {"core", "sim", "io"},
+    "run": {"core", "sim", "io", "analysis"},  # the monitors: the analysers at every save
     "analysis": {"core", "geometry", "io", "catalog", "nsearch", "models"},
     "apps": {"core", "catalog", "io", "run", "analysis"},
     "bench": {"core", "geometry", "sim"},

@@ -147,6 +147,9 @@ int run_scene(const RunOptions& o) {
 
     if (!o.quiet) {
         fmt::print("{}\n", run::start_line(runner->scene(), runner->plan()));
+        if (!runner->plan().monitors_output.empty())
+            fmt::print("Monitors: {} columns, a row per saved frame in {}\n", runner->setup().monitors->names().size(),
+                       runner->plan().monitors_output);
         std::fflush(stdout);
     }
 

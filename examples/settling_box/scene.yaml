@@ -73,3 +73,28 @@ walls:
   - name: box
     material: steel
     box: {min: [0, 0, 0], max: [0.04, 0.04, 0.05], open_top: true}
+# Live monitors (docs/analysis.md#monitors): evaluated at every save into
+# out/settling_box_monitors.csv (time [s], then one column per value).
+monitors:
+  - name: speed                  # how fast the bed comes to rest
+    target: particles
+    quantity: velocity
+    statistics: [mean, max]
+  - name: glass_height           # the glass layer sinking into the polymer beads
+    target: particles
+    quantity: position
+    component: z
+    statistics: [mean, min]
+    filter: {materials: glass}
+  - name: box                    # the weight on the box (its column: box.box_force_z)
+    target: walls
+    quantity: force
+    component: z
+  - name: contacts
+    target: contacts_pp
+    quantity: number
+  - name: mixing                 # Lacey index of the two sizes: 0 segregated, 1 mixed
+    target: mixing
+    quantity: lacey
+    species: {by: size, size_edges: [1.0e-3, 1.7e-3, 2.1e-3]}
+    cell_size: 8.0e-3

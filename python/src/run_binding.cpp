@@ -29,15 +29,23 @@ struct RunJob {
     run::RunPlan plan;
     std::vector<std::string> warnings;
     std::string input;
-    std::optional<run::RunSetup> setup;  // until executed
+    std::vector<std::string> monitor_columns;  // the monitors' table's header ("name [unit]"), empty without
+    std::optional<run::RunSetup> setup;        // until executed
     bool executed = false;
 
-    explicit RunJob(run::RunSetup s) : plan(s.plan), warnings(s.warnings), input(s.input), setup(std::move(s)) {}
+    explicit RunJob(run::RunSetup s) : plan(s.plan), warnings(s.warnings), input(s.input) {
+        if (s.monitors)
+            for (std::size_t c = 0; c < s.monitors->names().size(); ++c)
+                monitor_columns.push_back(s.monitors->names()[c] +
+                                          (s.monitors->units()[c].empty() ? "" : " [" + s.monitors->units()[c] + "]"));
+        setup.emplace(std::move(s));
+    }
 };
 
 struct ProgressReport {
     run::Progress p;
     bool final = false;
+    std::shared_ptr<const std::vector<std::string>> monitor_columns;  // the names of p.monitors
 
     double fraction() const {
         const double steps = static_cast<double>(p.last_step - p.first_step);
@@ -107,6 +115,16 @@ void bind_run(py::module_& m) {
         .def_property_readonly("verlet_rebuilds", [](const ProgressReport& r) { return r.p.stats.verlet_rebuilds; })
         .def_property_readonly("broken_bonds", [](const ProgressReport& r) { return r.p.stats.broken_bonds; })
         .def_property_readonly(
+            "monitors",
+            [](const ProgressReport& r) {
+                py::dict out;
+                for (std::size_t c = 0; c < r.p.monitors.size() && c < r.monitor_columns->size(); ++c)
+                    out[py::str((*r.monitor_columns)[c])] = r.p.monitors[c];
+                return out;
+            },
+            "The scene's monitors at the latest saved frame, by column ('time [s]' first; Run.monitor_columns); "
+            "empty without monitors and before the first")
+        .def_property_readonly(
             "skin", [](const ProgressReport& r) { return r.p.stats.skin; }, "m")
         .def("__repr__", [](const ProgressReport& r) {
             return "<kiesel.Progress step " + std::to_string(r.p.step) + " of " + std::to_string(r.p.last_step) + ">";
@@ -141,6 +159,16 @@ void bind_run(py::module_& m) {
         .def_property_readonly("warnings", [](const RunJob& j) { return j.warnings; })
         .def_property_readonly("input", [](const RunJob& j) { return j.input; })
         .def_property_readonly("output", [](const RunJob& j) { return j.plan.output; })
+        .def_property_readonly(
+            "monitors",
+            [](const RunJob& j) -> py::object {
+                if (j.plan.monitors_output.empty()) return py::none();
+                return py::str(j.plan.monitors_output);
+            },
+            "The monitors' table (CSV, a row per saved frame: docs/analysis.md), None when the scene has no monitors")
+        .def_property_readonly(
+            "monitor_columns", [](const RunJob& j) { return j.monitor_columns; },
+            "The monitors' table's header: 'time [s]' then each monitor's columns")
         .def_property_readonly("first_step", [](const RunJob& j) { return j.plan.first_step; })
         .def_property_readonly("last_step", [](const RunJob& j) { return j.plan.last_step; })
         .def_property_readonly("save_every", [](const RunJob& j) { return j.plan.save_every; })
@@ -173,6 +201,7 @@ void bind_run(py::module_& m) {
                         control->request_stop();
                     }
                 };
+                const auto monitor_columns = std::make_shared<const std::vector<std::string>>(job.monitor_columns);
                 run::RunCallbacks callbacks;
                 callbacks.progress_interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                     std::chrono::duration<double>(interval));
@@ -183,7 +212,7 @@ void bind_run(py::module_& m) {
                         control->request_stop();
                         return;
                     }
-                    call(progress, ProgressReport{p, final});
+                    call(progress, ProgressReport{p, final, monitor_columns});
                 };
                 if (!on_frame.is_none())
                     callbacks.on_frame = [&](const Frame& f) {

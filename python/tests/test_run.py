@@ -157,3 +157,27 @@ def test_ctrl_c_stops_the_run_and_raises_keyboard_interrupt(tmp_path, scenes):
         timer.cancel()
     r = kiesel.Results(str(out))
     assert len(r) >= 2 and r[-1].step < 2_000_000
+
+
+def test_a_run_with_monitors_says_where_their_table_is(tmp_path, scenes):
+    scene = tmp_path / "monitored.yaml"
+    scene.write_text((scenes / "box.yaml").read_text() +
+                     "monitors:\n"
+                     "  - {name: speed, target: particles, quantity: velocity, statistics: [mean, max]}\n"
+                     "  - {name: floor, target: walls, quantity: force, component: z}\n")
+    job = kiesel.Run(str(scene), output=str(tmp_path / "m.h5"), until=2.0e-3)
+    assert job.monitors == str(tmp_path / "m_monitors.csv")
+    assert job.monitor_columns == ["time [s]", "speed.velocity_magnitude_mean [m/s]",
+                                   "speed.velocity_magnitude_max [m/s]", "floor.box_force_z [N]"]
+    reports = []
+    summary = job.execute(progress=lambda p: reports.append(p.monitors), progress_interval=0)
+    assert summary.monitors == job.monitors
+    # The latest row at each report: empty only before the writer thread computed the first.
+    assert reports and all(not r or list(r) == job.monitor_columns for r in reports)
+    assert all(r["time [s]"] in (0.0, 1.0e-3, 2.0e-3) for r in reports if r)
+    lines = (tmp_path / "m_monitors.csv").read_text().splitlines()
+    assert lines[0] == ",".join(job.monitor_columns)
+    assert len(lines) == 1 + summary.frames == 4  # 0, 1, 2 ms
+    with h5py.File(tmp_path / "m.h5", "r") as f:
+        assert [float(r.split(",")[0]) for r in lines[1:]] == list(f["frames/time"][()])
+    assert kiesel.Run(str(scenes / "box.yaml"), output=str(tmp_path / "n.h5")).monitors is None

@@ -5,8 +5,9 @@
 #   {core, geometry} <- nsearch
 #   {contact, nsearch, integrate, catalog} <- sim (the engines)
 #   {catalog, geometry} <- io/scene;  core <- io/results;  {io/results, geometry} <- io/export
-#   {sim, io} <- run (the run protocol: results file, cadence, stop, callbacks)
 #   {io, geometry, nsearch, catalog, models} <- analysis (analysers over results files)
+#   {sim, io, analysis} <- run (the run protocol: results file, cadence, stop, callbacks; the
+#                               scene's monitors are evaluated by the analysers at every save)
 #   {run, analysis} <- apps (kiesel_cli, the `kiesel` program)
 add_library(kiesel_core INTERFACE)
 target_link_libraries(kiesel_core INTERFACE kiesel_options)
@@ -22,5 +23,5 @@ target_link_libraries(kiesel_contact INTERFACE kiesel_models kiesel_geometry kie
 add_subdirectory(nsearch)
 add_subdirectory(sim)
 add_subdirectory(io)
-add_subdirectory(run)
 add_subdirectory(analysis)
+add_subdirectory(run)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -13,7 +14,9 @@
 #include "kiesel/analysis/analysis.hpp"
 #include "kiesel/analysis/contact_search.hpp"
 #include "kiesel/analysis/mixing.hpp"
+#include "kiesel/analysis/monitor.hpp"
 #include "kiesel/analysis/sphere_overlap.hpp"
+#include "kiesel/analysis/static_data.hpp"
 #include "kiesel/analysis/statistics.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/frame.hpp"
@@ -22,7 +25,6 @@
 #include "kiesel/io/results/frame_interpolation.hpp"
 #include "kiesel/io/results/results_check.hpp"
 #include "kiesel/io/results/results_reader.hpp"
-#include "kiesel/io/scene/scene_reader.hpp"
 
 namespace kiesel::analysis {
 
@@ -178,7 +180,7 @@ struct Sym {
 
 // Everything an analysis needs from the file besides the frames.
 struct Context {
-    const io::ResultsReader& r;
+    const StaticData& r;
     const Request& req;
     std::string file;
     QuantityInfo q;
@@ -215,18 +217,15 @@ VolumeSpec region_spec(const Context& ctx, const Region& g) {
         v.radius = g.radius;
         v.height = g.height;
     } else if (g.shape == "named") {
-        // The scene's volumes, from the scene text stored in the file: its CSV and STL files are
-        // looked for beside the scene file the run read (as `kiesel run --resume` does).
-        Scene scene;
-        const std::string& abs = ctx.r.source_file_absolute();
-        const std::string dir = abs.empty() ? "" : std::filesystem::path(abs).parent_path().string();
+        // The scene's volumes (of a file: from the scene text it stores).
+        std::vector<VolumeSpec> volumes;
         try {
-            scene = io::parse_scene(ctx.r.scene_text(), ctx.r.source_file(), dir);
+            volumes = ctx.r.volumes();
         } catch (const InputError& e) {
             bad(ctx.file, field, "cannot read the volumes of the scene stored in the file: " + std::string(e.what()));
         }
         std::string names;
-        for (const VolumeSpec& s : scene.volumes) {
+        for (const VolumeSpec& s : volumes) {
             if (s.name == g.name) return s;
             names += (names.empty() ? "" : ", ") + s.name;
         }
@@ -240,10 +239,7 @@ VolumeSpec region_spec(const Context& ctx, const Region& g) {
     return v;
 }
 
-Context make_context(const io::ResultsReader& r, const Request& req, const std::string& file) {
-    // Damaged static data (a material index out of range, a bond id past the particles) would
-    // index out of bounds below: refused, as `kiesel info` refuses it.
-    io::require_valid_static_data(r);
+Context make_context(const StaticData& r, const Request& req, const std::string& file) {
     Context ctx{r, req, file, info_of(file, req.target, req.quantity), "", {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
     ctx.component = component_of(file, ctx.q, req.component);
     const std::size_t n = r.particle_count();
@@ -310,7 +306,7 @@ Context make_context(const io::ResultsReader& r, const Request& req, const std::
         if (qn == "force") d.push_back("force");
         if (qn == "torque") d.push_back("torque");
         if (qn == "temperature") {
-            if (!r.contents().temperature)
+            if (!r.has_temperature())
                 bad(file, "quantity", "the file has no temperatures (the run had no thermal model)");
             d.push_back("temperature");
         }
@@ -360,7 +356,7 @@ bool selected(const Context& ctx, const Frame& f, std::size_t i) {
     return f.active[i] && ctx.static_pass[i] && (!ctx.volume || ctx.volume->inside(f.position[i]));
 }
 
-std::vector<TriangleMesh> wall_meshes(const io::ResultsReader& r, const Frame& f) {
+std::vector<TriangleMesh> wall_meshes(const StaticData& r, const Frame& f) {
     std::vector<TriangleMesh> out;
     for (std::size_t w = 0; w < r.wall_count(); ++w) {
         const WallSpec& spec = r.walls()[w];
@@ -689,8 +685,8 @@ Values evaluate(const Context& ctx, const Frame& f) {
 // Reads the frames (or interpolated states) a request asks for, one at a time.
 class FrameSource {
 public:
-    explicit FrameSource(const Context& ctx) : ctx_(ctx) {
-        const std::vector<double> t = ctx.r.times();
+    FrameSource(const Context& ctx, const io::ResultsReader& reader) : ctx_(ctx), reader_(reader) {
+        const std::vector<double> t = reader.times();
         if (ctx.req.times.empty()) {
             for (std::size_t k = 0; k < t.size(); ++k)
                 if (t[k] >= ctx.req.filter.t_begin && t[k] <= ctx.req.filter.t_end) frames_.push_back(k);
@@ -707,12 +703,12 @@ public:
     }
     std::size_t size() const { return times_.empty() ? frames_.size() : times_.size(); }
     Frame get(std::size_t k) const {
-        if (times_.empty()) return ctx_.r.read_frame(frames_[k], ctx_.datasets);
+        if (times_.empty()) return reader_.read_frame(frames_[k], ctx_.datasets);
         const double x = times_[k];
         const auto it = std::lower_bound(saved_.begin(), saved_.end(), x);
         const std::size_t b = static_cast<std::size_t>(it - saved_.begin());
-        if (saved_[b] == x) return ctx_.r.read_frame(b, ctx_.datasets);
-        Frame fa = ctx_.r.read_frame(b - 1, ctx_.datasets), fb = ctx_.r.read_frame(b, ctx_.datasets);
+        if (saved_[b] == x) return reader_.read_frame(b, ctx_.datasets);
+        Frame fa = reader_.read_frame(b - 1, ctx_.datasets), fb = reader_.read_frame(b, ctx_.datasets);
         Frame f = io::interpolate_between(fa, fb, x);
         // the contacts of the nearer frame's history (interpolation drops it)
         f.history = (x - saved_[b - 1] <= saved_[b] - x) ? std::move(fa.history) : std::move(fb.history);
@@ -721,6 +717,7 @@ public:
 
 private:
     const Context& ctx_;
+    const io::ResultsReader& reader_;
     std::vector<std::size_t> frames_;
     std::vector<double> times_, saved_;
 };
@@ -752,8 +749,8 @@ const char* statistic_name(Statistic s) {
 // Time inside the volume of each particle over the window: each interval between two
 // consecutive frames counts whole when the particle is inside at both ends, and up to the
 // crossing (bisection on the straight path between the two positions) when inside at one.
-std::vector<double> residence_times(const Context& ctx, std::vector<double>& ids) {
-    FrameSource src(ctx);
+std::vector<double> residence_times(const Context& ctx, const io::ResultsReader& reader, std::vector<double>& ids) {
+    FrameSource src(ctx, reader);
     const std::size_t n = ctx.radius.size();
     std::vector<double> t_in(n, 0);
     std::vector<std::uint8_t> ever(n, 0);
@@ -815,6 +812,40 @@ Table distribution_table(const Context& ctx) {
     return t;
 }
 
+double statistic_value(const Summary& s, Statistic st) {
+    return st == Statistic::mean  ? s.mean
+           : st == Statistic::min ? s.min
+           : st == Statistic::max ? s.max
+           : st == Statistic::sum ? s.sum
+                                  : static_cast<double>(s.count);
+}
+
+// A time series' values at one frame, after its time: the scalar, one per wall, or the statistics
+// over the entities in the request's order. What analyze() writes per time and a monitor per save.
+std::vector<double> row_of(const Context& ctx, const Frame& f) {
+    Values v = evaluate(ctx, f);
+    if (ctx.q.kind == Kind::scalar || ctx.q.kind == Kind::per_wall) return std::move(v.v);
+    const Summary s = summarize(v.v);
+    std::vector<double> row;
+    for (Statistic st : ctx.req.statistics) row.push_back(statistic_value(s, st));
+    return row;
+}
+
+// The columns of that row (names, units): a per-wall quantity's one per wall of the request.
+void row_columns(const Context& ctx, Table& t) {
+    const std::string base = column_base(ctx);
+    if (ctx.q.kind == Kind::scalar) {
+        t.add_column(base, ctx.q.unit);
+    } else if (ctx.q.kind == Kind::per_wall) {
+        for (std::size_t w = 0; w < ctx.r.wall_count(); ++w)
+            if (ctx.req.wall < 0 || static_cast<int>(w) == ctx.req.wall)
+                t.add_column(ctx.r.walls()[w].name + "_" + base, ctx.q.unit);
+    } else {
+        for (Statistic st : ctx.req.statistics)
+            t.add_column(base + "_" + statistic_name(st), st == Statistic::count ? "" : ctx.q.unit);
+    }
+}
+
 }  // namespace
 
 std::size_t Table::add_column(std::string name, std::string unit, std::vector<double> values) {
@@ -865,7 +896,11 @@ Region Region::named(std::string name) {
 
 Table analyze(const std::string& results_path, const Request& request) {
     const io::ResultsReader reader(results_path);
-    const Context ctx = make_context(reader, request, results_path);
+    // Damaged static data (a material index out of range, a bond id past the particles) would
+    // index out of bounds: refused, as `kiesel info` refuses it.
+    io::require_valid_static_data(reader);
+    const StaticData data = StaticData::of_file(reader);
+    const Context ctx = make_context(data, request, results_path);
     const bool distribution = std::find(request.statistics.begin(), request.statistics.end(),
                                         Statistic::distribution) != request.statistics.end();
     if (distribution && request.statistics.size() > 1)
@@ -875,7 +910,7 @@ Table analyze(const std::string& results_path, const Request& request) {
 
     if (ctx.q.kind == Kind::window) {
         std::vector<double> ids;
-        const std::vector<double> v = residence_times(ctx, ids);
+        const std::vector<double> v = residence_times(ctx, reader, ids);
         const std::vector<double> t = reader.times();
         double end = kNaN;
         for (double x : t)
@@ -891,33 +926,24 @@ Table analyze(const std::string& results_path, const Request& request) {
         Table out;
         out.add_column("time", "s", {end});
         const Summary s = summarize(v);
-        for (Statistic st : request.statistics) {
-            const double x = st == Statistic::mean  ? s.mean
-                             : st == Statistic::min ? s.min
-                             : st == Statistic::max ? s.max
-                             : st == Statistic::sum ? s.sum
-                                                    : static_cast<double>(s.count);
-            out.add_column(base + "_" + statistic_name(st), st == Statistic::count ? "" : ctx.q.unit, {x});
-        }
+        for (Statistic st : request.statistics)
+            out.add_column(base + "_" + statistic_name(st), st == Statistic::count ? "" : ctx.q.unit,
+                           {statistic_value(s, st)});
         return out;
     }
 
-    FrameSource src(ctx);
+    FrameSource src(ctx, reader);
     if (ctx.q.kind == Kind::scalar || ctx.q.kind == Kind::per_wall) {
         Table out;
         out.add_column("time", "s");
         for (std::size_t k = 0; k < src.size(); ++k) {
             const Frame f = src.get(k);
-            const Values v = evaluate(ctx, f);
-            if (out.columns.size() == 1) {
-                if (ctx.q.kind == Kind::scalar)
-                    out.add_column(base, ctx.q.unit);
-                else
-                    for (double w : v.id)
-                        out.add_column(reader.walls()[static_cast<std::size_t>(w)].name + "_" + base, ctx.q.unit);
-            }
+            const std::vector<double> v = row_of(ctx, f);
+            if (out.columns.size() == 1) row_columns(ctx, out);
+            if (v.size() + 1 != out.columns.size())
+                bad(results_path, "wall", "frame " + std::to_string(k) + " holds another number of walls");
             out.columns[0].push_back(f.time);
-            for (std::size_t c = 0; c < v.v.size(); ++c) out.columns[c + 1].push_back(v.v[c]);
+            for (std::size_t c = 0; c < v.size(); ++c) out.columns[c + 1].push_back(v[c]);
         }
         if (out.columns.size() == 1) out.add_column(base, ctx.q.unit);
         return out;
@@ -946,32 +972,26 @@ Table analyze(const std::string& results_path, const Request& request) {
     }
     Table out;
     out.add_column("time", "s");
-    for (Statistic st : request.statistics)
-        out.add_column(base + "_" + statistic_name(st), st == Statistic::count ? "" : ctx.q.unit);
+    row_columns(ctx, out);
     for (std::size_t k = 0; k < src.size(); ++k) {
         const Frame f = src.get(k);
-        const Summary s = summarize(evaluate(ctx, f).v);
+        const std::vector<double> v = row_of(ctx, f);
         out.columns[0].push_back(f.time);
-        for (std::size_t c = 0; c < request.statistics.size(); ++c) {
-            const Statistic st = request.statistics[c];
-            out.columns[c + 1].push_back(st == Statistic::mean  ? s.mean
-                                         : st == Statistic::min ? s.min
-                                         : st == Statistic::max ? s.max
-                                         : st == Statistic::sum ? s.sum
-                                                                : static_cast<double>(s.count));
-        }
+        for (std::size_t c = 0; c < v.size(); ++c) out.columns[c + 1].push_back(v[c]);
     }
     return out;
 }
 
 Table values_at(const std::string& results_path, const Request& request, double time) {
     const io::ResultsReader reader(results_path);
+    io::require_valid_static_data(reader);
+    const StaticData data = StaticData::of_file(reader);
     Request r = request;
     r.times = {time};
-    const Context ctx = make_context(reader, r, results_path);
+    const Context ctx = make_context(data, r, results_path);
     if (ctx.q.kind == Kind::window || r.target == "mixing")
         bad(results_path, "quantity", r.quantity + " has no value per entity at one time");
-    const FrameSource src(ctx);
+    const FrameSource src(ctx, reader);
     const Values v = evaluate(ctx, src.get(0));
     Table out;
     const bool pair = r.target == "contacts_pp" || r.target == "contacts_pw";
@@ -996,6 +1016,57 @@ std::vector<std::string> known_analysers() {
     for (const auto& [target, quantities] : table_of_quantities())
         for (const auto& [name, info] : quantities) out.push_back(target + " " + name);
     return out;
+}
+
+}  // namespace kiesel::analysis
+
+namespace kiesel::analysis {
+
+// The monitor keeps what its Context refers to (the request, the static data) in one place that
+// does not move.
+struct Monitor::Impl {
+    Request request;
+    std::shared_ptr<const StaticData> data;
+    std::string file;
+    std::optional<Context> ctx;
+    Table columns;
+};
+
+Monitor::Monitor(const Request& request, std::shared_ptr<const StaticData> data, const std::string& file)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.request = request;
+    m.data = std::move(data);
+    m.file = file;
+    const auto refuse = [&](const std::string& field, const std::string& why) { bad(file, field, why); };
+    if (request.statistics.empty()) refuse("statistics", "no statistic asked for");
+    for (Statistic st : request.statistics)
+        if (st == Statistic::distribution)
+            refuse("statistics",
+                   "a monitor writes one row per save: distribution (a table per time) is for `kiesel analyze`");
+    if (!request.times.empty())
+        refuse("times", "a monitor is evaluated at every save; interpolated times are for `kiesel analyze`");
+    if (std::isfinite(request.filter.t_begin) || std::isfinite(request.filter.t_end))
+        refuse("filter.time", "a monitor is evaluated at every save; a time window is for `kiesel analyze`");
+    m.ctx.emplace(make_context(*m.data, m.request, file));
+    if (m.ctx->q.kind == Kind::window)
+        refuse("quantity", request.quantity + " spans the whole run: it is for `kiesel analyze` on the results file");
+    row_columns(*m.ctx, m.columns);
+}
+
+Monitor::~Monitor() = default;
+Monitor::Monitor(Monitor&&) noexcept = default;
+Monitor& Monitor::operator=(Monitor&&) noexcept = default;
+
+const std::vector<std::string>& Monitor::names() const { return impl_->columns.names; }
+const std::vector<std::string>& Monitor::units() const { return impl_->columns.units; }
+
+std::vector<double> Monitor::row(const Frame& frame) const {
+    std::vector<double> v = row_of(*impl_->ctx, frame);
+    if (v.size() != impl_->columns.names.size())
+        throw std::runtime_error(impl_->file + ": monitor: the frame at t = " + std::to_string(frame.time) +
+                                 " s holds another number of walls than the scene");
+    return v;
 }
 
 }  // namespace kiesel::analysis

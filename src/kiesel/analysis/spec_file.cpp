@@ -22,15 +22,17 @@ struct Node {
 
 class SpecParser {
 public:
-    explicit SpecParser(std::string file) : file_(std::move(file)) {}
+    // `first_line`: the line in `file` of the text's first line (a section cut out of a scene).
+    SpecParser(std::string file, std::string top_key, int first_line)
+        : file_(std::move(file)), top_key_(std::move(top_key)), offset_(first_line - 1) {}
 
     [[noreturn]] void fail(const Node& n, const std::string& why) const {
         throw InputError(file_, n.line, n.path, why);
     }
 
-    static int line_of(const YAML::Node& n, int fallback) {
+    int line_of(const YAML::Node& n, int fallback) const {
         const YAML::Mark m = n.Mark();
-        return m.is_null() ? fallback : m.line + 1;
+        return m.is_null() ? fallback : m.line + 1 + offset_;
     }
 
     Node child(const Node& parent, const std::string& key) const {
@@ -245,23 +247,25 @@ public:
         try {
             root = YAML::Load(text);
         } catch (const YAML::Exception& e) {
-            throw InputError(file_, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg);
+            throw InputError(file_, e.mark.is_null() ? 0 : e.mark.line + 1 + offset_, "", "not valid YAML: " + e.msg);
         }
-        const Node top{root, "", 1};
-        if (!root.IsMap()) fail(top, "expected a map with the key 'analyses' (a list of analyses)");
-        check_keys(top, {"analyses"});
-        const Node list = child(top, "analyses");
+        const Node top{root, "", 1 + offset_};
+        if (!root.IsMap()) fail(top, "expected a map with the key '" + top_key_ + "' (a list of analyses)");
+        check_keys(top, {top_key_});
+        const Node list = child(top, top_key_);
         if (!list.node || !list.node.IsSequence() || list.node.size() == 0)
             fail(list, "expected a non-empty list of analyses");
         std::vector<SpecEntry> out;
         for (std::size_t k = 0; k < list.node.size(); ++k)
             out.push_back(
-                entry({list.node[k], "analyses[" + std::to_string(k) + "]", line_of(list.node[k], list.line)}));
+                entry({list.node[k], top_key_ + "[" + std::to_string(k) + "]", line_of(list.node[k], list.line)}));
         return out;
     }
 
 private:
     std::string file_;
+    std::string top_key_;
+    int offset_ = 0;
 };
 
 }  // namespace
@@ -277,7 +281,17 @@ Statistic statistic_from_name(const std::string& name) {
 }
 
 std::vector<SpecEntry> parse_spec(const std::string& text, const std::string& name) {
-    return SpecParser(name).parse(text);
+    return SpecParser(name, "analyses", 1).parse(text);
+}
+
+std::vector<SpecEntry> parse_monitors(const std::string& text, const std::string& file, int first_line) {
+    std::vector<SpecEntry> out = SpecParser(file, "monitors", first_line).parse(text);
+    for (std::size_t k = 0; k < out.size(); ++k)
+        if (!out[k].output.empty())
+            throw InputError(file, out[k].line_of("output"), "monitors[" + std::to_string(k) + "].output",
+                             "the monitors write one table next to the results file (<results>_monitors.csv); a "
+                             "monitor has no output of its own");
+    return out;
 }
 
 std::vector<SpecEntry> read_spec_file(const std::string& path) {

@@ -38,6 +38,11 @@ std::vector<SpecEntry> read_spec_file(const std::string& path);
 // The same from text in memory; `name` is the file name for the errors.
 std::vector<SpecEntry> parse_spec(const std::string& text, const std::string& name);
 
+// A scene's `monitors` section (Scene::MonitorsSection): the text "monitors:" and a list of entries
+// as in a spec (without `output`), whose first line is line `first_line` of `file`; the errors name
+// that file's lines and the fields "monitors[k]. ...".
+std::vector<SpecEntry> parse_monitors(const std::string& text, const std::string& file, int first_line);
+
 // A statistic by name (mean, min, max, sum, count, distribution); throws std::invalid_argument.
 Statistic statistic_from_name(const std::string& name);
 

@@ -29,15 +29,27 @@ std::string json_string(const std::string& s) {
 
 }  // namespace
 
-void write_csv(std::ostream& out, const Table& t) {
-    for (std::size_t c = 0; c < t.names.size(); ++c) {
-        out << (c ? "," : "") << t.names[c];
-        if (!t.units[c].empty()) out << " [" << t.units[c] << "]";
+std::string csv_header(const std::vector<std::string>& names, const std::vector<std::string>& units) {
+    std::string out;
+    for (std::size_t c = 0; c < names.size(); ++c) {
+        out += (c ? "," : "") + names[c];
+        if (!units[c].empty()) out += " [" + units[c] + "]";
     }
-    out << "\n";
+    return out + "\n";
+}
+
+std::string csv_row(const std::vector<double>& values) {
+    std::string out;
+    for (std::size_t c = 0; c < values.size(); ++c) out += (c ? "," : "") + number(values[c]);
+    return out + "\n";
+}
+
+void write_csv(std::ostream& out, const Table& t) {
+    out << csv_header(t.names, t.units);
+    std::vector<double> row(t.columns.size());
     for (std::size_t r = 0; r < t.rows(); ++r) {
-        for (std::size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << number(t.columns[c][r]);
-        out << "\n";
+        for (std::size_t c = 0; c < t.columns.size(); ++c) row[c] = t.columns[c][r];
+        out << csv_row(row);
     }
 }
 

@@ -242,6 +242,17 @@ struct Scene {
     std::vector<std::string> warnings;
     // The library files the scene read, in the order it names them.
     std::vector<LibraryText> libraries;
+    // The `monitors` section (docs/scene.md#monitors): analyses evaluated at every save of a run.
+    // The scene reader keeps it as YAML text, the section's lines as the file gives them, and the
+    // run library parses it with the analysis spec parser at setup: io does not depend on
+    // analysis, and the errors still name the scene file's lines.
+    struct MonitorsSection {
+        std::string yaml;    // "monitors:\n  - name: ...": the section; "" = no monitors
+        std::string file;    // the file it is from, for errors
+        int first_line = 1;  // 1-based line in `file` of yaml's first line
+        bool empty() const { return yaml.empty(); }
+    };
+    MonitorsSection monitors;
 
     int volume_index(const std::string& name) const {
         for (std::size_t i = 0; i < volumes.size(); ++i)

@@ -5,6 +5,7 @@
 # kiesel_io is all three.
 add_library(kiesel_scene STATIC
   scene/scene_reader.cpp
+  scene/monitors_section.cpp
   scene/yaml_fields.cpp
   scene/model_specs.cpp
   scene/particle_blocks.cpp

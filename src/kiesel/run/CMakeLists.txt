@@ -6,6 +6,7 @@ add_library(kiesel_run STATIC
   async_writer.cpp
   disk_check.cpp
   memory_check.cpp
+  monitor_log.cpp
   progress_timer.cpp
   results_contents.cpp
   resume.cpp
@@ -15,4 +16,4 @@ add_library(kiesel_run STATIC
   run_setup.cpp
   run_summary.cpp
 )
-target_link_libraries(kiesel_run PUBLIC kiesel_sim kiesel_io PRIVATE fmt::fmt Threads::Threads)
+target_link_libraries(kiesel_run PUBLIC kiesel_sim kiesel_io kiesel_analysis PRIVATE fmt::fmt Threads::Threads)

@@ -11,8 +11,9 @@
 
 namespace kiesel::run {
 
-AsyncWriter::AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending)
-    : writer_(writer), max_pending_(std::max<std::size_t>(1, max_pending)) {
+AsyncWriter::AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending,
+                         std::function<void(const Frame&)> after_write)
+    : writer_(writer), max_pending_(std::max<std::size_t>(1, max_pending)), after_write_(std::move(after_write)) {
     thread_ = std::thread([this] { run(); });
 }
 
@@ -50,6 +51,7 @@ void AsyncWriter::run() {
         std::exception_ptr failure;
         try {
             writer_.write_frame(frame);
+            if (after_write_) after_write_(frame);
         } catch (...) {
             failure = std::current_exception();
         }

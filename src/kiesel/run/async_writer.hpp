@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -25,7 +26,11 @@ namespace kiesel::run {
 // thread of the time loop.
 class AsyncWriter {
 public:
-    explicit AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending = 2);
+    // `after_write`, when given, is called on the writer thread with each frame once it is
+    // written (the run's monitors: their analyses cost the engine nothing); an exception it throws
+    // is a failed write.
+    explicit AsyncWriter(io::ResultsWriter& writer, std::size_t max_pending = 2,
+                         std::function<void(const Frame&)> after_write = {});
     AsyncWriter(const AsyncWriter&) = delete;
     AsyncWriter& operator=(const AsyncWriter&) = delete;
     // Writes what is still queued (unless a write failed), then joins. Never throws: call
@@ -46,6 +51,7 @@ private:
 
     io::ResultsWriter& writer_;
     const std::size_t max_pending_;
+    const std::function<void(const Frame&)> after_write_;
     std::mutex mutex_;
     std::condition_variable changed_;
     std::deque<Frame> queue_;

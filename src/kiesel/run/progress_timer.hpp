@@ -1,6 +1,7 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <vector>
 
 #include "kiesel/sim/simulator.hpp"
 
@@ -15,6 +16,9 @@ struct Progress {
     std::uint64_t last_step = 0;
     double loop_seconds = 0;  // wall time since the time loop started
     sim::StepStats stats;
+    // The scene's monitors at the latest frame they were evaluated on (time first, in the order of
+    // the monitors' table); empty without monitors and before the first row.
+    std::vector<double> monitors;
 };
 
 // When the time loop reports progress: due() runs after every step and is cheap. It reads the

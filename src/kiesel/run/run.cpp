@@ -10,6 +10,7 @@
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results/results_writer.hpp"
 #include "kiesel/run/async_writer.hpp"
+#include "kiesel/run/monitor_log.hpp"
 #include "kiesel/run/results_contents.hpp"
 
 namespace kiesel::run {
@@ -51,6 +52,8 @@ void remove_empty_results(io::ResultsWriter& writer) { writer.discard(); }
 struct Run::Impl {
     RunSetup setup;
     std::optional<io::ResultsWriter> writer;
+    std::optional<MonitorLog> monitor_log;  // the scene's monitors, a row per saved frame
+    std::string monitor_warning;            // said once execute() runs
     std::unique_ptr<sim::Simulator> sim;
 
     // The simulators read setup.scene, which lives as long as they do (the members go in reverse
@@ -60,8 +63,10 @@ struct Run::Impl {
     bool skin_cap_warned = false;
 
     Progress progress(std::uint64_t first_step, Clock::time_point loop_start) const {
-        return {sim->time(),          setup.scene.end_time,      sim->step_count(), first_step,
-                setup.plan.last_step, seconds_since(loop_start), sim->stats()};
+        Progress p{sim->time(),          setup.scene.end_time,      sim->step_count(), first_step,
+                   setup.plan.last_step, seconds_since(loop_start), sim->stats(),      {}};
+        if (monitor_log) p.monitors = monitor_log->latest();
+        return p;
     }
 
     // Says once that the device memory limit holds the skin down (a slower run, same results).
@@ -88,6 +93,7 @@ struct Run::Impl {
             while (replay.step_count() < failed_at) replay.step();
             const Frame good = replay.frame();
             writer->write_frame(good);
+            if (monitor_log) monitor_log->append(good);
             const LastGoodState saved{replay.time(), replay.step_count()};
             if (callbacks.on_frame) callbacks.on_frame(good);
             return saved;
@@ -104,10 +110,16 @@ Run::Run(RunSetup setup) : impl_(std::make_unique<Impl>()) {
     // The results file is at its path before the engine is built, so that path errors come first.
     impl_->writer.emplace(s.plan.output, s.scene, results_contents_for(s.scene));
     try {
+        if (s.monitors) {
+            std::optional<MonitorLogResume> from;
+            if (s.resume) from = MonitorLogResume{monitors_path_for(s.input), s.resume->frame.time};
+            impl_->monitor_log.emplace(s.plan.monitors_output, s.monitors, from, impl_->monitor_warning);
+        }
         const sim::SimulatorOptions options = simulator_options(s.options, s.plan.device);
         impl_->sim = s.resume ? std::make_unique<sim::Simulator>(impl_->scene(), options, s.resume->frame)
                               : std::make_unique<sim::Simulator>(impl_->scene(), options);
     } catch (...) {
+        if (impl_->monitor_log) impl_->monitor_log->discard();
         remove_empty_results(*impl_->writer);
         throw;
     }
@@ -138,7 +150,12 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     try {
         // Compression and I/O on a writer thread, overlapping the steps; unwinding an error out of
         // this block first writes what is queued and joins the thread (async_writer.hpp).
-        AsyncWriter saver(writer);
+        // The monitors' row of each frame is computed on the writer thread, after the frame is
+        // written: it delays the engine only where the writer falls two frames behind.
+        std::function<void(const Frame&)> monitor_row;
+        if (r.monitor_log) monitor_row = [&log = *r.monitor_log](const Frame& f) { log.append(f); };
+        if (!r.monitor_warning.empty() && callbacks.on_warning) callbacks.on_warning(r.monitor_warning);
+        AsyncWriter saver(writer, 2, std::move(monitor_row));
         last_frame = sim.frame();
         saver.write(last_frame);  // t = 0, or the state resumed from
         if (callbacks.on_frame) callbacks.on_frame(last_frame);
@@ -229,6 +246,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
     summary.threads = plan.threads;
     summary.device = plan.device;
     summary.output = plan.output;
+    summary.monitors = plan.monitors_output;
     summary.wall_seconds = seconds_since(r.setup.started);
     return summary;
 }

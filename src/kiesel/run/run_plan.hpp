@@ -18,6 +18,9 @@ struct RunPlan {
     int threads = 1;             // OpenMP threads the simulator will use (fewer than asked for small scenes)
     std::string device = "cpu";  // engine: cpu, gpu or device-host
     std::string output;          // results file
+    // The monitors' table (monitor_log.hpp: the output's stem + _monitors.csv); "" when the scene
+    // names no monitors.
+    std::string monitors_output;
 
     // Frames this run writes: its first (t = 0 or the state resumed from), every save_every steps
     // after it, and the last step.

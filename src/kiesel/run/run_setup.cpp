@@ -10,6 +10,8 @@
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/run/disk_check.hpp"
 #include "kiesel/run/memory_check.hpp"
+#include "kiesel/run/monitor_log.hpp"
+#include "kiesel/run/results_contents.hpp"
 #include "kiesel/sim/initial_checks.hpp"
 #include "kiesel/sim/scene_checks.hpp"
 
@@ -50,6 +52,15 @@ RunSetup checked(Scene scene, std::optional<ResumePoint> resume, std::string inp
         }
     }
     if (options.until >= 0) scene.end_time = options.until;
+    // The monitors are checked against the scene now, before anything is written (their errors
+    // name the scene file's lines).
+    if (!scene.monitors.empty()) {
+        try {
+            s.monitors = std::make_shared<const analysis::MonitorSet>(scene, results_contents_for(scene).temperature);
+        } catch (const InputError& e) {
+            throw SetupError(SetupProblem::Input, e, {}, std::move(s.warnings));
+        }
+    }
 
     std::string output = options.output.empty() ? default_output : options.output;
     if (output.empty())
@@ -62,6 +73,7 @@ RunSetup checked(Scene scene, std::optional<ResumePoint> resume, std::string inp
     } catch (const InputError& e) {
         throw SetupError(SetupProblem::Input, InputError(label, 0, e.field(), e.why()), {}, std::move(s.warnings));
     }
+    if (s.monitors) s.plan.monitors_output = monitors_path_for(s.plan.output);
     if (resume && s.plan.last_step <= resume->frame.step)
         throw SetupError(
             SetupProblem::AlreadyDone,

@@ -1,10 +1,12 @@
 #pragma once
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "kiesel/analysis/monitor.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/scene.hpp"
 #include "kiesel/run/resume.hpp"
@@ -31,6 +33,8 @@ struct RunSetup {
     std::string input;
     RunOptions options;
     RunPlan plan;
+    // The scene's monitors, parsed and checked (null when it names none): evaluated at every save.
+    std::shared_ptr<const analysis::MonitorSet> monitors;
     std::vector<std::string> warnings;              // about the scene and its initial state, in the order found
     std::chrono::steady_clock::time_point started;  // when the setup began (RunSummary::wall_seconds)
 };

@@ -53,6 +53,7 @@ std::string summary_text(const RunSummary& s) {
         fmt::format("{}: {} {} ({}), {} {} saved to {}\n", s.completed ? "Finished" : "Interrupted", s.steps,
                     plural(s.steps, "step", "steps"), reached, s.frames, plural(s.frames, "frame", "frames"), s.output);
     if (!s.stop_reason.empty()) out += fmt::format("  stopped early    {}\n", s.stop_reason);
+    if (!s.monitors.empty()) out += fmt::format("  monitors         {}\n", s.monitors);
     const double steps_per_second = s.loop_seconds > 0 ? static_cast<double>(s.steps) / s.loop_seconds : 0;
     out += fmt::format("  wall time        {:.3f} s (time loop {:.3f} s){}\n", s.wall_seconds, s.loop_seconds,
                        s.wall_seconds >= 60 ? " = " + format_duration(s.wall_seconds) : std::string());
@@ -99,7 +100,8 @@ std::string summary_json(const RunSummary& s) {
     out += fmt::format("  \"device_memory_peak_bytes\": {},\n", s.device_memory_peak_bytes);
     out += fmt::format("  \"threads\": {},\n", s.threads);
     out += fmt::format("  \"device\": {},\n", json_string(s.device));
-    out += fmt::format("  \"output\": {}\n", json_string(s.output));
+    out += fmt::format("  \"output\": {},\n", json_string(s.output));
+    out += fmt::format("  \"monitors\": {}\n", s.monitors.empty() ? std::string("null") : json_string(s.monitors));
     return out + "}\n";
 }
 

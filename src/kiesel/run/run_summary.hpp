@@ -32,6 +32,7 @@ struct RunSummary {
     int threads = 1;
     std::string device = "cpu";
     std::string output;
+    std::string monitors;  // the monitors' table (docs/analysis.md "Monitors"); "" when the scene has none
 
     // N * steps / loop_seconds (this run's steps); 0 when the loop took no measurable time.
     double particle_steps_per_second() const;

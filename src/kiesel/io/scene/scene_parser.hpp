@@ -57,6 +57,10 @@ struct MapView {
 // --- free helpers (yaml_fields.cpp) ------------------------------------------------------
 
 std::string join(const std::vector<std::string>& items);
+// The scene's `monitors` section as its lines in `text` (Scene::MonitorsSection), empty when
+// `root` has none: from the line of its key to the line before the next top-level key.
+Scene::MonitorsSection monitors_section(const YAML::Node& root, const std::string& text, const std::string& name);
+
 // The 1-based line of a node, or `fallback` where it has none.
 int mark_line(const YAML::Node& n, int fallback);
 // What a node holds, for "expected ..., got ..." messages.

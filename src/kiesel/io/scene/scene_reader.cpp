@@ -33,7 +33,7 @@ Scene Parser::run(const YAML::Node& root) {
     static const std::vector<std::string> top = {
         "simulation", "gravity", "materials", "interactions", "plugins", "models", "contact_detection",
         "domain",     "volumes", "mixtures",  "particles",    "walls",   "bonds",  "library",
-        "inflow"};
+        "inflow",     "monitors"};
     Field r;
     r.node = root;
     r.line = r.key_line = 1;
@@ -65,6 +65,12 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("bonds")) read_bonds(m.get("bonds"));  // after the particles, whose indices it names
     // After the particles and bonds: an inflow's reserved particles come last.
     if (m.has("inflow")) read_inflows(m.get("inflow"));
+    // Only its shape here: the analysis spec parser reads the entries at run setup (monitors_section).
+    if (m.has("monitors")) {
+        const Field f = m.get("monitors");
+        if (!f.node.IsSequence() || f.node.size() == 0)
+            fail(f, "expected a non-empty list of monitors (analyses as in a `kiesel analyze` spec: docs/analysis.md)");
+    }
     finish_bonds();  // the bond materials and warnings of the bonds section and the agglomerates
     check_walls_off_sliding_faces();
     if (scene_.bonded_contact && scene_.bonds.empty())
@@ -343,6 +349,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     }
     scene.source_file = name;
     scene.source_text = text;
+    scene.monitors = scene_detail::monitors_section(root, text, name);
     return scene;
 }
 
