@@ -391,6 +391,7 @@ std::string write_scene_yaml(const Scene& scene, const WriteOptions& options) {
     write_walls(out, scene);
     write_bonds(out, scene);
     write_inflows(out, scene);
+    write_monitors(out, scene);
     out << YAML::EndMap;
     if (!out.good()) throw std::logic_error("scene writer: YAML emitter error: " + out.GetLastError());
     std::string text = leading_comments(options.original_text);

@@ -1,6 +1,6 @@
 #pragma once
 // The scene writer's parts (scene_writer.cpp: the document and the small sections;
-// scene_writer_sections.cpp: particles, walls, bonds, inflows): one function per top-level key,
+// scene_writer_sections.cpp: particles, walls, bonds, inflows, monitors): one function per top-level key,
 // each writing its key and value into the emitter, or nothing when the Scene holds only its
 // default. A new scene key gets one function here and one call in write_scene_yaml.
 #include <fmt/format.h>
@@ -50,5 +50,6 @@ void write_particles(YAML::Emitter& out, const Scene& s);
 void write_walls(YAML::Emitter& out, const Scene& s);
 void write_bonds(YAML::Emitter& out, const Scene& s);
 void write_inflows(YAML::Emitter& out, const Scene& s);
+void write_monitors(YAML::Emitter& out, const Scene& s);
 
 }  // namespace kiesel::io::writer_detail

@@ -241,4 +241,12 @@ void write_inflows(YAML::Emitter& out, const Scene& s) {
     out << YAML::EndSeq;
 }
 
+// The monitors as the scene gives them: the reader keeps the section as YAML for the run library's
+// spec parser (Scene::MonitorsSection), so it is written back as read, its entries unchecked here.
+void write_monitors(YAML::Emitter& out, const Scene& s) {
+    if (s.monitors.empty()) return;
+    const YAML::Node root = YAML::Load(s.monitors.yaml);
+    out << YAML::Key << "monitors" << YAML::Value << root["monitors"];
+}
+
 }  // namespace kiesel::io::writer_detail
