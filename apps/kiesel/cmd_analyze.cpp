@@ -269,6 +269,8 @@ void add_analyze_command(CLI::App& app, CommandAction& action) {
         "  walls        force torque displacement velocity angular_velocity\n"
         "  bonds        force normal_force strain number_intact number_broken fragments fragment_size\n"
         "  mixing       lacey rhodes segregation_intensity\n"
+        "  collisions   number duration max_normal_force max_force impact_velocity rebound_velocity restitution\n"
+        "               dissipated_energy (also collisions_pp, collisions_pw): the records that ended in --time\n"
         "Vectors take --component x|y|z|magnitude (default), stresses xx|yy|zz|xy|xz|yz|pressure|von_mises.\n"
         "Lists are comma-separated numbers in SI units (m, s). A bad spec is reported as file:line: 'field': why.\n"
         "\n"
@@ -278,6 +280,7 @@ void add_analyze_command(CLI::App& app, CommandAction& action) {
         "  kiesel analyze out.h5 particles coordination --box 0,0,0,0.1,0.1,0.05 --plot z.png\n"
         "  kiesel analyze out.h5 particles porosity --cylinder 0,0,0,0,0,1,0.05,0.02\n"
         "  kiesel analyze out.h5 mixing lacey --cell-size 0.01 -o lacey.csv\n"
+        "  kiesel analyze out.h5 collisions_pw impact_velocity --stat distribution --bins 20\n"
         "  kiesel analyze out.h5 particles stress --component pressure --values-at 0.2 --format json\n"
         "  kiesel analyze out.h5 analyses.yaml");
     cmd->add_option("FILE", o->file, "Results file (.h5)");

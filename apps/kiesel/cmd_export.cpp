@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "kiesel/io/export/collision_csv.hpp"
 #include "kiesel/io/export/vtk_writer.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 
@@ -33,13 +34,21 @@ int export_vtk_files(const ExportOptions& o) {
     return kExitOk;
 }
 
+int export_collision_records(const ExportOptions& o) {
+    const io::ResultsReader results(o.results);
+    const std::size_t n = io::export_collisions_csv(results, o.out_dir);
+    fmt::print("Wrote {} collision records to {}\n", n, o.out_dir);
+    return kExitOk;
+}
+
 }  // namespace
 
 void add_export_command(CLI::App& app, CommandAction& action) {
     CLI::App* cmd = app.add_subcommand("export", "Convert a results file for other programs");
     cmd->require_subcommand(1);
     cmd->footer(
-        "Formats: vtk (ParaView). See `kiesel export vtk --help`.\n\nExample:\n  kiesel export vtk hopper.h5 "
+        "Formats: vtk (ParaView), collisions (CSV). See `kiesel export vtk --help`.\n\nExample:\n  kiesel export vtk "
+        "hopper.h5 "
         "hopper_vtk");
 
     auto o = std::make_shared<ExportOptions>();
@@ -55,6 +64,16 @@ void add_export_command(CLI::App& app, CommandAction& action) {
     vtk->add_option("FILE", o->results, "Results file (.h5)")->required();
     vtk->add_option("DIR", o->out_dir, "Output directory")->required();
     vtk->callback([o, &action] { action = [o] { return export_vtk_files(*o); }; });
+
+    CLI::App* col = cmd->add_subcommand("collisions", "Write the collision records (/collisions) as CSV");
+    col->footer(
+        "Writes one line per collision record of FILE (a run whose scene has a `collisions` section) to OUT,\n"
+        "after a header whose column names carry their units (docs/results-format.md, /collisions).\n"
+        "\n"
+        "Example:\n  kiesel export collisions drop.h5 drop_collisions.csv");
+    col->add_option("FILE", o->results, "Results file (.h5)")->required();
+    col->add_option("OUT", o->out_dir, "CSV file to write")->required();
+    col->callback([o, &action] { action = [o] { return export_collision_records(*o); }; });
 }
 
 }  // namespace kiesel::cli

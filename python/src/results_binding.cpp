@@ -160,9 +160,61 @@ void bind_results(py::module_& m) {
                 d["bonds"] = c.bonds;
                 d["displacement"] = c.displacement;
                 d["wall_motion"] = c.wall_motion;
+                d["collisions"] = c.collisions;
                 return d;
             },
             "Which optional datasets the file holds")
+        .def_property_readonly(
+            "collisions",
+            [](ResultsFile& r) -> py::object {
+                std::vector<CollisionRecord> c;
+                bool held = false;
+                {
+                    py::gil_scoped_release release;
+                    std::lock_guard<std::mutex> lock(r.mutex);
+                    held = r.reader.contents().collisions;
+                    if (held) c = r.reader.collisions();
+                }
+                if (!held) return py::none();
+                std::vector<std::uint32_t> i, j;
+                std::vector<std::uint8_t> kind;
+                std::vector<double> start, end, duration, fn, f, vin, vin_t, vout, vout_t, energy;
+                for (const CollisionRecord& x : c) {
+                    i.push_back(x.i);
+                    j.push_back(x.j);
+                    kind.push_back(x.kind);
+                    start.push_back(x.start_time);
+                    end.push_back(x.end_time);
+                    duration.push_back(x.duration());
+                    fn.push_back(x.max_normal_force);
+                    f.push_back(x.max_force);
+                    vin.push_back(x.impact_normal_velocity);
+                    vin_t.push_back(x.impact_tangential_velocity);
+                    vout.push_back(x.rebound_normal_velocity);
+                    vout_t.push_back(x.rebound_tangential_velocity);
+                    energy.push_back(x.dissipated_energy);
+                }
+                py::dict d;
+                d["i"] = take(std::move(i));
+                d["j"] = take(std::move(j));
+                d["kind"] = take(std::move(kind));
+                d["start_time"] = take(std::move(start));
+                d["end_time"] = take(std::move(end));
+                d["duration"] = take(std::move(duration));
+                d["max_normal_force"] = take(std::move(fn));
+                d["max_force"] = take(std::move(f));
+                d["impact_normal_velocity"] = take(std::move(vin));
+                d["impact_tangential_velocity"] = take(std::move(vin_t));
+                d["rebound_normal_velocity"] = take(std::move(vout));
+                d["rebound_tangential_velocity"] = take(std::move(vout_t));
+                d["dissipated_energy"] = take(std::move(energy));
+                return d;
+            },
+            "The collision records (/collisions, docs/results-format.md) as a dict of numpy arrays, one entry "
+            "per record in (end time, kind, i, j) order: i, j (particle id, or for kind 1 the wall index), kind "
+            "(0 particle-particle, 1 particle-wall), start_time, end_time, duration (s), max_normal_force, "
+            "max_force (N), impact_/rebound_normal_velocity, impact_/rebound_tangential_velocity (m/s), "
+            "dissipated_energy (J); None for a file without them (a scene without `collisions`)")
         // Static data of the particles, indexed by particle id.
         .def_property_readonly("particle_count", [](const ResultsFile& r) { return r.reader.particle_count(); })
         .def_property_readonly(

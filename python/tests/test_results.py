@@ -152,3 +152,36 @@ def test_refresh_follows_a_run_that_is_still_writing(tmp_path, scenes):
     assert 1 <= seen["early"] <= 3 and len(reader) == seen["early"]
     assert reader.refresh() == summary.frames == 21
     np.testing.assert_array_equal(reader[-1].positions, kiesel.Results(str(out))[-1].positions)
+
+
+def test_collisions_are_what_h5py_reads(tmp_path, scenes):
+    out = tmp_path / "impacts.h5"
+    summary = kiesel.run(str(scenes / "impacts.yaml"), output=str(out), threads=1)
+    assert summary.completed
+    r = kiesel.Results(str(out))
+    assert r.contents["collisions"] is True
+    c = r.collisions
+    # The beads' head-on impact, then each bead on the plate (wall 0).
+    assert sorted(c["kind"]) == [0, 1, 1]
+    assert c["i"].dtype == np.uint32 and c["dissipated_energy"].dtype == np.float64
+    with h5py.File(out, "r") as f:
+        g = f["collisions"]
+        n = g["frame_records"][-1]
+        assert len(c["i"]) == n == 3
+        np.testing.assert_array_equal(c["i"], g["ids"][:n, 0])
+        np.testing.assert_array_equal(c["j"], g["ids"][:n, 1])
+        np.testing.assert_array_equal(c["kind"], g["kind"][:n])
+        for name in ("start_time", "end_time", "max_normal_force", "max_force", "impact_normal_velocity",
+                     "impact_tangential_velocity", "rebound_normal_velocity", "rebound_tangential_velocity",
+                     "dissipated_energy"):
+            np.testing.assert_array_equal(c[name], g[name][:n])
+    np.testing.assert_array_equal(c["duration"], c["end_time"] - c["start_time"])
+    # Restitution 0.5 (Tsuji damping: exactly e, docs/models.md), energy lost in each.
+    np.testing.assert_allclose(c["rebound_normal_velocity"] / c["impact_normal_velocity"], 0.5, atol=0.05)
+    assert (c["dissipated_energy"] > 0).all()
+
+
+def test_files_without_collisions_give_none(box_results):
+    path, _ = box_results
+    r = kiesel.Results(str(path))
+    assert r.contents["collisions"] is False and r.collisions is None

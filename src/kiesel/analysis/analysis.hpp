@@ -89,6 +89,10 @@ struct Species {
 //   walls:     force torque displacement velocity          (per wall: `wall` index or all)
 //   bonds:     force normal_force strain number_intact number_broken fragments fragment_size
 //   mixing:    lacey rhodes segregation_intensity
+//   collisions, collisions_pp, collisions_pw: number duration max_normal_force max_force
+//              impact_velocity rebound_velocity restitution dissipated_energy (the records that
+//              ended in the time window, one row at its end; impact/rebound take component
+//              normal (default) or tangential)
 // `component` picks from a vector: x, y, z or magnitude (the default); from the stress tensor xx,
 // yy, zz, xy, xz, yz, pressure (-trace/3, the default) or von_mises.
 struct Request {

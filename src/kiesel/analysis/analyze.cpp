@@ -43,6 +43,21 @@ struct QuantityInfo {
     const char* components;  // "vector", "stress", "energy", "relative", "" (a scalar)
 };
 
+// The collision records' quantities (io::ResultsReader::collisions): statistics over the records
+// that ended in the time window, one row at its end, like residence_time.
+std::map<std::string, QuantityInfo> collision_quantities() {
+    return {{"number", {Kind::window, "", ""}},
+            {"duration", {Kind::window, "s", ""}},
+            {"max_normal_force", {Kind::window, "N", ""}},
+            {"max_force", {Kind::window, "N", ""}},
+            {"impact_velocity", {Kind::window, "m/s", "collision"}},
+            {"rebound_velocity", {Kind::window, "m/s", "collision"}},
+            {"restitution", {Kind::window, "-", ""}},
+            {"dissipated_energy", {Kind::window, "J", ""}}};
+}
+
+bool is_collisions(const std::string& target) { return target.rfind("collisions", 0) == 0; }
+
 // The analysers: target -> quantity -> what it is.
 const std::map<std::string, std::map<std::string, QuantityInfo>>& table_of_quantities() {
     static const std::map<std::string, std::map<std::string, QuantityInfo>> t = {
@@ -89,6 +104,9 @@ const std::map<std::string, std::map<std::string, QuantityInfo>>& table_of_quant
           {"number_broken", {Kind::scalar, "", ""}},
           {"fragments", {Kind::scalar, "", ""}},
           {"fragment_size", {Kind::entities, "", ""}}}},
+        {"collisions", collision_quantities()},
+        {"collisions_pp", collision_quantities()},
+        {"collisions_pw", collision_quantities()},
         {"mixing",
          {{"lacey", {Kind::scalar, "-", ""}},
           {"rhodes", {Kind::scalar, "-", ""}},
@@ -130,6 +148,8 @@ std::string component_of(const std::string& file, const QuantityInfo& q, const s
         allowed = {"total", "translational", "rotational"};
     else if (kind == "relative")
         allowed = {"magnitude", "normal", "tangential"};
+    else if (kind == "collision")
+        allowed = {"normal", "tangential"};
     if (allowed.empty()) {
         if (!c.empty()) bad(file, "component", "'" + c + "' given for a quantity that has no components");
         return "";
@@ -353,6 +373,12 @@ Context make_context(const io::ResultsReader& r, const Request& req, const std::
         if (req.cell_size < 0) bad(file, "cell_size", "must be > 0 (or 0 for the default)");
     }
     if (req.bins.bins < 1) bad(file, "bins", "at least 1 bin");
+    if (is_collisions(t)) {
+        if (!r.contents().collisions)
+            bad(file, "target", "the file holds no collision records (its scene has no `collisions` section)");
+        if (ctx.volume) bad(file, "filter.volume", "collision records have no position: no volume filter");
+        d.clear();
+    }
     return ctx;
 }
 
@@ -789,6 +815,39 @@ std::vector<double> residence_times(const Context& ctx, std::vector<double>& ids
     return out;
 }
 
+// The quantity of each record of the file that ended in the window, of the target's kind, with a
+// particle that passes the material and size filter (for walls the particle, for pairs either).
+std::vector<double> collision_values(const Context& ctx) {
+    const std::string& t = ctx.req.target;
+    const std::string& q = ctx.req.quantity;
+    const bool normal = ctx.component != "tangential";
+    std::vector<double> out;
+    for (const CollisionRecord& c : ctx.r.collisions()) {
+        if ((t == "collisions_pp" && c.kind != 0) || (t == "collisions_pw" && c.kind != 1)) continue;
+        if (!(c.end_time >= ctx.req.filter.t_begin && c.end_time <= ctx.req.filter.t_end)) continue;
+        const bool pass = (c.i < ctx.static_pass.size() && ctx.static_pass[c.i]) ||
+                          (c.kind == 0 && c.j < ctx.static_pass.size() && ctx.static_pass[c.j]);
+        if (!pass) continue;
+        double v = 1;  // number: counted
+        if (q == "duration")
+            v = c.duration();
+        else if (q == "max_normal_force")
+            v = c.max_normal_force;
+        else if (q == "max_force")
+            v = c.max_force;
+        else if (q == "impact_velocity")
+            v = normal ? c.impact_normal_velocity : c.impact_tangential_velocity;
+        else if (q == "rebound_velocity")
+            v = normal ? c.rebound_normal_velocity : c.rebound_tangential_velocity;
+        else if (q == "restitution")
+            v = c.impact_normal_velocity > 0 ? c.rebound_normal_velocity / c.impact_normal_velocity : kNaN;
+        else if (q == "dissipated_energy")
+            v = c.dissipated_energy;
+        out.push_back(v);
+    }
+    return out;
+}
+
 void add_distribution_rows(Table& t, double time, const std::vector<double>& v, const Bins& bins, double lo,
                            double hi) {
     const Histogram h = histogram(v, bins.bins, lo, hi);
@@ -875,7 +934,7 @@ Table analyze(const std::string& results_path, const Request& request) {
 
     if (ctx.q.kind == Kind::window) {
         std::vector<double> ids;
-        const std::vector<double> v = residence_times(ctx, ids);
+        const std::vector<double> v = is_collisions(request.target) ? collision_values(ctx) : residence_times(ctx, ids);
         const std::vector<double> t = reader.times();
         double end = kNaN;
         for (double x : t)
@@ -891,6 +950,10 @@ Table analyze(const std::string& results_path, const Request& request) {
         Table out;
         out.add_column("time", "s", {end});
         const Summary s = summarize(v);
+        if (is_collisions(request.target) && request.quantity == "number") {
+            out.add_column("number", "", {static_cast<double>(s.count)});
+            return out;
+        }
         for (Statistic st : request.statistics) {
             const double x = st == Statistic::mean  ? s.mean
                              : st == Statistic::min ? s.min

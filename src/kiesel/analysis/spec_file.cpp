@@ -168,7 +168,9 @@ public:
         if (n.node["name"]) e.name = text(child(n, "name"));
         if (n.node["output"]) e.output = text(child(n, "output"));
         if (!n.node["target"])
-            fail(n, "missing key 'target' (particles, contacts_pp, contacts_pw, walls, bonds, mixing)");
+            fail(n,
+                 "missing key 'target' (particles, contacts_pp, contacts_pw, walls, bonds, mixing, collisions, "
+                 "collisions_pp, collisions_pw)");
         if (!n.node["quantity"]) fail(n, "missing key 'quantity'");
         r.target = text(child(n, "target"));
         r.quantity = text(child(n, "quantity"));

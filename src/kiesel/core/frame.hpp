@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "kiesel/core/bond_state.hpp"
+#include "kiesel/core/collision.hpp"
 #include "kiesel/core/quat.hpp"
 #include "kiesel/core/vec3.hpp"
 
@@ -47,6 +48,9 @@ struct ContactHistory {
     // per contact like the springs.
     std::vector<Vec3> pair_rolling;
     std::vector<Vec3> wall_rolling;
+    // The collision accumulators of the contacts open at this time (scenes with `collisions`
+    // only), sorted by (kind, i, j): a resumed run continues them.
+    std::vector<OpenCollision> open_collisions;
     double skin_factor = 0;  // the skin tuner's factor, to resume without re-tuning
     bool valid = false;      // false: the file holds no history for this frame
 
@@ -83,6 +87,9 @@ struct Frame {
     // out: the unwrapped position is the initial one plus this); empty in runs without periodic
     // faces.
     std::vector<Vec3> displacement;
+    // Collision records (scenes with `collisions` only) completed since the simulator's previous
+    // frame: sim::Simulator::frame hands each record out once, in (end time, kind, i, j) order.
+    std::vector<CollisionRecord> collisions;
 
     std::size_t broken_bond_count() const {
         std::size_t n = 0;

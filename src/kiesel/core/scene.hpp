@@ -184,6 +184,16 @@ struct StopCriteria {
     bool any() const { return broken_bonds > 0 || broken_bond_fraction > 0; }
 };
 
+// Collision records (the `collisions` section, docs/scene.md): off unless the scene asks.
+struct CollisionRecording {
+    bool pairs = false;         // particle-particle contacts
+    bool walls = false;         // particle-wall contacts
+    real min_normal_force = 0;  // N: only records whose maximum normal force reaches it
+    real min_impact_speed = 0;  // m/s: only records whose normal impact velocity reaches it
+
+    bool any() const { return pairs || walls; }
+};
+
 struct ContactDetection {
     bool auto_skin = true;
     real skin_factor = 0.2;  // skin = factor * smallest contact radius (start value when auto)
@@ -219,6 +229,7 @@ struct Scene {
     real end_time = 0;       // s
     real save_interval = 0;  // s
     StopCriteria stop;       // early ends
+    CollisionRecording collisions;
     // Models acting in each family, in the scene's order: at most one contact
     // model per contact family plus any number of additive ones (see
     // catalog/catalog.hpp); forces, torques and heat flows add up.

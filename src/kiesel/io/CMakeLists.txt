@@ -46,6 +46,7 @@ target_link_libraries(kiesel_results PRIVATE ${HDF5_C_LIBRARIES})
 add_library(kiesel_export STATIC
   export/vtk_writer.cpp
   export/stl_writer.cpp
+  export/collision_csv.cpp
 )
 target_link_libraries(kiesel_export PUBLIC kiesel_results kiesel_geometry fmt::fmt)
 

@@ -16,6 +16,7 @@ add_library(kiesel_sim STATIC
   cpu/cpu_engine.cpp
   scene_checks.cpp
   simulator.cpp
+  collision_tracker.cpp
   device/device_engine_none.cpp
 )
 target_link_libraries(kiesel_sim PUBLIC kiesel_contact kiesel_integrate kiesel_catalog kiesel_nsearch OpenMP::OpenMP_CXX

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "kiesel/sim/contact_samples.hpp"
 #include "kiesel/sim/simulator.hpp"
 
 namespace kiesel::sim {
@@ -33,6 +34,11 @@ public:
     // Wall seconds spent per phase of the step since the start, when the
     // engine was asked to profile (SimulatorOptions::profile).
     virtual std::vector<std::pair<std::string, double>> phase_seconds() const { return {}; }
+    // The contacts that acted in the last step (out.want_pairs, out.want_walls say which kinds),
+    // appended to `out` in any order, from the state after the step: for the collision records
+    // (sim/collision_tracker.hpp). Computed by both engines with the same functions
+    // (contact/collision_kinematics.hpp) from the same bits, so the samples are equal.
+    virtual void sample_contacts(ContactSamples& out) const = 0;
     virtual DeviceMemory device_memory() const { return {}; }
 };
 

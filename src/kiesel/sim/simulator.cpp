@@ -1,12 +1,14 @@
 #include "kiesel/sim/simulator.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/malloc_policy.hpp"
 
+#include "kiesel/sim/collision_tracker.hpp"
 #include "kiesel/sim/engine.hpp"
 
 namespace kiesel::sim {
@@ -20,6 +22,9 @@ struct Simulator::Impl {
     // its first lists in its first step as before (and a device memory error
     // of that build comes from step()). Not after a restore: the saved counts hold.
     bool initial_counts_due = false;
+    // Scenes with `collisions` only: the step samples the contacts for it (no cost otherwise).
+    std::optional<CollisionTracker> collisions;
+    ContactSamples samples;
 
     void count_initial_contacts_if_due() {
         if (!initial_counts_due) return;
@@ -66,6 +71,11 @@ Simulator::Simulator(SharedScene shared, SimulatorOptions options) : impl_(std::
     }
     impl_->dt = scene.time_step;
     impl_->initial_counts_due = true;
+    if (scene.collisions.any()) {
+        impl_->collisions.emplace(scene.collisions, scene.time_step);
+        impl_->samples.want_pairs = scene.collisions.pairs;
+        impl_->samples.want_walls = scene.collisions.walls;
+    }
 }
 
 Simulator::Simulator(const Scene& scene, SimulatorOptions options, const Frame& restart)
@@ -75,6 +85,7 @@ Simulator::Simulator(SharedScene shared, SimulatorOptions options, const Frame& 
     check_restart_frame(*shared, restart);
     impl_->engine->restore(restart);
     impl_->initial_counts_due = false;
+    if (impl_->collisions) impl_->collisions->restore(restart.history.open_collisions);
 }
 
 void check_restart_frame(const Scene& scene, const Frame& f) {
@@ -137,6 +148,11 @@ Simulator::~Simulator() = default;
 void Simulator::step() {
     impl_->initial_counts_due = false;  // the step's own pass counts them
     impl_->engine->step();
+    if (impl_->collisions) {
+        impl_->samples.clear();
+        impl_->engine->sample_contacts(impl_->samples);
+        impl_->collisions->record_step(impl_->engine->steps(), impl_->samples);
+    }
 }
 
 void Simulator::advance_to(double t) {
@@ -153,7 +169,12 @@ StepStats Simulator::stats() const {
 int Simulator::threads() const { return impl_->engine->thread_count(); }
 Frame Simulator::frame() const {
     impl_->count_initial_contacts_if_due();
-    return impl_->engine->snapshot();
+    Frame f = impl_->engine->snapshot();
+    if (impl_->collisions) {
+        f.history.open_collisions = impl_->collisions->open();
+        f.collisions = impl_->collisions->take_records();
+    }
+    return f;
 }
 std::vector<std::pair<std::string, double>> Simulator::phase_seconds() const { return impl_->engine->phase_seconds(); }
 DeviceMemory Simulator::device_memory() const { return impl_->engine->device_memory(); }

@@ -86,7 +86,9 @@ public:
     double time_step() const;  // s
     // State now; velocities are the half-step ones, v(time - dt/2). Before the
     // first step, frame() and stats() count the initial state's contacts (on
-    // the first call; the first step then uses the lists built for it).
+    // the first call; the first step then uses the lists built for it). In scenes with
+    // `collisions`, the frame carries the collision records completed since the previous frame()
+    // (each record is handed out once) and, in its history, the open contacts' accumulators.
     Frame frame() const;
     StepStats stats() const;
     int threads() const;  // OpenMP threads in use (see effective_threads)

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -444,6 +445,60 @@ std::string CheckReport::text() const {
     return s;
 }
 
+// The collision records (/collisions): ids of existing particles and walls (i < j for pairs),
+// kind 0 or 1, finite values, 0 <= start <= end within the frames' times, forces and speeds >= 0
+// where they are magnitudes, in (end time, kind, i, j) order.
+std::size_t check_collisions(const ResultsReader& r, const std::vector<double>& times, Problems& problems) {
+    std::vector<CollisionRecord> c;
+    try {
+        c = r.collisions();
+    } catch (const std::exception& e) {
+        problems.add("collisions", std::string("/collisions cannot be read: ") + e.what());
+        return 0;
+    }
+    const std::size_t n = r.particle_count(), w = r.wall_count();
+    const double last = times.empty() ? 0 : times.back();
+    const double tol = 1e-6 * r.time_step();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        const CollisionRecord& x = c[k];
+        const std::string where = fmt::format("/collisions: record {}", k);
+        if (x.kind > 1) {
+            problems.add("collision kind", fmt::format("{} has kind {} (0 or 1)", where, x.kind));
+            continue;
+        }
+        if (x.i >= n || (x.kind == 0 && (x.j >= n || x.j <= x.i)) || (x.kind == 1 && x.j >= w))
+            problems.add("collision ids",
+                         fmt::format("{} names {} {} and {} {}, which the file does not hold (pairs i < j)", where,
+                                     "particle", x.i, x.kind == 0 ? "particle" : "wall", x.j));
+        const double values[] = {x.start_time,
+                                 x.end_time,
+                                 x.max_normal_force,
+                                 x.max_force,
+                                 x.impact_normal_velocity,
+                                 x.impact_tangential_velocity,
+                                 x.rebound_normal_velocity,
+                                 x.rebound_tangential_velocity,
+                                 x.dissipated_energy};
+        bool finite = true;
+        for (double v : values) finite = finite && std::isfinite(v);
+        if (!finite) {
+            problems.add("collision values", where + " holds a value that is not finite");
+            continue;
+        }
+        if (!(x.start_time >= -tol && x.start_time <= x.end_time && x.end_time <= last + tol))
+            problems.add("collision times", fmt::format("{}: start {:g} s, end {:g} s: not 0 <= start <= end <= {:g} s",
+                                                        where, x.start_time, x.end_time, last));
+        if (x.max_force < 0 || x.impact_tangential_velocity < 0 || x.rebound_tangential_velocity < 0)
+            problems.add("collision values", where + " has a negative magnitude");
+        if (k > 0) {
+            const CollisionRecord& p = c[k - 1];
+            if (!(std::tie(p.end_time, p.kind, p.i, p.j) < std::tie(x.end_time, x.kind, x.i, x.j)))
+                problems.add("collision order", where + " is not after the record before in (end time, kind, i, j)");
+        }
+    }
+    return c.size();
+}
+
 CheckReport check_results(const std::string& path, const ResultsReadOptions& options, std::size_t max_per_kind) {
     CheckReport report;
     report.path = path;
@@ -596,6 +651,8 @@ CheckReport check_results(const std::string& path, const ResultsReadOptions& opt
         check_frame_against_run(f, dt, where, problems);
     }
     if (index.read) check_history_index(index, report.frames, problems);
+    if (r.contents().collisions)
+        report.facts.push_back(fmt::format("collisions  {} records", check_collisions(r, times, problems)));
     if (times.empty())
         report.facts.push_back("frames      0 complete");
     else

@@ -24,6 +24,10 @@ struct ResultsContents {
     // beyond the constant motion), whatever the caller gives, and keeps it where the caller sets it
     // (the file tools, copying a file's frames); older files have none.
     bool wall_motion = false;
+    // /collisions (docs/results-format.md): the collision records and the open contacts'
+    // accumulators. The writer sets it for a scene with `collisions` (Scene::collisions.any()),
+    // whatever the caller gives, and keeps it where the caller sets it (the file tools).
+    bool collisions = false;
 
     bool operator==(const ResultsContents&) const = default;
 };

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kiesel/core/error.hpp"
+#include "kiesel/io/results/collision_schema.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/results_format.hpp"
 #include "kiesel/io/results/results_schema.hpp"
@@ -202,6 +203,9 @@ struct ResultsReader::Impl {
     // (results_contents.hpp) is open only where contents says so.
     std::array<FrameSeries, kFrameDatasets.size()> series;
     std::array<HistoryTable, kHistoryDatasets.size()> tables;
+    // /collisions (contents.collisions): collision_schema.hpp's tables.
+    std::array<HistoryTable, kCollisionDatasets.size()> collision_tables;
+    std::array<HistoryTable, kOpenDatasets.size()> open_tables;
     ResultsContents contents;
 
     explicit Impl(const std::string& path) : h5(path) {}
@@ -400,7 +404,91 @@ struct ResultsReader::Impl {
             if (d.optional) contents.*d.optional = optional_link(hg.get(), d.name, t.field());
             if (held(d, contents)) t.dset = h5.dataset(hg.get(), d.name, t.field());
         });
+        open_collisions();
         count_frames();
+    }
+
+    void open_collisions() {
+        contents.collisions = optional_link(file.get(), kCollisionsGroup, "/collisions");
+        if (!contents.collisions) return;
+        Handle g = h5.group(file.get(), kCollisionsGroup, "/collisions");
+        auto open = [&](auto& tables, const auto& datasets) {
+            for (std::size_t i = 0; i < datasets.size(); ++i) {
+                HistoryTable& t = tables[i];
+                t.dataset = &datasets[i];
+                t.dataset_group = kCollisionsGroup;
+                t.dset = h5.dataset(g.get(), t.dataset->name, t.field());
+            }
+        };
+        open(collision_tables, kCollisionDatasets);
+        open(open_tables, kOpenDatasets);
+    }
+
+    // One value of a per-frame /collisions index.
+    std::uint64_t collision_index(std::size_t which, std::size_t k) const {
+        std::uint64_t v = 0;
+        read_table(open_tables[which], k, 1, &v);
+        return v;
+    }
+
+    // Records in the file after its first `frames` frames (0 for none).
+    std::uint64_t records_after(std::size_t frames) const {
+        if (!contents.collisions || frames == 0) return 0;
+        const std::uint64_t n = collision_index(kFrameRecords, frames - 1);
+        if (n > table_rows(collision_tables[kCollisionIds]))
+            h5.fail("/collisions/frame_records", "counts more records than /collisions holds");
+        return n;
+    }
+
+    // Record rows [begin, end).
+    std::vector<CollisionRecord> read_collisions(std::uint64_t begin, std::uint64_t end) const {
+        std::vector<CollisionRecord> out;
+        if (!contents.collisions || end <= begin) return out;
+        const std::uint64_t n = end - begin;
+        std::vector<std::uint32_t> ids(2 * n);
+        std::vector<std::uint8_t> kind(n);
+        std::vector<double> values(n);
+        read_table(collision_tables[kCollisionIds], begin, n, ids.data());
+        read_table(collision_tables[kCollisionKind], begin, n, kind.data());
+        out.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            out[k].i = ids[2 * k];
+            out[k].j = ids[2 * k + 1];
+            out[k].kind = kind[k];
+        }
+        for (std::size_t c = 0; c < kCollisionValues.size(); ++c) {
+            read_table(collision_tables[kCollisionFirstValue + c], begin, n, values.data());
+            for (std::size_t k = 0; k < n; ++k) out[k].*kCollisionValues[c] = values[k];
+        }
+        return out;
+    }
+
+    // Frame k's open contacts.
+    std::vector<OpenCollision> read_open_collisions(std::size_t k) const {
+        std::vector<OpenCollision> out;
+        if (!contents.collisions) return out;
+        const std::uint64_t first = collision_index(kFrameOpenFirst, k), count = collision_index(kFrameOpenCount, k);
+        const std::uint64_t rows = table_rows(open_tables[0]);
+        if (first > rows || count > rows - first)
+            h5.fail("/collisions/frame_open_count", "the open contacts' index points outside /collisions/open_*");
+        std::vector<std::uint32_t> ids(2 * count);
+        std::vector<std::uint8_t> kind(count);
+        std::vector<std::uint64_t> steps(2 * count);
+        std::vector<double> values(kOpenValues * count);
+        read_table(open_tables[0], first, count, ids.data());
+        read_table(open_tables[1], first, count, kind.data());
+        read_table(open_tables[2], first, count, steps.data());
+        read_table(open_tables[3], first, count, values.data());
+        out.resize(count);
+        for (std::size_t c = 0; c < count; ++c) {
+            out[c].i = ids[2 * c];
+            out[c].j = ids[2 * c + 1];
+            out[c].kind = kind[c];
+            out[c].first_step = steps[2 * c];
+            out[c].last_step = steps[2 * c + 1];
+            set_open_values(out[c], &values[kOpenValues * c]);
+        }
+        return out;
     }
 
     // Whether an optional dataset is there; a group that cannot be read is an
@@ -430,6 +518,12 @@ struct ResultsReader::Impl {
         if (swmr)
             for (const HistoryTable& t : tables)
                 if (t.open()) H5Drefresh(t.dset.get());
+        if (swmr) {
+            for (const HistoryTable& t : collision_tables)
+                if (t.open()) H5Drefresh(t.dset.get());
+            for (const HistoryTable& t : open_tables)
+                if (t.open()) H5Drefresh(t.dset.get());
+        }
         count_frames();
     }
 
@@ -486,8 +580,10 @@ struct ResultsReader::Impl {
         };
         for (const FrameSeries& s : series)
             if (s.open() && wanted(s)) read_values(s, k, f, ranges);
-        if (only == nullptr || std::find(only->begin(), only->end(), "history") != only->end())
+        if (only == nullptr || std::find(only->begin(), only->end(), "history") != only->end()) {
             read_history(ranges, f.history);
+            if (f.history.valid) f.history.open_collisions = read_open_collisions(index);
+        }
         return f;
     }
 
@@ -645,5 +741,15 @@ std::size_t ResultsReader::bond_count() const { return impl_->bonds.size(); }
 const std::vector<BondSpec>& ResultsReader::bonds() const { return impl_->bonds; }
 const std::string& ResultsReader::bond_model() const { return impl_->bond_model; }
 const ResultsContents& ResultsReader::contents() const { return impl_->contents; }
+
+std::vector<CollisionRecord> ResultsReader::collisions() const { return collisions_between(0, impl_->frame_count); }
+std::vector<CollisionRecord> ResultsReader::collisions_between(std::size_t after_frames, std::size_t frames) const {
+    ErrorSilencer quiet;
+    frames = std::min(frames, impl_->frame_count);
+    if (after_frames >= frames) return {};
+    const std::uint64_t begin = impl_->records_after(after_frames), end = impl_->records_after(frames);
+    if (begin > end) impl_->h5.fail("/collisions/frame_records", "decreases from one frame to the next");
+    return impl_->read_collisions(begin, end);
+}
 
 }  // namespace kiesel::io

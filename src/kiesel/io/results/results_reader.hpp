@@ -59,6 +59,13 @@ public:
     // empty (walls and bond states default-valued).
     Frame read_frame(std::size_t k, const std::vector<std::string>& datasets) const;
     const ResultsContents& contents() const;  // the optional data the file holds
+    // The collision records (/collisions) of the complete frames, in (end time, kind, i, j)
+    // order; empty for files without them (contents().collisions false). collisions_between(a, b):
+    // those written with frames a .. b - 1 (that ended after frame a - 1's time and by frame
+    // b - 1's; a = 0: from the start). Contacts still open at a frame are in that frame's history
+    // (ContactHistory::open_collisions).
+    std::vector<CollisionRecord> collisions() const;
+    std::vector<CollisionRecord> collisions_between(std::size_t after_frames, std::size_t frames) const;
 
     const std::string& path() const;
     std::uint64_t file_size_bytes() const;

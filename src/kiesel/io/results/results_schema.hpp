@@ -460,9 +460,10 @@ struct FrameSeries {
 struct HistoryTable {
     const HistoryDataset* dataset = nullptr;
     Handle dset;
+    const char* dataset_group = "history";  // /collisions' tables (collision_schema.hpp) are tables too
 
     bool open() const { return dset.valid(); }
-    std::string field() const { return std::string("/history/") + dataset->name; }
+    std::string field() const { return std::string("/") + dataset_group + "/" + dataset->name; }
 };
 
 // The extent of a /frames dataset's second axis in a file of n particles, w walls and b bonds.

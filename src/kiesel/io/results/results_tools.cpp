@@ -49,8 +49,17 @@ ToolSummary copy_frames(const std::vector<FrameRef>& frames, const std::string& 
     summary.output = output;
     ResultsWriter writer(output, scene, contents);
     try {
+        const FrameRef* prev = nullptr;
         for (const FrameRef& ref : frames) {
-            const Frame f = ref.from->read_frame(ref.index);
+            Frame f = ref.from->read_frame(ref.index);
+            // The collision records written with the input's frames since the frame copied before
+            // from the same input (or with this frame alone): thin keeps them all, cut those that
+            // ended in its window, merge each input's up to the join.
+            if (contents.collisions) {
+                const std::size_t after = prev && prev->from == ref.from ? prev->index + 1 : ref.index;
+                f.collisions = ref.from->collisions_between(after, ref.index + 1);
+            }
+            prev = &ref;
             if (summary.frames_out == 0) summary.first_time = f.time;
             summary.last_time = f.time;
             writer.write_frame(f);

@@ -18,6 +18,7 @@
 
 #include "kiesel/core/error.hpp"
 #include "kiesel/core/malloc_policy.hpp"
+#include "kiesel/io/results/collision_schema.hpp"
 #include "kiesel/io/results/fail_stop_driver.hpp"
 #include "kiesel/io/results/hdf5_util.hpp"
 #include "kiesel/io/results/output_lock.hpp"
@@ -333,6 +334,11 @@ struct ResultsWriter::Impl {
     // Rows in the /history tables so far, per kind of contact: they hold all
     // frames' contacts one after another.
     std::array<std::uint64_t, kContactKinds> history_rows{};
+    // /collisions (files with contents.collisions): the record tables, the open contacts' tables
+    // and the per-frame indices, with their rows so far.
+    std::array<HistoryTable, kCollisionDatasets.size()> collision_tables;
+    std::array<HistoryTable, kOpenDatasets.size()> open_tables;
+    std::uint64_t collision_rows = 0, open_rows = 0;
 
     explicit Impl(const std::string& path) : h5(path, &status) {}
 
@@ -464,6 +470,63 @@ struct ResultsWriter::Impl {
         }
     }
 
+    void create_collisions() {
+        if (!contents.collisions) return;
+        Handle g = h5.create_group(file.get(), kCollisionsGroup);
+        for (std::size_t i = 0; i < kCollisionDatasets.size(); ++i)
+            collision_tables[i] = h5.table(g.get(), kCollisionDatasets[i], 256);
+        for (std::size_t i = 0; i < kOpenDatasets.size(); ++i)
+            open_tables[i] = h5.table(g.get(), kOpenDatasets[i], 256);
+        for (HistoryTable& t : collision_tables) t.dataset_group = kCollisionsGroup;
+        for (HistoryTable& t : open_tables) t.dataset_group = kCollisionsGroup;
+    }
+
+    // The frame's new records, its open contacts and its indices: before /frames/time grows.
+    void write_collisions(const Frame& frame) {
+        if (!contents.collisions) return;
+        const std::vector<CollisionRecord>& r = frame.collisions;
+        const hsize_t n = r.size();
+        std::vector<std::uint32_t> ids(2 * n);
+        std::vector<std::uint8_t> kind(n);
+        std::vector<double> values(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            ids[2 * k] = r[k].i;
+            ids[2 * k + 1] = r[k].j;
+            kind[k] = r[k].kind;
+        }
+        h5.append_rows(collision_tables[kCollisionIds], collision_rows, n, ids.data());
+        h5.append_rows(collision_tables[kCollisionKind], collision_rows, n, kind.data());
+        for (std::size_t c = 0; c < kCollisionValues.size(); ++c) {
+            for (std::size_t k = 0; k < n; ++k) values[k] = r[k].*kCollisionValues[c];
+            h5.append_rows(collision_tables[kCollisionFirstValue + c], collision_rows, n, values.data());
+        }
+        collision_rows += n;
+        const std::vector<OpenCollision>& o = frame.history.open_collisions;
+        const hsize_t m = o.size();
+        std::vector<std::uint32_t> oids(2 * m);
+        std::vector<std::uint8_t> okind(m);
+        std::vector<std::uint64_t> steps(2 * m);
+        std::vector<double> ovalues(kOpenValues * m);
+        for (std::size_t k = 0; k < m; ++k) {
+            oids[2 * k] = o[k].i;
+            oids[2 * k + 1] = o[k].j;
+            okind[k] = o[k].kind;
+            steps[2 * k] = o[k].first_step;
+            steps[2 * k + 1] = o[k].last_step;
+            open_values(o[k], &ovalues[kOpenValues * k]);
+        }
+        h5.append_rows(open_tables[0], open_rows, m, oids.data());
+        h5.append_rows(open_tables[1], open_rows, m, okind.data());
+        h5.append_rows(open_tables[2], open_rows, m, steps.data());
+        h5.append_rows(open_tables[3], open_rows, m, ovalues.data());
+        const std::uint64_t first = open_rows;
+        open_rows += m;
+        const std::uint64_t count = m;
+        h5.append_rows(open_tables[kFrameRecords], frames, 1, &collision_rows);
+        h5.append_rows(open_tables[kFrameOpenFirst], frames, 1, &first);
+        h5.append_rows(open_tables[kFrameOpenCount], frames, 1, &count);
+    }
+
     // Appends this frame's contacts to the /history tables; returns where
     // they are, first = UINT64_MAX for a frame without history.
     HistoryRanges write_history(const ContactHistory& h) {
@@ -572,6 +635,7 @@ struct ResultsWriter::Impl {
         for (FrameSeries& s : series)
             if (s.open() && &s != &time && !s.dataset->of_history()) append_values(s, k, frame, {});
         const HistoryRanges ranges = write_history(frame.history);
+        write_collisions(frame);
         for (FrameSeries& s : series)
             if (s.open() && s.dataset->of_history()) append_values(s, k, frame, ranges);
         // Everything else reaches the disk before /frames/time grows, so a
@@ -587,6 +651,8 @@ struct ResultsWriter::Impl {
         const bool failed_before = status.error != 0;  // reported by the write that failed
         for (FrameSeries& s : series) s.dset.reset();
         for (HistoryTable& t : tables) t.dset.reset();
+        for (HistoryTable& t : collision_tables) t.dset.reset();
+        for (HistoryTable& t : open_tables) t.dset.reset();
         const bool closed = file.reset();
         if (status.error != 0 && !failed_before)
             throw std::runtime_error(write_failed_message(h5.path(), status.error));
@@ -679,6 +745,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
     // A scene with a motion program always saves its state; the file tools copy it from their input
     // (whose walls as read from a file carry no program).
     m.contents.wall_motion = contents.wall_motion || has_motion_program(scene);
+    m.contents.collisions = contents.collisions || scene.collisions.any();
     m.n_particles = scene.particles.size();
     m.n_walls = scene.walls.size();
     m.n_bonds = scene.bonds.size();
@@ -719,6 +786,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const Scene& scene, const 
         m.write_walls(scene);
         m.write_bonds(scene);
         m.create_frames();
+        m.create_collisions();
         m.h5.check(H5Fstart_swmr_write(m.file.get()), "cannot start SWMR write mode");
         m.flush();
         std::error_code ec;

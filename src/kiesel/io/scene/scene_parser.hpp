@@ -138,6 +138,7 @@ private:
     void read_interactions(const Field& f);
     void read_plugins(const Field& f);
     void read_contact_detection(const Field& f);
+    void read_collisions(const Field& f);
     void read_domain(const Field& f);
     // --- periodic faces, moving boxes, Lees-Edwards (periodic_domain.cpp) ----------
     void read_periodic(const MapView& domain);

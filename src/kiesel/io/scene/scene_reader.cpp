@@ -31,9 +31,9 @@ namespace scene_detail {
 
 Scene Parser::run(const YAML::Node& root) {
     static const std::vector<std::string> top = {
-        "simulation", "gravity", "materials", "interactions", "plugins", "models", "contact_detection",
-        "domain",     "volumes", "mixtures",  "particles",    "walls",   "bonds",  "library",
-        "inflow"};
+        "simulation", "gravity",   "materials", "interactions", "plugins", "models", "contact_detection",
+        "domain",     "volumes",   "mixtures",  "particles",    "walls",   "bonds",  "library",
+        "inflow",     "collisions"};
     Field r;
     r.node = root;
     r.line = r.key_line = 1;
@@ -56,6 +56,7 @@ Scene Parser::run(const YAML::Node& root) {
     if (m.has("plugins")) read_plugins(m.get("plugins"));
     if (m.has("models")) read_models(m.get("models"));
     if (m.has("contact_detection")) read_contact_detection(m.get("contact_detection"));
+    if (m.has("collisions")) read_collisions(m.get("collisions"));
     if (m.has("domain")) read_domain(m.get("domain"));
     if (m.has("volumes")) read_volumes(m.get("volumes"));
     if (m.has("mixtures")) read_mixtures(m.get("mixtures"));
@@ -232,6 +233,28 @@ void Parser::read_plugins(const Field& f) {
             fail(item, e.what());
         }
     }
+}
+
+// Collision records (docs/scene.md "Collision records"): the section turns them on.
+void Parser::read_collisions(const Field& f) {
+    const MapView m = map(f, {"enabled", "contacts", "min_normal_force", "min_impact_speed"});
+    CollisionRecording c;
+    const bool enabled = m.has("enabled") ? boolean(m.get("enabled")) : true;
+    c.pairs = c.walls = true;
+    if (m.has("contacts")) {
+        const Field k = m.get("contacts");
+        const std::string v = name(k);
+        if (v == "particle-particle")
+            c.walls = false;
+        else if (v == "particle-wall")
+            c.pairs = false;
+        else if (v != "all")
+            fail(k, "unknown contacts '" + v + "' (valid: all, particle-particle, particle-wall)");
+    }
+    if (m.has("min_normal_force")) c.min_normal_force = non_negative(m.get("min_normal_force"));
+    if (m.has("min_impact_speed")) c.min_impact_speed = non_negative(m.get("min_impact_speed"));
+    if (!enabled) c.pairs = c.walls = false;
+    scene_.collisions = c;
 }
 
 void Parser::read_contact_detection(const Field& f) {

@@ -32,6 +32,7 @@
 #include "kiesel/nsearch/wall_list.hpp"
 #include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/box_motion.hpp"
+#include "kiesel/sim/contact_sampling.hpp"
 #include "kiesel/sim/cpu/particle_order.hpp"
 #include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
@@ -174,6 +175,37 @@ public:
     std::vector<std::pair<std::string, double>> phase_seconds() const override { return phases_.seconds(); }
     Frame snapshot() const override {
         return out_of_memory_explained("copying the state for a frame", [&] { return copy_state(); });
+    }
+    // The contacts of the last step for the collision records: the pair pass left each pair
+    // contact's reaction (-force on i) where its result word points, the gather each wall
+    // contact's reaction on the wall in wall_react_f_ (slots with active == 1).
+    void sample_contacts(ContactSamples& out) const override {
+        const SampledParticles p{p_.size(),
+                                 order_.identity() ? nullptr : order_.id.data(),
+                                 p_.position.data(),
+                                 p_.velocity.data(),
+                                 p_.angular_velocity.data(),
+                                 p_.radius.data(),
+                                 p_.active.data(),
+                                 periodic_ ? &box_ : nullptr};
+        if (out.want_pairs && pairs_.offsets.size() == p_.size() + 1) {
+            const std::uint32_t* result = pair_result_.data();
+            sample_pairs(
+                p, pairs_.offsets.data(), pairs_.partner.data(),
+                [&](std::uint32_t k) { return SlotState::holds_reaction(result[k]); },
+                [&](std::uint32_t k) {
+                    const std::uint32_t ref = result[k];
+                    return -reactions_[ref >> (32 - kThreadBits)].items[ref & kIndexMask].force;
+                },
+                out.pairs);
+        }
+        if (out.want_walls && walls_.wall_count() > 0 && wall_list_.offsets.size() == p_.size() + 1 &&
+            wall_react_f_.size() >= wall_list_.slots()) {
+            sample_walls(
+                p, wall_list_.offsets.data(), wall_list_.triangle.data(), walls_.view(),
+                [&](std::uint32_t s) { return wall_history_[s].active == 1; },
+                [&](std::uint32_t s) { return -wall_react_f_[s]; }, out.walls);
+        }
     }
     Frame copy_state() const {
         Frame f;

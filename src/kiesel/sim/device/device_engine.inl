@@ -31,6 +31,7 @@
 #ifndef KIESEL_DEVICE_NS
 #error "include kiesel/sim/device/device_engine.inl with KIESEL_DEVICE_NS defined (see there)"
 #endif
+#include "kiesel/sim/contact_sampling.hpp"
 #include "kiesel/sim/device/device_lists.inl"
 #include "kiesel/sim/device/device_step.inl"
 #include "kiesel/sim/device/device_views.hpp"
@@ -273,6 +274,38 @@ public:
                                 std::vector<models::BondForce>(load.begin(), load.end()), fr);
         }
         return fr;
+    }
+
+    // The contacts of the last step for the collision records, from host copies (a copy per step
+    // on CUDA: recording collisions is meant for analysis runs). A pair slot in contact holds the
+    // reaction on the partner (-force on i), a wall slot with active == 1 the reaction on the wall.
+    void sample_contacts(ContactSamples& out) const override {
+        if (!out.want_pairs && !out.want_walls) return;
+        const thrust::host_vector<std::uint32_t> id = particles_.id;
+        const thrust::host_vector<Vec3> x = particles_.position, v = particles_.velocity,
+                                        w = particles_.angular_velocity;
+        const thrust::host_vector<real> r = particles_.radius;
+        const thrust::host_vector<std::uint8_t> act = particles_.active;
+        const SampledParticles p{n_,       id.data(), x.data(),   v.data(),
+                                 w.data(), r.data(),  act.data(), periodic_ ? &box_ : nullptr};
+        if (out.want_pairs && pairs_.offsets.size() == static_cast<std::size_t>(n_) + 1) {
+            const thrust::host_vector<std::uint32_t> offsets = pairs_.offsets, partner = pairs_.partner;
+            const thrust::host_vector<std::uint8_t> in_contact = pairs_.in_contact;
+            const thrust::host_vector<Vec3> react = pairs_.react_f;
+            sample_pairs(
+                p, offsets.data(), partner.data(),
+                [&](std::uint32_t k) { return in_contact[k] == contact::SlotStates<std::uint8_t>::kInContact; },
+                [&](std::uint32_t k) { return -react[k]; }, out.pairs);
+        }
+        if (out.want_walls && walls_.wall_count() > 0 &&
+            wall_list_.offsets.size() == static_cast<std::size_t>(n_) + 1) {
+            const thrust::host_vector<std::uint32_t> offsets = wall_list_.offsets, triangle = wall_list_.triangle;
+            const thrust::host_vector<WallHistory> hist = wall_list_.history;
+            const thrust::host_vector<Vec3> react = wall_list_.react_f;
+            sample_walls(
+                p, offsets.data(), triangle.data(), walls_.view(), [&](std::uint32_t s) { return hist[s].active == 1; },
+                [&](std::uint32_t s) { return -react[s]; }, out.walls);
+        }
     }
 
     // Sums the reactions of the wall slots into the walls, in a fixed order: blocks of
