@@ -124,10 +124,13 @@ TEST_F(CliCollisions, ToolsKeepCheckAndExportTheRecords) {
     EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), all.size() + 1);
     // analyze counts them.
     ASSERT_EQ(run(dir_, "analyze run.h5 collisions number -o n.csv"), 0) << text(dir_ / "err.txt");
-    EXPECT_TRUE(kiesel::testing::contains(text(dir_ / "n.csv"), "," + std::to_string(all.size())))
+    const std::string count = std::to_string(all.size());
+    EXPECT_TRUE(kiesel::testing::contains(text(dir_ / "n.csv"), std::string(1, ',').append(count)))
         << text(dir_ / "n.csv");
     // A file without records: export says so (exit 2).
-    std::ofstream(dir_ / "plain.yaml") << std::string(kScene).replace(std::string(kScene).find("collisions:"), 27, "");
+    std::string plain = kScene;
+    plain.erase(plain.find("collisions:"), std::string("collisions: {contacts: all}").size());
+    std::ofstream(dir_ / "plain.yaml") << plain;
     ASSERT_EQ(run(dir_, "run plain.yaml -o plain.h5 -q --until 0.0025"), 0) << text(dir_ / "err.txt");
     EXPECT_EQ(run(dir_, "export collisions plain.h5 p.csv"), 2);
     EXPECT_TRUE(kiesel::testing::contains(text(dir_ / "err.txt"), "no collision records")) << text(dir_ / "err.txt");
