@@ -179,6 +179,14 @@ def test_collisions_are_what_h5py_reads(tmp_path, scenes):
     # Restitution 0.5 (Tsuji damping: exactly e, docs/models.md), energy lost in each.
     np.testing.assert_allclose(c["rebound_normal_velocity"] / c["impact_normal_velocity"], 0.5, atol=0.05)
     assert (c["dissipated_energy"] > 0).all()
+    # The analysis library's collisions group gives the same numbers.
+    if kiesel.HAVE_ANALYSIS:
+        t = kiesel.analyze(r, "collisions_pw", "impact_velocity", statistics=["mean", "count"])
+        pw = c["kind"] == 1
+        assert t["impact_velocity_normal_count"][0] == 2
+        assert t["impact_velocity_normal_mean"][0] == pytest.approx(c["impact_normal_velocity"][pw].mean(), rel=1e-12)
+        n = kiesel.analyze(r, "collisions", "number")
+        assert n["number"][0] == 3
 
 
 def test_files_without_collisions_give_none(box_results):
