@@ -15,7 +15,7 @@
 
 namespace kiesel::test {
 
-static_assert(sizeof(Scene) == 832, "Scene changed: dump and write the new field (tests/io/scene_dump.hpp)");
+static_assert(sizeof(Scene) == 856, "Scene changed: dump and write the new field (tests/io/scene_dump.hpp)");
 static_assert(sizeof(ParticleInit) == 144, "ParticleInit changed: dump and write the new field");
 static_assert(sizeof(WallSpec) == 424, "WallSpec changed: dump and write the new field");
 static_assert(sizeof(WallMotion) == 264, "WallMotion changed: dump and write the new field");
@@ -150,6 +150,8 @@ inline std::string dump_scene(const Scene& s) {
                          volume(in.volume), in.first, in.seed, in.max_tries, in.first_bond, in.bonds_per_unit, steps,
                          body));
     }
+    line("collisions", fmt::format("pairs {} walls {} min_force {} min_speed {}", s.collisions.pairs,
+                                   s.collisions.walls, s.collisions.min_normal_force, s.collisions.min_impact_speed));
     // The monitors by their content (the text's layout, file and first line say where they came from).
     if (!s.monitors.empty()) line("monitors", YAML::Dump(YAML::Load(s.monitors.yaml)["monitors"]));
     return o;

@@ -156,6 +156,9 @@ inflow:
       temperature: 320
     total: 2
     seed: 9
+collisions: {contacts: particle-wall, min_impact_speed: 0.05}
+monitors:
+  - {name: speed, target: particles, quantity: velocity, statistics: [mean, max]}
 )";
 
 Scene rich() { return parse_scene(kRichScene, "rich.yaml", kScenes); }
@@ -306,6 +309,12 @@ TEST(SceneWriter, AChangeInAnySectionSurvivesTheRoundTrip) {
          [](Scene& s) {
              for (std::size_t k = 0; k < s.inflows[1].count(); ++k)
                  s.bonds[s.inflows[1].first_bond + k * s.inflows[1].bonds_per_unit].diameter = 0.3e-3;
+         }},
+        {"collisions.contacts", [](Scene& s) { s.collisions.pairs = true; }},
+        {"collisions.min_normal_force", [](Scene& s) { s.collisions.min_normal_force = 0.25; }},
+        {"monitors",
+         [](Scene& s) {
+             s.monitors.yaml = "monitors:\n  - {name: floor, target: walls, quantity: force, component: z}\n";
          }},
     };
     const Scene base = rich();

@@ -254,6 +254,17 @@ void write_contact_detection(YAML::Emitter& out, const Scene& s) {
     out << YAML::EndMap;
 }
 
+void write_collisions(YAML::Emitter& out, const Scene& s) {
+    const CollisionRecording& c = s.collisions;
+    if (!c.any()) return;  // as a scene without the section (or with enabled: false)
+    out << YAML::Key << "collisions" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "contacts" << YAML::Value
+        << (c.pairs && c.walls ? "all" : c.pairs ? "particle-particle" : "particle-wall");
+    key_num(out, "min_normal_force", c.min_normal_force);
+    key_num(out, "min_impact_speed", c.min_impact_speed);
+    out << YAML::EndMap;
+}
+
 void write_domain(YAML::Emitter& out, const Scene& s) {
     const Domain& d = s.domain;
     if (!d.enabled) return;
@@ -392,6 +403,7 @@ std::string write_scene_yaml(const Scene& scene, const WriteOptions& options) {
     write_bonds(out, scene);
     write_inflows(out, scene);
     write_monitors(out, scene);
+    write_collisions(out, scene);
     out << YAML::EndMap;
     if (!out.good()) throw std::logic_error("scene writer: YAML emitter error: " + out.GetLastError());
     std::string text = leading_comments(options.original_text);

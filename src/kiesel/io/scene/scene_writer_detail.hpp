@@ -51,5 +51,6 @@ void write_walls(YAML::Emitter& out, const Scene& s);
 void write_bonds(YAML::Emitter& out, const Scene& s);
 void write_inflows(YAML::Emitter& out, const Scene& s);
 void write_monitors(YAML::Emitter& out, const Scene& s);
+void write_collisions(YAML::Emitter& out, const Scene& s);
 
 }  // namespace kiesel::io::writer_detail
