@@ -63,7 +63,7 @@ Impact run_impact(bool wall_case, real e) {
     sim::Simulator sim(sc, options(1));
     const auto steps = static_cast<int>(3 * out.hertz.contact_time / out.dt);
     for (int k = 0; k < steps; ++k) sim.step();
-    out.records = sim.frame().collisions;
+    out.records = sim.take_frame().collisions;
     return out;
 }
 
@@ -142,7 +142,7 @@ BulkRun run_bulk(sim::Backend backend, int threads) {
     for (int k = 0; k < kBulkSteps; ++k) {
         sim.step();
         if (k % 100 == 99) {
-            const Frame f = sim.frame();
+            const Frame f = sim.take_frame();
             out.records.insert(out.records.end(), f.collisions.begin(), f.collisions.end());
             out.open = f.history.open_collisions;
         }
@@ -213,15 +213,15 @@ TEST(Collisions, ResumedRunGivesTheSameRecords) {
     for (int k = 0; k < kBulkSteps; ++k) {
         whole.step();
         if (k == 149) {
-            at = whole.frame();
+            at = whole.take_frame();
             all.insert(all.end(), at.collisions.begin(), at.collisions.end());
         }
     }
-    const std::vector<CollisionRecord> after = whole.frame().collisions;
+    const std::vector<CollisionRecord> after = whole.take_frame().collisions;
     ASSERT_GT(at.history.open_collisions.size(), 0u);
     sim::Simulator resumed(scene, options(2), at);
     while (resumed.step_count() < static_cast<std::uint64_t>(kBulkSteps)) resumed.step();
-    const Frame f = resumed.frame();
+    const Frame f = resumed.take_frame();
     ASSERT_GT(after.size(), 0u);
     EXPECT_TRUE(same_records(f.collisions, after));
     EXPECT_TRUE(same_records(f.history.open_collisions, whole.frame().history.open_collisions));
@@ -235,9 +235,9 @@ TEST(Collisions, ThresholdsKeepOnlyTheStrongOnes) {
     sim::Simulator fast(scene, options(1));
     for (int k = 0; k < 200; ++k) all.step(), fast.step();
     std::vector<CollisionRecord> expected;
-    for (const CollisionRecord& r : all.frame().collisions)
+    for (const CollisionRecord& r : all.take_frame().collisions)
         if (r.kind == 0 && r.impact_normal_velocity >= 0.5) expected.push_back(r);
-    const std::vector<CollisionRecord> got = fast.frame().collisions;
+    const std::vector<CollisionRecord> got = fast.take_frame().collisions;
     ASSERT_GT(expected.size(), 0u);
     EXPECT_TRUE(same_records(got, expected));
 }

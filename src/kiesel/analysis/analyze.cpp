@@ -370,7 +370,7 @@ Context make_context(const StaticData& r, const Request& req, const std::string&
     }
     if (req.bins.bins < 1) bad(file, "bins", "at least 1 bin");
     if (is_collisions(t)) {
-        if (!r.contents().collisions)
+        if (!r.has_collisions())
             bad(file, "target", "the file holds no collision records (its scene has no `collisions` section)");
         if (ctx.volume) bad(file, "filter.volume", "collision records have no position: no volume filter");
         d.clear();

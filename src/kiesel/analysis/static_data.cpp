@@ -17,6 +17,7 @@ StaticData StaticData::of_file(const io::ResultsReader& r) {
     d.gravity_ = r.gravity();
     d.pp_model_ = r.pp_model();
     d.temperature_ = r.contents().temperature;
+    d.collisions_ = r.contents().collisions;
     // The scene's CSV and STL files are looked for beside the scene file the run read (as `kiesel
     // run --resume` does).
     d.volumes_ = [text = r.scene_text(), file = r.source_file(), abs = r.source_file_absolute()] {

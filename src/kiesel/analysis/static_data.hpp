@@ -33,6 +33,8 @@ public:
     Vec3 gravity() const { return gravity_; }
     const std::string& pp_model() const { return pp_model_; }  // "hertz_mindlin+...": model_names
     bool has_temperature() const { return temperature_; }
+    // Whether collision records exist (a file's /collisions; a run's frames carry none).
+    bool has_collisions() const { return collisions_; }
     // The scene's `volumes`; throws InputError when they cannot be read (a file's stored scene).
     std::vector<VolumeSpec> volumes() const { return volumes_(); }
 
@@ -45,6 +47,7 @@ private:
     Vec3 gravity_{};
     std::string pp_model_;
     bool temperature_ = false;
+    bool collisions_ = false;
     std::function<std::vector<VolumeSpec>()> volumes_;
 };
 

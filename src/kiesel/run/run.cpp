@@ -91,7 +91,7 @@ struct Run::Impl {
         try {
             sim::Simulator replay(scene(), simulator_options(setup.options, setup.plan.device), last_saved);
             while (replay.step_count() < failed_at) replay.step();
-            const Frame good = replay.frame();
+            const Frame good = replay.take_frame();
             writer->write_frame(good);
             if (monitor_log) monitor_log->append(good);
             const LastGoodState saved{replay.time(), replay.step_count()};
@@ -156,7 +156,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
         if (r.monitor_log) monitor_row = [&log = *r.monitor_log](const Frame& f) { log.append(f); };
         if (!r.monitor_warning.empty() && callbacks.on_warning) callbacks.on_warning(r.monitor_warning);
         AsyncWriter saver(writer, 2, std::move(monitor_row));
-        last_frame = sim.frame();
+        last_frame = sim.take_frame();
         saver.write(last_frame);  // t = 0, or the state resumed from
         if (callbacks.on_frame) callbacks.on_frame(last_frame);
         std::uint64_t last_saved = sim.step_count();
@@ -179,7 +179,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
             if (stop_reason.empty()) stop_reason = stop_criterion_met(r.setup.scene, sim.stats());
             if (!stop_reason.empty()) break;
             if (k % plan.save_every == 0 || k == plan.last_step) {
-                last_frame = sim.frame();
+                last_frame = sim.take_frame();
                 saver.write(last_frame);
                 last_saved = k;
                 r.warn_if_skin_capped(callbacks);
@@ -190,7 +190,7 @@ RunSummary Run::execute(RunControl& control, const RunCallbacks& callbacks) {
         loop_seconds = seconds_since(loop_start);
         if (callbacks.on_progress) callbacks.on_progress(r.progress(first_step, loop_start), true);
         if ((interrupted || !stop_reason.empty()) && last_saved != sim.step_count()) {
-            last_frame = sim.frame();
+            last_frame = sim.take_frame();
             saver.write(last_frame);
             if (callbacks.on_frame) callbacks.on_frame(last_frame);
         }

@@ -170,10 +170,12 @@ int Simulator::threads() const { return impl_->engine->thread_count(); }
 Frame Simulator::frame() const {
     impl_->count_initial_contacts_if_due();
     Frame f = impl_->engine->snapshot();
-    if (impl_->collisions) {
-        f.history.open_collisions = impl_->collisions->open();
-        f.collisions = impl_->collisions->take_records();
-    }
+    if (impl_->collisions) f.history.open_collisions = impl_->collisions->open();
+    return f;
+}
+Frame Simulator::take_frame() {
+    Frame f = frame();
+    if (impl_->collisions) f.collisions = impl_->collisions->take_records();
     return f;
 }
 std::vector<std::pair<std::string, double>> Simulator::phase_seconds() const { return impl_->engine->phase_seconds(); }

@@ -87,9 +87,12 @@ public:
     // State now; velocities are the half-step ones, v(time - dt/2). Before the
     // first step, frame() and stats() count the initial state's contacts (on
     // the first call; the first step then uses the lists built for it). In scenes with
-    // `collisions`, the frame carries the collision records completed since the previous frame()
-    // (each record is handed out once) and, in its history, the open contacts' accumulators.
+    // `collisions`, its history holds the open contacts' accumulators (what a resume needs).
     Frame frame() const;
+    // The frame to save: frame() with the collision records completed since the previous
+    // take_frame() (Frame::collisions), each record handed out once. The run library saves these;
+    // frame() may be called in between (for a view) without losing records.
+    Frame take_frame();
     StepStats stats() const;
     int threads() const;  // OpenMP threads in use (see effective_threads)
     // Seconds per phase of the step with SimulatorOptions::profile.

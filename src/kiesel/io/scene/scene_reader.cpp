@@ -31,8 +31,8 @@ namespace scene_detail {
 
 Scene Parser::run(const YAML::Node& root) {
     static const std::vector<std::string> top = {
-        "simulation", "gravity", "materials", "interactions", "plugins", "models", "contact_detection",
-        "domain",     "volumes", "mixtures",  "particles",    "walls",   "bonds",  "library",
+        "simulation", "gravity",  "materials", "interactions", "plugins", "models", "contact_detection",
+        "domain",     "volumes",  "mixtures",  "particles",    "walls",   "bonds",  "library",
         "inflow",     "monitors", "collisions"};
     Field r;
     r.node = root;

@@ -259,7 +259,9 @@ void write_collisions(YAML::Emitter& out, const Scene& s) {
     if (!c.any()) return;  // as a scene without the section (or with enabled: false)
     out << YAML::Key << "collisions" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "contacts" << YAML::Value
-        << (c.pairs && c.walls ? "all" : c.pairs ? "particle-particle" : "particle-wall");
+        << (c.pairs && c.walls ? "all"
+            : c.pairs          ? "particle-particle"
+                               : "particle-wall");
     key_num(out, "min_normal_force", c.min_normal_force);
     key_num(out, "min_impact_speed", c.min_impact_speed);
     out << YAML::EndMap;
