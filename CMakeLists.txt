@@ -12,6 +12,14 @@ endif()
 option(KIESEL_BUILD_TESTS "Build the test suite" ON)
 option(KIESEL_BUILD_BENCH "Build the benchmarks" ON)
 option(KIESEL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
+# The desktop application (apps/kiesel-gui, docs/gui.md): on by default where Qt 6 is found.
+find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGL OpenGLWidgets)
+if(Qt6_FOUND)
+  set(KIESEL_GUI_DEFAULT ON)
+else()
+  set(KIESEL_GUI_DEFAULT OFF)
+endif()
+option(KIESEL_GUI "Build kiesel-gui (Qt 6 Widgets + OpenGL)" ${KIESEL_GUI_DEFAULT})
 option(KIESEL_PYTHON "Build the Python module (python/, pybind11) where pybind11 is found" ON)
 set(KIESEL_CUDA "AUTO" CACHE STRING "Build the CUDA target: AUTO (if nvcc is found), ON or OFF")
 
@@ -72,6 +80,17 @@ include(python/python_module.cmake)
 
 add_subdirectory(src/kiesel)
 add_subdirectory(apps/kiesel)
+if(KIESEL_GUI)
+  if(NOT Qt6_FOUND)
+    message(FATAL_ERROR "KIESEL_GUI is ON but Qt 6 (Widgets, OpenGL, OpenGLWidgets) was not found: "
+      "apt-get install qt6-base-dev libqt6opengl6-dev, or configure with -DKIESEL_GUI=OFF")
+  endif()
+  add_subdirectory(apps/kiesel-gui)
+  message(STATUS "Kiesel: kiesel-gui with Qt ${Qt6_VERSION}")
+else()
+  message(STATUS "Kiesel: kiesel-gui not built (Qt 6 Widgets/OpenGLWidgets not found or KIESEL_GUI=OFF; "
+    "apt-get install qt6-base-dev libqt6opengl6-dev to build it)")
+endif()
 include(cmake/plugin_package.cmake)
 
 if(KIESEL_BUILD_TESTS)

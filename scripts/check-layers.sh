@@ -42,6 +42,9 @@ for path in sys.stdin.read().split():
         m = re.match(r"\s*#\s*include\s+\"kiesel/([a-z_]+)/", line)
         if m and m.group(1) != module:
             arrows[(module, m.group(1))] += 1
+        # ARCHITECTURE.md: nothing under src/ includes Qt (the GUI, apps/kiesel-gui, sits on top).
+        if parts[0] == "src" and re.match(r"\s*#\s*include\s+<Q", line):
+            bad.append(f"{path}:{n}: src/ may not include Qt ({line.strip()})")
         if m and m.group(1) != module and m.group(1) not in allowed[module]:
             bad.append(f"{path}:{n}: {module} may not include kiesel/{m.group(1)}/ ({line.strip()})")
 if sys.argv[1:] == ["--graph"]:

@@ -58,3 +58,26 @@ foreach(backend IN LISTS KIESEL_TEST_BACKENDS)
     PROPERTIES LABELS "validation-${backend}" ENVIRONMENT "KIESEL_TEST_BACKEND=${backend}"
     DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# kiesel-gui's tests (tests/gui/test_gui.cpp): one executable and one CTest entry, run under
+# `xvfb-run -a` with Mesa's software OpenGL (Qt's offscreen platform cannot make a GL context).
+if(TARGET kiesel_gui_qt)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(kiesel_gui_tests gui/test_gui.cpp)
+  set_target_properties(kiesel_gui_tests PROPERTIES AUTOMOC ON)
+  target_include_directories(kiesel_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(kiesel_gui_tests PRIVATE kiesel_gui_qt Qt6::Test GTest::gtest)
+  target_compile_definitions(kiesel_gui_tests PRIVATE KIESEL_CLI_PATH="$<TARGET_FILE:kiesel>"
+    KIESEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(kiesel_gui_tests kiesel)
+  find_program(KIESEL_XVFB_RUN xvfb-run)
+  if(KIESEL_XVFB_RUN)
+    add_test(NAME gui COMMAND ${KIESEL_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:kiesel_gui_tests>)
+    set_tests_properties(gui PROPERTIES LABELS gui TIMEOUT 300
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;OMP_NUM_THREADS=1")
+  else()
+    message(STATUS "Kiesel: the GUI test is skipped: xvfb-run not found (apt-get install xvfb xauth)")
+    add_test(NAME gui COMMAND sh -c "echo 'skipped: xvfb-run not found (apt-get install xvfb xauth)'; exit 77")
+    set_tests_properties(gui PROPERTIES LABELS gui SKIP_RETURN_CODE 77)
+  endif()
+endif()

@@ -22,6 +22,10 @@
 #                                        package and the headers of /usr/bin/python3
 #   python3-pytest                       the Python module's tests (python/tests, one CTest entry)
 #   python3-matplotlib                   the plot in docs/python.md's tutorial, which the tests run
+#   qt6-base-dev                         kiesel-gui (apps/kiesel-gui): Qt 6 Widgets, Gui, OpenGL and Test
+#   libqt6opengl6-dev                    QOpenGLWidget (Qt6::OpenGLWidgets), which Debian 12 packages apart
+#   xvfb xauth                           the GUI test runs under `xvfb-run -a` (xauth: xvfb-run's cookie)
+#   libgl1-mesa-dri libglx-mesa0         Mesa's llvmpipe: OpenGL 3.3 core (4.5) in software, for Xvfb
 
 KIESEL_DEBIAN_PACKAGES=(
     build-essential cmake ninja-build ccache pkg-config
@@ -32,6 +36,7 @@ KIESEL_DEBIAN_PACKAGES=(
     libthrust-dev libcub-dev
     python3-numpy python3-h5py python3-vtk9
     pybind11-dev python3-dev python3-pytest python3-matplotlib
+    qt6-base-dev libqt6opengl6-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
 )
 
 kiesel_log() { printf '[kiesel] %s\n' "$*"; }

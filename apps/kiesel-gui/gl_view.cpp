@@ -1,0 +1,372 @@
+#include "gl_view.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace kiesel::gui {
+
+namespace {
+
+// The impostor quad lies at the sphere's centre depth, perpendicular to the view axis, and is
+// enlarged so that it covers the sphere's silhouette (the ellipse of its tangent cone, widest off
+// the axis: 1/cos 23 deg = 1.09 at the corner of a 35 degree field of view; 1.3 leaves a margin).
+// The fragment shader finds the sphere along each pixel's ray, relative to the centre, so that the
+// small offsets keep float precision when the eye is far away, and writes the hit's depth.
+const char* kSphereVertex = R"(#version 330 core
+layout(location = 0) in vec2 corner;
+layout(location = 1) in vec4 center_radius;
+layout(location = 2) in vec4 color;
+uniform mat4 view;
+uniform mat4 proj;
+flat out vec3 v_center;
+flat out float v_radius;
+flat out vec3 v_color;
+out vec2 v_offset;
+void main() {
+    vec3 c = (view * vec4(center_radius.xyz, 1.0)).xyz;
+    float r = center_radius.w;
+    float d2 = dot(c, c);
+    float s = 1.3 * r * sqrt(d2 / max(d2 - r * r, 1e-6 * d2));
+    v_center = c;
+    v_radius = r;
+    v_color = color.rgb;
+    v_offset = corner * s;
+    gl_Position = proj * vec4(c + vec3(v_offset, 0.0), 1.0);
+}
+)";
+
+const char* kSphereFragment = R"(#version 330 core
+flat in vec3 v_center;
+flat in float v_radius;
+flat in vec3 v_color;
+in vec2 v_offset;
+uniform mat4 proj;
+out vec4 frag;
+void main() {
+    vec3 p = v_center + vec3(v_offset, 0.0);  // on the quad, on this pixel's ray from the eye
+    vec3 dir = normalize(p);
+    vec3 q = vec3(v_offset, 0.0);              // p - centre, small and exact
+    vec3 m = q - dot(q, dir) * dir;            // centre to the ray's closest point
+    float h2 = v_radius * v_radius - dot(m, m);
+    if (h2 < 0.0) discard;
+    vec3 rel = m - sqrt(h2) * dir;             // the front hit, relative to the centre
+    vec3 n = rel / v_radius;
+    float light = max(dot(n, -dir), 0.0);      // a headlight: the centre facing the eye shows the colour itself
+    frag = vec4(v_color * (0.25 + 0.75 * light), 1.0);
+    vec4 clip = proj * vec4(v_center + rel, 1.0);
+    gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+}
+)";
+
+const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 view;
+uniform mat4 proj;
+out vec3 v_world;
+out vec3 v_normal;
+out vec3 v_eye;
+void main() {
+    vec4 e = view * vec4(position, 1.0);
+    v_world = position;
+    v_normal = mat3(view) * normal;
+    v_eye = e.xyz;
+    gl_Position = proj * e;
+}
+)";
+
+const char* kMeshFragment = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_eye;
+uniform vec4 color;
+uniform vec4 cut;  // normal, offset; w > 1e30 = no cut
+uniform int cut_on;
+out vec4 frag;
+void main() {
+    if (cut_on != 0 && dot(cut.xyz, v_world) > cut.w) discard;
+    float light = abs(dot(normalize(v_normal), normalize(v_eye)));  // two-sided
+    frag = vec4(color.rgb * (0.35 + 0.65 * light), color.a);
+}
+)";
+
+const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 view;
+uniform mat4 proj;
+void main() { gl_Position = proj * view * vec4(position, 1.0); }
+)";
+
+const char* kLineFragment = R"(#version 330 core
+uniform vec4 color;
+out vec4 frag;
+void main() { frag = color; }
+)";
+
+}  // namespace
+
+GlView::GlView(QWidget* parent) : QOpenGLWidget(parent) {
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+}
+
+GlView::~GlView() {
+    if (!sphere_program_) return;
+    makeCurrent();
+    const unsigned buffers[] = {quad_vbo_, instance_vbo_, color_vbo_, mesh_vbo_, line_vbo_};
+    glDeleteBuffers(5, buffers);
+    const unsigned arrays[] = {sphere_vao_, mesh_vao_, line_vao_};
+    glDeleteVertexArrays(3, arrays);
+    glDeleteProgram(sphere_program_);
+    glDeleteProgram(mesh_program_);
+    glDeleteProgram(line_program_);
+    doneCurrent();
+}
+
+void GlView::set_data(std::shared_ptr<const DrawData> data) {
+    data_ = std::move(data);
+    dirty_ = true;
+    update();
+}
+
+void GlView::set_standard_view(StandardView v) {
+    camera_.set_view(v);
+    update();
+}
+
+void GlView::fit(const Vec3& lo, const Vec3& hi) {
+    camera_.fit(lo, hi);
+    update();
+}
+
+void GlView::set_wall_alpha(float a) {
+    wall_alpha_ = a;
+    update();
+}
+
+namespace {
+
+unsigned compile(QOpenGLFunctions_3_3_Core& gl, const char* vs, const char* fs) {
+    auto stage = [&](GLenum type, const char* src) {
+        const unsigned s = gl.glCreateShader(type);
+        gl.glShaderSource(s, 1, &src, nullptr);
+        gl.glCompileShader(s);
+        int ok = 0;
+        gl.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            char log[2048];
+            gl.glGetShaderInfoLog(s, sizeof log, nullptr, log);
+            throw std::runtime_error(std::string("shader: ") + log);
+        }
+        return s;
+    };
+    const unsigned v = stage(GL_VERTEX_SHADER, vs), f = stage(GL_FRAGMENT_SHADER, fs);
+    const unsigned p = gl.glCreateProgram();
+    gl.glAttachShader(p, v);
+    gl.glAttachShader(p, f);
+    gl.glLinkProgram(p);
+    gl.glDeleteShader(v);
+    gl.glDeleteShader(f);
+    int ok = 0;
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        gl.glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("shader link: ") + log);
+    }
+    return p;
+}
+
+}  // namespace
+
+void GlView::initializeGL() {
+    if (!initializeOpenGLFunctions()) throw std::runtime_error("OpenGL 3.3 core profile is not available");
+    gl_description_ = QString("%1, %2")
+                          .arg(reinterpret_cast<const char*>(glGetString(GL_VERSION)))
+                          .arg(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    sphere_program_ = compile(*this, kSphereVertex, kSphereFragment);
+    mesh_program_ = compile(*this, kMeshVertex, kMeshFragment);
+    line_program_ = compile(*this, kLineVertex, kLineFragment);
+
+    unsigned buffers[5];
+    glGenBuffers(5, buffers);
+    quad_vbo_ = buffers[0], instance_vbo_ = buffers[1], color_vbo_ = buffers[2], mesh_vbo_ = buffers[3],
+    line_vbo_ = buffers[4];
+    unsigned arrays[3];
+    glGenVertexArrays(3, arrays);
+    sphere_vao_ = arrays[0], mesh_vao_ = arrays[1], line_vao_ = arrays[2];
+
+    const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};  // a triangle strip
+    glBindVertexArray(sphere_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(1, 1);
+    glBindBuffer(GL_ARRAY_BUFFER, color_vbo_);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, nullptr);
+    glVertexAttribDivisor(2, 1);
+
+    glBindVertexArray(mesh_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+
+    glBindVertexArray(line_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
+    dirty_ = true;
+}
+
+void GlView::upload() {
+    dirty_ = false;
+    instance_count_ = mesh_vertices_ = bond_vertices_ = box_vertices_ = 0;
+    if (!data_) return;
+    const DrawData& d = *data_;
+    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.particles.center_radius.size() * sizeof(float)),
+                 d.particles.center_radius.data(), GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, color_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.particles.rgba.size() * 4), d.particles.rgba.data(), GL_DYNAMIC_DRAW);
+    instance_count_ = d.particles.size();
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.walls.vertices.size() * sizeof(float)), d.walls.vertices.data(),
+                 GL_DYNAMIC_DRAW);
+    mesh_vertices_ = d.walls.vertices.size() / 6;
+    // Bonds and box in one buffer: bonds first.
+    std::vector<float> lines = d.bonds;
+    lines.insert(lines.end(), d.box.begin(), d.box.end());
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(float)), lines.data(), GL_DYNAMIC_DRAW);
+    bond_vertices_ = d.bonds.size() / 3;
+    box_vertices_ = d.box.size() / 3;
+}
+
+void GlView::resizeGL(int, int) {}
+
+void GlView::paintGL() {
+    const auto start = std::chrono::steady_clock::now();
+    if (dirty_) upload();
+    const qreal dpr = devicePixelRatioF();
+    const int w = int(width() * dpr), h = int(height() * dpr);
+    glViewport(0, 0, w, h);
+    glClearColor(0.96f, 0.96f, 0.96f, 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const Mat4 view = camera_.view_matrix();
+    const Mat4 proj = camera_.projection_matrix(double(w) / std::max(h, 1));
+    auto matrices = [&](unsigned program) {
+        glUseProgram(program);
+        glUniformMatrix4fv(glGetUniformLocation(program, "view"), 1, GL_FALSE, view.data());
+        glUniformMatrix4fv(glGetUniformLocation(program, "proj"), 1, GL_FALSE, proj.data());
+    };
+
+    if (instance_count_ > 0) {
+        matrices(sphere_program_);
+        glBindVertexArray(sphere_vao_);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instance_count_));
+    }
+    if (bond_vertices_ + box_vertices_ > 0) {
+        matrices(line_program_);
+        glBindVertexArray(line_vao_);
+        const int color = glGetUniformLocation(line_program_, "color");
+        glUniform4f(color, 0.55f, 0.25f, 0.1f, 1.0f);
+        if (bond_vertices_) glDrawArrays(GL_LINES, 0, GLsizei(bond_vertices_));
+        glUniform4f(color, 0.2f, 0.2f, 0.2f, 1.0f);
+        if (box_vertices_) glDrawArrays(GL_LINES, GLint(bond_vertices_), GLsizei(box_vertices_));
+    }
+    if (mesh_vertices_ > 0) {
+        // Transparent walls last, without writing depth, so that particles behind them show.
+        matrices(mesh_program_);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        glUniform4f(glGetUniformLocation(mesh_program_, "color"), 0.45f, 0.55f, 0.7f, wall_alpha_);
+        const CutPlane& cut = data_->cut;
+        glUniform4f(glGetUniformLocation(mesh_program_, "cut"), float(cut.normal.x), float(cut.normal.y),
+                    float(cut.normal.z), float(cut.offset));
+        glUniform1i(glGetUniformLocation(mesh_program_, "cut_on"), cut.enabled ? 1 : 0);
+        glBindVertexArray(mesh_vao_);
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh_vertices_));
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+    if (finish_each_frame_) glFinish();
+    last_paint_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    paint_legend();
+}
+
+void GlView::paint_legend() {
+    if (!data_ || data_->legend_title.isEmpty()) return;
+    QPainter p(this);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    // A vertical bar at the right: high at the top, as the numbers read.
+    const int bar_w = 18, bar_h = std::min(220, height() - 60);
+    const int x = width() - bar_w - 70, y = 30;
+    for (int k = 0; k < bar_h; ++k) {
+        const Rgb c = ColorMap::at(1.0 - double(k) / (bar_h - 1));
+        p.fillRect(x, y + k, bar_w, 1, QColor(c.r, c.g, c.b));
+    }
+    p.setPen(Qt::black);
+    p.drawRect(x - 1, y - 1, bar_w + 1, bar_h + 1);
+    QFont f = p.font();
+    f.setPointSize(9);
+    p.setFont(f);
+    for (const ColorMap::Tick& t : data_->colors.ticks()) {
+        const int ty = y + int(std::lround((1.0 - t.fraction) * (bar_h - 1)));
+        p.drawLine(x + bar_w, ty, x + bar_w + 4, ty);
+        p.drawText(x + bar_w + 7, ty + 4, QString::fromStdString(t.label));
+    }
+    p.drawText(QRect(x - 120, 4, bar_w + 190, 20), Qt::AlignRight | Qt::AlignVCenter, data_->legend_title);
+}
+
+void GlView::mousePressEvent(QMouseEvent* e) {
+    press_pos_ = last_pos_ = e->position().toPoint();
+    dragged_ = false;
+}
+
+void GlView::mouseMoveEvent(QMouseEvent* e) {
+    const QPoint pos = e->position().toPoint();
+    const QPoint d = pos - last_pos_;
+    last_pos_ = pos;
+    if ((pos - press_pos_).manhattanLength() > 3) dragged_ = true;
+    if (e->buttons() & Qt::LeftButton && !(e->modifiers() & Qt::ShiftModifier))
+        camera_.orbit(d.x(), d.y());
+    else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton | Qt::LeftButton))
+        camera_.pan(d.x(), d.y(), height());
+    update();
+}
+
+void GlView::mouseReleaseEvent(QMouseEvent* e) {
+    if (dragged_ || e->button() != Qt::LeftButton || !data_) return;
+    const QPointF pos = e->position();
+    const Ray ray = camera_.ray_through(pos.x(), pos.y(), width(), height());
+    emit picked(pick(ray, data_->particles, data_->walls, data_->cut));
+}
+
+void GlView::wheelEvent(QWheelEvent* e) {
+    camera_.zoom(std::pow(0.999, e->angleDelta().y()));
+    update();
+}
+
+}  // namespace kiesel::gui

@@ -1,0 +1,126 @@
+// kiesel-gui: the desktop application (docs/gui.md).
+//   kiesel-gui [results.h5 | scene.yaml]
+// and, for scripts (docs screenshots, the frame-time measurement):
+//   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N] FILE
+//   kiesel-gui --bench-frames N [--synthetic PARTICLES]
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "main_window.hpp"
+#include "surface_format.hpp"
+
+using namespace kiesel::gui;
+
+namespace {
+
+// A cubic lattice of n spheres coloured by height, drawn from an orbiting camera: the frame time
+// of the impostor pipeline alone (no results file).
+int run_benchmark(MainWindow& window, int frames, long particles) {
+    const int side = std::max(1, int(std::lround(std::cbrt(double(particles)))));
+    auto d = std::make_shared<DrawData>();
+    const double r = 0.45, spacing = 1.0;
+    ColorMap colors(0, side - 1);
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k) {
+                d->particles.center_radius.insert(
+                    d->particles.center_radius.end(),
+                    {float(i * spacing), float(j * spacing), float(k * spacing), float(r)});
+                const Rgb c = colors.color(k);
+                d->particles.rgba.push_back(c.r | c.g << 8 | c.b << 16 | 0xff000000u);
+                d->particles.ids.push_back(std::uint32_t(d->particles.ids.size()));
+            }
+    d->colors = colors;
+    d->legend_title = "height";
+    GlView* view = window.view();
+    view->set_data(d);
+    view->fit({0, 0, 0}, {double(side - 1), double(side - 1), double(side - 1)});
+    view->set_standard_view(StandardView::Isometric);
+    view->set_finish_each_frame(true);
+    std::vector<double> paint, whole;
+    for (int f = 0; f < frames + 1; ++f) {
+        view->camera().orbit(3, 0);
+        QElapsedTimer t;
+        t.start();
+        (void)view->grabFramebuffer();  // paintGL + read back
+        if (f == 0) continue;           // the first frame uploads the buffers
+        whole.push_back(t.nsecsElapsed() * 1e-6);
+        paint.push_back(view->last_paint_ms());
+    }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    std::printf(
+        "renderer: %s\nparticles: %zu, viewport %dx%d, frames: %d\nmedian paintGL+glFinish: %.1f ms, median "
+        "frame with read-back: %.1f ms\n",
+        view->gl_description().toUtf8().constData(), d->particles.size(), view->width(), view->height(), frames,
+        median(paint), median(whole));
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(kiesel_surface_format());
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("kiesel-gui");
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Kiesel: view results, follow and run simulations");
+    parser.addHelpOption();
+    parser.addPositionalArgument("file", "A results file (.h5) to open, or a scene (.yaml) for the Simulator panel");
+    QCommandLineOption screenshot("screenshot", "Save an image of the window to PATH and quit", "PATH");
+    QCommandLineOption panel("panel", "The panel the screenshot shows: view, results or simulator", "NAME", "view");
+    QCommandLineOption color("color", "Colour particles by QUANTITY (the View panel's names)", "QUANTITY");
+    QCommandLineOption slider("slider", "Time slider position, 0 .. 1000", "N");
+    QCommandLineOption bench("bench-frames", "Render N frames of a synthetic lattice, print the frame time, quit", "N");
+    QCommandLineOption synthetic("synthetic", "Particles of the --bench-frames lattice", "COUNT", "100000");
+    QCommandLineOption size("size", "Window size WxH", "WxH", "1200x760");
+    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size});
+    parser.process(app);
+
+    MainWindow window;
+    const QStringList wh = parser.value(size).split('x');
+    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+    window.show();
+
+    if (parser.isSet(bench)) {
+        QApplication::processEvents();
+        return run_benchmark(window, parser.value(bench).toInt(), parser.value(synthetic).toLong());
+    }
+    const QStringList files = parser.positionalArguments();
+    if (!files.isEmpty()) {
+        const QString& file = files.front();
+        if (file.endsWith(".yaml") || file.endsWith(".yml")) {
+            window.set_scene_path(file);
+            window.show_panel(2);
+        } else {
+            const QString error = window.open_results(file);
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "kiesel-gui: %s\n", error.toUtf8().constData());
+                if (parser.isSet(screenshot)) return 2;
+            }
+        }
+    }
+    if (parser.isSet(color)) {
+        for (const QuantityInfo& i : quantities())
+            if (parser.value(color) == i.name) window.set_quantity(i.quantity);
+    }
+    if (parser.isSet(slider)) window.set_slider(parser.value(slider).toInt());
+    if (parser.isSet(screenshot)) {
+        const QString p = parser.value(panel);
+        window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
+        QApplication::processEvents();
+        const bool ok = window.grab().save(parser.value(screenshot));
+        if (!ok) std::fprintf(stderr, "kiesel-gui: cannot write %s\n", parser.value(screenshot).toUtf8().constData());
+        return ok ? 0 : 1;
+    }
+    return QApplication::exec();
+}
