@@ -11,11 +11,15 @@ namespace kiesel::gui {
 
 namespace {
 
-// The impostor quad lies at the sphere's centre depth, perpendicular to the view axis, and is
-// enlarged so that it covers the sphere's silhouette (the ellipse of its tangent cone, widest off
-// the axis: 1/cos 23 deg = 1.09 at the corner of a 35 degree field of view; 1.3 leaves a margin).
-// The fragment shader finds the sphere along each pixel's ray, relative to the centre, so that the
-// small offsets keep float precision when the eye is far away, and writes the hit's depth.
+// The impostor quad covers the sphere's silhouette: on the plane through the centre, normal to
+// the view axis, the silhouette is an ellipse of semi-axes r d / sqrt(d^2 - r^2) across and that
+// over cos(theta) along the radial direction (theta: the centre's angle off the axis); the square
+// takes the larger, 2 % wider. The quad is then moved along the rays to the sphere's front plane
+// (z_centre + r), so its depth is never behind the sphere's surface: the shader declares that the
+// depth it writes only grows (conservative depth), which lets the rasteriser reject fragments of
+// hidden spheres before shading them. The fragment shader finds the sphere along each pixel's
+// ray, relative to the centre, so that the small offsets keep float precision when the eye is far
+// away, and writes the hit's depth.
 const char* kSphereVertex = R"(#version 330 core
 layout(location = 0) in vec2 corner;
 layout(location = 1) in vec4 center_radius;
@@ -30,16 +34,23 @@ void main() {
     vec3 c = (view * vec4(center_radius.xyz, 1.0)).xyz;
     float r = center_radius.w;
     float d2 = dot(c, c);
-    float s = 1.3 * r * sqrt(d2 / max(d2 - r * r, 1e-6 * d2));
+    float cos_theta = max(-c.z * inversesqrt(d2), 0.2);
+    float s = 1.02 * r * sqrt(d2 / max(d2 - r * r, 1e-6 * d2)) / cos_theta;
     v_center = c;
     v_radius = r;
     v_color = color.rgb;
     v_offset = corner * s;
-    gl_Position = proj * vec4(c + vec3(v_offset, 0.0), 1.0);
+    vec3 p = c + vec3(v_offset, 0.0);
+    float k = c.z + r < 0.0 ? (c.z + r) / c.z : 1.0;  // to the front plane, unless the eye is inside
+    gl_Position = proj * vec4(p * k, 1.0);
 }
 )";
 
 const char* kSphereFragment = R"(#version 330 core
+#extension GL_ARB_conservative_depth : enable
+#ifdef GL_ARB_conservative_depth
+layout(depth_greater) out float gl_FragDepth;
+#endif
 flat in vec3 v_center;
 flat in float v_radius;
 flat in vec3 v_color;
@@ -47,9 +58,8 @@ in vec2 v_offset;
 uniform mat4 proj;
 out vec4 frag;
 void main() {
-    vec3 p = v_center + vec3(v_offset, 0.0);  // on the quad, on this pixel's ray from the eye
-    vec3 dir = normalize(p);
-    vec3 q = vec3(v_offset, 0.0);              // p - centre, small and exact
+    vec3 q = vec3(v_offset, 0.0);              // on this pixel's ray, relative to the centre: small and exact
+    vec3 dir = normalize(v_center + q);
     vec3 m = q - dot(q, dir) * dir;            // centre to the ray's closest point
     float h2 = v_radius * v_radius - dot(m, m);
     if (h2 < 0.0) discard;
