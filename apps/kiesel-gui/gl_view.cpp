@@ -307,7 +307,9 @@ void GlView::paintGL() {
         // Transparent walls last, without writing depth, so that particles behind them show.
         matrices(mesh_program_);
         glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        // The colour blends; the framebuffer's alpha stays 1, so that exported images and the
+        // window's compositing show the walls as drawn.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
         glDepthMask(GL_FALSE);
         glUniform4f(glGetUniformLocation(mesh_program_, "color"), 0.45f, 0.55f, 0.7f, wall_alpha_);
         const CutPlane& cut = data_->cut;

@@ -1,11 +1,14 @@
 // kiesel-gui: the desktop application (docs/gui.md).
 //   kiesel-gui [results.h5 | scene.yaml]
 // and, for scripts (docs screenshots, the frame-time measurement):
-//   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N] FILE
+//   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N]
+//              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] FILE
 //   kiesel-gui --bench-frames N [--synthetic PARTICLES]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QImage>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <algorithm>
@@ -83,7 +86,9 @@ int main(int argc, char** argv) {
     QCommandLineOption bench("bench-frames", "Render N frames of a synthetic lattice, print the frame time, quit", "N");
     QCommandLineOption synthetic("synthetic", "Particles of the --bench-frames lattice", "COUNT", "100000");
     QCommandLineOption size("size", "Window size WxH", "WxH", "1200x760");
-    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size});
+    QCommandLineOption view_option("view", "Standard view: front, back, left, right, top, bottom or iso", "NAME");
+    QCommandLineOption cut("cut", "Cutting plane normal to an axis at a fraction of the box, e.g. y:0.5", "AXIS:F");
+    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut});
     parser.process(app);
 
     MainWindow window;
@@ -114,11 +119,33 @@ int main(int argc, char** argv) {
             if (parser.value(color) == i.name) window.set_quantity(i.quantity);
     }
     if (parser.isSet(slider)) window.set_slider(parser.value(slider).toInt());
+    if (parser.isSet(view_option)) {
+        const QString v = parser.value(view_option);
+        const std::pair<const char*, StandardView> names[] = {
+            {"front", StandardView::Front},  {"back", StandardView::Back}, {"left", StandardView::Left},
+            {"right", StandardView::Right},  {"top", StandardView::Top},   {"bottom", StandardView::Bottom},
+            {"iso", StandardView::Isometric}};
+        for (const auto& [name, sv] : names)
+            if (v == name) window.view()->set_standard_view(sv);
+    }
+    if (parser.isSet(cut)) {
+        const QStringList parts = parser.value(cut).split(':');
+        const int axis = parts.value(0) == "x" ? 0 : parts.value(0) == "y" ? 1 : 2;
+        window.set_cut(true, axis, parts.value(1, "0.5").toDouble());
+    }
     if (parser.isSet(screenshot)) {
         const QString p = parser.value(panel);
         window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
         QApplication::processEvents();
-        const bool ok = window.grab().save(parser.value(screenshot));
+        // The widgets, then the 3D view over them as its framebuffer holds it (QWidget::grab of
+        // the window may show a GL view's image from before the last changes).
+        QImage image = window.grab().toImage();
+        {
+            QPainter p(&image);
+            const QImage view = window.view()->grabFramebuffer();
+            p.drawImage(QRect(window.view()->mapTo(&window, QPoint(0, 0)), window.view()->size()), view);
+        }
+        const bool ok = image.save(parser.value(screenshot));
         if (!ok) std::fprintf(stderr, "kiesel-gui: cannot write %s\n", parser.value(screenshot).toUtf8().constData());
         return ok ? 0 : 1;
     }

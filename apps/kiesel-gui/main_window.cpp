@@ -453,6 +453,12 @@ void MainWindow::set_auto_limits() {
 }
 
 void MainWindow::set_cut(bool enabled, int axis, double fraction) {
+    // The panel shows what a script set.
+    for (QWidget* c : std::initializer_list<QWidget*>{cut_on_, cut_axis_, cut_slider_}) c->blockSignals(true);
+    cut_on_->setChecked(enabled);
+    cut_axis_->setCurrentIndex(axis);
+    cut_slider_->setValue(int(std::lround(fraction * 1000)));
+    for (QWidget* c : std::initializer_list<QWidget*>{cut_on_, cut_axis_, cut_slider_}) c->blockSignals(false);
     cut_.enabled = enabled;
     cut_.normal = Vec3{axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
     cut_.offset = bounds_lo_[axis] + fraction * (bounds_hi_[axis] - bounds_lo_[axis]);

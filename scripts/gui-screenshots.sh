@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Makes the screenshots of docs/gui.md (docs/images/gui-*.png) from an example scene: runs
+# examples/hopper to 0.4 s with the CLI, then lets kiesel-gui photograph each panel
+# (`kiesel-gui --screenshot`) under Xvfb with Mesa's software OpenGL, as the GUI test runs.
+#
+# usage: scripts/gui-screenshots.sh [BUILD_DIR]     (default build/release)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build=${1:-build/release}
+kiesel=$build/apps/kiesel/kiesel
+gui=$build/apps/kiesel-gui/kiesel-gui
+for p in "$kiesel" "$gui"; do
+    [ -x "$p" ] || { echo "gui-screenshots: $p not built (cmake --build --preset release)" >&2; exit 1; }
+done
+command -v xvfb-run >/dev/null || { echo "gui-screenshots: xvfb-run missing (apt-get install xvfb xauth)" >&2; exit 1; }
+out=out/gui-screenshots
+mkdir -p "$out" docs/images
+if [ ! -f "$out/hopper.h5" ]; then
+    "$kiesel" run examples/hopper/scene.yaml -o "$out/hopper.h5" --until 0.4 --quiet
+fi
+shot() {
+    LIBGL_ALWAYS_SOFTWARE=1 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1280x1024x24" \
+        "$gui" --size 1200x720 "$@"
+}
+# The View panel: coloured by speed at 0.4 s, seen from +y with the near half (y beyond the
+# funnel's axis) cut away.
+shot --screenshot docs/images/gui-view.png --panel view --color speed --slider 1000 --view back --cut y:0.5 \
+    "$out/hopper.h5"
+# The Results panel: the `kiesel info` summary, half way through the file, coloured by height.
+shot --screenshot docs/images/gui-results.png --panel results --color "position z" --slider 500 --view iso \
+    "$out/hopper.h5"
+# The Simulator panel with the scene chosen.
+shot --screenshot docs/images/gui-simulator.png --panel simulator examples/hopper/scene.yaml
+echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png"
