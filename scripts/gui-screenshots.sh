@@ -29,6 +29,7 @@ shot --screenshot docs/images/gui-view.png --panel view --color speed --slider 1
 # The Results panel: the `kiesel info` summary, half way through the file, coloured by height.
 shot --screenshot docs/images/gui-results.png --panel results --color "position z" --slider 500 --view iso \
     "$out/hopper.h5"
-# The Simulator panel with the scene chosen.
-shot --screenshot docs/images/gui-simulator.png --panel simulator examples/hopper/scene.yaml
+# The Simulator panel: the scene running for a while (the view follows it), then stopped.
+shot --screenshot docs/images/gui-simulator.png --panel simulator --run-for 8 --output "$out/live.h5" \
+    examples/hopper/scene.yaml
 echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png"

@@ -48,7 +48,8 @@ std::vector<ColorMap::Tick> ColorMap::ticks(int inner) const {
             if (step >= raw) break;
         }
         for (double v = std::ceil(low_ / step) * step; v < high_ - 1e-9 * span; v += step) {
-            if (v <= low_ + 1e-9 * span) continue;
+            // Not so near an end that the labels would overlap (an eighth of the bar).
+            if (v <= low_ + 0.125 * span || v >= high_ - 0.125 * span) continue;
             const double value = std::abs(v) < 1e-12 * span ? 0.0 : v;  // no "-1.2e-17" for zero
             out.push_back({value, (value - low_) / span, format_value(value)});
         }

@@ -29,7 +29,8 @@ public:
     static Rgb at(double s);
 
     // The legend's labels from low (first) to high (last): the two limits and up to `inner` round
-    // values strictly between them, each formatted with 3 significant digits.
+    // values between them (none within an eighth of the range of an end, where the labels would
+    // overlap), each formatted with 3 significant digits.
     struct Tick {
         double value;
         double fraction;  // where it lies on the bar, 0 = low

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "kiesel/core/omp_wait_policy.hpp"
 #include "main_window.hpp"
 #include "surface_format.hpp"
 
@@ -72,6 +73,10 @@ int run_benchmark(MainWindow& window, int frames, long particles) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // As `kiesel`: OpenMP threads that wait sleep instead of spinning (docs/cli.md, --threads), so a
+    // run from the Simulator panel leaves the cores to the GUI and the rest of the machine. May run
+    // the program again, so before anything else.
+    kiesel::use_passive_omp_wait(argv);
     QSurfaceFormat::setDefaultFormat(kiesel_surface_format());
     QApplication app(argc, argv);
     QApplication::setApplicationName("kiesel-gui");
@@ -87,8 +92,13 @@ int main(int argc, char** argv) {
     QCommandLineOption synthetic("synthetic", "Particles of the --bench-frames lattice", "COUNT", "100000");
     QCommandLineOption size("size", "Window size WxH", "WxH", "1200x760");
     QCommandLineOption view_option("view", "Standard view: front, back, left, right, top, bottom or iso", "NAME");
+    QCommandLineOption run_for("run-for",
+                               "With a scene: start it in the Simulator panel (to --output, 1 thread), "
+                               "take the screenshot after SECONDS of running, then stop it",
+                               "SECONDS");
+    QCommandLineOption output("output", "The results file of --run-for", "PATH");
     QCommandLineOption cut("cut", "Cutting plane normal to an axis at a fraction of the box, e.g. y:0.5", "AXIS:F");
-    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut});
+    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output});
     parser.process(app);
 
     MainWindow window;
@@ -133,6 +143,14 @@ int main(int argc, char** argv) {
         const int axis = parts.value(0) == "x" ? 0 : parts.value(0) == "y" ? 1 : 2;
         window.set_cut(true, axis, parts.value(1, "0.5").toDouble());
     }
+    const bool running = parser.isSet(run_for) && !files.isEmpty();
+    if (running) {
+        window.start_run({files.front(), parser.value(output), "", 1});
+        QElapsedTimer t;
+        t.start();
+        while (window.run_active() && t.elapsed() < qint64(1000 * parser.value(run_for).toDouble()))
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+    }
     if (parser.isSet(screenshot)) {
         const QString p = parser.value(panel);
         window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
@@ -146,6 +164,10 @@ int main(int argc, char** argv) {
             p.drawImage(QRect(window.view()->mapTo(&window, QPoint(0, 0)), window.view()->size()), view);
         }
         const bool ok = image.save(parser.value(screenshot));
+        if (running) {
+            window.stop_run();
+            while (window.run_active()) QApplication::processEvents(QEventLoop::AllEvents, 50);
+        }
         if (!ok) std::fprintf(stderr, "kiesel-gui: cannot write %s\n", parser.value(screenshot).toUtf8().constData());
         return ok ? 0 : 1;
     }
