@@ -74,7 +74,7 @@ if(TARGET kiesel_gui_qt)
   if(KIESEL_XVFB_RUN)
     add_test(NAME gui COMMAND ${KIESEL_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:kiesel_gui_tests>)
     set_tests_properties(gui PROPERTIES LABELS gui TIMEOUT 300
-      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;OMP_NUM_THREADS=1")
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp:print_suppressions=0")
   else()
     message(STATUS "Kiesel: the GUI test is skipped: xvfb-run not found (apt-get install xvfb xauth)")
     add_test(NAME gui COMMAND sh -c "echo 'skipped: xvfb-run not found (apt-get install xvfb xauth)'; exit 77")
