@@ -248,6 +248,22 @@ TEST_F(Analysis, FragmentsOfAHandBuiltBondGraph) {
     EXPECT_EQ(ts.column("fragment_size_count"), (std::vector<double>{3, 4, 3}));
 }
 
+TEST_F(Analysis, BondStressesByHand) {
+    // One bond of d = 1 mm along x (axis from j to i), its force on i (-3, 4, 0) N: a pull of 3 N
+    // (tension) and 4 N across, over pi d^2 / 4 = 7.854e-7 m^2.
+    Scene s = particle_scene({{2e-3, 0, 0}, {0, 0, 0}}, 1e-3);
+    s.bonds.push_back({0, 1, 1e-3, 2e-3, 0});
+    Frame f = still_frame(s, 0);
+    f.bond_force[0] = {-3, 4, 0};
+    write_results(path("bond_stress.h5"), s, {f});
+    const double area = std::numbers::pi * 1e-6 / 4;
+    const Table t = analyze(path("bond_stress.h5"), request("bonds", "stress"));
+    EXPECT_NEAR(t.column("stress_mean")[0], 3 / area, 1e-9 * 3 / area);
+    EXPECT_EQ(t.units[1], "Pa");
+    const Table sh = analyze(path("bond_stress.h5"), request("bonds", "shear_stress"));
+    EXPECT_NEAR(sh.column("shear_stress_mean")[0], 4 / area, 1e-9 * 4 / area);
+}
+
 TEST_F(Analysis, StatisticsDistributionFiltersAndTimes) {
     // Particle i moves at speed i m/s along x; even ones glass, odd ones steel.
     std::vector<Vec3> x;

@@ -102,6 +102,8 @@ const std::map<std::string, std::map<std::string, QuantityInfo>>& table_of_quant
          {{"force", {Kind::entities, "N", "vector"}},
           {"normal_force", {Kind::entities, "N", ""}},
           {"strain", {Kind::entities, "-", ""}},
+          {"stress", {Kind::entities, "Pa", ""}},
+          {"shear_stress", {Kind::entities, "Pa", ""}},
           {"number_intact", {Kind::scalar, "", ""}},
           {"number_broken", {Kind::scalar, "", ""}},
           {"fragments", {Kind::scalar, "", ""}},
@@ -662,6 +664,14 @@ Values evaluate(const Context& ctx, const Frame& f) {
                 push(-dot(f.bond_force[b], f.bond_state[b].axis), b);
             else if (q == "strain")
                 push(f.bond_strain[b], b);
+            else if (q == "stress" || q == "shear_stress") {
+                // Over the bond's cross-section pi d^2 / 4: the axial part (> 0 in tension) or the
+                // magnitude of the rest; the moments' share of the peak stress is left out.
+                const Vec3 a = f.bond_state[b].axis, F = f.bond_force[b];
+                const double area = std::numbers::pi * bonds[b].diameter * bonds[b].diameter / 4;
+                const double axial = -dot(F, a);
+                push(q == "stress" ? axial / area : norm(F + axial * a) / area, b);
+            }
         }
         if (q == "number_intact") out.v = {intact};
         if (q == "number_broken") out.v = {broken};
