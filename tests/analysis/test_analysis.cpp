@@ -11,6 +11,8 @@
 #include "kiesel/analysis/analysis.hpp"
 #include "kiesel/analysis/spec_file.hpp"
 #include "kiesel/core/error.hpp"
+#include "kiesel/geometry/shapes.hpp"
+#include "kiesel/io/scene/scene_writer.hpp"
 #include "support/temp_dir.hpp"
 
 namespace kiesel::analysis {
@@ -83,6 +85,29 @@ TEST_F(Analysis, PorosityOfSimpleCubicPackingIsOneMinusPiOverSix) {
     const double solid = 4.0 / 3.0 * kPi * r * r * r + 6 * lens;
     q.filter.volume = Region::sphere({4 * a, 4 * a, 4 * a}, big);
     EXPECT_NEAR(analyze(path("sc.h5"), q).column("porosity")[0], 1 - solid / (4.0 / 3.0 * kPi * big * big * big), 1e-9);
+}
+
+TEST_F(Analysis, PorosityOfAMeshVolumeAgreesWithTheExactBox) {
+    // The box of the test above as a closed mesh (a named volume of the stored scene): the spheres
+    // its faces cut are measured by quasi-random points (sphere_overlap.hpp), the others whole.
+    const double r = 5e-4, a = 2 * r;
+    Scene s = particle_scene(lattice(8, a, {{0, 0, 0}}), r);
+    const Vec3 lo{1.3 * r, 2.7 * r, 1.9 * r};
+    const Vec3 hi = lo + Vec3{4 * a, 3 * a, 5 * a};
+    VolumeSpec cube;
+    cube.name = "cube";
+    cube.shape = VolumeShape::mesh;
+    cube.mesh = geometry::make_box(lo, hi);
+    s.volumes.push_back(cube);
+    s.source_text = io::write_scene_yaml(s);
+    write_results(path("sc_mesh.h5"), s, {still_frame(s, 0)});
+    Request q = request("particles", "porosity");
+    q.filter.volume = Region::named("cube");
+    const double mesh = analyze(path("sc_mesh.h5"), q).column("porosity")[0];
+    // The box spans whole lattice cells, so a sphere cut at one face has its complement cut at the
+    // opposite face; with the same points for every sphere the two counts add up to the whole
+    // sphere: the sampling errors cancel here (SphereOverlap.MeshVolumeSampling* measures them).
+    EXPECT_NEAR(mesh, 1 - kPi / 6, 1e-12);
 }
 
 TEST_F(Analysis, LaceyIsZeroSegregatedAndNearOneForARandomMix) {

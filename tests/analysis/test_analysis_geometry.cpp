@@ -1,12 +1,16 @@
 // Sphere-volume intersection (porosity) and contact search against closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
 #include "kiesel/analysis/contact_search.hpp"
 #include "kiesel/analysis/sphere_overlap.hpp"
+#include "kiesel/geometry/shapes.hpp"
+#include "kiesel/geometry/volume.hpp"
 
 namespace kiesel::analysis {
 namespace {
@@ -30,6 +34,36 @@ TEST(SphereOverlap, DiscRectangleAreasAreTheClosedForms) {
     EXPECT_NEAR(disc_rectangle_area(1, -std::sqrt(0.5), std::sqrt(0.5), -std::sqrt(0.5), std::sqrt(0.5)), 2, 1e-14);
     // a segment: the part above y = 0.5 is acos(0.5) - 0.5 sqrt(0.75)
     EXPECT_NEAR(disc_rectangle_area(1, -2, 2, 0.5, 2), std::acos(0.5) - 0.5 * std::sqrt(0.75), 1e-14);
+}
+
+// A mesh volume's cut spheres are sampled (2,048 quasi-random points): against the exact box,
+// spheres of radius 1 cut by a face, an edge and a corner at many offsets.
+TEST(SphereOverlap, MeshVolumeSamplingErrorIsAFewThousandthsOfTheSphere) {
+    const VolumeSpec exact = box({0, 0, 0}, {10, 10, 10});
+    VolumeSpec as_mesh;
+    as_mesh.shape = VolumeShape::mesh;
+    as_mesh.mesh = geometry::make_box(exact.min, exact.max);
+    const geometry::Volume mesh(as_mesh);
+    const double full = 4.0 / 3.0 * kPi;
+    double worst = 0, sum = 0;
+    int n = 0;
+    for (double u = -0.95; u < 1; u += 0.05)
+        for (const Vec3 c : {Vec3{u, 5, 5}, Vec3{u, u, 5}, Vec3{u, u, u}, Vec3{5, 10 + 0.7 * u, 5}}) {
+            const double e = (sphere_volume_inside(mesh, c, 1) - sphere_volume_inside(exact, c, 1)) / full;
+            worst = std::max(worst, std::abs(e));
+            sum += e * e;
+            ++n;
+        }
+    std::printf("mesh sampling: %d spheres, largest error %.2e, rms %.2e of the sphere's volume\n", n, worst,
+                std::sqrt(sum / n));
+    // Measured: largest 9.3e-3, rms 2.8e-3 (a quasi-random count of an indicator falls like
+    // N^(-2/3) for a flat cut). A volume's porosity adds these errors of random sign over its cut
+    // spheres only.
+    EXPECT_LT(worst, 1.5e-2);
+    EXPECT_LT(std::sqrt(sum / n), 4e-3);
+    // Spheres the surface does not cut are whole or nothing, exactly.
+    EXPECT_EQ(sphere_volume_inside(mesh, {5, 5, 5}, 1), full);
+    EXPECT_EQ(sphere_volume_inside(mesh, {5, 5, 11.5}, 1), 0);
 }
 
 TEST(SphereOverlap, DiscDiscIsTheLens) {

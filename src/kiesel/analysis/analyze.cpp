@@ -347,8 +347,6 @@ Context make_context(const StaticData& r, const Request& req, const std::string&
         bad(file, "wall", "wall " + std::to_string(req.wall) + " of " + std::to_string(r.wall_count()));
     if ((qn == "porosity" || qn == "volume_stress" || qn == "residence_time") && !ctx.volume)
         bad(file, "filter.volume", req.quantity + " needs an analysis volume");
-    if (qn == "porosity" && ctx.volume && ctx.volume->spec().shape == VolumeShape::mesh)
-        bad(file, "filter.volume", "porosity needs a box, cylinder or sphere (not a mesh volume)");
     if (t == "mixing") {
         ctx.species.assign(n, -1);
         if (req.species.by == "material") {
@@ -542,7 +540,6 @@ Values evaluate(const Context& ctx, const Frame& f) {
         if (q == "porosity") {
             // every active particle of the material and size filter, by the part of it inside
             double solid = 0;
-            const VolumeSpec& spec = ctx.volume->spec();
             const geometry::Aabb& box = ctx.volume->bounds();
             for (std::size_t i = 0; i < n; ++i) {
                 if (!f.active[i] || !ctx.static_pass[i]) continue;
@@ -551,7 +548,7 @@ Values evaluate(const Context& ctx, const Frame& f) {
                 if (p.x + r <= box.min.x || p.y + r <= box.min.y || p.z + r <= box.min.z || p.x - r >= box.max.x ||
                     p.y - r >= box.max.y || p.z - r >= box.max.z)
                     continue;
-                solid += sphere_volume_inside(spec, p, r);
+                solid += sphere_volume_inside(*ctx.volume, p, r);
             }
             out.v = {1 - solid / ctx.volume->volume()};
             return out;

@@ -147,4 +147,41 @@ double sphere_volume_inside(const VolumeSpec& v, const Vec3& c, double r) {
         "the porosity of a volume given as a mesh is not computed (only box, cylinder, sphere)");
 }
 
+namespace {
+
+// kMeshPoints points of the unit ball, quasi-random: Roberts' R3 sequence (the generalised golden
+// ratio phi3, the root of x^4 = x + 1), cube points outside the ball skipped. Low discrepancy keeps
+// the count's error far below that of a regular lattice, which a plane along its rows cuts by
+// whole layers.
+constexpr int kMeshPoints = 2048;
+const std::vector<Vec3>& unit_ball_points() {
+    static const std::vector<Vec3> points = [] {
+        const double phi = 1.2207440846057596;
+        const double a[3] = {1 / phi, 1 / (phi * phi), 1 / (phi * phi * phi)};
+        std::vector<Vec3> p;
+        for (long k = 1; static_cast<int>(p.size()) < kMeshPoints; ++k) {
+            Vec3 q;
+            for (int d = 0; d < 3; ++d) {
+                const double u = 0.5 + a[d] * static_cast<double>(k);
+                q[d] = 2 * (u - std::floor(u)) - 1;
+            }
+            if (norm2(q) < 1) p.push_back(q);
+        }
+        return p;
+    }();
+    return points;
+}
+
+}  // namespace
+
+double sphere_volume_inside(const geometry::Volume& v, const Vec3& c, double r) {
+    if (v.spec().shape != VolumeShape::mesh) return sphere_volume_inside(v.spec(), c, r);
+    if (r <= 0) return 0;
+    const double full = 4.0 / 3.0 * kPi * r * r * r;
+    if (!v.mesh_cuts_sphere(c, r)) return v.inside(c) ? full : 0;
+    std::size_t in = 0;
+    for (const Vec3& q : unit_ball_points()) in += v.inside(c + r * q);
+    return full * static_cast<double>(in) / static_cast<double>(unit_ball_points().size());
+}
+
 }  // namespace kiesel::analysis

@@ -8,6 +8,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "kiesel/geometry/triangle_distance.hpp"
+
 namespace kiesel::geometry {
 
 namespace {
@@ -191,6 +193,30 @@ bool Volume::inside_mesh(const Vec3& p) const {
         if (z > p.z) in = !in;
     }
     return in;
+}
+
+bool Volume::mesh_cuts_sphere(const Vec3& c, real r) const {
+    if (spec_.shape != VolumeShape::mesh) return false;
+    if (c.x + r < bounds_.min.x || c.x - r > bounds_.max.x || c.y + r < bounds_.min.y || c.y - r > bounds_.max.y ||
+        c.z + r < bounds_.min.z || c.z - r > bounds_.max.z)
+        return false;
+    // The xy cells the sphere's shadow covers hold every triangle that can come within r of c.
+    const auto cell = [](real x, real lo, real size, int n) {
+        return std::clamp(static_cast<int>((x - lo) / size), 0, n - 1);
+    };
+    const int i0 = cell(c.x - r, bounds_.min.x, cell_x_, nx_), i1 = cell(c.x + r, bounds_.min.x, cell_x_, nx_);
+    const int j0 = cell(c.y - r, bounds_.min.y, cell_y_, ny_), j1 = cell(c.y + r, bounds_.min.y, cell_y_, ny_);
+    const std::vector<Vec3>& v = spec_.mesh.vertices;
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const std::size_t k = static_cast<std::size_t>(j) * nx_ + i;
+            for (std::uint32_t t = cell_start_[k]; t < cell_start_[k + 1]; ++t) {
+                const auto& tri = spec_.mesh.triangles[cell_triangles_[t]];
+                const Vec3 q = closest_point_on_triangle(c, v[tri[0]], v[tri[1]], v[tri[2]]).point;
+                if (norm2(q - c) < r * r) return true;
+            }
+        }
+    return false;
 }
 
 }  // namespace kiesel::geometry

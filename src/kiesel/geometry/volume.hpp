@@ -20,6 +20,10 @@ public:
     // Whether p lies inside (points on the boundary may go either way, within rounding).
     bool inside(const Vec3& p) const;
     const Aabb& bounds() const { return bounds_; }
+    // Mesh volumes: whether some triangle of the surface lies closer than r to c, i.e. whether the
+    // sphere (c, r) is cut by the surface (else it lies wholly inside or wholly outside, as its
+    // centre does). Always false for the other shapes.
+    bool mesh_cuts_sphere(const Vec3& c, real r) const;
     // The exact enclosed volume [m^3]: closed forms, or the divergence theorem over a mesh.
     real volume() const { return volume_; }
     const VolumeSpec& spec() const { return spec_; }
