@@ -28,7 +28,7 @@ allowed = {
     "run": {"core", "sim", "io", "analysis"},  # the monitors: the analysers at every save
     "analysis": {"core", "geometry", "io", "catalog", "nsearch", "models"},
     "apps": {"core", "catalog", "io", "run", "analysis"},
-    "bench": {"core", "geometry", "sim"},
+    "bench": {"core", "geometry", "sim", "io"},
 }
 bad = []
 arrows = collections.Counter()
