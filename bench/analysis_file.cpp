@@ -16,8 +16,9 @@
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-        std::printf("usage: kiesel_analysis_file OUT.h5 [SIDE=100] [FRAMES=100] [SEED=1]\n"
-                    "Writes SIDE^3 overlapping spheres on a jittered lattice as FRAMES frames (bench/analysis.sh).\n");
+        std::printf(
+            "usage: kiesel_analysis_file OUT.h5 [SIDE=100] [FRAMES=100] [SEED=1]\n"
+            "Writes SIDE^3 overlapping spheres on a jittered lattice as FRAMES frames (bench/analysis.sh).\n");
         return argc < 2 ? 2 : 0;
     }
     const int side = argc > 2 ? std::atoi(argv[2]) : 100;
