@@ -8,7 +8,7 @@ include(GoogleTest)
 # - GoogleTest and the standard headers the tests include are about 2.7 of the 4 s each test
 #   file's front end takes: they are precompiled once per executable (with ccache: the sloppiness
 #   set beside the launcher in CMakeLists.txt);
-# - the code generation of GoogleTest's assertions at -O3 takes about a third more than at -O1
+# - the code generation of GoogleTest's assertions at -O3 takes about 40 % more than at -O1
 #   (test_cli.cpp 14.0 s against 9.8 s), and the code under test is the libraries', built at the
 #   build type's level; the test files' own arithmetic gives the same bits at either level
 #   (-ffp-contract=off, SSE2), so in Release they are compiled at -O1.
