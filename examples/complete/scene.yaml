@@ -99,3 +99,8 @@ inflow:
     end: 0.01
     rate: 1000               # particles per second: 10 in all (or per_step, or total)
     velocity: {mean: [0, 0, -0.5], spread: 0.05}
+collisions:                  # collision records of the run (/collisions); none without the section
+  contacts: particle-wall    # or all, particle-particle
+  min_impact_speed: 0.05     # m/s: only impacts at least this fast
+monitors:                    # analyses at every save, into out/complete_monitors.csv
+  - {name: speed, target: particles, quantity: velocity, component: magnitude, statistics: [mean, max]}
