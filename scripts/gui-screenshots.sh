@@ -32,4 +32,6 @@ shot --screenshot docs/images/gui-results.png --panel results --color "position 
 # The Simulator panel: the scene running for a while (the view follows it), then stopped.
 shot --screenshot docs/images/gui-simulator.png --panel simulator --run-for 8 --output "$out/live.h5" \
     examples/hopper/scene.yaml
-echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png"
+# The Scene panel: the scene in the editor, its first material selected.
+shot --screenshot docs/images/gui-scene.png --panel scene --select "materials[0]" examples/hopper/scene.yaml
+echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png, gui-scene.png"

@@ -13,3 +13,9 @@ target_link_libraries(kiesel_gui_qt PUBLIC kiesel_gui_core kiesel_run kiesel_io 
 add_executable(kiesel-gui main.cpp)
 target_link_libraries(kiesel-gui PRIVATE kiesel_gui_qt)
 install(TARGETS kiesel-gui RUNTIME DESTINATION bin)
+
+# The scene editor (docs/gui.md, "Scene editor"): the document and the scene keys' table without
+# Qt (tested without a window), its panel in one Qt translation unit.
+target_sources(kiesel_gui_core PRIVATE scene_document.cpp scene_fields.cpp)
+target_link_libraries(kiesel_gui_core PUBLIC kiesel_io kiesel_run)
+target_sources(kiesel_gui_qt PRIVATE scene_editor.cpp scene_editor.hpp)

@@ -1,7 +1,7 @@
 // kiesel-gui: the desktop application (docs/gui.md).
 //   kiesel-gui [results.h5 | scene.yaml]
 // and, for scripts (docs screenshots, the frame-time measurement):
-//   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N]
+//   kiesel-gui --screenshot out.png [--panel view|results|simulator|scene] [--color QUANTITY] [--slider N]
 //              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] FILE
 //   kiesel-gui --bench-frames N [--synthetic PARTICLES]
 #include <QApplication>
@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument("file", "A results file (.h5) to open, or a scene (.yaml) for the Simulator panel");
     QCommandLineOption screenshot("screenshot", "Save an image of the window to PATH and quit", "PATH");
-    QCommandLineOption panel("panel", "The panel the screenshot shows: view, results or simulator", "NAME", "view");
+    QCommandLineOption panel("panel", "The panel the screenshot shows: view, results, simulator or scene", "NAME",
+                             "view");
     QCommandLineOption color("color", "Colour particles by QUANTITY (the View panel's names)", "QUANTITY");
     QCommandLineOption slider("slider", "Time slider position, 0 .. 1000", "N");
     QCommandLineOption bench("bench-frames", "Render N frames of a synthetic lattice, print the frame time, quit", "N");
@@ -98,7 +99,9 @@ int main(int argc, char** argv) {
                                "SECONDS");
     QCommandLineOption output("output", "The results file of --run-for", "PATH");
     QCommandLineOption cut("cut", "Cutting plane normal to an axis at a fraction of the box, e.g. y:0.5", "AXIS:F");
-    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output});
+    QCommandLineOption select("select", "The item of the Scene panel's tree to select, e.g. materials[0]", "PATH");
+    parser.addOptions(
+        {screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output, select});
     parser.process(app);
 
     MainWindow window;
@@ -115,6 +118,7 @@ int main(int argc, char** argv) {
         const QString& file = files.front();
         if (file.endsWith(".yaml") || file.endsWith(".yml")) {
             window.set_scene_path(file);
+            window.scene_editor()->load(file);  // and in the Scene panel
             window.show_panel(2);
         } else {
             const QString error = window.open_results(file);
@@ -128,6 +132,7 @@ int main(int argc, char** argv) {
         for (const QuantityInfo& i : quantities())
             if (parser.value(color) == i.name) window.set_quantity(i.quantity);
     }
+    if (parser.isSet(select)) window.scene_editor()->select(parser.value(select));
     if (parser.isSet(slider)) window.set_slider(parser.value(slider).toInt());
     if (parser.isSet(view_option)) {
         const QString v = parser.value(view_option);
@@ -154,6 +159,7 @@ int main(int argc, char** argv) {
     if (parser.isSet(screenshot)) {
         const QString p = parser.value(panel);
         window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
+        if (p == "scene") window.show_scene_editor();
         QApplication::processEvents();
         // The widgets, then the 3D view over them as its framebuffer holds it (QWidget::grab of
         // the window may show a GL view's image from before the last changes).

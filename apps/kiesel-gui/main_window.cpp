@@ -271,6 +271,14 @@ void MainWindow::build_ui() {
     tabs->addTab(sim_tab, "Simulator");
     update_run_buttons();
 
+    // Scene tab: the editor; "Run" hands its saved file to the Simulator panel.
+    scene_editor_ = new SceneEditor(tabs);
+    tabs->addTab(scene_editor_, "Scene");
+    connect(scene_editor_, &SceneEditor::run_requested, this, [this, sim_tab](const QString& path) {
+        set_scene_path(path);
+        tabs_->setCurrentWidget(sim_tab);
+    });
+
     auto* dock = new QDockWidget("Panels", this);
     dock->setObjectName("panels");
     dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -673,6 +681,7 @@ void MainWindow::update_run_buttons() {
 
 void MainWindow::show_panel(int index) { tabs_->setCurrentIndex(index); }
 void MainWindow::set_scene_path(const QString& path) { scene_edit_->setText(path); }
+void MainWindow::show_scene_editor() { tabs_->setCurrentWidget(scene_editor_); }
 
 QString MainWindow::run_status() const { return run_status_; }
 QString MainWindow::run_error() const { return run_error_; }

@@ -15,6 +15,7 @@
 #include "kiesel/core/frame.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/run/run_control.hpp"
+#include "scene_editor.hpp"
 #include "view_data.hpp"
 
 class QCheckBox;
@@ -49,6 +50,8 @@ public:
     GlView* view() const { return view_; }
     void show_panel(int index);  // 0 View, 1 Results, 2 Simulator
     void set_scene_path(const QString& path);
+    SceneEditor* scene_editor() const { return scene_editor_; }  // the Scene panel (scene_editor.hpp)
+    void show_scene_editor();
 
     // Results. open_results returns "" or the reader's error (file, field and why).
     QString open_results(const QString& path);
@@ -132,6 +135,7 @@ private:
     QLabel* run_label_ = nullptr;
     QPlainTextEdit* run_errors_ = nullptr;
     QTabWidget* tabs_ = nullptr;
+    SceneEditor* scene_editor_ = nullptr;
 
     std::unique_ptr<io::ResultsReader> reader_;
     Frame frame_;  // shown

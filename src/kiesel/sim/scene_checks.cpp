@@ -27,11 +27,11 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
     std::vector<std::string> warnings = scene.warnings;  // the reader's, first
     if (scene.particles.empty()) warnings.push_back("the scene has no particles");
     const double tr = rayleigh_time(scene);
-    if (std::isfinite(tr) && scene.time_step > 0.2 * tr) {
+    if (std::isfinite(tr) && scene.time_step > kMaxRayleighFraction * tr) {
         warnings.push_back(fmt::format(
             "time_step {:.4g} s is {:.3g} % of the Rayleigh time T_R = {:.4g} s (smallest particle); above 20 % "
             "the integration may be unstable: recommended time_step <= {:.3g} s (0.2 T_R)",
-            scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(0.2 * tr, 3)));
+            scene.time_step, 100 * scene.time_step / tr, tr, floor_significant(kMaxRayleighFraction * tr, 3)));
     }
     // Solid bonds: the stiffest bond's oscillation time (stability.hpp), with MUSEN's margin of 10.
     const BondTimeStep bt = bond_time_step(scene);

@@ -14,6 +14,9 @@ namespace kiesel::sim {
 // +infinity when the scene has no particles.
 double rayleigh_time(const Scene& scene);
 
+// The largest time step the scene checks accept without a warning, as a fraction of T_R.
+inline constexpr double kMaxRayleighFraction = 0.2;
+
 // The blow-up limits (contact/limits.hpp), as the reports name them.
 using contact::kMaxOverlapFraction;
 using contact::kMaxStepTravelFraction;
