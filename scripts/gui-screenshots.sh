@@ -32,6 +32,8 @@ shot --screenshot docs/images/gui-results.png --panel results --color "position 
 # The Simulator panel: the scene running for a while (the view follows it), then stopped.
 shot --screenshot docs/images/gui-simulator.png --panel simulator --run-for 8 --output "$out/live.h5" \
     examples/hopper/scene.yaml
-# The Scene panel: the scene in the editor, its first material selected.
-shot --screenshot docs/images/gui-scene.png --panel scene --select "materials[0]" examples/hopper/scene.yaml
+# The Scene panel: examples/complete in the editor, its particle-particle model selected (the
+# catalogue's parameter table).
+shot --size 1200x900 --screenshot docs/images/gui-scene.png --panel scene --select models.particle_particle \
+    examples/complete/scene.yaml
 echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png, gui-scene.png"

@@ -187,6 +187,7 @@ std::string SceneDocument::load_text(const std::string& text, const std::string&
         root_.reset(YAML::Load(text));
     } catch (const YAML::Exception&) {
         root_.reset();
+        text_ = text;  // the YAML tab shows it, to be mended there
         const std::string e = validate_text(text);
         return e.empty() ? path + ": not YAML" : e;
     }

@@ -36,9 +36,9 @@ struct ParameterField {
 
 class SceneDocument {
 public:
-    // Reads the file. "" or why not: a file that cannot be read or is not YAML leaves the document
-    // empty; a scene the reader refuses is loaded all the same (so that it can be fixed) and the
-    // reader's message is returned.
+    // Reads the file. "" or why not: a file that cannot be read leaves the document empty, one
+    // that is not YAML keeps only its text (set_text mends it); a scene the reader refuses is loaded all the same (so
+    // that it can be fixed) and the reader's message is returned.
     std::string load(const std::string& path);
     // The same from text; `path` names it (messages, relative files, the default for save()).
     std::string load_text(const std::string& text, const std::string& path);

@@ -5,6 +5,11 @@
 // value refused with the scene reader's file, line and field).
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QLineEdit>
+#include <QTableWidget>
+#include <QTest>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -178,7 +183,17 @@ TEST_F(SceneEditorTest, ADensityEditedAndSavedIsWhatTheCliReads) {
     SceneEditor* ed = w.scene_editor();
     ASSERT_EQ(ed->load(QString::fromStdString(file)), "");
     ASSERT_TRUE(ed->select("materials[0]"));
-    ASSERT_EQ(ed->set_value("materials[0].density", "3100"), "");
+    // Typed into the form's line, as a user would.
+    auto* line = ed->findChild<QLineEdit*>("materials[0].density");
+    ASSERT_NE(line, nullptr);
+    EXPECT_EQ(line->text(), "2500");
+    EXPECT_TRUE(line->toolTip().contains("kg/m^3")) << line->toolTip().toStdString();
+    line->setFocus();
+    line->selectAll();
+    QTest::keyClicks(line, "3100");
+    QTest::keyClick(line, Qt::Key_Return);
+    QApplication::processEvents();
+    EXPECT_EQ(ed->document().value("materials[0].density"), "3100");
     const std::string saved = path("saved.yaml");
     ASSERT_EQ(ed->save(QString::fromStdString(saved)), "");
     const auto r = kiesel::testing::run_kiesel("scene write saved.yaml -o -", dir_);
@@ -227,6 +242,17 @@ TEST_F(SceneEditorTest, TheModelTableIsTheCataloguesAndTheRecommendedStepIsUsed)
             EXPECT_EQ(cells[4].toStdString(), catalog::constraint_text(p.constraint));
         }
     }
+    // A value typed into the table's value column reaches the scene.
+    auto* table = ed.findChild<QTableWidget*>();
+    ASSERT_NE(table, nullptr);
+    int row = -1;
+    for (int r = 0; r < table->rowCount(); ++r)
+        if (info->parameters[std::size_t(r)].choices.empty()) row = r;
+    ASSERT_GE(row, 0);
+    const std::string name = info->parameters[std::size_t(row)].name;
+    table->item(row, 1)->setText("0.125");
+    QApplication::processEvents();
+    EXPECT_EQ(ed.document().value("models.particle_particle.parameters." + name), "0.125");
     ASSERT_EQ(ed.use_recommended_time_step(), "");
     const auto a = ed.document().time_step_advice();
     ASSERT_TRUE(a);
