@@ -2,7 +2,7 @@
 //   kiesel-gui [results.h5 | scene.yaml]
 // and, for scripts (docs screenshots, the frame-time measurement):
 //   kiesel-gui --screenshot out.png [--panel view|results|simulator|scene] [--color QUANTITY] [--slider N]
-//              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] FILE
+//              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] [--select PATH] FILE
 //   kiesel-gui --bench-frames N [--synthetic PARTICLES]
 #include <QApplication>
 #include <QCommandLineParser>
