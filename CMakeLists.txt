@@ -13,7 +13,8 @@ option(KIESEL_BUILD_TESTS "Build the test suite" ON)
 option(KIESEL_BUILD_BENCH "Build the benchmarks" ON)
 option(KIESEL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
 # The desktop application (apps/kiesel-gui, docs/gui.md): on by default where Qt 6 is found.
-find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGL OpenGLWidgets)
+# Qt Charts (the Analysis panel's plots) is required with the rest: one GUI, not two variants.
+find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGL OpenGLWidgets Charts)
 if(Qt6_FOUND)
   set(KIESEL_GUI_DEFAULT ON)
 else()
@@ -111,14 +112,14 @@ add_subdirectory(src/kiesel)
 add_subdirectory(apps/kiesel)
 if(KIESEL_GUI)
   if(NOT Qt6_FOUND)
-    message(FATAL_ERROR "KIESEL_GUI is ON but Qt 6 (Widgets, OpenGL, OpenGLWidgets) was not found: "
-      "apt-get install qt6-base-dev libqt6opengl6-dev, or configure with -DKIESEL_GUI=OFF")
+    message(FATAL_ERROR "KIESEL_GUI is ON but Qt 6 (Widgets, OpenGL, OpenGLWidgets, Charts) was not found: "
+      "apt-get install qt6-base-dev libqt6opengl6-dev qt6-charts-dev, or configure with -DKIESEL_GUI=OFF")
   endif()
   add_subdirectory(apps/kiesel-gui)
   message(STATUS "Kiesel: kiesel-gui with Qt ${Qt6_VERSION}")
 else()
-  message(STATUS "Kiesel: kiesel-gui not built (Qt 6 Widgets/OpenGLWidgets not found or KIESEL_GUI=OFF; "
-    "apt-get install qt6-base-dev libqt6opengl6-dev to build it)")
+  message(STATUS "Kiesel: kiesel-gui not built (Qt 6 Widgets/OpenGLWidgets/Charts not found or KIESEL_GUI=OFF; "
+    "apt-get install qt6-base-dev libqt6opengl6-dev qt6-charts-dev to build it)")
 endif()
 include(cmake/plugin_package.cmake)
 

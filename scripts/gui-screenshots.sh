@@ -29,7 +29,11 @@ shot --screenshot docs/images/gui-view.png --panel view --color speed --slider 1
 # The Results panel: the `kiesel info` summary, half way through the file, coloured by height.
 shot --screenshot docs/images/gui-results.png --panel results --color "position z" --slider 500 --view iso \
     "$out/hopper.h5"
+# The Analysis panel: the particles' mean and largest speed over time.
+printf 'analyses:\n  - {target: particles, quantity: velocity, statistics: [mean, max]}\n' >"$out/speed.yaml"
+shot --screenshot docs/images/gui-analysis.png --panel analysis --analysis "$out/speed.yaml" --slider 1000 \
+    --color speed --view back --cut y:0.5 "$out/hopper.h5"
 # The Simulator panel: the scene running for a while (the view follows it), then stopped.
 shot --screenshot docs/images/gui-simulator.png --panel simulator --run-for 8 --output "$out/live.h5" \
     examples/hopper/scene.yaml
-echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-simulator.png"
+echo "gui-screenshots: wrote docs/images/gui-view.png, gui-results.png, gui-analysis.png, gui-simulator.png"

@@ -83,6 +83,7 @@ endforeach()
 if(TARGET kiesel_gui_qt)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   add_executable(kiesel_gui_tests gui/test_gui.cpp)
+  target_sources(kiesel_gui_tests PRIVATE gui/test_gui_analysis.cpp)  # the Analysis panel
   set_target_properties(kiesel_gui_tests PROPERTIES AUTOMOC ON)
   target_include_directories(kiesel_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(kiesel_gui_tests PRIVATE kiesel_gui_qt Qt6::Test GTest::gtest)

@@ -10,6 +10,12 @@ set_target_properties(kiesel_gui_qt PROPERTIES AUTOMOC ON)
 target_link_libraries(kiesel_gui_qt PUBLIC kiesel_gui_core kiesel_run kiesel_io Qt6::Widgets Qt6::OpenGLWidgets
   Qt6::OpenGL)
 
+# The Analysis panel (docs/gui.md): its form and plot data without Qt, its widgets with Qt Charts.
+target_sources(kiesel_gui_core PRIVATE analysis_form.cpp analysis_plot.cpp)
+target_link_libraries(kiesel_gui_core PUBLIC kiesel_analysis)
+target_sources(kiesel_gui_qt PRIVATE analysis_panel.cpp analysis_panel.hpp)
+target_link_libraries(kiesel_gui_qt PUBLIC Qt6::Charts)
+
 add_executable(kiesel-gui main.cpp)
 target_link_libraries(kiesel-gui PRIVATE kiesel_gui_qt)
 install(TARGETS kiesel-gui RUNTIME DESTINATION bin)

@@ -3,6 +3,7 @@
 // and, for scripts (docs screenshots, the frame-time measurement):
 //   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N]
 //              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] FILE
+//              [--panel analysis --analysis SPEC.yaml]
 //   kiesel-gui --bench-frames N [--synthetic PARTICLES]
 #include <QApplication>
 #include <QCommandLineParser>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "analysis_panel.hpp"
 #include "kiesel/core/omp_wait_policy.hpp"
 #include "main_window.hpp"
 #include "surface_format.hpp"
@@ -85,7 +87,8 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument("file", "A results file (.h5) to open, or a scene (.yaml) for the Simulator panel");
     QCommandLineOption screenshot("screenshot", "Save an image of the window to PATH and quit", "PATH");
-    QCommandLineOption panel("panel", "The panel the screenshot shows: view, results or simulator", "NAME", "view");
+    QCommandLineOption panel("panel", "The panel the screenshot shows: view, results, simulator or analysis", "NAME",
+                             "view");
     QCommandLineOption color("color", "Colour particles by QUANTITY (the View panel's names)", "QUANTITY");
     QCommandLineOption slider("slider", "Time slider position, 0 .. 1000", "N");
     QCommandLineOption bench("bench-frames", "Render N frames of a synthetic lattice, print the frame time, quit", "N");
@@ -98,7 +101,10 @@ int main(int argc, char** argv) {
                                "SECONDS");
     QCommandLineOption output("output", "The results file of --run-for", "PATH");
     QCommandLineOption cut("cut", "Cutting plane normal to an axis at a fraction of the box, e.g. y:0.5", "AXIS:F");
-    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output});
+    QCommandLineOption analysis(
+        "analysis", "Compute the first analysis of SPEC (a kiesel analyze spec) in the Analysis panel", "SPEC");
+    parser.addOptions(
+        {screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output, analysis});
     parser.process(app);
 
     MainWindow window;
@@ -143,6 +149,12 @@ int main(int argc, char** argv) {
         const int axis = parts.value(0) == "x" ? 0 : parts.value(0) == "y" ? 1 : 2;
         window.set_cut(true, axis, parts.value(1, "0.5").toDouble());
     }
+    if (parser.isSet(analysis)) {
+        AnalysisPanel* a = window.analysis_panel();
+        if (a->load_spec(parser.value(analysis)).isEmpty()) a->compute();
+        while (a->busy()) QApplication::processEvents(QEventLoop::AllEvents, 50);
+        if (!a->ok()) std::fprintf(stderr, "kiesel-gui: %s\n", a->message().toUtf8().constData());
+    }
     const bool running = parser.isSet(run_for) && !files.isEmpty();
     if (running) {
         window.start_run({files.front(), parser.value(output), "", 1});
@@ -153,7 +165,10 @@ int main(int argc, char** argv) {
     }
     if (parser.isSet(screenshot)) {
         const QString p = parser.value(panel);
-        window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
+        if (p == "analysis")
+            window.show_analysis_panel();
+        else
+            window.show_panel(p == "results" ? 1 : p == "simulator" ? 2 : 0);
         QApplication::processEvents();
         // The widgets, then the 3D view over them as its framebuffer holds it (QWidget::grab of
         // the window may show a GL view's image from before the last changes).

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "analysis_panel.hpp"
 #include "kiesel/core/error.hpp"
 #include "kiesel/io/results/frame_interpolation.hpp"
 #include "kiesel/io/results/results_check.hpp"
@@ -270,6 +271,8 @@ void MainWindow::build_ui() {
     sl->addRow("messages", run_errors_);
     tabs->addTab(sim_tab, "Simulator");
     update_run_buttons();
+    analysis_ = new AnalysisPanel(tabs);
+    tabs->addTab(analysis_, "Analysis");
 
     auto* dock = new QDockWidget("Panels", this);
     dock->setObjectName("panels");
@@ -278,6 +281,10 @@ void MainWindow::build_ui() {
     dock->setMinimumWidth(380);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     tabs_ = tabs;
+    // The Analysis panel's plot wants room: the panels widen to at least 560 px while it shows.
+    connect(tabs, &QTabWidget::currentChanged, this, [this, dock] {
+        if (tabs_->currentWidget() == analysis_ && dock->width() < 560) resizeDocks({dock}, {560}, Qt::Horizontal);
+    });
 
     QMenu* file = menuBar()->addMenu("&File");
     file->addAction("&Open results...", open_button, &QPushButton::click);
@@ -298,6 +305,7 @@ QString MainWindow::open_results(const QString& path) {
     }
     set_static_from_reader();
     summary_->setPlainText(q(io::summarize_results(*reader_)));
+    analysis_->set_results(path);
     setWindowTitle("Kiesel - " + QFileInfo(path).fileName());
     fitted_ = false;
     slider_->setEnabled(reader_->frame_count() > 0);
@@ -673,6 +681,7 @@ void MainWindow::update_run_buttons() {
 
 void MainWindow::show_panel(int index) { tabs_->setCurrentIndex(index); }
 void MainWindow::set_scene_path(const QString& path) { scene_edit_->setText(path); }
+void MainWindow::show_analysis_panel() { tabs_->setCurrentWidget(analysis_); }
 
 QString MainWindow::run_status() const { return run_status_; }
 QString MainWindow::run_error() const { return run_error_; }

@@ -32,6 +32,8 @@ class QTimer;
 
 namespace kiesel::gui {
 
+class AnalysisPanel;
+
 // What the Simulator panel asks for.
 struct RunRequest {
     QString scene;   // scene file
@@ -49,6 +51,8 @@ public:
     GlView* view() const { return view_; }
     void show_panel(int index);  // 0 View, 1 Results, 2 Simulator
     void set_scene_path(const QString& path);
+    AnalysisPanel* analysis_panel() const { return analysis_; }  // the Analysis tab (analysis_panel.hpp)
+    void show_analysis_panel();
 
     // Results. open_results returns "" or the reader's error (file, field and why).
     QString open_results(const QString& path);
@@ -132,6 +136,7 @@ private:
     QLabel* run_label_ = nullptr;
     QPlainTextEdit* run_errors_ = nullptr;
     QTabWidget* tabs_ = nullptr;
+    AnalysisPanel* analysis_ = nullptr;
 
     std::unique_ptr<io::ResultsReader> reader_;
     Frame frame_;  // shown

@@ -24,6 +24,7 @@
 #   python3-matplotlib                   the plot in docs/python.md's tutorial, which the tests run
 #   qt6-base-dev                         kiesel-gui (apps/kiesel-gui): Qt 6 Widgets, Gui, OpenGL and Test
 #   libqt6opengl6-dev                    QOpenGLWidget (Qt6::OpenGLWidgets), which Debian 12 packages apart
+#   qt6-charts-dev                       Qt Charts (Qt6::Charts): the plots of kiesel-gui's Analysis panel
 #   xvfb xauth                           the GUI test runs under `xvfb-run -a` (xauth: xvfb-run's cookie)
 #   libgl1-mesa-dri libglx-mesa0         Mesa's llvmpipe: OpenGL 3.3 core (4.5) in software, for Xvfb
 
@@ -36,7 +37,7 @@ KIESEL_DEBIAN_PACKAGES=(
     libthrust-dev libcub-dev
     python3-numpy python3-h5py python3-vtk9
     pybind11-dev python3-dev python3-pytest python3-matplotlib
-    qt6-base-dev libqt6opengl6-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
+    qt6-base-dev libqt6opengl6-dev qt6-charts-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
 )
 
 kiesel_log() { printf '[kiesel] %s\n' "$*"; }

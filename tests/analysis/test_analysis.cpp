@@ -365,6 +365,31 @@ TEST_F(Analysis, RequestErrorsNameTheField) {
     EXPECT_NE(field_of(t).find("times: time 5"), std::string::npos);
 }
 
+// The table front ends list (the GUI's Analysis panel) is the one requests are checked against:
+// every analyser's unit and components are accepted, one more component is not.
+TEST(AnalysisTable, TheAnalysersAsDataAreWhatRequestsAreCheckedAgainst) {
+    const std::vector<AnalyserInfo> all = analysers();
+    ASSERT_EQ(all.size(), known_analysers().size());
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        const AnalyserInfo& a = all[k];
+        EXPECT_EQ(known_analysers()[k], a.target + " " + a.quantity);
+        EXPECT_EQ(quantity_unit(a.target, a.quantity, ""), a.unit);
+        for (const std::string& c : a.components) EXPECT_NO_THROW(quantity_unit(a.target, a.quantity, c));
+        EXPECT_THROW(quantity_unit(a.target, a.quantity, "sideways"), InputError) << a.target << " " << a.quantity;
+    }
+    const auto find = [&](const std::string& t, const std::string& q) {
+        for (const AnalyserInfo& a : all)
+            if (a.target == t && a.quantity == q) return a;
+        ADD_FAILURE() << t << " " << q;
+        return AnalyserInfo{};
+    };
+    EXPECT_EQ(find("particles", "stress").components.front(), "pressure");
+    EXPECT_EQ(find("particles", "mass").values, AnalyserInfo::Values::per_time);
+    EXPECT_EQ(find("walls", "torque").values, AnalyserInfo::Values::per_wall);
+    EXPECT_EQ(find("particles", "residence_time").values, AnalyserInfo::Values::window);
+    EXPECT_TRUE(find("mixing", "lacey").components.empty());
+}
+
 TEST(AnalysisSpec, ReadsEntriesAndSaysWhereAnErrorIs) {
     const std::vector<SpecEntry> e = parse_spec(
         "analyses:\n"

@@ -134,4 +134,20 @@ std::string quantity_unit(const std::string& target, const std::string& quantity
 // The analysers the library knows, as "target quantity" lines: for --help and Python's dir().
 std::vector<std::string> known_analysers();
 
+// One analyser, as data: what a front end offers for a target and quantity (the GUI's Analysis
+// panel lists these; the CLI's --list prints target and quantity). The same table as analyze()
+// checks requests against, so a front end cannot offer what the library refuses.
+struct AnalyserInfo {
+    // How the values come: per entity at each time (the statistics and distributions apply), one
+    // value per time (a count, a mass, an index: one column whatever the statistics), one per
+    // wall and component, or over the whole time window (one row at its end; the statistics
+    // and distributions apply over its entities or records).
+    enum class Values { entities, per_time, per_wall, window };
+    std::string target, quantity;
+    std::string unit;                     // SI, as quantity_unit()
+    std::vector<std::string> components;  // the components it takes, the default first; empty: none
+    Values values = Values::entities;
+};
+std::vector<AnalyserInfo> analysers();  // sorted by target, then quantity
+
 }  // namespace kiesel::analysis

@@ -141,19 +141,18 @@ const QuantityInfo& info_of(const std::string& file, const std::string& target, 
 }
 
 // The component a request asks for, checked; the default when none is given.
+// The components of a kind of quantity, the default first (none for a scalar).
+std::vector<std::string> components_of(const std::string& kind) {
+    if (kind == "vector") return {"magnitude", "x", "y", "z"};
+    if (kind == "stress") return {"pressure", "xx", "yy", "zz", "xy", "xz", "yz", "von_mises"};
+    if (kind == "energy") return {"total", "translational", "rotational"};
+    if (kind == "relative") return {"magnitude", "normal", "tangential"};
+    if (kind == "collision") return {"normal", "tangential"};
+    return {};
+}
+
 std::string component_of(const std::string& file, const QuantityInfo& q, const std::string& c) {
-    const std::string kind = q.components;
-    std::vector<std::string> allowed;
-    if (kind == "vector")
-        allowed = {"magnitude", "x", "y", "z"};
-    else if (kind == "stress")
-        allowed = {"pressure", "xx", "yy", "zz", "xy", "xz", "yz", "von_mises"};
-    else if (kind == "energy")
-        allowed = {"total", "translational", "rotational"};
-    else if (kind == "relative")
-        allowed = {"magnitude", "normal", "tangential"};
-    else if (kind == "collision")
-        allowed = {"normal", "tangential"};
+    const std::vector<std::string> allowed = components_of(q.components);
     if (allowed.empty()) {
         if (!c.empty()) bad(file, "component", "'" + c + "' given for a quantity that has no components");
         return "";
@@ -1084,8 +1083,20 @@ std::string quantity_unit(const std::string& target, const std::string& quantity
 
 std::vector<std::string> known_analysers() {
     std::vector<std::string> out;
+    for (const AnalyserInfo& a : analysers()) out.push_back(a.target + " " + a.quantity);
+    return out;
+}
+
+std::vector<AnalyserInfo> analysers() {
+    std::vector<AnalyserInfo> out;
     for (const auto& [target, quantities] : table_of_quantities())
-        for (const auto& [name, info] : quantities) out.push_back(target + " " + name);
+        for (const auto& [name, q] : quantities) {
+            const AnalyserInfo::Values values = q.kind == Kind::entities   ? AnalyserInfo::Values::entities
+                                                : q.kind == Kind::scalar   ? AnalyserInfo::Values::per_time
+                                                : q.kind == Kind::per_wall ? AnalyserInfo::Values::per_wall
+                                                                           : AnalyserInfo::Values::window;
+            out.push_back({target, name, q.unit, components_of(q.components), values});
+        }
     return out;
 }
 
