@@ -1,5 +1,5 @@
 // The Analysis panel of kiesel-gui (docs/gui.md): its form as an analysis request and back (no
-// window), the table as plot data, and the panel scripted in the window on a small run: a
+// window), the table as plot data, and the panel scripted (in the window, or alone) on a small run: a
 // statistic over time whose table is analysis::analyze()'s value for value, a distribution, CSV
 // export that is `kiesel analyze`'s output byte for byte, PNG export of the chart, and a bad filter
 // shown with the library's text.
@@ -239,6 +239,8 @@ bool wait_for(const std::function<bool()>& done, int ms) {
     return true;
 }
 
+// The panel on its own (no 3D view to set up: the tests stay cheap); the first test has it in
+// the window, which hands it the file it opens.
 class GuiAnalysis : public kiesel::testing::TempDirTest {
 protected:
     GuiAnalysis() : TempDirTest("gui_analysis") {}
@@ -248,13 +250,10 @@ protected:
         const auto r = kiesel::testing::run_kiesel("run drop.yaml -o drop.h5 --threads 1 --quiet", dir_);
         ASSERT_EQ(r.code, 0) << r.err;
         file_ = path("drop.h5");
-        window_.resize(1100, 700);
-        window_.show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
-        ASSERT_EQ(window_.open_results(QString::fromStdString(file_)), "");
-        window_.show_analysis_panel();
-        panel_ = window_.analysis_panel();
-        ASSERT_EQ(panel_->results().toStdString(), file_) << "the window hands the open file to the panel";
+        own_.resize(560, 640);
+        own_.set_results(QString::fromStdString(file_));
+        own_.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&own_));
     }
     // Computes the form's analysis as the Compute button does; whether it succeeded.
     bool compute(const AnalysisForm& f) {
@@ -264,8 +263,8 @@ protected:
         return panel_->ok();
     }
     std::string file_;
-    MainWindow window_;
-    AnalysisPanel* panel_ = nullptr;
+    AnalysisPanel own_;
+    AnalysisPanel* panel_ = &own_;
 };
 
 void expect_same_table(const Table& gui, const Table& lib) {
@@ -282,6 +281,14 @@ void expect_same_table(const Table& gui, const Table& lib) {
 }
 
 TEST_F(GuiAnalysis, AStatisticOverTimeIsTheLibrarysTableAndItsPlotCarriesTheUnits) {
+    MainWindow window;
+    window.resize(1100, 700);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ASSERT_EQ(window.open_results(QString::fromStdString(file_)), "");
+    window.show_analysis_panel();
+    panel_ = window.analysis_panel();
+    ASSERT_EQ(panel_->results().toStdString(), file_) << "the window hands the open file to the panel";
     AnalysisForm f;
     f.statistics = {Statistic::mean, Statistic::max};
     f.materials = "glass";
