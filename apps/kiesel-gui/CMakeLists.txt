@@ -1,6 +1,7 @@
 # kiesel-gui (docs/gui.md). The view's logic (camera, colour map and legend, the frame packed into
 # GPU buffers, picking) is plain C++ in kiesel_gui_core, so the tests check it without a window;
-# the Qt widgets (kiesel_gui_qt) stay thin. Three Qt translation units in all: the build stays cheap.
+# the Qt widgets (kiesel_gui_qt) stay thin: five Qt translation units in all (view, window, the
+# Analysis and Scene panels), so the build stays cheap.
 add_library(kiesel_gui_core STATIC camera.cpp color_map.cpp view_data.cpp)
 target_link_libraries(kiesel_gui_core PUBLIC kiesel_core)
 target_include_directories(kiesel_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -9,6 +10,12 @@ add_library(kiesel_gui_qt STATIC gl_view.cpp main_window.cpp gl_view.hpp main_wi
 set_target_properties(kiesel_gui_qt PROPERTIES AUTOMOC ON)
 target_link_libraries(kiesel_gui_qt PUBLIC kiesel_gui_core kiesel_run kiesel_io Qt6::Widgets Qt6::OpenGLWidgets
   Qt6::OpenGL)
+
+# The Analysis panel (docs/gui.md): its form and plot data without Qt, its widgets with Qt Charts.
+target_sources(kiesel_gui_core PRIVATE analysis_form.cpp analysis_plot.cpp)
+target_link_libraries(kiesel_gui_core PUBLIC kiesel_analysis)
+target_sources(kiesel_gui_qt PRIVATE analysis_panel.cpp analysis_panel.hpp)
+target_link_libraries(kiesel_gui_qt PUBLIC Qt6::Charts)
 
 add_executable(kiesel-gui main.cpp)
 target_link_libraries(kiesel-gui PRIVATE kiesel_gui_qt)

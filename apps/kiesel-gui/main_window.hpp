@@ -33,6 +33,8 @@ class QTimer;
 
 namespace kiesel::gui {
 
+class AnalysisPanel;
+
 // What the Simulator panel asks for.
 struct RunRequest {
     QString scene;   // scene file
@@ -52,6 +54,8 @@ public:
     void set_scene_path(const QString& path);
     SceneEditor* scene_editor() const { return scene_editor_; }  // the Scene panel (scene_editor.hpp)
     void show_scene_editor();
+    AnalysisPanel* analysis_panel() const { return analysis_; }  // the Analysis tab (analysis_panel.hpp)
+    void show_analysis_panel();
 
     // Results. open_results returns "" or the reader's error (file, field and why).
     QString open_results(const QString& path);
@@ -136,6 +140,7 @@ private:
     QPlainTextEdit* run_errors_ = nullptr;
     QTabWidget* tabs_ = nullptr;
     SceneEditor* scene_editor_ = nullptr;
+    AnalysisPanel* analysis_ = nullptr;
 
     std::unique_ptr<io::ResultsReader> reader_;
     Frame frame_;  // shown
