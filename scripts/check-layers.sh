@@ -27,7 +27,7 @@ allowed = {
     "io": {"core", "catalog", "geometry"},
     "run": {"core", "sim", "io", "analysis"},  # the monitors: the analysers at every save
     "analysis": {"core", "geometry", "io", "catalog", "nsearch", "models"},
-    "apps": {"core", "catalog", "io", "run", "analysis"},
+    "apps": {"core", "catalog", "io", "run", "analysis", "sim"},  # sim: the GUI draws the box of sim::box_at
     "bench": {"core", "geometry", "sim", "io"},
 }
 bad = []

@@ -82,7 +82,7 @@ endforeach()
 # `xvfb-run -a` with Mesa's software OpenGL (Qt's offscreen platform cannot make a GL context).
 if(TARGET kiesel_gui_qt)
   find_package(Qt6 REQUIRED COMPONENTS Test)
-  add_executable(kiesel_gui_tests gui/test_gui.cpp)
+  add_executable(kiesel_gui_tests gui/test_gui.cpp gui/test_gui_view.cpp)
   set_target_properties(kiesel_gui_tests PROPERTIES AUTOMOC ON)
   target_include_directories(kiesel_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(kiesel_gui_tests PRIVATE kiesel_gui_qt Qt6::Test GTest::gtest)

@@ -47,7 +47,10 @@ std::vector<ColorMap::Tick> ColorMap::ticks(int inner) const {
             step = m * p;
             if (step >= raw) break;
         }
-        for (double v = std::ceil(low_ / step) * step; v < high_ - 1e-9 * span; v += step) {
+        // At most inner + 2 steps: where the span is below the limits' rounding (equal speeds of
+        // a symmetric packing, 1e-17 apart at 5 m/s) v + step == v, and the loop would not end.
+        double v = std::ceil(low_ / step) * step;
+        for (int n = 0; n < inner + 2 && v < high_ - 1e-9 * span; ++n, v += step) {
             // Not so near an end that the labels would overlap (an eighth of the bar).
             if (v <= low_ + 0.125 * span || v >= high_ - 0.125 * span) continue;
             const double value = std::abs(v) < 1e-12 * span ? 0.0 : v;  // no "-1.2e-17" for zero

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace kiesel::gui {
 
@@ -122,15 +123,20 @@ void main() { frag = color; }
 GlView::GlView(QWidget* parent) : QOpenGLWidget(parent) {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    settle_timer_ = new QTimer(this);
+    settle_timer_->setSingleShot(true);
+    settle_timer_->setInterval(250);
+    connect(settle_timer_, &QTimer::timeout, this, [this] { set_interacting(false); });
 }
 
 GlView::~GlView() {
     if (!sphere_program_) return;
     makeCurrent();
-    const unsigned buffers[] = {quad_vbo_, instance_vbo_, color_vbo_, mesh_vbo_, line_vbo_};
-    glDeleteBuffers(5, buffers);
-    const unsigned arrays[] = {sphere_vao_, mesh_vao_, line_vao_};
-    glDeleteVertexArrays(3, arrays);
+    const unsigned buffers[] = {quad_vbo_, instance_vbo_,     color_vbo_,    mesh_vbo_,
+                                line_vbo_, lod_instance_vbo_, lod_color_vbo_};
+    glDeleteBuffers(7, buffers);
+    const unsigned arrays[] = {sphere_vao_, mesh_vao_, line_vao_, lod_vao_};
+    glDeleteVertexArrays(4, arrays);
     glDeleteProgram(sphere_program_);
     glDeleteProgram(mesh_program_);
     glDeleteProgram(line_program_);
@@ -156,6 +162,24 @@ void GlView::fit(const Vec3& lo, const Vec3& hi) {
 void GlView::set_wall_alpha(float a) {
     wall_alpha_ = a;
     update();
+}
+
+void GlView::set_lod_budget(std::size_t budget) {
+    lod_budget_ = budget;
+    lod_budget_set_ = true;
+    dirty_ = true;
+    update();
+}
+
+void GlView::set_interacting(bool on) {
+    if (on == interacting_) return;
+    interacting_ = on;
+    update();
+}
+
+void GlView::moved() {
+    set_interacting(true);
+    settle_timer_->start();  // restarted by every move: full detail once the mouse rests
 }
 
 namespace {
@@ -198,32 +222,40 @@ void GlView::initializeGL() {
     gl_description_ = QString("%1, %2")
                           .arg(reinterpret_cast<const char*>(glGetString(GL_VERSION)))
                           .arg(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    const QString renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (!lod_budget_set_ && !renderer.contains("llvmpipe") && !renderer.contains("softpipe"))
+        lod_budget_ = kGpuLodBudget;
     sphere_program_ = compile(*this, kSphereVertex, kSphereFragment);
     mesh_program_ = compile(*this, kMeshVertex, kMeshFragment);
     line_program_ = compile(*this, kLineVertex, kLineFragment);
 
-    unsigned buffers[5];
-    glGenBuffers(5, buffers);
+    unsigned buffers[7];
+    glGenBuffers(7, buffers);
     quad_vbo_ = buffers[0], instance_vbo_ = buffers[1], color_vbo_ = buffers[2], mesh_vbo_ = buffers[3],
-    line_vbo_ = buffers[4];
-    unsigned arrays[3];
-    glGenVertexArrays(3, arrays);
-    sphere_vao_ = arrays[0], mesh_vao_ = arrays[1], line_vao_ = arrays[2];
+    line_vbo_ = buffers[4], lod_instance_vbo_ = buffers[5], lod_color_vbo_ = buffers[6];
+    unsigned arrays[4];
+    glGenVertexArrays(4, arrays);
+    sphere_vao_ = arrays[0], mesh_vao_ = arrays[1], line_vao_ = arrays[2], lod_vao_ = arrays[3];
 
     const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};  // a triangle strip
-    glBindVertexArray(sphere_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
     glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttribDivisor(1, 1);
-    glBindBuffer(GL_ARRAY_BUFFER, color_vbo_);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, nullptr);
-    glVertexAttribDivisor(2, 1);
+    // All spheres, and the subset of the level of detail: the same quad, their own instances.
+    for (const auto& [vao, centers, colors] : {std::tuple{sphere_vao_, instance_vbo_, color_vbo_},
+                                               std::tuple{lod_vao_, lod_instance_vbo_, lod_color_vbo_}}) {
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glBindBuffer(GL_ARRAY_BUFFER, centers);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glVertexAttribDivisor(1, 1);
+        glBindBuffer(GL_ARRAY_BUFFER, colors);
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, nullptr);
+        glVertexAttribDivisor(2, 1);
+    }
 
     glBindVertexArray(mesh_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
@@ -242,7 +274,8 @@ void GlView::initializeGL() {
 
 void GlView::upload() {
     dirty_ = false;
-    instance_count_ = mesh_vertices_ = bond_vertices_ = box_vertices_ = 0;
+    instance_count_ = mesh_vertices_ = bond_vertices_ = box_vertices_ = periodic_vertices_ = volume_vertices_ =
+        lod_count_ = 0;
     if (!data_) return;
     const DrawData& d = *data_;
     glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
@@ -251,17 +284,29 @@ void GlView::upload() {
     glBindBuffer(GL_ARRAY_BUFFER, color_vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.particles.rgba.size() * 4), d.particles.rgba.data(), GL_DYNAMIC_DRAW);
     instance_count_ = d.particles.size();
+    if (lod_budget_ > 0 && instance_count_ > lod_budget_) {
+        const Instances few = thin_instances(d.particles, lod_budget_);
+        glBindBuffer(GL_ARRAY_BUFFER, lod_instance_vbo_);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(few.center_radius.size() * sizeof(float)), few.center_radius.data(),
+                     GL_DYNAMIC_DRAW);
+        glBindBuffer(GL_ARRAY_BUFFER, lod_color_vbo_);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(few.rgba.size() * 4), few.rgba.data(), GL_DYNAMIC_DRAW);
+        lod_count_ = few.size();
+    }
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.walls.vertices.size() * sizeof(float)), d.walls.vertices.data(),
                  GL_DYNAMIC_DRAW);
     mesh_vertices_ = d.walls.vertices.size() / 6;
-    // Bonds and box in one buffer: bonds first.
+    // All lines in one buffer: bonds, box, its periodic edges, volumes.
     std::vector<float> lines = d.bonds;
-    lines.insert(lines.end(), d.box.begin(), d.box.end());
+    for (const std::vector<float>* more : {&d.box, &d.box_periodic, &d.volumes})
+        lines.insert(lines.end(), more->begin(), more->end());
     glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(float)), lines.data(), GL_DYNAMIC_DRAW);
     bond_vertices_ = d.bonds.size() / 3;
     box_vertices_ = d.box.size() / 3;
+    periodic_vertices_ = d.box_periodic.size() / 3;
+    volume_vertices_ = d.volumes.size() / 3;
 }
 
 void GlView::resizeGL(int, int) {}
@@ -289,19 +334,29 @@ void GlView::paintGL() {
         glUniformMatrix4fv(glGetUniformLocation(program, "proj"), 1, GL_FALSE, proj.data());
     };
 
+    drawn_instances_ = 0;
     if (instance_count_ > 0) {
         matrices(sphere_program_);
-        glBindVertexArray(sphere_vao_);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(instance_count_));
+        const bool few = interacting_ && lod_count_ > 0;
+        drawn_instances_ = few ? lod_count_ : instance_count_;
+        glBindVertexArray(few ? lod_vao_ : sphere_vao_);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(drawn_instances_));
     }
-    if (bond_vertices_ + box_vertices_ > 0) {
+    if (bond_vertices_ + box_vertices_ + periodic_vertices_ + volume_vertices_ > 0) {
         matrices(line_program_);
         glBindVertexArray(line_vao_);
         const int color = glGetUniformLocation(line_program_, "color");
-        glUniform4f(color, 0.55f, 0.25f, 0.1f, 1.0f);
-        if (bond_vertices_) glDrawArrays(GL_LINES, 0, GLsizei(bond_vertices_));
-        glUniform4f(color, 0.2f, 0.2f, 0.2f, 1.0f);
-        if (box_vertices_) glDrawArrays(GL_LINES, GLint(bond_vertices_), GLsizei(box_vertices_));
+        GLint first = 0;
+        // Bonds brown, the box's open edges dark grey, its periodic edges blue, volumes green.
+        const std::tuple<std::size_t, float, float, float> groups[] = {{bond_vertices_, 0.55f, 0.25f, 0.1f},
+                                                                       {box_vertices_, 0.2f, 0.2f, 0.2f},
+                                                                       {periodic_vertices_, 0.1f, 0.3f, 0.9f},
+                                                                       {volume_vertices_, 0.1f, 0.6f, 0.25f}};
+        for (const auto& [count, r, g, b] : groups) {
+            glUniform4f(color, r, g, b, 1.0f);
+            if (count) glDrawArrays(GL_LINES, first, GLsizei(count));
+            first += GLint(count);
+        }
     }
     if (mesh_vertices_ > 0) {
         // Transparent walls last, without writing depth, so that particles behind them show.
@@ -317,7 +372,18 @@ void GlView::paintGL() {
                     float(cut.normal.z), float(cut.offset));
         glUniform1i(glGetUniformLocation(mesh_program_, "cut_on"), cut.enabled ? 1 : 0);
         glBindVertexArray(mesh_vao_);
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh_vertices_));
+        const std::vector<Rgb>& by_wall = data_->wall_colors;
+        const std::vector<std::size_t>& first = data_->walls.first_vertex;
+        if (by_wall.empty()) {
+            glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh_vertices_));
+        } else {
+            // One draw per wall, each in its colour.
+            for (std::size_t w = 0; w + 1 < first.size() && w < by_wall.size(); ++w) {
+                glUniform4f(glGetUniformLocation(mesh_program_, "color"), by_wall[w].r / 255.0f, by_wall[w].g / 255.0f,
+                            by_wall[w].b / 255.0f, wall_alpha_);
+                glDrawArrays(GL_TRIANGLES, GLint(first[w]), GLsizei(first[w + 1] - first[w]));
+            }
+        }
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
     }
@@ -329,27 +395,34 @@ void GlView::paintGL() {
 }
 
 void GlView::paint_legend() {
-    if (!data_ || data_->legend_title.isEmpty()) return;
+    if (!data_ || (data_->legend_title.isEmpty() && data_->wall_legend_title.isEmpty())) return;
     QPainter p(this);
     p.setRenderHint(QPainter::TextAntialiasing);
-    // A vertical bar at the right: high at the top, as the numbers read.
-    const int bar_w = 18, bar_h = std::min(220, height() - 60);
-    const int x = width() - bar_w - 70, y = 30;
-    for (int k = 0; k < bar_h; ++k) {
-        const Rgb c = ColorMap::at(1.0 - double(k) / (bar_h - 1));
-        p.fillRect(x, y + k, bar_w, 1, QColor(c.r, c.g, c.b));
-    }
-    p.setPen(Qt::black);
-    p.drawRect(x - 1, y - 1, bar_w + 1, bar_h + 1);
     QFont f = p.font();
     f.setPointSize(9);
     p.setFont(f);
-    for (const ColorMap::Tick& t : data_->colors.ticks()) {
-        const int ty = y + int(std::lround((1.0 - t.fraction) * (bar_h - 1)));
-        p.drawLine(x + bar_w, ty, x + bar_w + 4, ty);
-        p.drawText(x + bar_w + 7, ty + 4, QString::fromStdString(t.label));
-    }
-    p.drawText(QRect(x - 120, 4, bar_w + 190, 20), Qt::AlignRight | Qt::AlignVCenter, data_->legend_title);
+    // A vertical bar, high at the top as the numbers read, its labels right of it: the particles'
+    // at the right of the view, the walls' at the left.
+    const int bar_w = 18, bar_h = std::min(220, height() - 60), y = 30;
+    auto bar = [&](const ColorMap& map, const QString& title, int x, bool title_right) {
+        for (int k = 0; k < bar_h; ++k) {
+            const Rgb c = ColorMap::at(1.0 - double(k) / (bar_h - 1));
+            p.fillRect(x, y + k, bar_w, 1, QColor(c.r, c.g, c.b));
+        }
+        p.setPen(Qt::black);
+        p.drawRect(x - 1, y - 1, bar_w + 1, bar_h + 1);
+        for (const ColorMap::Tick& t : map.ticks()) {
+            const int ty = y + int(std::lround((1.0 - t.fraction) * (bar_h - 1)));
+            p.drawLine(x + bar_w, ty, x + bar_w + 4, ty);
+            p.drawText(x + bar_w + 7, ty + 4, QString::fromStdString(t.label));
+        }
+        if (title_right)
+            p.drawText(QRect(x - 120, 4, bar_w + 190, 20), Qt::AlignRight | Qt::AlignVCenter, title);
+        else
+            p.drawText(QRect(x, 4, bar_w + 190, 20), Qt::AlignLeft | Qt::AlignVCenter, title);
+    };
+    if (!data_->legend_title.isEmpty()) bar(data_->colors, data_->legend_title, width() - bar_w - 70, true);
+    if (!data_->wall_legend_title.isEmpty()) bar(data_->wall_map, data_->wall_legend_title, 12, false);
 }
 
 void GlView::mousePressEvent(QMouseEvent* e) {
@@ -366,10 +439,15 @@ void GlView::mouseMoveEvent(QMouseEvent* e) {
         camera_.orbit(d.x(), d.y());
     else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton | Qt::LeftButton))
         camera_.pan(d.x(), d.y(), height());
+    if (e->buttons() != Qt::NoButton && dragged_) moved();
     update();
 }
 
 void GlView::mouseReleaseEvent(QMouseEvent* e) {
+    if (dragged_) {
+        settle_timer_->stop();
+        set_interacting(false);  // the full detail where the camera stopped
+    }
     if (dragged_ || e->button() != Qt::LeftButton || !data_) return;
     const QPointF pos = e->position();
     const Ray ray = camera_.ray_through(pos.x(), pos.y(), width(), height());
@@ -378,6 +456,7 @@ void GlView::mouseReleaseEvent(QMouseEvent* e) {
 
 void GlView::wheelEvent(QWheelEvent* e) {
     camera_.zoom(std::pow(0.999, e->angleDelta().y()));
+    moved();
     update();
 }
 

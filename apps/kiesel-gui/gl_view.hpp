@@ -7,6 +7,7 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 #include <QString>
+#include <QTimer>
 #include <memory>
 #include <optional>
 
@@ -20,11 +21,18 @@ namespace kiesel::gui {
 struct DrawData {
     Instances particles;
     WallMesh walls;
-    std::vector<float> bonds;  // line ends, 3 floats each
-    std::vector<float> box;
+    std::vector<float> bonds;         // line ends, 3 floats each
+    std::vector<float> box;           // the domain's edges between open faces
+    std::vector<float> box_periodic;  // the edges of its periodic faces, dashed (scene_lines.hpp)
+    std::vector<float> volumes;       // the named volumes' wireframes
     ColorMap colors;
     QString legend_title;  // "" = no legend
     CutPlane cut;
+    // Walls coloured by a value (their force): one colour per wall, with a second legend at the
+    // left; empty = all walls in the one plain colour.
+    std::vector<Rgb> wall_colors;
+    ColorMap wall_map;
+    QString wall_legend_title;
 };
 
 class GlView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
@@ -47,6 +55,19 @@ public:
     double last_paint_ms() const { return last_paint_ms_; }
     void set_finish_each_frame(bool on) { finish_each_frame_ = on; }
 
+    // Level of detail: while the camera moves (a drag, the wheel) at most about `budget` spheres
+    // are drawn (thin_instances), all of them again 250 ms after the last move and on release.
+    // 0 = always all. Unless set, the budget is kDefaultLodBudget on a software renderer
+    // (llvmpipe, softpipe) and kGpuLodBudget on a GPU's driver, where millions draw at
+    // interactive rates. set_interacting holds the moving state on or off (benchmark, tests).
+    void set_lod_budget(std::size_t budget);
+    void set_interacting(bool on);
+    bool interacting() const { return interacting_; }
+    std::size_t drawn_instances() const { return drawn_instances_; }  // in the last paint
+    static constexpr std::size_t kDefaultLodBudget = 100000;
+    static constexpr std::size_t kGpuLodBudget = 5000000;
+    std::size_t lod_budget() const { return lod_budget_; }
+
 signals:
     void picked(std::optional<kiesel::gui::Pick> pick);  // a click (press and release in place)
 
@@ -62,6 +83,7 @@ protected:
 private:
     void upload();
     void paint_legend();
+    void moved();  // a camera move by the mouse: the level of detail until it settles
 
     Camera camera_;
     std::shared_ptr<const DrawData> data_;
@@ -74,7 +96,13 @@ private:
     unsigned sphere_program_ = 0, mesh_program_ = 0, line_program_ = 0;
     unsigned quad_vbo_ = 0, instance_vbo_ = 0, color_vbo_ = 0, sphere_vao_ = 0;
     unsigned mesh_vbo_ = 0, mesh_vao_ = 0, line_vbo_ = 0, line_vao_ = 0;
+    unsigned lod_instance_vbo_ = 0, lod_color_vbo_ = 0, lod_vao_ = 0;
     std::size_t instance_count_ = 0, mesh_vertices_ = 0, bond_vertices_ = 0, box_vertices_ = 0;
+    std::size_t periodic_vertices_ = 0, volume_vertices_ = 0, lod_count_ = 0, drawn_instances_ = 0;
+    std::size_t lod_budget_ = kDefaultLodBudget;
+    bool lod_budget_set_ = false;
+    bool interacting_ = false;
+    QTimer* settle_timer_ = nullptr;
 
     QPoint press_pos_, last_pos_;
     bool dragged_ = false;

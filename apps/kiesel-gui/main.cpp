@@ -3,7 +3,8 @@
 // and, for scripts (docs screenshots, the frame-time measurement):
 //   kiesel-gui --screenshot out.png [--panel view|results|simulator] [--color QUANTITY] [--slider N]
 //              [--view front|back|left|right|top|bottom|iso] [--cut x|y|z:FRACTION] FILE
-//   kiesel-gui --bench-frames N [--synthetic PARTICLES]
+//   kiesel-gui --bench-frames N [--synthetic PARTICLES] [--lod BUDGET]
+//   kiesel-gui --export-series DIR [--series-range T0:T1] [--series-every K] [--video PATH] FILE
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -26,7 +27,7 @@ namespace {
 
 // A cubic lattice of n spheres coloured by height, drawn from an orbiting camera: the frame time
 // of the impostor pipeline alone (no results file).
-int run_benchmark(MainWindow& window, int frames, long particles) {
+int run_benchmark(MainWindow& window, int frames, long particles, long lod) {
     const int side = std::max(1, int(std::lround(std::cbrt(double(particles)))));
     auto d = std::make_shared<DrawData>();
     const double r = 0.45, spacing = 1.0;
@@ -48,6 +49,9 @@ int run_benchmark(MainWindow& window, int frames, long particles) {
     view->fit({0, 0, 0}, {double(side - 1), double(side - 1), double(side - 1)});
     view->set_standard_view(StandardView::Isometric);
     view->set_finish_each_frame(true);
+    // --lod: the frames of a moving camera, with at most about BUDGET spheres (GlView's level of detail).
+    if (lod > 0) view->set_lod_budget(std::size_t(lod));
+    view->set_interacting(lod > 0);
     std::vector<double> paint, whole;
     for (int f = 0; f < frames + 1; ++f) {
         view->camera().orbit(3, 0);
@@ -63,10 +67,11 @@ int run_benchmark(MainWindow& window, int frames, long particles) {
         return v.empty() ? 0.0 : v[v.size() / 2];
     };
     std::printf(
-        "renderer: %s\nparticles: %zu, viewport %dx%d, frames: %d\nmedian paintGL+glFinish: %.1f ms, median "
-        "frame with read-back: %.1f ms\n",
-        view->gl_description().toUtf8().constData(), d->particles.size(), view->width(), view->height(), frames,
-        median(paint), median(whole));
+        "renderer: %s\nparticles: %zu (drawn: %zu%s), viewport %dx%d, frames: %d\nmedian paintGL+glFinish: %.1f ms, "
+        "median frame with read-back: %.1f ms\n",
+        view->gl_description().toUtf8().constData(), d->particles.size(), view->drawn_instances(),
+        lod > 0 ? ", level of detail of a moving camera" : "", view->width(), view->height(), frames, median(paint),
+        median(whole));
     return 0;
 }
 
@@ -98,7 +103,16 @@ int main(int argc, char** argv) {
                                "SECONDS");
     QCommandLineOption output("output", "The results file of --run-for", "PATH");
     QCommandLineOption cut("cut", "Cutting plane normal to an axis at a fraction of the box, e.g. y:0.5", "AXIS:F");
-    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output});
+    QCommandLineOption lod("lod", "With --bench-frames: draw as while the camera moves, at most about BUDGET spheres",
+                           "BUDGET");
+    QCommandLineOption series("export-series", "Write the saved frames of FILE as DIR/frame_00000.png ... and quit",
+                              "DIR");
+    QCommandLineOption series_range("series-range", "The series' times T0:T1 in s (default: all frames)", "T0:T1");
+    QCommandLineOption series_every("series-every", "Every K-th saved frame of the series", "K", "1");
+    QCommandLineOption video("video", "With --export-series: also a video of the images (needs ffmpeg)", "PATH");
+    QCommandLineOption wall_force("wall-force", "Colour walls by the magnitude of their force");
+    parser.addOptions({screenshot, panel, color, slider, bench, synthetic, size, view_option, cut, run_for, output, lod,
+                       series, series_range, series_every, video, wall_force});
     parser.process(app);
 
     MainWindow window;
@@ -108,7 +122,8 @@ int main(int argc, char** argv) {
 
     if (parser.isSet(bench)) {
         QApplication::processEvents();
-        return run_benchmark(window, parser.value(bench).toInt(), parser.value(synthetic).toLong());
+        return run_benchmark(window, parser.value(bench).toInt(), parser.value(synthetic).toLong(),
+                             parser.isSet(lod) ? parser.value(lod).toLong() : 0);
     }
     const QStringList files = parser.positionalArguments();
     if (!files.isEmpty()) {
@@ -142,6 +157,17 @@ int main(int argc, char** argv) {
         const QStringList parts = parser.value(cut).split(':');
         const int axis = parts.value(0) == "x" ? 0 : parts.value(0) == "y" ? 1 : 2;
         window.set_cut(true, axis, parts.value(1, "0.5").toDouble());
+    }
+    if (parser.isSet(wall_force)) window.set_wall_force_coloring(true);
+    if (parser.isSet(series)) {
+        QApplication::processEvents();
+        const QStringList range = parser.value(series_range).split(':');
+        bool a = false, b = false;
+        const double t0 = range.value(0).toDouble(&a), t1 = range.value(1).toDouble(&b);
+        const QString error = window.export_series(parser.value(series), a ? t0 : -1e300, b ? t1 : 1e300,
+                                                   parser.value(series_every).toInt(), parser.value(video));
+        if (!error.isEmpty()) std::fprintf(stderr, "kiesel-gui: %s\n", error.toUtf8().constData());
+        return error.isEmpty() ? 0 : 1;
     }
     const bool running = parser.isSet(run_for) && !files.isEmpty();
     if (running) {

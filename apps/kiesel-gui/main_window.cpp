@@ -33,6 +33,7 @@
 #include "kiesel/io/results/results_summary.hpp"
 #include "kiesel/io/scene/scene_reader.hpp"
 #include "kiesel/run/run.hpp"
+#include "scene_lines.hpp"
 
 namespace kiesel::gui {
 
@@ -161,7 +162,9 @@ void MainWindow::build_ui() {
     show_walls_ = new QCheckBox("walls", view_tab);
     show_bonds_ = new QCheckBox("bonds", view_tab);
     show_box_ = new QCheckBox("domain", view_tab);
-    for (QCheckBox* c : {show_walls_, show_bonds_, show_box_}) {
+    show_volumes_ = new QCheckBox("volumes", view_tab);
+    show_volumes_->setToolTip("The scene's named volumes (its `volumes` section) as wireframes");
+    for (QCheckBox* c : {show_walls_, show_bonds_, show_box_, show_volumes_}) {
         c->setChecked(true);
         connect(c, &QCheckBox::toggled, this, [this] { refresh_draw_data(false); });
     }
@@ -169,7 +172,11 @@ void MainWindow::build_ui() {
     show_row->addWidget(show_walls_);
     show_row->addWidget(show_bonds_);
     show_row->addWidget(show_box_);
+    show_row->addWidget(show_volumes_);
     vl->addRow("show", show_row);
+    wall_force_ = new QCheckBox("walls by force (second legend, left)", view_tab);
+    connect(wall_force_, &QCheckBox::toggled, this, [this] { refresh_draw_data(false); });
+    vl->addRow("colour", wall_force_);
     auto* views = new QGridLayout;
     const std::pair<const char*, StandardView> named[] = {
         {"front", StandardView::Front},  {"back", StandardView::Back}, {"left", StandardView::Left},
@@ -196,6 +203,7 @@ void MainWindow::build_ui() {
         if (!path.isEmpty()) export_image(path);
     });
     vl->addRow("", export_button);
+    vl->addRow("series", build_series_row(view_tab));
     tabs->addTab(view_tab, "View");
 
     // Results tab.
@@ -318,6 +326,7 @@ void MainWindow::set_static_from_reader() {
     // The domain box is in the scene text only; a scene whose files (meshes, libraries) are gone
     // still opens, without the box.
     domain_.reset();
+    volumes_.clear();
     try {
         const std::filesystem::path source = reader_->source_file_absolute().empty()
                                                  ? std::filesystem::path(reader_->source_file())
@@ -325,6 +334,7 @@ void MainWindow::set_static_from_reader() {
         const Scene scene =
             io::parse_scene(reader_->scene_text(), reader_->source_file(), source.parent_path().string());
         if (scene.domain.enabled) domain_ = scene.domain;
+        volumes_ = scene.volumes;
     } catch (const std::exception&) {
     }
 }
@@ -408,16 +418,30 @@ void MainWindow::refresh_draw_data(bool refit) {
     d->legend_title = *qi.unit ? QString("%1 (%2)").arg(qi.name, qi.unit) : QString(qi.name);
     d->walls = pack_walls(walls_, frame_.walls);
     if (refit || !cut_.enabled) frame_bounds(frame_, particles_, d->walls, bounds_lo_, bounds_hi_);
-    if (domain_)
+    std::optional<DomainLines> box;  // at the frame's time: a periodic box strains
+    if (domain_) box = domain_lines(*domain_, frame_.time);
+    if (box && (refit || !cut_.enabled))
         for (int a = 0; a < 3; ++a) {
-            bounds_lo_[a] = std::min(bounds_lo_[a], domain_->min[a]);
-            bounds_hi_[a] = std::max(bounds_hi_[a], domain_->max[a]);
+            bounds_lo_[a] = std::min(bounds_lo_[a], box->lo[a]);
+            bounds_hi_[a] = std::max(bounds_hi_[a], box->hi[a]);
         }
     d->cut = cut_;
     d->particles = pack_instances(frame_, particles_, values, colors_, cut_);
     if (!show_walls_->isChecked()) d->walls = WallMesh{{}, {0}};
     if (show_bonds_->isChecked()) d->bonds = bond_lines(bonds_, frame_);
-    if (show_box_->isChecked() && domain_) d->box = box_lines(domain_->min, domain_->max);
+    if (show_box_->isChecked() && box) d->box = std::move(box->solid), d->box_periodic = std::move(box->periodic);
+    if (show_volumes_->isChecked())
+        for (const VolumeSpec& v : volumes_) {
+            const std::vector<float> lines = volume_lines(v);
+            d->volumes.insert(d->volumes.end(), lines.begin(), lines.end());
+        }
+    if (wall_force_->isChecked() && !walls_.empty()) {
+        const std::vector<double> force = wall_force_magnitudes(frame_, walls_.size());
+        const Range r = magnitude_range(force);
+        d->wall_map = ColorMap(r.low, r.high);
+        for (double f : force) d->wall_colors.push_back(d->wall_map.color(f));
+        d->wall_legend_title = "wall force (N)";
+    }
     if (refit) view_->fit(bounds_lo_, bounds_hi_);
     view_->set_data(std::move(d));
 }
@@ -524,13 +548,15 @@ void MainWindow::start_run(const RunRequest& request) {
             for (const Material& m : setup.scene.materials) names.push_back(m.name);
             std::optional<Domain> domain;
             if (setup.scene.domain.enabled) domain = setup.scene.domain;
-            post([this, sp, walls = setup.scene.walls, bonds = setup.scene.bonds, names, domain, warnings] {
+            post([this, sp, walls = setup.scene.walls, bonds = setup.scene.bonds, names, domain, warnings,
+                  volumes = setup.scene.volumes] {
                 reader_.reset();
                 particles_ = sp;
                 walls_ = walls;
                 bonds_ = bonds;
                 material_names_ = names;
                 domain_ = domain;
+                volumes_ = volumes;
                 fitted_ = false;
                 slider_->setEnabled(false);
                 for (const QString& w : warnings) run_errors_->appendPlainText(w);

@@ -71,6 +71,13 @@ public:
     void set_cut(bool enabled, int axis, double fraction);  // fraction of the box along the axis
     QString picked_text() const;
     bool export_image(const QString& path);
+    // View extras (main_window_series.cpp): walls coloured by the magnitude of their force; the
+    // image series of the saved frames from t0 to t1 (every k-th) as dir/frame_00000.png ...,
+    // and a video of it by ffmpeg where `video` is not "" (returns "" or what went wrong).
+    void set_wall_force_coloring(bool on);
+    void set_show_volumes(bool on);
+    QString export_series(const QString& dir, double t0, double t1, int every, const QString& video = {});
+    static QString ffmpeg_path();  // "" where ffmpeg is not on PATH
 
     // Simulator.
     void start_run(const RunRequest& request);
@@ -97,6 +104,7 @@ private:
                          double loop_seconds, std::uint64_t contacts);
     void on_run_done(bool ok, const QString& message, const QString& output);
     void update_run_buttons();
+    QWidget* build_series_row(QWidget* parent);  // main_window_series.cpp
 
     GlView* view_ = nullptr;
     // View panel.
@@ -110,6 +118,8 @@ private:
     QCheckBox* show_walls_ = nullptr;
     QCheckBox* show_bonds_ = nullptr;
     QCheckBox* show_box_ = nullptr;
+    QCheckBox* show_volumes_ = nullptr;
+    QCheckBox* wall_force_ = nullptr;
     QPlainTextEdit* pick_text_ = nullptr;
     // Results.
     QPlainTextEdit* summary_ = nullptr;
@@ -140,6 +150,7 @@ private:
     std::vector<BondSpec> bonds_;
     std::vector<std::string> material_names_;
     std::optional<Domain> domain_;
+    std::vector<VolumeSpec> volumes_;  // the scene's named volumes, drawn as wireframes
     Quantity quantity_ = Quantity::Speed;
     ColorMap colors_;
     bool fixed_limits_ = false;

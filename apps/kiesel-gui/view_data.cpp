@@ -188,6 +188,43 @@ WallMesh pack_walls(const std::vector<WallSpec>& walls, const std::vector<WallSt
     return out;
 }
 
+std::vector<double> wall_force_magnitudes(const Frame& frame, std::size_t walls) {
+    std::vector<double> out(walls, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t w = 0; w < walls && w < frame.walls.size(); ++w) out[w] = length(frame.walls[w].force);
+    return out;
+}
+
+Range magnitude_range(const std::vector<double>& magnitudes) {
+    double high = 0;
+    for (double m : magnitudes)
+        if (std::isfinite(m)) high = std::max(high, m);
+    return high > 0 ? Range{0, high} : Range{0, 1};
+}
+
+Instances thin_instances(const Instances& in, std::size_t budget) {
+    if (in.size() <= budget) return in;
+    // Keep an id where its hash (splitmix64's finaliser: every bit of the id mixes into all of
+    // the hash's) falls below budget / size of the 64-bit range.
+    const double keep = double(budget) / double(in.size());
+    const auto limit = std::uint64_t(keep * 18446744073709551615.0);
+    Instances out;
+    out.center_radius.reserve(4 * budget + 64);
+    out.rgba.reserve(budget + 16);
+    out.ids.reserve(budget + 16);
+    for (std::size_t k = 0; k < in.size(); ++k) {
+        std::uint64_t h = in.ids[k] + 0x9e3779b97f4a7c15ull;
+        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+        h ^= h >> 31;
+        if (h >= limit) continue;
+        const auto from = in.center_radius.begin() + std::ptrdiff_t(4 * k);
+        out.center_radius.insert(out.center_radius.end(), from, from + 4);
+        out.rgba.push_back(in.rgba[k]);
+        out.ids.push_back(in.ids[k]);
+    }
+    return out;
+}
+
 std::vector<float> bond_lines(const std::vector<BondSpec>& bonds, const Frame& frame) {
     std::vector<float> out;
     const std::size_t n = frame.position.size();

@@ -86,6 +86,18 @@ struct WallMesh {
 Vec3 wall_point(const WallSpec& wall, const WallState& state, const Vec3& initial);
 WallMesh pack_walls(const std::vector<WallSpec>& walls, const std::vector<WallState>& states);
 
+// Walls coloured by force: the magnitude of each wall's total force in the frame (N), NaN where the
+// frame has no state for the wall.
+std::vector<double> wall_force_magnitudes(const Frame& frame, std::size_t walls);
+// Their legend's limits: 0 to the largest (a magnitude reads from zero), {0, 1} without any.
+Range magnitude_range(const std::vector<double>& magnitudes);
+
+// The level of detail while the camera moves: at most about `budget` of the instances (all where
+// there are no more), chosen by a hash of the particle id, so that the subset is spread evenly
+// through the packing (a stride would pick whole lattice planes) and stays the same from one
+// frame to the next (no flicker while dragging).
+Instances thin_instances(const Instances& instances, std::size_t budget);
+
 // Line segments, 3 floats per end: the unbroken bonds between active particles, and the 12 edges
 // of the domain box.
 std::vector<float> bond_lines(const std::vector<BondSpec>& bonds, const Frame& frame);

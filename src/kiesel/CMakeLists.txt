@@ -8,7 +8,8 @@
 #   {io, geometry, nsearch, catalog, models} <- analysis (analysers over results files)
 #   {sim, io, analysis} <- run (the run protocol: results file, cadence, stop, callbacks; the
 #                               scene's monitors are evaluated by the analysers at every save)
-#   {run, analysis} <- apps (kiesel_cli, the `kiesel` program)
+#   {run, analysis} <- apps (kiesel_cli, the `kiesel` program); sim <- apps/kiesel-gui (the
+#                        periodic box it draws is sim::box_at, the engines' closed form)
 add_library(kiesel_core INTERFACE)
 target_link_libraries(kiesel_core INTERFACE kiesel_options)
 
