@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -352,6 +353,25 @@ TEST_F(GuiViewExtras, AWallColouredByItsForceAndTheImageSeries) {
         EXPECT_EQ(error, "");
         EXPECT_GT(QFileInfo(mp4).size(), 0);
     }
+    // How ffmpeg is called, wherever it is missing or not: a stand-in first on PATH that writes
+    // its arguments into the video's place.
+    const QString bin = QString::fromStdString(path("bin"));
+    QDir().mkpath(bin);
+    {
+        std::ofstream script((bin + "/ffmpeg").toStdString());
+        script << "#!/bin/sh\nfor last; do :; done\necho \"$@\" > \"$last\"\n";
+    }
+    QFile::setPermissions(bin + "/ffmpeg", QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    const QByteArray old_path = qgetenv("PATH");
+    qputenv("PATH", bin.toUtf8() + ":" + old_path);
+    const QString fake = dir + "/fake.mp4";
+    EXPECT_EQ(w.export_series(dir, 0, 1, 2, fake), "");
+    qputenv("PATH", old_path);
+    std::ifstream called(fake.toStdString());
+    std::string args;
+    std::getline(called, args);
+    EXPECT_TRUE(kiesel::testing::contains(args, "-i " + dir.toStdString() + "/frame_%05d.png")) << args;
+    EXPECT_TRUE(kiesel::testing::contains(args, "-framerate 25")) << args;
 }
 
 }  // namespace
