@@ -326,7 +326,7 @@ void MainWindow::set_static_from_reader() {
     // The domain box is in the scene text only; a scene whose files (meshes, libraries) are gone
     // still opens, without the box.
     domain_.reset();
-    volumes_.clear();
+    volume_lines_.clear();
     try {
         const std::filesystem::path source = reader_->source_file_absolute().empty()
                                                  ? std::filesystem::path(reader_->source_file())
@@ -334,7 +334,7 @@ void MainWindow::set_static_from_reader() {
         const Scene scene =
             io::parse_scene(reader_->scene_text(), reader_->source_file(), source.parent_path().string());
         if (scene.domain.enabled) domain_ = scene.domain;
-        volumes_ = scene.volumes;
+        volume_lines_ = all_volume_lines(scene.volumes);
     } catch (const std::exception&) {
     }
 }
@@ -430,11 +430,7 @@ void MainWindow::refresh_draw_data(bool refit) {
     if (!show_walls_->isChecked()) d->walls = WallMesh{{}, {0}};
     if (show_bonds_->isChecked()) d->bonds = bond_lines(bonds_, frame_);
     if (show_box_->isChecked() && box) d->box = std::move(box->solid), d->box_periodic = std::move(box->periodic);
-    if (show_volumes_->isChecked())
-        for (const VolumeSpec& v : volumes_) {
-            const std::vector<float> lines = volume_lines(v);
-            d->volumes.insert(d->volumes.end(), lines.begin(), lines.end());
-        }
+    if (show_volumes_->isChecked()) d->volumes = volume_lines_;
     if (wall_force_->isChecked() && !walls_.empty()) {
         const std::vector<double> force = wall_force_magnitudes(frame_, walls_.size());
         const Range r = magnitude_range(force);
@@ -549,14 +545,14 @@ void MainWindow::start_run(const RunRequest& request) {
             std::optional<Domain> domain;
             if (setup.scene.domain.enabled) domain = setup.scene.domain;
             post([this, sp, walls = setup.scene.walls, bonds = setup.scene.bonds, names, domain, warnings,
-                  volumes = setup.scene.volumes] {
+                  volumes = all_volume_lines(setup.scene.volumes)] {
                 reader_.reset();
                 particles_ = sp;
                 walls_ = walls;
                 bonds_ = bonds;
                 material_names_ = names;
                 domain_ = domain;
-                volumes_ = volumes;
+                volume_lines_ = volumes;
                 fitted_ = false;
                 slider_->setEnabled(false);
                 for (const QString& w : warnings) run_errors_->appendPlainText(w);

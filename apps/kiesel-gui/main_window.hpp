@@ -150,7 +150,7 @@ private:
     std::vector<BondSpec> bonds_;
     std::vector<std::string> material_names_;
     std::optional<Domain> domain_;
-    std::vector<VolumeSpec> volumes_;  // the scene's named volumes, drawn as wireframes
+    std::vector<float> volume_lines_;  // the scene's named volumes as wireframes (static: made once)
     Quantity quantity_ = Quantity::Speed;
     ColorMap colors_;
     bool fixed_limits_ = false;

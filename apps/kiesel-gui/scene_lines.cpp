@@ -95,4 +95,13 @@ std::vector<float> volume_lines(const VolumeSpec& v, int segments) {
     return out;
 }
 
+std::vector<float> all_volume_lines(const std::vector<VolumeSpec>& volumes) {
+    std::vector<float> out;
+    for (const VolumeSpec& v : volumes) {
+        const std::vector<float> lines = volume_lines(v);
+        out.insert(out.end(), lines.begin(), lines.end());
+    }
+    return out;
+}
+
 }  // namespace kiesel::gui

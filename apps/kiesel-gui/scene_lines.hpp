@@ -25,5 +25,7 @@ DomainLines domain_lines(const Domain& domain, double time);
 // side; a sphere's three great circles in the coordinate planes through its centre; a mesh's
 // triangle edges, each once. Circles have `segments` straight pieces.
 std::vector<float> volume_lines(const VolumeSpec& volume, int segments = 48);
+// All of them, one after the other.
+std::vector<float> all_volume_lines(const std::vector<VolumeSpec>& volumes);
 
 }  // namespace kiesel::gui
