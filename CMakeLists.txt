@@ -22,6 +22,7 @@ else()
 endif()
 option(KIESEL_GUI "Build kiesel-gui (Qt 6 Widgets + OpenGL)" ${KIESEL_GUI_DEFAULT})
 option(KIESEL_PYTHON "Build the Python module (python/, pybind11) where pybind11 is found" ON)
+option(KIESEL_NATIVE_ARCH "Compile for the building machine's CPU (-march=native): the CPU engine's SIMD pair pass needs AVX2" ON)
 set(KIESEL_CUDA "AUTO" CACHE STRING "Build the CUDA target: AUTO (if nvcc is found), ON or OFF")
 
 find_program(CCACHE_PROGRAM ccache)
@@ -103,6 +104,19 @@ add_library(kiesel_options INTERFACE)
 target_compile_options(kiesel_options INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno>)
 target_include_directories(kiesel_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# The building machine's instruction set (KIESEL_NATIVE_ARCH), as GROMACS picks its SIMD level at
+# configure time: Kiesel is built where it runs. The bits do not change with it: the same IEEE
+# operations, no contraction (above), and GCC does not reorder floating-point sums when it
+# vectorises. With AVX2 the CPU engine evaluates the default contact law four contacts at a time
+# (sim/cpu/contact_lanes.hpp); without it, one at a time. OFF gives a binary for any x86-64.
+if(KIESEL_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native KIESEL_HAVE_MARCH_NATIVE)
+  if(KIESEL_HAVE_MARCH_NATIVE)
+    target_compile_options(kiesel_options INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+  endif()
+endif()
+message(STATUS "Kiesel: -march=native ${KIESEL_HAVE_MARCH_NATIVE}")
 
 # The Python module links the static libraries into a shared object, so they must then be
 # position-independent code (python/python_module.cmake).

@@ -50,7 +50,9 @@ TEST(InitialChecks, ParticlesInWallsAndOutsideTheDomain) {
     w.name = "floor";
     w.mesh = geometry::make_plane({0, 0, 0.5e-3}, {0, 0, 1}, 0.1, 1);  // cuts both spheres by 50 %
     s.walls.push_back(w);
-    s.domain = {true, {-1, -1, -1}, {2.5e-3, 1, 1}};  // the second sphere is outside
+    s.domain.enabled = true;  // the second sphere is outside
+    s.domain.min = {-1, -1, -1};
+    s.domain.max = {2.5e-3, 1, 1};
     const auto c = sim::check_initial_state(s);
     ASSERT_EQ(c.errors.size(), 1u);
     EXPECT_TRUE(contains(c.errors[0], "'floor'")) << c.errors[0];

@@ -48,7 +48,9 @@ TEST(Simulator, ParticlesLeavingTheDomainAreDeactivatedAndCounted) {
     p.velocity = {};
     s.particles.push_back(p);  // this one stays
     s.gravity = {};
-    s.domain = {true, {-1, -1, -0.01}, {1, 1, 0.01}};
+    s.domain.enabled = true;
+    s.domain.min = {-1, -1, -0.01};
+    s.domain.max = {1, 1, 0.01};
     sim::Simulator sim(s, {1});
     sim.advance_to(0.02);
     const Frame f = sim.frame();

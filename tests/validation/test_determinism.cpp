@@ -121,3 +121,33 @@ TEST(Determinism, MovingWallContactIndependentOfSkin) {
 }
 
 }  // namespace
+
+// The CPU engine's pair pass in SIMD lanes (sim/cpu/contact_lanes.hpp) against one contact at a
+// time (KIESEL_CONTACT_LANES=0) and against the device engine compiled for the host, which never
+// uses lanes: the same bits. The lanes apply to Hertz-Mindlin without rolling friction, so the
+// block's rolling friction is taken out; its two materials give each lane of a pack its own
+// parameters, and the landing makes contacts open, close and slide (the Coulomb cap).
+namespace {
+Frame run_without_rolling(const sim::SimulatorOptions& o, bool lanes, std::uint64_t steps) {
+    Scene s = bulk_scene();
+    s.interactions.fallback.rolling_friction = 0;
+    if (lanes)
+        unsetenv("KIESEL_CONTACT_LANES");
+    else
+        setenv("KIESEL_CONTACT_LANES", "0", 1);
+    sim::Simulator sim(s, o);
+    unsetenv("KIESEL_CONTACT_LANES");
+    for (std::uint64_t k = 0; k < steps; ++k) sim.step();
+    return sim.frame();
+}
+}  // namespace
+
+TEST(ContactLanes, SameBitsAsOneContactAtATimeAndTheDeviceEngine) {
+    if (test_backend() != sim::Backend::Cpu) GTEST_SKIP() << "compares the CPU engine's two pair passes";
+    constexpr std::uint64_t steps = 3000;
+    const Frame lanes = run_without_rolling({1, sim::Backend::Cpu}, true, steps);
+    ASSERT_GT(lanes.contacts_pp, 100u) << "scene too quiet to test anything";
+    expect_same_frame(lanes, run_without_rolling({1, sim::Backend::Cpu}, false, steps), "one contact at a time");
+    expect_same_frame(lanes, run_without_rolling({2, sim::Backend::Cpu}, true, steps), "lanes, 2 threads");
+    expect_same_frame(lanes, run_without_rolling({1, sim::Backend::DeviceHost}, true, steps), "device-host");
+}

@@ -1,4 +1,5 @@
 #pragma once
+#include "kiesel/core/lanes.hpp"
 #include "kiesel/models/contact_state.hpp"
 #include "kiesel/models/pp/heat_conduction.hpp"
 
@@ -50,6 +51,43 @@ KIESEL_HDI Params with_conductivities(const Params& p, real ki, real kj) {
     return out;
 }
 
+// The kinematics of a pair in range (d = x_i - x_j, dist2 = |d|^2 > 0): normal, overlap of the
+// physical spheres, contact arms, contact-point relative velocity, effective radius and mass.
+// Lane generic (core/lanes.hpp), shared by evaluate_pair and the CPU engine's SIMD pair pass.
+template <class R, class V>
+struct PairGeometry {
+    V normal;
+    R overlap, arm_i, arm_j;
+    V rel_velocity;
+    R r_eff, m_eff;
+};
+template <class R, class V>
+KIESEL_HDI PairGeometry<R, V> pair_geometry(const V& d, R dist2, R ri, R rj, const V& vi, const V& vj, const V& wi,
+                                            const V& wj, R mi, R mj) {
+    const R sum_r = ri + rj;
+    const R dist = sqrt(dist2);
+    PairGeometry<R, V> g;
+    g.normal = d * (1 / dist);
+    g.overlap = sum_r - dist;
+    g.arm_i = ri - 0.5 * g.overlap;
+    g.arm_j = rj - 0.5 * g.overlap;
+    g.rel_velocity = vi - vj - cross(g.arm_i * wi + g.arm_j * wj, g.normal);
+    g.r_eff = ri * rj / sum_r;
+    g.m_eff = mi * mj / (mi + mj);
+    return g;
+}
+
+// The torques of a pair's force (on i) and rolling torque about both centres. Lane generic.
+template <class V>
+struct PairTorques {
+    V i, j;  // N m
+};
+template <class V, class R>
+KIESEL_HDI PairTorques<V> pair_torques(const V& normal, const V& force, const V& rolling_torque, R arm_i, R arm_j) {
+    const V nxf = cross(normal, force);
+    return {rolling_torque - arm_i * nxf, -rolling_torque - arm_j * nxf};
+}
+
 // kCopy: another instantiation of the same code, for a second caller with the same law (the CPU
 // engine's periodic pair pass): GCC inlines a function called once whatever its size, and a
 // second caller of one instantiation made it call the law of the plain pass out of line (+15 %
@@ -60,17 +98,16 @@ KIESEL_HDI bool evaluate_pair(const typename Law::Params& params, typename Law::
     const Vec3 d = b.xi - b.xj;
     const real dist2 = norm2(d);
     if (out_of_contact_range(dist2, range)) return false;
-    const real sum_r = b.ri + b.rj;
-    const real dist = sqrt(dist2);
+    const PairGeometry<real, Vec3> g = pair_geometry(d, dist2, b.ri, b.rj, b.vi, b.vj, b.wi, b.wj, b.mi, b.mj);
     models::ContactState c;
-    c.normal = d * (1 / dist);
-    c.overlap = sum_r - dist;
-    c.arm_i = b.ri - 0.5 * c.overlap;
-    c.arm_j = b.rj - 0.5 * c.overlap;
-    c.rel_velocity = b.vi - b.vj - cross(c.arm_i * b.wi + c.arm_j * b.wj, c.normal);
+    c.normal = g.normal;
+    c.overlap = g.overlap;
+    c.arm_i = g.arm_i;
+    c.arm_j = g.arm_j;
+    c.rel_velocity = g.rel_velocity;
     c.rel_angular_velocity = b.wi - b.wj;
-    c.r_eff = b.ri * b.rj / sum_r;
-    c.m_eff = b.mi * b.mj / (b.mi + b.mj);
+    c.r_eff = g.r_eff;
+    c.m_eff = g.m_eff;
     c.radius_i = b.ri;
     c.radius_j = b.rj;
     c.mass_i = b.mi;
@@ -78,11 +115,11 @@ KIESEL_HDI bool evaluate_pair(const typename Law::Params& params, typename Law::
     c.temperature_i = b.ti;
     c.temperature_j = b.tj;
     const models::ContactForce f = Law::evaluate(params, c, history, dt);
-    const Vec3 nxf = cross(c.normal, f.force);
+    const PairTorques<Vec3> torques = pair_torques(c.normal, f.force, f.rolling_torque, c.arm_i, c.arm_j);
     out.overlap = c.overlap;
     out.force_i = f.force;
-    out.torque_i = f.rolling_torque - c.arm_i * nxf;
-    out.torque_j = -f.rolling_torque - c.arm_j * nxf;
+    out.torque_i = torques.i;
+    out.torque_j = torques.j;
     out.heat = f.heat;
     return true;
 }

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "kiesel/core/lanes.hpp"
 #include "kiesel/core/vec3.hpp"
 
 namespace kiesel::models {
@@ -40,9 +41,14 @@ enum class TangentialLaw : std::uint8_t { Coulomb = 0, Musen = 1 };
 // tangential impulse mu_s times the normal impulse exactly, at every e. The
 // damped force clipped at zero would not: its impulse exceeds the normal
 // impulse by the tensile part (10 % at e = 0.2 for Hertz with Tsuji damping).
+// The Coulomb law's load, lane generic (core/lanes.hpp).
+template <class R>
+KIESEL_HDI R coulomb_friction_load(R elastic_normal_force) {
+    return select(elastic_normal_force > 0, elastic_normal_force, R(0));
+}
 KIESEL_HDI real friction_load(TangentialLaw law, real elastic_normal_force, real normal_force) {
     if (law == TangentialLaw::Musen) return fabs(normal_force);
-    return elastic_normal_force > 0 ? elastic_normal_force : 0;
+    return coulomb_friction_load(elastic_normal_force);
 }
 
 namespace detail {
@@ -72,6 +78,40 @@ KIESEL_HD KIESEL_NOINLINE inline SpringForce musen_tangential_force(Vec3 xi, Vec
 
 }  // namespace detail
 
+// The spring's old xi turned into the current tangent plane (normal n), keeping its length. Lane
+// generic (core/lanes.hpp): R, V are real, Vec3 or one contact per SIMD lane.
+template <class R, class V>
+KIESEL_HDI void turn_spring_into_plane(V& xi, const V& n) {
+    const R len2 = norm2(xi);
+    const auto turned = len2 > 0;
+    if (any_lane(turned)) {
+        const V in_plane = xi - dot(xi, n) * n;
+        const R proj2 = norm2(in_plane);
+        const auto scaled = turned && proj2 > 0;
+        xi = select(scaled, in_plane * sqrt(len2 / proj2), select(turned, in_plane, xi));
+    }
+}
+
+// Coulomb's law on the whole tangential force (TangentialLaw::Coulomb): spring -k_t xi (xi already
+// advanced) plus dashpot c_t v_t (c_t <= 0, N s/m), capped at f_t_max. Lane generic.
+template <class R, class V>
+KIESEL_HDI V coulomb_tangential_force(V& xi, const V& v_t, R k_t, R f_t_max, R c_t) {
+    const V f_d = c_t * v_t;
+    V f_t = f_d - k_t * xi;
+    const R f_len2 = norm2(f_t);
+    const auto slips = f_len2 > f_t_max * f_t_max;
+    if (any_lane(slips)) {
+        const V capped = f_t * (f_t_max / sqrt(f_len2));
+        // Spring + dashpot give the cap; where the dashpot alone exceeds it,
+        // that would turn the spring against the slip: it relaxes instead.
+        V relaxed = select(k_t > 0, (f_d - capped) * (1.0 / k_t), V{});
+        relaxed = select(dot(relaxed, capped) > 0, V{}, relaxed);
+        f_t = select(slips, capped, f_t);
+        xi = select(slips, relaxed, xi);
+    }
+    return f_t;
+}
+
 // The tangential spring of the contact models that keep a displacement xi
 // (hertz_mindlin, jkr, popov_jkr, linear_spring_dashpot), written once:
 // the old xi is rotated into the current tangent plane keeping its length,
@@ -81,29 +121,14 @@ KIESEL_HD KIESEL_NOINLINE inline SpringForce musen_tangential_force(Vec3 xi, Vec
 template <class Damping>
 KIESEL_HDI Vec3 tangential_spring_force(Vec3& xi, const Vec3& n, const Vec3& v_t, real k_t, real f_t_max, real dt,
                                         Damping damping, TangentialLaw law) {
-    const real len2 = norm2(xi);
-    if (len2 > 0) {
-        xi = xi - dot(xi, n) * n;
-        const real proj2 = norm2(xi);
-        if (proj2 > 0) xi = xi * sqrt(len2 / proj2);
-    }
+    turn_spring_into_plane<real>(xi, n);
     xi += v_t * dt;
     if (law == TangentialLaw::Musen) {
         const detail::SpringForce r = detail::musen_tangential_force(xi, v_t, k_t, f_t_max, damping());
         xi = r.spring;
         return r.force;
     }
-    const Vec3 f_d = damping() * v_t;
-    Vec3 f_t = f_d - k_t * xi;
-    const real f_len2 = norm2(f_t);
-    if (f_len2 > f_t_max * f_t_max) {
-        f_t = f_t * (f_t_max / sqrt(f_len2));
-        // Spring + dashpot give the cap; where the dashpot alone exceeds it,
-        // that would turn the spring against the slip: it relaxes instead.
-        xi = k_t > 0 ? (f_d - f_t) * (1.0 / k_t) : Vec3{};
-        if (dot(xi, f_t) > 0) xi = Vec3{};
-    }
-    return f_t;
+    return coulomb_tangential_force<real>(xi, v_t, k_t, f_t_max, damping());
 }
 
 }  // namespace kiesel::models

@@ -14,12 +14,15 @@ namespace kiesel::models {
 // does not; the two are kept apart so that each keeps its rounding.
 
 // The normal damping force 2 sqrt(5/6) beta v_n sqrt(S_n m*).
-KIESEL_HDI real tsuji_normal_damping(real beta, real v_n, real s_n, real m_eff) {
+// Lane generic (core/lanes.hpp): R is real or one contact per SIMD lane.
+template <class R>
+KIESEL_HDI R tsuji_normal_damping(const R& beta, const R& v_n, const R& s_n, const R& m_eff) {
     return kTsujiDamping * beta * v_n * sqrt(s_n * m_eff);
 }
 
 // The tangential damping coefficient 2 sqrt(5/6) beta sqrt(S_t m*) (N s/m, <= 0).
-KIESEL_HDI real tsuji_damping_coefficient(real beta, real s_t, real m_eff) {
+template <class R>
+KIESEL_HDI R tsuji_damping_coefficient(const R& beta, const R& s_t, const R& m_eff) {
     return kTsujiDamping * beta * sqrt(s_t * m_eff);
 }
 

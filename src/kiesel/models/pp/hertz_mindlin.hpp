@@ -8,6 +8,30 @@
 
 namespace kiesel::models {
 
+// The normal part of Hertz-Mindlin for a pressed contact (overlap > 0): the stiffnesses, the
+// tangential relative velocity, the elastic and the damped normal force. Lane generic
+// (core/lanes.hpp), shared by HertzMindlin::evaluate and the CPU engine's SIMD pair pass.
+template <class R, class V>
+struct HertzMindlinLoad {
+    R s_n, s_t;   // N/m, normal and tangential stiffness
+    V v_t;        // m/s, tangential part of the contact-point relative velocity
+    R f_elastic;  // N, (2/3) S_n d
+    R f_n;        // N, with the Tsuji dashpot
+};
+template <class R, class V>
+KIESEL_HDI HertzMindlinLoad<R, V> hertz_mindlin_load(R e_star, R g_star, R beta, const V& n, R overlap,
+                                                     const V& rel_velocity, R r_eff, R m_eff) {
+    const R sqrt_rd = sqrt(r_eff * overlap);
+    HertzMindlinLoad<R, V> o;
+    o.s_n = 2 * e_star * sqrt_rd;
+    o.s_t = 8 * g_star * sqrt_rd;
+    const R v_n = dot(rel_velocity, n);
+    o.v_t = rel_velocity - v_n * n;
+    o.f_elastic = (2.0 / 3.0) * o.s_n * overlap;
+    o.f_n = o.f_elastic + tsuji_normal_damping(beta, v_n, o.s_n, m_eff);
+    return o;
+}
+
 // Hertz-Mindlin (no-slip) contact with Tsuji-form viscous damping, as in
 // MUSEN and Chung & Ooi (2011):
 //   S_n = 2 E* sqrt(R* d),  F_n = (2/3) S_n d + 2 sqrt(5/6) beta v_n sqrt(S_n m*)
@@ -48,19 +72,15 @@ struct HertzMindlin {
             return {};
         }
         const Vec3& n = c.normal;
-        const real sqrt_rd = sqrt(c.r_eff * c.overlap);
-        const real s_n = 2 * p.e_star * sqrt_rd;
-        const real s_t = 8 * p.g_star * sqrt_rd;
-
-        const real v_n = dot(c.rel_velocity, n);
-        const Vec3 v_t = c.rel_velocity - v_n * n;
-        const real f_elastic = (2.0 / 3.0) * s_n * c.overlap;
-        const real f_n = f_elastic + tsuji_normal_damping(p.beta, v_n, s_n, c.m_eff);
-        const real load = friction_load(p.tangential_law, f_elastic, f_n);
+        const HertzMindlinLoad<real, Vec3> l =
+            hertz_mindlin_load(p.e_star, p.g_star, p.beta, n, c.overlap, c.rel_velocity, c.r_eff, c.m_eff);
+        const real f_n = l.f_n;
+        const real load = friction_load(p.tangential_law, l.f_elastic, f_n);
+        const real s_t = l.s_t, s_n = l.s_n;
 
         Vec3 xi = h.tangential;
         const Vec3 f_t = tangential_spring_force(
-            xi, n, v_t, s_t, p.mu_s * load, dt, [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); },
+            xi, n, l.v_t, s_t, p.mu_s * load, dt, [&] { return tsuji_damping_coefficient(p.beta, s_t, c.m_eff); },
             p.tangential_law);
         h.tangential = xi;
 

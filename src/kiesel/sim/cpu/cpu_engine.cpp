@@ -33,6 +33,7 @@
 #include "kiesel/sim/bond_set.hpp"
 #include "kiesel/sim/box_motion.hpp"
 #include "kiesel/sim/contact_sampling.hpp"
+#include "kiesel/sim/cpu/contact_lanes.hpp"
 #include "kiesel/sim/cpu/particle_order.hpp"
 #include "kiesel/sim/cpu/thread_tuner.hpp"
 #include "kiesel/sim/frame_state.hpp"
@@ -95,6 +96,22 @@ struct OutOfLineFields {
     models::FieldResult operator()(const models::FieldState& s, real dt) const { return field_action(field, s, dt); }
 };
 
+// Whether every pair of the table takes the lane pass (CpuEngine::pair_pass_lanes): Hertz-Mindlin
+// alone (the sole fast path), under Coulomb's tangential law and without rolling friction, the
+// parts of the law written lane-generic. Other tables keep the one-contact-at-a-time passes.
+// Only with AVX2 (KIESEL_NATIVE_ARCH on such a machine): in SSE2's two-wide registers the lanes
+// measured no faster than one contact at a time. KIESEL_CONTACT_LANES=0 turns the lanes off (the
+// tests compare both passes, bit for bit).
+bool lanes_cover(const std::vector<PairLaw::Params>& table) {
+#if !defined(__AVX2__)
+    return false;
+#endif
+    if (const char* e = std::getenv("KIESEL_CONTACT_LANES"); e != nullptr && std::string(e) == "0") return false;
+    return std::all_of(table.begin(), table.end(), [](const PairLaw::Params& p) {
+        return p.hertz_mindlin.tangential_law == models::TangentialLaw::Coulomb && !(p.hertz_mindlin.mu_r > 0);
+    });
+}
+
 // KIESEL_THREAD_TUNING=0 keeps the thread count fixed (sim/cpu/thread_tuner.hpp), e.g. to measure
 // how the engine scales.
 bool thread_tuning_enabled() {
@@ -125,6 +142,7 @@ private:
           nm_(s.materials.size()),
           pair_hertz_mindlin_only_(models::covers_all<PPHertzMindlin>(laws_.pair)),
           wall_hertz_mindlin_only_(models::covers_all<PWHertzMindlin>(laws_.wall)),
+          pair_lanes_(pair_hertz_mindlin_only_ && lanes_cover(laws_.pair)),
           tuner_(s.detection.skin_factor, s.detection.auto_skin) {
         if (laws_.temperatures) heat_.assign(p_.size(), 0);
         min_contact_radius_ = std::numeric_limits<real>::max();
@@ -446,6 +464,8 @@ private:
             pair_pass_as<kFollowLaws, PairLaw, kPeriodic>(dt);
         else if (laws_.temperatures)
             pair_pass_as<kTemperatures, PairLaw, kPeriodic>(dt);
+        else if (pair_lanes_ && !kPeriodic)
+            pair_pass_lanes(dt);
         else if (pair_hertz_mindlin_only_)
             pair_pass_as<kNoTemperatures, PPHertzMindlin, kPeriodic>(dt);
         else
@@ -502,7 +522,12 @@ private:
             ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
             std::uint32_t used = 0;  // reactions in out.items; its size is the capacity
             const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
-#pragma omp for schedule(dynamic, 512)
+            // Static, as the gather: each thread then produces and gathers the reactions of the
+            // same contiguous range of particles (in memory order, so most partners), and they
+            // stay in its core's cache. With dynamic chunks the gather read half of them from the
+            // other core: on bench B2 10k two threads were no faster than one (3.24 s against
+            // 3.15 s, 2,000 steps), the gather slower (1.64 s against 1.22 s).
+#pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
                 Vec3 f{}, t{};
                 real q = 0;
@@ -573,6 +598,157 @@ private:
                 torque[i] = t;
                 if constexpr (kThermal != kNoTemperatures) heat_i[i] = q;
             }
+        }
+        if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
+        if (deep) report_deepest_pair();
+        stats_.contacts_pp = contacts;
+    }
+
+    // The pair pass of the default law (Hertz-Mindlin, Coulomb, no rolling friction, no
+    // temperatures, no periodic box) with kContactLanes contacts at a time (sim/cpu/contact_lanes.hpp).
+    // Each thread first collects its rows' list entries in contact range, in (i, k) order, with
+    // the reaction index each will have; every kChunk of them are evaluated in packs of lanes,
+    // which may mix rows; then, lane by lane in that order, the forces are added to force[i] and
+    // torque[i] and the reactions stored. Every sum is thus taken in the order of pair_pass_as,
+    // and every lane has the scalar law's bits: the same results, faster.
+    void pair_pass_lanes(real dt) {
+        using models::HertzMindlin;
+        std::uint64_t contacts = 0;
+        bool overflow = false;
+        const std::size_t n = p_.size();
+        const Vec3* __restrict x = p_.position.data();
+        const Vec3* __restrict v = p_.velocity.data();
+        const Vec3* __restrict w = p_.angular_velocity.data();
+        const real* __restrict rad = p_.radius.data();
+        const real* __restrict crad = p_.contact_radius.data();
+        const real* __restrict mass = p_.mass.data();
+        const std::int32_t* __restrict mat = p_.material.data();
+        const std::uint8_t* __restrict act = p_.active.data();
+        const std::uint32_t* __restrict offsets = pairs_.offsets.data();
+        const std::uint32_t* __restrict partner = pairs_.partner.data();
+        std::uint32_t* __restrict result = pair_result_.data();
+        PairLaw::History* __restrict history = pair_history_.data();
+        const PairLaw::Params* __restrict params = laws_.pair.data();
+        Vec3* __restrict force = p_.force.data();
+        Vec3* __restrict torque = p_.torque.data();
+        const std::size_t nm = nm_;
+        bool deep = false;
+        constexpr int kLanes = kContactLanes;
+        constexpr std::uint32_t kChunk = 64;  // entries collected before they are evaluated
+#pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(|| : overflow, deep)
+        {
+            const int tid = omp_get_thread_num();
+            ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
+            std::uint32_t used = 0;
+            const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
+            // The collected entries: particle, list slot, reaction index.
+            std::uint32_t pend_i[kChunk + kLanes], pend_k[kChunk + kLanes], pend_r[kChunk + kLanes];
+            std::uint32_t pending = 0;
+            const auto evaluate_pending = [&]() __attribute__((flatten)) {
+                PairReaction* __restrict reaction = out.items.data();
+                for (std::uint32_t p0 = 0; p0 < pending; p0 += kLanes) {
+                    const int valid = static_cast<int>(std::min<std::uint32_t>(kLanes, pending - p0));
+                    // Lanes past the last entry repeat the first; their results are dropped.
+                    std::uint32_t li[kLanes], lj[kLanes], lk[kLanes];
+                    for (int l = 0; l < kLanes; ++l) {
+                        const std::uint32_t e = p0 + static_cast<std::uint32_t>(l < valid ? l : 0);
+                        li[l] = pend_i[e];
+                        lk[l] = pend_k[e];
+                        lj[l] = partner[lk[l]];
+                    }
+                    const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) {
+                        return LaneVec3{Lanes::generate([&](int l) { return a[idx[l]].x; }),
+                                        Lanes::generate([&](int l) { return a[idx[l]].y; }),
+                                        Lanes::generate([&](int l) { return a[idx[l]].z; })};
+                    };
+                    const auto gather = [&](const real* a, const std::uint32_t* idx) {
+                        return Lanes::generate([&](int l) { return a[idx[l]]; });
+                    };
+                    const HertzMindlin::Params* lp[kLanes];
+                    for (int l = 0; l < kLanes; ++l)
+                        lp[l] =
+                            &params[static_cast<std::size_t>(mat[li[l]]) * nm + static_cast<std::size_t>(mat[lj[l]])]
+                                 .hertz_mindlin;
+                    const Lanes e_star = Lanes::generate([&](int l) { return lp[l]->e_star; });
+                    const Lanes g_star = Lanes::generate([&](int l) { return lp[l]->g_star; });
+                    const Lanes beta = Lanes::generate([&](int l) { return lp[l]->beta; });
+                    const Lanes mu_s = Lanes::generate([&](int l) { return lp[l]->mu_s; });
+                    const LaneVec3 xi = gather3(x, li), xj = gather3(x, lj);
+                    const Lanes ri = gather(rad, li), rj = gather(rad, lj);
+                    const LaneVec3 d = xi - xj;
+                    const contact::PairGeometry<Lanes, LaneVec3> g =
+                        contact::pair_geometry(d, norm2(d), ri, rj, gather3(v, li), gather3(v, lj), gather3(w, li),
+                                               gather3(w, lj), gather(mass, li), gather(mass, lj));
+                    const LaneMask pressed = g.overlap > 0;
+                    const models::HertzMindlinLoad<Lanes, LaneVec3> hm = models::hertz_mindlin_load(
+                        e_star, g_star, beta, g.normal, g.overlap, g.rel_velocity, g.r_eff, g.m_eff);
+                    const Lanes load = models::coulomb_friction_load(hm.f_elastic);
+                    LaneVec3 spring{Lanes::generate([&](int l) { return history[lk[l]].tangential.x; }),
+                                    Lanes::generate([&](int l) { return history[lk[l]].tangential.y; }),
+                                    Lanes::generate([&](int l) { return history[lk[l]].tangential.z; })};
+                    models::turn_spring_into_plane<Lanes>(spring, g.normal);
+                    spring += hm.v_t * dt;
+                    const LaneVec3 f_t = models::coulomb_tangential_force<Lanes>(
+                        spring, hm.v_t, hm.s_t, mu_s * load, models::tsuji_damping_coefficient(beta, hm.s_t, g.m_eff));
+                    // Apart (overlap <= 0) within contact range: no force, and no spring.
+                    const LaneVec3 f = select(pressed, hm.f_n * g.normal + f_t, LaneVec3{});
+                    const contact::PairTorques<LaneVec3> tq =
+                        contact::pair_torques(g.normal, f, LaneVec3{}, g.arm_i, g.arm_j);
+                    for (int l = 0; l < valid; ++l) {
+                        const std::uint32_t i = li[l], k = lk[l];
+                        const Vec3 fl = f.lane(l);
+                        force[i] += fl;
+                        torque[i] += tq.i.lane(l);
+                        const real overlap = g.overlap[l];
+                        deep = deep || contact::past_overlap_limit(overlap, rad[i], rad[lj[l]]);
+                        reaction[pend_r[p0 + static_cast<std::uint32_t>(l)]] = {-fl, tq.j.lane(l), -real{0}};
+                        if (pressed[l]) {
+                            history[k].tangential = spring.lane(l);
+                        } else {
+                            history[k].tangential = Vec3{};
+                            history[k].rolling = Vec3{};
+                        }
+                        if (overlap > 0) ++contacts;
+                    }
+                }
+                pending = 0;
+            };
+#pragma omp for schedule(static) nowait  // static: see pair_pass_as
+            for (std::size_t i = 0; i < n; ++i) {
+                force[i] = Vec3{};
+                torque[i] = Vec3{};
+                if (!act[i]) continue;
+                const Vec3 xi = x[i];
+                const real rci = crad[i];
+                const std::uint32_t row = offsets[i + 1] - offsets[i];
+                if (used + row > out.items.size()) {  // pending entries hold indices: they survive the move
+                    const std::size_t size =
+                        std::max<std::size_t>(out.items.size() + out.items.size() / 4 + 1024, used + row);
+                    out.items.reserve(size);
+                    out.items.resize(size);
+                }
+                overflow = overflow || used + row >= kIndexMask - 1;
+                for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                    const std::uint32_t j = partner[k];
+                    const real range = rci + crad[j];
+                    const real dist2 = norm2(xi - x[j]);
+                    // In contact range and not coincident (contact::out_of_contact_range), both
+                    // active. Without branches on it: whether an entry is in range is as good as
+                    // random, and a mispredicted branch costs more than the stores below.
+                    const bool in = (dist2 < range * range) & (dist2 != 0) & (act[j] != 0);
+                    const std::uint32_t state = result[k];
+                    result[k] = in ? (tag | used) : state;
+                    if (!in & contact::was_in_contact(state))  // the contact opened in this step (rare)
+                        contact::open_slot<PairLaw::History>(result[k], history[k]);
+                    pend_i[pending] = static_cast<std::uint32_t>(i);
+                    pend_k[pending] = k;
+                    pend_r[pending] = used;
+                    used += in;
+                    pending += in;
+                    if (pending == kChunk) evaluate_pending();
+                }
+            }
+            evaluate_pending();
         }
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         if (deep) report_deepest_pair();
@@ -828,7 +1004,8 @@ private:
                 else
                     return contact::NoFields{};
             }();
-#pragma omp for schedule(dynamic, 1)
+            // Static, as the pair passes: a thread gathers the reactions its own pair pass made.
+#pragma omp for schedule(static)
             for (std::size_t b = 0; b < blocks_; ++b) {
                 const std::size_t end = std::min(n, (b + 1) * kBlock);
                 for (std::size_t i = b * kBlock; i < end; ++i) {
@@ -1146,6 +1323,7 @@ private:
     std::size_t nm_;          // materials
     std::vector<real> heat_;  // W per particle, this step's contact heat flows (thermal runs only)
     bool pair_hertz_mindlin_only_, wall_hertz_mindlin_only_;  // the fast paths apply
+    bool pair_lanes_;  // and the pair pass evaluates its contacts in SIMD lanes (pair_pass_lanes)
 
     nsearch::CellList cells_;
     nsearch::PairList pairs_;
