@@ -734,8 +734,10 @@ private:
                     const real dist2 = norm2(xi - x[j]);
                     // In contact range and not coincident (contact::out_of_contact_range), both
                     // active. Without branches on it: whether an entry is in range is as good as
-                    // random, and a mispredicted branch costs more than the stores below.
-                    const bool in = (dist2 < range * range) & (dist2 != 0) & (act[j] != 0);
+                    // random, and a mispredicted branch costs more than the stores below. Written
+                    // as the negation of the scalar test, so that a NaN distance is evaluated (and
+                    // reported) as there.
+                    const bool in = !(dist2 >= range * range) & (dist2 != 0) & (act[j] != 0);
                     const std::uint32_t state = result[k];
                     result[k] = in ? (tag | used) : state;
                     if (!in & contact::was_in_contact(state))  // the contact opened in this step (rare)
