@@ -19,7 +19,13 @@
 
 namespace kiesel {
 
+// Eight with AVX-512 (32 vector registers; on B2 10k the pair pass took 6 % less than with four),
+// four with AVX2 alone, whose 16 registers would spill eight.
+#if defined(__AVX512F__)
+inline constexpr int kContactLanes = 8;
+#else
 inline constexpr int kContactLanes = 4;
+#endif
 
 // A wrapper rather than the bare std::experimental::simd, so that the lane-generic templates
 // find select, any_lane and the operators with real arguments in namespace kiesel.

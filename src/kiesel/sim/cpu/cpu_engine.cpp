@@ -71,6 +71,10 @@ using SlotState = contact::SlotStates<std::uint32_t>;
 constexpr int kThreadBits = 6;  // up to 64 threads
 constexpr std::uint32_t kIndexMask = (1u << (32 - kThreadBits)) - 1;
 constexpr std::size_t kBlock = contact::kWallReactionBlock;  // particles per reduction block
+// The gather fetches reactions this many slots ahead, on beds of at least kFetchAheadFrom
+// particles (smaller ones stay in the cache, where the prefetches only cost).
+constexpr std::uint32_t kGatherAhead = 4;
+constexpr std::size_t kFetchAheadFrom = 32768;
 
 using WallHistory = contact::WallSlotHistory<WallLaw>;
 
@@ -326,7 +330,10 @@ private:
     void rebuild() {
         skin_ = tuner_.factor() * min_contact_radius_;
         if (periodic_) check_periodic_lengths(box_, max_contact_radius_, time_);
-        if (reorder_every_ > 0 && builds_ % static_cast<std::uint64_t>(reorder_every_) == 0) reorder();
+        if (reorder_every_ > 0 && (order_check_due_ || builds_ % static_cast<std::uint64_t>(reorder_every_) == 0)) {
+            order_check_due_ = false;
+            if (std::vector<std::uint32_t> from = order_that_pays(); !from.empty()) reorder(from);
+        }
         ++builds_;
         nsearch::PairListInput in{p_.position.data(),
                                   p_.contact_radius.data(),
@@ -379,26 +386,37 @@ private:
         force_rebuild_ = false;
         ++stats_.verlet_rebuilds;
         stats_.skin = skin_;
+        // The first build had no list to judge the order by (order_that_pays): now there is one,
+        // and where sorting pays, the next step builds again, sorted.
+        if (builds_ == 1 && reorder_every_ > 0 && !order_that_pays().empty()) order_check_due_ = force_rebuild_ = true;
     }
 
-    // Sorts the particles by cells of the finest size, in row order (particle_order.hpp),
-    // before a list build: every per-particle array moves, and so do the old lists' rows with
-    // their springs, so that the build carries them over in the new order. Only where the
-    // sorted order is at least twice as coherent as the present one, judged by the mean distance
-    // in space between particles in consecutive memory slots: a bed whose ids are already
-    // spatially coherent (B1's lattice) keeps its order, since the slot <-> id lookups of a
-    // re-sorted engine cost more there (6 % on B1 10k) than the closer partners give.
-    void reorder() {
+    // The particles' order sorted by cells of the finest size (particle_order.hpp) where it pays,
+    // else empty. It pays where the present order has many partners far from their rows in
+    // memory (far_partners: at least 2 % of the list's entries) and the sorted one has fewer than
+    // half as many. Judged on the list of the last build (none before the first build: empty).
+    // A bed whose ids already follow space (B1's lattice at 10k) keeps its order, since the slot <->
+    // id lookups of a re-sorted engine cost more there (6 % on B1 10k) than the closer partners
+    // give; B2's 100k bed, whose lattice ids put a third of the partners 10,000 slots away, is
+    // re-sorted.
+    std::vector<std::uint32_t> order_that_pays() const {
         const std::size_t n = p_.size();
-        const std::vector<std::uint32_t> from =
+        if (pairs_.offsets.size() != n + 1 || pairs_.partner.empty()) return {};
+        std::vector<std::uint32_t> from =
             spatial_order(p_.position.data(), p_.active.data(), n, 2 * min_contact_radius_ + skin_);
-        double now = 0, sorted = 0;  // m: sums of the distances between consecutive active slots
-        for (std::size_t m = 0; m + 1 < n; ++m) {
-            if (p_.active[m] && p_.active[m + 1]) now += norm(p_.position[m + 1] - p_.position[m]);
-            if (p_.active[from[m]] && p_.active[from[m + 1]])
-                sorted += norm(p_.position[from[m + 1]] - p_.position[from[m]]);
-        }
-        if (!(2 * sorted < now)) return;
+        const std::vector<std::uint32_t> to = inverse_order(from);
+        const std::uint32_t near = near_slots(n);
+        const std::uint64_t now = far_partners(pairs_.offsets, pairs_.partner, nullptr, near);
+        const std::uint64_t sorted = far_partners(pairs_.offsets, pairs_.partner, to.data(), near);
+        if (50 * now < pairs_.partner.size() || !(2 * sorted < now)) return {};
+        return from;
+    }
+
+    // Moves the particles to the order `from` (order_that_pays) before a list build: every
+    // per-particle array moves, and so do the old lists' rows with their springs, so that the
+    // build carries them over in the new order.
+    void reorder(const std::vector<std::uint32_t>& from) {
+        const std::size_t n = p_.size();
         ++stats_.memory_reorders;
         const std::vector<std::uint32_t> to = inverse_order(from);  // old slot -> new slot
         permute_particles(p_, from);
@@ -968,6 +986,14 @@ private:
         // Each pair-pass thread's reactions: one load per reaction instead of three.
         const PairReaction* reaction_of[std::size_t{1} << kThreadBits];
         for (std::size_t k = 0; k < reactions_.size(); ++k) reaction_of[k] = reactions_[k].items.data();
+        static constexpr PairReaction kNoReaction{};
+        const auto reaction_at = [&reaction_of](std::uint32_t ref) {
+            return SlotState::holds_reaction(ref) ? &reaction_of[ref >> (32 - kThreadBits)][ref & kIndexMask]
+                                                  : &kNoReaction;
+        };
+        const bool fetch_ahead = n >= kFetchAheadFrom;
+        const std::uint32_t last_slot =
+            pairs_.in_slots.empty() ? 0 : static_cast<std::uint32_t>(pairs_.in_slots.size() - 1);
 #pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2, speed2) \
     reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
         {
@@ -1016,10 +1042,17 @@ private:
                     const std::size_t id = id_of ? id_of[i] : i;
                     Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
                     real qh = kThermal ? heat_i[i] : 0;
-                    for (std::uint32_t s = in_offsets[i]; s < in_offsets[i + 1]; ++s) {
-                        const std::uint32_t ref = result[in_slots[s]];
-                        if (!SlotState::holds_reaction(ref)) continue;
-                        const PairReaction& r = reaction_of[ref >> (32 - kThreadBits)][ref & kIndexMask];
+                    // The slots of consecutive particles follow each other in in_slots: the
+                    // reaction kGatherAhead slots on is fetched ahead. The pair pass wrote it a whole
+                    // pass ago, so on a large bed it has left the cache, and it is the third load of a
+                    // dependent chain (slot, result, reaction). Without branches: whether a slot holds
+                    // a reaction is as good as random, and a slot without one reads a zero reaction,
+                    // which adds nothing (a sum that starts at +0 is never -0, and s + 0 == s).
+                    const std::uint32_t s_end = in_offsets[i + 1];
+                    for (std::uint32_t s = in_offsets[i]; s < s_end; ++s) {
+                        if (fetch_ahead)
+                            __builtin_prefetch(reaction_at(result[in_slots[std::min(s + kGatherAhead, last_slot)]]));
+                        const PairReaction& r = *reaction_at(result[in_slots[s]]);
                         f += r.force;
                         t += r.torque;
                         if constexpr (kThermal) qh += r.heat;
@@ -1345,6 +1378,7 @@ private:
     ParticleOrder order_;
     int reorder_every_ = cpu_reorder_every();
     std::uint64_t builds_ = 0;
+    bool order_check_due_ = false;  // judge the order at the next build (set after the first)
     // The wall reactions of a step per wall slot, whether a particle (memory slot) left some, and
     // the rows in id order by block of kBlock ids (sum_wall_reactions).
     std::vector<Vec3> wall_react_f_, wall_react_t_;

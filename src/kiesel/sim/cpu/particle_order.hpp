@@ -44,6 +44,11 @@ inline int cpu_reorder_every() {
 // the hardware prefetcher follows. B2's 100k bed, 300 steps, 1 thread, same binary: with shuffled
 // ids Morton took 9.21 s and row order 9.04 s (id order 12.45 s); with the bed's own coherent ids
 // 8.55 s against 8.25 s.
+// The axes run from the shortest extent (fastest) to the longest (slowest), so that a plane of
+// cells, the distance in memory to the partners above and below, holds as few particles as
+// can be: on B2's 100k bed (120 x 120 x 7.3 mm) a plane in x-fastest order holds 10,000
+// particles, three of them (the window a row's partners lie in) about 6 MB of particle arrays;
+// with z fastest a plane holds about 1,000.
 inline std::vector<std::uint32_t> spatial_order(const Vec3* x, const std::uint8_t* active, std::size_t n, real cell) {
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     std::size_t count = 0;
@@ -55,13 +60,18 @@ inline std::vector<std::uint32_t> spatial_order(const Vec3* x, const std::uint8_
         }
     if (count == 0) lo = hi = Vec3{};
     const nsearch::CellGrid grid = nsearch::make_cell_grid(lo, hi, cell, std::max<std::uint64_t>(2 * count, 64));
+    int axis[3] = {0, 1, 2};  // fastest first; ties keep x before y before z
+    std::stable_sort(axis, axis + 3, [&](int a, int b) { return grid.dims[a] < grid.dims[b]; });
     std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);
     for (std::size_t i = 0; i < n; ++i) {
         std::uint64_t code = ~std::uint64_t{0};
         if (active[i]) {
-            int cx, cy, cz;
-            grid.cell_coords(x[i], cx, cy, cz);
-            code = grid.index(cx, cy, cz);
+            int c[3];
+            grid.cell_coords(x[i], c[0], c[1], c[2]);
+            code = (static_cast<std::uint64_t>(c[axis[2]]) * static_cast<std::uint64_t>(grid.dims[axis[1]]) +
+                    static_cast<std::uint64_t>(c[axis[1]])) *
+                       static_cast<std::uint64_t>(grid.dims[axis[0]]) +
+                   static_cast<std::uint64_t>(c[axis[0]]);
         }
         key[i] = {code, static_cast<std::uint32_t>(i)};
     }
@@ -69,6 +79,29 @@ inline std::vector<std::uint32_t> spatial_order(const Vec3* x, const std::uint8_
     std::vector<std::uint32_t> from(n);
     for (std::size_t m = 0; m < n; ++m) from[m] = key[m].second;
     return from;
+}
+
+// Partners further apart in memory than this many slots are counted as far (cache misses): the
+// window of about 2,048 particles' arrays (some 400 KB) stays in a core's L2 cache as the pair
+// pass sweeps the rows. A bed of fewer than 32,768 particles fits in the cache whatever its order;
+// there the window is a sixteenth of the particles, so that the rule still tells a shuffled
+// order from a coherent one (and re-sorts the shuffled small beds of the tests).
+inline std::uint32_t near_slots(std::size_t n) {
+    return static_cast<std::uint32_t>(std::clamp<std::size_t>(n / 16, 16, 2048));
+}
+
+// The entries of a CSR list (rows and partners as memory slots) whose partner lies more than
+// `near` slots from its row in memory, as they are (to: null) or after the move to[old] = new.
+inline std::uint64_t far_partners(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>& partner,
+                                  const std::uint32_t* to, std::uint32_t near) {
+    std::uint64_t far = 0;
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const std::uint32_t a = to ? to[i] : static_cast<std::uint32_t>(i);
+            const std::uint32_t b = to ? to[partner[k]] : partner[k];
+            far += (a > b ? a - b : b - a) > near;
+        }
+    return far;
 }
 
 // The inverse permutation: to[from[m]] = m.
