@@ -757,8 +757,15 @@ private:
                     // reported) as there.
                     const bool in = !(dist2 >= range * range) & (dist2 != 0) & (act[j] != 0);
                     const std::uint32_t state = result[k];
-                    result[k] = in ? (tag | used) : state;
-                    if (!in & contact::was_in_contact(state))  // the contact opened in this step (rare)
+                    // in ? tag | used : state, as a mask: GCC made a branch of the conditional.
+                    const std::uint32_t take = 0u - static_cast<std::uint32_t>(in);
+                    result[k] = (state & ~take) | ((tag | used) & take);
+                    // The contact opened in this step (rare). The empty asm keeps the test whole: GCC
+                    // otherwise branched on `in` first, which mispredicts half the time.
+                    std::uint32_t opened = static_cast<std::uint32_t>(contact::was_in_contact(state)) &
+                                           (static_cast<std::uint32_t>(in) ^ 1u);
+                    asm("" : "+r"(opened));
+                    if (opened) [[unlikely]]
                         contact::open_slot<PairLaw::History>(result[k], history[k]);
                     pend_i[pending] = static_cast<std::uint32_t>(i);
                     pend_k[pending] = k;
