@@ -483,7 +483,7 @@ private:
         else if (laws_.temperatures)
             pair_pass_as<kTemperatures, PairLaw, kPeriodic>(dt);
         else if (pair_lanes_ && !kPeriodic)
-            pair_pass_lanes(dt);
+            nm_ == 1 ? pair_pass_lanes<true>(dt) : pair_pass_lanes<false>(dt);
         else if (pair_hertz_mindlin_only_)
             pair_pass_as<kNoTemperatures, PPHertzMindlin, kPeriodic>(dt);
         else
@@ -629,6 +629,9 @@ private:
     // which may mix rows; then, lane by lane in that order, the forces are added to force[i] and
     // torque[i] and the reactions stored. Every sum is thus taken in the order of pair_pass_as,
     // and every lane has the scalar law's bits: the same results, faster.
+    // kOneMaterial: a scene of one material, whose one set of parameters is broadcast to the lanes
+    // instead of looked up per lane (two material loads and four parameter loads a lane).
+    template <bool kOneMaterial>
     void pair_pass_lanes(real dt) {
         using models::HertzMindlin;
         std::uint64_t contacts = 0;
@@ -682,15 +685,24 @@ private:
                     const auto gather = [&](const real* a, const std::uint32_t* idx) {
                         return Lanes::generate([&](int l) { return a[idx[l]]; });
                     };
-                    const HertzMindlin::Params* lp[kLanes];
-                    for (int l = 0; l < kLanes; ++l)
-                        lp[l] =
-                            &params[static_cast<std::size_t>(mat[li[l]]) * nm + static_cast<std::size_t>(mat[lj[l]])]
-                                 .hertz_mindlin;
-                    const Lanes e_star = Lanes::generate([&](int l) { return lp[l]->e_star; });
-                    const Lanes g_star = Lanes::generate([&](int l) { return lp[l]->g_star; });
-                    const Lanes beta = Lanes::generate([&](int l) { return lp[l]->beta; });
-                    const Lanes mu_s = Lanes::generate([&](int l) { return lp[l]->mu_s; });
+                    Lanes e_star, g_star, beta, mu_s;
+                    if constexpr (kOneMaterial) {
+                        const HertzMindlin::Params& hp = params[0].hertz_mindlin;
+                        e_star = hp.e_star;
+                        g_star = hp.g_star;
+                        beta = hp.beta;
+                        mu_s = hp.mu_s;
+                    } else {
+                        const HertzMindlin::Params* lp[kLanes];
+                        for (int l = 0; l < kLanes; ++l)
+                            lp[l] = &params[static_cast<std::size_t>(mat[li[l]]) * nm +
+                                            static_cast<std::size_t>(mat[lj[l]])]
+                                         .hertz_mindlin;
+                        e_star = Lanes::generate([&](int l) { return lp[l]->e_star; });
+                        g_star = Lanes::generate([&](int l) { return lp[l]->g_star; });
+                        beta = Lanes::generate([&](int l) { return lp[l]->beta; });
+                        mu_s = Lanes::generate([&](int l) { return lp[l]->mu_s; });
+                    }
                     const LaneVec3 xi = gather3(x, li), xj = gather3(x, lj);
                     const Lanes ri = gather(rad, li), rj = gather(rad, lj);
                     const LaneVec3 d = xi - xj;
