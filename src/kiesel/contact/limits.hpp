@@ -1,5 +1,6 @@
 #pragma once
 #include "kiesel/core/hd.hpp"
+#include "kiesel/core/lanes.hpp"
 #include "kiesel/core/real.hpp"
 
 namespace kiesel::contact {
@@ -13,8 +14,10 @@ constexpr double kMaxOverlapFraction = 0.25;     // of the smaller radius
 constexpr double kMaxStepTravelFraction = 0.25;  // |v| dt / R
 
 // A pair contact of overlap `overlap` between spheres of radii ri, rj is past the limit.
-KIESEL_HDI bool past_overlap_limit(real overlap, real ri, real rj) {
-    return overlap > kMaxOverlapFraction * (ri < rj ? ri : rj);
+// Lane-generic (core/lanes.hpp): with R = real a bool, with the CPU engine's lanes a mask.
+template <class R>
+KIESEL_HDI auto past_overlap_limit(const R& overlap, const R& ri, const R& rj) {
+    return overlap > kMaxOverlapFraction * select(ri < rj, ri, rj);
 }
 
 }  // namespace kiesel::contact

@@ -724,21 +724,21 @@ private:
                     const LaneVec3 f = select(pressed, hm.f_n * g.normal + f_t, LaneVec3{});
                     const contact::PairTorques<LaneVec3> tq =
                         contact::pair_torques(g.normal, f, LaneVec3{}, g.arm_i, g.arm_j);
+                    // Lanes past `valid` repeat the first entry: they change neither test.
+                    deep = deep || any_lane(contact::past_overlap_limit(g.overlap, ri, rj));
                     for (int l = 0; l < valid; ++l) {
                         const std::uint32_t i = li[l], k = lk[l];
                         const Vec3 fl = f.lane(l);
                         force[i] += fl;
                         torque[i] += tq.i.lane(l);
-                        const real overlap = g.overlap[l];
-                        deep = deep || contact::past_overlap_limit(overlap, rad[i], rad[lj[l]]);
                         reaction[pend_r[p0 + static_cast<std::uint32_t>(l)]] = {-fl, tq.j.lane(l), -real{0}};
                         if (pressed[l]) {
                             history[k].tangential = spring.lane(l);
+                            ++contacts;
                         } else {
                             history[k].tangential = Vec3{};
                             history[k].rolling = Vec3{};
                         }
-                        if (overlap > 0) ++contacts;
                     }
                 }
                 pending = 0;
