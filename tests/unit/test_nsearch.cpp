@@ -202,6 +202,50 @@ TEST(SkinTuner, FindsTheCheapestFactorOfAModelCost) {
     EXPECT_NEAR(std::log(tuner.factor()), std::log(0.3), std::log(1.6));
 }
 
+// The model cost of FindsTheCheapestFactorOfAModelCost (cheapest at 0.3) times a drift that
+// grows the cost of every step fourfold over the run, as bench B1's column does while it lands.
+// Trials compared one after another read the drift as the skin's doing; each candidate judged
+// against the best factor timed before and after it is not fooled.
+TEST(SkinTuner, ADriftingCostDoesNotMisleadTheSearch) {
+    for (const real start : {1.0, 0.1}) {
+        SkinTuner tuner(start, true);
+        std::uint64_t since_rebuild = 0;
+        const int steps = 60000;
+        for (int step = 0; step < steps; ++step) {
+            const real f = tuner.factor();
+            const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+            const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+            since_rebuild = rebuild ? 1 : since_rebuild + 1;
+            const double drift = 1 + 3.0 * step / steps;
+            const double cost = drift * (1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0));
+            if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+        }
+        EXPECT_NEAR(std::log(tuner.factor()), std::log(0.3), std::log(1.6)) << "from " << start;
+    }
+}
+
+// The best skin moves with the flow: after 40,000 steps a rebuild costs eight times as much
+// (a bed that has grown denser), so the cheapest factor rises from 0.3 to 0.6 ((432e-6 /
+// 2e-3)^(1/3)) and a step at 0.3 costs twice what it did. The converged tuner sees its cost move
+// and searches again (searching only every 100,000 steps, it stayed where it was).
+TEST(SkinTuner, SearchesAgainWhenTheCostMoves) {
+    SkinTuner tuner(1.0, true);
+    std::uint64_t since_rebuild = 0;
+    real at_switch = 0;
+    for (int step = 0; step < 90000; ++step) {
+        const real f = tuner.factor();
+        if (step == 40000) at_switch = f;
+        const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+        const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+        since_rebuild = rebuild ? 1 : since_rebuild + 1;
+        const double build = step < 40000 ? 54e-6 : 432e-6;
+        const double cost = 1e-6 * (1 + f * f) + (rebuild ? build : 0.0);
+        if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+    }
+    EXPECT_NEAR(std::log(at_switch), std::log(0.3), std::log(1.6));
+    EXPECT_NEAR(std::log(tuner.factor()), std::log(0.6), std::log(1.25));
+}
+
 TEST(SkinTuner, ACapHoldsTheSearchBelowIt) {
     // The same model cost, cheapest at 0.3, with a memory cap at 0.15: the
     // search must end at the cap, never above it.

@@ -10,6 +10,7 @@ constexpr std::uint64_t kMaxTrialSteps = 5000;  // cap for slow flows that rarel
 constexpr std::uint64_t kMinTrialRebuilds = 2;  // the trial's first rebuild plus one natural one
 constexpr std::uint64_t kReopenSteps = 100000;  // search again after this many steps
 constexpr double kBetter = 0.98;                // 2 % gain needed to keep going (noise margin)
+constexpr double kMoved = 4.0 / 3.0;            // a watched cost this far from the converged one reopens
 }  // namespace
 
 SkinTuner::SkinTuner(real start_factor, bool enabled, real min_factor, real max_factor)
@@ -23,7 +24,8 @@ void SkinTuner::resume_at(real factor) {
     factor_ = best_factor_ = std::clamp(factor, min_factor_, max_factor_);
     if (!enabled_) return;
     stride_ = 1.1;
-    best_cost_ = -1;
+    trial_ = Trial::Before;
+    start_trial();
 }
 
 void SkinTuner::cap(real max_factor) {
@@ -32,19 +34,37 @@ void SkinTuner::cap(real max_factor) {
     best_factor_ = std::min(best_factor_, max_factor_);
 }
 
+void SkinTuner::start_trial() {
+    plain_seconds_ = rebuild_seconds_ = 0;
+    first_rebuild_ = last_rebuild_ = 0;
+    trial_steps_ = trial_rebuilds_ = 0;
+}
+
+double SkinTuner::trial_cost() const {
+    const std::uint64_t plain = trial_steps_ - trial_rebuilds_;
+    if (plain == 0 || trial_rebuilds_ == 0)
+        return (plain_seconds_ + rebuild_seconds_) / static_cast<double>(trial_steps_);
+    const double step = plain_seconds_ / static_cast<double>(plain);
+    const double extra = rebuild_seconds_ / static_cast<double>(trial_rebuilds_) - step;
+    // One rebuild only: the interval is at least the trial.
+    const double interval = trial_rebuilds_ >= 2 ? static_cast<double>(last_rebuild_ - first_rebuild_) /
+                                                       static_cast<double>(trial_rebuilds_ - 1)
+                                                 : static_cast<double>(trial_steps_);
+    return step + extra / interval;
+}
+
 bool SkinTuner::record_step(double seconds, bool rebuilt) {
     if (!enabled_) return false;
-    if (converged_) {
-        if (++steps_since_converged_ < kReopenSteps) return false;
-        converged_ = false;
-        stride_ = 1.5;
-        best_cost_ = -1;
-        trial_seconds_ = 0;
-        trial_steps_ = trial_rebuilds_ = 0;
+    if (rebuilt) {
+        rebuild_seconds_ += seconds;
+        if (trial_rebuilds_ == 0) first_rebuild_ = trial_steps_;
+        last_rebuild_ = trial_steps_;
+        ++trial_rebuilds_;
+    } else {
+        plain_seconds_ += seconds;
     }
-    trial_seconds_ += seconds;
     ++trial_steps_;
-    trial_rebuilds_ += rebuilt ? 1 : 0;
+    if (trial_ == Trial::Watch) ++steps_since_converged_;
     const bool done =
         trial_steps_ >= kMaxTrialSteps || (trial_steps_ >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds);
     if (!done) return false;
@@ -53,30 +73,62 @@ bool SkinTuner::record_step(double seconds, bool rebuilt) {
     return factor_ != before;
 }
 
+void SkinTuner::propose() {
+    real next = std::clamp(direction_ < 0 ? best_factor_ / stride_ : best_factor_ * stride_, min_factor_, max_factor_);
+    if (next == best_factor_) {  // at a bound: turn round
+        direction_ = -direction_;
+        next = std::clamp(direction_ < 0 ? best_factor_ / stride_ : best_factor_ * stride_, min_factor_, max_factor_);
+    }
+    factor_ = candidate_factor_ = next;
+    trial_ = Trial::Candidate;
+}
+
+void SkinTuner::reopen(double reference_cost) {
+    stride_ = 1.5;
+    before_cost_ = reference_cost;
+    propose();
+}
+
 void SkinTuner::finish_trial() {
     ++trials_;
-    const double cost = trial_seconds_ / static_cast<double>(trial_steps_);
-    trial_seconds_ = 0;
-    trial_steps_ = trial_rebuilds_ = 0;
-    if (best_cost_ < 0 || cost < kBetter * best_cost_) {
-        best_cost_ = cost;
-        best_factor_ = factor_;
-    } else {
-        // Worse: go back to the best factor and search the other way, finer.
-        direction_ = -direction_;
-        stride_ = std::sqrt(stride_);
-        factor_ = best_factor_;
-        if (stride_ < 1.05) {
-            converged_ = true;
-            steps_since_converged_ = 0;
+    const double cost = trial_cost();
+    start_trial();
+    switch (trial_) {
+        case Trial::Before:
+            before_cost_ = cost;
+            propose();
+            return;
+        case Trial::Candidate:
+            candidate_cost_ = cost;
+            factor_ = best_factor_;
+            trial_ = Trial::After;
+            return;
+        case Trial::After: {
+            // The candidate against the best factor timed on either side of it.
+            const double reference = 0.5 * (before_cost_ + cost);
+            if (candidate_cost_ < kBetter * reference) {
+                // Better: it becomes the best, timed afresh before the next candidate.
+                best_factor_ = factor_ = candidate_factor_;
+                trial_ = Trial::Before;
+                return;
+            }
+            // Worse: search the other way, finer, from the best factor (just timed).
+            direction_ = -direction_;
+            stride_ = std::sqrt(stride_);
+            if (stride_ < 1.05) {
+                trial_ = Trial::Watch;
+                watch_cost_ = cost;
+                steps_since_converged_ = 0;
+                return;
+            }
+            before_cost_ = cost;
+            propose();
             return;
         }
-    }
-    const real next = direction_ < 0 ? factor_ / stride_ : factor_ * stride_;
-    factor_ = std::clamp(next, min_factor_, max_factor_);
-    if (factor_ == best_factor_) {  // at a bound: turn round
-        direction_ = -direction_;
-        factor_ = std::clamp(direction_ < 0 ? factor_ / stride_ : factor_ * stride_, min_factor_, max_factor_);
+        case Trial::Watch:
+            if (steps_since_converged_ >= kReopenSteps || cost > kMoved * watch_cost_ || kMoved * cost < watch_cost_)
+                reopen(cost);
+            return;
     }
 }
 

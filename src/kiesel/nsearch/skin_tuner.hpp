@@ -10,9 +10,17 @@ namespace kiesel::nsearch {
 // time per step, rebuild cost included. A trial starts at a rebuild with a
 // new factor and ends after enough steps and rebuilds to amortise the
 // rebuild; the search walks downhill in log space, reverses and narrows
-// its stride when a trial is worse, and reopens periodically because the
-// best skin changes as the flow does. Results never depend on the skin
+// its stride when a trial is worse. Results never depend on the skin
 // (sorted contact sums), so tuning from wall-clock time is safe.
+//
+// The cost of a step drifts as the flow changes (a column that lands makes contacts, a falling
+// one rebuilds ever more often), so a candidate is never compared with a trial long past: each
+// candidate trial runs between two reference trials of the best factor so far, and is judged
+// against their mean, which cancels a linear drift. (Compared one after another, the trials of
+// bench B1, whose cost per step grows fourfold over the run, ended at skins from 0.044 to 0.1 mm
+// from run to run, and the run took 75 to 102 s.) Once converged, the tuner keeps timing windows
+// of the best factor and searches again when a window's cost has moved by more than a third, as
+// the best skin moves with the flow; and after kReopenSteps in any case.
 class SkinTuner {
 public:
     SkinTuner(real start_factor, bool enabled, real min_factor = 0.02, real max_factor = 2.0);
@@ -40,16 +48,31 @@ public:
 
 private:
     void finish_trial();
+    void reopen(double reference_cost);
+    void propose();  // the next candidate from best_factor_ along direction_ by stride_
+
+    // What the trial under way measures: the best factor before a candidate, a candidate, the
+    // best factor after it, or (converged) a window of the best factor.
+    enum class Trial { Before, Candidate, After, Watch };
 
     bool enabled_;
     real factor_, min_factor_, max_factor_;
-    real stride_ = 1.5;      // multiplicative step of the factor
-    int direction_ = -1;     // -1: try smaller skins first
-    double best_cost_ = -1;  // s per step of the last accepted trial
+    real stride_ = 1.5;   // multiplicative step of the factor
+    int direction_ = -1;  // -1: try smaller skins first
     real best_factor_;
-    double trial_seconds_ = 0;
+    real candidate_factor_ = 0;
+    Trial trial_ = Trial::Before;
+    double before_cost_ = -1, candidate_cost_ = -1;  // s per step
+    double watch_cost_ = -1;                         // s per step of the best factor at convergence
+    // The trial's steps without and with a rebuild, and where its first and last rebuild fell:
+    // its cost is the plain step plus the rebuild's extra time over the mean interval between
+    // rebuilds (trial_cost), not the trial's mean, which counts two rebuilds in 200 steps for
+    // any interval from 100 to 199 steps and so favoured the smaller skin there.
+    double plain_seconds_ = 0, rebuild_seconds_ = 0;
+    std::uint64_t first_rebuild_ = 0, last_rebuild_ = 0;
     std::uint64_t trial_steps_ = 0, trial_rebuilds_ = 0, steps_since_converged_ = 0, trials_ = 0;
-    bool converged_ = false;
+    double trial_cost() const;
+    void start_trial();
 };
 
 }  // namespace kiesel::nsearch
