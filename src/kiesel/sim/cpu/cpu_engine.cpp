@@ -611,7 +611,8 @@ private:
                         reaction[used++] = {-r.force_i, r.torque_j, -r.heat};
                         if (r.overlap > 0) ++contacts;
                     }
-                }
+                } else
+                    open_inactive_row(i, offsets, result, history);
                 force[i] = f;
                 torque[i] = t;
                 if constexpr (kThermal != kNoTemperatures) heat_i[i] = q;
@@ -620,6 +621,15 @@ private:
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         if (deep) report_deepest_pair();
         stats_.contacts_pp = contacts;
+    }
+
+    // An inactive particle's row: the contacts it had when it left (the domain) open, so that its
+    // partners gather no reaction from it (the slot words held references into the last step's
+    // reaction buffers) and its springs are cleared, as for any contact that opens.
+    static void open_inactive_row(std::size_t i, const std::uint32_t* offsets, std::uint32_t* result,
+                                  PairLaw::History* history) {
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+            if (contact::was_in_contact(result[k])) contact::open_slot<PairLaw::History>(result[k], history[k]);
     }
 
     // The pair pass of the default law (Hertz-Mindlin, Coulomb, no rolling friction, no
@@ -747,7 +757,10 @@ private:
             for (std::size_t i = 0; i < n; ++i) {
                 force[i] = Vec3{};
                 torque[i] = Vec3{};
-                if (!act[i]) continue;
+                if (!act[i]) {
+                    open_inactive_row(i, offsets, result, history);
+                    continue;
+                }
                 const Vec3 xi = x[i];
                 const real rci = crad[i];
                 const std::uint32_t row = offsets[i + 1] - offsets[i];

@@ -125,6 +125,14 @@ struct PairPass {
                 in_contact[k] = contact::SlotStates<std::uint8_t>::kInContact;
                 if (r.overlap > 0) ++n;
             }
+        } else {
+            // Inactive (it left the domain): the contacts it had open, so that its partners gather
+            // no reaction from it, and their springs are cleared.
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+                if (contact::was_in_contact(in_contact[k]))
+                    contact::open_slot<typename Law::History>(
+                        in_contact[k], SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr,
+                                                                              kRolling ? rolling + k : nullptr});
         }
         p.force[i] = f;
         p.torque[i] = t;
