@@ -395,10 +395,11 @@ private:
     // else empty. It pays where the present order has many partners far from their rows in
     // memory (far_partners: at least 2 % of the list's entries) and the sorted one has fewer than
     // half as many. Judged on the list of the last build (none before the first build: empty).
-    // A bed whose ids already follow space (B1's lattice at 10k) keeps its order, since the slot <->
-    // id lookups of a re-sorted engine cost more there (6 % on B1 10k) than the closer partners
-    // give; B2's 100k bed, whose lattice ids put a third of the partners 10,000 slots away, is
-    // re-sorted.
+    // A bed whose ids already follow space closely enough keeps its order, since a re-sorted
+    // engine pays for slot <-> id lookups (once 6 % of a B1 10k step); B2's 100k bed, whose
+    // lattice ids put a third of the partners 10,000 slots away, is re-sorted (its pair pass took
+    // 28 % less), and so are the 10k lattices of B1 and B2, whose planes of 1,000 exceed the
+    // 625-slot window of a 10k bed (B2 10k's pair pass: 1.75 s against 1.88 s for 2,000 steps).
     std::vector<std::uint32_t> order_that_pays() const {
         const std::size_t n = p_.size();
         if (pairs_.offsets.size() != n + 1 || pairs_.partner.empty()) return {};
