@@ -267,6 +267,26 @@ TEST(SkinTuner, ACapHoldsTheSearchBelowIt) {
     EXPECT_EQ(tuner.factor(), tuner.min_factor());
 }
 
+// A cap that comes during a search (the device engine's memory limit at a build, while a
+// candidate is on trial) holds from then on: the candidate, if accepted, is taken at the cap.
+TEST(SkinTuner, ACapDuringATrialHoldsAfterIt) {
+    for (int cap_at = 1; cap_at < 3000; cap_at += 97) {
+        SkinTuner tuner(1.0, true);
+        std::uint64_t since_rebuild = 0;
+        for (int step = 0; step < 20000; ++step) {
+            if (step == cap_at) tuner.cap(0.8 * tuner.factor());
+            const real cap = tuner.max_factor();
+            const real f = tuner.factor();
+            ASSERT_LE(f, cap) << "cap at step " << cap_at << ", step " << step;
+            const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+            const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+            since_rebuild = rebuild ? 1 : since_rebuild + 1;
+            const double cost = 1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0);
+            if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+        }
+    }
+}
+
 TEST(SkinTuner, ACapLowersAFixedSkin) {
     SkinTuner tuner(0.4, false);
     tuner.cap(0.25);

@@ -32,6 +32,7 @@ void SkinTuner::cap(real max_factor) {
     max_factor_ = std::max(min_factor_, std::min(max_factor_, max_factor));
     factor_ = std::min(factor_, max_factor_);
     best_factor_ = std::min(best_factor_, max_factor_);
+    candidate_factor_ = std::min(candidate_factor_, max_factor_);  // capped during its trial
 }
 
 void SkinTuner::start_trial() {
