@@ -556,19 +556,7 @@ private:
                     const real ri = rad[i], rci = crad[i], mi = mass[i];
                     const std::size_t mat_row = static_cast<std::size_t>(mat[i]) * nm_;
                     const real ki = kThermal == kFollowLaws ? conductivity_at(thermal_law[mat[i]], temp[i]) : 0;
-                    // Room for the whole row before it starts: the contacts then store their
-                    // reactions without a capacity test each.
-                    const std::uint32_t row = offsets[i + 1] - offsets[i];
-                    // Grown by a quarter, not doubled: the buffer settles after the first steps,
-                    // and doubling's slack (up to 7 MB at 100k particles in a dense bed) stays.
-                    // (reserve first: resize alone would double the capacity.)
-                    if (used + row > out.items.size()) {
-                        const std::size_t size =
-                            std::max<std::size_t>(out.items.size() + out.items.size() / 4 + 1024, used + row);
-                        out.items.reserve(size);
-                        out.items.resize(size);
-                    }
-                    overflow = overflow || used + row >= kIndexMask - 1;
+                    overflow = reserve_row(out.items, used, offsets[i + 1] - offsets[i]) || overflow;
                     PairReaction* __restrict reaction = out.items.data();
                     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                         const std::uint32_t j = partner[k];
@@ -622,6 +610,20 @@ private:
         if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
         if (deep) report_deepest_pair();
         stats_.contacts_pp = contacts;
+    }
+
+    // Room in a thread's reaction buffer (ReactionBuffer::items, `used` of them taken) for a whole row of `row` list
+    // entries before the row starts: its contacts then store their reactions without a capacity
+    // test each. Grown by a quarter, not doubled: the buffer settles after the first steps, and
+    // doubling's slack (up to 7 MB at 100k particles in a dense bed) stays. (reserve first: resize
+    // alone would double the capacity.) Returns whether the indices would overflow the slot word.
+    static bool reserve_row(std::vector<PairReaction>& items, std::uint32_t used, std::uint32_t row) {
+        if (used + row > items.size()) {
+            const std::size_t size = std::max<std::size_t>(items.size() + items.size() / 4 + 1024, used + row);
+            items.reserve(size);
+            items.resize(size);
+        }
+        return used + row >= kIndexMask - 1;
     }
 
     // An inactive particle's row: the contacts it had when it left (the domain) open, so that its
@@ -764,14 +766,8 @@ private:
                 }
                 const Vec3 xi = x[i];
                 const real rci = crad[i];
-                const std::uint32_t row = offsets[i + 1] - offsets[i];
-                if (used + row > out.items.size()) {  // pending entries hold indices: they survive the move
-                    const std::size_t size =
-                        std::max<std::size_t>(out.items.size() + out.items.size() / 4 + 1024, used + row);
-                    out.items.reserve(size);
-                    out.items.resize(size);
-                }
-                overflow = overflow || used + row >= kIndexMask - 1;
+                // Pending entries hold indices into the buffer: they survive its growth.
+                overflow = reserve_row(out.items, used, offsets[i + 1] - offsets[i]) || overflow;
                 for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
                     const std::uint32_t j = partner[k];
                     const real range = rci + crad[j];
