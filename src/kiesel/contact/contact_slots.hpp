@@ -71,4 +71,13 @@ KIESEL_HDI void open_slot(State& state, HistoryRef&& history) {
     history = History{};
 }
 
+// The row [begin, end) of an inactive particle (it left the domain): every slot still in contact
+// opens, so that no partner gathers a reaction from it. `history_at(k)` is slot k's history as
+// open_slot takes it.
+template <class History, class State, class HistoryAt>
+KIESEL_HDI void open_row(std::uint32_t begin, std::uint32_t end, State* state, const HistoryAt& history_at) {
+    for (std::uint32_t k = begin; k < end; ++k)
+        if (was_in_contact(state[k])) open_slot<History>(state[k], history_at(k));
+}
+
 }  // namespace kiesel::contact

@@ -626,13 +626,13 @@ private:
         return used + row >= kIndexMask - 1;
     }
 
-    // An inactive particle's row: the contacts it had when it left (the domain) open, so that its
-    // partners gather no reaction from it (the slot words held references into the last step's
-    // reaction buffers) and its springs are cleared, as for any contact that opens.
+    // An inactive particle's row (contact::open_row): the contacts it had when it left (the
+    // domain) open, so that its partners gather no reaction from it (the slot words held
+    // references into the last step's reaction buffers) and its springs are cleared.
     static void open_inactive_row(std::size_t i, const std::uint32_t* offsets, std::uint32_t* result,
                                   PairLaw::History* history) {
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-            if (contact::was_in_contact(result[k])) contact::open_slot<PairLaw::History>(result[k], history[k]);
+        contact::open_row<PairLaw::History>(offsets[i], offsets[i + 1], result,
+                                            [history](std::uint32_t k) -> PairLaw::History& { return history[k]; });
     }
 
     // The pair pass of the default law (Hertz-Mindlin, Coulomb, no rolling friction, no

@@ -25,6 +25,16 @@ struct SplitHistoryRef {
         if (rolling) *rolling = h.rolling;
     }
 };
+// Slot k's SplitHistoryRef, for contact::open_row.
+template <class History>
+struct SplitHistoryAt {
+    Vec3* tangential;
+    real* aux;
+    Vec3* rolling;
+    KIESEL_HDI SplitHistoryRef<History> operator()(std::uint32_t k) const {
+        return {tangential + k, aux ? aux + k : nullptr, rolling ? rolling + k : nullptr};
+    }
+};
 
 // Law: models::PairLaw, or a narrowed law (sole_contact_law.hpp) when every
 // material pair uses one model alone: a smaller kernel, fewer registers.
@@ -61,6 +71,7 @@ struct PairPass {
         real q = 0;
         std::uint32_t n = 0;
         bool deep = false;
+        const SplitHistoryAt<typename Law::History> history_at{tangential, aux, kRolling ? rolling : nullptr};
         if (p.active[i]) {
             const Vec3 xi = p.position[i];
             const real ri = p.radius[i], rci = p.contact_radius[i];
@@ -109,10 +120,7 @@ struct PairPass {
                 }
                 if (!in_range) {
                     if (contact::was_in_contact(in_contact[k]))  // the contact opened in this step
-                        contact::open_slot<typename Law::History>(
-                            in_contact[k],
-                            SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr,
-                                                                   kRolling ? rolling + k : nullptr});
+                        contact::open_slot<typename Law::History>(in_contact[k], history_at(k));
                     continue;
                 }
                 f += r.force_i;
@@ -126,13 +134,7 @@ struct PairPass {
                 if (r.overlap > 0) ++n;
             }
         } else {
-            // Inactive (it left the domain): the contacts it had open, so that its partners gather
-            // no reaction from it, and their springs are cleared.
-            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-                if (contact::was_in_contact(in_contact[k]))
-                    contact::open_slot<typename Law::History>(
-                        in_contact[k], SplitHistoryRef<typename Law::History>{tangential + k, aux ? aux + k : nullptr,
-                                                                              kRolling ? rolling + k : nullptr});
+            contact::open_row<typename Law::History>(offsets[i], offsets[i + 1], in_contact, history_at);
         }
         p.force[i] = f;
         p.torque[i] = t;
