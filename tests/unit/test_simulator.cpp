@@ -110,7 +110,7 @@ TEST(Simulator, BlowUpIsReportedWithParticleAndTime) {
 
 }  // namespace
 
-// SimulatorOptions::profile on the CPU engine: the four phases of its step, each timed, none
+// SimulatorOptions::profile on the CPU engine: the five phases of its step, each timed, none
 // negative, together no longer than the run; without the option no phases.
 TEST(Simulator, CpuPhaseTimesCoverTheStepWhenProfiling) {
     const Scene s = one_particle({0, 0, 0}, {0, 0, 1});
@@ -125,7 +125,7 @@ TEST(Simulator, CpuPhaseTimesCoverTheStepWhenProfiling) {
     profiled.advance_to(0.01);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto phases = profiled.phase_seconds();
-    ASSERT_EQ(phases.size(), 4u);
+    ASSERT_EQ(phases.size(), 5u);
     double sum = 0;
     for (const auto& [name, seconds] : phases) {
         EXPECT_FALSE(name.empty());

@@ -41,8 +41,11 @@ struct StepStats {
     std::uint64_t verlet_rebuilds = 0;
     std::uint64_t memory_reorders = 0;  // CPU engine: re-sorts of its memory order (docs/models.md)
     std::uint64_t broken_bonds = 0;     // solid bonds broken so far (of the scene's bonds)
-    double skin = 0;                    // m, current Verlet skin
-    double skin_memory_cap = 0;         // m, largest skin the device memory limit allows; 0 = never capped
+    // CPU engine: particles the last step integrated inside its fused sweep (CpuEngine::fused_step),
+    // 0 where the step took two passes.
+    std::uint64_t swept_particles = 0;
+    double skin = 0;             // m, current Verlet skin
+    double skin_memory_cap = 0;  // m, largest skin the device memory limit allows; 0 = never capped
 };
 
 // Device memory the device engine holds: its arrays and Thrust's temporary

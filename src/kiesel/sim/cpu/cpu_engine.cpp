@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -65,6 +66,57 @@ struct PairReaction {
     real heat;  // W, into the partner
 };
 
+// The deepest pair overlap a pass met past the limit (contact::past_overlap_limit), for the
+// report: the largest ratio of overlap to the smaller radius, the lowest ids among equals, as
+// CpuEngine::report_deepest_pair finds it by a search of the list.
+struct DeepestPair {
+    real ratio = -std::numeric_limits<real>::infinity();
+    std::uint32_t id_i = 0, id_j = 0;  // the row's particle and its partner
+    bool any() const { return ratio != -std::numeric_limits<real>::infinity(); }
+    void consider(real r, std::uint32_t a, std::uint32_t b) {
+        if (r > ratio || (r == ratio && (a < id_i || (a == id_i && b < id_j)))) {
+            ratio = r;
+            id_i = a;
+            id_j = b;
+        }
+    }
+    void merge(const DeepestPair& o) {
+        if (o.any()) consider(o.ratio, o.id_i, o.id_j);
+    }
+};
+
+// What a thread's gather found, merged over the threads after the loop. Particles are named by
+// id, the lowest where several qualify.
+struct GatherTally {
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    std::uint64_t wall_contacts = 0, lost = 0;
+    std::uint64_t swept = 0;  // integrated inside the fused step's sweep
+    real disp2 = 0, speed2 = 0;
+    std::size_t first_bad = kNone, too_many_touches = kNone, deep_wall = kNone, too_fast = kNone;
+    void merge(const GatherTally& o) {
+        wall_contacts += o.wall_contacts;
+        lost += o.lost;
+        swept += o.swept;
+        disp2 = std::max(disp2, o.disp2);
+        speed2 = std::max(speed2, o.speed2);
+        first_bad = std::min(first_bad, o.first_bad);
+        too_many_touches = std::min(too_many_touches, o.too_many_touches);
+        deep_wall = std::min(deep_wall, o.deep_wall);
+        too_fast = std::min(too_fast, o.too_fast);
+    }
+};
+
+// gather_and_integrate_as's kSweep: after the passes, or the fused step's sweep of the lane pass
+// with one material or several.
+constexpr int kNoSweep = 0, kSweepOneMaterial = 1, kSweepMaterials = 2;
+// Rows of the fused step's lane pass between integrations. The integration runs in the parallel
+// region's own loop: called back from inside the lane pass, its pointers were reloaded from the
+// closure, and a B1 step took 23 % longer. Stretches of 256 rows were 10 % slower than two passes
+// on B1 100k before its contacts (the data streams switch too often), 1,024 and 2,048 as fast;
+// on B2 100k all three took 15 % less than two passes. The lanes' last pack of a stretch is
+// part-filled, a loss of at most a pack per 1,024 rows.
+constexpr std::size_t kSweepRows = 1024;
+
 // Per pair slot, the result word (contact/contact_slots.hpp): open, was in
 // contact, or the (thread, index) of the reaction it left in this step.
 using SlotState = contact::SlotStates<std::uint32_t>;
@@ -116,6 +168,13 @@ bool lanes_cover(const std::vector<PairLaw::Params>& table) {
     });
 }
 
+// KIESEL_FUSED_STEP=0 keeps the pair pass and the gather apart (CpuEngine::fused_step), e.g. to
+// compare the two.
+bool fused_step_enabled() {
+    const char* v = std::getenv("KIESEL_FUSED_STEP");
+    return v == nullptr || std::string(v) != "0";
+}
+
 // KIESEL_THREAD_TUNING=0 keeps the thread count fixed (sim/cpu/thread_tuner.hpp), e.g. to measure
 // how the engine scales.
 bool thread_tuning_enabled() {
@@ -138,7 +197,7 @@ private:
           threads_(effective_threads(s.particles.size(), o.threads)),
           thread_tuner_(threads_, thread_tuning_enabled()),
           phases_(o.profile, {"neighbour lists (rebuilds)", "pair and bond forces", "gather + walls + integrate",
-                              "wrap + wall motion"}),
+                              "wrap + wall motion", "fused pair forces + gather + integrate"}),
           laws_(make_law_tables(s)),
           p_(make_particle_state(s, laws_.temperatures, laws_.heat)),
           walls_(s.walls, s.gravity),
@@ -295,6 +354,7 @@ public:
         stats_.contacts_pw = f.contacts_pw;
         SavedContacts saved = saved_contacts(f.history, p_.size());
         pairs_ = nsearch::PairList{};
+        pair_lag_ = std::numeric_limits<std::size_t>::max();  // no fused step before the next build
         pairs_.offsets = std::move(saved.pair_offsets);
         pairs_.partner = std::move(saved.partner);
         pair_history_ = std::move(saved.pair_history);
@@ -365,6 +425,7 @@ private:
         }
         for (std::uint32_t& r : new_result) r = contact::carried_slot(r);
         pairs_ = std::move(new_pairs);
+        pair_lag_ = pair_lag(pairs_, threads_);
         pair_history_ = std::move(new_history);
         pair_result_ = std::move(new_result);
 
@@ -646,10 +707,55 @@ private:
     // instead of looked up per lane (two material loads and four parameter loads a lane).
     template <bool kOneMaterial>
     void pair_pass_lanes(real dt) {
+        LaneTally total;
+#pragma omp parallel num_threads(threads_)
+        {
+            LaneTally mine;
+            const auto [begin, end] = thread_rows(p_.size(), omp_get_thread_num(), omp_get_num_threads());
+            lane_rows<kOneMaterial>(dt, begin, end, mine);
+#pragma omp critical(kiesel_lane_tally)
+            total.merge(mine);
+        }
+        finish_lane_pass(total);
+    }
+
+    // A thread's lane pass in this step: the reactions it stored in its buffer (from its start), and
+    // what its rows found: their contacts, whether the buffer overflowed, the deepest overlap past
+    // the limit.
+    struct LaneTally {
+        std::uint32_t used = 0;
+        std::uint64_t contacts = 0;
+        bool overflow = false;
+        DeepestPair deep;
+        void merge(const LaneTally& o) {
+            contacts += o.contacts;
+            overflow = overflow || o.overflow;
+            deep.merge(o.deep);
+        }
+    };
+    void finish_lane_pass(const LaneTally& t) {
+        if (t.overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
+        if (t.deep.any())
+            report_blow_up(scene_, BlowUp::Overlap, t.deep.id_i, static_cast<std::int64_t>(t.deep.id_j), t.deep.ratio,
+                           time_ + scene_.time_step, step_index_ + 1);
+        stats_.contacts_pp = t.contacts;
+    }
+
+    // Thread `tid` of `threads` takes rows [first, second) of n: contiguous ranges in thread order.
+    static std::pair<std::size_t, std::size_t> thread_rows(std::size_t n, int tid, int threads) {
+        const auto t = static_cast<std::size_t>(tid), k = static_cast<std::size_t>(threads);
+        return {n * t / k, n * (t + 1) / k};
+    }
+
+    // The lane pass over rows [begin, end) by the calling thread (inside a parallel region), its
+    // reactions stored from tally.used on. On return the rows are done: their forces summed,
+    // their reactions stored, and every read of their partners' state made. The fused step calls
+    // it for one stretch of rows after another and integrates behind it (gather_and_integrate_as).
+    template <bool kOneMaterial>
+    void lane_rows(real dt, std::size_t begin, std::size_t end, LaneTally& tally) {
         using models::HertzMindlin;
         std::uint64_t contacts = 0;
         bool overflow = false;
-        const std::size_t n = p_.size();
         const Vec3* __restrict x = p_.position.data();
         const Vec3* __restrict v = p_.velocity.data();
         const Vec3* __restrict w = p_.angular_velocity.data();
@@ -665,15 +771,14 @@ private:
         const PairLaw::Params* __restrict params = laws_.pair.data();
         Vec3* __restrict force = p_.force.data();
         Vec3* __restrict torque = p_.torque.data();
+        const std::uint32_t* id_of = order_.identity() ? nullptr : order_.id.data();
         const std::size_t nm = nm_;
-        bool deep = false;
         constexpr int kLanes = kContactLanes;
         constexpr std::uint32_t kChunk = 64;  // entries collected before they are evaluated
-#pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(|| : overflow, deep)
         {
             const int tid = omp_get_thread_num();
             ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
-            std::uint32_t used = 0;
+            std::uint32_t used = tally.used;
             const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
             // The collected entries: particle, list slot, reaction index.
             std::uint32_t pend_i[kChunk + kLanes], pend_k[kChunk + kLanes], pend_r[kChunk + kLanes];
@@ -738,7 +843,8 @@ private:
                     const contact::PairTorques<LaneVec3> tq =
                         contact::pair_torques(g.normal, f, LaneVec3{}, g.arm_i, g.arm_j);
                     // Lanes past `valid` repeat the first entry: they change neither test.
-                    deep = deep || any_lane(contact::past_overlap_limit(g.overlap, ri, rj));
+                    if (any_lane(contact::past_overlap_limit(g.overlap, ri, rj))) [[unlikely]]
+                        note_deep_lanes(li, lj, g.overlap, ri, rj, valid, id_of, tally.deep);
                     for (int l = 0; l < valid; ++l) {
                         const std::uint32_t i = li[l], k = lk[l];
                         const Vec3 fl = f.lane(l);
@@ -756,8 +862,7 @@ private:
                 }
                 pending = 0;
             };
-#pragma omp for schedule(static) nowait  // static: see pair_pass_as
-            for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t i = begin; i < end; ++i) {
                 force[i] = Vec3{};
                 torque[i] = Vec3{};
                 if (!act[i]) {
@@ -798,10 +903,24 @@ private:
                 }
             }
             evaluate_pending();
+            tally.used = used;
         }
-        if (overflow) throw SimulationError("too many contacts for one thread's reaction buffer");
-        if (deep) report_deepest_pair();
-        stats_.contacts_pp = contacts;
+        tally.contacts += contacts;
+        tally.overflow = tally.overflow || overflow;
+    }
+
+    // A pack of lanes with an overlap past the limit (rare): its pairs past it, as
+    // report_deepest_pair measures them, go to `deep`. The positions are still those the pack
+    // saw: no particle of an unfinished row has been integrated.
+    void note_deep_lanes(const std::uint32_t* li, const std::uint32_t* lj, const Lanes& overlap, const Lanes& r_i,
+                         const Lanes& r_j, int valid, const std::uint32_t* id_of, DeepestPair& deep) const {
+        for (int l = 0; l < valid; ++l) {
+            if (!contact::past_overlap_limit(overlap[l], r_i[l], r_j[l])) continue;
+            const std::uint32_t i = li[l], j = lj[l];
+            const real ri = p_.radius[i], rj = p_.radius[j];
+            const real ratio = (ri + rj - norm(p_.position[i] - p_.position[j])) / std::min(ri, rj);
+            deep.consider(ratio, id_of ? id_of[i] : i, id_of ? id_of[j] : j);
+        }
     }
 
     // The contacts of the present state, counted as the passes count them
@@ -950,6 +1069,45 @@ private:
                             : gather_and_integrate_as<false, false, WallLaw>(dt, kick_dt);
     }
 
+    // The fused step where it applies and pays: the lane pass's law (pair_pass_lanes) without
+    // temperatures, fields, bonds or a periodic box, on a list whose partners lie close enough in
+    // memory (pair_lag_) that most particles are integrated inside the sweep, while their data and
+    // reactions are still in the cache. Returns whether it ran; the same bits either way.
+    // KIESEL_FUSED_STEP=0 turns it off (the tests compare both).
+    bool fused_step(real dt, real kick_dt) {
+        if (!fuse_ || !pair_lanes_ || periodic_ || laws_.temperatures || laws_.field.any || !bonds_.empty())
+            return false;
+        if (pair_lag_ > p_.size() / (4 * static_cast<std::size_t>(threads_))) return false;  // mostly deferred
+        if (wall_hertz_mindlin_only_)
+            nm_ == 1
+                ? gather_and_integrate_as<false, false, PWHertzMindlin, false, contact::NoWallImages,
+                                          kSweepOneMaterial>(dt, kick_dt)
+                : gather_and_integrate_as<false, false, PWHertzMindlin, false, contact::NoWallImages, kSweepMaterials>(
+                      dt, kick_dt);
+        else
+            nm_ == 1 ? gather_and_integrate_as<false, false, WallLaw, false, contact::NoWallImages, kSweepOneMaterial>(
+                           dt, kick_dt)
+                     : gather_and_integrate_as<false, false, WallLaw, false, contact::NoWallImages, kSweepMaterials>(
+                           dt, kick_dt);
+        return true;
+    }
+
+    // The largest distance in memory between a row and a partner of the list: the particles a
+    // row reads lie within it, and so do the rows that read a particle.
+    static std::size_t pair_lag(const nsearch::PairList& list, int threads) {
+        const std::size_t n = list.offsets.empty() ? 0 : list.offsets.size() - 1;
+        std::size_t lag = 0;
+        const std::uint32_t* offsets = list.offsets.data();
+        const std::uint32_t* partner = list.partner.data();
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : lag)
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const std::size_t j = partner[k];
+                lag = std::max(lag, j > i ? j - i : i - j);
+            }
+        return lag;
+    }
+
     // Periodic runs with walls: the walls' images across the faces (contact::WallImages).
     bool wall_images() const { return periodic_ && !wall_span_.empty(); }
     contact::WallImages images_now() const {
@@ -958,13 +1116,18 @@ private:
         return im;
     }
 
-    template <bool kThermal, bool kFields, class PWLaw, bool kBonds = false, class Images = contact::NoWallImages>
+    // kSweep: kNoSweep after the pair and bond passes; kSweepOneMaterial or kSweepMaterials for
+    // the fused step, which runs the lane pass (lane_rows) in the same parallel region and
+    // integrates each particle behind it, as soon as no row left to do reads it (see fused_step).
+    template <bool kThermal, bool kFields, class PWLaw, bool kBonds = false, class Images = contact::NoWallImages,
+              int kSweep = kNoSweep>
     void gather_and_integrate_as(real dt, real kick_dt) {
+        static_assert(kSweep == kNoSweep || (!kThermal && !kBonds && std::is_same_v<Images, contact::NoWallImages>),
+                      "the fused step is the lane pass's: no temperatures, bonds or periodic walls");
         const std::size_t n = p_.size();
         const std::size_t nw = walls_.wall_count();
-        std::uint64_t wall_contacts_total = 0, lost = 0;
-        real disp2 = 0;
-        std::size_t first_bad = std::numeric_limits<std::size_t>::max();
+        GatherTally total;
+        LaneTally lane_total;
         Vec3* __restrict x = p_.position.data();
         Vec3* __restrict v = p_.velocity.data();
         Vec3* __restrict w = p_.angular_velocity.data();
@@ -1004,28 +1167,32 @@ private:
         Vec3* __restrict wall_react_t = wall_react_t_.data();
         std::uint8_t* __restrict wall_touched = wall_touched_.data();
         const models::BondForce* __restrict bond_load = bonds_.load.data();
-        std::size_t too_many_touches = std::numeric_limits<std::size_t>::max();
-        std::size_t deep_wall = too_many_touches, too_fast = too_many_touches;
         const bool displacement = start_travel_bound();
         if (travel2_floor_ < 0) {
             const real r_min = p_.size() ? *std::min_element(p_.radius.begin(), p_.radius.end()) : 0;
             travel2_floor_ = (contact::kMaxStepTravelFraction * r_min) * (contact::kMaxStepTravelFraction * r_min);
         }
-        real speed2 = 0;
-        // Each pair-pass thread's reactions: one load per reaction instead of three.
-        const PairReaction* reaction_of[std::size_t{1} << kThreadBits];
-        for (std::size_t k = 0; k < reactions_.size(); ++k) reaction_of[k] = reactions_[k].items.data();
         static constexpr PairReaction kNoReaction{};
-        const auto reaction_at = [&reaction_of](std::uint32_t ref) {
-            return SlotState::holds_reaction(ref) ? &reaction_of[ref >> (32 - kThreadBits)][ref & kIndexMask]
-                                                  : &kNoReaction;
-        };
-        const bool fetch_ahead = n >= kFetchAheadFrom;
+        // The sweep's reactions are in the cache: no fetching ahead.
+        const bool fetch_ahead = kSweep == kNoSweep && n >= kFetchAheadFrom;
         const std::uint32_t last_slot =
             pairs_.in_slots.empty() ? 0 : static_cast<std::uint32_t>(pairs_.in_slots.size() - 1);
-#pragma omp parallel num_threads(threads_) reduction(+ : wall_contacts_total, lost) reduction(max : disp2, speed2) \
-    reduction(min : first_bad, too_many_touches, deep_wall, too_fast)
+        const std::size_t lag = pair_lag_;
+        std::atomic<bool> overflowed{false};
+#pragma omp parallel num_threads(threads_)
         {
+            // Each pair-pass thread's reactions: one load per reaction instead of three. Per
+            // thread, since the sweep's own buffer may grow (and move) while it integrates.
+            const PairReaction* reaction_of[std::size_t{1} << kThreadBits];
+            const auto point_at_buffers = [&] {
+                for (std::size_t k = 0; k < reactions_.size(); ++k) reaction_of[k] = reactions_[k].items.data();
+            };
+            point_at_buffers();
+            const auto reaction_at = [&reaction_of](std::uint32_t ref) {
+                return SlotState::holds_reaction(ref) ? &reaction_of[ref >> (32 - kThreadBits)][ref & kIndexMask]
+                                                      : &kNoReaction;
+            };
+            GatherTally tally;
             // Built inside the parallel region: thread-private, so that the compiler keeps them in
             // registers rather than reloading them from the shared frame.
             const contact::ParticleArrays pa{.position = x,
@@ -1061,79 +1228,122 @@ private:
                 else
                     return contact::NoFields{};
             }();
-            // Static, as the pair passes: a thread gathers the reactions its own pair pass made.
-#pragma omp for schedule(static)
-            for (std::size_t b = 0; b < blocks_; ++b) {
-                const std::size_t end = std::min(n, (b + 1) * kBlock);
-                for (std::size_t i = b * kBlock; i < end; ++i) {
-                    if (!act[i]) continue;
-                    // The particle's id: reports name the lowest id, as in id order.
-                    const std::size_t id = id_of ? id_of[i] : i;
-                    Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
-                    real qh = kThermal ? heat_i[i] : 0;
-                    // The slots of consecutive particles follow each other in in_slots: the
-                    // reaction kGatherAhead slots on is fetched ahead. The pair pass wrote it a whole
-                    // pass ago, so on a large bed it has left the cache, and it is the third load of a
-                    // dependent chain (slot, result, reaction). Without branches: whether a slot holds
-                    // a reaction is as good as random, and a slot without one reads a zero reaction,
-                    // which adds nothing (a sum that starts at +0 is never -0, and s + 0 == s).
-                    const std::uint32_t s_end = in_offsets[i + 1];
-                    for (std::uint32_t s = in_offsets[i]; s < s_end; ++s) {
-                        if (fetch_ahead)
-                            __builtin_prefetch(reaction_at(result[in_slots[std::min(s + kGatherAhead, last_slot)]]));
-                        const PairReaction& r = *reaction_at(result[in_slots[s]]);
-                        f += r.force;
-                        t += r.torque;
-                        if constexpr (kThermal) qh += r.heat;
-                    }
-                    if constexpr (kBonds) {
-                        real bond_heat = 0;
-                        contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(id),
-                                                f, t, bond_heat);
-                        if constexpr (kThermal) qh += bond_heat;
-                    }
-                    const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
-                    real wall_ratio = 0;
-                    // Most particles with wall candidates are far from them: the call (out of line)
-                    // is skipped where it would return at once.
-                    bool near_wall = wb != we;
-                    if constexpr (std::is_same_v<Images, contact::NoWallImages>)
-                        near_wall = near_wall && contact::wall_contacts_possible(x[i], crad[i], wall_view, wb, we,
-                                                                                 wall_triangle, wall_hist);
-                    if (near_wall) {
-                        const contact::WallBody body{
-                            x[i], v[i], w[i], radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
-                        const contact::WallContactSums c = contact::particle_wall_contacts<PWLaw>(
-                            body, static_cast<std::size_t>(mat[i]) * nm_, laws_.wall.data(), wall_view, wb, we,
-                            wall_triangle, wall_hist, dt, f, t,
-                            [&](std::uint32_t slot, std::uint32_t, const Vec3& rf, const Vec3& rt) {
-                                wall_react_f[slot] = rf;  // summed in id order after the loop
-                                wall_react_t[slot] = rt;
-                            },
-                            images);
-                        if (c.contacts < 0) {
-                            too_many_touches = std::min(too_many_touches, id);
-                        } else {
-                            wall_contacts_total += static_cast<std::uint64_t>(c.contacts);
-                            wall_touched[i] = 1;
-                        }
-                        wall_ratio = c.max_overlap_ratio;
-                        qh += c.heat;
-                    }
-                    if (wall_ratio > kMaxOverlapFraction) deep_wall = std::min(deep_wall, id);
-                    const contact::ParticleStepOutcome o =
-                        contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
-                    if (o.non_finite) {
-                        first_bad = std::min(first_bad, id);
-                        continue;
-                    }
-                    if (o.too_fast) too_fast = std::min(too_fast, id);
-                    disp2 = std::max(disp2, o.disp2);
-                    speed2 = std::max(speed2, o.speed2);
-                    if (o.left_domain) ++lost;
+            // Particle i's gather, wall contacts and step.
+            const auto integrate = [&](std::size_t i) __attribute__((always_inline)) {
+                if (!act[i]) return;
+                // The particle's id: reports name the lowest id, as in id order.
+                const std::size_t id = id_of ? id_of[i] : i;
+                Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
+                real qh = kThermal ? heat_i[i] : 0;
+                // The slots of consecutive particles follow each other in in_slots: the
+                // reaction kGatherAhead slots on is fetched ahead. The pair pass wrote it a whole
+                // pass ago, so on a large bed it has left the cache, and it is the third load of a
+                // dependent chain (slot, result, reaction). Without branches: whether a slot holds
+                // a reaction is as good as random, and a slot without one reads a zero reaction,
+                // which adds nothing (a sum that starts at +0 is never -0, and s + 0 == s).
+                const std::uint32_t s_end = in_offsets[i + 1];
+                for (std::uint32_t s = in_offsets[i]; s < s_end; ++s) {
+                    if (fetch_ahead)
+                        __builtin_prefetch(reaction_at(result[in_slots[std::min(s + kGatherAhead, last_slot)]]));
+                    const PairReaction& r = *reaction_at(result[in_slots[s]]);
+                    f += r.force;
+                    t += r.torque;
+                    if constexpr (kThermal) qh += r.heat;
                 }
+                if constexpr (kBonds) {
+                    real bond_heat = 0;
+                    contact::add_bond_loads(bond_incidence, bond_end_i, bond_load, static_cast<std::uint32_t>(id), f, t,
+                                            bond_heat);
+                    if constexpr (kThermal) qh += bond_heat;
+                }
+                const std::uint32_t wb = wall_offsets[i], we = wall_offsets[i + 1];
+                real wall_ratio = 0;
+                // Most particles with wall candidates are far from them: the call (out of line)
+                // is skipped where it would return at once.
+                bool near_wall = wb != we;
+                if constexpr (std::is_same_v<Images, contact::NoWallImages>)
+                    near_wall = near_wall && contact::wall_contacts_possible(x[i], crad[i], wall_view, wb, we,
+                                                                             wall_triangle, wall_hist);
+                if (near_wall) {
+                    const contact::WallBody body{x[i], v[i], w[i], radius[i], crad[i], mass[i], kThermal ? temp[i] : 0};
+                    const contact::WallContactSums c = contact::particle_wall_contacts<PWLaw>(
+                        body, static_cast<std::size_t>(mat[i]) * nm_, laws_.wall.data(), wall_view, wb, we,
+                        wall_triangle, wall_hist, dt, f, t,
+                        [&](std::uint32_t slot, std::uint32_t, const Vec3& rf, const Vec3& rt) {
+                            wall_react_f[slot] = rf;  // summed in id order after the loop
+                            wall_react_t[slot] = rt;
+                        },
+                        images);
+                    if (c.contacts < 0) {
+                        tally.too_many_touches = std::min(tally.too_many_touches, id);
+                    } else {
+                        tally.wall_contacts += static_cast<std::uint64_t>(c.contacts);
+                        wall_touched[i] = 1;
+                    }
+                    wall_ratio = c.max_overlap_ratio;
+                    qh += c.heat;
+                }
+                if (wall_ratio > kMaxOverlapFraction) tally.deep_wall = std::min(tally.deep_wall, id);
+                const contact::ParticleStepOutcome o =
+                    contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
+                if (o.non_finite) {
+                    tally.first_bad = std::min(tally.first_bad, id);
+                    return;
+                }
+                if (o.too_fast) tally.too_fast = std::min(tally.too_fast, id);
+                tally.disp2 = std::max(tally.disp2, o.disp2);
+                tally.speed2 = std::max(tally.speed2, o.speed2);
+                if (o.left_domain) ++tally.lost;
+            };
+            if constexpr (kSweep == kNoSweep) {
+                // Static, as the pair passes: a thread gathers the reactions its own pair pass made.
+#pragma omp for schedule(static)
+                for (std::size_t b = 0; b < blocks_; ++b) {
+                    const std::size_t end = std::min(n, (b + 1) * kBlock);
+                    for (std::size_t i = b * kBlock; i < end; ++i) integrate(i);
+                }
+            } else {
+                // The thread's rows [begin, end). Particle m is read by the rows within `lag` of it
+                // (pair_lag_), and only those gather its reactions: once the rows before m + lag + 1
+                // are done, m can be integrated, if they are all this thread's. The particles within
+                // `lag` of the range's ends are read by other threads' rows too: they wait for the
+                // barrier. The sums are those of the two passes, in the same order: the same bits.
+                const int tid = omp_get_thread_num();
+                const auto [begin, end] = thread_rows(n, tid, omp_get_num_threads());
+                const std::size_t low = std::min(begin + lag, end);                   // [begin, low) waits
+                const std::size_t high = end > lag ? std::max(end - lag, low) : low;  // [high, end) waits
+                std::size_t next = low;  // the next particle the sweep integrates
+                LaneTally lanes;
+                for (std::size_t row = begin; row < end;) {
+                    const std::size_t stop = std::min(end, row + kSweepRows);
+                    lane_rows<kSweep == kSweepOneMaterial>(dt, row, stop, lanes);
+                    row = stop;
+                    if (lanes.overflow) continue;  // the slot words no longer name the reactions
+                    reaction_of[tid] = reactions_[static_cast<std::size_t>(tid)].items.data();  // it may have grown
+                    const std::size_t upto = row > lag ? std::min(row - lag, high) : 0;
+                    for (; next < upto; ++next) integrate(next);
+                }
+                tally.swept += next - low;
+                if (lanes.overflow) overflowed.store(true, std::memory_order_relaxed);
+#pragma omp barrier
+                if (!overflowed.load(std::memory_order_relaxed)) {
+                    point_at_buffers();  // the buffers as the sweep left them
+                    for (std::size_t i = begin; i < low; ++i) integrate(i);
+                    for (std::size_t i = next; i < end; ++i) integrate(i);
+                }
+#pragma omp critical(kiesel_lane_tally)
+                lane_total.merge(lanes);
             }
+#pragma omp critical(kiesel_gather_tally)
+            total.merge(tally);
         }
+        if constexpr (kSweep != kNoSweep) finish_lane_pass(lane_total);  // the pair pass's reports first
+        const std::uint64_t wall_contacts_total = total.wall_contacts, lost = total.lost;
+        real disp2 = total.disp2;
+        const real speed2 = total.speed2;
+        std::size_t first_bad = total.first_bad, too_many_touches = total.too_many_touches;
+        std::size_t deep_wall = total.deep_wall, too_fast = total.too_fast;
+        stats_.swept_particles = total.swept;
         constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
         const double t_next = time_ + dt;
         if (too_many_touches != kNone)
@@ -1310,12 +1520,16 @@ private:
         if (rebuilt) rebuild();
         phases_.lap(0);
         const real dt = scene_.time_step;
-        pair_pass(dt);
-        if (!bonds_.empty()) bond_pass(dt);
-        phases_.lap(1);
         const real kick_dt = integrate::kick_dt(step_index_, dt);
-        gather_and_integrate(dt, kick_dt);
-        phases_.lap(2);
+        if (fused_step(dt, kick_dt)) {
+            phases_.lap(4);
+        } else {
+            pair_pass(dt);
+            if (!bonds_.empty()) bond_pass(dt);
+            phases_.lap(1);
+            gather_and_integrate(dt, kick_dt);
+            phases_.lap(2);
+        }
         if (periodic_) wrap_pass(dt);
         ++step_index_;
         time_ = static_cast<double>(step_index_) * dt;
@@ -1379,7 +1593,7 @@ private:
     ThreadTuner thread_tuner_;
     // Seconds per phase of the step (SimulatorOptions::profile): the lists, the pair and bond
     // passes, the gather with the walls and the integration, the rest.
-    PhaseTimes<4> phases_;
+    PhaseTimes<5> phases_;
     LawTables laws_;
     ParticleState p_;
     WallSet walls_;
@@ -1393,6 +1607,8 @@ private:
     nsearch::PairList pairs_;
     std::vector<PairLaw::History> pair_history_;
     std::vector<std::uint32_t> pair_result_;  // per slot: its state, a contact::SlotStates<std::uint32_t> word
+    std::size_t pair_lag_ = std::numeric_limits<std::size_t>::max();  // pair_lag of the list
+    bool fuse_ = fused_step_enabled();
     // One buffer per thread, each on its own cache line (its vector's pointers must not share a
     // line with another thread's). The pair pass sizes it (items.size() is its capacity, most of
     // it unused) and writes the reactions from its start in each step.
