@@ -1,7 +1,8 @@
 // The CPU engine's fused step (CpuEngine::fused_step, docs/models.md): the lane pass and the
 // gather in one sweep, each particle integrated as soon as no row still to come reads it. It
 // changes no bit: the same frames as two passes (KIESEL_FUSED_STEP=0) for 1 and 2 threads, with
-// particles leaving the domain on the way, and the same report when a pair overlaps too deeply.
+// particles leaving the domain on the way, and the same report when a pair overlaps too deeply
+// (as one contact at a time gives it too).
 // A particle integrated one row too early would move under a partner's row still to come, and
 // these comparisons fail.
 #include <gtest/gtest.h>
@@ -123,6 +124,12 @@ TEST(FusedStep, ReportsTheDeepestPairAsTwoPassesDo) {
     ASSERT_NE(expected.find("3601"), std::string::npos) << expected;
     EXPECT_EQ(report(true, 1), expected);
     EXPECT_EQ(report(true, 2), expected);
+    // One contact at a time, whose pass finds the pair by a search of the list afterwards
+    // (CpuEngine::report_deepest_pair): the lanes' record of it must agree.
+    setenv("KIESEL_CONTACT_LANES", "0", 1);
+    const std::string searched = report(false, 1);
+    unsetenv("KIESEL_CONTACT_LANES");
+    EXPECT_EQ(searched, expected);
 }
 
 }  // namespace
