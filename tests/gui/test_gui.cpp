@@ -10,15 +10,13 @@
 #include <QApplication>
 #include <QImage>
 #include <QTest>
-#include <QThread>
-#include <chrono>
 #include <cmath>
 #include <fstream>
-#include <functional>
 
 #include "camera.hpp"
 #include "color_map.hpp"
 #include "gl_view.hpp"
+#include "gui/gui_test_util.hpp"
 #include "kiesel/io/results/frame_interpolation.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/io/results/results_writer.hpp"
@@ -33,6 +31,7 @@ namespace {
 
 using namespace kiesel;
 using namespace kiesel::gui;
+using kiesel::testing::wait_for;
 namespace fs = std::filesystem;
 
 // --- the logic, without a window ---------------------------------------------------------------
@@ -152,16 +151,6 @@ TEST(GuiViewData, WallsAtTheirPoseAndPickingTheNearestThing) {
 // --- the rendered view -------------------------------------------------------------------------
 
 // Processes events until `done` or `ms` milliseconds have passed.
-bool wait_for(const std::function<bool()>& done, int ms) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    while (!done()) {
-        if (std::chrono::steady_clock::now() > end) return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return true;
-}
-
 bool near_color(QRgb p, const Rgb& c, int tol = 6) {
     return std::abs(qRed(p) - c.r) <= tol && std::abs(qGreen(p) - c.g) <= tol && std::abs(qBlue(p) - c.b) <= tol;
 }

@@ -12,18 +12,16 @@
 #include <QImage>
 #include <QLineSeries>
 #include <QTest>
-#include <QThread>
 #include <QValueAxis>
-#include <chrono>
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <set>
 #include <sstream>
 
 #include "analysis_form.hpp"
 #include "analysis_panel.hpp"
 #include "analysis_plot.hpp"
+#include "gui/gui_test_util.hpp"
 #include "kiesel/analysis/analysis.hpp"
 #include "kiesel/analysis/spec_file.hpp"
 #include "kiesel/analysis/table_output.hpp"
@@ -39,6 +37,7 @@ using namespace kiesel::gui;
 using analysis::Request;
 using analysis::Statistic;
 using analysis::Table;
+using kiesel::testing::wait_for;
 
 // --- the form and the plot data, without a window -----------------------------------------------
 
@@ -228,16 +227,6 @@ particles:
 walls:
   - {name: floor, material: glass, plane: {center: [3.0e-3, 1.25e-3, 0], normal: [0, 0, 1], size: 0.03}}
 )";
-
-bool wait_for(const std::function<bool()>& done, int ms) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    while (!done()) {
-        if (std::chrono::steady_clock::now() > end) return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return true;
-}
 
 // The panel on its own (no 3D view to set up: the tests stay cheap); the first test has it in
 // the window, which hands it the file it opens.

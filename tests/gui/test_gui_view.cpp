@@ -11,15 +11,14 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QTest>
-#include <QThread>
 #include <QWheelEvent>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <functional>
 
 #include "gl_view.hpp"
+#include "gui/gui_test_util.hpp"
 #include "image_series.hpp"
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/sim/box_motion.hpp"
@@ -33,6 +32,7 @@ namespace {
 
 using namespace kiesel;
 using namespace kiesel::gui;
+using kiesel::testing::wait_for;
 
 Vec3 end_point(const std::vector<float>& lines, std::size_t k) {
     return {lines[3 * k], lines[3 * k + 1], lines[3 * k + 2]};
@@ -155,16 +155,6 @@ TEST(GuiViewData, WallForcesTheLevelOfDetailSubsetAndTheImageSeries) {
 }
 
 // --- rendered ----------------------------------------------------------------------------------
-
-bool wait_for(const std::function<bool()>& done, int ms) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    while (!done()) {
-        if (std::chrono::steady_clock::now() > end) return false;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-        QThread::msleep(2);
-    }
-    return true;
-}
 
 std::string rgb_text(QRgb p) {
     return std::to_string(qRed(p)) + "," + std::to_string(qGreen(p)) + "," + std::to_string(qBlue(p));
