@@ -775,136 +775,134 @@ private:
         const std::size_t nm = nm_;
         constexpr int kLanes = kContactLanes;
         constexpr std::uint32_t kChunk = 64;  // entries collected before they are evaluated
-        {
-            const int tid = omp_get_thread_num();
-            ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
-            std::uint32_t used = tally.used;
-            const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
-            // The collected entries: particle, list slot, reaction index.
-            std::uint32_t pend_i[kChunk + kLanes], pend_k[kChunk + kLanes], pend_r[kChunk + kLanes];
-            std::uint32_t pending = 0;
-            const auto evaluate_pending = [&]() __attribute__((flatten)) {
-                PairReaction* __restrict reaction = out.items.data();
-                for (std::uint32_t p0 = 0; p0 < pending; p0 += kLanes) {
-                    const int valid = static_cast<int>(std::min<std::uint32_t>(kLanes, pending - p0));
-                    // Lanes past the last entry repeat the first; their results are dropped.
-                    std::uint32_t li[kLanes], lj[kLanes], lk[kLanes];
-                    for (int l = 0; l < kLanes; ++l) {
-                        const std::uint32_t e = p0 + static_cast<std::uint32_t>(l < valid ? l : 0);
-                        li[l] = pend_i[e];
-                        lk[l] = pend_k[e];
-                        lj[l] = partner[lk[l]];
-                    }
-                    const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) {
-                        return LaneVec3{Lanes::generate([&](int l) { return a[idx[l]].x; }),
-                                        Lanes::generate([&](int l) { return a[idx[l]].y; }),
-                                        Lanes::generate([&](int l) { return a[idx[l]].z; })};
-                    };
-                    const auto gather = [&](const real* a, const std::uint32_t* idx) {
-                        return Lanes::generate([&](int l) { return a[idx[l]]; });
-                    };
-                    Lanes e_star, g_star, beta, mu_s;
-                    if constexpr (kOneMaterial) {
-                        const HertzMindlin::Params& hp = params[0].hertz_mindlin;
-                        e_star = hp.e_star;
-                        g_star = hp.g_star;
-                        beta = hp.beta;
-                        mu_s = hp.mu_s;
+        const int tid = omp_get_thread_num();
+        ReactionBuffer& out = reactions_[static_cast<std::size_t>(tid)];
+        std::uint32_t used = tally.used;
+        const std::uint32_t tag = static_cast<std::uint32_t>(tid) << (32 - kThreadBits);
+        // The collected entries: particle, list slot, reaction index.
+        std::uint32_t pend_i[kChunk + kLanes], pend_k[kChunk + kLanes], pend_r[kChunk + kLanes];
+        std::uint32_t pending = 0;
+        const auto evaluate_pending = [&]() __attribute__((flatten)) {
+            PairReaction* __restrict reaction = out.items.data();
+            for (std::uint32_t p0 = 0; p0 < pending; p0 += kLanes) {
+                const int valid = static_cast<int>(std::min<std::uint32_t>(kLanes, pending - p0));
+                // Lanes past the last entry repeat the first; their results are dropped.
+                std::uint32_t li[kLanes], lj[kLanes], lk[kLanes];
+                for (int l = 0; l < kLanes; ++l) {
+                    const std::uint32_t e = p0 + static_cast<std::uint32_t>(l < valid ? l : 0);
+                    li[l] = pend_i[e];
+                    lk[l] = pend_k[e];
+                    lj[l] = partner[lk[l]];
+                }
+                const auto gather3 = [&](const Vec3* a, const std::uint32_t* idx) {
+                    return LaneVec3{Lanes::generate([&](int l) { return a[idx[l]].x; }),
+                                    Lanes::generate([&](int l) { return a[idx[l]].y; }),
+                                    Lanes::generate([&](int l) { return a[idx[l]].z; })};
+                };
+                const auto gather = [&](const real* a, const std::uint32_t* idx) {
+                    return Lanes::generate([&](int l) { return a[idx[l]]; });
+                };
+                Lanes e_star, g_star, beta, mu_s;
+                if constexpr (kOneMaterial) {
+                    const HertzMindlin::Params& hp = params[0].hertz_mindlin;
+                    e_star = hp.e_star;
+                    g_star = hp.g_star;
+                    beta = hp.beta;
+                    mu_s = hp.mu_s;
+                } else {
+                    const HertzMindlin::Params* lp[kLanes];
+                    for (int l = 0; l < kLanes; ++l)
+                        lp[l] =
+                            &params[static_cast<std::size_t>(mat[li[l]]) * nm + static_cast<std::size_t>(mat[lj[l]])]
+                                 .hertz_mindlin;
+                    e_star = Lanes::generate([&](int l) { return lp[l]->e_star; });
+                    g_star = Lanes::generate([&](int l) { return lp[l]->g_star; });
+                    beta = Lanes::generate([&](int l) { return lp[l]->beta; });
+                    mu_s = Lanes::generate([&](int l) { return lp[l]->mu_s; });
+                }
+                const LaneVec3 xi = gather3(x, li), xj = gather3(x, lj);
+                const Lanes ri = gather(rad, li), rj = gather(rad, lj);
+                const LaneVec3 d = xi - xj;
+                const contact::PairGeometry<Lanes, LaneVec3> g =
+                    contact::pair_geometry(d, norm2(d), ri, rj, gather3(v, li), gather3(v, lj), gather3(w, li),
+                                           gather3(w, lj), gather(mass, li), gather(mass, lj));
+                const LaneMask pressed = g.overlap > 0;
+                const models::HertzMindlinLoad<Lanes, LaneVec3> hm = models::hertz_mindlin_load(
+                    e_star, g_star, beta, g.normal, g.overlap, g.rel_velocity, g.r_eff, g.m_eff);
+                const Lanes load = models::coulomb_friction_load(hm.f_elastic);
+                LaneVec3 spring{Lanes::generate([&](int l) { return history[lk[l]].tangential.x; }),
+                                Lanes::generate([&](int l) { return history[lk[l]].tangential.y; }),
+                                Lanes::generate([&](int l) { return history[lk[l]].tangential.z; })};
+                models::turn_spring_into_plane<Lanes>(spring, g.normal);
+                spring += hm.v_t * dt;
+                const LaneVec3 f_t = models::coulomb_tangential_force<Lanes>(
+                    spring, hm.v_t, hm.s_t, mu_s * load, models::tsuji_damping_coefficient(beta, hm.s_t, g.m_eff));
+                // Apart (overlap <= 0) within contact range: no force, and no spring.
+                const LaneVec3 f = select(pressed, hm.f_n * g.normal + f_t, LaneVec3{});
+                const contact::PairTorques<LaneVec3> tq =
+                    contact::pair_torques(g.normal, f, LaneVec3{}, g.arm_i, g.arm_j);
+                // Lanes past `valid` repeat the first entry: they change neither test.
+                if (any_lane(contact::past_overlap_limit(g.overlap, ri, rj))) [[unlikely]]
+                    note_deep_lanes(li, lj, g.overlap, ri, rj, valid, id_of, tally.deep);
+                for (int l = 0; l < valid; ++l) {
+                    const std::uint32_t i = li[l], k = lk[l];
+                    const Vec3 fl = f.lane(l);
+                    force[i] += fl;
+                    torque[i] += tq.i.lane(l);
+                    reaction[pend_r[p0 + static_cast<std::uint32_t>(l)]] = {-fl, tq.j.lane(l), -real{0}};
+                    if (pressed[l]) {
+                        history[k].tangential = spring.lane(l);
+                        ++contacts;
                     } else {
-                        const HertzMindlin::Params* lp[kLanes];
-                        for (int l = 0; l < kLanes; ++l)
-                            lp[l] = &params[static_cast<std::size_t>(mat[li[l]]) * nm +
-                                            static_cast<std::size_t>(mat[lj[l]])]
-                                         .hertz_mindlin;
-                        e_star = Lanes::generate([&](int l) { return lp[l]->e_star; });
-                        g_star = Lanes::generate([&](int l) { return lp[l]->g_star; });
-                        beta = Lanes::generate([&](int l) { return lp[l]->beta; });
-                        mu_s = Lanes::generate([&](int l) { return lp[l]->mu_s; });
+                        history[k].tangential = Vec3{};
+                        history[k].rolling = Vec3{};
                     }
-                    const LaneVec3 xi = gather3(x, li), xj = gather3(x, lj);
-                    const Lanes ri = gather(rad, li), rj = gather(rad, lj);
-                    const LaneVec3 d = xi - xj;
-                    const contact::PairGeometry<Lanes, LaneVec3> g =
-                        contact::pair_geometry(d, norm2(d), ri, rj, gather3(v, li), gather3(v, lj), gather3(w, li),
-                                               gather3(w, lj), gather(mass, li), gather(mass, lj));
-                    const LaneMask pressed = g.overlap > 0;
-                    const models::HertzMindlinLoad<Lanes, LaneVec3> hm = models::hertz_mindlin_load(
-                        e_star, g_star, beta, g.normal, g.overlap, g.rel_velocity, g.r_eff, g.m_eff);
-                    const Lanes load = models::coulomb_friction_load(hm.f_elastic);
-                    LaneVec3 spring{Lanes::generate([&](int l) { return history[lk[l]].tangential.x; }),
-                                    Lanes::generate([&](int l) { return history[lk[l]].tangential.y; }),
-                                    Lanes::generate([&](int l) { return history[lk[l]].tangential.z; })};
-                    models::turn_spring_into_plane<Lanes>(spring, g.normal);
-                    spring += hm.v_t * dt;
-                    const LaneVec3 f_t = models::coulomb_tangential_force<Lanes>(
-                        spring, hm.v_t, hm.s_t, mu_s * load, models::tsuji_damping_coefficient(beta, hm.s_t, g.m_eff));
-                    // Apart (overlap <= 0) within contact range: no force, and no spring.
-                    const LaneVec3 f = select(pressed, hm.f_n * g.normal + f_t, LaneVec3{});
-                    const contact::PairTorques<LaneVec3> tq =
-                        contact::pair_torques(g.normal, f, LaneVec3{}, g.arm_i, g.arm_j);
-                    // Lanes past `valid` repeat the first entry: they change neither test.
-                    if (any_lane(contact::past_overlap_limit(g.overlap, ri, rj))) [[unlikely]]
-                        note_deep_lanes(li, lj, g.overlap, ri, rj, valid, id_of, tally.deep);
-                    for (int l = 0; l < valid; ++l) {
-                        const std::uint32_t i = li[l], k = lk[l];
-                        const Vec3 fl = f.lane(l);
-                        force[i] += fl;
-                        torque[i] += tq.i.lane(l);
-                        reaction[pend_r[p0 + static_cast<std::uint32_t>(l)]] = {-fl, tq.j.lane(l), -real{0}};
-                        if (pressed[l]) {
-                            history[k].tangential = spring.lane(l);
-                            ++contacts;
-                        } else {
-                            history[k].tangential = Vec3{};
-                            history[k].rolling = Vec3{};
-                        }
-                    }
-                }
-                pending = 0;
-            };
-            for (std::size_t i = begin; i < end; ++i) {
-                force[i] = Vec3{};
-                torque[i] = Vec3{};
-                if (!act[i]) {
-                    open_inactive_row(i, offsets, result, history);
-                    continue;
-                }
-                const Vec3 xi = x[i];
-                const real rci = crad[i];
-                // Pending entries hold indices into the buffer: they survive its growth.
-                overflow = reserve_row(out.items, used, offsets[i + 1] - offsets[i]) || overflow;
-                for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-                    const std::uint32_t j = partner[k];
-                    const real range = rci + crad[j];
-                    const real dist2 = norm2(xi - x[j]);
-                    // In contact range and not coincident (contact::out_of_contact_range), both
-                    // active. Without branches on it: whether an entry is in range is as good as
-                    // random, and a mispredicted branch costs more than the stores below. Written
-                    // as the negation of the scalar test, so that a NaN distance is evaluated (and
-                    // reported) as there.
-                    const bool in = !(dist2 >= range * range) & (dist2 != 0) & (act[j] != 0);
-                    const std::uint32_t state = result[k];
-                    // in ? tag | used : state, as a mask: GCC made a branch of the conditional.
-                    const std::uint32_t take = 0u - static_cast<std::uint32_t>(in);
-                    result[k] = (state & ~take) | ((tag | used) & take);
-                    // The contact opened in this step (rare). The empty asm keeps the test whole: GCC
-                    // otherwise branched on `in` first, which mispredicts half the time.
-                    std::uint32_t opened = static_cast<std::uint32_t>(contact::was_in_contact(state)) &
-                                           (static_cast<std::uint32_t>(in) ^ 1u);
-                    asm("" : "+r"(opened));
-                    if (opened) [[unlikely]]
-                        contact::open_slot<PairLaw::History>(result[k], history[k]);
-                    pend_i[pending] = static_cast<std::uint32_t>(i);
-                    pend_k[pending] = k;
-                    pend_r[pending] = used;
-                    used += in;
-                    pending += in;
-                    if (pending == kChunk) evaluate_pending();
                 }
             }
-            evaluate_pending();
-            tally.used = used;
+            pending = 0;
+        };
+        for (std::size_t i = begin; i < end; ++i) {
+            force[i] = Vec3{};
+            torque[i] = Vec3{};
+            if (!act[i]) {
+                open_inactive_row(i, offsets, result, history);
+                continue;
+            }
+            const Vec3 xi = x[i];
+            const real rci = crad[i];
+            // Pending entries hold indices into the buffer: they survive its growth.
+            overflow = reserve_row(out.items, used, offsets[i + 1] - offsets[i]) || overflow;
+            for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const std::uint32_t j = partner[k];
+                const real range = rci + crad[j];
+                const real dist2 = norm2(xi - x[j]);
+                // In contact range and not coincident (contact::out_of_contact_range), both
+                // active. Without branches on it: whether an entry is in range is as good as
+                // random, and a mispredicted branch costs more than the stores below. Written
+                // as the negation of the scalar test, so that a NaN distance is evaluated (and
+                // reported) as there.
+                const bool in = !(dist2 >= range * range) & (dist2 != 0) & (act[j] != 0);
+                const std::uint32_t state = result[k];
+                // in ? tag | used : state, as a mask: GCC made a branch of the conditional.
+                const std::uint32_t take = 0u - static_cast<std::uint32_t>(in);
+                result[k] = (state & ~take) | ((tag | used) & take);
+                // The contact opened in this step (rare). The empty asm keeps the test whole: GCC
+                // otherwise branched on `in` first, which mispredicts half the time.
+                std::uint32_t opened =
+                    static_cast<std::uint32_t>(contact::was_in_contact(state)) & (static_cast<std::uint32_t>(in) ^ 1u);
+                asm("" : "+r"(opened));
+                if (opened) [[unlikely]]
+                    contact::open_slot<PairLaw::History>(result[k], history[k]);
+                pend_i[pending] = static_cast<std::uint32_t>(i);
+                pend_k[pending] = k;
+                pend_r[pending] = used;
+                used += in;
+                pending += in;
+                if (pending == kChunk) evaluate_pending();
+            }
         }
+        evaluate_pending();
+        tally.used = used;
         tally.contacts += contacts;
         tally.overflow = tally.overflow || overflow;
     }
@@ -1592,7 +1590,8 @@ private:
     int threads_;         // in this step: thread_tuner_'s choice, at most the count effective_threads gave
     ThreadTuner thread_tuner_;
     // Seconds per phase of the step (SimulatorOptions::profile): the lists, the pair and bond
-    // passes, the gather with the walls and the integration, the rest.
+    // passes, the gather with the walls and the integration, the rest, and the fused step's sweep
+    // (in place of the second and third where it runs).
     PhaseTimes<5> phases_;
     LawTables laws_;
     ParticleState p_;
