@@ -112,7 +112,7 @@ Scene bulk_scene() {
     s.materials.push_back(material("b", 1e8, 0.25, 4000));
     s.interactions.fallback = {0.5, 0.5, 0.05};
     std::mt19937_64 rng(7);
-    auto uniform = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto uniform = [&] { return uniform01(rng); };
     const real d = 1.1e-3;
     for (int k = 0; k < 12; ++k)
         for (int j = 0; j < 10; ++j)

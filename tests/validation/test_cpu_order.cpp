@@ -25,12 +25,9 @@ namespace {
 // onto its floor and onto each other at up to 0.3 m/s, under gravity; the ids shuffled.
 // 1,200 particles: 3 blocks of 512 ids for the wall loads and 2 threads (effective_threads).
 Scene shuffled_bed() {
-    Scene s = base_scene(2e-6, 1.0);
-    s.gravity = {0, 0, -9.81};
-    s.materials.push_back(material("a", 5e7, 0.3, 2500));
-    s.interactions.fallback = {0.5, 0.5, 0.0};
+    Scene s = settling_scene();
     std::mt19937_64 rng(7);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const real d = 1.1e-3;
     for (int k = 0; k < 12; ++k)
         for (int j = 0; j < 10; ++j)

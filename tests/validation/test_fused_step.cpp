@@ -29,12 +29,9 @@ constexpr real kSpacing = 1.1e-3;  // m, of the lattice
 // are integrated inside the sweep. Every 20th particle of the top layer flies up at 1.5 m/s out
 // of the domain, whose top is 0.7 mm above that layer.
 Scene flat_bed() {
-    Scene s = base_scene(2e-6, 1.0);
-    s.gravity = {0, 0, -9.81};
-    s.materials.push_back(material("a", 5e7, 0.3, 2500));
-    s.interactions.fallback = {0.5, 0.5, 0.0};
+    Scene s = settling_scene();
     std::mt19937_64 rng(11);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const int nx = 40, ny = 30, nz = 3;
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)

@@ -34,7 +34,7 @@ Scene mixed_scene(bool fields) {
     s.particle_wall = {{"jkr", {}}, {"heat_transfer", {{"wall_temperature", 400}}}};
     if (fields) s.external_fields = {{"viscous_drag", {{"medium_viscosity", 1.8e-5}, {"medium_density", 1.2}}}};
     std::mt19937_64 rng(7);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const real d = 1.2e-3;
     for (int k = 0; k < 4; ++k)
         for (int j = 0; j < 4; ++j)

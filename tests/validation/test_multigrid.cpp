@@ -19,12 +19,9 @@ namespace {
 // Four spheres of d = 10 mm on the floor of a 20.4 x 20.4 mm box, small ones (d = 1 mm) on a
 // 1.02 mm lattice around them, all moving down and sideways at up to 0.3 m/s, under gravity.
 Scene bimodal_bed() {
-    Scene s = base_scene(2e-6, 1.0);
-    s.gravity = {0, 0, -9.81};
-    s.materials.push_back(material("a", 5e7, 0.3, 2500));
-    s.interactions.fallback = {0.5, 0.5, 0.0};
+    Scene s = settling_scene();
     std::mt19937_64 rng(21);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     auto v = [&] { return Vec3{0.2 * (u() - 0.5), 0.2 * (u() - 0.5), -0.3 * u()}; };
     const Vec3 large[4] = {{5.15e-3, 5.15e-3, 5.1e-3},
                            {15.25e-3, 5.15e-3, 5.1e-3},

@@ -66,7 +66,7 @@ Scene cluster_scene(const Vec3& shift) {
     s.interactions.fallback = {0.5, 0.5, 0.05};
     s.domain = periodic_domain({0, 0, 0}, {10e-3, 9e-3, 11e-3}, true, true, true);
     std::mt19937_64 rng(5);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const real d = 0.97e-3;
     for (int k = 0; k < 4; ++k)
         for (int j = 0; j < 4; ++j)
@@ -124,7 +124,7 @@ Scene gas_scene(int variant) {
         s.domain.shear_rate = 50;
     }
     std::mt19937_64 rng(9);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const int m = 6;
     const real h = l / m;
     for (int k = 0; k < m; ++k)
@@ -209,7 +209,7 @@ TEST(Periodic, LeesEdwardsGivesTheImposedMeanVelocityProfile) {
     s.domain.gradient_axis = 2;
     s.domain.shear_rate = shear_rate;
     std::mt19937_64 rng(21);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const int nx = 10, ny = 2, nz = 10;
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
@@ -360,7 +360,7 @@ Scene walls_gas_scene(bool shrinking) {
     plate.velocity = {0.2, 0, 0};
     s.walls.push_back(plate);
     std::mt19937_64 rng(13);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const int m = 5;
     const real h = l / m;
     for (int k = 0; k < 4; ++k)

@@ -22,7 +22,7 @@ Scene restart_scene() {
     s.interactions.fallback = {0.5, 0.5, 0.05};
     s.detection.auto_skin = true;
     std::mt19937_64 rng(11);
-    auto u = [&] { return static_cast<real>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&] { return uniform01(rng); };
     const real d = 1.2e-3;
     for (int k = 0; k < 8; ++k)
         for (int j = 0; j < 8; ++j)

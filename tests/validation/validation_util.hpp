@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,19 @@ inline Scene base_scene(real dt, real end_time) {
     s.detection.skin_factor = 0.2;
     return s;
 }
+
+// The falling beds' common start: dt = 2 us, gravity -z, one material "a" (E 5e7 Pa, nu 0.3,
+// 2500 kg/m^3) under e = 0.5, mu = 0.5 and no rolling friction.
+inline Scene settling_scene() {
+    Scene s = base_scene(2e-6, 1.0);
+    s.gravity = {0, 0, -9.81};
+    s.materials.push_back(material("a", 5e7, 0.3, 2500));
+    s.interactions.fallback = {0.5, 0.5, 0.0};
+    return s;
+}
+
+// Uniform in [0, 1) from the top 53 bits of one draw: how the test beds jitter their particles.
+inline real uniform01(std::mt19937_64& rng) { return static_cast<real>(rng() >> 11) * 0x1.0p-53; }
 
 // A square plane z = z0 of half-width L, built as a fan of 4 triangles
 // around the centre vertex (0, 0): the diagonals are edges and the centre is
