@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
             "       kiesel_b1 NXxNYxNZ ...  (the lattice of gen_lattice.py built in memory, e.g. 1000x1000x10)\n"
             "env KIESEL_PROFILE=1: time the phases of the step (both engines; the device one synchronises after each)\n"
             "env KIESEL_CUDA_LAUNCH=own|thrust: how the step kernels are launched on CUDA (default own)\n"
-            "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n");
+            "env KIESEL_MEMORY_PER_PARTICLE=B: device memory limit of B bytes per particle (device engines)\n"
+            "env KIESEL_ORIENTATIONS=1: turn the orientations (simulation.orientations; off as in LAMMPS)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
         static_cast<double>(memory.current_bytes) / static_cast<double>(f.position.size()),
         static_cast<double>(memory.peak_bytes) / static_cast<double>(f.position.size()), st.skin_memory_cap,
         launch.c_str());
+    std::printf(", \"orientations\": %s", scene.orientations ? "true" : "false");
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

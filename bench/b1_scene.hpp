@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -32,6 +33,13 @@ inline Skin parse_skin(const std::string& arg) {
     return {false, std::stod(arg)};
 }
 
+// LAMMPS and LIGGGHTS keep no orientation of spheres, so the benchmarks turn none either
+// (simulation.orientations: false) unless KIESEL_ORIENTATIONS=1; bench/README.md gives the cost.
+inline bool orientations_from_env() {
+    const char* e = std::getenv("KIESEL_ORIENTATIONS");
+    return e && std::string(e) == "1";
+}
+
 // B1's material (d = 1 mm spheres of density rho, E = 5e7 Pa, nu = 0.3), contact law
 // (Hertz-Mindlin, e = 0.5, mu = 0.5, no rolling friction) and walls (a box Lx x Ly
 // open at the top, floor z = 0, tall enough that nothing leaves it) around `particles`.
@@ -45,6 +53,7 @@ inline Scene b1_scene(std::vector<ParticleInit> particles, real lx, real ly, rea
     s.interactions.fallback = {0.5, 0.5, 0.0};
     s.detection.auto_skin = skin.automatic;
     s.detection.skin_factor = skin.factor;
+    s.orientations = orientations_from_env();
     s.particles = std::move(particles);
     WallSpec w;
     w.name = "container";

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
             "[device: cpu | device-host | gpu]\n"
             "BED.txt: the settled bed of bench/b2.sh, one header line, then x y z vx vy vz wx wy wz per particle (SI)\n"
             "env KIESEL_PROFILE=1: time the phases of the step (both engines; the device one synchronises after "
-            "each)\n");
+            "each)\n"
+            "env KIESEL_ORIENTATIONS=1: turn the orientations (simulation.orientations; off as in LAMMPS)\n");
         return argc < 2 ? 2 : 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(st.verlet_rebuilds), static_cast<unsigned long long>(f.contacts_pw));
     print_state("", f.contacts_pp, n, end);
     print_state("_start", contacts_start, n, start);
+    std::printf(", \"orientations\": %s", shared->orientations ? "true" : "false");
     for (const auto& [phase, seconds] : sim.phase_seconds())
         std::printf(", \"phase %s s\": %.3f", phase.c_str(), seconds);
     std::printf("}\n");

@@ -15,7 +15,7 @@
 
 namespace kiesel::test {
 
-static_assert(sizeof(Scene) == 856, "Scene changed: dump and write the new field (tests/io/scene_dump.hpp)");
+static_assert(sizeof(Scene) == 864, "Scene changed: dump and write the new field (tests/io/scene_dump.hpp)");
 static_assert(sizeof(ParticleInit) == 144, "ParticleInit changed: dump and write the new field");
 static_assert(sizeof(WallSpec) == 424, "WallSpec changed: dump and write the new field");
 static_assert(sizeof(WallMotion) == 264, "WallMotion changed: dump and write the new field");
@@ -72,9 +72,9 @@ inline std::string dump_scene(const Scene& s) {
     using namespace dump_detail;
     std::string o;
     const auto line = [&](const std::string& key, const std::string& value) { o += key + ": " + value + "\n"; };
-    line("simulation", fmt::format("dt {} end {} save {} seed {} T0 {} device {} stop {} {}", s.time_step, s.end_time,
-                                   s.save_interval, s.seed, s.initial_temperature, s.device, s.stop.broken_bonds,
-                                   s.stop.broken_bond_fraction));
+    line("simulation", fmt::format("dt {} end {} save {} seed {} T0 {} device {} orientations {} stop {} {}",
+                                   s.time_step, s.end_time, s.save_interval, s.seed, s.initial_temperature, s.device,
+                                   s.orientations, s.stop.broken_bonds, s.stop.broken_bond_fraction));
     line("gravity", v3(s.gravity));
     for (const Material& m : s.materials) {
         std::string p;

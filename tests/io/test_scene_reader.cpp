@@ -160,6 +160,7 @@ TEST(SceneReader, DefaultsAndNumericSkin) {
     EXPECT_DOUBLE_EQ(s.detection.skin_factor, 0.5);
     EXPECT_EQ(s.gravity, (Vec3{0, 0, -9.81}));
     EXPECT_EQ(s.seed, 0u);
+    EXPECT_TRUE(s.orientations);
     EXPECT_FALSE(s.domain.enabled);
     EXPECT_DOUBLE_EQ(s.interactions.fallback.restitution, 0.5);
     EXPECT_DOUBLE_EQ(s.interactions.fallback.sliding_friction, 0.5);
@@ -179,6 +180,9 @@ TEST(SceneReader, DefaultsAndNumericSkin) {
     EXPECT_EQ(c.particle_particle[0].parameters.at("tangential_law"), 1);
     EXPECT_EQ(c.particle_particle[0].parameters.at("rolling_model"), 1);
     EXPECT_DOUBLE_EQ(c.particle_particle[0].parameters.at("rolling_damping_ratio"), 0.5);
+
+    EXPECT_FALSE(parse_scene(head_with("  end_time: 0.02\n", "  end_time: 0.02\n  orientations: false\n"), "o.yaml", "")
+                     .orientations);
 
     const Scene a = parse_scene(kHead, "a.yaml", "");
     EXPECT_TRUE(a.detection.auto_skin);
@@ -256,6 +260,8 @@ TEST(SceneReader, BadInputGivesInputErrorWithFileLineAndField) {
          "missing required field"},
         {"empty materials", "simulation: {time_step: 1, end_time: 1, save_interval: 1}\nmaterials: []\n", 2,
          "materials", "at least one material"},
+        {"orientations not a bool", head_with("  end_time: 0.02\n", "  end_time: 0.02\n  orientations: some\n"), 4,
+         "simulation.orientations", "expected true or false"},
         {"time_step 0", head_with("time_step: 1.0e-6", "time_step: 0"), 2, "simulation.time_step", "must be > 0"},
         {"end_time < 0", head_with("end_time: 0.02", "end_time: -1"), 3, "simulation.end_time", "must be > 0"},
         {"save_interval 0", head_with("save_interval: 1.0e-3", "save_interval: 0.0"), 4, "simulation.save_interval",

@@ -230,6 +230,7 @@ TEST(SceneWriter, AChangeInAnySectionSurvivesTheRoundTrip) {
         {"simulation.seed", [](Scene& s) { s.seed = 18446744073709551615u; }},
         {"simulation.initial_temperature", [](Scene& s) { s.initial_temperature = 301.5; }},
         {"simulation.device", [](Scene& s) { s.device = "device-host"; }},
+        {"simulation.orientations", [](Scene& s) { s.orientations = false; }},
         {"simulation.stop_when", [](Scene& s) { s.stop.broken_bond_fraction = 0.5; }},
         {"gravity",
          [](Scene& s) {

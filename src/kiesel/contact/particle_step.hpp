@@ -52,6 +52,8 @@ struct StepConstants {
     // (kMaxStepTravelFraction r_min)^2 with r_min the smallest radius, or 0: a particle whose
     // step |v|^2 dt^2 is at most this is not too fast, whatever its radius, which is then not read.
     real travel2_floor = 0;  // m^2
+    // false: the orientation is neither read nor turned (Scene::orientations).
+    bool rotate = true;
 };
 
 // What the end of the step found for one particle.
@@ -131,7 +133,7 @@ KIESEL_HD KIESEL_FORCEINLINE ParticleStepOutcome end_particle_step(const Particl
     p.position[i] = x;
     p.velocity[i] = v;
     p.angular_velocity[i] = w;
-    integrate::rotate_orientation(p.orientation[i], w, c.dt);
+    if (c.rotate) integrate::rotate_orientation(p.orientation[i], w, c.dt);
     ParticleStepOutcome out;
     // NaN or infinity anywhere makes the sum non-finite, and s - s is then not 0: one test for the
     // state, the temperature included. The angular velocity is not summed (3 instructions a

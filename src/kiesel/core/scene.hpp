@@ -225,7 +225,11 @@ struct Scene {
     bool bonded_contact = false;
     Vec3 gravity{0, 0, -9.81};  // m/s^2
     Domain domain;
-    real time_step = 0;      // s
+    real time_step = 0;  // s
+    // Whether the engines turn each particle's orientation with its angular velocity
+    // (`simulation.orientations`). Nothing of a sphere's dynamics reads it: off, every orientation
+    // stays as it started and every other value keeps its bits (MUSEN's "consider anisotropy").
+    bool orientations = true;
     real end_time = 0;       // s
     real save_interval = 0;  // s
     StopCriteria stop;       // early ends

@@ -90,13 +90,14 @@ Scene Parser::run(const YAML::Node& root) {
 // --- sections -------------------------------------------------------------------
 
 void Parser::read_simulation(const Field& f) {
-    const MapView m =
-        map(f, {"time_step", "end_time", "save_interval", "seed", "device", "initial_temperature", "stop_when"});
+    const MapView m = map(f, {"time_step", "end_time", "save_interval", "seed", "device", "initial_temperature",
+                              "orientations", "stop_when"});
     if (m.has("initial_temperature")) scene_.initial_temperature = positive(m.get("initial_temperature"));
     scene_.time_step = positive(required(m, "time_step"));
     scene_.end_time = positive(required(m, "end_time"));
     scene_.save_interval = positive(required(m, "save_interval"));
     if (m.has("seed")) scene_.seed = seed(m.get("seed"));
+    if (m.has("orientations")) scene_.orientations = boolean(m.get("orientations"));
     if (m.has("stop_when")) {
         stop_when_ = m.get("stop_when");
         const MapView s = map(stop_when_, {"broken_bonds", "broken_bond_fraction"});

@@ -167,6 +167,8 @@ void write_simulation(YAML::Emitter& out, const Scene& s) {
     out << YAML::Key << "seed" << YAML::Value << fmt::format("{}", s.seed);
     key_num(out, "initial_temperature", s.initial_temperature);
     out << YAML::Key << "device" << YAML::Value << s.device;
+    // Only when off: the scenes written before the key existed read back as written.
+    if (!s.orientations) out << YAML::Key << "orientations" << YAML::Value << YAML::TrueFalseBool << false;
     if (s.stop.any()) {
         out << YAML::Key << "stop_when" << YAML::Value << YAML::BeginMap;
         if (s.stop.broken_bonds > 0)

@@ -1219,7 +1219,8 @@ private:
                                             .domain_min = step_domain_min(scene_.domain),
                                             .domain_max = step_domain_max(scene_.domain),
                                             .displacement = displacement,
-                                            .travel2_floor = travel2_floor_};
+                                            .travel2_floor = travel2_floor_,
+                                            .rotate = scene_.orientations};
             const auto fields = [&] {
                 if constexpr (kFields)
                     return OutOfLineFields{laws_.field, id_of};

@@ -587,7 +587,8 @@ private:
                          .step = step_,
                          .bounded = scene_.domain.enabled,
                          .domain_min = step_domain_min(scene_.domain),
-                         .domain_max = step_domain_max(scene_.domain)},
+                         .domain_max = step_domain_max(scene_.domain),
+                         .rotate = scene_.orientations},
                 .info = raw(info_),
                 .images = images});
     }
