@@ -127,6 +127,8 @@ constexpr std::size_t kBlock = contact::kWallReactionBlock;  // particles per re
 // particles (smaller ones stay in the cache, where the prefetches only cost).
 constexpr std::uint32_t kGatherAhead = 4;
 constexpr std::size_t kFetchAheadFrom = 32768;
+// The particles whose steps gather_and_integrate_as takes together (contact::end_particle_steps).
+constexpr std::size_t kStepBlock = 8;
 
 using WallHistory = contact::WallSlotHistory<WallLaw>;
 
@@ -1227,13 +1229,10 @@ private:
                 else
                     return contact::NoFields{};
             }();
-            // Particle i's gather, wall contacts and step.
-            const auto integrate = [&](std::size_t i) __attribute__((always_inline)) {
-                if (!act[i]) return;
-                // The particle's id: reports name the lowest id, as in id order.
-                const std::size_t id = id_of ? id_of[i] : i;
-                Vec3 f = force[i], t = torque[i];  // own contacts, from the pair pass
-                real qh = kThermal ? heat_i[i] : 0;
+            // Particle i's loads (active): f and t start as its own contacts' sums from the pair
+            // pass, and qh as their heat; the gather adds the reactions, the bonds and the walls.
+            const auto add_loads = [&](std::size_t i, std::size_t id, Vec3 & f, Vec3 & t, real & qh)
+                __attribute__((always_inline)) {
                 // The slots of consecutive particles follow each other in in_slots: the
                 // reaction kGatherAhead slots on is fetched ahead. The pair pass wrote it a whole
                 // pass ago, so on a large bed it has left the cache, and it is the third load of a
@@ -1283,8 +1282,8 @@ private:
                     qh += c.heat;
                 }
                 if (wall_ratio > kMaxOverlapFraction) tally.deep_wall = std::min(tally.deep_wall, id);
-                const contact::ParticleStepOutcome o =
-                    contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc);
+            };
+            const auto take = [&](std::size_t id, const contact::ParticleStepOutcome& o) {
                 if (o.non_finite) {
                     tally.first_bad = std::min(tally.first_bad, id);
                     return;
@@ -1294,13 +1293,49 @@ private:
                 tally.speed2 = std::max(tally.speed2, o.speed2);
                 if (o.left_domain) ++tally.lost;
             };
+            // Particle i's gather, wall contacts and step. The particle's id: reports name the
+            // lowest id, as in id order.
+            const auto integrate = [&](std::size_t i) __attribute__((always_inline)) {
+                if (!act[i]) return;
+                const std::size_t id = id_of ? id_of[i] : i;
+                Vec3 f = force[i], t = torque[i];
+                real qh = kThermal ? heat_i[i] : 0;
+                add_loads(i, id, f, t, qh);
+                take(id, contact::end_particle_step(pa, i, f, t, qh, kThermal ? temp[i] : 0, kThermal, fields, sc));
+            };
+            // Particles [a, e): without temperatures or fields, kStepBlock at a time, their loads
+            // first and then their steps together (contact::end_particle_steps: the same bits).
+            const auto integrate_range = [&](std::size_t a, std::size_t e) __attribute__((always_inline)) {
+                if constexpr (!kThermal && !kFields) {
+                    for (; a + kStepBlock <= e; a += kStepBlock) {
+                        bool all_active = true;
+                        for (std::size_t l = 0; l < kStepBlock; ++l) all_active = all_active && act[a + l];
+                        if (!all_active) {
+                            for (std::size_t l = 0; l < kStepBlock; ++l) integrate(a + l);
+                            continue;
+                        }
+                        Vec3 f[kStepBlock], t[kStepBlock];
+                        for (std::size_t l = 0; l < kStepBlock; ++l) {
+                            const std::size_t i = a + l;
+                            real qh = 0;
+                            f[l] = force[i];
+                            t[l] = torque[i];
+                            add_loads(i, id_of ? id_of[i] : i, f[l], t[l], qh);
+                        }
+                        if (!contact::end_particle_steps(pa, a, f, t, sc, tally.disp2, tally.speed2))
+                            for (std::size_t l = 0; l < kStepBlock; ++l) {
+                                const std::size_t i = a + l;
+                                take(id_of ? id_of[i] : i,
+                                     contact::assess_particle_step(pa, i, x[i], v[i], 0, false, false, sc));
+                            }
+                    }
+                }
+                for (; a < e; ++a) integrate(a);
+            };
             if constexpr (kSweep == kNoSweep) {
                 // Static, as the pair passes: a thread gathers the reactions its own pair pass made.
 #pragma omp for schedule(static)
-                for (std::size_t b = 0; b < blocks_; ++b) {
-                    const std::size_t end = std::min(n, (b + 1) * kBlock);
-                    for (std::size_t i = b * kBlock; i < end; ++i) integrate(i);
-                }
+                for (std::size_t b = 0; b < blocks_; ++b) integrate_range(b * kBlock, std::min(n, (b + 1) * kBlock));
             } else {
                 // The thread's rows [begin, end). Particle m is read by the rows within `lag` of it
                 // (pair_lag_), and only those gather its reactions: once the rows before m + lag + 1
@@ -1320,15 +1355,18 @@ private:
                     if (lanes.overflow) continue;  // the slot words no longer name the reactions
                     reaction_of[tid] = reactions_[static_cast<std::size_t>(tid)].items.data();  // it may have grown
                     const std::size_t upto = row > lag ? std::min(row - lag, high) : 0;
-                    for (; next < upto; ++next) integrate(next);
+                    if (upto > next) {
+                        integrate_range(next, upto);
+                        next = upto;
+                    }
                 }
                 tally.swept += next - low;
                 if (lanes.overflow) overflowed.store(true, std::memory_order_relaxed);
 #pragma omp barrier
                 if (!overflowed.load(std::memory_order_relaxed)) {
                     point_at_buffers();  // the buffers as the sweep left them
-                    for (std::size_t i = begin; i < low; ++i) integrate(i);
-                    for (std::size_t i = next; i < end; ++i) integrate(i);
+                    integrate_range(begin, low);
+                    integrate_range(next, end);
                 }
 #pragma omp critical(kiesel_lane_tally)
                 lane_total.merge(lanes);
