@@ -62,6 +62,7 @@ gtest_discover_tests(kiesel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 file(GLOB KIESEL_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_executable(kiesel_validation ${KIESEL_VALIDATION_SOURCES})
 target_link_libraries(kiesel_validation PRIVATE kiesel_sim kiesel_io GTest::gtest)
+target_include_directories(kiesel_validation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 kiesel_test_compile_time(kiesel_validation)
 target_compile_definitions(kiesel_validation PRIVATE KIESEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(KIESEL_TEST_BACKENDS cpu device-host)

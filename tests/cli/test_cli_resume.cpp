@@ -16,6 +16,7 @@
 
 #include "kiesel/io/results/results_reader.hpp"
 #include "support/cli.hpp"
+#include "support/same_bits.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -122,10 +123,7 @@ walls:
     plane: {center: [0.013, 0.010, 0], normal: [0, 0, 1], size: 0.04}
 )";
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
+using kiesel::testing::same_bits;
 
 // Largest |M_k| of a frame's rolling springs (N m).
 double largest(const std::vector<kiesel::Vec3>& springs) {

@@ -20,6 +20,7 @@
 #include "kiesel/io/results/results_reader.hpp"
 #include "kiesel/io/results/results_summary.hpp"
 #include "kiesel/io/results/results_writer.hpp"
+#include "support/same_bits.hpp"
 
 namespace {
 
@@ -102,10 +103,7 @@ Frame make_frame(const Scene& scene, int k) {
     return f;
 }
 
-template <class T>
-bool same_bits(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+using kiesel::testing::same_bits;
 
 template <class T>
 void expect_same_bits(const std::vector<T>& a, const std::vector<T>& b, const char* what) {

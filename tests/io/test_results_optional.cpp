@@ -23,6 +23,7 @@
 #include "kiesel/io/results/results_tools.hpp"
 #include "kiesel/io/results/results_writer.hpp"
 #include "results_test_files.hpp"
+#include "support/same_bits.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -73,11 +74,7 @@ Frame thermal_frame(const Scene& scene, std::uint64_t k, const ResultsContents& 
     return f;
 }
 
-// (memcmp of empty vectors would pass it null pointers: undefined, and UBSan says so.)
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
+using kiesel::testing::same_bits;
 
 class ResultsOptionalTest : public kiesel::testing::TempDirTest {
 protected:

@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "kiesel/contact/particle_step.hpp"
+#include "support/same_bits.hpp"
 
 using namespace kiesel;
+using kiesel::testing::same_bits;
 
 namespace {
 
@@ -68,11 +70,6 @@ Bed random_bed(std::mt19937_64& rng) {
         b.active.push_back(1);
     }
     return b;
-}
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
 struct Case {

@@ -13,6 +13,7 @@
 #include "kiesel/core/scene.hpp"
 #include "kiesel/geometry/triangle_mesh.hpp"
 #include "kiesel/sim/simulator.hpp"
+#include "support/same_bits.hpp"
 
 namespace kiesel::testing {
 
@@ -91,19 +92,6 @@ inline HertzImpact hertz_impact(real e_star, real r_star, real m_star, real v) {
 }
 
 inline real sphere_mass(real rho, real r) { return rho * 4.0 / 3.0 * M_PI * r * r * r; }
-
-// Whether two arrays hold the same bytes: the test of "same bits" (results do not depend on the
-// thread count, the skin, the search or the engine).
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-// One value's bytes (for the members of a struct with padding, compared one by one).
-template <class T>
-bool same_bits(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
 
 // Every member of two frames has the same bits, the contact history and the bonds included: what
 // "the same results" means for threads, skins, memory orders, engines and resumed runs. Only the
