@@ -6,6 +6,7 @@ simulation:
   end_time: 0.02
   save_interval: 1.0e-3
   seed: 12345
+  orientations: true         # false: every orientation stays as given, a step is cheaper
 gravity: [0, 0, -9.81]
 library: materials           # the shipped library (data/libraries/materials.yaml); or a path, or a list
 materials:
