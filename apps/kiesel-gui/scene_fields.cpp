@@ -14,6 +14,7 @@ constexpr FieldInfo kFields[] = {
     {"simulation.save_interval", "s", "required", "> 0; time between saved states"},
     {"simulation.seed", "", "0", "integer >= 0: seeds every random generator of the scene"},
     {"simulation.initial_temperature", "K", "293.15", "> 0; start temperature of particles that give none"},
+    {"simulation.orientations", "", "true", "false: every orientation stays as given (a cheaper step)"},
     {"simulation.device", "", "cpu", "cpu | gpu | device-host"},
     {"simulation.stop_when", "", "none", "{broken_bonds: N} or {broken_bond_fraction: f}"},
     {"gravity", "m/s^2", "[0, 0, -9.81]", "vector"},
