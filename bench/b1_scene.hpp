@@ -21,11 +21,11 @@
 
 namespace kiesel::bench {
 
-// The skin argument of kiesel_b1 / kiesel_b2: "auto" (tuned from step times,
-// starting at 0.2 radii) or a fixed factor of the radius (0.5 = LAMMPS' 0.25 mm).
+// The skin argument of kiesel_b1 / kiesel_b2: "auto" (tuned from step times, starting where a
+// scene's `skin: auto` does) or a fixed factor of the radius (0.5 = LAMMPS' 0.25 mm).
 struct Skin {
     bool automatic = true;
-    real factor = 0.2;
+    real factor = ContactDetection{}.skin_factor;
 };
 
 inline Skin parse_skin(const std::string& arg) {

@@ -50,7 +50,7 @@ constexpr FieldInfo kFields[] = {
     {"collisions.min_impact_speed", "m/s", "0", ">= 0"},
     {"contact_detection", "", "", "Verlet list"},
     {"contact_detection.skin", "", "auto", "auto or a factor > 0 of the smallest contact radius"},
-    {"contact_detection.skin_start", "", "0.2", "> 0; the initial factor of auto"},
+    {"contact_detection.skin_start", "", "0.1", "> 0; the initial factor of auto"},
     {"domain", "", "none", "the box; particles leaving an open face are deactivated"},
     {"domain.min", "m", "required", "vector"},
     {"domain.max", "m", "required", "vector, larger than min in every component"},

@@ -35,7 +35,7 @@ models:
   particle_wall: {name: hertz_mindlin}
 contact_detection:
   skin: auto
-  skin_start: 0.2
+  skin_start: 0.1
 domain:
   min: [-0.01, -0.01, -0.01]
   max: [0.11, 0.11, 0.2]

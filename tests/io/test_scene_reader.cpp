@@ -186,7 +186,7 @@ TEST(SceneReader, DefaultsAndNumericSkin) {
 
     const Scene a = parse_scene(kHead, "a.yaml", "");
     EXPECT_TRUE(a.detection.auto_skin);
-    EXPECT_DOUBLE_EQ(a.detection.skin_factor, 0.2);
+    EXPECT_DOUBLE_EQ(a.detection.skin_factor, 0.1);
     EXPECT_TRUE(a.particles.empty());
     EXPECT_TRUE(a.walls.empty());
 }

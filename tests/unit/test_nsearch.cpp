@@ -246,6 +246,36 @@ TEST(SkinTuner, SearchesAgainWhenTheCostMoves) {
     EXPECT_NEAR(std::log(tuner.factor()), std::log(0.6), std::log(1.25));
 }
 
+// A run's first two steps each cost 25 times a plain one (the first lists, then the rebuild that
+// sorts the particles), as in bench B2. Timed, they made the start factor's first trial look 25
+// times dearer than it is, and the first candidate won whatever it cost. Started at the cheapest
+// factor of the model cost, the tuner must not leave it: the warm-up is not timed, and the
+// candidate on either side loses against the start factor.
+TEST(SkinTuner, TheStartUpStepsDoNotMisleadTheSearch) {
+    for (const bool resumed : {false, true}) {
+        SkinTuner tuner(0.3, true);
+        if (resumed) tuner.resume_at(0.3);
+        std::uint64_t since_rebuild = 0;
+        int requests = 0;
+        for (int step = 0; step < 30000 && tuner.trials() < 4; ++step) {
+            const real f = tuner.factor();
+            const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+            const bool rebuild = step < 2 || since_rebuild == 0 || since_rebuild >= interval;
+            since_rebuild = rebuild ? 1 : since_rebuild + 1;
+            const double cost = step < 2 ? 25e-6 : 1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0);
+            if (tuner.record_step(cost, rebuild)) {
+                since_rebuild = 0;
+                ++requests;
+            }
+            ASSERT_EQ(tuner.best_factor(), 0.3) << "step " << step << (resumed ? ", resumed" : "");
+        }
+        EXPECT_EQ(tuner.trials(), 4u);  // the warm-up, the start factor, a candidate, the start factor
+        // Rebuilds asked for: the first timed trial, the candidate, the return to 0.3, and the next
+        // candidate, but for the resumed search, whose narrow stride converges at 0.3 instead.
+        EXPECT_EQ(requests, resumed ? 3 : 4);
+    }
+}
+
 TEST(SkinTuner, ACapHoldsTheSearchBelowIt) {
     // The same model cost, cheapest at 0.3, with a memory cap at 0.15: the
     // search must end at the cap, never above it.

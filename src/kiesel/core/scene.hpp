@@ -196,7 +196,9 @@ struct CollisionRecording {
 
 struct ContactDetection {
     bool auto_skin = true;
-    real skin_factor = 0.2;  // skin = factor * smallest contact radius (start value when auto)
+    // skin = factor * smallest contact radius (the start value when auto). 0.1 is near where the
+    // tuner ends on benches B1-B3 (0.05-0.1); starting at 0.2 cost B2 10k 3 % in its first trials.
+    real skin_factor = 0.1;
 };
 
 struct Scene {

@@ -24,7 +24,7 @@ void SkinTuner::resume_at(real factor) {
     factor_ = best_factor_ = std::clamp(factor, min_factor_, max_factor_);
     if (!enabled_) return;
     stride_ = 1.1;
-    trial_ = Trial::Before;
+    trial_ = Trial::Warmup;
     start_trial();
 }
 
@@ -66,6 +66,14 @@ bool SkinTuner::record_step(double seconds, bool rebuilt) {
     }
     ++trial_steps_;
     if (trial_ == Trial::Watch) ++steps_since_converged_;
+    if (trial_ == Trial::Warmup) {
+        if (trial_steps_ < kMinTrialSteps) return false;
+        // The first timed trial starts with a rebuild, as every candidate's does.
+        ++trials_;
+        start_trial();
+        trial_ = Trial::Before;
+        return true;
+    }
     const bool done =
         trial_steps_ >= kMaxTrialSteps || (trial_steps_ >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds);
     if (!done) return false;
@@ -95,6 +103,8 @@ void SkinTuner::finish_trial() {
     const double cost = trial_cost();
     start_trial();
     switch (trial_) {
+        case Trial::Warmup:  // ends in record_step
+            return;
         case Trial::Before:
             before_cost_ = cost;
             propose();

@@ -21,16 +21,24 @@ namespace kiesel::nsearch {
 // from run to run, and the run took 75 to 102 s.) Once converged, the tuner keeps timing windows
 // of the best factor and searches again when a window's cost has moved by more than a third, as
 // the best skin moves with the flow; and after kReopenSteps in any case.
+//
+// The first steps of a run (and of a resumed one) are a warm-up that is not timed for the search:
+// they hold the first lists, the rebuild that sorts the particles one step later, and the first
+// touches of fresh memory, 20-30 times a plain step each. Timed, they made the first trial of the
+// start factor look 25 times dearer than it was (bench B2: 24 ms a step against 0.93 ms), so that
+// the first candidate won whatever it cost.
 class SkinTuner {
 public:
     SkinTuner(real start_factor, bool enabled, real min_factor = 0.02, real max_factor = 2.0);
 
     real factor() const { return factor_; }
+    // The cheapest factor found so far (factor() is a candidate's while one is on trial).
+    real best_factor() const { return best_factor_; }
     bool enabled() const { return enabled_; }
 
     // Called after every step with the step's wall time and whether the
-    // Verlet lists were rebuilt in it. Returns true when the factor changed:
-    // the caller must then rebuild before the next step.
+    // Verlet lists were rebuilt in it. Returns true when the caller must rebuild
+    // before the next step: the factor changed, or a trial starts that must time a rebuild.
     bool record_step(double seconds, bool rebuilt);
 
     std::uint64_t trials() const { return trials_; }
@@ -51,9 +59,9 @@ private:
     void reopen(double reference_cost);
     void propose();  // the next candidate from best_factor_ along direction_ by stride_
 
-    // What the trial under way measures: the best factor before a candidate, a candidate, the
-    // best factor after it, or (converged) a window of the best factor.
-    enum class Trial { Before, Candidate, After, Watch };
+    // What the trial under way measures: nothing (the warm-up), the best factor before a
+    // candidate, a candidate, the best factor after it, or (converged) a window of the best factor.
+    enum class Trial { Warmup, Before, Candidate, After, Watch };
 
     bool enabled_;
     real factor_, min_factor_, max_factor_;
@@ -61,7 +69,7 @@ private:
     int direction_ = -1;  // -1: try smaller skins first
     real best_factor_;
     real candidate_factor_ = 0;
-    Trial trial_ = Trial::Before;
+    Trial trial_ = Trial::Warmup;
     double before_cost_ = -1, candidate_cost_ = -1;  // s per step
     double watch_cost_ = -1;                         // s per step of the best factor at convergence
     // The trial's steps without and with a rebuild, and where its first and last rebuild fell:
