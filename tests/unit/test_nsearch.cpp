@@ -246,6 +246,30 @@ TEST(SkinTuner, SearchesAgainWhenTheCostMoves) {
     EXPECT_NEAR(std::log(tuner.factor()), std::log(0.6), std::log(1.25));
 }
 
+// The hopper example's case: a fast flow whose rebuild costs many plain steps, so that the
+// cheapest factor (1.0 here) lies far above the start (0.1). Each candidate that pays widens the
+// stride, and a worse first candidate (0.067) sends the search the other way at the same stride:
+// it is within 1.6 of the best after 2,400 steps. Narrowing the stride at the first worse
+// candidate, it climbed in strides of 1.22 and took 6,600 (the hopper's whole run is 8,000).
+TEST(SkinTuner, ClimbsFromAStartFarBelowTheBest) {
+    SkinTuner tuner(0.1, true);
+    std::uint64_t since_rebuild = 0;
+    int near_from = -1;  // the first step after which the best factor is within 1.6 of 1.0
+    for (int step = 0; step < 8000; ++step) {
+        const real f = tuner.factor();
+        // The mean cost per step, 1e-6 (1 + f^2) + 200e-6 / (100 f), is least at f^3 = 1.
+        const std::uint64_t interval = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(100 * f));
+        const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+        since_rebuild = rebuild ? 1 : since_rebuild + 1;
+        const double cost = 1e-6 * (1 + f * f) + (rebuild ? 200e-6 : 0.0);
+        if (tuner.record_step(cost, rebuild)) since_rebuild = 0;
+        if (near_from < 0 && std::fabs(std::log(tuner.best_factor())) < std::log(1.6)) near_from = step;
+    }
+    EXPECT_GE(near_from, 0);
+    EXPECT_LE(near_from, 4000);
+    EXPECT_NEAR(std::log(tuner.best_factor()), std::log(1.0), std::log(1.25));
+}
+
 // A run's first two steps each cost 25 times a plain one (the first lists, then the rebuild that
 // sorts the particles), as in bench B2. Timed, they made the start factor's first trial look 25
 // times dearer than it is, and the first candidate won whatever it cost. Started at the cheapest
@@ -270,9 +294,9 @@ TEST(SkinTuner, TheStartUpStepsDoNotMisleadTheSearch) {
             ASSERT_EQ(tuner.best_factor(), 0.3) << "step " << step << (resumed ? ", resumed" : "");
         }
         EXPECT_EQ(tuner.trials(), 4u);  // the warm-up, the start factor, a candidate, the start factor
-        // Rebuilds asked for: the first timed trial, the candidate, the return to 0.3, and the next
-        // candidate, but for the resumed search, whose narrow stride converges at 0.3 instead.
-        EXPECT_EQ(requests, resumed ? 3 : 4);
+        // Rebuilds asked for: the first timed trial, the candidate, the return to 0.3, and the
+        // candidate on the other side.
+        EXPECT_EQ(requests, 4);
     }
 }
 

@@ -11,6 +11,8 @@ constexpr std::uint64_t kMinTrialRebuilds = 2;  // the trial's first rebuild plu
 constexpr std::uint64_t kReopenSteps = 100000;  // search again after this many steps
 constexpr double kBetter = 0.98;                // 2 % gain needed to keep going (noise margin)
 constexpr double kMoved = 4.0 / 3.0;            // a watched cost this far from the converged one reopens
+constexpr real kStartStride = 1.5;              // of a search, and of one reopened
+constexpr real kMaxStride = 4;                  // the widest a run of better candidates takes it
 }  // namespace
 
 SkinTuner::SkinTuner(real start_factor, bool enabled, real min_factor, real max_factor)
@@ -24,6 +26,7 @@ void SkinTuner::resume_at(real factor) {
     factor_ = best_factor_ = std::clamp(factor, min_factor_, max_factor_);
     if (!enabled_) return;
     stride_ = 1.1;
+    other_side_worse_ = false;
     trial_ = Trial::Warmup;
     start_trial();
 }
@@ -93,7 +96,8 @@ void SkinTuner::propose() {
 }
 
 void SkinTuner::reopen(double reference_cost) {
-    stride_ = 1.5;
+    stride_ = kStartStride;
+    other_side_worse_ = false;
     before_cost_ = reference_cost;
     propose();
 }
@@ -118,19 +122,28 @@ void SkinTuner::finish_trial() {
             // The candidate against the best factor timed on either side of it.
             const double reference = 0.5 * (before_cost_ + cost);
             if (candidate_cost_ < kBetter * reference) {
-                // Better: it becomes the best, timed afresh before the next candidate.
+                // Better: it becomes the best, timed afresh before the next candidate, which goes
+                // on the same way in a wider stride; the way back is worse.
                 best_factor_ = factor_ = candidate_factor_;
+                stride_ = std::min(kMaxStride, stride_ * stride_);
+                other_side_worse_ = true;
                 trial_ = Trial::Before;
                 return;
             }
-            // Worse: search the other way, finer, from the best factor (just timed).
-            direction_ = -direction_;
-            stride_ = std::sqrt(stride_);
-            if (stride_ < 1.05) {
-                trial_ = Trial::Watch;
-                watch_cost_ = cost;
-                steps_since_converged_ = 0;
-                return;
+            // Worse: try the other side at the same stride, unless it is known to be worse too.
+            // Then the best lies within a stride of the best factor: the same way, nearer.
+            if (other_side_worse_) {
+                stride_ = std::sqrt(stride_);
+                if (stride_ < 1.05) {
+                    trial_ = Trial::Watch;
+                    watch_cost_ = cost;
+                    steps_since_converged_ = 0;
+                    return;
+                }
+                other_side_worse_ = false;
+            } else {
+                direction_ = -direction_;
+                other_side_worse_ = true;
             }
             before_cost_ = cost;
             propose();

@@ -9,9 +9,15 @@ namespace kiesel::nsearch {
 // (skin = factor * smallest contact radius) for the lowest measured wall
 // time per step, rebuild cost included. A trial starts at a rebuild with a
 // new factor and ends after enough steps and rebuilds to amortise the
-// rebuild; the search walks downhill in log space, reverses and narrows
-// its stride when a trial is worse. Results never depend on the skin
-// (sorted contact sums), so tuning from wall-clock time is safe.
+// rebuild. The search walks downhill in log space: each step that pays widens
+// the stride (squared, up to kMaxStride), a worse candidate first sends it the
+// other way at the same stride, and only a candidate worse on both sides (or
+// worse on the side it has not come from) narrows the stride. Results never
+// depend on the skin (sorted contact sums), so tuning from wall-clock time is
+// safe. (Narrowed at the first worse candidate, the search climbed from its
+// start at 0.1 in strides of 1.22, three trials of 200 steps or more each: the
+// hopper example, whose best factor is near 1, ran its 8,000 steps at 0.1-0.2
+// and took 3.8-4.0 s against 2.6-3.1 s at a fixed 0.8.)
 //
 // The cost of a step drifts as the flow changes (a column that lands makes contacts, a falling
 // one rebuilds ever more often), so a candidate is never compared with a trial long past: each
@@ -67,6 +73,9 @@ private:
     real factor_, min_factor_, max_factor_;
     real stride_ = 1.5;   // multiplicative step of the factor
     int direction_ = -1;  // -1: try smaller skins first
+    // The side opposite direction_, at this stride from the best factor, is known to be worse:
+    // tried and worse, or the side the search came from.
+    bool other_side_worse_ = false;
     real best_factor_;
     real candidate_factor_ = 0;
     Trial trial_ = Trial::Warmup;
