@@ -270,6 +270,32 @@ TEST(SkinTuner, ClimbsFromAStartFarBelowTheBest) {
     EXPECT_NEAR(std::log(tuner.best_factor()), std::log(1.0), std::log(1.25));
 }
 
+// Steps that probe another thread count (timed = false) are counted but not timed: 50 steps in
+// every 500 cost eight times as much here, as two threads beside a busy process did, and the
+// search still ends at the model's cheapest factor. A trial with no timed step decides nothing.
+TEST(SkinTuner, UntimedStepsCountButDoNotCost) {
+    SkinTuner tuner(1.0, true);
+    std::uint64_t since_rebuild = 0;
+    for (int step = 0; step < 400000 && tuner.trials() < 60; ++step) {
+        const real f = tuner.factor();
+        const std::uint64_t interval = static_cast<std::uint64_t>(1000 * f);
+        const bool rebuild = since_rebuild == 0 || since_rebuild >= interval;
+        since_rebuild = rebuild ? 1 : since_rebuild + 1;
+        const bool probe = (step / 50) % 10 == 3;
+        const double cost = (probe ? 8 : 1) * (1e-6 * (1 + f * f) + (rebuild ? 54e-6 : 0.0));
+        if (tuner.record_step(cost, rebuild, !probe)) since_rebuild = 0;
+    }
+    EXPECT_GT(tuner.trials(), 3u);
+    EXPECT_NEAR(std::log(tuner.factor()), std::log(0.3), std::log(1.6));
+
+    SkinTuner untimed(0.5, true);
+    int requests = 0;
+    for (int step = 0; step < 20000; ++step) requests += untimed.record_step(1e-3, step % 100 == 0, step < 200);
+    EXPECT_EQ(requests, 1);           // the end of the warm-up, for the first trial's rebuild
+    EXPECT_EQ(untimed.trials(), 1u);  // the warm-up
+    EXPECT_EQ(untimed.factor(), 0.5);
+}
+
 // A run's first two steps each cost 25 times a plain one (the first lists, then the rebuild that
 // sorts the particles), as in bench B2. Timed, they made the start factor's first trial look 25
 // times dearer than it is, and the first candidate won whatever it cost. Started at the cheapest

@@ -92,9 +92,9 @@ TEST(ThreadTuner, DisabledOrOneThreadNeverChanges) {
 }
 
 // Two threads beside a busy process may take many times as long a step (each waits for a time
-// slice): 10 ms against 1 ms here. A probe of them ends once it has used the time one thread took
-// for its window (0.1 s: 100 steps) less the margin, plus the step that crossed it: 10 steps, not the
-// 24 steps (0.24 s) of a full window.
+// slice): 10 ms against 1 ms here. A probe of more threads ends once it has used half the time one
+// thread took for its window (0.1 s: 100 steps) less the margin before half its steps, plus the
+// step that crossed it: 5 steps, not the 24 steps (0.24 s) of a full window.
 TEST(ThreadTuner, AProbeOfASlowCountEndsOnceItHasLost) {
     ThreadTuner t(2, true);
     const std::vector<int> used = run(t, 30, [](int n) { return n == 1 ? 1e-3 : 10e-3; });
@@ -111,10 +111,10 @@ TEST(ThreadTuner, AProbeOfASlowCountEndsOnceItHasLost) {
         std::size_t steps = 0;
         for (; k < used.size() && used[k] == 2; ++k) ++steps;
         ++probes;
-        EXPECT_LE(steps * 10e-3, (1 - ThreadTuner::kMargin) * ThreadTuner::kWindowSeconds + 10e-3 + 1e-12)
+        EXPECT_LE(steps * 10e-3, 0.5 * (1 - ThreadTuner::kMargin) * ThreadTuner::kWindowSeconds + 10e-3 + 1e-12)
             << "probe " << probes << " took " << steps << " steps";
     }
-    // Holds of 0.25, 0.5, 1, 2 and then 4 s: about ten probes in 30 s, each ~0.1 s.
+    // Holds of 0.25, 0.5, 1, 2 and then 4 s: about ten probes in 30 s, each ~0.05 s.
     EXPECT_GE(probes, 5);
     EXPECT_LE(probes, 12);
 }

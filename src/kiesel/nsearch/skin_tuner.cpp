@@ -40,16 +40,18 @@ void SkinTuner::cap(real max_factor) {
 
 void SkinTuner::start_trial() {
     plain_seconds_ = rebuild_seconds_ = 0;
+    timed_plain_ = timed_rebuilds_ = 0;
     first_rebuild_ = last_rebuild_ = 0;
     trial_steps_ = trial_rebuilds_ = 0;
 }
 
 double SkinTuner::trial_cost() const {
-    const std::uint64_t plain = trial_steps_ - trial_rebuilds_;
-    if (plain == 0 || trial_rebuilds_ == 0)
-        return (plain_seconds_ + rebuild_seconds_) / static_cast<double>(trial_steps_);
+    const std::uint64_t plain = timed_plain_;
+    if (plain == 0 || timed_rebuilds_ == 0)
+        return (plain_seconds_ + rebuild_seconds_) /
+               static_cast<double>(std::max<std::uint64_t>(1, plain + timed_rebuilds_));
     const double step = plain_seconds_ / static_cast<double>(plain);
-    const double extra = rebuild_seconds_ / static_cast<double>(trial_rebuilds_) - step;
+    const double extra = rebuild_seconds_ / static_cast<double>(timed_rebuilds_) - step;
     // One rebuild only: the interval is at least the trial.
     const double interval = trial_rebuilds_ >= 2 ? static_cast<double>(last_rebuild_ - first_rebuild_) /
                                                        static_cast<double>(trial_rebuilds_ - 1)
@@ -57,15 +59,19 @@ double SkinTuner::trial_cost() const {
     return step + extra / interval;
 }
 
-bool SkinTuner::record_step(double seconds, bool rebuilt) {
+bool SkinTuner::record_step(double seconds, bool rebuilt, bool timed) {
     if (!enabled_) return false;
     if (rebuilt) {
-        rebuild_seconds_ += seconds;
+        if (timed) {
+            rebuild_seconds_ += seconds;
+            ++timed_rebuilds_;
+        }
         if (trial_rebuilds_ == 0) first_rebuild_ = trial_steps_;
         last_rebuild_ = trial_steps_;
         ++trial_rebuilds_;
-    } else {
+    } else if (timed) {
         plain_seconds_ += seconds;
+        ++timed_plain_;
     }
     ++trial_steps_;
     if (trial_ == Trial::Watch) ++steps_since_converged_;
@@ -77,8 +83,10 @@ bool SkinTuner::record_step(double seconds, bool rebuilt) {
         trial_ = Trial::Before;
         return true;
     }
-    const bool done =
-        trial_steps_ >= kMaxTrialSteps || (trial_steps_ >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds);
+    // kMinTrialSteps timed ones; without a timed step a trial goes on, even past kMaxTrialSteps.
+    const std::uint64_t timed_steps = timed_plain_ + timed_rebuilds_;
+    const bool done = timed_steps > 0 && (trial_steps_ >= kMaxTrialSteps ||
+                                          (timed_steps >= kMinTrialSteps && trial_rebuilds_ >= kMinTrialRebuilds));
     if (!done) return false;
     const real before = factor_;
     finish_trial();

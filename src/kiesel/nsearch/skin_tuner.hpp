@@ -45,7 +45,12 @@ public:
     // Called after every step with the step's wall time and whether the
     // Verlet lists were rebuilt in it. Returns true when the caller must rebuild
     // before the next step: the factor changed, or a trial starts that must time a rebuild.
-    bool record_step(double seconds, bool rebuilt);
+    // `timed` false: the step counts (towards the trial's length and its rebuild interval) but
+    // its time does not, as it measured something else: the CPU engine's steps that probe
+    // another thread count (sim/cpu/thread_tuner.hpp), which beside a busy process took several
+    // times as long and made the hopper example's skin trials pick a factor with 3.5 times the
+    // rebuilds.
+    bool record_step(double seconds, bool rebuilt, bool timed = true);
 
     std::uint64_t trials() const { return trials_; }
 
@@ -85,7 +90,8 @@ private:
     // its cost is the plain step plus the rebuild's extra time over the mean interval between
     // rebuilds (trial_cost), not the trial's mean, which counts two rebuilds in 200 steps for
     // any interval from 100 to 199 steps and so favoured the smaller skin there.
-    double plain_seconds_ = 0, rebuild_seconds_ = 0;
+    double plain_seconds_ = 0, rebuild_seconds_ = 0;      // of the timed steps
+    std::uint64_t timed_plain_ = 0, timed_rebuilds_ = 0;  // their numbers
     std::uint64_t first_rebuild_ = 0, last_rebuild_ = 0;
     std::uint64_t trial_steps_ = 0, trial_rebuilds_ = 0, steps_since_converged_ = 0, trials_ = 0;
     double trial_cost() const;

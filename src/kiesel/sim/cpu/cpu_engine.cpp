@@ -1574,7 +1574,9 @@ private:
         phases_.lap(3);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // Lists built for the first step by count_initial_contacts are its rebuild for the tuner.
-        if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_)) force_rebuild_ = true;
+        // A step that probed another thread count times that count, not the skin.
+        if (tuner_.record_step(seconds, rebuilt || lists_for_first_step_, !thread_tuner_.probing()))
+            force_rebuild_ = true;
         thread_tuner_.record(seconds, rebuilt || lists_for_first_step_);
         lists_for_first_step_ = false;
     }

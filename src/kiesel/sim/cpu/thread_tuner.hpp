@@ -21,6 +21,10 @@ namespace kiesel::sim {
 // of the draw. The probe ends early once its steps have taken longer than the count in use would
 // have been allowed for the whole window: it has lost, and a slow count (two threads beside a busy
 // process may take several times as long a step) costs at most one window's time, not its steps.
+// A probe of more threads (the side that can be slow) is also judged at half its window: once it
+// has used half the time allowed before half its steps, it has lost. Beside a busy process the
+// probes of two threads are the lost time of `--threads 2` against `--threads 1` (bench/threads.sh),
+// and this halves it; a probe that wins still has to win over its whole window.
 // Then the tuner holds before it probes again, twice as long after each probe that changed nothing
 // (from kFirstHold up to kLongestHold seconds): the load of a machine changes, so the probes never
 // stop, and they cost at most about one window in kLongestHold.
@@ -35,6 +39,7 @@ public:
 
     int threads() const { return phase_ == Phase::Probe ? probe_ : current_; }
     int chosen() const { return current_; }  // the count in use between probes
+    bool probing() const { return phase_ == Phase::Probe; }
     int most() const { return most_; }
 
     // One step's wall seconds, taken with threads(), and whether the lists were rebuilt in it.
@@ -60,7 +65,7 @@ public:
         // they are kept unless more are faster by kMargin, and taken unless slower by kMargin.
         const bool fewer = probe_ < current_;
         const double allowed = (fewer ? 1 + kMargin : 1 - kMargin) * current_mean_ * window_steps_;
-        const bool lost = sum_ >= allowed;
+        const bool lost = sum_ >= allowed || (!fewer && sum_ >= 0.5 * allowed && 2 * steps_ < window_steps_);
         if (!lost && steps_ < window_steps_) return;
         if (!lost) {
             current_ = probe_;
