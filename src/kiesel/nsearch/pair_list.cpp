@@ -1,8 +1,12 @@
 #include "kiesel/nsearch/pair_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "kiesel/nsearch/bonded_pairs.hpp"
 #include "kiesel/nsearch/candidates.hpp"
@@ -81,15 +85,35 @@ void build_pair_list_by(PairList& list, CellList& cells, const PairListInput& in
             plain(emit);
     };
 
-    // Count, prefix sum, fill: two scans avoid per-thread buffers.
+    // One scan: each thread keeps the sorted rows of its own range of particles in a buffer of
+    // its own, and copies them into the list once the offsets are known. (A count and a fill,
+    // two scans of the cells, made the list builds 21 % of the hopper example's time at a skin of
+    // 0.2 radii.) Contiguous ranges, so that each buffer holds rows in order.
     list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!in.active[i]) continue;
-        std::uint32_t c = 0;
-        auto count = [&](std::uint32_t) { ++c; };
-        scan(static_cast<std::uint32_t>(i), count);
-        list.offsets[i + 1] = c;
+    std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(std::max(1, in.threads)));
+    const auto range_of = [n](int t, int nt) {
+        return std::pair{n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt),
+                         n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt)};
+    };
+    int used_threads = 1;
+#pragma omp parallel num_threads(in.threads)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+        used_threads = nt;
+        const auto [begin, end] = range_of(t, nt);
+        std::vector<std::uint32_t>& out = rows[static_cast<std::size_t>(t)];
+        // The previous list's share of partners is a fair guess of the room it takes.
+        out.reserve(list.partner.capacity() / static_cast<std::size_t>(nt) + 64);
+        auto write = [&](std::uint32_t j) { out.push_back(j); };
+        for (std::size_t i = begin; i < end; ++i) {
+            if (!in.active[i]) continue;
+            const std::size_t row = out.size();
+            scan(static_cast<std::uint32_t>(i), write);
+            std::sort(out.begin() + static_cast<std::ptrdiff_t>(row), out.end(),
+                      [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+            list.offsets[i + 1] = static_cast<std::uint32_t>(out.size() - row);
+        }
     }
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -98,13 +122,10 @@ void build_pair_list_by(PairList& list, CellList& cells, const PairListInput& in
         list.offsets[i + 1] = static_cast<std::uint32_t>(total);
     }
     list.partner.resize(total);
-#pragma omp parallel for schedule(dynamic, 1024) num_threads(in.threads)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t* out = list.partner.data() + list.offsets[i];
-        std::uint32_t c = 0;
-        auto write = [&](std::uint32_t j) { out[c++] = j; };
-        if (in.active[i]) scan(static_cast<std::uint32_t>(i), write);
-        std::sort(out, out + c, [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+#pragma omp parallel for schedule(static, 1) num_threads(used_threads)
+    for (int t = 0; t < used_threads; ++t) {
+        const std::vector<std::uint32_t>& r = rows[static_cast<std::size_t>(t)];
+        std::copy(r.begin(), r.end(), list.partner.begin() + list.offsets[range_of(t, used_threads).first]);
     }
 
     // Transposed view by a counting sort over partners; scanning owners in
