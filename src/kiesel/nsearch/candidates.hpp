@@ -92,10 +92,21 @@ KIESEL_HDI void for_each_triangle_cell(const CellGrid& g, Vec3 a, Vec3 b, Vec3 c
         h[d] = g.coord(hi[d], d);
     }
     const real lim = 0.8660254037844386 * g.cell_size + reach;  // half diagonal (sqrt(3) / 2 h) + reach
+    // A centre farther than lim from the triangle's plane is farther from the triangle: one dot
+    // product instead of a closest point for most cells of a slanted triangle's box (the list
+    // builds of the hopper example's funnel spent 12 % of its run here). The margin keeps
+    // every cell the closest point would take, whatever the rounding. A degenerate triangle
+    // (no normal) takes the closest point everywhere.
+    const Vec3 nc = cross(b - a, c - a);
+    const real area2 = norm2(nc);
+    const bool planar = area2 > 0;
+    const Vec3 nu = planar ? nc * (1 / sqrt(area2)) : Vec3{};
+    const real offset = dot(nu, a), plane_lim = lim * (1 + 1e-9) + 1e-12 * (fabs(offset) + lim);
     for (int z = l[2]; z <= h[2]; ++z)
         for (int y = l[1]; y <= h[1]; ++y)
             for (int x = l[0]; x <= h[0]; ++x) {
                 const Vec3 centre = g.origin + Vec3{(x + 0.5) * g.size.x, (y + 0.5) * g.size.y, (z + 0.5) * g.size.z};
+                if (planar && fabs(dot(nu, centre) - offset) > plane_lim) continue;
                 if (norm2(centre - geometry::closest_point_on_triangle(centre, a, b, c).point) <= lim * lim)
                     emit(g.index(x, y, z));
             }
