@@ -270,6 +270,33 @@ TEST(SkinTuner, ClimbsFromAStartFarBelowTheBest) {
     EXPECT_NEAR(std::log(tuner.best_factor()), std::log(1.0), std::log(1.25));
 }
 
+// A search whose best factor's cost moves by a third widens its stride to the start's again: the
+// flow has changed, and the best skin with it (the hopper's step cost grows tenfold in its first
+// 2,000 steps, and narrowed in them the search crept at strides of 1.05-1.1 for the rest of the
+// run). Here the cost, least at factor 1, doubles once the search has narrowed below 1.2: the
+// next candidate is 1.5 or more away from the best (it stayed within 1.2 before).
+TEST(SkinTuner, AMovedCostWidensANarrowedSearch) {
+    SkinTuner tuner(1.0, true);
+    double scale = 1;
+    real on_trial = 0;  // the candidate on trial when the cost moved
+    real next_ratio = 0;
+    for (int step = 0; step < 200000 && next_ratio == 0; ++step) {
+        const real f = tuner.factor(), best = tuner.best_factor();
+        const real ratio = std::max(f / best, best / f);
+        if (scale == 1 && f != best && ratio < 1.2) {
+            scale = 2;
+            on_trial = f;
+        } else if (scale == 2 && f != best && f != on_trial) {
+            next_ratio = ratio;
+        }
+        const bool rebuild = step % 10 == 0;
+        const double cost = scale * 1e-6 * (1 + 10 * std::log(f) * std::log(f)) + (rebuild ? 5e-6 : 0.0);
+        tuner.record_step(cost, rebuild);
+    }
+    ASSERT_EQ(scale, 2);
+    EXPECT_GE(next_ratio, 1.49);
+}
+
 // Steps that probe another thread count (timed = false) are counted but not timed: 50 steps in
 // every 500 cost eight times as much here, as two threads beside a busy process did, and the
 // search still ends at the model's cheapest factor. A trial with no timed step decides nothing.

@@ -27,6 +27,7 @@ void SkinTuner::resume_at(real factor) {
     if (!enabled_) return;
     stride_ = 1.1;
     other_side_worse_ = false;
+    search_cost_ = -1;
     trial_ = Trial::Warmup;
     start_trial();
 }
@@ -106,6 +107,7 @@ void SkinTuner::propose() {
 void SkinTuner::reopen(double reference_cost) {
     stride_ = kStartStride;
     other_side_worse_ = false;
+    search_cost_ = reference_cost;
     before_cost_ = reference_cost;
     propose();
 }
@@ -119,6 +121,7 @@ void SkinTuner::finish_trial() {
             return;
         case Trial::Before:
             before_cost_ = cost;
+            if (search_cost_ < 0) search_cost_ = cost;
             propose();
             return;
         case Trial::Candidate:
@@ -129,11 +132,17 @@ void SkinTuner::finish_trial() {
         case Trial::After: {
             // The candidate against the best factor timed on either side of it.
             const double reference = 0.5 * (before_cost_ + cost);
+            if (cost > kMoved * search_cost_ || kMoved * cost < search_cost_) {
+                stride_ = std::max(stride_, kStartStride);
+                other_side_worse_ = false;
+                search_cost_ = cost;
+            }
             if (candidate_cost_ < kBetter * reference) {
                 // Better: it becomes the best, timed afresh before the next candidate, which goes
                 // on the same way in a wider stride; the way back is worse.
                 best_factor_ = factor_ = candidate_factor_;
                 stride_ = std::min(kMaxStride, stride_ * stride_);
+                search_cost_ = candidate_cost_;
                 other_side_worse_ = true;
                 trial_ = Trial::Before;
                 return;

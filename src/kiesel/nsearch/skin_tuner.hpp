@@ -17,7 +17,12 @@ namespace kiesel::nsearch {
 // safe. (Narrowed at the first worse candidate, the search climbed from its
 // start at 0.1 in strides of 1.22, three trials of 200 steps or more each: the
 // hopper example, whose best factor is near 1, ran its 8,000 steps at 0.1-0.2
-// and took 3.8-4.0 s against 2.6-3.1 s at a fixed 0.8.)
+// and took 3.8-4.0 s against 2.6-3.1 s at a fixed 0.8.) A search still under way
+// whose best factor's cost has moved by a third since its stride was set wide
+// widens it to the start's again: the flow has changed, and so has the best
+// skin (the hopper's step cost grows tenfold in its first 2,000 steps, while
+// the particles start to fall: narrowed in them, the search crept at strides of
+// 1.05-1.1 for the rest of the run).
 //
 // The cost of a step drifts as the flow changes (a column that lands makes contacts, a falling
 // one rebuilds ever more often), so a candidate is never compared with a trial long past: each
@@ -81,6 +86,9 @@ private:
     // The side opposite direction_, at this stride from the best factor, is known to be worse:
     // tried and worse, or the side the search came from.
     bool other_side_worse_ = false;
+    // The best factor's cost when the stride was last set wide; < 0: not yet. A search whose best
+    // has since cost a third more or less searches wide again (below).
+    double search_cost_ = -1;
     real best_factor_;
     real candidate_factor_ = 0;
     Trial trial_ = Trial::Warmup;
