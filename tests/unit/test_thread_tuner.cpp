@@ -118,3 +118,21 @@ TEST(ThreadTuner, AProbeOfASlowCountEndsOnceItHasLost) {
     EXPECT_GE(probes, 5);
     EXPECT_LE(probes, 12);
 }
+
+// Beside a busy process one thread is 20 % faster than two at any moment, but the cost of a step
+// grows fivefold a second, as the hopper example's does while its particles start to fall. Judged
+// against the window before it alone, the probe of one thread looked slower and lost, and the run
+// stayed on two for its next hold; against the mean of the windows before and after it, one thread
+// is taken in the first probe.
+TEST(ThreadTuner, ADriftingCostDoesNotMisleadTheProbe) {
+    ThreadTuner t(2, true);
+    double clock = 0;
+    while (clock < 0.5) {
+        const int n = t.threads();
+        const double s = 1e-4 * (1 + 5 * clock) * (n == 1 ? 1.0 : 1.2);
+        t.record(s, false);
+        clock += s;
+    }
+    EXPECT_EQ(t.chosen(), 1);
+    EXPECT_EQ(t.switches(), 1u);
+}

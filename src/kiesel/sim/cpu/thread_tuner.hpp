@@ -14,17 +14,22 @@ namespace kiesel::sim {
 //
 // The tuner measures a window of steps (rebuild steps left out: the skin tuner makes them come
 // irregularly) with the count in use, then as many steps with its neighbour (half of it, or twice
-// it when it is 1). It takes a higher count only if that was faster per step by more than kMargin,
-// and a lower one unless it was slower by more than kMargin: fewer threads are the safe side. A
+// it when it is 1), then the count in use again, and judges the probe against the mean of the two
+// windows around it, which cancels a cost that drifts as the flow changes (the hopper example's
+// step costs three times as much 1 s into its run as at its start: judged against the window
+// before it alone, one thread beside a busy process lost to two and the run stayed on two threads,
+// 1.4 times as slow, for a second). It takes a higher count only if that was faster per step by
+// more than kMargin, and a lower one unless it was slower by more than kMargin: fewer threads are
+// the safe side. A
 // window is at least kWindowSteps steps and kWindowSeconds long: the operating system shares a
 // core in slices of a few milliseconds, and a window shorter than many slices measures the luck
-// of the draw. The probe ends early once its steps have taken longer than the count in use would
-// have been allowed for the whole window: it has lost, and a slow count (two threads beside a busy
-// process may take several times as long a step) costs at most one window's time, not its steps.
-// A probe of more threads (the side that can be slow) is also judged at half its window: once it
-// has used half the time allowed before half its steps, it has lost. Beside a busy process the
-// probes of two threads are the lost time of `--threads 2` against `--threads 1` (bench/threads.sh),
-// and this halves it; a probe that wins still has to win over its whole window.
+// of the draw. A probe of more threads (the side that can be slow) ends early once its steps have
+// taken longer than the count in use would have been allowed for the whole window, or half that
+// before half its steps: it has lost, and a slow count (two threads beside a busy process may take
+// several times as long a step) costs at most half a window's time, not its steps. Beside a busy
+// process these probes are the lost time of `--threads 2` against `--threads 1` (bench/threads.sh).
+// A probe of fewer threads runs its whole window, and is taken at once if it was no slower than
+// the window before it (allowing kMargin); only otherwise is the count in use measured again.
 // Then the tuner holds before it probes again, twice as long after each probe that changed nothing
 // (from kFirstHold up to kLongestHold seconds): the load of a machine changes, so the probes never
 // stop, and they cost at most about one window in kLongestHold.
@@ -64,10 +69,34 @@ public:
         // Fewer threads are the safe side (they never wait for a thread that lost its core):
         // they are kept unless more are faster by kMargin, and taken unless slower by kMargin.
         const bool fewer = probe_ < current_;
-        const double allowed = (fewer ? 1 + kMargin : 1 - kMargin) * current_mean_ * window_steps_;
-        const bool lost = sum_ >= allowed || (!fewer && sum_ >= 0.5 * allowed && 2 * steps_ < window_steps_);
-        if (!lost && steps_ < window_steps_) return;
-        if (!lost) {
+        const double factor = fewer ? 1 + kMargin : 1 - kMargin;
+        if (phase_ == Phase::Probe) {
+            const double allowed = factor * current_mean_ * window_steps_;
+            const bool lost = !fewer && (sum_ >= allowed || (sum_ >= 0.5 * allowed && 2 * steps_ < window_steps_));
+            if (!lost && steps_ < window_steps_) return;
+            if (lost) {
+                end_probe(false);
+                return;
+            }
+            probe_mean_ = sum_ / steps_;
+            // Fewer threads as fast as the window before: taken without another window of the
+            // count in use (which may be the slow one). Anything else is judged after it.
+            if (fewer && probe_mean_ <= factor * current_mean_)
+                end_probe(true);
+            else
+                start_window(Phase::Remeasure);
+            return;
+        }
+        if (steps_ < window_steps_) return;
+        end_probe(probe_mean_ <= factor * 0.5 * (current_mean_ + sum_ / steps_));
+    }
+
+    std::uint64_t switches() const { return switches_; }
+
+private:
+    enum class Phase { Hold, Measure, Probe, Remeasure };
+    void end_probe(bool won) {
+        if (won) {
             current_ = probe_;
             hold_ = kFirstHold;
             ++switches_;
@@ -77,11 +106,6 @@ public:
         held_ = 0;
         phase_ = Phase::Hold;
     }
-
-    std::uint64_t switches() const { return switches_; }
-
-private:
-    enum class Phase { Hold, Measure, Probe };
     void start_window(Phase p) {
         phase_ = p;
         sum_ = 0;
@@ -94,7 +118,7 @@ private:
     // The first probe comes after a short hold: the first steps warm the caches.
     Phase phase_ = Phase::Hold;
     std::uint32_t steps_ = 0;
-    double held_ = 0, hold_ = 0.05, sum_ = 0, current_mean_ = 0;  // s
+    double held_ = 0, hold_ = 0.05, sum_ = 0, current_mean_ = 0, probe_mean_ = 0;  // s
     std::uint64_t switches_ = 0;
 };
 
