@@ -62,6 +62,7 @@ public:
             if (steps_ < kWindowSteps || sum_ < kWindowSeconds) return;
             current_mean_ = sum_ / steps_;
             window_steps_ = steps_;
+            window_seconds_ = sum_;
             probe_ = current_ > 1 ? std::max(1, current_ / 2) : std::min(most_, 2 * current_);
             start_window(Phase::Probe);
             return;
@@ -73,7 +74,7 @@ public:
         if (phase_ == Phase::Probe) {
             const double allowed = factor * current_mean_ * window_steps_;
             const bool lost = !fewer && (sum_ >= allowed || (sum_ >= 0.5 * allowed && 2 * steps_ < window_steps_));
-            if (!lost && steps_ < window_steps_) return;
+            if (!lost && !window_done()) return;
             if (lost) {
                 end_probe(false);
                 return;
@@ -87,7 +88,7 @@ public:
                 start_window(Phase::Remeasure);
             return;
         }
-        if (steps_ < window_steps_) return;
+        if (!window_done()) return;
         end_probe(probe_mean_ <= factor * 0.5 * (current_mean_ + sum_ / steps_));
     }
 
@@ -95,6 +96,10 @@ public:
 
 private:
     enum class Phase { Hold, Measure, Probe, Remeasure };
+    // A probe or a second measure is as long as the first measure in steps or, if its steps cost
+    // more (the flow's cost grows), in seconds: the hopper's first window of 1,177 steps took 0.1 s
+    // and the same number of steps 0.3 s a second later.
+    bool window_done() const { return steps_ >= window_steps_ || (steps_ >= kWindowSteps && sum_ >= window_seconds_); }
     void end_probe(bool won) {
         if (won) {
             current_ = probe_;
@@ -114,6 +119,7 @@ private:
 
     int most_, current_, probe_ = 1;
     std::uint32_t window_steps_ = 0;  // of the last measure window: the probe's length
+    double window_seconds_ = 0;       // s, its time
     bool enabled_;
     // The first probe comes after a short hold: the first steps warm the caches.
     Phase phase_ = Phase::Hold;
