@@ -103,8 +103,6 @@ void build_pair_list_by(PairList& list, CellList& cells, const PairListInput& in
         used_threads = nt;
         const auto [begin, end] = range_of(t, nt);
         std::vector<std::uint32_t>& out = rows[static_cast<std::size_t>(t)];
-        // The previous list's share of partners is a fair guess of the room it takes.
-        out.reserve(list.partner.capacity() / static_cast<std::size_t>(nt) + 64);
         auto write = [&](std::uint32_t j) { out.push_back(j); };
         for (std::size_t i = begin; i < end; ++i) {
             if (!in.active[i]) continue;
