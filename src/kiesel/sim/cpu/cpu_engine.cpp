@@ -1293,11 +1293,12 @@ private:
                 tally.speed2 = std::max(tally.speed2, o.speed2);
                 if (o.left_domain) ++tally.lost;
             };
-            // Particle i's gather, wall contacts and step. The particle's id: reports name the
-            // lowest id, as in id order.
+            // The id of the particle in memory slot i: reports name the lowest id, as in id order.
+            const auto id_at = [&](std::size_t i) -> std::size_t { return id_of ? id_of[i] : i; };
+            // Particle i's gather, wall contacts and step.
             const auto integrate = [&](std::size_t i) __attribute__((always_inline)) {
                 if (!act[i]) return;
-                const std::size_t id = id_of ? id_of[i] : i;
+                const std::size_t id = id_at(i);
                 Vec3 f = force[i], t = torque[i];
                 real qh = kThermal ? heat_i[i] : 0;
                 add_loads(i, id, f, t, qh);
@@ -1320,13 +1321,12 @@ private:
                             real qh = 0;
                             f[l] = force[i];
                             t[l] = torque[i];
-                            add_loads(i, id_of ? id_of[i] : i, f[l], t[l], qh);
+                            add_loads(i, id_at(i), f[l], t[l], qh);
                         }
                         if (!contact::end_particle_steps(pa, a, f, t, sc, tally.disp2, tally.speed2))
                             for (std::size_t l = 0; l < kStepBlock; ++l) {
                                 const std::size_t i = a + l;
-                                take(id_of ? id_of[i] : i,
-                                     contact::assess_particle_step(pa, i, x[i], v[i], 0, false, false, sc));
+                                take(id_at(i), contact::assess_particle_step(pa, i, x[i], v[i], 0, false, false, sc));
                             }
                     }
                 }
