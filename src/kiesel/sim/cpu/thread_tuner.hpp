@@ -20,10 +20,9 @@ namespace kiesel::sim {
 // before it alone, one thread beside a busy process lost to two and the run stayed on two threads,
 // 1.4 times as slow, for a second). It takes a higher count only if that was faster per step by
 // more than kMargin, and a lower one unless it was slower by more than kMargin: fewer threads are
-// the safe side. A
-// window is at least kWindowSteps steps and kWindowSeconds long: the operating system shares a
-// core in slices of a few milliseconds, and a window shorter than many slices measures the luck
-// of the draw. A probe of more threads (the side that can be slow) ends early once its steps have
+// the safe side. A window is at least kWindowSteps steps and kWindowSeconds long: the operating
+// system shares a core in slices of a few milliseconds, and a window shorter than many slices
+// measures the luck of the draw. A probe of more threads (the side that can be slow) ends early once its steps have
 // taken longer than the count in use would have been allowed for the whole window, or half that
 // before half its steps: it has lost, and a slow count (two threads beside a busy process may take
 // several times as long a step) costs at most half a window's time, not its steps. Beside a busy
